@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(apart VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(APART_BUILD_TESTS "Build the test suite" ON)
+option(APART_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(APART_WITH_STEP "Build STEP import through OpenCASCADE" ON)
+
+# All dependencies are Debian packages; scripts/install-deps.sh installs them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(APART_WITH_STEP)
+  find_package(OpenCASCADE REQUIRED CONFIG)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+if(APART_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

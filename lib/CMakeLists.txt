@@ -1,0 +1,7 @@
+# One static library per pipeline stage; a stage links only the stages below it.
+add_subdirectory(core)
+add_subdirectory(model)
+add_subdirectory(geometry)
+if(APART_WITH_STEP)
+  add_subdirectory(step)
+endif()

@@ -1,0 +1,34 @@
+// Exact rational numbers for every coordinate apart decides on.
+//
+// apart never rounds in geometry: coordinates are GMP rationals. Text inputs are read as the
+// exact decimal or fraction the user wrote ("0.1" is 1/10, "1/3" is one third); binary inputs
+// (float STL/PLY) convert their floating-point values exactly.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <string>
+#include <string_view>
+
+namespace apart {
+
+using Rational = mpq_class;
+
+// Parses an integer, a decimal with optional exponent ("-1.25e-3") or a fraction ("3/4").
+// Throws std::invalid_argument naming the text when it is none of these.
+Rational parse_rational(std::string_view text);
+
+// Exact text: "3", "-0.125" when the value is a finite decimal, otherwise "p/q".
+// parse_rational(format_rational(x)) == x for every x.
+std::string format_rational(const Rational& value);
+
+// The exact value of a finite double (every double is a dyadic rational).
+Rational rational_from_double(double value);
+
+// The rational of the shortest decimal that rounds back to `value`: for numbers computed in
+// floating point (tessellation), this is the value a person reads in the output files.
+Rational rational_from_shortest_decimal(double value);
+
+double to_double(const Rational& value);
+
+}  // namespace apart

@@ -1,0 +1,45 @@
+#include "core/vector.h"
+
+namespace apart {
+
+Mat3 Mat3::identity() {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = i == j ? 1 : 0;
+  return r;
+}
+
+Vec3 operator*(const Mat3& a, const Vec3& v) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = a.m[i][0] * v.x + a.m[i][1] * v.y + a.m[i][2] * v.z;
+  return r;
+}
+
+Mat3 operator*(const Mat3& a, const Mat3& b) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j];
+  return r;
+}
+
+Mat3 transpose(const Mat3& a) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = a.m[j][i];
+  return r;
+}
+
+Rational determinant(const Mat3& a) {
+  const auto& m = a.m;
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+bool is_rotation(const Mat3& a) { return transpose(a) * a == Mat3::identity() && determinant(a) == 1; }
+
+std::string to_string(const Vec3& v) {
+  return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ", " + format_rational(v.z) + ")";
+}
+std::string to_string(const Vec2& v) { return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ")"; }
+
+}  // namespace apart

@@ -1,0 +1,55 @@
+// Exact 2D/3D vectors and 3x3 matrices over Rational: the placement and mesh arithmetic of
+// the model stage, free of any geometry library.
+#pragma once
+
+#include "core/rational.h"
+
+#include <array>
+#include <string>
+
+namespace apart {
+
+struct Vec2 {
+  Rational x, y;
+  friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
+struct Vec3 {
+  Rational x, y, z;
+  friend bool operator==(const Vec3&, const Vec3&) = default;
+  Rational& operator[](int i) { return i == 0 ? x : i == 1 ? y : z; }
+  const Rational& operator[](int i) const { return i == 0 ? x : i == 1 ? y : z; }
+};
+
+inline Vec2 operator+(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
+inline Rational cross(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+inline Rational dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
+
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(const Rational& s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Rational dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline bool is_zero(const Vec3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
+
+// Row-major 3x3 matrix.
+struct Mat3 {
+  std::array<std::array<Rational, 3>, 3> m;
+  static Mat3 identity();
+  friend bool operator==(const Mat3&, const Mat3&) = default;
+};
+
+Vec3 operator*(const Mat3& a, const Vec3& v);
+Mat3 operator*(const Mat3& a, const Mat3& b);
+Mat3 transpose(const Mat3& a);
+Rational determinant(const Mat3& a);
+// R^T R == I and det R == +1, decided exactly.
+bool is_rotation(const Mat3& a);
+
+std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
+std::string to_string(const Vec2& v);
+
+}  // namespace apart

@@ -1,0 +1,149 @@
+#include "geometry/check_assembly.h"
+
+#include "geometry/internal/solid_checks.h"
+#include "model/check_topology.h"
+
+#include <iostream>
+#include <set>
+
+namespace apart {
+namespace {
+
+bool boxes_meet(const Box3& a, const Box3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.max[k] < b.min[k] || b.max[k] < a.min[k]) return false;
+  return true;
+}
+
+bool box_inside(const Box3& inner, const Box3& outer) {
+  for (int k = 0; k < 3; ++k)
+    if (inner.min[k] < outer.min[k] || inner.max[k] > outer.max[k]) return false;
+  return true;
+}
+
+Box3 polygon_box(const std::vector<Polygon2>& polygons) {
+  Box3 box{{polygons.at(0).vertices.at(0).x, polygons[0].vertices[0].y, 0}, {polygons[0].vertices[0].x, polygons[0].vertices[0].y, 0}};
+  for (const Polygon2& p : polygons)
+    for (const Vec2& v : p.vertices) {
+      box.min.x = std::min(box.min.x, v.x), box.max.x = std::max(box.max.x, v.x);
+      box.min.y = std::min(box.min.y, v.y), box.max.y = std::max(box.max.y, v.y);
+    }
+  return box;
+}
+
+class Checker {
+ public:
+  Checker(const Assembly& a, const CheckOptions& o) : a_(a), o_(o) {}
+
+  AssemblyCheck run() {
+    result_.findings = check_topology(a_);
+    for (const Finding& f : result_.findings) unsound_.insert({*a_.find(f.part), static_cast<size_t>(f.solid)});
+    if (a_.dimension == 3) run_3();
+    else run_2();
+    return std::move(result_);
+  }
+
+ private:
+  bool sound(size_t part, size_t solid) const { return !unsound_.count({part, solid}); }
+
+  void run_3() {
+    for (size_t i = 0; i < a_.parts.size(); ++i)
+      for (size_t s = 0; s < a_.parts[i].placed_solids.size(); ++s) {
+        if (!sound(i, s)) continue;
+        auto self = internal::self_intersections(a_.parts[i].placed_solids[s]);
+        if (self.pairs == 0) continue;
+        result_.findings.push_back({Defect::self_intersection, a_.parts[i].name, static_cast<int>(s), self.where,
+                                    std::to_string(self.pairs) + " crossing face pairs"});
+        unsound_.insert({i, s});
+      }
+    std::vector<std::vector<Box3>> boxes(a_.parts.size());
+    for (size_t i = 0; i < a_.parts.size(); ++i)
+      for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));
+    size_t total_pairs = a_.parts.size() * (a_.parts.size() - 1) / 2, done = 0;
+    for (size_t i = 0; i < a_.parts.size(); ++i)
+      for (size_t j = i + 1; j < a_.parts.size(); ++j, ++done) {
+        if (o_.progress) std::cerr << "\rcheck: part pairs " << done << "/" << total_pairs << std::flush;
+        check_pair_3(i, j, boxes);
+      }
+    if (o_.progress) std::cerr << "\rcheck: part pairs " << total_pairs << "/" << total_pairs << "\n";
+  }
+
+  void check_pair_3(size_t i, size_t j, const std::vector<std::vector<Box3>>& boxes) {
+    const Part &pi = a_.parts[i], &pj = a_.parts[j];
+    std::vector<const TriangleMesh*> si, sj;
+    Rational volume = 0;
+    std::string where;
+    for (size_t s = 0; s < pi.placed_solids.size(); ++s)
+      for (size_t t = 0; t < pj.placed_solids.size(); ++t) {
+        if (!sound(i, s) || !sound(j, t) || !boxes_meet(boxes[i][s], boxes[j][t])) continue;
+        const TriangleMesh &ms = pi.placed_solids[s], &mt = pj.placed_solids[t];
+        // Corefinement only where boundaries meet or one box holds the other (nesting).
+        bool candidates = box_inside(boxes[i][s], boxes[j][t]) || box_inside(boxes[j][t], boxes[i][s]) ||
+                          internal::contact_3({&ms}, {&mt}).has_value();
+        if (!candidates) continue;
+        auto overlap = internal::overlap_volume(ms, mt);
+        if (overlap.volume != 0 && where.empty()) where = overlap.where;
+        volume += overlap.volume;
+        if (overlap.volume == 0) si.push_back(&ms), sj.push_back(&mt);
+      }
+    if (volume != 0) {
+      report_overlap(i, j, volume, where, "volume");
+      return;
+    }
+    if (o_.contacts && !si.empty()) add_contact(i, j, internal::contact_3(si, sj));
+  }
+
+  void run_2() {
+    for (size_t i = 0; i < a_.parts.size(); ++i)
+      for (size_t j = i + 1; j < a_.parts.size(); ++j) {
+        std::vector<Polygon2> pi, pj;
+        for (size_t s = 0; s < a_.parts[i].placed_polygons.size(); ++s)
+          if (sound(i, s)) pi.push_back(a_.parts[i].placed_polygons[s]);
+        for (size_t s = 0; s < a_.parts[j].placed_polygons.size(); ++s)
+          if (sound(j, s)) pj.push_back(a_.parts[j].placed_polygons[s]);
+        if (pi.empty() || pj.empty() || !boxes_meet(polygon_box(pi), polygon_box(pj))) continue;
+        Rational area = internal::overlap_area(pi, pj);
+        if (area != 0) {
+          report_overlap(i, j, area, "", "area");
+          continue;
+        }
+        if (o_.contacts) add_contact(i, j, internal::contact_2(pi, pj));
+      }
+  }
+
+  void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {
+    result_.overlaps.push_back({i, j, measure, where});
+    result_.findings.push_back({Defect::overlap, a_.parts[i].name, 0, where,
+                                "overlaps '" + a_.parts[j].name + "', " + what + " " + format_rational(measure) + " (" +
+                                    std::to_string(to_double(measure)) + ") " + a_.units +
+                                    (a_.dimension == 3 ? "^3" : "^2")});
+  }
+
+  void add_contact(size_t i, size_t j, std::optional<Contact> contact) {
+    if (!contact) return;
+    contact->first = i, contact->second = j;
+    result_.contacts.push_back(*contact);
+  }
+
+  const Assembly& a_;
+  const CheckOptions& o_;
+  AssemblyCheck result_;
+  std::set<std::pair<size_t, size_t>> unsound_;
+};
+
+}  // namespace
+
+const char* to_string(ContactKind kind) {
+  switch (kind) {
+    case ContactKind::point: return "point";
+    case ContactKind::edge: return "edge";
+    case ContactKind::face: return "face";
+  }
+  return "?";
+}
+
+AssemblyCheck check_assembly(const Assembly& assembly, const CheckOptions& options) {
+  return Checker(assembly, options).run();
+}
+
+}  // namespace apart

@@ -1,0 +1,46 @@
+// Exact geometric checks of a whole assembly: self-intersections of each solid, interpenetration
+// of parts (with the overlap volume, or area in 2D, as measure) and the contacts between touching
+// parts (face, edge or point). Touching is normal and decided exactly; overlapping is an error.
+//
+// The header is free of CGAL; the work happens in separate translation units.
+#pragma once
+
+#include "model/assembly.h"
+#include "model/finding.h"
+
+#include <vector>
+
+namespace apart {
+
+enum class ContactKind { point = 0, edge = 1, face = 2 };
+const char* to_string(ContactKind kind);
+
+struct Contact {
+  size_t first = 0, second = 0;  // part indices, first < second
+  ContactKind kind = ContactKind::point;
+  double measure = 0;            // face: area (3D) / length (2D); edge: length (3D); point: 0. In assembly units.
+  std::string where;             // an exact point of the contact
+};
+
+struct Overlap {
+  size_t first = 0, second = 0;
+  Rational measure;              // exact volume (3D) or area (2D) of the intersection, assembly units
+  std::string where;
+};
+
+struct AssemblyCheck {
+  Findings findings;             // every defect, overlaps included
+  std::vector<Contact> contacts; // touching part pairs (only between solids without defects)
+  std::vector<Overlap> overlaps;
+  bool valid() const { return findings.empty(); }
+};
+
+struct CheckOptions {
+  bool contacts = true;          // classify contacts (the slowest check on tessellated CAD)
+  bool progress = false;         // report pairs done on stderr
+};
+
+// Runs the topological checks (model/check_topology.h) and the geometric ones.
+AssemblyCheck check_assembly(const Assembly& assembly, const CheckOptions& options = {});
+
+}  // namespace apart

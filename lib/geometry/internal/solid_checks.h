@@ -1,0 +1,32 @@
+// Internal interfaces between the translation units of the geometry stage (CGAL-free).
+#pragma once
+
+#include "geometry/check_assembly.h"
+
+#include <optional>
+
+namespace apart::internal {
+
+// Number of pairs of faces of one solid that intersect other than along shared edges or
+// vertices, and an exact point of the first; 0 for a sound solid.
+struct SelfIntersections {
+  size_t pairs = 0;
+  std::string where;
+};
+SelfIntersections self_intersections(const TriangleMesh& mesh);
+
+// Exact volume of the intersection of two closed, sound solids (0 when they only touch).
+struct SolidOverlap {
+  Rational volume;
+  std::string where;
+};
+SolidOverlap overlap_volume(const TriangleMesh& a, const TriangleMesh& b);
+
+// The highest-dimensional contact between two sound, non-overlapping solid sets, if any.
+std::optional<Contact> contact_3(const std::vector<const TriangleMesh*>& a, const std::vector<const TriangleMesh*>& b);
+
+// 2D: exact overlap area of two polygon sets (counter-clockwise simple polygons) and their contact.
+Rational overlap_area(const std::vector<Polygon2>& a, const std::vector<Polygon2>& b);
+std::optional<Contact> contact_2(const std::vector<Polygon2>& a, const std::vector<Polygon2>& b);
+
+}  // namespace apart::internal

@@ -1,0 +1,54 @@
+#include "model/assembly.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+
+namespace apart {
+
+size_t Part::triangle_count() const {
+  size_t n = 0;
+  for (const auto& s : solids) n += s.triangles.size();
+  return n;
+}
+
+std::optional<size_t> Assembly::find(const std::string& part_name) const {
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (parts[i].name == part_name) return i;
+  return std::nullopt;
+}
+
+void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    auto index = assembly.find(name);
+    if (!index) throw_input_error(assembly.source, 0, "cannot exclude unknown part '" + name + "'");
+    assembly.parts.erase(assembly.parts.begin() + static_cast<long>(*index));
+    std::erase_if(assembly.annotations, [&](const Annotation& a) { return a.first == name || a.second == name; });
+  }
+}
+
+void place_geometry(Assembly& assembly) {
+  for (Part& part : assembly.parts) {
+    part.placed_solids = part.solids;
+    for (TriangleMesh& mesh : part.placed_solids)
+      for (Vec3& p : mesh.vertices) p = part.placement.apply(p);
+    part.placed_polygons = part.polygons;
+    for (Polygon2& polygon : part.placed_polygons)
+      for (Vec2& p : polygon.vertices) {
+        Vec3 q = part.placement.apply({p.x, p.y, 0});
+        p = {q.x, q.y};
+      }
+  }
+}
+
+std::optional<Rational> metres_per_unit(const std::string& unit) {
+  if (unit == "m") return Rational(1);
+  if (unit == "mm") return Rational(1, 1000);
+  if (unit == "cm") return Rational(1, 100);
+  if (unit == "um") return Rational(1, 1000000);
+  if (unit == "in") return Rational(254, 10000);
+  if (unit == "ft") return Rational(3048, 10000);
+  return std::nullopt;
+}
+
+}  // namespace apart

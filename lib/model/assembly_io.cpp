@@ -1,0 +1,357 @@
+#include "model/assembly_io.h"
+
+#include "core/error.h"
+#include "model/mesh_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace apart {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)), dir_(fs::path(path_).parent_path()) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    throw_input_error(path_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
+  }
+
+  void allow_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& context) const {
+    if (!map.IsMap()) fail(map, context + " must be a mapping");
+    for (const auto& entry : map) {
+      std::string key = entry.first.as<std::string>();
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) {
+        std::string list;
+        for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+        fail(entry.first, "unknown key '" + key + "' in " + context + " (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  Rational number(const YAML::Node& node) const {
+    if (!node.IsScalar()) fail(node, "expected a number");
+    try {
+      return parse_rational(node.Scalar());
+    } catch (const std::invalid_argument& e) {
+      fail(node, e.what());
+    }
+  }
+
+  std::string text(const YAML::Node& node) const {
+    if (!node.IsScalar()) fail(node, "expected a text value");
+    return node.Scalar();
+  }
+
+  bool boolean(const YAML::Node& node) const {
+    if (!node.IsScalar() || (node.Scalar() != "true" && node.Scalar() != "false"))
+      fail(node, "expected true or false");
+    return node.Scalar() == "true";
+  }
+
+  std::vector<Rational> numbers(const YAML::Node& node, size_t count, const std::string& what) const {
+    if (!node.IsSequence() || node.size() != count)
+      fail(node, what + " must be a list of " + std::to_string(count) + " numbers");
+    std::vector<Rational> out;
+    for (const auto& v : node) out.push_back(number(v));
+    return out;
+  }
+
+  Vec3 point3(const YAML::Node& node) const {
+    auto v = numbers(node, 3, "a 3D point");
+    return {v[0], v[1], v[2]};
+  }
+  Vec2 point2(const YAML::Node& node) const {
+    auto v = numbers(node, 2, "a 2D point");
+    return {v[0], v[1]};
+  }
+
+  TriangleMesh mesh(const YAML::Node& node) const {
+    if (node.IsScalar()) {
+      fs::path file = fs::path(node.Scalar());
+      if (file.is_relative()) file = dir_ / file;
+      if (!fs::exists(file)) fail(node, "mesh file not found: " + file.string());
+      return read_mesh_file(file.string());
+    }
+    allow_keys(node, {"vertices", "faces"}, "inline mesh");
+    if (!node["vertices"] || !node["faces"]) fail(node, "inline mesh needs vertices and faces");
+    TriangleMesh mesh;
+    for (const auto& p : node["vertices"]) mesh.vertices.push_back(point3(p));
+    for (const auto& f : node["faces"]) {
+      if (!f.IsSequence() || f.size() < 3) fail(f, "a face is a list of at least 3 vertex indices");
+      std::vector<uint32_t> face;
+      for (const auto& i : f) {
+        Rational index = number(i);
+        if (index < 0 || index.get_den() != 1 || index >= Rational(mesh.vertices.size()))
+          fail(i, "face index " + i.Scalar() + " out of range (" + std::to_string(mesh.vertices.size()) + " vertices)");
+        face.push_back(static_cast<uint32_t>(index.get_num().get_ui()));
+      }
+      if (!triangulate_face(mesh.vertices, face, mesh.triangles)) {
+        if (face.size() == 3) mesh.triangles.push_back({face[0], face[1], face[2]});
+        else fail(f, "face is not a planar simple polygon");
+      }
+    }
+    weld_equal_vertices(mesh);
+    return mesh;
+  }
+
+  TriangleMesh box(const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() != 2) fail(node, "box is [[xmin, ymin, zmin], [xmax, ymax, zmax]]");
+    Vec3 lo = point3(node[0]), hi = point3(node[1]);
+    if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) fail(node, "box needs min < max in every coordinate");
+    return box_mesh(lo, hi);
+  }
+
+  Polygon2 polygon(const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() < 3) fail(node, "polygon is a list of at least 3 [x, y] points");
+    Polygon2 polygon;
+    for (const auto& p : node) polygon.vertices.push_back(point2(p));
+    return polygon;
+  }
+
+  Polygon2 rectangle(const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() != 2) fail(node, "rectangle is [[xmin, ymin], [xmax, ymax]]");
+    Vec2 lo = point2(node[0]), hi = point2(node[1]);
+    if (!(lo.x < hi.x && lo.y < hi.y)) fail(node, "rectangle needs min < max in both coordinates");
+    return Polygon2{{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}};
+  }
+
+  // One solid spec: {mesh: ...} or {box: ...} (3D); {polygon: ...} or {rectangle: ...} (2D).
+  void solid(const YAML::Node& node, int dimension, Part& part) const {
+    if (dimension == 3) {
+      allow_keys(node, {"mesh", "box"}, "solid");
+      if (node["mesh"]) part.solids.push_back(mesh(node["mesh"]));
+      else if (node["box"]) part.solids.push_back(box(node["box"]));
+      else fail(node, "a solid needs mesh or box");
+    } else {
+      allow_keys(node, {"polygon", "rectangle"}, "solid");
+      if (node["polygon"]) part.polygons.push_back(polygon(node["polygon"]));
+      else if (node["rectangle"]) part.polygons.push_back(rectangle(node["rectangle"]));
+      else fail(node, "a 2D solid needs polygon or rectangle");
+    }
+  }
+
+  Mat3 rotation(const YAML::Node& node, int dimension) const {
+    allow_keys(node, {"matrix", "quaternion", "axis", "quarter_turns"}, "rotation");
+    Mat3 r = Mat3::identity();
+    if (node["matrix"]) {
+      const YAML::Node& m = node["matrix"];
+      size_t n = static_cast<size_t>(dimension);
+      if (!m.IsSequence() || m.size() != n) fail(m, "rotation matrix must have " + std::to_string(n) + " rows");
+      for (size_t i = 0; i < n; ++i) {
+        auto row = numbers(m[i], n, "a matrix row");
+        for (size_t j = 0; j < n; ++j) r.m[i][j] = row[j];
+      }
+      if (!is_rotation(r)) fail(m, "matrix is not a rotation (needs R^T R = I and det R = 1, exactly)");
+    } else if (node["quaternion"]) {
+      if (dimension != 3) fail(node, "quaternion rotations are for 3D assemblies");
+      auto q = numbers(node["quaternion"], 4, "quaternion [w, x, y, z]");
+      Rational w = q[0], x = q[1], y = q[2], z = q[3];
+      Rational n = w * w + x * x + y * y + z * z;
+      if (n == 0) fail(node["quaternion"], "quaternion must not be zero");
+      // Rotation of q/|q|, exact: every entry is a quadratic form in q divided by |q|^2.
+      r.m = {{{(w * w + x * x - y * y - z * z) / n, 2 * (x * y - w * z) / n, 2 * (x * z + w * y) / n},
+              {2 * (x * y + w * z) / n, (w * w - x * x + y * y - z * z) / n, 2 * (y * z - w * x) / n},
+              {2 * (x * z - w * y) / n, 2 * (y * z + w * x) / n, (w * w - x * x - y * y + z * z) / n}}};
+    } else if (node["quarter_turns"]) {
+      Rational k = number(node["quarter_turns"]);
+      if (k.get_den() != 1) fail(node["quarter_turns"], "quarter_turns must be an integer");
+      std::string axis = node["axis"] ? text(node["axis"]) : "z";
+      if (dimension == 2 && axis != "z") fail(node["axis"], "2D rotations turn about z");
+      int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (a < 0) fail(node["axis"], "axis must be x, y or z");
+      long turns = ((k.get_num().get_si() % 4) + 4) % 4;
+      Mat3 quarter = Mat3::identity();
+      int u = (a + 1) % 3, v = (a + 2) % 3;  // u -> v -> -u
+      quarter.m[u][u] = 0, quarter.m[v][v] = 0, quarter.m[v][u] = 1, quarter.m[u][v] = -1;
+      for (long i = 0; i < turns; ++i) r = quarter * r;
+    } else {
+      fail(node, "rotation needs matrix, quaternion or quarter_turns");
+    }
+    return r;
+  }
+
+  Placement placement(const YAML::Node& node, int dimension) const {
+    allow_keys(node, {"translation", "rotation"}, "placement");
+    Placement p;
+    if (node["translation"]) {
+      auto t = numbers(node["translation"], static_cast<size_t>(dimension), "translation");
+      p.translation = {t[0], t[1], dimension == 3 ? t[2] : Rational(0)};
+    }
+    if (node["rotation"]) p.rotation = rotation(node["rotation"], dimension);
+    return p;
+  }
+
+  Part part(const YAML::Node& node, int dimension) const {
+    allow_keys(node,
+               {"name", "mesh", "box", "solids", "pieces", "polygon", "rectangle", "polygons", "placement", "tool",
+                "fixed", "fastener"},
+               "part");
+    Part part;
+    part.line = node.Mark().line + 1;
+    if (!node["name"]) fail(node, "part without a name");
+    part.name = text(node["name"]);
+    if (part.name.empty()) fail(node["name"], "part name must not be empty");
+    const char* geometry_keys_3d[] = {"mesh", "box", "solids", "pieces"};
+    const char* geometry_keys_2d[] = {"polygon", "rectangle", "polygons", "pieces"};
+    int given = 0;
+    for (const char* k : dimension == 3 ? geometry_keys_3d : geometry_keys_2d) given += node[k] ? 1 : 0;
+    for (const char* k : dimension == 3 ? geometry_keys_2d : geometry_keys_3d)
+      if (node[k] && std::string(k) != "pieces")
+        fail(node[k], "'" + std::string(k) + "' does not fit a " + std::to_string(dimension) + "D assembly");
+    if (given != 1) fail(node, "part '" + part.name + "' needs exactly one geometry (" +
+                                   (dimension == 3 ? "mesh, box, solids or pieces" : "polygon, rectangle, polygons or pieces") + ")");
+    if (node["mesh"]) part.solids.push_back(mesh(node["mesh"]));
+    if (node["box"]) part.solids.push_back(box(node["box"]));
+    if (node["polygon"]) part.polygons.push_back(polygon(node["polygon"]));
+    if (node["rectangle"]) part.polygons.push_back(rectangle(node["rectangle"]));
+    for (const char* list : {"solids", "pieces", "polygons"}) {
+      if (!node[list]) continue;
+      if (!node[list].IsSequence() || node[list].size() == 0) fail(node[list], std::string(list) + " must be a non-empty list");
+      for (const auto& s : node[list]) {
+        if (std::string(list) == "polygons") part.polygons.push_back(polygon(s));
+        else solid(s, dimension, part);
+      }
+    }
+    part.convex_pieces = static_cast<bool>(node["pieces"]);
+    if (node["placement"]) part.placement = placement(node["placement"], dimension);
+    if (node["tool"]) part.tool = text(node["tool"]);
+    if (node["fixed"]) part.fixed = boolean(node["fixed"]);
+    if (node["fastener"]) part.fastener = text(node["fastener"]);
+    return part;
+  }
+
+  Assembly assembly(const YAML::Node& root) const {
+    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "description"}, "assembly");
+    Assembly a;
+    a.source = path_;
+    if (!root["units"]) fail(root, "the assembly must declare its units (mm, cm, m, in, ft, um)");
+    a.units = text(root["units"]);
+    if (!metres_per_unit(a.units)) fail(root["units"], "unknown units '" + a.units + "' (mm, cm, m, in, ft, um)");
+    if (root["dimension"]) {
+      Rational d = number(root["dimension"]);
+      if (d != 2 && d != 3) fail(root["dimension"], "dimension must be 2 or 3");
+      a.dimension = static_cast<int>(d.get_num().get_si());
+    }
+    if (root["clearance"]) a.clearance = format_rational(number(root["clearance"]));
+    if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
+      fail(root, "the assembly needs a non-empty list 'parts'");
+    std::set<std::string> names;
+    for (const auto& p : root["parts"]) {
+      a.parts.push_back(part(p, a.dimension));
+      if (!names.insert(a.parts.back().name).second) fail(p["name"], "duplicate part name '" + a.parts.back().name + "'");
+    }
+    if (root["annotations"]) {
+      if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
+      for (const auto& n : root["annotations"]) {
+        allow_keys(n, {"threaded"}, "annotation");
+        const YAML::Node& pair = n["threaded"];
+        if (!pair || !pair.IsSequence() || pair.size() != 2) fail(n, "threaded annotation is [screw, threaded part]");
+        Annotation an{"threaded", text(pair[0]), text(pair[1]), n.Mark().line + 1};
+        for (const auto& name : {an.first, an.second})
+          if (!names.count(name)) fail(n, "annotation names unknown part '" + name + "'");
+        if (an.first == an.second) fail(n, "a part cannot be threaded into itself");
+        a.annotations.push_back(an);
+      }
+    }
+    return a;
+  }
+
+ private:
+  std::string path_;
+  fs::path dir_;
+};
+
+std::string file_safe(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return out;
+}
+
+void emit_number(YAML::Emitter& out, const Rational& value) { out << format_rational(value); }
+
+void emit_point(YAML::Emitter& out, const Vec3& p, int dimension) {
+  out << YAML::Flow << YAML::BeginSeq;
+  emit_number(out, p.x);
+  emit_number(out, p.y);
+  if (dimension == 3) emit_number(out, p.z);
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+Assembly load_assembly(const std::string& path) {
+  if (!fs::exists(path)) throw_input_error(path, 0, "assembly file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  Assembly a = Reader(path).assembly(root);
+  place_geometry(a);
+  return a;
+}
+
+void save_assembly(const Assembly& a, const std::string& path) {
+  fs::path target(path);
+  fs::path mesh_dir_name = target.stem().string() + "-meshes";
+  if (a.dimension == 3) fs::create_directories(target.parent_path() / mesh_dir_name);
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "units" << YAML::Value << a.units;
+  out << YAML::Key << "dimension" << YAML::Value << a.dimension;
+  if (!a.clearance.empty()) out << YAML::Key << "clearance" << YAML::Value << a.clearance;
+  out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
+  for (const Part& part : a.parts) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;
+    out << YAML::Key << (part.convex_pieces ? "pieces" : "solids") << YAML::Value << YAML::BeginSeq;
+    for (size_t k = 0; k < part.solids.size(); ++k) {
+      std::string file = file_safe(part.name) + "-" + std::to_string(k) + ".off";
+      write_off(part.solids[k], (target.parent_path() / mesh_dir_name / file).string());
+      out << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << (mesh_dir_name / file).string() << YAML::EndMap;
+    }
+    for (const Polygon2& polygon : part.polygons) {
+      out << YAML::BeginMap << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const Vec2& p : polygon.vertices) emit_point(out, {p.x, p.y, 0}, 2);
+      out << YAML::EndSeq << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+    if (!(part.placement == Placement{})) {
+      out << YAML::Key << "placement" << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "translation" << YAML::Value;
+      emit_point(out, part.placement.translation, a.dimension);
+      out << YAML::Key << "rotation" << YAML::Value << YAML::BeginMap << YAML::Key << "matrix" << YAML::Value << YAML::BeginSeq;
+      for (int i = 0; i < a.dimension; ++i) {
+        const auto& row = part.placement.rotation.m[static_cast<size_t>(i)];
+        emit_point(out, {row[0], row[1], row[2]}, a.dimension);
+      }
+      out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+    }
+    if (!part.tool.empty()) out << YAML::Key << "tool" << YAML::Value << part.tool;
+    if (part.fixed) out << YAML::Key << "fixed" << YAML::Value << true;
+    if (!part.fastener.empty()) out << YAML::Key << "fastener" << YAML::Value << part.fastener;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  if (!a.annotations.empty()) {
+    out << YAML::Key << "annotations" << YAML::Value << YAML::BeginSeq;
+    for (const Annotation& an : a.annotations)
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << an.kind << YAML::Value << YAML::Flow << YAML::BeginSeq
+          << an.first << an.second << YAML::EndSeq << YAML::EndMap;
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+  std::ofstream file(path);
+  if (!file) throw_input_error(path, 0, "cannot write assembly file");
+  file << out.c_str() << '\n';
+}
+
+}  // namespace apart

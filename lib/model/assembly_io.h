@@ -1,0 +1,20 @@
+// The assembly file: YAML, human-writable, read strictly (unknown keys are errors with their line).
+// The format is described in README.md ("Assembly files"). Mesh paths are relative to the file.
+#pragma once
+
+#include "model/assembly.h"
+
+#include <string>
+
+namespace apart {
+
+// Reads, parses and places an assembly. Throws InputError ("file:line: problem") on any
+// syntax or reference error. Geometric validity is checked separately (model/validate.h and
+// geometry/check_assembly.h) so that every defect can be reported at once.
+Assembly load_assembly(const std::string& path);
+
+// Writes the assembly file and its meshes (OFF, exact coordinates) into `<stem>-meshes/` beside it.
+// load_assembly(path) gives back an equal assembly.
+void save_assembly(const Assembly& assembly, const std::string& path);
+
+}  // namespace apart

@@ -1,0 +1,177 @@
+#include "model/check_topology.h"
+
+#include <map>
+#include <numeric>
+
+namespace apart {
+namespace {
+
+struct UnionFind {
+  std::vector<size_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  size_t find(size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(size_t a, size_t b) { parent[find(a)] = find(b); }
+};
+
+std::string edge_text(const TriangleMesh& m, uint32_t a, uint32_t b) {
+  return "edge " + to_string(m.vertices[a]) + "-" + to_string(m.vertices[b]);
+}
+
+void add(Findings& out, Defect d, size_t count, const std::string& what, const std::string& where) {
+  if (count == 0) return;
+  out.push_back({d, "", 0, where, std::to_string(count) + " " + what});
+}
+
+int orient2(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(cross(b - a, c - a)); }
+
+bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return orient2(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  int o1 = orient2(a, b, c), o2 = orient2(a, b, d), o3 = orient2(c, d, a), o4 = orient2(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
+}
+
+}  // namespace
+
+Findings check_mesh_topology(const TriangleMesh& mesh) {
+  Findings out;
+  size_t degenerate = 0;
+  std::string first_degenerate;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    bool bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+               is_zero(cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]));
+    if (bad && degenerate++ == 0) first_degenerate = "face " + std::to_string(f) + " " + to_string(mesh.vertices[t[0]]);
+  }
+  add(out, Defect::degenerate_face, degenerate, "degenerate faces", first_degenerate);
+
+  // Each undirected edge with the faces using it and the direction they traverse it.
+  struct Use {
+    size_t face;
+    bool forward;  // traversed from the smaller to the larger vertex index
+  };
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<Use>> edges;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      if (a == b) continue;
+      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  size_t open = 0, nonmanifold = 0, flipped = 0;
+  std::string first_open, first_nonmanifold, first_flipped;
+  UnionFind corners(3 * mesh.triangles.size());
+  auto corner_of = [&](size_t face, uint32_t v) {
+    for (size_t k = 0; k < 3; ++k)
+      if (mesh.triangles[face][k] == v) return 3 * face + k;
+    return 3 * face;
+  };
+  for (const auto& [edge, uses] : edges) {
+    if (uses.size() == 1 && open++ == 0) first_open = edge_text(mesh, edge.first, edge.second);
+    if (uses.size() > 2 && nonmanifold++ == 0) first_nonmanifold = edge_text(mesh, edge.first, edge.second);
+    if (uses.size() == 2) {
+      if (uses[0].forward == uses[1].forward && flipped++ == 0) first_flipped = edge_text(mesh, edge.first, edge.second);
+      for (uint32_t v : {edge.first, edge.second}) corners.join(corner_of(uses[0].face, v), corner_of(uses[1].face, v));
+    }
+  }
+  add(out, Defect::open_boundary, open, "boundary edges", first_open);
+  add(out, Defect::nonmanifold_edge, nonmanifold, "non-manifold edges", first_nonmanifold);
+  add(out, Defect::inconsistent_orientation, flipped, "edges traversed the same way by both faces", first_flipped);
+
+  // A manifold vertex has its faces in one fan: the corners joined across shared edges are one set.
+  if (nonmanifold == 0) {
+    std::vector<std::vector<size_t>> roots(mesh.vertices.size());
+    for (size_t c = 0; c < corners.parent.size(); ++c) {
+      uint32_t v = mesh.triangles[c / 3][c % 3];
+      size_t r = corners.find(c);
+      if (std::find(roots[v].begin(), roots[v].end(), r) == roots[v].end()) roots[v].push_back(r);
+    }
+    size_t pinched = 0;
+    std::string first_pinched;
+    for (size_t v = 0; v < roots.size(); ++v)
+      if (roots[v].size() > 1 && pinched++ == 0) first_pinched = "vertex " + to_string(mesh.vertices[v]);
+    add(out, Defect::nonmanifold_vertex, pinched, "vertices where separate fans of faces meet", first_pinched);
+  }
+
+  if (open == 0 && nonmanifold == 0 && flipped == 0 && degenerate == 0) {
+    int volume_sign = sgn(six_signed_volume(mesh));
+    if (volume_sign < 0) out.push_back({Defect::inward_orientation, "", 0, "", "negative volume: every face is flipped"});
+    if (volume_sign == 0) out.push_back({Defect::degenerate_face, "", 0, "", "zero volume"});
+  }
+  return out;
+}
+
+bool is_convex(const TriangleMesh& mesh) {
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[t[0]];
+    Vec3 normal = cross(mesh.vertices[t[1]] - a, mesh.vertices[t[2]] - a);
+    for (const Vec3& p : mesh.vertices)
+      if (dot(normal, p - a) > 0) return false;
+  }
+  return true;
+}
+
+Findings check_polygon(const Polygon2& polygon) {
+  Findings out;
+  const auto& v = polygon.vertices;
+  size_t n = v.size();
+  for (size_t i = 0; i < n; ++i)
+    if (v[i] == v[(i + 1) % n] || orient2(v[i], v[(i + 1) % n], v[(i + 2) % n]) == 0 &&
+                                      dot(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) <= 0) {
+      out.push_back({Defect::degenerate_face, "", 0, "vertex " + to_string(v[(i + 1) % n]), "repeated vertex or spike"});
+      return out;
+    }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (adjacent) continue;
+      if (segments_meet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) {
+        out.push_back({Defect::not_simple_polygon, "", 0, "edges from " + to_string(v[i]) + " and " + to_string(v[j]), ""});
+        return out;
+      }
+    }
+  int s = sgn(twice_signed_area(polygon));
+  if (s < 0) out.push_back({Defect::clockwise_polygon, "", 0, "", "list the vertices counter-clockwise"});
+  if (s == 0) out.push_back({Defect::degenerate_face, "", 0, "", "zero area"});
+  return out;
+}
+
+Findings check_topology(const Assembly& assembly) {
+  Findings all;
+  for (const Part& part : assembly.parts) {
+    auto tag = [&](Findings found, size_t solid) {
+      for (Finding& f : found) {
+        f.part = part.name;
+        f.solid = static_cast<int>(solid);
+        all.push_back(f);
+      }
+    };
+    for (size_t s = 0; s < part.placed_solids.size(); ++s) {
+      Findings found = check_mesh_topology(part.placed_solids[s]);
+      if (found.empty() && part.convex_pieces && !is_convex(part.placed_solids[s]))
+        found.push_back({Defect::not_convex, "", 0, "", "a vertex lies outside a face plane"});
+      tag(found, s);
+    }
+    for (size_t s = 0; s < part.placed_polygons.size(); ++s) {
+      Findings found = check_polygon(part.placed_polygons[s]);
+      if (found.empty() && part.convex_pieces) {
+        const auto& v = part.placed_polygons[s].vertices;
+        for (size_t i = 0; i < v.size(); ++i)
+          if (orient2(v[i], v[(i + 1) % v.size()], v[(i + 2) % v.size()]) < 0) {
+            found.push_back({Defect::not_convex, "", 0, "vertex " + to_string(v[(i + 1) % v.size()]), "reflex corner"});
+            break;
+          }
+      }
+      tag(found, s);
+    }
+  }
+  return all;
+}
+
+}  // namespace apart

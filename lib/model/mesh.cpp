@@ -1,0 +1,133 @@
+#include "model/mesh.h"
+
+#include <algorithm>
+#include <map>
+
+namespace apart {
+namespace {
+
+// Index of the coordinate to drop when projecting a planar polygon with normal n to 2D:
+// the largest |component| keeps the projection non-degenerate.
+int dominant_axis(const Vec3& n) {
+  Rational ax = abs(n.x), ay = abs(n.y), az = abs(n.z);
+  if (ax >= ay && ax >= az) return 0;
+  if (ay >= az) return 1;
+  return 2;
+}
+
+}  // namespace
+
+bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_t>& face,
+                      std::vector<std::array<uint32_t, 3>>& out) {
+  if (face.size() < 3) return false;
+  if (face.size() == 3) {
+    out.push_back({face[0], face[1], face[2]});
+    return true;
+  }
+  // Newell normal: exact for planar polygons, and non-zero for simple ones.
+  Vec3 normal{0, 0, 0};
+  for (size_t i = 0; i < face.size(); ++i) {
+    const Vec3& p = points[face[i]];
+    const Vec3& q = points[face[(i + 1) % face.size()]];
+    normal.x += (p.y - q.y) * (p.z + q.z);
+    normal.y += (p.z - q.z) * (p.x + q.x);
+    normal.z += (p.x - q.x) * (p.y + q.y);
+  }
+  if (is_zero(normal)) return false;
+  for (uint32_t v : face)
+    if (dot(normal, points[v] - points[face[0]]) != 0) return false;  // not planar
+  int drop = dominant_axis(normal);
+  int u = (drop + 1) % 3, w = (drop + 2) % 3;
+  // Orientation of the projection: flip so that the polygon is counter-clockwise in (u, w).
+  int sign = sgn(normal[drop]);
+  auto orient = [&](uint32_t a, uint32_t b, uint32_t c) {
+    const Vec3 &pa = points[a], &pb = points[b], &pc = points[c];
+    Rational det = (pb[u] - pa[u]) * (pc[w] - pa[w]) - (pb[w] - pa[w]) * (pc[u] - pa[u]);
+    return sgn(det) * sign;
+  };
+  std::vector<uint32_t> ring = face;
+  size_t guard = 0;
+  while (ring.size() > 3) {
+    bool cut = false;
+    for (size_t i = 0; i < ring.size() && !cut; ++i) {
+      uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
+      if (orient(a, b, c) <= 0) continue;  // reflex or flat corner
+      bool empty = true;
+      for (uint32_t v : ring) {
+        if (v == a || v == b || v == c) continue;
+        if (orient(a, b, v) >= 0 && orient(b, c, v) >= 0 && orient(c, a, v) >= 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      ring.erase(ring.begin() + static_cast<long>(i));
+      cut = true;
+    }
+    if (!cut || ++guard > face.size()) return false;
+  }
+  if (orient(ring[0], ring[1], ring[2]) <= 0) return false;
+  out.push_back({ring[0], ring[1], ring[2]});
+  return true;
+}
+
+void weld_equal_vertices(TriangleMesh& mesh) {
+  auto less = [](const Vec3& a, const Vec3& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+  };
+  std::map<Vec3, uint32_t, decltype(less)> index(less);
+  std::vector<Vec3> welded;
+  std::vector<uint32_t> remap(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    auto [it, inserted] = index.emplace(mesh.vertices[i], static_cast<uint32_t>(welded.size()));
+    if (inserted) welded.push_back(mesh.vertices[i]);
+    remap[i] = it->second;
+  }
+  for (auto& t : mesh.triangles)
+    for (auto& v : t) v = remap[v];
+  mesh.vertices = std::move(welded);
+}
+
+Rational six_signed_volume(const TriangleMesh& mesh) {
+  Rational sum = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    sum += dot(a, cross(b, c));
+  }
+  return sum;
+}
+
+Rational twice_signed_area(const Polygon2& polygon) {
+  Rational sum = 0;
+  const auto& v = polygon.vertices;
+  for (size_t i = 0; i < v.size(); ++i) sum += cross(v[i], v[(i + 1) % v.size()]);
+  return sum;
+}
+
+Box3 bounding_box(const TriangleMesh& mesh) {
+  Box3 box{mesh.vertices.at(0), mesh.vertices.at(0)};
+  for (const Vec3& p : mesh.vertices)
+    for (int k = 0; k < 3; ++k) {
+      if (p[k] < box.min[k]) box.min[k] = p[k];
+      if (p[k] > box.max[k]) box.max[k] = p[k];
+    }
+  return box;
+}
+
+TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
+  TriangleMesh mesh;
+  for (int i = 0; i < 8; ++i)
+    mesh.vertices.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  // Quads with outward normals, corners numbered by bits (x=1, y=2, z=4).
+  const uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({q[0], q[1], q[2]});
+    mesh.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return mesh;
+}
+
+}  // namespace apart

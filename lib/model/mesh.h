@@ -1,0 +1,48 @@
+// Triangle meshes and polygons with exact rational coordinates: the solids of the model stage.
+#pragma once
+
+#include "core/vector.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace apart {
+
+// A closed, outward-oriented triangle mesh once validated. Faces index into `vertices`.
+struct TriangleMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  friend bool operator==(const TriangleMesh&, const TriangleMesh&) = default;
+};
+
+// A simple polygon, counter-clockwise once validated.
+struct Polygon2 {
+  std::vector<Vec2> vertices;
+  friend bool operator==(const Polygon2&, const Polygon2&) = default;
+};
+
+// Splits a planar simple polygon face (vertex indices into `points`) into triangles by ear
+// clipping with exact orientation tests. Returns false when the face is not planar, has fewer
+// than three distinct vertices, or is not a simple polygon (no ear can be cut).
+bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_t>& face,
+                      std::vector<std::array<uint32_t, 3>>& out);
+
+// Merges vertices with exactly equal coordinates (STL stores every triangle on its own).
+void weld_equal_vertices(TriangleMesh& mesh);
+
+// Six times the signed volume (positive for an outward-oriented closed mesh); exact.
+Rational six_signed_volume(const TriangleMesh& mesh);
+
+// Twice the signed area (positive for a counter-clockwise polygon); exact.
+Rational twice_signed_area(const Polygon2& polygon);
+
+struct Box3 {
+  Vec3 min, max;
+};
+Box3 bounding_box(const TriangleMesh& mesh);
+
+// An axis-aligned box as a closed outward-oriented mesh of 12 triangles.
+TriangleMesh box_mesh(const Vec3& min, const Vec3& max);
+
+}  // namespace apart

@@ -1,0 +1,20 @@
+// Reading and writing mesh files: OFF, OBJ, STL (ASCII and binary) and PLY (ASCII and binary).
+//
+// Text coordinates are parsed exactly ("0.1" is 1/10; apart's own OFF files may also hold
+// fractions "p/q"); binary floats convert exactly. Polygon faces are split into triangles
+// (planar simple faces only), and vertices with equal coordinates are merged. Every problem
+// raises InputError naming the file, the line where it has one, and what is wrong.
+#pragma once
+
+#include "model/mesh.h"
+
+#include <string>
+
+namespace apart {
+
+TriangleMesh read_mesh_file(const std::string& path);  // format chosen by the extension
+
+// OFF with exact coordinates (decimals where finite, fractions otherwise).
+void write_off(const TriangleMesh& mesh, const std::string& path);
+
+}  // namespace apart

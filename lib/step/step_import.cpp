@@ -1,0 +1,167 @@
+#include "step/step_import.h"
+
+#include "core/error.h"
+
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Tool.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <Poly_Triangulation.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <TDF_ChildIterator.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDF_Tool.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+namespace apart {
+namespace {
+
+std::string label_name(const TDF_Label& label) {
+  Handle(TDataStd_Name) name;
+  if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
+  TCollection_AsciiString ascii(name->Get());
+  return ascii.ToCString();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+class Importer {
+ public:
+  Importer(const std::string& path, const StepImportOptions& options) : path_(path), options_(options) {}
+
+  Assembly run(StepImportReport& report) {
+    auto start = std::chrono::steady_clock::now();
+    Handle(TDocStd_Document) doc;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    STEPCAFControl_Reader reader;
+    reader.SetNameMode(true);
+    if (reader.ReadFile(path_.c_str()) != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
+    if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+    report.read_seconds = seconds_since(start);
+    if (options_.progress) std::cerr << "step: read " << report.read_seconds << " s\n";
+
+    shapes_ = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+    TDF_LabelSequence roots;
+    shapes_->GetFreeShapes(roots);
+    start = std::chrono::steady_clock::now();
+    for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location());
+    report.tessellate_seconds = seconds_since(start);
+    if (assembly_.parts.empty()) throw_input_error(path_, 0, "STEP file holds no solids");
+    report.products = meshed_.size();
+    report.instances = assembly_.parts.size();
+    for (const Part& p : assembly_.parts) report.triangles += p.triangle_count();
+    if (options_.progress) std::cerr << "step: tessellated " << report.tessellate_seconds << " s\n";
+    assembly_.source = path_;
+    assembly_.units = "mm";
+    place_geometry(assembly_);
+    return std::move(assembly_);
+  }
+
+ private:
+  void visit(const TDF_Label& label, const TopLoc_Location& location) {
+    TDF_Label referred = label;
+    TopLoc_Location here = location;
+    if (XCAFDoc_ShapeTool::IsReference(label)) {
+      XCAFDoc_ShapeTool::GetReferredShape(label, referred);
+      here = location * XCAFDoc_ShapeTool::GetLocation(label);
+    }
+    if (XCAFDoc_ShapeTool::IsAssembly(referred)) {
+      TDF_LabelSequence components;
+      XCAFDoc_ShapeTool::GetComponents(referred, components);
+      for (int i = 1; i <= components.Length(); ++i) visit(components.Value(i), here);
+      return;
+    }
+    add_instance(referred, here);
+  }
+
+  // Solids of a product in its own frame, tessellated once per product.
+  const std::vector<std::vector<std::array<gp_Pnt, 3>>>& product_solids(const TDF_Label& product) {
+    auto found = meshed_.find(product_key(product));
+    if (found != meshed_.end()) return found->second;
+    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
+    BRepMesh_IncrementalMesh mesher(shape, options_.linear_deflection, false, options_.angular_deflection, false);
+    std::vector<std::vector<std::array<gp_Pnt, 3>>> solids;
+    for (TopExp_Explorer solid(shape, TopAbs_SOLID); solid.More(); solid.Next()) {
+      std::vector<std::array<gp_Pnt, 3>> triangles;
+      for (TopExp_Explorer f(solid.Current(), TopAbs_FACE); f.More(); f.Next()) {
+        const TopoDS_Face& face = TopoDS::Face(f.Current());
+        TopLoc_Location face_location;
+        Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, face_location);
+        if (mesh.IsNull()) continue;
+        bool reversed = face.Orientation() == TopAbs_REVERSED;
+        for (int t = 1; t <= mesh->NbTriangles(); ++t) {
+          int a, b, c;
+          mesh->Triangle(t).Get(a, b, c);
+          if (reversed) std::swap(b, c);
+          triangles.push_back({mesh->Node(a).Transformed(face_location.Transformation()),
+                               mesh->Node(b).Transformed(face_location.Transformation()),
+                               mesh->Node(c).Transformed(face_location.Transformation())});
+        }
+      }
+      if (!triangles.empty()) solids.push_back(std::move(triangles));
+    }
+    return meshed_.emplace(product_key(product), std::move(solids)).first->second;
+  }
+
+  static std::string product_key(const TDF_Label& label) {
+    TCollection_AsciiString entry;
+    TDF_Tool::Entry(label, entry);
+    return entry.ToCString();
+  }
+
+  void add_instance(const TDF_Label& product, const TopLoc_Location& location) {
+    const auto& solids = product_solids(product);
+    if (solids.empty()) return;
+    std::string product_name = label_name(product);
+    if (product_name.empty()) product_name = "Part";
+    Part part;
+    part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);
+    const gp_Trsf transform = location.Transformation();
+    for (const auto& triangles : solids) {
+      TriangleMesh mesh;
+      for (const auto& t : triangles) {
+        std::array<uint32_t, 3> face;
+        for (int k = 0; k < 3; ++k) {
+          gp_Pnt p = t[k].Transformed(transform);
+          face[k] = static_cast<uint32_t>(mesh.vertices.size());
+          mesh.vertices.push_back({rational_from_shortest_decimal(p.X()), rational_from_shortest_decimal(p.Y()),
+                                   rational_from_shortest_decimal(p.Z())});
+        }
+        mesh.triangles.push_back(face);
+      }
+      weld_equal_vertices(mesh);
+      part.solids.push_back(std::move(mesh));
+    }
+    assembly_.parts.push_back(std::move(part));
+  }
+
+  std::string path_;
+  StepImportOptions options_;
+  Handle(XCAFDoc_ShapeTool) shapes_;
+  std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
+  std::map<std::string, int> occurrences_;
+  Assembly assembly_;
+};
+
+}  // namespace
+
+Assembly import_step(const std::string& path, const StepImportOptions& options, StepImportReport* report) {
+  if (!std::filesystem::exists(path)) throw_input_error(path, 0, "STEP file not found");
+  StepImportReport local;
+  return Importer(path, options).run(report ? *report : local);
+}
+
+}  // namespace apart

@@ -1,0 +1,31 @@
+// STEP assemblies through OpenCASCADE: the assembly tree with composed placements, one part per
+// leaf instance, named "Product-N" (N counts that product's instances in order of occurrence),
+// every solid of a product kept in the one rigid part, tessellated with a stated tolerance.
+//
+// Coordinates are in millimetres (OpenCASCADE's STEP unit). Placements are applied to the
+// tessellated points in double precision (the tessellation is approximate anyway) and each
+// coordinate becomes the exact rational of its shortest round-trip decimal, so a saved file
+// (save_assembly) reloads to exactly the same assembly.
+#pragma once
+
+#include "model/assembly.h"
+
+#include <string>
+
+namespace apart {
+
+struct StepImportOptions {
+  double linear_deflection = 0.5;   // chordal tolerance, mm
+  double angular_deflection = 0.5;  // radians
+  bool progress = false;            // stage timings on stderr
+};
+
+struct StepImportReport {
+  double read_seconds = 0, tessellate_seconds = 0;
+  size_t products = 0, instances = 0, triangles = 0;
+};
+
+// Throws InputError naming the file when it cannot be read or holds no solids.
+Assembly import_step(const std::string& path, const StepImportOptions& options, StepImportReport* report = nullptr);
+
+}  // namespace apart

@@ -1,0 +1,7 @@
+add_executable(apart apart.cpp commands.cpp input.cpp inspect_command.cpp import_step_command.cpp)
+target_link_libraries(apart PRIVATE apart_geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(APART_WITH_STEP)
+  target_link_libraries(apart PRIVATE apart_step)
+  # input.cpp reads STEP too
+  target_compile_definitions(apart PRIVATE APART_WITH_STEP=1)
+endif()

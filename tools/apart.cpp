@@ -1,0 +1,28 @@
+// apart: exact disassembly planning from geometry. Subcommands live in their own files.
+#include "commands.h"
+
+#include "core/error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"apart: plans how to take a mechanical product apart from its exact geometry"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "apart 0.1.0");
+  apart::cli::add_inspect_command(app);
+  apart::cli::add_import_step_command(app);
+  try {
+    app.parse(argc, argv);
+    return apart::cli::run_selected(app);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const apart::InputError& e) {
+    std::cerr << "apart: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "apart: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,17 @@
+// The subcommands of the apart tool. Each registers itself on the app and runs when selected.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace apart::cli {
+
+void add_inspect_command(CLI::App& app);
+void add_import_step_command(CLI::App& app);
+
+// Registers the action of a subcommand; run_selected runs the one the user chose.
+void on_run(CLI::App* command, std::function<int()> action);
+int run_selected(CLI::App& app);
+
+}  // namespace apart::cli

@@ -1,0 +1,56 @@
+#include "input.h"
+
+#include "core/error.h"
+#include "geometry/clearance.h"
+#include "model/assembly_io.h"
+#ifdef APART_WITH_STEP
+#include "step/step_import.h"
+#endif
+
+#include <iostream>
+
+namespace apart::cli {
+
+void add_input_options(CLI::App& command, InputOptions& options) {
+  command.add_option("file", options.path, "assembly file (.yaml) or STEP assembly (.step, .stp)")->required();
+  command.add_option("--clearance", options.clearance,
+                     "shrink every solid by this distance (exact rational, assembly units) before checking");
+  command.add_option("--exclude", options.exclude, "leave these parts out (comma separated)")->delimiter(',');
+  command.add_option("--deflection", options.deflection, "STEP: linear tessellation tolerance, mm")->capture_default_str();
+  command.add_option("--angular", options.angular, "STEP: angular tessellation tolerance, radians")->capture_default_str();
+}
+
+Assembly load_input(const InputOptions& options) {
+  std::string ext = options.path.substr(options.path.find_last_of('.') + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  Assembly assembly;
+  if (ext == "step" || ext == "stp") {
+#ifdef APART_WITH_STEP
+    StepImportOptions step;
+    step.linear_deflection = options.deflection;
+    step.angular_deflection = options.angular;
+    step.progress = options.progress;
+    assembly = import_step(options.path, step);
+#else
+    throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
+#endif
+  } else {
+    assembly = load_assembly(options.path);
+  }
+  exclude_parts(assembly, options.exclude);
+  std::string clearance = options.clearance.empty() ? assembly.clearance : options.clearance;
+  assembly.clearance.clear();
+  if (!clearance.empty()) {
+    Rational value;
+    try {
+      value = parse_rational(clearance);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(options.path, 0, std::string("bad clearance: ") + e.what());
+    }
+    if (value < 0) throw_input_error(options.path, 0, "clearance must not be negative");
+    apply_clearance(assembly, value);
+  }
+  return assembly;
+}
+
+}  // namespace apart::cli

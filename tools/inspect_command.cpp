@@ -1,0 +1,152 @@
+// apart inspect: what an assembly holds and whether it is valid, decided exactly.
+#include "commands.h"
+#include "input.h"
+
+#include "geometry/check_assembly.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace apart::cli {
+namespace {
+
+struct PartSummary {
+  std::string name;
+  size_t solids = 0, triangles = 0;
+  Rational size;  // volume (3D) or area (2D), exact
+  Vec3 min, max;
+};
+
+PartSummary summarize(const Assembly& a, const Part& part) {
+  PartSummary s{part.name, a.dimension == 3 ? part.placed_solids.size() : part.placed_polygons.size(), part.triangle_count(), 0, {}, {}};
+  bool first = true;
+  auto extend = [&](const Vec3& p) {
+    if (first) s.min = s.max = p, first = false;
+    for (int k = 0; k < 3; ++k) s.min[k] = std::min(s.min[k], p[k]), s.max[k] = std::max(s.max[k], p[k]);
+  };
+  for (const auto& mesh : part.placed_solids) {
+    s.size += six_signed_volume(mesh) / 6;
+    for (const auto& p : mesh.vertices) extend(p);
+  }
+  for (const auto& polygon : part.placed_polygons) {
+    s.size += twice_signed_area(polygon) / 2;
+    for (const auto& p : polygon.vertices) extend({p.x, p.y, 0});
+  }
+  return s;
+}
+
+std::string fixed_text(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts, const AssemblyCheck& check) {
+  nlohmann::json out;
+  out["file"] = a.source;
+  out["dimension"] = a.dimension;
+  out["units"] = a.units;
+  out["clearance"] = a.clearance.empty() ? "0" : a.clearance;
+  out["valid"] = check.valid();
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    const Part& part = a.parts[i];
+    out["parts"].push_back({{"name", p.name},
+                            {"solids", p.solids},
+                            {"triangles", p.triangles},
+                            {a.dimension == 3 ? "volume" : "area", format_rational(p.size)},
+                            {"bbox_min", to_string(p.min)},
+                            {"bbox_max", to_string(p.max)},
+                            {"tool", part.tool},
+                            {"fixed", part.fixed},
+                            {"fastener", part.fastener}});
+  }
+  out["contacts"] = nlohmann::json::array();
+  for (const Contact& c : check.contacts)
+    out["contacts"].push_back({{"parts", {a.parts[c.first].name, a.parts[c.second].name}},
+                               {"kind", to_string(c.kind)},
+                               {"measure", c.measure},
+                               {"at", c.where}});
+  out["defects"] = nlohmann::json::array();
+  for (const Finding& f : check.findings)
+    out["defects"].push_back(
+        {{"part", f.part}, {"solid", f.solid}, {"defect", to_string(f.defect)}, {"detail", f.detail}, {"where", f.where}});
+  out["overlaps"] = nlohmann::json::array();
+  for (const Overlap& o : check.overlaps)
+    out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
+                               {"measure", format_rational(o.measure)},
+                               {"measure_approx", to_double(o.measure)}});
+  for (const Annotation& an : a.annotations) out["annotations"].push_back({{an.kind, {an.first, an.second}}});
+  return out;
+}
+
+void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const AssemblyCheck& check, double seconds) {
+  std::cout << "assembly " << a.source << ": " << a.dimension << "D, units " << a.units << ", " << parts.size()
+            << " parts, clearance " << (a.clearance.empty() ? "0" : a.clearance) << "\n\n";
+  std::printf("%-24s %6s %9s %14s  %s\n", "part", "solids", "triangles", a.dimension == 3 ? "volume" : "area",
+              "bounding box");
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    const Part& part = a.parts[i];
+    std::string box = "[" + fixed_text(to_double(p.min.x)) + ", " + fixed_text(to_double(p.min.y)) +
+                      (a.dimension == 3 ? ", " + fixed_text(to_double(p.min.z)) : "") + "] - [" +
+                      fixed_text(to_double(p.max.x)) + ", " + fixed_text(to_double(p.max.y)) +
+                      (a.dimension == 3 ? ", " + fixed_text(to_double(p.max.z)) : "") + "]";
+    std::string extra;
+    if (part.fixed) extra += " fixed";
+    if (!part.tool.empty()) extra += " tool=" + part.tool;
+    if (!part.fastener.empty()) extra += " fastener=" + part.fastener;
+    std::printf("%-24s %6zu %9zu %14s  %s%s\n", p.name.c_str(), p.solids, p.triangles, fixed_text(to_double(p.size)).c_str(),
+                box.c_str(), extra.c_str());
+  }
+  std::cout << "\ncontacts (" << check.contacts.size() << "):\n";
+  for (const Contact& c : check.contacts) {
+    std::string measure = c.kind == ContactKind::face ? (a.dimension == 3 ? ", area " : ", length ") + fixed_text(c.measure)
+                          : c.kind == ContactKind::edge ? ", length " + fixed_text(c.measure)
+                                                        : "";
+    std::cout << "  " << a.parts[c.first].name << " - " << a.parts[c.second].name << ": " << to_string(c.kind)
+              << " contact" << measure << " at " << c.where << "\n";
+  }
+  for (const Annotation& an : a.annotations)
+    std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second << "\n";
+  if (check.valid()) {
+    std::cout << "\nvalid: closed, manifold, outward, no degenerate faces, no self-intersections, no overlaps ("
+              << fixed_text(seconds) << " s)\n";
+    return;
+  }
+  std::cout << "\nINVALID: " << check.findings.size() << " defects\n";
+  for (const Finding& f : check.findings) std::cout << "  " << a.source << ": " << f.describe() << "\n";
+  std::cout << "repair: fix the model, set a clearance (--clearance C) for tessellation overlaps, "
+               "or leave a part out (--exclude NAME)\n";
+}
+
+}  // namespace
+
+void add_inspect_command(CLI::App& app) {
+  auto* command = app.add_subcommand("inspect", "load an assembly, check it exactly and say what it holds");
+  static InputOptions input;
+  static bool json = false, no_contacts = false;
+  add_input_options(*command, input);
+  command->add_flag("--json", json, "print the report as JSON");
+  command->add_flag("--no-contacts", no_contacts, "skip contact classification (faster on large CAD)");
+  on_run(command, [] {
+    auto start = std::chrono::steady_clock::now();
+    Assembly assembly = load_input(input);
+    CheckOptions options;
+    options.contacts = !no_contacts;
+    options.progress = true;
+    AssemblyCheck check = check_assembly(assembly, options);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<PartSummary> parts;
+    for (const Part& p : assembly.parts) parts.push_back(summarize(assembly, p));
+    if (json) std::cout << to_json(assembly, parts, check).dump(2) << "\n";
+    else print_text(assembly, parts, check, seconds);
+    if (!check.valid()) std::cerr << "apart: error: " << assembly.source << ": " << check.findings.size() << " defects\n";
+    return check.valid() ? 0 : 1;
+  });
+}
+
+}  // namespace apart::cli
