@@ -1,13 +1,10 @@
 // apart import-step: STEP assembly to an assembly file with OFF meshes beside it, so that later
-// stages and other machines never need OpenCASCADE.
+// stages and other machines never need OpenCASCADE. Repairs asked for are applied to the saved
+// meshes; a clearance is recorded in the file and applied whenever it is loaded.
 #include "commands.h"
+#include "input.h"
 
 #include "model/assembly_io.h"
-#ifdef APART_WITH_STEP
-#include "step/step_import.h"
-#endif
-
-#include "core/error.h"
 
 #include <iostream>
 
@@ -15,29 +12,21 @@ namespace apart::cli {
 
 void add_import_step_command(CLI::App& app) {
   auto* command = app.add_subcommand("import-step", "convert a STEP assembly into an assembly file with meshes");
-  static std::string input, output;
-  static double deflection = 0.5, angular = 0.5;
-  command->add_option("step", input, "STEP file")->required();
+  static InputOptions input;
+  static std::string output;
+  add_input_options(*command, input);
   command->add_option("output", output, "assembly file to write (.yaml); meshes go to <stem>-meshes/")->required();
-  command->add_option("--deflection", deflection, "linear tessellation tolerance, mm")->capture_default_str();
-  command->add_option("--angular", angular, "angular tessellation tolerance, radians")->capture_default_str();
   on_run(command, [] {
-#ifdef APART_WITH_STEP
-    StepImportOptions options;
-    options.linear_deflection = deflection;
-    options.angular_deflection = angular;
-    options.progress = true;
-    StepImportReport report;
-    Assembly assembly = import_step(input, options, &report);
+    InputOptions keep_clearance = input;
+    keep_clearance.clearance.clear();
+    Assembly assembly = load_input(keep_clearance);
+    assembly.clearance = input.clearance;
     save_assembly(assembly, output);
-    std::cerr << "import-step: " << report.instances << " parts (" << report.products << " products), "
-              << report.triangles << " triangles at deflection " << deflection << " mm / " << angular
-              << " rad; read " << report.read_seconds << " s, tessellated " << report.tessellate_seconds << " s -> "
-              << output << "\n";
+    size_t triangles = 0;
+    for (const Part& p : assembly.parts) triangles += p.triangle_count();
+    std::cerr << "import-step: " << assembly.parts.size() << " parts, " << triangles << " triangles at deflection "
+              << input.deflection << " mm / " << input.angular << " rad -> " << output << "\n";
     return 0;
-#else
-    throw_input_error(input, 0, "this build of apart has no STEP support");
-#endif
   });
 }
 

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "geometry/clearance.h"
 #include "model/assembly_io.h"
+#include "geometry/repair.h"
 #ifdef APART_WITH_STEP
 #include "step/step_import.h"
 #endif
@@ -16,6 +17,7 @@ void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("--clearance", options.clearance,
                      "shrink every solid by this distance (exact rational, assembly units) before checking");
   command.add_option("--exclude", options.exclude, "leave these parts out (comma separated)")->delimiter(',');
+  command.add_option("--repair", options.repair, "repairs to apply: collapsed, holes, all (comma separated)")->delimiter(',');
   command.add_option("--deflection", options.deflection, "STEP: linear tessellation tolerance, mm")->capture_default_str();
   command.add_option("--angular", options.angular, "STEP: angular tessellation tolerance, radians")->capture_default_str();
 }
@@ -38,6 +40,18 @@ Assembly load_input(const InputOptions& options) {
     assembly = load_assembly(options.path);
   }
   exclude_parts(assembly, options.exclude);
+  std::vector<std::string> repairs = assembly.repairs;
+  repairs.insert(repairs.end(), options.repair.begin(), options.repair.end());
+  if (!repairs.empty()) {
+    RepairOptions repair;
+    try {
+      repair = parse_repairs(repairs);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(options.path, 0, e.what());
+    }
+    for (const std::string& line : repair_assembly(assembly, repair).lines) std::cerr << "repair: " << line << "\n";
+    assembly.repairs = repairs;
+  }
   std::string clearance = options.clearance.empty() ? assembly.clearance : options.clearance;
   assembly.clearance.clear();
   if (!clearance.empty()) {
@@ -48,7 +62,7 @@ Assembly load_input(const InputOptions& options) {
       throw_input_error(options.path, 0, std::string("bad clearance: ") + e.what());
     }
     if (value < 0) throw_input_error(options.path, 0, "clearance must not be negative");
-    apply_clearance(assembly, value);
+    for (const std::string& line : apply_clearance(assembly, value).reduced) std::cerr << "clearance: " << line << "\n";
   }
   return assembly;
 }

@@ -15,6 +15,7 @@ struct InputOptions {
   std::string path;
   std::string clearance;                  // overrides the file's clearance when given
   std::vector<std::string> exclude;
+  std::vector<std::string> repair;       // added to the file's repairs
   double deflection = 0.5, angular = 0.5;  // STEP tessellation
   bool progress = true;
 };

@@ -1,5 +1,7 @@
 #include "core/vector.h"
 
+#include <cstdio>
+
 namespace apart {
 
 Mat3 Mat3::identity() {
@@ -41,5 +43,18 @@ std::string to_string(const Vec3& v) {
   return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ", " + format_rational(v.z) + ")";
 }
 std::string to_string(const Vec2& v) { return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ")"; }
+
+namespace {
+std::string short_number(const Rational& r) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", to_double(r));
+  return buffer;
+}
+}  // namespace
+
+std::string approx(const Vec3& v) {
+  return "(" + short_number(v.x) + ", " + short_number(v.y) + ", " + short_number(v.z) + ")";
+}
+std::string approx(const Vec2& v) { return "(" + short_number(v.x) + ", " + short_number(v.y) + ")"; }
 
 }  // namespace apart

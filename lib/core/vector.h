@@ -51,5 +51,8 @@ bool is_rotation(const Mat3& a);
 
 std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
 std::string to_string(const Vec2& v);
+// "(x, y, z)" rounded to 10 significant digits: for locations in messages, never for decisions.
+std::string approx(const Vec3& v);
+std::string approx(const Vec2& v);
 
 }  // namespace apart

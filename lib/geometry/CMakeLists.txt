@@ -1,6 +1,6 @@
 # The geometry stage. Each CGAL family sits in its own translation unit (compile time and memory);
 # the public headers are CGAL-free.
 add_library(apart_geometry STATIC
-  check_assembly.cpp clearance.cpp planar_2.cpp
+  check_assembly.cpp clearance.cpp repair.cpp planar_2.cpp
   self_intersections.cpp overlap_3.cpp contacts_3.cpp)
 target_link_libraries(apart_geometry PUBLIC apart_model PRIVATE CGAL::CGAL)

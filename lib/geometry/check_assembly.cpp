@@ -3,7 +3,10 @@
 #include "geometry/internal/solid_checks.h"
 #include "model/check_topology.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <unistd.h>
 #include <set>
 
 namespace apart {
@@ -31,6 +34,13 @@ Box3 polygon_box(const std::vector<Polygon2>& polygons) {
   return box;
 }
 
+// A short decimal for people; the exact value stays in Overlap::measure.
+std::string approximate(const Rational& value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", to_double(value));
+  return buffer;
+}
+
 class Checker {
  public:
   Checker(const Assembly& a, const CheckOptions& o) : a_(a), o_(o) {}
@@ -53,16 +63,20 @@ class Checker {
         auto self = internal::self_intersections(a_.parts[i].placed_solids[s]);
         if (self.pairs == 0) continue;
         result_.findings.push_back({Defect::self_intersection, a_.parts[i].name, static_cast<int>(s), self.where,
-                                    std::to_string(self.pairs) + " crossing face pairs"});
+                                    std::to_string(self.pairs) + " intersecting face pairs" +
+                                        (self.touching == self.pairs ? ", all coplanar with opposite normals: the surface touches itself"
+                                         : self.touching ? ", " + std::to_string(self.touching) + " of them coplanar touching"
+                                                         : "")});
         unsound_.insert({i, s});
       }
     std::vector<std::vector<Box3>> boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));
     size_t total_pairs = a_.parts.size() * (a_.parts.size() - 1) / 2, done = 0;
+    const bool interactive = isatty(2);
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (size_t j = i + 1; j < a_.parts.size(); ++j, ++done) {
-        if (o_.progress) std::cerr << "\rcheck: part pairs " << done << "/" << total_pairs << std::flush;
+        if (o_.progress && interactive) std::cerr << "\rcheck: part pairs " << done << "/" << total_pairs << std::flush;
         check_pair_3(i, j, boxes);
       }
     if (o_.progress) std::cerr << "\rcheck: part pairs " << total_pairs << "/" << total_pairs << "\n";
@@ -84,7 +98,11 @@ class Checker {
         auto overlap = internal::overlap_volume(ms, mt);
         if (overlap.volume != 0 && where.empty()) where = overlap.where;
         volume += overlap.volume;
-        if (overlap.volume == 0) si.push_back(&ms), sj.push_back(&mt);
+        if (overlap.volume == 0) {
+          // Each solid once, however many solid pairs it touches.
+          if (std::find(si.begin(), si.end(), &ms) == si.end()) si.push_back(&ms);
+          if (std::find(sj.begin(), sj.end(), &mt) == sj.end()) sj.push_back(&mt);
+        }
       }
     if (volume != 0) {
       report_overlap(i, j, volume, where, "volume");
@@ -114,9 +132,8 @@ class Checker {
   void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {
     result_.overlaps.push_back({i, j, measure, where});
     result_.findings.push_back({Defect::overlap, a_.parts[i].name, 0, where,
-                                "overlaps '" + a_.parts[j].name + "', " + what + " " + format_rational(measure) + " (" +
-                                    std::to_string(to_double(measure)) + ") " + a_.units +
-                                    (a_.dimension == 3 ? "^3" : "^2")});
+                                "overlaps '" + a_.parts[j].name + "', " + what + " " + approximate(measure) + " " +
+                                    a_.units + (a_.dimension == 3 ? "^3" : "^2")});
   }
 
   void add_contact(size_t i, size_t j, std::optional<Contact> contact) {

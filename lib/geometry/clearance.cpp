@@ -1,8 +1,11 @@
 #include "geometry/clearance.h"
 
+#include "geometry/internal/solid_checks.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace apart {
 namespace {
@@ -29,8 +32,17 @@ TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance) {
   std::vector<D3> points(n), normal(n, D3{0, 0, 0});
   for (size_t i = 0; i < n; ++i) points[i] = to_d(mesh.vertices[i]);
   std::vector<std::vector<D3>> face_normals(n);
+  std::vector<double> limit(n, std::numeric_limits<double>::infinity());
   for (const auto& t : mesh.triangles) {
-    D3 fn = unit(cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]])));
+    D3 area_normal = cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]]));
+    D3 fn = unit(area_normal);
+    double twice_area = std::sqrt(dot(area_normal, area_normal)), longest = 0;
+    for (int k = 0; k < 3; ++k) {
+      D3 e = sub(points[t[(k + 1) % 3]], points[t[k]]);
+      longest = std::max(longest, std::sqrt(dot(e, e)));
+    }
+    double smallest_altitude = longest > 0 ? twice_area / longest : 0;
+    for (int k = 0; k < 3; ++k) limit[t[k]] = std::min(limit[t[k]], smallest_altitude / 3);
     for (int k = 0; k < 3; ++k) {
       D3 e1 = unit(sub(points[t[(k + 1) % 3]], points[t[k]])), e2 = unit(sub(points[t[(k + 2) % 3]], points[t[k]]));
       double angle = std::acos(std::clamp(dot(e1, e2), -1.0, 1.0));
@@ -44,7 +56,7 @@ TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance) {
     D3 m = unit(normal[i]);
     double least = 1;
     for (const D3& fn : face_normals[i]) least = std::min(least, dot(fn, m));
-    double scale = c * std::min(kMaxMitre, least > 1 / kMaxMitre ? 1 / least : kMaxMitre);
+    double scale = std::min(limit[i], c * std::min(kMaxMitre, least > 1 / kMaxMitre ? 1 / least : kMaxMitre));
     for (int k = 0; k < 3; ++k) out.vertices[i][k] -= rational_from_double(scale * m[k]);
   }
   return out;
@@ -71,13 +83,29 @@ Polygon2 shrink(const Polygon2& polygon, const Rational& clearance) {
   return out;
 }
 
-void apply_clearance(Assembly& assembly, const Rational& clearance) {
-  if (clearance == 0) return;
+ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
+  ClearanceReport report;
+  if (clearance == 0) return report;
   for (Part& part : assembly.parts) {
-    for (auto& mesh : part.placed_solids) mesh = shrink(mesh, clearance);
+    for (size_t s = 0; s < part.placed_solids.size(); ++s) {
+      TriangleMesh& mesh = part.placed_solids[s];
+      Rational c = clearance;
+      for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
+        TriangleMesh shrunk = shrink(mesh, c);
+        if (internal::self_intersections(shrunk).pairs == 0 || internal::self_intersections(mesh).pairs != 0) {
+          mesh = std::move(shrunk);
+          break;
+        }
+        if (attempt == 8) c = 0;
+      }
+      if (c != clearance)
+        report.reduced.push_back("part '" + part.name + "' solid " + std::to_string(s) + ": clearance " + format_rational(c) +
+                                 " (a thinner wall would self-intersect)");
+    }
     for (auto& polygon : part.placed_polygons) polygon = shrink(polygon, clearance);
   }
   assembly.clearance = format_rational(clearance);
+  return report;
 }
 
 }  // namespace apart

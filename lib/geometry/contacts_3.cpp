@@ -91,7 +91,7 @@ std::optional<Contact> internal::contact_3(const std::vector<const TriangleMesh*
     if (!best || static_cast<int>(kind) > static_cast<int>(best->kind)) {
       best = Contact{};
       best->kind = kind;
-      best->where = to_string(cgal::to_vec(at));
+      best->where = approx(cgal::to_vec(at));
     }
   };
   auto visit = [&](const Box& ba, const Box& bb) {

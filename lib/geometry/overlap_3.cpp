@@ -15,7 +15,7 @@ internal::SolidOverlap internal::overlap_volume(const TriangleMesh& a, const Tri
     throw std::runtime_error("corefinement could not build the intersection of two solids");
   SolidOverlap result;
   result.volume = out.number_of_faces() == 0 ? Rational(0) : cgal::to_rational(PMP::volume(out));
-  if (result.volume != 0) result.where = "near " + to_string(cgal::to_vec(out.point(*out.vertices().begin())));
+  if (result.volume != 0) result.where = "near " + approx(cgal::to_vec(out.point(*out.vertices().begin())));
   return result;
 }
 

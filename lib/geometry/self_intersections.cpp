@@ -24,9 +24,22 @@ internal::SelfIntersections internal::self_intersections(const TriangleMesh& mes
   PMP::self_intersections<CGAL::Sequential_tag>(sm, std::back_inserter(pairs));
   SelfIntersections result;
   result.pairs = pairs.size();
+  auto normal = [&](cgal::Mesh::Face_index f) {
+    auto h = sm.halfedge(f);
+    const auto &a = sm.point(sm.source(h)), &b = sm.point(sm.target(h)), &c = sm.point(sm.target(sm.next(h)));
+    return CGAL::cross_product(b - a, c - a);
+  };
+  for (const auto& [f, g] : pairs) {
+    auto h = sm.halfedge(g);
+    auto nf = normal(f), ng = normal(g);
+    bool coplanar = CGAL::coplanar(sm.point(sm.source(sm.halfedge(f))), sm.point(sm.target(sm.halfedge(f))),
+                                   sm.point(sm.target(sm.next(sm.halfedge(f)))), sm.point(sm.source(h))) &&
+                    CGAL::cross_product(nf, ng) == CGAL::NULL_VECTOR;
+    if (coplanar && nf * ng < 0) ++result.touching;
+  }
   if (!pairs.empty()) {
     auto h = sm.halfedge(pairs.front().first);
-    result.where = "face near " + to_string(cgal::to_vec(sm.point(sm.target(h))));
+    result.where = "face near " + approx(cgal::to_vec(sm.point(sm.target(h))));
   }
   return result;
 }

@@ -55,6 +55,7 @@ struct Assembly {
   std::string units = "mm";
   std::vector<Part> parts;
   std::vector<Annotation> annotations;
+  std::vector<std::string> repairs;   // repairs to apply on load (model/repair.h), by name
   std::string clearance;              // clearance to apply (from the file), then the one applied; "" for none
 
   std::optional<size_t> find(const std::string& part_name) const;

@@ -229,7 +229,7 @@ class Reader {
   }
 
   Assembly assembly(const YAML::Node& root) const {
-    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "description"}, "assembly");
+    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "repair", "description"}, "assembly");
     Assembly a;
     a.source = path_;
     if (!root["units"]) fail(root, "the assembly must declare its units (mm, cm, m, in, ft, um)");
@@ -241,6 +241,15 @@ class Reader {
       a.dimension = static_cast<int>(d.get_num().get_si());
     }
     if (root["clearance"]) a.clearance = format_rational(number(root["clearance"]));
+    if (root["repair"]) {
+      if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, holes, all)");
+      for (const auto& r : root["repair"]) {
+        std::string name = text(r);
+        if (name != "collapsed" && name != "holes" && name != "all")
+          fail(r, "unknown repair '" + name + "' (expected collapsed, holes or all)");
+        a.repairs.push_back(name);
+      }
+    }
     if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
       fail(root, "the assembly needs a non-empty list 'parts'");
     std::set<std::string> names;
@@ -309,6 +318,7 @@ void save_assembly(const Assembly& a, const std::string& path) {
   out << YAML::Key << "units" << YAML::Value << a.units;
   out << YAML::Key << "dimension" << YAML::Value << a.dimension;
   if (!a.clearance.empty()) out << YAML::Key << "clearance" << YAML::Value << a.clearance;
+  if (!a.repairs.empty()) out << YAML::Key << "repair" << YAML::Value << YAML::Flow << a.repairs;
   out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
   for (const Part& part : a.parts) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;

@@ -17,7 +17,7 @@ struct UnionFind {
 };
 
 std::string edge_text(const TriangleMesh& m, uint32_t a, uint32_t b) {
-  return "edge " + to_string(m.vertices[a]) + "-" + to_string(m.vertices[b]);
+  return "edge " + approx(m.vertices[a]) + "-" + approx(m.vertices[b]);
 }
 
 void add(Findings& out, Defect d, size_t count, const std::string& what, const std::string& where) {
@@ -48,7 +48,7 @@ Findings check_mesh_topology(const TriangleMesh& mesh) {
     const auto& t = mesh.triangles[f];
     bool bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
                is_zero(cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]));
-    if (bad && degenerate++ == 0) first_degenerate = "face " + std::to_string(f) + " " + to_string(mesh.vertices[t[0]]);
+    if (bad && degenerate++ == 0) first_degenerate = "face " + std::to_string(f) + " " + approx(mesh.vertices[t[0]]);
   }
   add(out, Defect::degenerate_face, degenerate, "degenerate faces", first_degenerate);
 
@@ -95,7 +95,7 @@ Findings check_mesh_topology(const TriangleMesh& mesh) {
     size_t pinched = 0;
     std::string first_pinched;
     for (size_t v = 0; v < roots.size(); ++v)
-      if (roots[v].size() > 1 && pinched++ == 0) first_pinched = "vertex " + to_string(mesh.vertices[v]);
+      if (roots[v].size() > 1 && pinched++ == 0) first_pinched = "vertex " + approx(mesh.vertices[v]);
     add(out, Defect::nonmanifold_vertex, pinched, "vertices where separate fans of faces meet", first_pinched);
   }
 
@@ -124,7 +124,7 @@ Findings check_polygon(const Polygon2& polygon) {
   for (size_t i = 0; i < n; ++i)
     if (v[i] == v[(i + 1) % n] || orient2(v[i], v[(i + 1) % n], v[(i + 2) % n]) == 0 &&
                                       dot(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) <= 0) {
-      out.push_back({Defect::degenerate_face, "", 0, "vertex " + to_string(v[(i + 1) % n]), "repeated vertex or spike"});
+      out.push_back({Defect::degenerate_face, "", 0, "vertex " + approx(v[(i + 1) % n]), "repeated vertex or spike"});
       return out;
     }
   for (size_t i = 0; i < n; ++i)
@@ -132,7 +132,7 @@ Findings check_polygon(const Polygon2& polygon) {
       bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
       if (adjacent) continue;
       if (segments_meet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) {
-        out.push_back({Defect::not_simple_polygon, "", 0, "edges from " + to_string(v[i]) + " and " + to_string(v[j]), ""});
+        out.push_back({Defect::not_simple_polygon, "", 0, "edges from " + approx(v[i]) + " and " + approx(v[j]), ""});
         return out;
       }
     }
@@ -164,7 +164,7 @@ Findings check_topology(const Assembly& assembly) {
         const auto& v = part.placed_polygons[s].vertices;
         for (size_t i = 0; i < v.size(); ++i)
           if (orient2(v[i], v[(i + 1) % v.size()], v[(i + 2) % v.size()]) < 0) {
-            found.push_back({Defect::not_convex, "", 0, "vertex " + to_string(v[(i + 1) % v.size()]), "reflex corner"});
+            found.push_back({Defect::not_convex, "", 0, "vertex " + approx(v[(i + 1) % v.size()]), "reflex corner"});
             break;
           }
       }

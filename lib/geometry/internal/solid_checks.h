@@ -11,6 +11,7 @@ namespace apart::internal {
 // vertices, and an exact point of the first; 0 for a sound solid.
 struct SelfIntersections {
   size_t pairs = 0;
+  size_t touching = 0;  // pairs that are coplanar with opposite normals: the surface touches itself
   std::string where;
 };
 SelfIntersections self_intersections(const TriangleMesh& mesh);

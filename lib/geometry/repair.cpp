@@ -1,0 +1,133 @@
+#include "geometry/repair.h"
+
+#include "geometry/internal/solid_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+
+namespace apart {
+
+RepairOptions parse_repairs(const std::vector<std::string>& names) {
+  RepairOptions options;
+  for (const std::string& name : names) {
+    if (name == "collapsed") options.collapsed = true;
+    else if (name == "holes") options.holes = true;
+    else if (name == "all") options.collapsed = options.holes = true;
+    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, holes or all)");
+  }
+  return options;
+}
+
+size_t drop_collapsed_triangles(TriangleMesh& mesh) {
+  size_t before = mesh.triangles.size();
+  std::erase_if(mesh.triangles, [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
+  return before - mesh.triangles.size();
+}
+
+namespace {
+
+// Smallest of the three corner sines of a triangle, in floating point (a shape measure only).
+double worst_corner(const TriangleMesh& mesh, uint32_t a, uint32_t b, uint32_t c) {
+  auto d = [&](uint32_t i, uint32_t j, int k) { return to_double(mesh.vertices[j][k] - mesh.vertices[i][k]); };
+  double worst = 1;
+  const uint32_t corner[3][3] = {{a, b, c}, {b, c, a}, {c, a, b}};
+  for (const auto& t : corner) {
+    double u[3], v[3];
+    for (int k = 0; k < 3; ++k) u[k] = d(t[0], t[1], k), v[k] = d(t[0], t[2], k);
+    double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2], cz = u[0] * v[1] - u[1] * v[0];
+    double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    double s = nu > 0 && nv > 0 ? std::sqrt(cx * cx + cy * cy + cz * cz) / (nu * nv) : 0;
+    worst = std::min(worst, s);
+  }
+  return worst;
+}
+
+// Fan apexes of a hole loop, best shaped first (largest worst corner sine).
+std::vector<size_t> fan_apexes_by_shape(const TriangleMesh& mesh, const std::vector<uint32_t>& loop) {
+  std::vector<std::pair<double, size_t>> scored;
+  for (size_t apex = 0; apex < loop.size(); ++apex) {
+    double score = 1;
+    for (size_t k = 1; k + 1 < loop.size(); ++k)
+      score = std::min(score, worst_corner(mesh, loop[apex], loop[(apex + k) % loop.size()], loop[(apex + k + 1) % loop.size()]));
+    scored.emplace_back(-score, apex);
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<size_t> order;
+  for (const auto& [score, apex] : scored) order.push_back(apex);
+  return order;
+}
+
+void add_fan(TriangleMesh& mesh, const std::vector<uint32_t>& loop, size_t apex) {
+  for (size_t k = 1; k + 1 < loop.size(); ++k)
+    mesh.triangles.push_back({loop[apex], loop[(apex + k) % loop.size()], loop[(apex + k + 1) % loop.size()]});
+}
+
+TriangleMesh mesh_closed_copy(const TriangleMesh& mesh, const std::vector<uint32_t>& loop, size_t apex) {
+  TriangleMesh copy = mesh;
+  add_fan(copy, loop, apex);
+  return copy;
+}
+
+}  // namespace
+
+size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges) {
+  // Directed edges without their opposite are boundary edges; the hole runs the other way.
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}]++;
+  std::map<uint32_t, std::vector<uint32_t>> next;  // hole loop: b -> a for each boundary edge a -> b
+  for (const auto& [edge, count] : directed)
+    if (!directed.count({edge.second, edge.first})) next[edge.second].push_back(edge.first);
+  size_t filled = 0;
+  std::map<uint32_t, bool> used;
+  for (const auto& [start, outs] : next) {
+    if (used[start] || outs.size() != 1) continue;
+    std::vector<uint32_t> loop{start};
+    bool closed = false;
+    while (loop.size() <= max_edges) {
+      auto it = next.find(loop.back());
+      if (it == next.end() || it->second.size() != 1) break;  // not a simple loop: leave it
+      uint32_t v = it->second.front();
+      if (v == start) {
+        closed = true;
+        break;
+      }
+      loop.push_back(v);
+    }
+    if (!closed || loop.size() < 3) continue;
+    for (uint32_t v : loop) used[v] = true;
+    // A sliver hole has nearly collinear sides, and some fans fold into the neighbouring faces:
+    // take the best-shaped fan that adds the fewest self-intersections (decided exactly).
+    size_t chosen = 0, fewest = SIZE_MAX;
+    for (size_t apex : fan_apexes_by_shape(mesh, loop)) {
+      size_t crossings = internal::self_intersections(mesh_closed_copy(mesh, loop, apex)).pairs;
+      if (crossings < fewest) chosen = apex, fewest = crossings;
+      if (crossings == 0) break;
+    }
+    add_fan(mesh, loop, chosen);
+    ++filled;
+  }
+  return filled;
+}
+
+RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
+  RepairLog log;
+  for (Part& part : assembly.parts)
+    for (size_t s = 0; s < part.solids.size(); ++s) {
+      TriangleMesh& mesh = part.solids[s];
+      std::string what;
+      if (options.collapsed)
+        if (size_t n = drop_collapsed_triangles(mesh)) what += std::to_string(n) + " collapsed triangles dropped";
+      if (options.holes)
+        if (size_t n = fill_small_holes(mesh, options.max_hole_edges))
+          what += (what.empty() ? "" : ", ") + std::to_string(n) + " holes filled";
+      if (!what.empty()) log.lines.push_back("part '" + part.name + "' solid " + std::to_string(s) + ": " + what);
+    }
+  place_geometry(assembly);
+  return log;
+}
+
+}  // namespace apart

@@ -1,0 +1,37 @@
+// Documented repairs for the defects real CAD tessellations have. Each is exact, changes the
+// surface as little as stated, and reports what it did; the repaired solid is checked again.
+//
+//   collapsed  drop triangles whose corners coincide after equal points are merged (OpenCASCADE
+//              emits them where an edge has zero length). Zero area: the surface is unchanged.
+//   holes      close each boundary loop of at most `max_hole_edges` edges with a fan of triangles
+//              (Pinon's 80 nm sliver hole has 4 edges): the best-shaped fan that adds no
+//              self-intersection, decided exactly. The added triangles are the only change.
+#pragma once
+
+#include "model/assembly.h"
+
+#include <string>
+#include <vector>
+
+namespace apart {
+
+struct RepairOptions {
+  bool collapsed = false;
+  bool holes = false;
+  size_t max_hole_edges = 16;
+};
+
+// Parses "collapsed,holes" (or "all"); throws std::invalid_argument for an unknown name.
+RepairOptions parse_repairs(const std::vector<std::string>& names);
+
+struct RepairLog {
+  std::vector<std::string> lines;  // one line per repaired solid: part, solid, what was done
+};
+
+size_t drop_collapsed_triangles(TriangleMesh& mesh);           // returns triangles dropped
+size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
+
+// Repairs every solid of every part, then places the geometry again.
+RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options);
+
+}  // namespace apart
