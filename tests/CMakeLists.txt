@@ -1,1 +1,29 @@
+# Unit and golden tests (GoogleTest, discovered by ctest), laid out like lib/: tests/<stage>/<file>_test.cpp.
+include(GoogleTest)
 
+add_library(apart_test_support STATIC support/test_support.cpp)
+target_include_directories(apart_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apart_test_support PUBLIC apart_geometry GTest::gtest)
+target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set(APART_TEST_SOURCES
+  core/rational_test.cpp
+  model/mesh_test.cpp
+  model/mesh_io_test.cpp
+  model/assembly_io_test.cpp
+  model/check_topology_test.cpp
+  geometry/check_assembly_test.cpp
+  geometry/clearance_test.cpp
+  geometry/repair_test.cpp)
+add_executable(apart_tests ${APART_TEST_SOURCES})
+target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main)
+gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)
+
+if(APART_WITH_STEP)
+  add_executable(apart_step_tests step/step_import_test.cpp)
+  target_link_libraries(apart_step_tests PRIVATE apart_test_support apart_step GTest::gtest_main)
+  gtest_discover_tests(apart_step_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+# The command line: exit codes and messages a user sees.
+add_subdirectory(tools)

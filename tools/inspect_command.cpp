@@ -74,6 +74,9 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   for (const Finding& f : check.findings)
     out["defects"].push_back(
         {{"part", f.part}, {"solid", f.solid}, {"defect", to_string(f.defect)}, {"detail", f.detail}, {"where", f.where}});
+  out["unchecked_solids"] = nlohmann::json::array();
+  for (const auto& [part, solid] : check.unchecked_solids)
+    out["unchecked_solids"].push_back({{"part", a.parts[part].name}, {"solid", solid}});
   out["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
@@ -119,6 +122,8 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   }
   std::cout << "\nINVALID: " << check.findings.size() << " defects\n";
   for (const Finding& f : check.findings) std::cout << "  " << a.source << ": " << f.describe() << "\n";
+  for (const auto& [part, solid] : check.unchecked_solids)
+    std::cout << "not checked for overlaps and contacts (defective): part '" << a.parts[part].name << "' solid " << solid << "\n";
   std::cout << "repair: fix the model, set a clearance (--clearance C) for tessellation overlaps, "
                "or leave a part out (--exclude NAME)\n";
 }

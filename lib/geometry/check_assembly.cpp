@@ -50,6 +50,7 @@ class Checker {
     for (const Finding& f : result_.findings) unsound_.insert({*a_.find(f.part), static_cast<size_t>(f.solid)});
     if (a_.dimension == 3) run_3();
     else run_2();
+    result_.unchecked_solids.assign(unsound_.begin(), unsound_.end());
     return std::move(result_);
   }
 

@@ -32,6 +32,9 @@ struct AssemblyCheck {
   Findings findings;             // every defect, overlaps included
   std::vector<Contact> contacts; // touching part pairs (only between solids without defects)
   std::vector<Overlap> overlaps;
+  // Solids (part index, solid index) with defects of their own: they were not checked for
+  // overlaps or contacts with other parts, since the exact tests need sound solids.
+  std::vector<std::pair<size_t, size_t>> unchecked_solids;
   bool valid() const { return findings.empty(); }
 };
 

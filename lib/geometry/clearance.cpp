@@ -89,10 +89,12 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
   for (Part& part : assembly.parts) {
     for (size_t s = 0; s < part.placed_solids.size(); ++s) {
       TriangleMesh& mesh = part.placed_solids[s];
+      // A solid that already self-intersects (a defect reported elsewhere) may not get worse.
+      const size_t allowed = internal::self_intersections(mesh).pairs;
       Rational c = clearance;
       for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
         TriangleMesh shrunk = shrink(mesh, c);
-        if (internal::self_intersections(shrunk).pairs == 0 || internal::self_intersections(mesh).pairs != 0) {
+        if (internal::self_intersections(shrunk).pairs <= allowed) {
           mesh = std::move(shrunk);
           break;
         }

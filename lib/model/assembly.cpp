@@ -46,8 +46,8 @@ std::optional<Rational> metres_per_unit(const std::string& unit) {
   if (unit == "mm") return Rational(1, 1000);
   if (unit == "cm") return Rational(1, 100);
   if (unit == "um") return Rational(1, 1000000);
-  if (unit == "in") return Rational(254, 10000);
-  if (unit == "ft") return Rational(3048, 10000);
+  if (unit == "in") return Rational(127, 5000);
+  if (unit == "ft") return Rational(381, 1250);
   return std::nullopt;
 }
 

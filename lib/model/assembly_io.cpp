@@ -322,16 +322,19 @@ void save_assembly(const Assembly& a, const std::string& path) {
   out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
   for (const Part& part : a.parts) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;
-    out << YAML::Key << (part.convex_pieces ? "pieces" : "solids") << YAML::Value << YAML::BeginSeq;
+    const char* list = part.convex_pieces ? "pieces" : a.dimension == 3 ? "solids" : "polygons";
+    out << YAML::Key << list << YAML::Value << YAML::BeginSeq;
     for (size_t k = 0; k < part.solids.size(); ++k) {
       std::string file = file_safe(part.name) + "-" + std::to_string(k) + ".off";
       write_off(part.solids[k], (target.parent_path() / mesh_dir_name / file).string());
       out << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << (mesh_dir_name / file).string() << YAML::EndMap;
     }
     for (const Polygon2& polygon : part.polygons) {
-      out << YAML::BeginMap << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      if (part.convex_pieces) out << YAML::BeginMap << YAML::Key << "polygon" << YAML::Value;
+      out << YAML::Flow << YAML::BeginSeq;
       for (const Vec2& p : polygon.vertices) emit_point(out, {p.x, p.y, 0}, 2);
-      out << YAML::EndSeq << YAML::EndMap;
+      out << YAML::EndSeq;
+      if (part.convex_pieces) out << YAML::EndMap;
     }
     out << YAML::EndSeq;
     if (!(part.placement == Placement{})) {

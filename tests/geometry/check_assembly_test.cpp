@@ -1,0 +1,139 @@
+#include "geometry/check_assembly.h"
+
+#include "model/assembly_io.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace apart {
+namespace {
+
+using test::dataset;
+using test::write_file;
+
+struct ExpectedContact {
+  const char *a, *b;
+  ContactKind kind;
+  double measure;
+};
+
+// Contacts derived by hand from the dataset notes (areas in mm^2, lengths in mm).
+void expect_contacts(const std::string& name, const std::vector<ExpectedContact>& expected) {
+  SCOPED_TRACE(name);
+  Assembly a = load_assembly(dataset(name + "/assembly.yaml"));
+  AssemblyCheck check = check_assembly(a);
+  EXPECT_TRUE(check.valid()) << (check.findings.empty() ? "" : check.findings.front().describe());
+  ASSERT_EQ(check.contacts.size(), expected.size());
+  for (const ExpectedContact& e : expected) {
+    auto found = std::find_if(check.contacts.begin(), check.contacts.end(), [&](const Contact& c) {
+      return a.parts[c.first].name == e.a && a.parts[c.second].name == e.b;
+    });
+    ASSERT_NE(found, check.contacts.end()) << e.a << " - " << e.b;
+    EXPECT_EQ(found->kind, e.kind) << e.a << " - " << e.b;
+    EXPECT_NEAR(found->measure, e.measure, 1e-9 * std::max(1.0, e.measure)) << e.a << " - " << e.b;
+  }
+}
+
+TEST(CheckAssembly, HandDatasetsAreValidWithHandDerivedContacts) {
+  const auto face = ContactKind::face;
+  expect_contacts("box-stack", {{"base", "bottom", face, 900}, {"bottom", "middle", face, 400}, {"middle", "top", face, 100}});
+  expect_contacts("peg-blind-hole", {{"block", "peg", face, 100 + 4 * 200}});
+  expect_contacts("peg-through-hole", {{"block", "peg", face, 4 * 200}});
+  expect_contacts("screw-two-plates", {{"bottom_plate", "top_plate", face, 1600 - 100},
+                                       {"bottom_plate", "screw", face, 4 * 100},
+                                       {"top_plate", "screw", face, 4 * 100 + 400 - 100}});
+  expect_contacts("l-in-slot", {{"channel", "l_part", face, 400 + 2 * 400 + 100 + 2 * 100 + 100}});
+  expect_contacts("interlocked-three", {{"cup", "core", face, 900 + 4 * 600},
+                                        {"cup", "lid", face, 4 * 300 + 900 - 400},
+                                        {"core", "lid", face, 900}});
+  expect_contacts("2d-peg-in-slot", {{"slot", "peg", face, 10 + 20 + 20}});
+  expect_contacts("2d-interlocked", {{"channel", "anchor", face, 4 + 4 + 4 + 1 + 1 + 2 + 2}});
+}
+
+Assembly two_boxes(const std::string& second_box) {
+  return load_assembly(write_file("boxes.yaml", "units: mm\nparts:\n  - name: a\n    box: [[0, 0, 0], [2, 2, 2]]\n"
+                                                "  - name: b\n    box: " + second_box + "\n"));
+}
+
+TEST(CheckAssembly, OverlapIsAnErrorWithExactVolume) {
+  AssemblyCheck check = check_assembly(two_boxes("[[1, 1, 1], [3, 3, \"7/3\"]]"));
+  ASSERT_EQ(check.overlaps.size(), 1u);
+  EXPECT_EQ(check.overlaps[0].measure, Rational(1));  // the unit cube [1,2]^3
+  ASSERT_EQ(check.findings.size(), 1u);
+  EXPECT_EQ(check.findings[0].defect, Defect::overlap);
+  EXPECT_NE(check.findings[0].describe().find("overlaps 'b', volume 1 mm^3"), std::string::npos) << check.findings[0].describe();
+  EXPECT_TRUE(check.contacts.empty());
+}
+
+TEST(CheckAssembly, NestedSolidOverlapsByItsVolume) {
+  AssemblyCheck check = check_assembly(two_boxes("[[\"1/2\", \"1/2\", \"1/2\"], [1, 1, 1]]"));
+  ASSERT_EQ(check.overlaps.size(), 1u);
+  EXPECT_EQ(check.overlaps[0].measure, Rational(1, 8));
+}
+
+TEST(CheckAssembly, TouchingIsDecidedExactly) {
+  struct Case {
+    const char* box;
+    ContactKind kind;
+    double measure;
+  } cases[] = {
+      {"[[2, 0, 0], [3, 2, 2]]", ContactKind::face, 4},        // shares the face x = 2
+      {"[[2, 1, 0], [3, 3, 2]]", ContactKind::face, 2},        // half of it
+      {"[[2, 2, 0], [3, 3, 2]]", ContactKind::edge, 2},        // shares the edge x = y = 2
+      {"[[2, 2, 2], [3, 3, 3]]", ContactKind::point, 0},       // shares the corner
+      {"[[2, 0, 0], [3, 2, \"1/1000000000000\"]]", ContactKind::face, 2e-12},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.box);
+    AssemblyCheck check = check_assembly(two_boxes(c.box));
+    EXPECT_TRUE(check.valid());
+    ASSERT_EQ(check.contacts.size(), 1u);
+    EXPECT_EQ(check.contacts[0].kind, c.kind);
+    EXPECT_NEAR(check.contacts[0].measure, c.measure, 1e-9 * std::max(1.0, c.measure));
+  }
+  // A gap of 10^-30 is not a contact.
+  AssemblyCheck apart_check = check_assembly(two_boxes("[[\"2.000000000000000000000000000001\", 0, 0], [3, 2, 2]]"));
+  EXPECT_TRUE(apart_check.valid());
+  EXPECT_TRUE(apart_check.contacts.empty());
+  // Overlapping by 10^-30 is an overlap.
+  AssemblyCheck overlap = check_assembly(two_boxes("[[\"1.999999999999999999999999999999\", 0, 0], [3, 2, 2]]"));
+  ASSERT_EQ(overlap.overlaps.size(), 1u);
+  EXPECT_EQ(overlap.overlaps[0].measure, Rational(4) / mpz_class("1000000000000000000000000000000"));
+}
+
+TEST(CheckAssembly, SelfIntersectingSolidIsReported) {
+  // One mesh made of two tetrahedra that pass through each other: closed, manifold, outward,
+  // but its faces cross.
+  std::string off =
+      "OFF\n8 8 0\n0 0 0\n2 0 0\n0 2 0\n0 0 2\n1 1 1\n-1 1 1\n1 -1 1\n1 1 -1\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+      "3 4 5 6\n3 4 6 7\n3 4 7 5\n3 5 7 6\n";
+  write_file("twisted.off", off);
+  Assembly a = load_assembly(write_file("self.yaml", "units: mm\nparts:\n  - name: knot\n    mesh: twisted.off\n"));
+  AssemblyCheck check = check_assembly(a);
+  ASSERT_FALSE(check.findings.empty());
+  EXPECT_EQ(check.findings[0].defect, Defect::self_intersection) << check.findings[0].describe();
+  EXPECT_EQ(check.findings[0].part, "knot");
+}
+
+TEST(CheckAssembly, TwoDimensionalOverlapAndPointContact) {
+  auto load2 = [](const std::string& polygon) {
+    return load_assembly(write_file("flat.yaml", "units: mm\ndimension: 2\nparts:\n  - name: a\n    rectangle: [[0, 0], [2, 2]]\n"
+                                                 "  - name: b\n    polygon: " + polygon + "\n"));
+  };
+  AssemblyCheck overlap = check_assembly(load2("[[1, 1], [3, 1], [3, 3]]"));
+  ASSERT_EQ(overlap.overlaps.size(), 1u);
+  EXPECT_EQ(overlap.overlaps[0].measure, Rational(1, 2));
+  AssemblyCheck point = check_assembly(load2("[[2, 2], [3, 2], [3, 3]]"));
+  EXPECT_TRUE(point.valid());
+  ASSERT_EQ(point.contacts.size(), 1u);
+  EXPECT_EQ(point.contacts[0].kind, ContactKind::point);
+  AssemblyCheck clockwise = check_assembly(load2("[[3, 3], [3, 2], [2, 2]]"));
+  ASSERT_EQ(clockwise.findings.size(), 1u);
+  EXPECT_EQ(clockwise.findings[0].defect, Defect::clockwise_polygon);
+}
+
+}  // namespace
+}  // namespace apart

@@ -1,0 +1,137 @@
+#include "model/assembly_io.h"
+
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace apart {
+namespace {
+
+using test::dataset;
+using test::input_error_of;
+using test::write_file;
+
+const char* kHandDatasets[] = {"box-stack",         "peg-blind-hole",    "peg-through-hole", "screw-two-plates",
+                               "l-in-slot",         "interlocked-three", "2d-peg-in-slot",   "2d-interlocked"};
+
+void expect_same_assembly(const Assembly& a, const Assembly& b) {
+  EXPECT_EQ(a.dimension, b.dimension);
+  EXPECT_EQ(a.units, b.units);
+  EXPECT_EQ(a.annotations.size(), b.annotations.size());
+  ASSERT_EQ(a.parts.size(), b.parts.size());
+  for (size_t i = 0; i < a.parts.size(); ++i) {
+    const Part &p = a.parts[i], &q = b.parts[i];
+    EXPECT_EQ(p.name, q.name);
+    EXPECT_EQ(p.placed_solids, q.placed_solids) << p.name;
+    EXPECT_EQ(p.placed_polygons, q.placed_polygons) << p.name;
+    EXPECT_EQ(p.placement, q.placement) << p.name;
+    EXPECT_EQ(p.convex_pieces, q.convex_pieces);
+    EXPECT_EQ(p.tool, q.tool);
+    EXPECT_EQ(p.fixed, q.fixed);
+    EXPECT_EQ(p.fastener, q.fastener);
+  }
+  for (size_t k = 0; k < a.annotations.size() && k < b.annotations.size(); ++k) {
+    EXPECT_EQ(a.annotations[k].first, b.annotations[k].first);
+    EXPECT_EQ(a.annotations[k].second, b.annotations[k].second);
+  }
+}
+
+TEST(AssemblyIo, EveryHandDatasetRoundTripsExactly) {
+  for (const char* name : kHandDatasets) {
+    SCOPED_TRACE(name);
+    Assembly original = load_assembly(dataset(std::string(name) + "/assembly.yaml"));
+    std::string copy = test::scratch_dir() + "/" + name + ".yaml";
+    save_assembly(original, copy);
+    expect_same_assembly(original, load_assembly(copy));
+  }
+}
+
+TEST(AssemblyIo, RationalPlacementsAreExact) {
+  std::string path = write_file("placed.yaml", R"(
+units: mm
+parts:
+  - name: a
+    box: [[0, 0, 0], [1, 1, 1]]
+    placement:
+      translation: ["1/3", 0.1, -2]
+      rotation: {quaternion: [1, 1, 0, 0]}   # 90 degrees about x, not normalised
+  - name: b
+    box: [[0, 0, 0], [1, 1, 1]]
+    placement:
+      rotation: {matrix: [["3/5", "-4/5", 0], ["4/5", "3/5", 0], [0, 0, 1]]}
+  - name: c
+    box: [[0, 0, 0], [2, 1, 1]]
+    placement: {rotation: {axis: z, quarter_turns: 1}}
+)");
+  Assembly a = load_assembly(path);
+  // (1, 1, 1) rotated 90 degrees about x is (1, -1, 1), then translated.
+  const auto& corners = a.parts[0].placed_solids[0].vertices;
+  EXPECT_NE(std::find(corners.begin(), corners.end(), Vec3{Rational(4, 3), Rational(-9, 10), -1}), corners.end());
+  EXPECT_EQ(a.parts[0].placement.translation, (Vec3{Rational(1, 3), Rational(1, 10), -2}));
+  const auto& b = a.parts[1].placed_solids[0].vertices;
+  EXPECT_NE(std::find(b.begin(), b.end(), Vec3{Rational(3, 5), Rational(4, 5), 0}), b.end());
+  const auto& c = a.parts[2].placed_solids[0].vertices;
+  EXPECT_NE(std::find(c.begin(), c.end(), Vec3{0, 2, 0}), c.end()) << "x axis turns onto y";
+  EXPECT_EQ(six_signed_volume(a.parts[1].placed_solids[0]), 6) << "rotations keep volume exactly";
+}
+
+TEST(AssemblyIo, UnknownKeyIsAnErrorWithItsLine) {
+  std::string path = write_file("unknown.yaml", "units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n    colour: red\n");
+  std::string message = input_error_of([&] { load_assembly(path); });
+  EXPECT_NE(message.find("unknown.yaml:5: unknown key 'colour' in part"), std::string::npos) << message;
+}
+
+TEST(AssemblyIo, UnknownPartInAnnotationIsAnError) {
+  std::string path = write_file("annotation.yaml",
+                                "units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n"
+                                "annotations:\n  - threaded: [a, nut]\n");
+  std::string message = input_error_of([&] { load_assembly(path); });
+  EXPECT_NE(message.find("annotation.yaml:6: annotation names unknown part 'nut'"), std::string::npos) << message;
+}
+
+TEST(AssemblyIo, MissingMeshFileIsAnError) {
+  std::string path = write_file("missing.yaml", "units: mm\nparts:\n  - name: a\n    mesh: nowhere.off\n");
+  std::string message = input_error_of([&] { load_assembly(path); });
+  EXPECT_NE(message.find("missing.yaml:4: mesh file not found"), std::string::npos) << message;
+  EXPECT_NE(message.find("nowhere.off"), std::string::npos) << message;
+  EXPECT_NE(input_error_of([] { load_assembly("/nonexistent/apart.yaml"); }).find("assembly file not found"),
+            std::string::npos);
+}
+
+TEST(AssemblyIo, OtherMistakesAreNamed) {
+  struct Case {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"parts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", "must declare its units"},
+      {"units: furlong\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", ":1: unknown units 'furlong'"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n  - name: a\n    box: [[2,0,0],[3,1,1]]\n",
+       ":5: duplicate part name 'a'"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n    mesh: x.off\n", "needs exactly one geometry"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n    placement: {rotation: {matrix: [[1,0,0],[0,1,0],[0,0,2]]}}\n",
+       "not a rotation"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,one,1]]\n", ":4: not a number: 'one'"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[1,0,0],[0,1,1]]\n", "box needs min < max"},
+      {"units: mm\ndimension: 2\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", "'box' does not fit a 2D assembly"},
+      {"units: mm\nparts: [\n", "YAML syntax error"},
+      {"units: mm\nrepair: [magic]\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", ":2: unknown repair 'magic'"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    std::string path = write_file("case" + std::to_string(k++) + ".yaml", c.text);
+    std::string message = input_error_of([&] { load_assembly(path); });
+    EXPECT_NE(message.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << message << "'";
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+  }
+}
+
+TEST(AssemblyIo, ExcludingPartsDropsTheirAnnotations) {
+  Assembly a = load_assembly(dataset("screw-two-plates/assembly.yaml"));
+  exclude_parts(a, {"screw"});
+  EXPECT_EQ(a.parts.size(), 2u);
+  EXPECT_TRUE(a.annotations.empty());
+  EXPECT_NE(input_error_of([&] { exclude_parts(a, {"bolt"}); }).find("cannot exclude unknown part 'bolt'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart

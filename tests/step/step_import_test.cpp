@@ -1,0 +1,105 @@
+// The Costa 2018 starter motor through OpenCASCADE: instances, names, defects, clearance.
+#include "step/step_import.h"
+
+#include "geometry/check_assembly.h"
+#include "geometry/clearance.h"
+#include "geometry/repair.h"
+#include "model/assembly_io.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace apart {
+namespace {
+
+const std::string kStep = test::dataset("costa2018-starter-motor/StarterMotor.step");
+
+class StarterMotor : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { motor_ = new Assembly(import_step(kStep, StepImportOptions{})); }
+  static void TearDownTestSuite() { delete motor_; }
+  static Assembly repaired() {
+    Assembly a = *motor_;
+    repair_assembly(a, parse_repairs({"all"}));
+    return a;
+  }
+  static Assembly* motor_;
+};
+Assembly* StarterMotor::motor_ = nullptr;
+
+TEST_F(StarterMotor, HasSixteenNamedInstances) {
+  ASSERT_EQ(motor_->parts.size(), 16u);
+  std::map<std::string, int> products;
+  for (const Part& p : motor_->parts) products[p.name.substr(0, p.name.rfind('-'))]++;
+  std::map<std::string, int> expected = {{"Bolt", 2},     {"Screw", 2},    {"MountingScrew", 3},   {"CoverCap", 1},
+                                         {"Housing", 1},  {"Solenoid", 1}, {"CommutatorEndCover", 1}, {"BraidedCable", 1},
+                                         {"DriveGearCasing", 1}, {"Shaft", 1}, {"Pinon", 1},     {"RubberStopper", 1}};
+  EXPECT_EQ(products, expected);
+  EXPECT_TRUE(motor_->find("MountingScrew-3").has_value());
+  std::map<std::string, size_t> solids;
+  for (const Part& p : motor_->parts) solids[p.name] = p.solids.size();
+  EXPECT_EQ(solids["Shaft-1"], 4u);
+  EXPECT_EQ(solids["Pinon-1"], 4u);
+  EXPECT_EQ(solids["Solenoid-1"], 8u);
+  EXPECT_EQ(solids["BraidedCable-1"], 3u);
+  EXPECT_EQ(motor_->units, "mm");
+}
+
+TEST_F(StarterMotor, CadDefectsAreFoundAndNamed) {
+  AssemblyCheck check = check_assembly(*motor_, CheckOptions{false, false});
+  auto has = [&](const std::string& part, Defect defect) {
+    return std::any_of(check.findings.begin(), check.findings.end(),
+                       [&](const Finding& f) { return f.part == part && f.defect == defect; });
+  };
+  EXPECT_TRUE(has("Pinon-1", Defect::open_boundary));
+  EXPECT_TRUE(has("DriveGearCasing-1", Defect::degenerate_face));
+  EXPECT_TRUE(has("Screw-1", Defect::nonmanifold_edge));
+}
+
+TEST_F(StarterMotor, RepairedItReportsTheShaftPinonOverlap) {
+  Assembly a = repaired();
+  AssemblyCheck check = check_assembly(a, CheckOptions{false, false});
+  auto overlap = std::find_if(check.overlaps.begin(), check.overlaps.end(), [&](const Overlap& o) {
+    return a.parts[o.first].name == "Shaft-1" && a.parts[o.second].name == "Pinon-1";
+  });
+  ASSERT_NE(overlap, check.overlaps.end());
+  EXPECT_GT(overlap->measure, 100) << "about 110-120 mm^3 of modelled interference";
+  EXPECT_LT(overlap->measure, 140);
+  // The only defect of a single solid left after repair is the casing's self-intersection.
+  for (const Finding& f : check.findings)
+    if (f.defect != Defect::overlap) {
+      EXPECT_EQ(f.part, "DriveGearCasing-1");
+      EXPECT_EQ(f.defect, Defect::self_intersection);
+    }
+}
+
+TEST_F(StarterMotor, LoadsWithoutOverlapsAtTheStatedClearance) {
+  Assembly a = repaired();
+  exclude_parts(a, {"Shaft-1", "Pinon-1"});  // modelled interference, not tessellation
+  apply_clearance(a, Rational(1, 5));
+  AssemblyCheck check = check_assembly(a, CheckOptions{false, false});
+  EXPECT_TRUE(check.overlaps.empty());
+  ASSERT_EQ(check.findings.size(), 1u);
+  EXPECT_EQ(check.findings[0].part, "DriveGearCasing-1");
+  EXPECT_EQ(check.findings[0].defect, Defect::self_intersection);
+}
+
+TEST_F(StarterMotor, SavedAssemblyReloadsExactly) {
+  std::string path = test::scratch_dir() + "/motor.yaml";
+  save_assembly(*motor_, path);
+  Assembly back = load_assembly(path);
+  ASSERT_EQ(back.parts.size(), motor_->parts.size());
+  for (size_t i = 0; i < back.parts.size(); ++i) EXPECT_EQ(back.parts[i].placed_solids, motor_->parts[i].placed_solids);
+}
+
+TEST(StepImport, MissingAndBrokenFilesAreErrors) {
+  EXPECT_NE(test::input_error_of([] { import_step("/nonexistent/x.step", {}); }).find("STEP file not found"),
+            std::string::npos);
+  std::string junk = test::write_file("junk.step", "ISO-10303-21;\nthis is not STEP\n");
+  EXPECT_NE(test::input_error_of([&] { import_step(junk, {}); }).find("junk.step"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart

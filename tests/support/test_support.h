@@ -1,0 +1,33 @@
+// Helpers shared by the tests: paths to shipped datasets and scratch files for bad inputs.
+#pragma once
+
+#include "model/assembly.h"
+
+#include <string>
+
+namespace apart::test {
+
+std::string dataset(const std::string& relative);  // path under datasets/
+
+// A fresh scratch directory per test (removed at the start of the next run of that test).
+std::string scratch_dir();
+// Writes `content` into scratch_dir()/name and returns the path.
+std::string write_file(const std::string& name, const std::string& content);
+
+// The message of the InputError a callable throws, or "" if it throws none.
+template <typename F>
+std::string input_error_of(F&& f);
+
+}  // namespace apart::test
+
+#include "core/error.h"
+
+template <typename F>
+std::string apart::test::input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const apart::InputError& e) {
+    return e.what();
+  }
+  return "";
+}

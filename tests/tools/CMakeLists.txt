@@ -1,0 +1,22 @@
+# Command-line tests: what a user sees. expect.sh checks the exit code and a pattern in the output.
+set(APART_BIN $<TARGET_FILE:apart>)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(DATA ${PROJECT_SOURCE_DIR}/datasets)
+
+foreach(name box-stack peg-blind-hole peg-through-hole screw-two-plates l-in-slot interlocked-three
+             2d-peg-in-slot 2d-interlocked)
+  add_test(NAME cli.inspect.${name} COMMAND bash ${EXPECT} 0 "^valid:" ${APART_BIN} inspect ${DATA}/${name}/assembly.yaml)
+endforeach()
+add_test(NAME cli.inspect.json COMMAND bash ${EXPECT} 0 "\"valid\": true" ${APART_BIN} inspect --json ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.inspect.missing_file COMMAND bash ${EXPECT} 2 "nowhere.yaml: assembly file not found" ${APART_BIN} inspect nowhere.yaml)
+add_test(NAME cli.inspect.unknown_exclude COMMAND bash ${EXPECT} 2 "cannot exclude unknown part 'bolt'"
+         ${APART_BIN} inspect ${DATA}/box-stack/assembly.yaml --exclude bolt)
+add_test(NAME cli.inspect.bad_clearance COMMAND bash ${EXPECT} 2 "bad clearance"
+         ${APART_BIN} inspect ${DATA}/box-stack/assembly.yaml --clearance wide)
+add_test(NAME cli.help COMMAND bash ${EXPECT} 0 "inspect" ${APART_BIN} --help)
+add_test(NAME cli.unknown_command COMMAND bash ${EXPECT} nonzero "subcommand" ${APART_BIN} frobnicate)
+if(APART_WITH_STEP)
+  add_test(NAME cli.inspect.step_defects COMMAND bash ${EXPECT} 1 "Pinon-1' solid 3: open boundary"
+           ${APART_BIN} inspect --no-contacts ${DATA}/costa2018-starter-motor/StarterMotor.step)
+  set_tests_properties(cli.inspect.step_defects PROPERTIES TIMEOUT 300)
+endif()
