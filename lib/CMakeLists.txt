@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(geometry)
+add_subdirectory(blocking)
 if(APART_WITH_STEP)
   add_subdirectory(step)
 endif()

@@ -1,9 +1,9 @@
 # Unit and golden tests (GoogleTest, discovered by ctest), laid out like lib/: tests/<stage>/<file>_test.cpp.
 include(GoogleTest)
 
-add_library(apart_test_support STATIC support/test_support.cpp)
+add_library(apart_test_support STATIC support/test_support.cpp support/random_assembly.cpp)
 target_include_directories(apart_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apart_test_support PUBLIC apart_geometry GTest::gtest)
+target_link_libraries(apart_test_support PUBLIC apart_blocking GTest::gtest)
 target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(APART_TEST_SOURCES
@@ -14,7 +14,12 @@ set(APART_TEST_SOURCES
   model/check_topology_test.cpp
   geometry/check_assembly_test.cpp
   geometry/clearance_test.cpp
-  geometry/repair_test.cpp)
+  geometry/repair_test.cpp
+  geometry/blocking_cone_test.cpp
+  geometry/mesh_blocking_test.cpp
+  blocking/direction_cells_test.cpp
+  blocking/cone_table_test.cpp
+  blocking/engines_agree_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main)
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)

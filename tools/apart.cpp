@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "apart 0.1.0");
   apart::cli::add_inspect_command(app);
   apart::cli::add_import_step_command(app);
+  apart::cli::add_ndbg_command(app);
   try {
     app.parse(argc, argv);
     return apart::cli::run_selected(app);

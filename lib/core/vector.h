@@ -5,6 +5,7 @@
 #include "core/rational.h"
 
 #include <array>
+#include <ostream>
 #include <string>
 
 namespace apart {
@@ -54,5 +55,7 @@ std::string to_string(const Vec2& v);
 // "(x, y, z)" rounded to 10 significant digits: for locations in messages, never for decisions.
 std::string approx(const Vec3& v);
 std::string approx(const Vec2& v);
+inline std::ostream& operator<<(std::ostream& out, const Vec3& v) { return out << to_string(v); }
+inline std::ostream& operator<<(std::ostream& out, const Vec2& v) { return out << to_string(v); }
 
 }  // namespace apart

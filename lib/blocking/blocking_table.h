@@ -1,0 +1,58 @@
+// The compiled blocking table: for every part and every direction cell, the parts that block
+// it, globally (translation to infinity) and locally (infinitesimal motion: contacts only). Every
+// solver sees the assembly through these queries only.
+//
+// A cell is either a cell of the direction arrangement (continuous directions) or one direction
+// of a finite set (axes, the 26 of a cube, a user list). Both engines fill the same table: the
+// cone engine (convex pieces, Minkowski cones, build_cone_table) and the mesh engine (straight
+// from the triangles, for finite direction sets, build_mesh_table); they share no code.
+//
+// Threaded annotations: a screw S threaded into T blocks T in every direction, locally and
+// globally, while S is present (Srinivasan & Gadh 2000: T's accessibility is empty until S is
+// removed); S itself leaves as the geometry allows (along its axis). Without annotations geometry
+// alone decides, as in Costa 2018.
+#pragma once
+
+#include "blocking/direction_cells.h"
+#include "blocking/part_set.h"
+#include "model/assembly.h"
+
+#include <string>
+#include <vector>
+
+namespace apart {
+
+enum class Scope { global = 0, local = 1 };
+
+class BlockingTable {
+ public:
+  BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous);
+
+  size_t part_count() const { return names_.size(); }
+  size_t cell_count() const { return cells_.size(); }
+  const std::vector<std::string>& part_names() const { return names_; }
+  const std::vector<DirectionCell>& cells() const { return cells_; }
+  bool continuous() const { return continuous_; }  // cells of the whole sphere, or a finite set
+
+  // Parts that block `part` moving along the cell's directions.
+  const PartSet& blockers(size_t part, size_t cell, Scope scope) const;
+  void add_blocker(size_t part, size_t cell, Scope scope, size_t blocker);
+
+  // Cells in which `part` can leave the parts in `remaining` (which need not contain it).
+  std::vector<size_t> removable(size_t part, const PartSet& remaining, Scope scope = Scope::global) const;
+  // Cells in which the parts `subset` can leave the rest of `remaining` together.
+  std::vector<size_t> separable(const PartSet& subset, const PartSet& remaining, Scope scope = Scope::global) const;
+
+  friend bool operator==(const BlockingTable&, const BlockingTable&) = default;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<DirectionCell> cells_;
+  bool continuous_;
+  std::vector<PartSet> blockers_[2];  // [scope][cell * parts + part]
+};
+
+// Threaded annotations as blockers in every cell.
+void apply_annotations(BlockingTable& table, const Assembly& assembly);
+
+}  // namespace apart

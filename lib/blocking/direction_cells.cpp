@@ -1,0 +1,140 @@
+#include "blocking/direction_cells.h"
+
+#include "geometry/blocking_cone.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace apart {
+namespace {
+
+struct VecLess {
+  bool operator()(const Vec3& a, const Vec3& b) const {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+  }
+};
+
+// One normal per plane: primitive, and with the first non-zero coordinate positive.
+std::vector<Vec3> distinct_planes(const std::vector<Vec3>& normals) {
+  std::set<Vec3, VecLess> planes;
+  for (const Vec3& n : normals) {
+    if (is_zero(n)) continue;
+    Vec3 p = primitive(n);
+    int first = p.x != 0 ? sgn(p.x) : p.y != 0 ? sgn(p.y) : sgn(p.z);
+    if (first < 0) p = Rational(-1) * p;
+    planes.insert(p);
+  }
+  return {planes.begin(), planes.end()};
+}
+
+// Angular order of directions on the circle of plane n, starting from basis vector u.
+struct AngleLess {
+  Vec3 n, u, v;  // v = n x u
+  int half(const Vec3& d) const {  // 0 for angles in [0, pi), 1 for [pi, 2 pi)
+    Rational y = dot(d, v), x = dot(d, u);
+    return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
+  }
+  bool operator()(const Vec3& a, const Vec3& b) const {
+    int ha = half(a), hb = half(b);
+    if (ha != hb) return ha < hb;
+    return dot(cross(a, b), n) > 0;  // a comes first when b is counter-clockwise of a
+  }
+};
+
+Vec3 some_perpendicular(const Vec3& n) {
+  Vec3 axis = n.x == 0 ? Vec3{1, 0, 0} : Vec3{0, 0, 1};
+  if (is_zero(cross(n, axis))) axis = Vec3{0, 1, 0};
+  return cross(n, axis);
+}
+
+// A direction strictly between consecutive directions a -> b counter-clockwise about n.
+Vec3 between(const Vec3& a, const Vec3& b, const Vec3& n) {
+  Rational turn = dot(cross(a, b), n);
+  if (turn > 0) {
+    // Less than half a turn: a positive combination lies strictly between. Scale both to the
+    // same length squared first would need roots; any positive combination works.
+    return a + b;
+  }
+  // Half a turn or more (antipodal, or a single vertex): the perpendicular counter-clockwise of a.
+  return cross(n, a);
+}
+
+std::vector<int> signs(const std::vector<Vec3>& planes, const Vec3& d) {
+  std::vector<int> s(planes.size());
+  for (size_t k = 0; k < planes.size(); ++k) s[k] = sgn(dot(planes[k], d));
+  return s;
+}
+
+}  // namespace
+
+std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
+  std::vector<Vec3> planes = distinct_planes(normals);
+  std::vector<DirectionCell> cells;
+  if (planes.empty()) return {{2, {0, 0, 1}}};
+  // Vertices, and for each circle the vertices on it.
+  std::set<Vec3, VecLess> vertex_set;
+  std::vector<std::vector<Vec3>> on_circle(planes.size());
+  for (size_t i = 0; i < planes.size(); ++i)
+    for (size_t j = i + 1; j < planes.size(); ++j) {
+      Vec3 d = primitive(cross(planes[i], planes[j]));
+      for (const Vec3& v : {d, Rational(-1) * d}) vertex_set.insert(v);
+    }
+  for (const Vec3& v : vertex_set) {
+    cells.push_back({0, v});
+    for (size_t k = 0; k < planes.size(); ++k)
+      if (dot(planes[k], v) == 0) on_circle[k].push_back(v);
+  }
+  // Edges: consecutive vertices along each circle; faces: beside each edge, on both sides.
+  std::set<std::vector<int>> face_signs;
+  for (size_t k = 0; k < planes.size(); ++k) {
+    const Vec3& n = planes[k];
+    AngleLess order{n, some_perpendicular(n), cross(n, some_perpendicular(n))};
+    std::vector<Vec3>& ring = on_circle[k];
+    std::sort(ring.begin(), ring.end(), order);
+    std::vector<Vec3> arcs;
+    if (ring.empty()) arcs.push_back(order.u);  // a circle that meets no other: one closed edge
+    for (size_t i = 0; i < ring.size(); ++i) arcs.push_back(between(ring[i], ring[(i + 1) % ring.size()], n));
+    for (const Vec3& e : arcs) {
+      cells.push_back({1, primitive(e)});
+      // Step off the arc by less than the distance to any other circle (in the n.d / m.d sense).
+      Rational step = 1;
+      for (size_t m = 0; m < planes.size(); ++m) {
+        if (m == k) continue;
+        Rational me = dot(planes[m], e), mn = dot(planes[m], n);
+        if (mn != 0 && sgn(me) != 0) step = std::min(step, Rational(abs(me) / abs(mn) / 2));
+      }
+      for (int side : {1, -1}) {
+        Vec3 f = e + Rational(side) * step * n;
+        if (face_signs.insert(signs(planes, f)).second) cells.push_back({2, primitive(f)});
+      }
+    }
+  }
+  return cells;
+}
+
+std::vector<DirectionCell> circle_cells(const std::vector<Vec3>& normals) {
+  std::vector<Vec3> flat;
+  for (const Vec3& n : normals) flat.push_back({n.x, n.y, 0});
+  std::vector<Vec3> lines = distinct_planes(flat);
+  const Vec3 z{0, 0, 1};
+  if (lines.empty()) return {{1, {1, 0, 0}}};
+  std::vector<Vec3> points;
+  for (const Vec3& n : lines) {
+    Vec3 d = primitive(cross(z, n));  // on the line n.d = 0
+    points.push_back(d);
+    points.push_back(Rational(-1) * d);
+  }
+  AngleLess order{z, {1, 0, 0}, {0, 1, 0}};
+  std::sort(points.begin(), points.end(), order);
+  std::vector<DirectionCell> cells;
+  for (size_t i = 0; i < points.size(); ++i) {
+    cells.push_back({0, points[i]});
+    cells.push_back({1, primitive(between(points[i], points[(i + 1) % points.size()], z))});
+  }
+  return cells;
+}
+
+}  // namespace apart

@@ -1,0 +1,35 @@
+// The exact blocking cone of a pair of convex pieces (DESIGN.md, geometry).
+//
+// For an obstacle piece A and a moving piece B, translating B by t*d collides with A for some
+// t > 0 exactly when the ray {t*d : t > 0} meets the interior of M = A + (-B). M is convex, so
+// the directions that collide form the open cone {d : n.d < 0 for every outward normal n of the
+// facets of conv(M + {0}) through the origin}: the cone spanned by M when the origin is outside
+// (global blocking), the tangent cone of M at the origin when it is on the boundary (a contact:
+// a half-space for a face contact, a wedge for an edge contact). The origin inside M means the
+// pieces overlap. In 2D the same holds with polygons (normals with z = 0).
+#pragma once
+
+#include "geometry/convex_pieces.h"
+
+#include <vector>
+
+namespace apart {
+
+enum class PieceRelation { separate, touching, overlapping };
+
+struct BlockingCone {
+  PieceRelation relation = PieceRelation::separate;
+  std::vector<Vec3> normals;  // primitive integer vectors; the cone is {d : n.d < 0 for all n}
+  bool contains(const Vec3& d) const;
+};
+
+BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& moving);
+BlockingCone blocking_cone_2(const ConvexPiece& obstacle, const ConvexPiece& moving);
+
+// The exact convex hull of points as a closed outward triangle mesh (a convex piece's solid).
+TriangleMesh convex_hull_mesh(const std::vector<Vec3>& points);
+
+// The same direction scaled to a primitive integer vector (gcd 1): one name per direction.
+Vec3 primitive(const Vec3& v);
+
+}  // namespace apart

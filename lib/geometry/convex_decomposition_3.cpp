@@ -1,0 +1,34 @@
+// Exact convex decomposition of a non-convex solid: CGAL Nef polyhedra (its own translation unit:
+// the Nef headers are the heaviest in the project). CGAL reports failed preconditions as
+// exceptions, which convex_pieces() turns into an error naming the part.
+#include "geometry/convex_pieces.h"
+#include "geometry/internal/cgal_types.h"
+
+#include <CGAL/Nef_polyhedron_3.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/convex_decomposition_3.h>
+
+namespace apart {
+
+std::vector<ConvexPiece> decompose_solid(const TriangleMesh& mesh) {
+  using Nef = CGAL::Nef_polyhedron_3<cgal::Kernel>;
+  cgal::Mesh sm = cgal::to_surface_mesh(mesh);
+  Nef nef(sm);
+  CGAL::convex_decomposition_3(nef);
+  std::vector<ConvexPiece> pieces;
+  // Volume 0 is the outer volume; the others marked as inside are the convex pieces.
+  auto volume = nef.volumes_begin();
+  for (++volume; volume != nef.volumes_end(); ++volume) {
+    if (!volume->mark()) continue;
+    CGAL::Polyhedron_3<cgal::Kernel> piece;
+    nef.convert_inner_shell_to_polyhedron(volume->shells_begin(), piece);
+    ConvexPiece out;
+    for (auto v = piece.vertices_begin(); v != piece.vertices_end(); ++v) out.vertices.push_back(cgal::to_vec(v->point()));
+    if (!out.vertices.empty()) pieces.push_back(std::move(out));
+  }
+  if (pieces.empty()) throw std::runtime_error("no convex piece found");
+  return pieces;
+}
+
+}  // namespace apart

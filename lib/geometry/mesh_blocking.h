@@ -1,0 +1,42 @@
+// The decomposition-free exact blocking test for one direction, straight from the meshes.
+//
+// Rule (NOTES-GEOMETRY.md, proved in tests/geometry/mesh_blocking_test.cpp): on a generic line
+// parallel to d each part occupies disjoint open intervals, and translating part j along d hits
+// part i exactly when some interval of i lies ahead of (or touches the front of) some interval of
+// j. An interval of i starts on an entry face a of i (outward normal n_a.d < 0), an interval of j
+// ends on an exit face b of j (n_b.d > 0). So j is blocked by i along d iff some entry triangle a
+// of i and exit triangle b of j have projections along d whose interiors overlap, and the height
+// (coordinate along d) of a minus that of b, an affine function on the overlap, is positive
+// somewhere in it or zero all over it (coplanar faces in contact). Faces containing d (sliding
+// contacts) never witness. Parts made of several solids are their union; nothing needs convexity.
+// 2D: the same with polygon edges projected onto a line.
+//
+// Shares no code with the cone engine, so each checks the other.
+#pragma once
+
+#include "model/assembly.h"
+
+#include <memory>
+#include <vector>
+
+namespace apart {
+
+// Every part's boundary projected along one direction, ready for pair queries.
+class DirectionProjection {
+ public:
+  DirectionProjection(const Assembly& assembly, const Vec3& direction);
+  ~DirectionProjection();
+  DirectionProjection(DirectionProjection&&) noexcept;
+
+  // Whether `moving` translating along the direction collides with `obstacle` (global blocking).
+  bool blocks(size_t obstacle, size_t moving) const;
+  // Whether it collides at once (local blocking): a witness pair with zero height difference at
+  // some point of the overlap, i.e. the parts touch there.
+  bool blocks_locally(size_t obstacle, size_t moving) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apart
