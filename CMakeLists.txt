@@ -28,6 +28,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+add_subdirectory(experiments)
 if(APART_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

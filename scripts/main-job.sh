@@ -1,20 +1,28 @@
 #!/usr/bin/env bash
-# The main job: install, build, then run the experiment config experiments/inspect-datasets.txt:
-# `apart inspect` on every shipped dataset (the starter-motor STEP with its stated repairs and
-# clearance), one report per dataset in out/inspect/, and a summary table on stdout.
+# The main job: install, build, then run the experiment config experiments/datasets.txt: `apart
+# inspect` and `apart ndbg` on every shipped dataset (the starter-motor STEP with its stated
+# repairs and clearance), one report per run in out/main/, and a summary table on stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-mkdir -p out/inspect
-printf '| dataset | options | verdict | seconds |\n|---|---|---|---|\n'
-while read -r name file options; do
+mkdir -p out/main
+printf '| run | command | verdict | seconds |\n|---|---|---|---|\n'
+while read -r name command file options; do
   case "$name" in ''|'#'*) continue ;; esac
   start=$EPOCHREALTIME
   # shellcheck disable=SC2086
-  if ./build/tools/apart inspect "$file" $options >"out/inspect/$name.txt" 2>"out/inspect/$name.log"; then
-    verdict=valid
+  report="out/main/$name.txt"
+  if ./build/tools/apart "$command" "$file" $options >"$report" 2>"out/main/$name.log"; then
+    case "$command" in
+      inspect) verdict=valid ;;
+      ndbg) verdict=$(grep -E '^(separable|not separable)' "$report" | cut -c1-70) ;;
+      *) verdict=done ;;
+    esac
   else
-    verdict="INVALID: $(grep -c '^  .*: part ' "out/inspect/$name.txt") defects (see out/inspect/$name.txt)"
+    case "$command" in
+      inspect) verdict="INVALID: $(grep -c '^  .*: part ' "$report") defects" ;;
+      *) verdict="error: $(tail -n 1 "out/main/$name.log" | cut -c1-80)" ;;
+    esac
   fi
-  printf '| %s | %s | %s | %.2f |\n' "$name" "${options:--}" "$verdict" "$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')"
-done <experiments/inspect-datasets.txt
+  printf '| %s | %s %s | %s | %.2f |\n' "$name" "$command" "${options:-}" "$verdict" "$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')"
+done <experiments/datasets.txt

@@ -1,9 +1,9 @@
 # Unit and golden tests (GoogleTest, discovered by ctest), laid out like lib/: tests/<stage>/<file>_test.cpp.
 include(GoogleTest)
 
-add_library(apart_test_support STATIC support/test_support.cpp support/random_assembly.cpp)
+add_library(apart_test_support STATIC support/test_support.cpp)
 target_include_directories(apart_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apart_test_support PUBLIC apart_blocking GTest::gtest)
+target_link_libraries(apart_test_support PUBLIC apart_blocking apart_datasets GTest::gtest)
 target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(APART_TEST_SOURCES

@@ -22,7 +22,7 @@ namespace {
 
 struct Options {
   InputOptions input;
-  bool json = false, axes = false, cube = false;
+  bool json = false, axes = false, cube = false, cad = false;
   std::string directions_file, engine = "auto";
 };
 
@@ -58,7 +58,8 @@ std::string direction_text(const Vec3& d, int dimension) {
   return s + ")";
 }
 
-const char* cell_kind(int dimension, int assembly_dimension) {
+const char* cell_kind(int dimension, int assembly_dimension, bool continuous = true) {
+  if (!continuous) return "direction";
   if (assembly_dimension == 2) return dimension == 0 ? "point" : "arc";
   return dimension == 0 ? "vertex" : dimension == 1 ? "edge" : "face";
 }
@@ -69,6 +70,11 @@ int run(const Options& o) {
   if (o.axes) directions = axis_directions(assembly.dimension);
   if (o.cube) directions = cube_directions(assembly.dimension);
   if (!o.directions_file.empty()) directions = read_directions(o.directions_file, assembly.dimension);
+  if (o.cad) {
+    if (assembly.candidate_directions.empty())
+      throw_input_error(o.input.path, 0, "no candidate directions: give a STEP file or an assembly file with 'directions'");
+    directions = assembly.candidate_directions;
+  }
   std::string engine = o.engine;
   if (engine == "auto") engine = directions.empty() ? "cones" : "meshes";
   if (engine != "cones" && engine != "meshes")
@@ -116,7 +122,7 @@ int run(const Options& o) {
     std::vector<size_t> free_local = table.removable(p, everything, Scope::local);
     nlohmann::json part{{"name", table.part_names()[p]}, {"free_cells", free.size()}, {"locally_free_cells", free_local.size()}};
     for (size_t c : free)
-      part["free"].push_back({{"cell", cell_kind(table.cells()[c].dimension, dim)},
+      part["free"].push_back({{"cell", cell_kind(table.cells()[c].dimension, dim, table.continuous())},
                               {"direction", direction_text(table.cells()[c].representative, dim)}});
     out["parts"].push_back(part);
     if (o.json) continue;
@@ -126,7 +132,7 @@ int run(const Options& o) {
     std::cout << " (locally free in " << free_local.size() << ")\n";
     for (size_t c : free) {
       const DirectionCell& cell = table.cells()[c];
-      std::cout << "  " << cell_kind(cell.dimension, dim) << " " << direction_text(cell.representative, dim)
+      std::cout << "  " << cell_kind(cell.dimension, dim, table.continuous()) << " " << direction_text(cell.representative, dim)
                 << (cell.dimension == 2 ? "  (a representative inside the face)" : "") << "\n";
     }
   }
@@ -153,8 +159,12 @@ void add_ndbg_command(CLI::App& app) {
   auto* axes = command->add_flag("--axes", o.axes, "the six axis directions (four in 2D)");
   auto* cube = command->add_flag("--cube", o.cube, "the 26 directions of a cube (eight in 2D)");
   auto* file = command->add_option("--directions", o.directions_file, "a file of directions, one 'x y z' per line");
-  axes->excludes(cube)->excludes(file);
-  cube->excludes(file);
+  auto* cad = command->add_flag("--cad-directions", o.cad,
+                                "the model's candidate directions: plane normals, cylinder and cone axes of the STEP "
+                                "B-rep (or the assembly file's 'directions')");
+  axes->excludes(cube)->excludes(file)->excludes(cad);
+  cube->excludes(file)->excludes(cad);
+  file->excludes(cad);
   command->add_option("--engine", o.engine, "cones (continuous cells or a direction set) or meshes (direction sets)")
       ->capture_default_str();
   on_run(command, [] { return run(o); });

@@ -20,9 +20,10 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
     for (size_t moving = 0; moving < names.size(); ++moving)
       for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {
         if (obstacle == moving) continue;
-        if (!projection.blocks(obstacle, moving)) continue;
+        auto relation = projection.relation(obstacle, moving);
+        if (relation == DirectionProjection::Relation::free) continue;
         table.add_blocker(moving, c, Scope::global, obstacle);
-        if (projection.blocks_locally(obstacle, moving)) table.add_blocker(moving, c, Scope::local, obstacle);
+        if (relation == DirectionProjection::Relation::local) table.add_blocker(moving, c, Scope::local, obstacle);
       }
   }
   if (options.progress) std::cerr << "\n";

@@ -39,6 +39,20 @@ Rational determinant(const Mat3& a) {
 
 bool is_rotation(const Mat3& a) { return transpose(a) * a == Mat3::identity() && determinant(a) == 1; }
 
+Vec3 primitive(const Vec3& v) {
+  mpz_class lcm = 1, gcd = 0;
+  for (int k = 0; k < 3; ++k) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), v[k].get_den().get_mpz_t());
+  Vec3 out;
+  mpz_class scaled[3];
+  for (int k = 0; k < 3; ++k) {
+    scaled[k] = v[k].get_num() * (lcm / v[k].get_den());
+    mpz_gcd(gcd.get_mpz_t(), gcd.get_mpz_t(), scaled[k].get_mpz_t());
+  }
+  if (gcd == 0) return v;
+  for (int k = 0; k < 3; ++k) out[k] = Rational(mpz_class(scaled[k] / gcd));
+  return out;
+}
+
 std::string to_string(const Vec3& v) {
   return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ", " + format_rational(v.z) + ")";
 }

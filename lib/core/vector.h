@@ -50,6 +50,9 @@ Rational determinant(const Mat3& a);
 // R^T R == I and det R == +1, decided exactly.
 bool is_rotation(const Mat3& a);
 
+// The same direction scaled to coprime integers (a primitive vector): one name per direction.
+Vec3 primitive(const Vec3& v);
+
 std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
 std::string to_string(const Vec2& v);
 // "(x, y, z)" rounded to 10 significant digits: for locations in messages, never for decisions.

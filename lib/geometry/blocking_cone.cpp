@@ -12,20 +12,6 @@ bool BlockingCone::contains(const Vec3& d) const {
   return !normals.empty();
 }
 
-Vec3 primitive(const Vec3& v) {
-  mpz_class lcm = 1, gcd = 0;
-  for (int k = 0; k < 3; ++k) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), v[k].get_den().get_mpz_t());
-  Vec3 out;
-  mpz_class scaled[3];
-  for (int k = 0; k < 3; ++k) {
-    scaled[k] = v[k].get_num() * (lcm / v[k].get_den());
-    mpz_gcd(gcd.get_mpz_t(), gcd.get_mpz_t(), scaled[k].get_mpz_t());
-  }
-  if (gcd == 0) return v;
-  for (int k = 0; k < 3; ++k) out[k] = Rational(mpz_class(scaled[k] / gcd));
-  return out;
-}
-
 namespace {
 
 void add_unique(std::vector<Vec3>& normals, const Vec3& n) {

@@ -29,7 +29,4 @@ BlockingCone blocking_cone_2(const ConvexPiece& obstacle, const ConvexPiece& mov
 // The exact convex hull of points as a closed outward triangle mesh (a convex piece's solid).
 TriangleMesh convex_hull_mesh(const std::vector<Vec3>& points);
 
-// The same direction scaled to a primitive integer vector (gcd 1): one name per direction.
-Vec3 primitive(const Vec3& v);
-
 }  // namespace apart

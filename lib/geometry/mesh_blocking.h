@@ -28,6 +28,10 @@ class DirectionProjection {
   ~DirectionProjection();
   DirectionProjection(DirectionProjection&&) noexcept;
 
+  enum class Relation { free, global, local };  // local implies global
+  // How `obstacle` blocks `moving` translating along the direction, in one scan.
+  Relation relation(size_t obstacle, size_t moving) const;
+
   // Whether `moving` translating along the direction collides with `obstacle` (global blocking).
   bool blocks(size_t obstacle, size_t moving) const;
   // Whether it collides at once (local blocking): a witness pair with zero height difference at

@@ -55,7 +55,11 @@ struct Assembly {
   std::string units = "mm";
   std::vector<Part> parts;
   std::vector<Annotation> annotations;
-  std::vector<std::string> repairs;   // repairs to apply on load (model/repair.h), by name
+  std::vector<std::string> repairs;   // repairs to apply on load (geometry/repair.h), by name
+  // Candidate removal directions read from a CAD model (plane normals, cylinder and cone axes,
+  // both senses): the analogue of Costa 2018's mate directions. Empty for hand-written files
+  // unless given as `directions:`.
+  std::vector<Vec3> candidate_directions;
   std::string clearance;              // clearance to apply (from the file), then the one applied; "" for none
 
   std::optional<size_t> find(const std::string& part_name) const;

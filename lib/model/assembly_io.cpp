@@ -229,7 +229,8 @@ class Reader {
   }
 
   Assembly assembly(const YAML::Node& root) const {
-    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "repair", "description"}, "assembly");
+    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "repair", "directions", "description"},
+               "assembly");
     Assembly a;
     a.source = path_;
     if (!root["units"]) fail(root, "the assembly must declare its units (mm, cm, m, in, ft, um)");
@@ -248,6 +249,15 @@ class Reader {
         if (name != "collapsed" && name != "holes" && name != "all")
           fail(r, "unknown repair '" + name + "' (expected collapsed, holes or all)");
         a.repairs.push_back(name);
+      }
+    }
+    if (root["directions"]) {
+      if (!root["directions"].IsSequence()) fail(root["directions"], "directions is a list of vectors");
+      for (const auto& d : root["directions"]) {
+        auto v = numbers(d, static_cast<size_t>(a.dimension), "a direction");
+        Vec3 direction{v[0], v[1], a.dimension == 3 ? v[2] : Rational(0)};
+        if (is_zero(direction)) fail(d, "the zero vector is not a direction");
+        a.candidate_directions.push_back(direction);
       }
     }
     if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
@@ -319,6 +329,11 @@ void save_assembly(const Assembly& a, const std::string& path) {
   out << YAML::Key << "dimension" << YAML::Value << a.dimension;
   if (!a.clearance.empty()) out << YAML::Key << "clearance" << YAML::Value << a.clearance;
   if (!a.repairs.empty()) out << YAML::Key << "repair" << YAML::Value << YAML::Flow << a.repairs;
+  if (!a.candidate_directions.empty()) {
+    out << YAML::Key << "directions" << YAML::Value << YAML::BeginSeq;
+    for (const Vec3& d : a.candidate_directions) emit_point(out, d, a.dimension);
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
   for (const Part& part : a.parts) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -20,9 +21,12 @@
 #include <XCAFDoc_ShapeTool.hxx>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 namespace apart {
 namespace {
@@ -58,6 +62,7 @@ class Importer {
     shapes_->GetFreeShapes(roots);
     start = std::chrono::steady_clock::now();
     for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location());
+    finish_directions();
     report.tessellate_seconds = seconds_since(start);
     if (assembly_.parts.empty()) throw_input_error(path_, 0, "STEP file holds no solids");
     report.products = meshed_.size();
@@ -122,6 +127,63 @@ class Importer {
     return entry.ToCString();
   }
 
+  struct FaceDirection {
+    gp_Dir direction;
+    bool plane;  // a plane normal (else a cylinder or cone axis)
+  };
+
+  // Plane normals and cylinder / cone axes of a product, in its own frame.
+  const std::vector<FaceDirection>& product_directions(const TDF_Label& product) {
+    auto found = directions_.find(product_key(product));
+    if (found != directions_.end()) return found->second;
+    std::vector<FaceDirection> out;
+    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
+    for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
+      BRepAdaptor_Surface surface(TopoDS::Face(f.Current()));
+      switch (surface.GetType()) {
+        case GeomAbs_Plane: out.push_back({surface.Plane().Axis().Direction(), true}); break;
+        case GeomAbs_Cylinder: out.push_back({surface.Cylinder().Axis().Direction(), false}); break;
+        case GeomAbs_Cone: out.push_back({surface.Cone().Axis().Direction(), false}); break;
+        default: break;
+      }
+    }
+    return directions_.emplace(product_key(product), std::move(out)).first->second;
+  }
+
+  // A direction component from floating-point CAD data: 12 significant digits, and 0 below
+  // 1e-12, so that the noise of composed placements (2e-16 for 0) does not make new directions.
+  static Rational snapped(double x) {
+    if (std::abs(x) < 1e-12) return 0;
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.12g", x);
+    return parse_rational(buffer);
+  }
+
+  // Axes count at once; a plane normal counts when planar faces of two instances share it (the
+  // analogue of a coincident mate), decided in finish_directions().
+  void add_directions(const TDF_Label& product, const gp_Trsf& transform) {
+    std::set<std::string> planes_here;
+    for (FaceDirection face : product_directions(product)) {
+      gp_Dir d = face.direction;
+      d.Transform(transform);
+      Vec3 v{snapped(d.X()), snapped(d.Y()), snapped(d.Z())};
+      for (const Vec3& sense : {v, Rational(-1) * v}) {
+        Vec3 p = primitive(sense);
+        std::string key = to_string(p);
+        if (!face.plane) {
+          if (seen_directions_.insert(key).second) assembly_.candidate_directions.push_back(p);
+        } else if (planes_here.insert(key).second && ++plane_instances_[key] == 2) {
+          plane_normals_.push_back(p);
+        }
+      }
+    }
+  }
+
+  void finish_directions() {
+    for (const Vec3& p : plane_normals_)
+      if (seen_directions_.insert(to_string(p)).second) assembly_.candidate_directions.push_back(p);
+  }
+
   void add_instance(const TDF_Label& product, const TopLoc_Location& location) {
     const auto& solids = product_solids(product);
     if (solids.empty()) return;
@@ -130,6 +192,7 @@ class Importer {
     Part part;
     part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);
     const gp_Trsf transform = location.Transformation();
+    add_directions(product, transform);
     for (const auto& triangles : solids) {
       TriangleMesh mesh;
       for (const auto& t : triangles) {
@@ -153,6 +216,10 @@ class Importer {
   Handle(XCAFDoc_ShapeTool) shapes_;
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
   std::map<std::string, int> occurrences_;
+  std::map<std::string, std::vector<FaceDirection>> directions_;
+  std::set<std::string> seen_directions_;
+  std::map<std::string, int> plane_instances_;
+  std::vector<Vec3> plane_normals_;
   Assembly assembly_;
 };
 

@@ -6,6 +6,12 @@
 // tessellated points in double precision (the tessellation is approximate anyway) and each
 // coordinate becomes the exact rational of its shortest round-trip decimal, so a saved file
 // (save_assembly) reloads to exactly the same assembly.
+//
+// Candidate directions (the analogue of Costa 2018's mate directions): the axes of cylindrical
+// and conical faces of every instance, and the normals of planar faces that planar faces of at
+// least two instances share (a coincident mate), placed, both senses, each component rounded to 12 significant digits (0 below
+// 1e-12: the floating-point noise of composed placements) and the vector made primitive (exact
+// duplicates merged). They go to Assembly::candidate_directions.
 #pragma once
 
 #include "model/assembly.h"

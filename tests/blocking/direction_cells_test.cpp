@@ -1,6 +1,6 @@
 #include "blocking/direction_cells.h"
 
-#include "support/random_assembly.h"
+#include "datasets/random_cells.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ TEST(DirectionCells, RandomPlanesSatisfyEulerAndSitInTheirCells) {
   for (int trial = 0; trial < 30; ++trial) {
     std::vector<Vec3> planes;
     int n = 1 + trial % 7;
-    for (int k = 0; k < n; ++k) planes.push_back(test::random_direction(rng, 3));
+    for (int k = 0; k < n; ++k) planes.push_back(datasets::random_direction(rng, 3));
     auto cells = sphere_cells(planes);
     auto c = counts(cells);
     if (c[0] > 0) EXPECT_EQ(static_cast<long>(c[0]) - static_cast<long>(c[1]) + static_cast<long>(c[2]), 2) << "Euler on the sphere";

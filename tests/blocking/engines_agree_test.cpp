@@ -4,7 +4,7 @@
 #include "blocking/mesh_table.h"
 
 #include "geometry/check_assembly.h"
-#include "support/random_assembly.h"
+#include "datasets/random_cells.h"
 
 #include <gtest/gtest.h>
 
@@ -37,18 +37,18 @@ void compare(const Assembly& a, const std::vector<Vec3>& directions, Tally& tall
   ++tally.assemblies;
 }
 
-void run_family(const char* name, test::RandomAssemblyOptions options, int count, unsigned seed) {
+void run_family(const char* name, datasets::RandomAssemblyOptions options, int count, unsigned seed) {
   std::mt19937 rng(seed);
   Tally tally;
   for (int k = 0; k < count; ++k) {
     options.cells = 3 + k % 4;
     options.parts = 2 + k % 3;
-    Assembly a = test::random_assembly(rng, options);
+    Assembly a = datasets::random_assembly(rng, options);
     ASSERT_TRUE(check_assembly(a, CheckOptions{false, false}).valid()) << name << " assembly " << k;
     std::vector<Vec3> directions;
     BlockingTable continuous = build_cone_table(a);
     for (const DirectionCell& cell : continuous.cells()) directions.push_back(cell.representative);
-    for (int r = 0; r < 50; ++r) directions.push_back(test::random_direction(rng, 6));
+    for (int r = 0; r < 50; ++r) directions.push_back(datasets::random_direction(rng, 6));
     compare(a, directions, tally);
   }
   std::cout << "[ engines  ] " << name << ": " << tally.assemblies << " assemblies, " << tally.directions

@@ -20,3 +20,16 @@ if(APART_WITH_STEP)
            ${APART_BIN} inspect --no-contacts ${DATA}/costa2018-starter-motor/StarterMotor.step)
   set_tests_properties(cli.inspect.step_defects PROPERTIES TIMEOUT 300)
 endif()
+
+# apart ndbg: golden answers a user reads.
+add_test(NAME cli.ndbg.peg_blind_hole COMMAND bash ${EXPECT} 0 "^  vertex \\(0, 0, 1\\)$" ${APART_BIN} ndbg ${DATA}/peg-blind-hole/assembly.yaml)
+add_test(NAME cli.ndbg.interlocked COMMAND bash ${EXPECT} 0 "not separable" ${APART_BIN} ndbg ${DATA}/interlocked-three/assembly.yaml)
+add_test(NAME cli.ndbg.meshes_axes COMMAND bash ${EXPECT} 0 "peg: free in 1 of 6 directions"
+         ${APART_BIN} ndbg --engine meshes --axes ${DATA}/peg-blind-hole/assembly.yaml)
+add_test(NAME cli.ndbg.json COMMAND bash ${EXPECT} 0 "\"distinct_blocking_graphs\"" ${APART_BIN} ndbg --json ${DATA}/2d-peg-in-slot/assembly.yaml)
+add_test(NAME cli.ndbg.meshes_need_directions COMMAND bash ${EXPECT} 2 "needs a finite direction set"
+         ${APART_BIN} ndbg --engine meshes ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.ndbg.no_cad_directions COMMAND bash ${EXPECT} 2 "no candidate directions"
+         ${APART_BIN} ndbg --cad-directions ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.ndbg.overlap_is_an_error COMMAND bash ${EXPECT} 2 "overlap"
+         ${APART_BIN} ndbg ${CMAKE_CURRENT_SOURCE_DIR}/overlapping.yaml)

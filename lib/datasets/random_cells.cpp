@@ -1,10 +1,10 @@
-#include "support/random_assembly.h"
+#include "datasets/random_cells.h"
 
 #include "geometry/blocking_cone.h"
 
 #include <algorithm>
 
-namespace apart::test {
+namespace apart::datasets {
 namespace {
 
 struct HalfSpace {  // n.p <= c
@@ -109,4 +109,4 @@ Assembly random_assembly(std::mt19937& rng, const RandomAssemblyOptions& o) {
   return a;
 }
 
-}  // namespace apart::test
+}  // namespace apart::datasets

@@ -1,4 +1,4 @@
-// Random assemblies for property tests: a box cut by random planes into convex cells (a random
+// Random assemblies (property tests, benchmarks, experiments): a box cut by random planes into convex cells (a random
 // binary space partition), cells grouped into parts (so parts may be non-convex, L- and U-like),
 // the whole optionally turned by a rational rotation. Every pair of cells touches exactly where
 // it meets (faces, edges or points) and nothing overlaps, by construction.
@@ -8,7 +8,7 @@
 
 #include <random>
 
-namespace apart::test {
+namespace apart::datasets {
 
 struct RandomAssemblyOptions {
   int cells = 5;             // convex cells
@@ -22,4 +22,4 @@ Assembly random_assembly(std::mt19937& rng, const RandomAssemblyOptions& options
 // A random primitive integer direction with components in [-range, range].
 Vec3 random_direction(std::mt19937& rng, int range = 5);
 
-}  // namespace apart::test
+}  // namespace apart::datasets

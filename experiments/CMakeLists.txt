@@ -1,0 +1,6 @@
+if(APART_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(blocking_benchmark benchmarks/blocking_benchmark.cpp)
+  target_link_libraries(blocking_benchmark PRIVATE apart_blocking apart_datasets benchmark::benchmark)
+  set_target_properties(blocking_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/experiments/benchmarks)
+endif()

@@ -1,0 +1,73 @@
+// Construction time of the blocking table by stage, on generated families whose size scales, and
+// the mesh engine on the same families. Counters: pieces, piece pairs, planes, cells, and the
+// seconds of each stage (pieces, cones, cells, table) of the cone engine.
+//
+//   build/experiments/benchmarks/blocking_benchmark --benchmark_out=blocking.json
+#include "blocking/cone_table.h"
+#include "blocking/mesh_table.h"
+#include "datasets/families.h"
+#include "datasets/random_cells.h"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+namespace apart {
+namespace {
+
+void report(benchmark::State& state, const ConeTableStats& s, const BlockingTable& t) {
+  state.counters["pieces"] = static_cast<double>(s.pieces);
+  state.counters["piece_pairs"] = static_cast<double>(s.piece_pairs);
+  state.counters["cells"] = static_cast<double>(t.cell_count());
+  state.counters["pieces_s"] = s.pieces_seconds;
+  state.counters["cones_s"] = s.cones_seconds;
+  state.counters["cells_s"] = s.cells_seconds;
+  state.counters["table_s"] = s.table_seconds;
+}
+
+void cone_table(benchmark::State& state, const Assembly& a) {
+  for (auto _ : state) {
+    ConeTableStats stats;
+    BlockingTable t = build_cone_table(a, {}, &stats);
+    benchmark::DoNotOptimize(t);
+    report(state, stats, t);
+  }
+  state.counters["parts"] = static_cast<double>(a.parts.size());
+}
+
+void mesh_table(benchmark::State& state, const Assembly& a, const std::vector<Vec3>& directions) {
+  size_t triangles = 0;
+  for (const Part& p : a.parts) triangles += p.triangle_count();
+  for (auto _ : state) benchmark::DoNotOptimize(build_mesh_table(a, directions));
+  state.counters["parts"] = static_cast<double>(a.parts.size());
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["directions"] = static_cast<double>(directions.size());
+}
+
+void BM_Cones_CubeGrid(benchmark::State& s) { cone_table(s, datasets::cube_grid(static_cast<int>(s.range(0)))); }
+void BM_Cones_PlateStack(benchmark::State& s) { cone_table(s, datasets::plate_stack(static_cast<int>(s.range(0)))); }
+void BM_Cones_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0)))); }
+void BM_Cones_RandomCells(benchmark::State& s) {
+  std::mt19937 rng(1);
+  cone_table(s, datasets::random_assembly(rng, {static_cast<int>(s.range(0)), static_cast<int>(s.range(0)), false, false}));
+}
+void BM_Meshes26_CubeGrid(benchmark::State& s) {
+  mesh_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), cube_directions(3));
+}
+void BM_Meshes26_Woodpile(benchmark::State& s) {
+  mesh_table(s, datasets::woodpile(static_cast<int>(s.range(0))), cube_directions(3));
+}
+
+// The continuous cells grow with the planes of the global cones of pieces far apart (27 cubes:
+// 2,162 cells; 4 plates and bolts: 58,010 cells in 27 s): the sizes below finish in about a minute.
+BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 6, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Meshes26_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace apart
+
+BENCHMARK_MAIN();
