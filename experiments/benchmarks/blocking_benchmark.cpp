@@ -58,11 +58,10 @@ void BM_Meshes26_Woodpile(benchmark::State& s) {
   mesh_table(s, datasets::woodpile(static_cast<int>(s.range(0))), cube_directions(3));
 }
 
-// The continuous cells grow with the planes of the global cones of pieces far apart (27 cubes:
-// 2,162 cells; 4 plates and bolts: 58,010 cells in 27 s): the sizes below finish in about a minute.
-BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 6, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
+// The continuous cells grow with the planes of the global cones of pieces far apart.
+BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Meshes26_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -4,6 +4,7 @@
 #include "geometry/blocking_cone.h"
 
 #include <chrono>
+#include <map>
 
 namespace apart {
 namespace {
@@ -12,16 +13,50 @@ double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+
+// Cone normals as (plane, sense) over the distinct planes, so that membership of a cell is a
+// lookup of the cell's precomputed signs: n.d < 0 with n = sense * plane.
+struct IndexedCone {
+  bool touching;
+  std::vector<std::pair<uint32_t, int8_t>> faces;
+};
+
+struct PlaneIndex {
+  std::map<std::string, uint32_t> index;
+  std::vector<std::vector<mpz_class>> planes;  // primitive integer normals, first non-zero positive
+
+  std::pair<uint32_t, int8_t> add(const Vec3& normal) {
+    Vec3 p = primitive(normal);
+    int first = p.x != 0 ? sgn(p.x) : p.y != 0 ? sgn(p.y) : sgn(p.z);
+    if (first < 0) p = Rational(-1) * p;
+    auto [it, inserted] = index.emplace(to_string(p), static_cast<uint32_t>(planes.size()));
+    if (inserted) planes.push_back({p.x.get_num(), p.y.get_num(), p.z.get_num()});
+    return {it->second, static_cast<int8_t>(first)};
+  }
+};
+
+// Signs of plane . d for every plane, d a primitive integer direction: integer arithmetic.
+std::vector<int8_t> signs_of(const PlaneIndex& planes, const Vec3& d) {
+  mpz_class x = d.x.get_num(), y = d.y.get_num(), z = d.z.get_num(), dot;
+  std::vector<int8_t> out(planes.planes.size());
+  for (size_t k = 0; k < planes.planes.size(); ++k) {
+    const auto& n = planes.planes[k];
+    dot = n[0] * x + n[1] * y + n[2] * z;
+    out[k] = static_cast<int8_t>(sgn(dot));
+  }
+  return out;
+}
+
 // Cones of one obstacle part against one moving part: one per piece pair.
 struct PartPairCones {
   size_t obstacle, moving;
-  std::vector<BlockingCone> cones;
+  std::vector<IndexedCone> cones;
 };
 
-bool any_contains(const std::vector<BlockingCone>& cones, const Vec3& d, bool contacts_only) {
-  for (const BlockingCone& c : cones)
-    if ((!contacts_only || c.relation == PieceRelation::touching) && c.contains(d)) return true;
-  return false;
+bool inside(const IndexedCone& cone, const std::vector<int8_t>& signs) {
+  for (const auto& [plane, sense] : cone.faces)
+    if (sense * signs[plane] >= 0) return false;
+  return !cone.faces.empty();
 }
 
 }  // namespace
@@ -40,6 +75,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   start = std::chrono::steady_clock::now();
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<Vec3> normals;
+  PlaneIndex plane_index;
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j) {
       PartPairCones forward{i, j, {}}, backward{j, i, {}};
@@ -52,9 +88,11 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
                                                       "' overlap (a convex piece of each interpenetrates the other)");
           if (cone.relation == PieceRelation::touching) ++st.contacts;
           normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
-          BlockingCone reverse = cone;
-          for (Vec3& n : reverse.normals) n = Rational(-1) * n;
-          forward.cones.push_back(std::move(cone));
+          IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
+          for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
+          IndexedCone reverse = indexed;
+          for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
+          forward.cones.push_back(std::move(indexed));
           backward.cones.push_back(std::move(reverse));
         }
       pairs.push_back(std::move(forward));
@@ -78,10 +116,17 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   for (const Part& p : assembly.parts) names.push_back(p.name);
   BlockingTable table(names, cells, continuous);
   for (size_t c = 0; c < cells.size(); ++c) {
-    const Vec3& d = cells[c].representative;
+    std::vector<int8_t> signs = signs_of(plane_index, cells[c].representative);
     for (const PartPairCones& pair : pairs) {
-      if (any_contains(pair.cones, d, false)) table.add_blocker(pair.moving, c, Scope::global, pair.obstacle);
-      if (any_contains(pair.cones, d, true)) table.add_blocker(pair.moving, c, Scope::local, pair.obstacle);
+      bool global = false, local = false;
+      for (const IndexedCone& cone : pair.cones) {
+        if ((global && !cone.touching) || (local && cone.touching) || !inside(cone, signs)) continue;
+        global = true;
+        local = local || cone.touching;
+        if (local) break;
+      }
+      if (global) table.add_blocker(pair.moving, c, Scope::global, pair.obstacle);
+      if (local) table.add_blocker(pair.moving, c, Scope::local, pair.obstacle);
     }
   }
   apply_annotations(table, assembly);

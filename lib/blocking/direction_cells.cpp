@@ -3,6 +3,8 @@
 #include "geometry/blocking_cone.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -62,9 +64,16 @@ Vec3 between(const Vec3& a, const Vec3& b, const Vec3& n) {
   return cross(n, a);
 }
 
-std::vector<int> signs(const std::vector<Vec3>& planes, const Vec3& d) {
-  std::vector<int> s(planes.size());
-  for (size_t k = 0; k < planes.size(); ++k) s[k] = sgn(dot(planes[k], d));
+// Integer copies of the planes for the many sign evaluations (no rational canonicalisation).
+using IntVec = std::array<mpz_class, 3>;
+IntVec integer(const Vec3& primitive_vector) {
+  return {primitive_vector.x.get_num(), primitive_vector.y.get_num(), primitive_vector.z.get_num()};
+}
+mpz_class dot(const IntVec& a, const IntVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+std::vector<int8_t> signs(const std::vector<IntVec>& planes, const IntVec& d) {
+  std::vector<int8_t> s(planes.size());
+  for (size_t k = 0; k < planes.size(); ++k) s[k] = static_cast<int8_t>(sgn(dot(planes[k], d)));
   return s;
 }
 
@@ -88,7 +97,9 @@ std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
       if (dot(planes[k], v) == 0) on_circle[k].push_back(v);
   }
   // Edges: consecutive vertices along each circle; faces: beside each edge, on both sides.
-  std::set<std::vector<int>> face_signs;
+  std::vector<IntVec> integer_planes;
+  for (const Vec3& p : planes) integer_planes.push_back(integer(p));
+  std::set<std::vector<int8_t>> face_signs;
   for (size_t k = 0; k < planes.size(); ++k) {
     const Vec3& n = planes[k];
     AngleLess order{n, some_perpendicular(n), cross(n, some_perpendicular(n))};
@@ -97,18 +108,27 @@ std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
     std::vector<Vec3> arcs;
     if (ring.empty()) arcs.push_back(order.u);  // a circle that meets no other: one closed edge
     for (size_t i = 0; i < ring.size(); ++i) arcs.push_back(between(ring[i], ring[(i + 1) % ring.size()], n));
-    for (const Vec3& e : arcs) {
-      cells.push_back({1, primitive(e)});
-      // Step off the arc by less than the distance to any other circle (in the n.d / m.d sense).
-      Rational step = 1;
+    const IntVec& ni = integer_planes[k];
+    for (const Vec3& arc : arcs) {
+      Vec3 e = primitive(arc);
+      cells.push_back({1, e});
+      IntVec ei = integer(e);
+      // Step off the arc along n by t = num / den, less than half the way to any other circle:
+      // t < |m.e| / |m.n| for every other plane m with m.n != 0.
+      mpz_class num = 1, den = 1;
       for (size_t m = 0; m < planes.size(); ++m) {
         if (m == k) continue;
-        Rational me = dot(planes[m], e), mn = dot(planes[m], n);
-        if (mn != 0 && sgn(me) != 0) step = std::min(step, Rational(abs(me) / abs(mn) / 2));
+        mpz_class me = abs(dot(integer_planes[m], ei)), mn = abs(dot(integer_planes[m], ni));
+        if (mn == 0 || me == 0) continue;
+        if (me * den < num * mn) num = me, den = mn;  // me / mn < num / den
       }
+      den *= 2;
       for (int side : {1, -1}) {
-        Vec3 f = e + Rational(side) * step * n;
-        if (face_signs.insert(signs(planes, f)).second) cells.push_back({2, primitive(f)});
+        // f = den * e + side * num * n, a positive multiple of e + side * t * n.
+        IntVec f;
+        for (int c = 0; c < 3; ++c) f[static_cast<size_t>(c)] = den * ei[static_cast<size_t>(c)] + side * num * ni[static_cast<size_t>(c)];
+        if (face_signs.insert(signs(integer_planes, f)).second)
+          cells.push_back({2, primitive(Vec3{Rational(f[0]), Rational(f[1]), Rational(f[2])})});
       }
     }
   }

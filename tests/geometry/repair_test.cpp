@@ -2,17 +2,14 @@
 
 #include "model/check_topology.h"
 
+#include "support/test_support.h"
+
 #include <gtest/gtest.h>
 
 namespace apart {
 namespace {
 
-TriangleMesh tetrahedron() {
-  TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  return m;
-}
+using test::tetrahedron;
 
 TEST(Repair, DropsCollapsedTriangles) {
   TriangleMesh m = tetrahedron();

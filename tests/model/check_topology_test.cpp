@@ -1,16 +1,13 @@
 #include "model/check_topology.h"
 
+#include "support/test_support.h"
+
 #include <gtest/gtest.h>
 
 namespace apart {
 namespace {
 
-TriangleMesh tetrahedron() {
-  TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-  return m;
-}
+using test::tetrahedron;
 
 std::vector<Defect> defects_of(const TriangleMesh& m) {
   std::vector<Defect> out;

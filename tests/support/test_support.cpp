@@ -23,6 +23,13 @@ std::string scratch_dir() {
   return dir.string();
 }
 
+TriangleMesh tetrahedron() {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return m;
+}
+
 std::string write_file(const std::string& name, const std::string& content) {
   fs::path path = fs::path(scratch_dir()) / name;
   fs::create_directories(path.parent_path());

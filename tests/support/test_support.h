@@ -14,6 +14,9 @@ std::string scratch_dir();
 // Writes `content` into scratch_dir()/name and returns the path.
 std::string write_file(const std::string& name, const std::string& content);
 
+// The unit right-corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1), closed and outward.
+TriangleMesh tetrahedron();
+
 // The message of the InputError a callable throws, or "" if it throws none.
 template <typename F>
 std::string input_error_of(F&& f);
