@@ -1,6 +1,7 @@
 // The Costa 2018 starter motor through OpenCASCADE: instances, names, defects, clearance.
 #include "step/step_import.h"
 
+#include "blocking/mesh_table.h"
 #include "geometry/check_assembly.h"
 #include "geometry/clearance.h"
 #include "geometry/repair.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 namespace apart {
 namespace {
@@ -92,6 +94,31 @@ TEST_F(StarterMotor, SavedAssemblyReloadsExactly) {
   Assembly back = load_assembly(path);
   ASSERT_EQ(back.parts.size(), motor_->parts.size());
   for (size_t i = 0; i < back.parts.size(); ++i) EXPECT_EQ(back.parts[i].placed_solids, motor_->parts[i].placed_solids);
+}
+
+// Costa 2018, section V: seven parts can be removed at the first level (two cap screws, three
+// solenoid screws, two long bolts). The mesh engine on the six axis directions, after the repairs
+// and a 0.2 mm clearance (tessellated mating faces overlap by up to 0.3 mm^3 at the solenoid
+// screws), finds the same seven.
+TEST_F(StarterMotor, SevenPartsAreFreeAtTheFirstLevel) {
+  Assembly a = repaired();
+  apply_clearance(a, Rational(1, 5));
+  BlockingTable table = build_mesh_table(a, axis_directions(3));
+  std::set<std::string> free;
+  for (size_t p = 0; p < table.part_count(); ++p)
+    if (!table.removable(p, all_parts(table.part_count())).empty()) free.insert(table.part_names()[p]);
+  std::set<std::string> expected = {"Bolt-1", "Bolt-2", "Screw-1", "Screw-2", "MountingScrew-1", "MountingScrew-2",
+                                    "MountingScrew-3"};
+  EXPECT_EQ(free, expected);
+}
+
+TEST_F(StarterMotor, CandidateDirectionsIncludeTheAxesAndAreExactDirections) {
+  EXPECT_GE(motor_->candidate_directions.size(), 6u);
+  for (const Vec3& axis : axis_directions(3))
+    EXPECT_NE(std::find(motor_->candidate_directions.begin(), motor_->candidate_directions.end(), axis),
+              motor_->candidate_directions.end())
+        << axis;
+  for (const Vec3& d : motor_->candidate_directions) EXPECT_EQ(primitive(d), d);
 }
 
 TEST(StepImport, MissingAndBrokenFilesAreErrors) {
