@@ -8,6 +8,7 @@
 #include "blocking/mesh_table.h"
 #include "blocking/separation.h"
 #include "core/error.h"
+#include "model/check_topology.h"
 
 #include <nlohmann/json.hpp>
 
@@ -66,6 +67,16 @@ const char* cell_kind(int dimension, int assembly_dimension, bool continuous = t
 
 int run(const Options& o) {
   Assembly assembly = load_input(o.input);
+  // Blocking needs closed, manifold, outward solids: refuse others rather than answer wrongly.
+  // (Self-intersections and overlaps are what `apart inspect` checks; run it first.)
+  Findings defects = check_topology(assembly);
+  if (!defects.empty()) {
+    std::string list;
+    for (const Finding& f : defects) list += "\n  " + f.describe();
+    throw_input_error(o.input.path, 0,
+                      std::to_string(defects.size()) + " defective solids, blocking needs sound ones (see apart inspect; "
+                      "--repair, --exclude):" + list);
+  }
   std::vector<Vec3> directions;
   if (o.axes) directions = axis_directions(assembly.dimension);
   if (o.cube) directions = cube_directions(assembly.dimension);

@@ -33,3 +33,8 @@ add_test(NAME cli.ndbg.no_cad_directions COMMAND bash ${EXPECT} 2 "no candidate 
          ${APART_BIN} ndbg --cad-directions ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.ndbg.overlap_is_an_error COMMAND bash ${EXPECT} 2 "overlap"
          ${APART_BIN} ndbg ${CMAKE_CURRENT_SOURCE_DIR}/overlapping.yaml)
+if(APART_WITH_STEP)
+  add_test(NAME cli.ndbg.defective_solids_are_refused COMMAND bash ${EXPECT} 2 "Pinon-1' solid 3: open boundary"
+           ${APART_BIN} ndbg --axes ${DATA}/costa2018-starter-motor/StarterMotor.step)
+  set_tests_properties(cli.ndbg.defective_solids_are_refused PROPERTIES TIMEOUT 300)
+endif()
