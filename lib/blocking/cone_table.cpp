@@ -26,12 +26,10 @@ struct PlaneIndex {
   std::vector<std::vector<mpz_class>> planes;  // primitive integer normals, first non-zero positive
 
   std::pair<uint32_t, int8_t> add(const Vec3& normal) {
-    Vec3 p = primitive(normal);
-    int first = p.x != 0 ? sgn(p.x) : p.y != 0 ? sgn(p.y) : sgn(p.z);
-    if (first < 0) p = Rational(-1) * p;
+    auto [p, sense] = canonical_plane(normal);
     auto [it, inserted] = index.emplace(to_string(p), static_cast<uint32_t>(planes.size()));
     if (inserted) planes.push_back({p.x.get_num(), p.y.get_num(), p.z.get_num()});
-    return {it->second, static_cast<int8_t>(first)};
+    return {it->second, static_cast<int8_t>(sense)};
   }
 };
 

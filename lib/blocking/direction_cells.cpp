@@ -19,16 +19,10 @@ struct VecLess {
   }
 };
 
-// One normal per plane: primitive, and with the first non-zero coordinate positive.
 std::vector<Vec3> distinct_planes(const std::vector<Vec3>& normals) {
   std::set<Vec3, VecLess> planes;
-  for (const Vec3& n : normals) {
-    if (is_zero(n)) continue;
-    Vec3 p = primitive(n);
-    int first = p.x != 0 ? sgn(p.x) : p.y != 0 ? sgn(p.y) : sgn(p.z);
-    if (first < 0) p = Rational(-1) * p;
-    planes.insert(p);
-  }
+  for (const Vec3& n : normals)
+    if (!is_zero(n)) planes.insert(canonical_plane(n).first);
   return {planes.begin(), planes.end()};
 }
 
@@ -78,6 +72,13 @@ std::vector<int8_t> signs(const std::vector<IntVec>& planes, const IntVec& d) {
 }
 
 }  // namespace
+
+std::pair<Vec3, int> canonical_plane(const Vec3& normal) {
+  Vec3 p = primitive(normal);
+  int first = p.x != 0 ? sgn(p.x) : p.y != 0 ? sgn(p.y) : sgn(p.z);
+  if (first < 0) p = Rational(-1) * p;
+  return {p, first};
+}
 
 std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
   std::vector<Vec3> planes = distinct_planes(normals);

@@ -14,6 +14,7 @@
 
 #include "core/vector.h"
 
+#include <utility>
 #include <vector>
 
 namespace apart {
@@ -22,6 +23,10 @@ struct DirectionCell {
   int dimension = 0;   // 0 vertex, 1 edge (arc), 2 face (3D only)
   Vec3 representative; // a primitive integer direction strictly inside the cell
 };
+
+// The plane through the origin with normal n, named once: the primitive normal whose first
+// non-zero coordinate is positive, and the sense (+1 or -1) that turns it back into n's direction.
+std::pair<Vec3, int> canonical_plane(const Vec3& normal);
 
 // Cells of the sphere cut by the planes with the given normals (any non-zero vectors; parallel
 // ones are the same circle). No plane: one face, the whole sphere.
