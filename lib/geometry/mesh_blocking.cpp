@@ -4,6 +4,7 @@
 #include <CGAL/Uncertain.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -69,9 +70,22 @@ struct Vertex {
   Point2<N> at;
   N f;  // height difference h_a - h_b at this point
 };
+// A convex polygon of at most 9 corners without heap allocation: a triangle clipped by three
+// half-planes has at most 6.
 template <class N>
-std::vector<Vertex<N>> clip(const std::vector<Vertex<N>>& poly, const Point2<N>& p, const Point2<N>& q) {
-  std::vector<Vertex<N>> out;
+struct SmallPolygon {
+  std::array<Vertex<N>, 9> corners;
+  size_t count = 0;
+  size_t size() const { return count; }
+  const Vertex<N>& operator[](size_t i) const { return corners[i]; }
+  void push_back(const Vertex<N>& v) { corners[count++] = v; }
+  const Vertex<N>* begin() const { return corners.data(); }
+  const Vertex<N>* end() const { return corners.data() + count; }
+};
+
+template <class N>
+SmallPolygon<N> clip(const SmallPolygon<N>& poly, const Point2<N>& p, const Point2<N>& q) {
+  SmallPolygon<N> out;
   for (size_t i = 0; i < poly.size(); ++i) {
     const Vertex<N> &s = poly[i], &t = poly[(i + 1) % poly.size()];
     N ss = cross2(minus(q, p), minus(s.at, p)), st = cross2(minus(q, p), minus(t.at, p));
@@ -113,7 +127,7 @@ template <class N>
 Witness witness_3(const std::vector<Point2<N>>& ca, const std::vector<N>& ha, const std::vector<Point2<N>>& cb,
                   const std::vector<N>& hb) {
   // Overlap of the two triangles, carrying f = h_a - h_b, starting from b's corners.
-  std::vector<Vertex<N>> poly;
+  SmallPolygon<N> poly;
   for (size_t k = 0; k < 3; ++k) poly.push_back({cb[k], N(height_at(ca, ha, cb[k]) - hb[k])});
   for (size_t k = 0; k < 3 && poly.size() >= 3; ++k) poly = clip(poly, ca[k], ca[(k + 1) % 3]);
   if (poly.size() < 3) return Witness::none;
