@@ -9,27 +9,17 @@ std::vector<ConvexPiece> convex_pieces(const Part& part, int dimension, const st
   std::vector<ConvexPiece> pieces;
   if (dimension == 2) {
     for (const Polygon2& polygon : part.placed_polygons) {
-      std::vector<Vec3> lifted;
-      std::vector<uint32_t> ring;
-      for (const Vec2& p : polygon.vertices) {
-        ring.push_back(static_cast<uint32_t>(lifted.size()));
-        lifted.push_back({p.x, p.y, 0});
-      }
-      bool convex = part.convex_pieces;
-      for (size_t i = 0; i < ring.size() && !convex; ++i) {
-        // Convex when no corner turns clockwise (exact).
-        const Vec3 &a = lifted[i], &b = lifted[(i + 1) % ring.size()], &c = lifted[(i + 2) % ring.size()];
-        if (cross(b - a, c - b).z < 0) break;
-        if (i + 1 == ring.size()) convex = true;
-      }
-      if (convex) {
-        pieces.push_back({lifted});
+      auto lift = [](const Vec2& p) { return Vec3{p.x, p.y, 0}; };
+      if (part.convex_pieces || reflex_corner(polygon) < 0) {
+        ConvexPiece piece;
+        for (const Vec2& p : polygon.vertices) piece.vertices.push_back(lift(p));
+        pieces.push_back(std::move(piece));
         continue;
       }
-      std::vector<std::array<uint32_t, 3>> triangles;
-      if (!triangulate_face(lifted, ring, triangles))
+      std::vector<std::array<Vec2, 3>> triangles;
+      if (!triangulate_polygon(polygon, triangles))
         throw_input_error(source, part.line, "part '" + part.name + "': polygon cannot be split into convex pieces");
-      for (const auto& t : triangles) pieces.push_back({{lifted[t[0]], lifted[t[1]], lifted[t[2]]}});
+      for (const auto& t : triangles) pieces.push_back({{lift(t[0]), lift(t[1]), lift(t[2])}});
     }
     return pieces;
   }

@@ -30,9 +30,8 @@ struct ProjectedFace {
   double lo[2], hi[2], hmin, hmax;
 };
 
-// Signs and arithmetic that work for exact rationals and for intervals; an uncertain interval
-// sign throws CGAL::Uncertain_conversion_exception and the caller decides exactly instead.
-int sign_of(const Rational& r) { return sgn(r); }
+// The filter's arithmetic on intervals: an uncertain sign throws
+// CGAL::Uncertain_conversion_exception and the caller decides exactly instead.
 int sign_of(const Interval& i) { return static_cast<int>(CGAL::make_certain(CGAL::sign(i))); }
 template <class N>
 N cross2(const Point2<N>& a, const Point2<N>& b) { return a.x * b.y - a.y * b.x; }
@@ -352,7 +351,7 @@ bool DirectionProjection::blocks(size_t obstacle, size_t moving) const {
 }
 
 bool DirectionProjection::blocks_locally(size_t obstacle, size_t moving) const {
-  return impl_->strongest(obstacle, moving, true) == Witness::local;
+  return relation(obstacle, moving) == Relation::local;
 }
 
 }  // namespace apart

@@ -11,17 +11,8 @@ using Triangle = std::array<Vec2, 3>;
 
 std::vector<Triangle> triangles_of(const std::vector<Polygon2>& polygons) {
   std::vector<Triangle> out;
-  for (const Polygon2& polygon : polygons) {
-    std::vector<Vec3> lifted;
-    std::vector<uint32_t> face;
-    for (const Vec2& p : polygon.vertices) {
-      face.push_back(static_cast<uint32_t>(lifted.size()));
-      lifted.push_back({p.x, p.y, 0});
-    }
-    std::vector<std::array<uint32_t, 3>> pieces;
-    if (!triangulate_face(lifted, face, pieces)) throw std::logic_error("overlap_area: polygon is not simple");
-    for (const auto& t : pieces) out.push_back({polygon.vertices[t[0]], polygon.vertices[t[1]], polygon.vertices[t[2]]});
-  }
+  for (const Polygon2& polygon : polygons)
+    if (!triangulate_polygon(polygon, out)) throw std::logic_error("overlap_area: polygon is not simple");
   return out;
 }
 

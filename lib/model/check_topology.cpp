@@ -160,14 +160,10 @@ Findings check_topology(const Assembly& assembly) {
     }
     for (size_t s = 0; s < part.placed_polygons.size(); ++s) {
       Findings found = check_polygon(part.placed_polygons[s]);
-      if (found.empty() && part.convex_pieces) {
-        const auto& v = part.placed_polygons[s].vertices;
-        for (size_t i = 0; i < v.size(); ++i)
-          if (orient2(v[i], v[(i + 1) % v.size()], v[(i + 2) % v.size()]) < 0) {
-            found.push_back({Defect::not_convex, "", 0, "vertex " + approx(v[(i + 1) % v.size()]), "reflex corner"});
-            break;
-          }
-      }
+      if (found.empty() && part.convex_pieces)
+        if (long corner = reflex_corner(part.placed_polygons[s]); corner >= 0)
+          found.push_back({Defect::not_convex, "", 0,
+                           "vertex " + approx(part.placed_polygons[s].vertices[static_cast<size_t>(corner)]), "reflex corner"});
       tag(found, s);
     }
   }

@@ -72,6 +72,28 @@ bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_
   return true;
 }
 
+bool triangulate_polygon(const Polygon2& polygon, std::vector<std::array<Vec2, 3>>& out) {
+  std::vector<Vec3> lifted;
+  std::vector<uint32_t> ring;
+  for (const Vec2& p : polygon.vertices) {
+    ring.push_back(static_cast<uint32_t>(lifted.size()));
+    lifted.push_back({p.x, p.y, 0});
+  }
+  std::vector<std::array<uint32_t, 3>> triangles;
+  if (!triangulate_face(lifted, ring, triangles)) return false;
+  const auto& v = polygon.vertices;
+  for (const auto& t : triangles) out.push_back({v[t[0]], v[t[1]], v[t[2]]});
+  return true;
+}
+
+long reflex_corner(const Polygon2& polygon) {
+  const auto& v = polygon.vertices;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (cross(v[(i + 1) % v.size()] - v[i], v[(i + 2) % v.size()] - v[(i + 1) % v.size()]) < 0)
+      return static_cast<long>((i + 1) % v.size());
+  return -1;
+}
+
 void weld_equal_vertices(TriangleMesh& mesh) {
   auto less = [](const Vec3& a, const Vec3& b) {
     if (a.x != b.x) return a.x < b.x;

@@ -28,6 +28,13 @@ struct Polygon2 {
 bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_t>& face,
                       std::vector<std::array<uint32_t, 3>>& out);
 
+// Splits a simple polygon into triangles (ear clipping, exact), counter-clockwise ones for a
+// counter-clockwise polygon. Returns false when the polygon is not simple.
+bool triangulate_polygon(const Polygon2& polygon, std::vector<std::array<Vec2, 3>>& out);
+
+// Index of a reflex (clockwise-turning) corner of a polygon, or -1 when it is convex; exact.
+long reflex_corner(const Polygon2& polygon);
+
 // Merges vertices with exactly equal coordinates (STL stores every triangle on its own).
 void weld_equal_vertices(TriangleMesh& mesh);
 

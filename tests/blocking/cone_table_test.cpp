@@ -34,8 +34,11 @@ parts:
   }
   EXPECT_GT(free, 0u);
   // Globally the plate also blocks nothing upwards; downwards everything that lands on it.
-  for (size_t c = 0; c < t.cell_count(); ++c)
-    if (t.cells()[c].representative == Vec3{0, 0, -1}) EXPECT_TRUE(t.blockers(1, c, Scope::global).test(0));
+  for (size_t c = 0; c < t.cell_count(); ++c) {
+    if (t.cells()[c].representative == Vec3{0, 0, -1}) {
+      EXPECT_TRUE(t.blockers(1, c, Scope::global).test(0));
+    }
+  }
 }
 
 TEST(ConeTable, PegInBlindHoleLeavesOnlyUpTheAxis) {
