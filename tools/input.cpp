@@ -8,6 +8,8 @@
 #include "step/step_import.h"
 #endif
 
+#include <chrono>
+#include <iomanip>
 #include <iostream>
 
 namespace apart::cli {
@@ -22,6 +24,26 @@ void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("--angular", options.angular, "STEP: angular tessellation tolerance, radians")->capture_default_str();
 }
 
+namespace {
+
+// Reports how long a loading stage took, on stderr when progress is on.
+class StageTimer {
+ public:
+  StageTimer(bool on, std::string stage) : on_(on), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    if (!on_) return;
+    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start_;
+    std::cerr << stage_ << ": " << std::fixed << std::setprecision(2) << took.count() << " s\n" << std::defaultfloat;
+  }
+
+ private:
+  bool on_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
 Assembly load_input(const InputOptions& options) {
   std::string ext = options.path.substr(options.path.find_last_of('.') + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -32,6 +54,7 @@ Assembly load_input(const InputOptions& options) {
     step.linear_deflection = options.deflection;
     step.angular_deflection = options.angular;
     step.progress = options.progress;
+    StageTimer timer(options.progress, "import");
     assembly = import_step(options.path, step);
 #else
     throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
@@ -49,6 +72,7 @@ Assembly load_input(const InputOptions& options) {
     } catch (const std::invalid_argument& e) {
       throw_input_error(options.path, 0, e.what());
     }
+    StageTimer timer(options.progress, "repair");
     for (const std::string& line : repair_assembly(assembly, repair).lines) std::cerr << "repair: " << line << "\n";
     assembly.repairs = repairs;
   }
@@ -62,6 +86,7 @@ Assembly load_input(const InputOptions& options) {
       throw_input_error(options.path, 0, std::string("bad clearance: ") + e.what());
     }
     if (value < 0) throw_input_error(options.path, 0, "clearance must not be negative");
+    StageTimer timer(options.progress, "clearance");
     for (const std::string& line : apply_clearance(assembly, value).reduced) std::cerr << "clearance: " << line << "\n";
   }
   return assembly;

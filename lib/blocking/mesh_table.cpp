@@ -3,7 +3,14 @@
 #include "geometry/blocking_cone.h"
 #include "geometry/mesh_blocking.h"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 namespace apart {
 
@@ -14,19 +21,46 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
   BlockingTable table(names, cells, false);
-  for (size_t c = 0; c < cells.size(); ++c) {
-    if (options.progress) std::cerr << "\rmesh engine: direction " << c + 1 << "/" << cells.size() << std::flush;
-    DirectionProjection projection(assembly, cells[c].representative);
+  const auto start = std::chrono::steady_clock::now();
+  const ExactBoundary boundary(assembly);
+
+  // Directions are independent: workers take the next one, each fills its own slot, so the
+  // table does not depend on the number of threads.
+  std::vector<std::optional<DirectionProjection>> projections(cells.size());
+  std::atomic<size_t> next = 0, done = 0;
+  std::mutex progress;
+  auto work = [&] {
+    for (size_t c; (c = next++) < cells.size();) {
+      projections[c].emplace(boundary, cells[c].representative);
+      size_t finished = ++done;
+      if (options.progress) {
+        std::lock_guard lock(progress);
+        std::cerr << "\rmesh engine: direction " << finished << "/" << cells.size() << std::flush;
+      }
+    }
+  };
+  size_t threads = std::clamp<size_t>(options.threads ? options.threads : std::thread::hardware_concurrency(), 1, cells.size() ? cells.size() : 1);
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (options.progress) {
+    size_t tests = 0, exact = 0;
+    for (const auto& p : projections) tests += p->witness_tests(), exact += p->exact_tests();
+    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    std::cerr << "\nmesh engine: " << tests << " face pairs tested, " << exact << " decided exactly (filter failed), "
+              << std::fixed << std::setprecision(2) << took.count() << " s on " << threads << " threads\n" << std::defaultfloat;
+  }
+
+  for (size_t c = 0; c < cells.size(); ++c)
     for (size_t moving = 0; moving < names.size(); ++moving)
       for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {
         if (obstacle == moving) continue;
-        auto relation = projection.relation(obstacle, moving);
+        auto relation = projections[c]->relation(obstacle, moving);
         if (relation == DirectionProjection::Relation::free) continue;
         table.add_blocker(moving, c, Scope::global, obstacle);
         if (relation == DirectionProjection::Relation::local) table.add_blocker(moving, c, Scope::local, obstacle);
       }
-  }
-  if (options.progress) std::cerr << "\n";
   apply_annotations(table, assembly);
   return table;
 }

@@ -7,6 +7,7 @@ namespace apart {
 
 struct MeshTableOptions {
   bool progress = false;  // directions done on stderr
+  size_t threads = 0;     // 0: one per core; the table is the same for any number
 };
 
 // One cell per direction (dimension 0). Annotations applied.

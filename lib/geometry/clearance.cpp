@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace apart {
 namespace {
@@ -89,12 +90,15 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
   for (Part& part : assembly.parts) {
     for (size_t s = 0; s < part.placed_solids.size(); ++s) {
       TriangleMesh& mesh = part.placed_solids[s];
-      // A solid that already self-intersects (a defect reported elsewhere) may not get worse.
-      const size_t allowed = internal::self_intersections(mesh).pairs;
+      // A solid that already self-intersects (a defect reported elsewhere) may not get worse;
+      // its own count is only needed when the shrunk one is not clean.
+      std::optional<size_t> allowed;
       Rational c = clearance;
       for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
         TriangleMesh shrunk = shrink(mesh, c);
-        if (internal::self_intersections(shrunk).pairs <= allowed) {
+        size_t pairs = internal::self_intersections(shrunk).pairs;
+        if (pairs > 0 && !allowed) allowed = internal::self_intersections(mesh).pairs;
+        if (pairs == 0 || pairs <= *allowed) {
           mesh = std::move(shrunk);
           break;
         }

@@ -2,32 +2,39 @@
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 
 namespace apart {
 namespace {
 
-// One boundary face projected along d: 2D polygon (a triangle in 3D, a segment in 2D given as its
-// two ends with y = 0), the exact heights at its corners, and a conservative box in doubles.
+// Coordinates on the projection plane (u, v) and heights along d, all times the boundary's common
+// denominator: exact integers, and intervals holding them (the floating-point filter).
 using Interval = CGAL::Interval_nt<false>;
+using Z = mpz_class;
 
 template <class N>
 struct Point2 {
   N x, y;
 };
 
+struct ProjectedVertex {
+  Point2<Z> at;
+  Z height;
+  Point2<Interval> at_i;
+  Interval height_i;
+};
+
+// One boundary face (a triangle in 3D, an edge in 2D) by its projected vertices, counter-clockwise.
 struct ProjectedFace {
-  std::vector<Vec2> corners;  // counter-clockwise in 3D
-  std::vector<Rational> heights;
-  std::vector<Point2<mpz_class>> corners_z;  // the same times the direction's common denominator
-  std::vector<mpz_class> heights_z;
-  std::vector<Point2<Interval>> corners_i;  // the same, as intervals: the floating-point filter
-  std::vector<Interval> heights_i;
-  double lo[2], hi[2], hmin, hmax;
+  size_t part;
+  std::array<size_t, 3> corner;
+  double bottom, top;  // bounds of its heights
 };
 
 // The filter's arithmetic on intervals: an uncertain sign throws
@@ -38,28 +45,11 @@ N cross2(const Point2<N>& a, const Point2<N>& b) { return a.x * b.y - a.y * b.x;
 template <class N>
 Point2<N> minus(const Point2<N>& a, const Point2<N>& b) { return {a.x - b.x, a.y - b.y}; }
 
-struct PartFaces {
-  std::vector<ProjectedFace> entry, exit;  // sorted by lo[0]
-};
-
-double down(const Rational& r) { return std::nextafter(to_double(r), -std::numeric_limits<double>::infinity()); }
-double up(const Rational& r) { return std::nextafter(to_double(r), std::numeric_limits<double>::infinity()); }
-
-// An interval holding the exact value: the double is within one unit in the last place.
-Interval around(const Rational& r) { return Interval(down(r), up(r)); }
-
-void finish_box(ProjectedFace& f) {
-  for (size_t k = 0; k < f.corners.size(); ++k) {
-    f.corners_i.push_back({around(f.corners[k].x), around(f.corners[k].y)});
-    f.heights_i.push_back(around(f.heights[k]));
-  }
-  f.lo[0] = f.lo[1] = f.hmin = std::numeric_limits<double>::infinity();
-  f.hi[0] = f.hi[1] = f.hmax = -std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < f.corners.size(); ++k) {
-    f.lo[0] = std::min(f.lo[0], down(f.corners[k].x)), f.hi[0] = std::max(f.hi[0], up(f.corners[k].x));
-    f.lo[1] = std::min(f.lo[1], down(f.corners[k].y)), f.hi[1] = std::max(f.hi[1], up(f.corners[k].y));
-    f.hmin = std::min(f.hmin, down(f.heights[k])), f.hmax = std::max(f.hmax, up(f.heights[k]));
-  }
+// An interval holding an integer: mpz_get_d truncates, the true value is within one ulp.
+Interval around(const Z& z) {
+  double d = z.get_d();
+  return Interval(std::nextafter(d, -std::numeric_limits<double>::infinity()),
+                  std::nextafter(d, std::numeric_limits<double>::infinity()));
 }
 
 // Clips a convex polygon (with an affine height difference carried along) to the closed
@@ -100,7 +90,7 @@ SmallPolygon<N> clip(const SmallPolygon<N>& poly, const Point2<N>& p, const Poin
 
 // Height of a projected triangle's plane at a 2D point (barycentric).
 template <class N>
-N height_at(const std::vector<Point2<N>>& c, const std::vector<N>& h, const Point2<N>& at) {
+N height_at(const std::array<Point2<N>, 3>& c, const std::array<N, 3>& h, const Point2<N>& at) {
   N det = cross2(minus(c[1], c[0]), minus(c[2], c[0]));
   N wb = cross2(minus(at, c[0]), minus(c[2], c[0])) / det, wc = cross2(minus(c[1], c[0]), minus(at, c[0])) / det;
   return h[0] + wb * (h[1] - h[0]) + wc * (h[2] - h[0]);
@@ -116,15 +106,15 @@ Witness classify(const N& fmax, const N& fmin) {
   return Witness::none;
 }
 
-template <class N>
-N larger(const N& a, const N& b) { return sign_of(N(a - b)) >= 0 ? a : b; }
-template <class N>
-N smaller(const N& a, const N& b) { return sign_of(N(a - b)) <= 0 ? a : b; }
+// Extremes of affine values. On intervals the hull of the candidates' bounds, so that nearly
+// equal values (parallel faces) never make the filter give up; only signs need certainty.
+Interval larger(const Interval& a, const Interval& b) { return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup())); }
+Interval smaller(const Interval& a, const Interval& b) { return Interval(std::min(a.inf(), b.inf()), std::min(a.sup(), b.sup())); }
 
 // Entry face a of the obstacle against exit face b of the moving part.
 template <class N>
-Witness witness_3(const std::vector<Point2<N>>& ca, const std::vector<N>& ha, const std::vector<Point2<N>>& cb,
-                  const std::vector<N>& hb) {
+Witness witness_3(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha, const std::array<Point2<N>, 3>& cb,
+                  const std::array<N, 3>& hb) {
   // Overlap of the two triangles, carrying f = h_a - h_b, starting from b's corners.
   SmallPolygon<N> poly;
   for (size_t k = 0; k < 3; ++k) poly.push_back({cb[k], N(height_at(ca, ha, cb[k]) - hb[k])});
@@ -140,14 +130,14 @@ Witness witness_3(const std::vector<Point2<N>>& ca, const std::vector<N>& ha, co
 
 // 2D: segments on the projection line (x only).
 template <class N>
-Witness witness_2(const std::vector<Point2<N>>& ca, const std::vector<N>& ha, const std::vector<Point2<N>>& cb,
-                  const std::vector<N>& hb) {
-  auto ordered = [](const std::vector<Point2<N>>& c) { return sign_of(N(c[1].x - c[0].x)) > 0 ? std::pair{0, 1} : std::pair{1, 0}; };
+Witness witness_2(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha, const std::array<Point2<N>, 3>& cb,
+                  const std::array<N, 3>& hb) {
+  auto ordered = [](const std::array<Point2<N>, 3>& c) { return sign_of(N(c[1].x - c[0].x)) > 0 ? std::pair{0, 1} : std::pair{1, 0}; };
   auto [a0, a1] = ordered(ca);
   auto [b0, b1] = ordered(cb);
   N lo = larger(ca[a0].x, cb[b0].x), hi = smaller(ca[a1].x, cb[b1].x);
   if (sign_of(N(hi - lo)) <= 0) return Witness::none;
-  auto height = [](const std::vector<Point2<N>>& c, const std::vector<N>& h, const N& x) -> N {
+  auto height = [](const std::array<Point2<N>, 3>& c, const std::array<N, 3>& h, const N& x) -> N {
     return h[0] + (x - c[0].x) / (c[1].x - c[0].x) * (h[1] - h[0]);
   };
   N f_lo = height(ca, ha, lo) - height(cb, hb, lo), f_hi = height(ca, ha, hi) - height(cb, hb, hi);
@@ -160,19 +150,19 @@ Witness witness_2(const std::vector<Point2<N>>& ca, const std::vector<N>& ha, co
 // over the overlap are at the overlap's vertices: corners of one triangle inside the other, and
 // proper edge crossings. F = f * DA * DB (DA, DB twice the projected areas, positive) has f's
 // sign and is an integer at integer points; at a crossing its sign follows by interpolation.
-using Z = mpz_class;
 using PZ = Point2<Z>;
+using Corners = std::array<PZ, 3>;
+using Heights = std::array<Z, 3>;
 
 int orient(const PZ& p, const PZ& q, const PZ& r) { return sgn(Z((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x))); }
 Z cross_z(const PZ& p, const PZ& q, const PZ& r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); }
 
 // Height of a triangle's plane at p, times twice its projected area.
-Z scaled_height(const std::vector<PZ>& c, const std::vector<Z>& h, const Z& area2, const PZ& p) {
+Z scaled_height(const Corners& c, const Heights& h, const Z& area2, const PZ& p) {
   return h[0] * area2 + cross_z(c[0], p, c[2]) * (h[1] - h[0]) + cross_z(c[0], c[1], p) * (h[2] - h[0]);
 }
 
-Witness exact_witness_3(const ProjectedFace& a, const ProjectedFace& b) {
-  const auto &ca = a.corners_z, &cb = b.corners_z;
+Witness exact_witness_3(const Corners& ca, const Heights& ha, const Corners& cb, const Heights& hb) {
   for (int pass = 0; pass < 2; ++pass) {
     const auto &edges = pass == 0 ? ca : cb, &other = pass == 0 ? cb : ca;
     for (size_t k = 0; k < 3; ++k) {
@@ -182,10 +172,10 @@ Witness exact_witness_3(const ProjectedFace& a, const ProjectedFace& b) {
     }
   }
   Z da = cross_z(ca[0], ca[1], ca[2]), db = cross_z(cb[0], cb[1], cb[2]);
-  auto F = [&](const PZ& p) -> Z { return db * scaled_height(ca, a.heights_z, da, p) - da * scaled_height(cb, b.heights_z, db, p); };
+  auto F = [&](const PZ& p) -> Z { return db * scaled_height(ca, ha, da, p) - da * scaled_height(cb, hb, db, p); };
   int smax = -2, smin = 2;
   auto take = [&](int s) { smax = std::max(smax, s), smin = std::min(smin, s); };
-  auto inside = [](const std::vector<PZ>& t, const PZ& p) {
+  auto inside = [](const Corners& t, const PZ& p) {
     for (size_t k = 0; k < 3; ++k)
       if (orient(t[k], t[(k + 1) % 3], p) < 0) return false;
     return true;
@@ -208,18 +198,18 @@ Witness exact_witness_3(const ProjectedFace& a, const ProjectedFace& b) {
   return Witness::none;
 }
 
-Witness exact_witness_2(const ProjectedFace& a, const ProjectedFace& b) {
-  auto ordered = [](const ProjectedFace& f) { return f.corners_z[0].x < f.corners_z[1].x ? std::pair{0, 1} : std::pair{1, 0}; };
-  auto [a0, a1] = ordered(a);
-  auto [b0, b1] = ordered(b);
-  const Z &xa0 = a.corners_z[a0].x, &xa1 = a.corners_z[a1].x, &xb0 = b.corners_z[b0].x, &xb1 = b.corners_z[b1].x;
+Witness exact_witness_2(const Corners& ca, const Heights& ha, const Corners& cb, const Heights& hb) {
+  auto ordered = [](const Corners& c) { return c[0].x < c[1].x ? std::pair{0, 1} : std::pair{1, 0}; };
+  auto [a0, a1] = ordered(ca);
+  auto [b0, b1] = ordered(cb);
+  const Z &xa0 = ca[a0].x, &xa1 = ca[a1].x, &xb0 = cb[b0].x, &xb1 = cb[b1].x;
   Z lo = std::max(xa0, xb0), hi = std::min(xa1, xb1);
   if (!(lo < hi)) return Witness::none;
   Z da = xa1 - xa0, db = xb1 - xb0;
   auto F = [&](const Z& x) -> Z {
-    Z ha = a.heights_z[a0] * da + (x - xa0) * (a.heights_z[a1] - a.heights_z[a0]);
-    Z hb = b.heights_z[b0] * db + (x - xb0) * (b.heights_z[b1] - b.heights_z[b0]);
-    return db * ha - da * hb;
+    Z h_a = ha[a0] * da + (x - xa0) * (ha[a1] - ha[a0]);
+    Z h_b = hb[b0] * db + (x - xb0) * (hb[b1] - hb[b0]);
+    return db * h_a - da * h_b;
   };
   int s_lo = sgn(F(lo)), s_hi = sgn(F(hi));
   int smax = std::max(s_lo, s_hi), smin = std::min(s_lo, s_hi);
@@ -228,126 +218,176 @@ Witness exact_witness_2(const ProjectedFace& a, const ProjectedFace& b) {
   return Witness::none;
 }
 
-// Filtered: intervals first, exact integers when an interval sign is uncertain.
-Witness witness(int dimension, const ProjectedFace& a, const ProjectedFace& b) {
-  try {
-    CGAL::Protect_FPU_rounding<true> rounding;
-    return dimension == 3 ? witness_3(a.corners_i, a.heights_i, b.corners_i, b.heights_i)
-                          : witness_2(a.corners_i, a.heights_i, b.corners_i, b.heights_i);
-  } catch (const CGAL::Uncertain_conversion_exception&) {
+}  // namespace
+
+struct ExactBoundary::Impl {
+  int dimension = 3;
+  // Per part its vertices (times `denominator`) and faces: triangles in 3D, polygon edges in 2D
+  // (the third index unused), in the order of the part's solids or polygons.
+  struct PartBoundary {
+    std::vector<std::array<Z, 3>> vertices;
+    std::vector<std::array<size_t, 3>> faces;
+  };
+  std::vector<PartBoundary> parts;
+};
+
+ExactBoundary::ExactBoundary(const Assembly& assembly) {
+  auto impl = std::make_shared<Impl>();
+  impl->dimension = assembly.dimension;
+  Z common = 1;
+  auto note = [&](const Rational& r) { mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), r.get_den_mpz_t()); };
+  for (const Part& part : assembly.parts) {
+    for (const TriangleMesh& mesh : part.placed_solids)
+      for (const Vec3& p : mesh.vertices) note(p.x), note(p.y), note(p.z);
+    for (const Polygon2& polygon : part.placed_polygons)
+      for (const Vec2& p : polygon.vertices) note(p.x), note(p.y);
   }
-  return dimension == 3 ? exact_witness_3(a, b) : exact_witness_2(a, b);
+  auto scaled = [&](const Rational& r) -> Z { return r.get_num() * (common / r.get_den()); };
+  for (const Part& part : assembly.parts) {
+    Impl::PartBoundary boundary;
+    for (const TriangleMesh& mesh : part.placed_solids) {
+      size_t base = boundary.vertices.size();
+      for (const Vec3& p : mesh.vertices) boundary.vertices.push_back({scaled(p.x), scaled(p.y), scaled(p.z)});
+      for (const auto& t : mesh.triangles) boundary.faces.push_back({base + t[0], base + t[1], base + t[2]});
+    }
+    for (const Polygon2& polygon : part.placed_polygons) {
+      size_t base = boundary.vertices.size(), n = polygon.vertices.size();
+      for (const Vec2& p : polygon.vertices) boundary.vertices.push_back({scaled(p.x), scaled(p.y), Z(0)});
+      for (size_t k = 0; k < n; ++k) boundary.faces.push_back({base + k, base + (k + 1) % n, base + k});
+    }
+    impl->parts.push_back(std::move(boundary));
+  }
+  impl_ = std::move(impl);
+}
+
+ExactBoundary::~ExactBoundary() = default;
+size_t ExactBoundary::part_count() const { return impl_->parts.size(); }
+
+namespace {
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
+
+Z dot_z(const std::array<Z, 3>& p, const std::array<Z, 3>& d) { return p[0] * d[0] + p[1] * d[1] + p[2] * d[2]; }
+std::array<Z, 3> cross_z3(const std::array<Z, 3>& a, const std::array<Z, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 }  // namespace
 
-struct DirectionProjection::Impl {
-  int dimension;
-  std::vector<PartFaces> parts;
+DirectionProjection::DirectionProjection(const Assembly& assembly, const Vec3& direction)
+    : DirectionProjection(ExactBoundary(assembly), direction) {}
 
-  Witness strongest(size_t obstacle, size_t moving, bool want_local) const {
-    const auto& entries = parts[obstacle].entry;
-    const auto& exits = parts[moving].exit;
-    Witness best = Witness::none;
-    // Entries sorted by lo[0]: for each exit face, scan entries until they start past its box.
-    for (const ProjectedFace& b : exits) {
-      for (auto it = entries.begin(); it != entries.end() && it->lo[0] <= b.hi[0]; ++it) {
-        const ProjectedFace& a = *it;
-        if (a.hi[0] < b.lo[0]) continue;
-        if (dimension == 3 && (a.hi[1] < b.lo[1] || b.hi[1] < a.lo[1])) continue;
-        if (a.hmax < b.hmin) continue;  // a entirely behind b
-        Witness w = witness(dimension, a, b);
-        if (w == Witness::local) return w;
-        if (w == Witness::global) {
-          best = w;
-          if (!want_local) return w;
-        }
-      }
-    }
-    return best;
-  }
-};
+DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Vec3& direction) {
+  const ExactBoundary::Impl& b = boundary.impl();
+  const int dimension = b.dimension;
+  parts_ = b.parts.size();
+  relations_.assign(parts_ * parts_, Relation::free);
 
-DirectionProjection::DirectionProjection(const Assembly& assembly, const Vec3& d) : impl_(std::make_unique<Impl>()) {
-  impl_->dimension = assembly.dimension;
-  // Orthogonal rational basis (u, v, d): coordinates (p.u, p.v) on the projection plane, height p.d.
-  Vec3 axis = d.x == 0 ? Vec3{1, 0, 0} : Vec3{0, 0, 1};
-  if (is_zero(cross(d, axis))) axis = {0, 1, 0};
-  Vec3 u = assembly.dimension == 3 ? cross(d, axis) : Vec3{-d.y, d.x, 0};
-  Vec3 v = cross(d, u);
-  for (const Part& part : assembly.parts) {
-    PartFaces faces;
-    auto add = [&](ProjectedFace face, const Rational& facing) {
-      finish_box(face);
-      (facing < 0 ? faces.entry : faces.exit).push_back(std::move(face));
-    };
-    if (assembly.dimension == 3) {
-      for (const TriangleMesh& mesh : part.placed_solids)
-        for (const auto& t : mesh.triangles) {
-          const Vec3 &p = mesh.vertices[t[0]], &q = mesh.vertices[t[1]], &r = mesh.vertices[t[2]];
-          Rational facing = dot(cross(q - p, r - p), d);
-          if (facing == 0) continue;  // contains d: a sliding face never witnesses
-          ProjectedFace face;
-          for (const Vec3* c : {&p, &q, &r}) {
-            face.corners.push_back({dot(*c, u), dot(*c, v)});
-            face.heights.push_back(dot(*c, d));
-          }
-          if (cross(face.corners[1] - face.corners[0], face.corners[2] - face.corners[0]) < 0) {
-            std::swap(face.corners[1], face.corners[2]);
-            std::swap(face.heights[1], face.heights[2]);
-          }
-          add(std::move(face), facing);
-        }
-    } else {
-      for (const Polygon2& polygon : part.placed_polygons)
-        for (size_t k = 0; k < polygon.vertices.size(); ++k) {
-          const Vec2 &p = polygon.vertices[k], &q = polygon.vertices[(k + 1) % polygon.vertices.size()];
-          Vec3 normal{q.y - p.y, p.x - q.x, 0};  // outward for a counter-clockwise polygon
-          Rational facing = dot(normal, d);
-          if (facing == 0) continue;
-          ProjectedFace face;
-          for (const Vec2* c : {&p, &q}) {
-            Vec3 c3{c->x, c->y, 0};
-            face.corners.push_back({dot(c3, u), 0});
-            face.heights.push_back(dot(c3, d));
-          }
-          add(std::move(face), facing);
-        }
+  // Integer basis (u, v, d) with u x v along +d: a face's projection is counter-clockwise exactly
+  // when its outward normal points along d (exit face), clockwise when against (entry face).
+  Vec3 dp = primitive(direction);
+  std::array<Z, 3> d{dp.x.get_num(), dp.y.get_num(), dp.z.get_num()};
+  std::array<Z, 3> axis = d[0] == 0 ? std::array<Z, 3>{1, 0, 0} : std::array<Z, 3>{0, 0, 1};
+  if (cross_z3(d, axis) == std::array<Z, 3>{0, 0, 0}) axis = {0, 1, 0};
+  std::array<Z, 3> u = dimension == 3 ? cross_z3(d, axis) : std::array<Z, 3>{-d[1], d[0], 0};
+  std::array<Z, 3> v = dimension == 3 ? cross_z3(d, u) : std::array<Z, 3>{0, 0, 0};
+
+  std::vector<ProjectedVertex> vertices;
+  std::vector<size_t> first_vertex;  // per part
+  for (const auto& pb : b.parts) {
+    first_vertex.push_back(vertices.size());
+    for (const auto& p : pb.vertices) {
+      ProjectedVertex pv{{dot_z(p, u), dot_z(p, v)}, dot_z(p, d), {}, {}};
+      pv.at_i = {around(pv.at.x), around(pv.at.y)};
+      pv.height_i = around(pv.height);
+      vertices.push_back(std::move(pv));
     }
-    for (auto* list : {&faces.entry, &faces.exit})
-      std::sort(list->begin(), list->end(), [](const ProjectedFace& a, const ProjectedFace& b) { return a.lo[0] < b.lo[0]; });
-    impl_->parts.push_back(std::move(faces));
   }
-  // One common denominator for the direction, so the exact decisions run on integers.
-  mpz_class common = 1;
-  for (const PartFaces& p : impl_->parts)
-    for (const auto* list : {&p.entry, &p.exit})
-      for (const ProjectedFace& f : *list) {
-        for (const Vec2& c : f.corners) {
-          mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), c.x.get_den_mpz_t());
-          mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), c.y.get_den_mpz_t());
-        }
-        for (const Rational& h : f.heights) mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), h.get_den_mpz_t());
+  std::vector<ProjectedFace> faces;
+  std::vector<Box> entries, exits;
+  for (size_t part = 0; part < parts_; ++part) {
+    const auto& pb = b.parts[part];
+    size_t base = first_vertex[part];
+    for (const auto& f : pb.faces) {
+      ProjectedFace face{part, {base + f[0], base + f[1], base + f[2]}, 0, 0};
+      const ProjectedVertex &p = vertices[face.corner[0]], &q = vertices[face.corner[1]], &r = vertices[face.corner[2]];
+      int facing;
+      if (dimension == 3) {
+        facing = sgn(Z(cross_z(p.at, q.at, r.at)));
+        if (facing < 0) std::swap(face.corner[1], face.corner[2]);
+      } else {
+        // The outward normal of edge p->q of a counter-clockwise polygon is (dy, -dx); facing is its dot with d.
+        const auto &P = pb.vertices[f[0]], &Q = pb.vertices[f[1]];
+        facing = sgn(Z((Q[1] - P[1]) * d[0] - (Q[0] - P[0]) * d[1]));
       }
-  auto scaled = [&](const Rational& r) -> mpz_class { return r.get_num() * (common / r.get_den()); };
-  for (PartFaces& p : impl_->parts)
-    for (auto* list : {&p.entry, &p.exit})
-      for (ProjectedFace& f : *list) {
-        for (const Vec2& c : f.corners) f.corners_z.push_back({scaled(c.x), scaled(c.y)});
-        for (const Rational& h : f.heights) f.heights_z.push_back(scaled(h));
+      if (facing == 0) continue;  // contains d: a sliding face never witnesses
+      double lo[3], hi[3];  // projection box, then heights
+      lo[0] = lo[1] = lo[2] = std::numeric_limits<double>::infinity(), hi[0] = hi[1] = hi[2] = -lo[0];
+      for (int k = 0; k < (dimension == 3 ? 3 : 2); ++k) {
+        const ProjectedVertex& c = vertices[face.corner[k]];
+        lo[0] = std::min(lo[0], c.at_i.x.inf()), hi[0] = std::max(hi[0], c.at_i.x.sup());
+        lo[1] = std::min(lo[1], c.at_i.y.inf()), hi[1] = std::max(hi[1], c.at_i.y.sup());
+        lo[2] = std::min(lo[2], c.height_i.inf()), hi[2] = std::max(hi[2], c.height_i.sup());
       }
+      face.bottom = lo[2], face.top = hi[2];
+      (facing < 0 ? entries : exits).push_back(Box(lo, hi, faces.size()));
+      faces.push_back(face);
+    }
+  }
+
+  auto corners_i = [&](const ProjectedFace& f) {
+    std::array<Point2<Interval>, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = vertices[f.corner[k]].at_i;
+    return c;
+  };
+  auto heights_i = [&](const ProjectedFace& f) {
+    std::array<Interval, 3> h;
+    for (int k = 0; k < 3; ++k) h[k] = vertices[f.corner[k]].height_i;
+    return h;
+  };
+  auto corners_z = [&](const ProjectedFace& f) {
+    Corners c;
+    for (int k = 0; k < 3; ++k) c[k] = vertices[f.corner[k]].at;
+    return c;
+  };
+  auto heights_z = [&](const ProjectedFace& f) {
+    Heights h;
+    for (int k = 0; k < 3; ++k) h[k] = vertices[f.corner[k]].height;
+    return h;
+  };
+  // Entry face a of the obstacle against exit face b of the moving part; intervals first, exact
+  // integers when an interval sign is uncertain.
+  auto witness = [&](const ProjectedFace& a, const ProjectedFace& bf) {
+    ++tests_;
+    try {
+      CGAL::Protect_FPU_rounding<true> rounding;
+      return dimension == 3 ? witness_3(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf))
+                            : witness_2(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf));
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+    ++exact_;
+    return dimension == 3 ? exact_witness_3(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf))
+                          : exact_witness_2(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf));
+  };
+  CGAL::box_intersection_d(
+      entries.begin(), entries.end(), exits.begin(), exits.end(),
+      [&](const Box& entry, const Box& exit) {
+        const ProjectedFace &a = faces[entry.info()], &bf = faces[exit.info()];
+        if (a.part == bf.part || a.top < bf.bottom) return;  // same part, or entry a entirely behind exit b
+        Relation& r = relations_[a.part * parts_ + bf.part];
+        if (r == Relation::local) return;
+        Witness w = witness(a, bf);
+        if (w == Witness::local) r = Relation::local;
+        else if (w == Witness::global) r = Relation::global;
+      });
 }
 
-DirectionProjection::~DirectionProjection() = default;
-DirectionProjection::DirectionProjection(DirectionProjection&&) noexcept = default;
-
 DirectionProjection::Relation DirectionProjection::relation(size_t obstacle, size_t moving) const {
-  Witness w = impl_->strongest(obstacle, moving, true);
-  return w == Witness::local ? Relation::local : w == Witness::global ? Relation::global : Relation::free;
+  return relations_[obstacle * parts_ + moving];
 }
 
 bool DirectionProjection::blocks(size_t obstacle, size_t moving) const {
-  return impl_->strongest(obstacle, moving, false) != Witness::none;
+  return relation(obstacle, moving) != Relation::free;
 }
 
 bool DirectionProjection::blocks_locally(size_t obstacle, size_t moving) const {

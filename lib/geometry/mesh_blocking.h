@@ -21,15 +21,31 @@
 
 namespace apart {
 
-// Every part's boundary projected along one direction, ready for pair queries.
+// Every part's boundary on integer coordinates (all vertices times one common denominator),
+// prepared once and shared by the directions of a set.
+class ExactBoundary {
+ public:
+  explicit ExactBoundary(const Assembly& assembly);
+  ~ExactBoundary();
+  size_t part_count() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+// Every pair of parts decided for one direction. Candidate face pairs come from a box
+// intersection on their projections (extended along d), so the cost follows the number of
+// face pairs that overlap in projection, not the product of face counts.
 class DirectionProjection {
  public:
+  DirectionProjection(const ExactBoundary& boundary, const Vec3& direction);
   DirectionProjection(const Assembly& assembly, const Vec3& direction);
-  ~DirectionProjection();
-  DirectionProjection(DirectionProjection&&) noexcept;
 
   enum class Relation { free, global, local };  // local implies global
-  // How `obstacle` blocks `moving` translating along the direction, in one scan.
+  // How `obstacle` blocks `moving` translating along the direction.
   Relation relation(size_t obstacle, size_t moving) const;
 
   // Whether `moving` translating along the direction collides with `obstacle` (global blocking).
@@ -38,9 +54,14 @@ class DirectionProjection {
   // some point of the overlap, i.e. the parts touch there.
   bool blocks_locally(size_t obstacle, size_t moving) const;
 
+  // Face pairs examined and how many needed the exact (integer) decision: the filter's record.
+  size_t witness_tests() const { return tests_; }
+  size_t exact_tests() const { return exact_; }
+
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  size_t parts_;
+  std::vector<Relation> relations_;  // obstacle * parts_ + moving
+  size_t tests_ = 0, exact_ = 0;
 };
 
 }  // namespace apart
