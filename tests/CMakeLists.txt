@@ -8,6 +8,7 @@ target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT
 
 set(APART_TEST_SOURCES
   core/rational_test.cpp
+  core/integer_vector_test.cpp
   model/mesh_test.cpp
   model/mesh_io_test.cpp
   model/assembly_io_test.cpp
@@ -19,7 +20,8 @@ set(APART_TEST_SOURCES
   geometry/mesh_blocking_test.cpp
   blocking/direction_cells_test.cpp
   blocking/cone_table_test.cpp
-  blocking/engines_agree_test.cpp)
+  blocking/engines_agree_test.cpp
+  blocking/mesh_table_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main)
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,11 @@
 #include "blocking/cone_table.h"
 
 #include "core/error.h"
+#include "core/integer_vector.h"
+#include "core/parallel.h"
 #include "geometry/blocking_cone.h"
+
+#include <boost/dynamic_bitset.hpp>
 
 #include <chrono>
 #include <map>
@@ -23,25 +27,21 @@ struct IndexedCone {
 
 struct PlaneIndex {
   std::map<std::string, uint32_t> index;
-  std::vector<std::vector<mpz_class>> planes;  // primitive integer normals, first non-zero positive
+  std::vector<IntegerVector> planes;  // primitive integer normals, first non-zero positive
 
   std::pair<uint32_t, int8_t> add(const Vec3& normal) {
     auto [p, sense] = canonical_plane(normal);
     auto [it, inserted] = index.emplace(to_string(p), static_cast<uint32_t>(planes.size()));
-    if (inserted) planes.push_back({p.x.get_num(), p.y.get_num(), p.z.get_num()});
+    if (inserted) planes.emplace_back(p);
     return {it->second, static_cast<int8_t>(sense)};
   }
 };
 
 // Signs of plane . d for every plane, d a primitive integer direction: integer arithmetic.
 std::vector<int8_t> signs_of(const PlaneIndex& planes, const Vec3& d) {
-  mpz_class x = d.x.get_num(), y = d.y.get_num(), z = d.z.get_num(), dot;
+  IntegerVector direction(d);
   std::vector<int8_t> out(planes.planes.size());
-  for (size_t k = 0; k < planes.planes.size(); ++k) {
-    const auto& n = planes.planes[k];
-    dot = n[0] * x + n[1] * y + n[2] * z;
-    out[k] = static_cast<int8_t>(sgn(dot));
-  }
+  for (size_t k = 0; k < planes.planes.size(); ++k) out[k] = static_cast<int8_t>(sign_of_dot(planes.planes[k], direction));
   return out;
 }
 
@@ -50,12 +50,6 @@ struct PartPairCones {
   size_t obstacle, moving;
   std::vector<IndexedCone> cones;
 };
-
-bool inside(const IndexedCone& cone, const std::vector<int8_t>& signs) {
-  for (const auto& [plane, sense] : cone.faces)
-    if (sense * signs[plane] >= 0) return false;
-  return !cone.faces.empty();
-}
 
 }  // namespace
 
@@ -71,31 +65,44 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
+  // Every piece pair's cone, computed in parallel (independent exact hulls), then indexed in order.
+  struct PiecePair {
+    size_t i, j, a, b;
+  };
+  std::vector<PiecePair> piece_pairs;
+  for (size_t i = 0; i < pieces.size(); ++i)
+    for (size_t j = i + 1; j < pieces.size(); ++j)
+      for (size_t a = 0; a < pieces[i].size(); ++a)
+        for (size_t b = 0; b < pieces[j].size(); ++b) piece_pairs.push_back({i, j, a, b});
+  std::vector<BlockingCone> cones(piece_pairs.size());
+  parallel_for(piece_pairs.size(), [&](size_t k) {
+    const ConvexPiece &a = pieces[piece_pairs[k].i][piece_pairs[k].a], &b = pieces[piece_pairs[k].j][piece_pairs[k].b];
+    cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
+  });
+  st.piece_pairs = piece_pairs.size();
+
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
-  for (size_t i = 0; i < pieces.size(); ++i)
-    for (size_t j = i + 1; j < pieces.size(); ++j) {
-      PartPairCones forward{i, j, {}}, backward{j, i, {}};
-      for (const ConvexPiece& a : pieces[i])
-        for (const ConvexPiece& b : pieces[j]) {
-          BlockingCone cone = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
-          ++st.piece_pairs;
-          if (cone.relation == PieceRelation::overlapping)
-            throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
-                                                      "' overlap (a convex piece of each interpenetrates the other)");
-          if (cone.relation == PieceRelation::touching) ++st.contacts;
-          normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
-          IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
-          for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
-          IndexedCone reverse = indexed;
-          for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
-          forward.cones.push_back(std::move(indexed));
-          backward.cones.push_back(std::move(reverse));
-        }
-      pairs.push_back(std::move(forward));
-      pairs.push_back(std::move(backward));
+  for (size_t k = 0; k < piece_pairs.size(); ++k) {
+    const auto [i, j, a, b] = piece_pairs[k];
+    const BlockingCone& cone = cones[k];
+    if (pairs.empty() || pairs[pairs.size() - 2].obstacle != i || pairs.back().obstacle != j) {
+      pairs.push_back({i, j, {}});
+      pairs.push_back({j, i, {}});
     }
+    if (cone.relation == PieceRelation::overlapping)
+      throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
+                                                "' overlap (a convex piece of each interpenetrates the other)");
+    if (cone.relation == PieceRelation::touching) ++st.contacts;
+    normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
+    IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
+    for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
+    IndexedCone reverse = indexed;
+    for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
+    pairs[pairs.size() - 2].cones.push_back(std::move(indexed));
+    pairs.back().cones.push_back(std::move(reverse));
+  }
   st.cones_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
@@ -113,19 +120,32 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
   BlockingTable table(names, cells, continuous);
+  // Per plane the cells on its negative and its positive side; a cone (open half-spaces
+  // sense * plane . d < 0) holds the intersection of its faces' sides, a part pair blocks on the
+  // union of its cones: word-parallel bitset operations instead of a test per cell and cone.
+  using CellSet = boost::dynamic_bitset<>;
+  std::vector<CellSet> negative(plane_index.planes.size(), CellSet(cells.size())), positive = negative;
   for (size_t c = 0; c < cells.size(); ++c) {
     std::vector<int8_t> signs = signs_of(plane_index, cells[c].representative);
-    for (const PartPairCones& pair : pairs) {
-      bool global = false, local = false;
-      for (const IndexedCone& cone : pair.cones) {
-        if ((global && !cone.touching) || (local && cone.touching) || !inside(cone, signs)) continue;
-        global = true;
-        local = local || cone.touching;
-        if (local) break;
-      }
-      if (global) table.add_blocker(pair.moving, c, Scope::global, pair.obstacle);
-      if (local) table.add_blocker(pair.moving, c, Scope::local, pair.obstacle);
+    for (size_t k = 0; k < signs.size(); ++k) {
+      if (signs[k] < 0) negative[k].set(c);
+      if (signs[k] > 0) positive[k].set(c);
     }
+  }
+  CellSet global(cells.size()), local(cells.size()), inside(cells.size());
+  for (const PartPairCones& pair : pairs) {
+    global.reset(), local.reset();
+    for (const IndexedCone& cone : pair.cones) {
+      if (cone.faces.empty()) continue;
+      inside.set();
+      for (const auto& [plane, sense] : cone.faces) inside &= sense > 0 ? negative[plane] : positive[plane];
+      global |= inside;
+      if (cone.touching) local |= inside;
+    }
+    for (size_t c = global.find_first(); c != CellSet::npos; c = global.find_next(c))
+      table.add_blocker(pair.moving, c, Scope::global, pair.obstacle);
+    for (size_t c = local.find_first(); c != CellSet::npos; c = local.find_next(c))
+      table.add_blocker(pair.moving, c, Scope::local, pair.obstacle);
   }
   apply_annotations(table, assembly);
   st.table_seconds = since(start);

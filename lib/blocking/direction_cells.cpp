@@ -1,5 +1,6 @@
 #include "blocking/direction_cells.h"
 
+#include "core/integer_vector.h"
 #include "geometry/blocking_cone.h"
 
 #include <algorithm>
@@ -58,16 +59,38 @@ Vec3 between(const Vec3& a, const Vec3& b, const Vec3& n) {
   return cross(n, a);
 }
 
-// Integer copies of the planes for the many sign evaluations (no rational canonicalisation).
-using IntVec = std::array<mpz_class, 3>;
-IntVec integer(const Vec3& primitive_vector) {
-  return {primitive_vector.x.get_num(), primitive_vector.y.get_num(), primitive_vector.z.get_num()};
+// Integer arithmetic for the many evaluations: planes and directions as primitive integer vectors.
+using Z = mpz_class;
+using ZVec = std::array<Z, 3>;
+ZVec zvec(const IntegerVector& v) { return {v[0], v[1], v[2]}; }
+ZVec zcross(const ZVec& a, const ZVec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+Z zdot(const ZVec& a, const ZVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+IntegerVector primitive_z(ZVec v) {
+  Z g = 0;
+  for (const Z& c : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+  if (g > 1)
+    for (Z& c : v) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+  return IntegerVector(std::move(v[0]), std::move(v[1]), std::move(v[2]));
 }
-mpz_class dot(const IntVec& a, const IntVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-std::vector<int8_t> signs(const std::vector<IntVec>& planes, const IntVec& d) {
+// Angular order on the circle of plane n, from u counter-clockwise (v = n x u).
+struct IntegerAngleLess {
+  ZVec n;
+  IntegerVector u, v;
+  int half(const IntegerVector& d) const {  // 0 for angles in [0, pi), 1 for [pi, 2 pi)
+    int y = sign_of_dot(d, v), x = sign_of_dot(d, u);
+    return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
+  }
+  bool operator()(const IntegerVector& a, const IntegerVector& b) const {
+    int ha = half(a), hb = half(b);
+    if (ha != hb) return ha < hb;
+    return sgn(zdot(zcross(zvec(a), zvec(b)), n)) > 0;
+  }
+};
+
+std::vector<int8_t> signs(const std::vector<IntegerVector>& planes, const IntegerVector& d) {
   std::vector<int8_t> s(planes.size());
-  for (size_t k = 0; k < planes.size(); ++k) s[k] = static_cast<int8_t>(sgn(dot(planes[k], d)));
+  for (size_t k = 0; k < planes.size(); ++k) s[k] = static_cast<int8_t>(sign_of_dot(planes[k], d));
   return s;
 }
 
@@ -81,55 +104,64 @@ std::pair<Vec3, int> canonical_plane(const Vec3& normal) {
 }
 
 std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
-  std::vector<Vec3> planes = distinct_planes(normals);
+  std::vector<IntegerVector> planes;
+  for (const Vec3& p : distinct_planes(normals)) planes.emplace_back(p);
   std::vector<DirectionCell> cells;
   if (planes.empty()) return {{2, {0, 0, 1}}};
-  // Vertices, and for each circle the vertices on it.
-  std::set<Vec3, VecLess> vertex_set;
-  std::vector<std::vector<Vec3>> on_circle(planes.size());
+  // Vertices, each with the circles through it: every circle through a vertex meets every other
+  // there, so the pairs list them all.
+  std::map<IntegerVector, std::vector<size_t>> vertices;
   for (size_t i = 0; i < planes.size(); ++i)
     for (size_t j = i + 1; j < planes.size(); ++j) {
-      Vec3 d = primitive(cross(planes[i], planes[j]));
-      for (const Vec3& v : {d, Rational(-1) * d}) vertex_set.insert(v);
+      ZVec d = zcross(zvec(planes[i]), zvec(planes[j]));
+      for (int side : {1, -1}) {
+        auto& on = vertices[primitive_z({side * d[0], side * d[1], side * d[2]})];
+        on.push_back(i), on.push_back(j);
+      }
     }
-  for (const Vec3& v : vertex_set) {
-    cells.push_back({0, v});
-    for (size_t k = 0; k < planes.size(); ++k)
-      if (dot(planes[k], v) == 0) on_circle[k].push_back(v);
+  std::vector<std::vector<IntegerVector>> on_circle(planes.size());
+  for (auto& [v, on] : vertices) {
+    cells.push_back({0, v.to_vec()});
+    std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());
+    for (size_t k : on) on_circle[k].push_back(v);
   }
   // Edges: consecutive vertices along each circle; faces: beside each edge, on both sides.
-  std::vector<IntVec> integer_planes;
-  for (const Vec3& p : planes) integer_planes.push_back(integer(p));
   std::set<std::vector<int8_t>> face_signs;
   for (size_t k = 0; k < planes.size(); ++k) {
-    const Vec3& n = planes[k];
-    AngleLess order{n, some_perpendicular(n), cross(n, some_perpendicular(n))};
-    std::vector<Vec3>& ring = on_circle[k];
+    const ZVec n = zvec(planes[k]);
+    IntegerVector u(some_perpendicular(planes[k].to_vec()));
+    IntegerVector v = IntegerVector(cross(planes[k].to_vec(), u.to_vec()));
+    IntegerAngleLess order{n, u, v};
+    std::vector<IntegerVector>& ring = on_circle[k];
     std::sort(ring.begin(), ring.end(), order);
-    std::vector<Vec3> arcs;
-    if (ring.empty()) arcs.push_back(order.u);  // a circle that meets no other: one closed edge
-    for (size_t i = 0; i < ring.size(); ++i) arcs.push_back(between(ring[i], ring[(i + 1) % ring.size()], n));
-    const IntVec& ni = integer_planes[k];
-    for (const Vec3& arc : arcs) {
-      Vec3 e = primitive(arc);
-      cells.push_back({1, e});
-      IntVec ei = integer(e);
+    std::vector<IntegerVector> arcs;
+    if (ring.empty()) arcs.push_back(u);  // a circle that meets no other: one closed edge
+    for (size_t i = 0; i < ring.size(); ++i) {
+      // Strictly between consecutive a -> b: a + b when less than half a turn apart, else the
+      // perpendicular n x a counter-clockwise of a (antipodal pair, or a single vertex).
+      ZVec a = zvec(ring[i]), b = zvec(ring[(i + 1) % ring.size()]);
+      bool less_than_half = ring.size() > 1 && sgn(zdot(zcross(a, b), n)) > 0;
+      arcs.push_back(primitive_z(less_than_half ? ZVec{a[0] + b[0], a[1] + b[1], a[2] + b[2]} : zcross(n, a)));
+    }
+    for (const IntegerVector& e : arcs) {
+      cells.push_back({1, e.to_vec()});
+      const ZVec ez = zvec(e);
       // Step off the arc along n by t = num / den, less than half the way to any other circle:
       // t < |m.e| / |m.n| for every other plane m with m.n != 0.
-      mpz_class num = 1, den = 1;
+      Z num = 1, den = 1, me, mn;
       for (size_t m = 0; m < planes.size(); ++m) {
-        if (m == k) continue;
-        mpz_class me = abs(dot(integer_planes[m], ei)), mn = abs(dot(integer_planes[m], ni));
-        if (mn == 0 || me == 0) continue;
+        if (m == k || sign_of_dot(planes[m], e) == 0 || sign_of_dot(planes[m], planes[k]) == 0) continue;
+        me = abs(zdot(zvec(planes[m]), ez)), mn = abs(zdot(zvec(planes[m]), n));
         if (me * den < num * mn) num = me, den = mn;  // me / mn < num / den
       }
       den *= 2;
       for (int side : {1, -1}) {
         // f = den * e + side * num * n, a positive multiple of e + side * t * n.
-        IntVec f;
-        for (int c = 0; c < 3; ++c) f[static_cast<size_t>(c)] = den * ei[static_cast<size_t>(c)] + side * num * ni[static_cast<size_t>(c)];
-        if (face_signs.insert(signs(integer_planes, f)).second)
-          cells.push_back({2, primitive(Vec3{Rational(f[0]), Rational(f[1]), Rational(f[2])})});
+        ZVec f;
+        for (size_t c = 0; c < 3; ++c) f[c] = den * ez[c] + side * num * n[c];
+        IntegerVector face = primitive_z(f);
+        if (face_signs.insert(signs(planes, face)).second) cells.push_back({2, face.to_vec()});
       }
     }
   }

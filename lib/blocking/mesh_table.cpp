@@ -1,5 +1,6 @@
 #include "blocking/mesh_table.h"
 
+#include "core/parallel.h"
 #include "geometry/blocking_cone.h"
 #include "geometry/mesh_blocking.h"
 
@@ -10,7 +11,6 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 namespace apart {
 
@@ -24,26 +24,21 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   const auto start = std::chrono::steady_clock::now();
   const ExactBoundary boundary(assembly);
 
-  // Directions are independent: workers take the next one, each fills its own slot, so the
-  // table does not depend on the number of threads.
   std::vector<std::optional<DirectionProjection>> projections(cells.size());
-  std::atomic<size_t> next = 0, done = 0;
+  std::atomic<size_t> done = 0;
   std::mutex progress;
-  auto work = [&] {
-    for (size_t c; (c = next++) < cells.size();) {
-      projections[c].emplace(boundary, cells[c].representative);
-      size_t finished = ++done;
-      if (options.progress) {
-        std::lock_guard lock(progress);
-        std::cerr << "\rmesh engine: direction " << finished << "/" << cells.size() << std::flush;
-      }
-    }
-  };
-  size_t threads = std::clamp<size_t>(options.threads ? options.threads : std::thread::hardware_concurrency(), 1, cells.size() ? cells.size() : 1);
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  const size_t threads = options.threads ? options.threads : default_threads();
+  parallel_for(
+      cells.size(),
+      [&](size_t c) {
+        projections[c].emplace(boundary, cells[c].representative);
+        size_t finished = ++done;
+        if (options.progress) {
+          std::lock_guard lock(progress);
+          std::cerr << "\rmesh engine: direction " << finished << "/" << cells.size() << std::flush;
+        }
+      },
+      threads);
   if (options.progress) {
     size_t tests = 0, exact = 0;
     for (const auto& p : projections) tests += p->witness_tests(), exact += p->exact_tests();
