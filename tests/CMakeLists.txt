@@ -21,7 +21,8 @@ set(APART_TEST_SOURCES
   blocking/direction_cells_test.cpp
   blocking/cone_table_test.cpp
   blocking/engines_agree_test.cpp
-  blocking/mesh_table_test.cpp)
+  blocking/mesh_table_test.cpp
+  datasets/families_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main)
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)

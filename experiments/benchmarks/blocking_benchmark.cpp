@@ -31,6 +31,7 @@ void cone_table(benchmark::State& state, const Assembly& a) {
     BlockingTable t = build_cone_table(a, {}, &stats);
     benchmark::DoNotOptimize(t);
     report(state, stats, t);
+    state.SetComplexityN(static_cast<int64_t>(stats.piece_pairs));
   }
   state.counters["parts"] = static_cast<double>(a.parts.size());
 }
@@ -38,7 +39,12 @@ void cone_table(benchmark::State& state, const Assembly& a) {
 void mesh_table(benchmark::State& state, const Assembly& a, const std::vector<Vec3>& directions) {
   size_t triangles = 0;
   for (const Part& p : a.parts) triangles += p.triangle_count();
-  for (auto _ : state) benchmark::DoNotOptimize(build_mesh_table(a, directions));
+  for (auto _ : state) {
+    MeshTableStats stats;
+    benchmark::DoNotOptimize(build_mesh_table(a, directions, {}, &stats));
+    state.counters["face_pairs"] = static_cast<double>(stats.face_pairs);
+    state.SetComplexityN(static_cast<int64_t>(stats.face_pairs));
+  }
   state.counters["parts"] = static_cast<double>(a.parts.size());
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["directions"] = static_cast<double>(directions.size());
@@ -47,6 +53,7 @@ void mesh_table(benchmark::State& state, const Assembly& a, const std::vector<Ve
 void BM_Cones_CubeGrid(benchmark::State& s) { cone_table(s, datasets::cube_grid(static_cast<int>(s.range(0)))); }
 void BM_Cones_PlateStack(benchmark::State& s) { cone_table(s, datasets::plate_stack(static_cast<int>(s.range(0)))); }
 void BM_Cones_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0)))); }
+void BM_Cones_LogCabin(benchmark::State& s) { cone_table(s, datasets::log_cabin(static_cast<int>(s.range(0)))); }
 void BM_Cones_RandomCells(benchmark::State& s) {
   std::mt19937 rng(1);
   cone_table(s, datasets::random_assembly(rng, {static_cast<int>(s.range(0)), static_cast<int>(s.range(0)), false, false}));
@@ -54,17 +61,22 @@ void BM_Cones_RandomCells(benchmark::State& s) {
 void BM_Meshes26_CubeGrid(benchmark::State& s) {
   mesh_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), cube_directions(3));
 }
+void BM_Meshes26_LogCabin(benchmark::State& s) {
+  mesh_table(s, datasets::log_cabin(static_cast<int>(s.range(0))), cube_directions(3));
+}
 void BM_Meshes26_Woodpile(benchmark::State& s) {
   mesh_table(s, datasets::woodpile(static_cast<int>(s.range(0))), cube_directions(3));
 }
 
 // The continuous cells grow with the planes of the global cones of pieces far apart.
-BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Meshes26_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 
 }  // namespace
 }  // namespace apart

@@ -149,11 +149,20 @@ std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
       const ZVec ez = zvec(e);
       // Step off the arc along n by t = num / den, less than half the way to any other circle:
       // t < |m.e| / |m.n| for every other plane m with m.n != 0.
-      Z num = 1, den = 1, me, mn;
+      // (GMP calls into reused integers: this loop runs edges x planes times.)
+      Z num = 1, den = 1, me, mn, lhs, rhs;
+      auto abs_dot = [](Z& out, const IntegerVector& a, const ZVec& b) {
+        mpz_mul(out.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+        mpz_addmul(out.get_mpz_t(), a[1].get_mpz_t(), b[1].get_mpz_t());
+        mpz_addmul(out.get_mpz_t(), a[2].get_mpz_t(), b[2].get_mpz_t());
+        mpz_abs(out.get_mpz_t(), out.get_mpz_t());
+      };
       for (size_t m = 0; m < planes.size(); ++m) {
         if (m == k || sign_of_dot(planes[m], e) == 0 || sign_of_dot(planes[m], planes[k]) == 0) continue;
-        me = abs(zdot(zvec(planes[m]), ez)), mn = abs(zdot(zvec(planes[m]), n));
-        if (me * den < num * mn) num = me, den = mn;  // me / mn < num / den
+        abs_dot(me, planes[m], ez), abs_dot(mn, planes[m], n);
+        mpz_mul(lhs.get_mpz_t(), me.get_mpz_t(), den.get_mpz_t());
+        mpz_mul(rhs.get_mpz_t(), num.get_mpz_t(), mn.get_mpz_t());
+        if (lhs < rhs) num = me, den = mn;  // me / mn < num / den
       }
       den *= 2;
       for (int side : {1, -1}) {

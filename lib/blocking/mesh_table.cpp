@@ -15,7 +15,7 @@
 namespace apart {
 
 BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>& directions,
-                               const MeshTableOptions& options) {
+                               const MeshTableOptions& options, MeshTableStats* stats) {
   std::vector<DirectionCell> cells;
   for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   std::vector<std::string> names;
@@ -39,14 +39,13 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
         }
       },
       threads);
-  if (options.progress) {
-    size_t tests = 0, exact = 0;
-    for (const auto& p : projections) tests += p->witness_tests(), exact += p->exact_tests();
-    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-    std::cerr << "\nmesh engine: " << tests << " face pairs tested, " << exact << " decided exactly (filter failed), "
-              << std::fixed << std::setprecision(2) << took.count() << " s on " << threads << " threads\n" << std::defaultfloat;
-  }
-
+  MeshTableStats local;
+  MeshTableStats& st = stats ? *stats : local;
+  for (const auto& p : projections) st.face_pairs += p->witness_tests(), st.exact += p->exact_tests();
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.progress)
+    std::cerr << "\nmesh engine: " << st.face_pairs << " face pairs tested, " << st.exact << " decided exactly (filter failed), "
+              << std::fixed << std::setprecision(2) << st.seconds << " s on " << threads << " threads\n" << std::defaultfloat;
   for (size_t c = 0; c < cells.size(); ++c)
     for (size_t moving = 0; moving < names.size(); ++moving)
       for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {

@@ -10,9 +10,15 @@ struct MeshTableOptions {
   size_t threads = 0;     // 0: one per core; the table is the same for any number
 };
 
+struct MeshTableStats {
+  size_t face_pairs = 0;  // entry/exit face pairs whose projections' boxes overlap: the work
+  size_t exact = 0;       // of which the interval filter could not decide
+  double seconds = 0;
+};
+
 // One cell per direction (dimension 0). Annotations applied.
 BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>& directions,
-                               const MeshTableOptions& options = {});
+                               const MeshTableOptions& options = {}, MeshTableStats* stats = nullptr);
 
 // Direction sets: the six axis directions, the 26 of a cube (faces, edges, corners).
 std::vector<Vec3> axis_directions(int dimension);

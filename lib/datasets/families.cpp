@@ -73,4 +73,24 @@ Assembly woodpile(int n, int length) {
   return finish(a, "woodpile(" + std::to_string(n) + ")");
 }
 
+Assembly log_cabin(int n, int length) {
+  Assembly a;
+  const int layers = (n + 2) / 3;
+  for (int s = 0; s < n; ++s) {
+    int layer = s / 3, slot = 2 * (s % 3) + 1;
+    const Rational bottom = Rational(layer, 2), half = Rational(1, 2);
+    std::vector<std::pair<Vec3, Vec3>> boxes;
+    for (int k = 0; k < length; ++k) {
+      // Crossings at odd cells: the overlap with the layer above belongs to that layer.
+      bool crossing = k % 2 == 1 && k <= 5 && layer + 1 < layers;
+      Rational top = bottom + (crossing ? half : Rational(1));
+      Vec3 lo = layer % 2 == 0 ? Vec3{k, slot, bottom} : Vec3{slot, k, bottom};
+      Vec3 hi = layer % 2 == 0 ? Vec3{k + 1, slot + 1, top} : Vec3{slot + 1, k + 1, top};
+      boxes.push_back({lo, hi});
+    }
+    a.parts.push_back(box_part("stick" + std::to_string(s), boxes));
+  }
+  return finish(a, "log_cabin(" + std::to_string(n) + ")");
+}
+
 }  // namespace apart::datasets

@@ -17,4 +17,13 @@ Assembly plate_stack(int n);
 // a row of `length` unit boxes (n * length convex pieces in all).
 Assembly woodpile(int n, int length = 6);
 
+// An interlocking log cabin of n sticks (a stick puzzle): layers of three parallel sticks at
+// 1, 3, 5 across, alternating along x and y, layer l at heights l/2 .. l/2 + 1, so that
+// consecutive layers overlap by half a stick where they cross; there the lower stick is notched
+// (cut down to half height) and the upper one sits in the notch. Each stick is a row of `length`
+// unit cells (length >= 7, so that the crossing sticks stick out on both sides). Inner layers
+// are locked in every direction; the outer layers slide out along their notches (the test
+// derives which directions).
+Assembly log_cabin(int n, int length = 7);
+
 }  // namespace apart::datasets

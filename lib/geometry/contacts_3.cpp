@@ -2,6 +2,9 @@
 // intersection of their boundary triangles. Coplanar triangles with opposite normals that share
 // area make a face contact; a shared segment an edge contact; a shared point a point contact.
 // Called only for solids that do not interpenetrate, so every boundary intersection is a contact.
+// The intersections run on the exact kernel itself, not the lazy one: on coplanar triangles the
+// lazy kernel's interval result may have another shape than the exact one (a polygon against a
+// segment), and CGAL 5.5 then throws boost::bad_get while refining it (found on the log cabin).
 #include "geometry/internal/cgal_types.h"
 #include "geometry/internal/solid_checks.h"
 
@@ -13,7 +16,8 @@
 namespace apart {
 namespace {
 
-using K = cgal::Kernel;
+using K = cgal::Kernel::Exact_kernel;
+using Point = K::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 
 struct Triangles {
@@ -24,9 +28,9 @@ struct Triangles {
 Triangles collect(const std::vector<const TriangleMesh*>& solids) {
   Triangles out;
   for (const TriangleMesh* mesh : solids) {
-    std::vector<cgal::Point> points;
+    std::vector<Point> points;
     points.reserve(mesh->vertices.size());
-    for (const Vec3& p : mesh->vertices) points.push_back(cgal::to_point(p));
+    for (const Vec3& p : mesh->vertices) points.emplace_back(p.x, p.y, p.z);
     for (const auto& t : mesh->triangles) {
       K::Triangle_3 tri(points[t[0]], points[t[1]], points[t[2]]);
       out.boxes.emplace_back(tri.bbox(), out.triangles.size());
@@ -36,7 +40,7 @@ Triangles collect(const std::vector<const TriangleMesh*>& solids) {
   return out;
 }
 
-double polygon_area(const std::vector<cgal::Point>& polygon) {
+double polygon_area(const std::vector<Point>& polygon) {
   // Half the length of the Newell normal; computed exactly, rounded once.
   K::FT nx = 0, ny = 0, nz = 0;
   for (size_t i = 0; i < polygon.size(); ++i) {
@@ -87,26 +91,26 @@ std::optional<Contact> internal::contact_3(const std::vector<const TriangleMesh*
   std::optional<Contact> best;
   double face_area = 0;
   std::vector<K::Segment_3> segments;
-  auto record = [&](ContactKind kind, const cgal::Point& at) {
+  auto record = [&](ContactKind kind, const Point& at) {
     if (!best || static_cast<int>(kind) > static_cast<int>(best->kind)) {
       best = Contact{};
       best->kind = kind;
-      best->where = approx(cgal::to_vec(at));
+      best->where = approx(Vec3{at.x(), at.y(), at.z()});
     }
   };
   auto visit = [&](const Box& ba, const Box& bb) {
     const K::Triangle_3 &s = ta.triangles[ba.info()], &t = tb.triangles[bb.info()];
     auto result = CGAL::intersection(s, t);
     if (!result) return;
-    if (const auto* p = boost::get<cgal::Point>(&*result)) {
+    if (const auto* p = boost::get<Point>(&*result)) {
       record(ContactKind::point, *p);
     } else if (const auto* seg = boost::get<K::Segment_3>(&*result)) {
       record(ContactKind::edge, seg->source());
       segments.push_back(*seg);
     } else {
-      std::vector<cgal::Point> polygon;
+      std::vector<Point> polygon;
       if (const auto* tri = boost::get<K::Triangle_3>(&*result)) polygon = {tri->vertex(0), tri->vertex(1), tri->vertex(2)};
-      else polygon = boost::get<std::vector<cgal::Point>>(*result);
+      else polygon = boost::get<std::vector<Point>>(*result);
       record(ContactKind::face, polygon.front());
       face_area += polygon_area(polygon);
     }

@@ -1,0 +1,71 @@
+// The starter motor (Costa 2018) through the mesh engine, stage by stage, from the STEP file:
+// import (read + tessellate at 0.5 mm / 0.5 rad), preparation (repairs and 0.2 mm clearance, as
+// the README's runs use), and the blocking table for each direction set. A full run from the
+// STEP is import + preparation + one table.
+//
+//   build/experiments/benchmarks/starter_motor_benchmark [--benchmark_out=motor.json]
+#include "blocking/mesh_table.h"
+#include "geometry/clearance.h"
+#include "geometry/repair.h"
+#include "step/step_import.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace apart {
+namespace {
+
+const std::string kStep = APART_SOURCE_DIR "/datasets/costa2018-starter-motor/StarterMotor.step";
+
+Assembly prepare(Assembly a) {
+  repair_assembly(a, parse_repairs({"all"}));
+  apply_clearance(a, Rational(1, 5));
+  return a;
+}
+
+const Assembly& motor() {
+  static const Assembly prepared = prepare(import_step(kStep, StepImportOptions{}));
+  return prepared;
+}
+
+void BM_Motor_Import(benchmark::State& state) {
+  for (auto _ : state) {
+    StepImportReport report;
+    benchmark::DoNotOptimize(import_step(kStep, StepImportOptions{}, &report));
+    state.counters["read_s"] = report.read_seconds;
+    state.counters["tessellate_s"] = report.tessellate_seconds;
+    state.counters["triangles"] = static_cast<double>(report.triangles);
+  }
+}
+
+void BM_Motor_RepairAndClearance(benchmark::State& state) {
+  Assembly imported = import_step(kStep, StepImportOptions{});
+  for (auto _ : state) benchmark::DoNotOptimize(prepare(imported));
+}
+
+void table(benchmark::State& state, const std::vector<Vec3>& directions) {
+  const Assembly& a = motor();
+  for (auto _ : state) {
+    MeshTableStats stats;
+    benchmark::DoNotOptimize(build_mesh_table(a, directions, {}, &stats));
+    state.counters["directions"] = static_cast<double>(directions.size());
+    state.counters["face_pairs"] = static_cast<double>(stats.face_pairs);
+    state.counters["exact"] = static_cast<double>(stats.exact);
+  }
+}
+
+void BM_Motor_Table_Axes(benchmark::State& s) { table(s, axis_directions(3)); }
+void BM_Motor_Table_Cube26(benchmark::State& s) { table(s, cube_directions(3)); }
+void BM_Motor_Table_CadDirections(benchmark::State& s) { table(s, motor().candidate_directions); }
+
+BENCHMARK(BM_Motor_Import)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Motor_RepairAndClearance)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Motor_Table_Axes)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Motor_Table_Cube26)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Motor_Table_CadDirections)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace apart
+
+BENCHMARK_MAIN();
