@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   apart::cli::add_inspect_command(app);
   apart::cli::add_import_step_command(app);
   apart::cli::add_ndbg_command(app);
+  apart::cli::add_plan_command(app);
+  apart::cli::add_solvers_command(app);
   try {
     app.parse(argc, argv);
     return apart::cli::run_selected(app);

@@ -23,6 +23,7 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
     auto index = assembly.find(name);
     if (!index) throw_input_error(assembly.source, 0, "cannot exclude unknown part '" + name + "'");
     assembly.parts.erase(assembly.parts.begin() + static_cast<long>(*index));
+    assembly.excluded.push_back(name);
     std::erase_if(assembly.annotations, [&](const Annotation& a) { return a.first == name || a.second == name; });
   }
 }

@@ -60,6 +60,7 @@ struct Assembly {
   // both senses): the analogue of Costa 2018's mate directions. Empty for hand-written files
   // unless given as `directions:`.
   std::vector<Vec3> candidate_directions;
+  std::vector<std::string> excluded;  // parts left out by exclude_parts, by name
   std::string clearance;              // clearance to apply (from the file), then the one applied; "" for none
 
   std::optional<size_t> find(const std::string& part_name) const;

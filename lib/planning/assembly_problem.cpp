@@ -1,0 +1,135 @@
+#include "planning/assembly_problem.h"
+
+#include "core/error.h"
+
+#include <fstream>
+#include <set>
+
+namespace apart {
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::string product_of(const std::string& part) {
+  size_t dash = part.rfind('-');
+  if (dash == std::string::npos || dash + 1 == part.size()) return part;
+  for (size_t i = dash + 1; i < part.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(part[i]))) return part;
+  return part.substr(0, dash);
+}
+
+Mask names_to_mask(const Assembly& a, const std::vector<std::string>& names, const std::string& what) {
+  Mask m = 0;
+  for (const std::string& n : names) {
+    auto p = a.find(n);
+    if (!p) throw_input_error(a.source, 0, "unknown " + what + " part '" + n + "'");
+    m |= Mask(1) << *p;
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw_input_error(path, 0, "cannot open tools file");
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    if (trim(line).empty()) continue;
+    auto arrow = line.find("->");
+    if (arrow == std::string::npos) throw_input_error(path, number, "expected 'Name -> Tool'");
+    std::string name = trim(line.substr(0, arrow)), tool = trim(line.substr(arrow + 2));
+    if (name.empty() || tool.empty()) throw_input_error(path, number, "expected 'Name -> Tool'");
+    out.emplace_back(name, tool);
+  }
+  return out;
+}
+
+std::array<double, 3> reference_point(const Assembly& assembly, const Part& part, ReferencePoint kind) {
+  const Rational scale = metres_per_unit(assembly.units).value_or(Rational(1, 1000));
+  Vec3 point{0, 0, 0};
+  if (kind == ReferencePoint::origin) {
+    point = part.placement.translation;
+  } else if (kind == ReferencePoint::bbox_centre) {
+    bool first = true;
+    Vec3 lo, hi;
+    auto grow = [&](const Vec3& p) {
+      for (int k = 0; k < 3; ++k) {
+        if (first || p[k] < lo[k]) lo[k] = p[k];
+        if (first || p[k] > hi[k]) hi[k] = p[k];
+      }
+      first = false;
+    };
+    for (const TriangleMesh& m : part.placed_solids)
+      for (const Vec3& v : m.vertices) grow(v);
+    for (const Polygon2& poly : part.placed_polygons)
+      for (const Vec2& v : poly.vertices) grow({v.x, v.y, 0});
+    if (!first) point = Rational(1, 2) * (lo + hi);
+  } else {
+    // Exact centroid: sum of tetrahedra (origin, a, b, c) weighted by signed volume; 2D triangles fan.
+    Rational weight = 0;
+    Vec3 moment{0, 0, 0};
+    for (const TriangleMesh& m : part.placed_solids)
+      for (const auto& t : m.triangles) {
+        const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+        Rational v = dot(a, cross(b, c));
+        weight += v;
+        moment = moment + v * (a + b + c);  // centroid of the tetrahedron is (a + b + c) / 4
+      }
+    if (weight != 0) point = Rational(1, 4) / weight * moment;
+    if (part.placed_solids.empty()) {
+      for (const Polygon2& poly : part.placed_polygons)
+        for (size_t i = 0; i < poly.vertices.size(); ++i) {
+          const Vec2 &a = poly.vertices[i], &b = poly.vertices[(i + 1) % poly.vertices.size()];
+          Rational w = cross(a, b);
+          weight += w;
+          moment = moment + w * Vec3{a.x + b.x, a.y + b.y, 0};  // triangle (0, a, b): centroid (a + b) / 3
+        }
+      if (weight != 0) point = Rational(1, 3) / weight * moment;
+    }
+  }
+  return {to_double(point.x * scale), to_double(point.y * scale), to_double(point.z * scale)};
+}
+
+Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTable> table, const ProblemOptions& options) {
+  std::vector<std::pair<std::string, std::string>> file;
+  if (!options.tools_file.empty()) file = read_tools_file(options.tools_file);
+  std::optional<std::string> default_tool;
+  std::set<std::string> names, products;
+  for (const Part& p : assembly.parts) names.insert(p.name), products.insert(product_of(p.name));
+  for (const std::string& p : assembly.excluded) names.insert(p), products.insert(product_of(p));  // left out, not unknown
+  for (const auto& [name, tool] : file) {
+    if (name == "*") default_tool = tool;
+    else if (!names.count(name) && !products.count(name))
+      throw_input_error(options.tools_file, 0, "'" + name + "' names no part or product of " + assembly.source);
+  }
+  if (assembly.parts.size() > kMaxPlanningParts)
+    throw_input_error(assembly.source, 0, "planning supports at most 64 parts; this assembly has " + std::to_string(assembly.parts.size()));
+  std::vector<std::string> tools;
+  std::vector<std::array<double, 3>> points;
+  Mask fixed = names_to_mask(assembly, options.fixed, "fixed");
+  for (size_t i = 0; i < assembly.parts.size(); ++i) {
+    const Part& p = assembly.parts[i];
+    std::optional<std::string> tool;
+    for (const auto& [name, t] : file)
+      if (name == p.name) tool = t;
+    if (!tool)
+      for (const auto& [name, t] : file)
+        if (name == product_of(p.name)) tool = t;
+    if (!tool && !p.tool.empty()) tool = p.tool;
+    if (!tool) tool = default_tool;
+    tools.push_back(tool.value_or(options.objective.start_tool));
+    points.push_back(reference_point(assembly, p, options.objective.reference));
+    if (p.fixed) fixed |= Mask(1) << i;
+  }
+  Mask targets = names_to_mask(assembly, options.targets, "target");
+  if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
+  return Problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
+}
+
+}  // namespace apart

@@ -1,0 +1,36 @@
+// From an assembly and its blocking table to a planning Problem: which parts are fixed or
+// targets, each part's tool and reference point (in metres).
+#pragma once
+
+#include "planning/problem.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace apart {
+
+struct ProblemOptions {
+  Scope scope = Scope::global;
+  std::vector<std::string> fixed;    // in addition to the parts marked fixed in the assembly
+  std::vector<std::string> targets;  // selective disassembly; empty: complete
+  Objective objective;
+  std::string tools_file;            // "Name -> Tool" lines (Costa's PartsTools format); see read_tools_file
+};
+
+// Tools by name from a file of "Name -> Tool" lines ('#' comments). A name is a part name or a
+// product name (the part name without its "-N" instance suffix); "* -> Tool" sets the default.
+// Throws InputError naming the file and line for malformed lines.
+std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path);
+
+// Tools: the tools file's entry for the part name, else for its product, else the assembly's
+// `tool`, else the file's default, else the objective's start tool (a part that needs no special
+// tool is taken with the one in hand). A tools-file name matching no part, and unknown fixed or
+// target names, are input errors.
+Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTable> table, const ProblemOptions& options);
+
+// The part's reference point in metres: volume (2D: area) centroid of its placed geometry,
+// centre of its bounding box, or its frame origin (the placement's translation).
+std::array<double, 3> reference_point(const Assembly& assembly, const Part& part, ReferencePoint kind);
+
+}  // namespace apart

@@ -1,0 +1,196 @@
+// bnb: Costa et al. 2018, Algorithm 1 (seed 000, section IV). A recursive depth-first search
+// that computes the removal steps at each node, sorts them by step cost and takes the cheapest
+// first (best-first), so that the first leaf reached is the greedy plan; the cost so far prunes
+// every step that cannot beat the best plan found. Steps found feasible at a node are cached
+// and reused below it without a new feasibility test (removing parts never blocks others); the
+// cache is rebuilt per node, so what a branch learned is dropped on backtracking. Options stop at
+// the first solution or below a threshold.
+//
+// Beyond the paper, each switchable: admissible lower bounds on the remaining cost added to the
+// cost so far before comparing with the best (lower_bounds.h), and dominance: a state (removed
+// set, last step) reached again at no lower cost is pruned.
+//
+// Ambiguity in the paper: it prunes with f < C where f = H + cost(n); we count each step cut by
+// that test as one pruned branch, and each node whose steps were computed as one expansion (the
+// paper's 12 nodes for the 12-step first solution of configuration 1 fit this count). With the
+// direction-changes objective the options are (part, direction) pairs and the cache is off.
+#include "planning/lower_bounds.h"
+#include "planning/search_clock.h"
+#include "planning/solvers.h"
+#include "planning/search_tree.h"
+
+#include <algorithm>
+#include <limits>
+#include <unordered_map>
+
+namespace apart {
+namespace {
+
+struct Settings {
+  bool cache, stop_at_first, dominance;
+  double threshold;  // stop when a plan costs less; 0: off
+  BoundOptions bounds;
+};
+
+class BranchAndBound : public Solver {
+ public:
+  explicit BranchAndBound(const Params& p)
+      : settings_{p.boolean("cache"), p.boolean("stop_at_first"), p.boolean("dominance"), p.real("threshold"),
+                  BoundOptions{p.boolean("tool_bound"), p.boolean("travel_bound"), p.boolean("count_bound")}} {}
+
+  SolveResult solve(const Problem& problem, const SolveOptions& options) override {
+    Search search(problem, options, settings_);
+    return search.run();
+  }
+
+ private:
+  struct Search {
+    struct Step {
+      StepChoice choice;
+      double cost;
+    };
+
+    const Problem& problem;
+    const SolveOptions& options;
+    Settings settings;
+    SearchClock clock;
+    SolveResult result;
+    double best = std::numeric_limits<double>::infinity();  // C
+    double so_far = 0;                                       // H
+    std::vector<StepChoice> applied, best_plan;              // G, B
+    Mask remaining;
+    bool stop = false;
+    std::unordered_map<Mask, std::vector<std::pair<uint32_t, double>>> seen;  // dominance: removed -> (last, H)
+    SearchTree tree;
+
+    Search(const Problem& p, const SolveOptions& o, const Settings& s)
+        : problem(p), options(o), settings(s), clock(o, "bnb"), remaining(p.all()), tree(o.search_tree_limit) {}
+
+    SolveResult run() {
+      recurse({}, tree.root());
+      Stats& st = result.stats;
+      if (!best_plan.empty() || problem.done(problem.all())) {
+        if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
+      }
+      st.proven_optimal = st.stopped_by.empty();
+      st.seconds = clock.seconds();
+      if (options.search_tree) tree.write_dot(*options.search_tree, problem.part_names());
+      return result;
+    }
+
+    std::optional<StepChoice> last() const {
+      return applied.empty() ? std::nullopt : std::optional<StepChoice>(applied.back());
+    }
+
+    bool dominated() {
+      uint32_t last_key = applied.empty() ? 0 : static_cast<uint32_t>(1 + applied.back().part * 65536 + applied.back().cell);
+      auto& list = seen[problem.all() & ~remaining];
+      for (auto& [key, cost] : list)
+        if (key == last_key) {
+          if (so_far >= cost) return true;
+          cost = so_far;
+          return false;
+        }
+      list.push_back({last_key, so_far});
+      return false;
+    }
+
+    // FindDisassemblyPlan(S): `cached` holds steps known feasible at the parent.
+    void recurse(const std::vector<StepChoice>& cached, size_t node) {
+      Stats& st = result.stats;
+      if (problem.done(remaining)) {  // recursion termination
+        if (so_far < best) {           // new solution found
+          best = so_far, best_plan = applied;
+          ++st.solutions_found;
+          if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
+          st.seconds_to_best = clock.seconds();
+          tree.mark_solution(node);
+          if (settings.stop_at_first) stop = true, st.stopped_by = "first";
+          if (settings.threshold > 0 && best < settings.threshold) stop = true, st.stopped_by = "threshold";
+        }
+        return;
+      }
+      if (std::string why = clock.over_budget(st.nodes_expanded + 1); !why.empty()) {
+        stop = true, st.stopped_by = why;
+        return;
+      }
+      ++st.nodes_expanded;
+      clock.report(st.nodes_expanded, best);
+      std::vector<Step> steps = compute_steps(cached);  // u, sorted for best-first
+      std::vector<StepChoice> for_children;              // z = S + u
+      if (settings.cache && !problem.direction_matters())
+        for (const Step& s : steps) for_children.push_back(s.choice);
+      for (const Step& s : steps) {
+        if (stop) return;
+        double f = so_far + s.cost;
+        remaining &= ~(Mask(1) << s.choice.part);
+        applied.push_back(s.choice);
+        double bound = settings.bounds.any() ? remaining_lower_bound(problem, remaining, s.choice, settings.bounds) : 0.0;
+        bool prune = !(f + bound < best);  // prune branches
+        if (!prune && settings.dominance) {
+          double saved = so_far;
+          so_far = f;
+          prune = dominated();
+          so_far = saved;
+        }
+        size_t child = tree.add(node, s.choice.part, f, prune);
+        if (prune) {
+          ++st.branches_pruned;
+        } else {
+          so_far = f;
+          std::vector<StepChoice> below;
+          for (const StepChoice& c : for_children)
+            if (c.part != s.choice.part) below.push_back(c);
+          recurse(below, child);
+          so_far -= s.cost;  // backtracking
+        }
+        applied.pop_back();
+        remaining |= Mask(1) << s.choice.part;
+      }
+    }
+
+    // ComputeDisassemblySteps(S, q): cached parts keep their direction, the others are tested.
+    std::vector<Step> compute_steps(const std::vector<StepChoice>& cached) {
+      std::vector<StepChoice> choices;
+      if (problem.direction_matters()) {
+        ++result.stats.feasibility_tests;
+        choices = problem.choices(remaining);
+      } else {
+        for (size_t p = 0; p < problem.part_count(); ++p) {
+          if (!(remaining >> p & 1) || (problem.fixed() >> p & 1)) continue;
+          auto hit = std::find_if(cached.begin(), cached.end(), [&](const StepChoice& c) { return c.part == p; });
+          if (hit != cached.end()) {
+            choices.push_back(*hit);
+            continue;
+          }
+          ++result.stats.feasibility_tests;
+          if (auto cell = problem.first_free_cell(p, remaining)) choices.push_back({p, *cell});
+        }
+      }
+      std::vector<Step> steps;
+      for (const StepChoice& c : choices) steps.push_back({c, problem.step_cost(last(), c)});
+      std::stable_sort(steps.begin(), steps.end(), [](const Step& a, const Step& b) { return a.cost < b.cost; });
+      return steps;  // SortByStepCost
+    }
+  };
+
+  Settings settings_;
+};
+
+}  // namespace
+
+SolverInfo bnb_solver_info() {
+  using T = ParamSpec::Type;
+  return {"bnb",
+          "Costa 2018 branch-and-bound: best-first depth-first search with step caching; optional bounds and dominance",
+          {{T::boolean, "cache", "reuse feasible steps below the node that found them (Costa 2018)", 1, 0, 1},
+           {T::boolean, "stop_at_first", "stop at the first solution (the best-first plan)", 0, 0, 1},
+           {T::real, "threshold", "stop at the first plan cheaper than this; 0: off", 0, 0, 1e300},
+           {T::boolean, "tool_bound", "lower bound: tools still to pick up (beyond the paper)", 0, 0, 1},
+           {T::boolean, "travel_bound", "lower bound: spanning tree of the remaining points (beyond the paper)", 0, 0, 1},
+           {T::boolean, "count_bound", "lower bound: one unit per remaining target, removals objective", 0, 0, 1},
+           {T::boolean, "dominance", "prune a (removed set, last step) state reached again at no lower cost", 0, 0, 1}},
+          [](const Params& p) { return std::make_unique<BranchAndBound>(p); }};
+}
+
+}  // namespace apart

@@ -1,0 +1,120 @@
+// exact: the certified optimum by dynamic programming over removed sets, layer by layer (one
+// removal per layer). A state is the set removed so far and what the cost of the next step
+// depends on: the last part (its reference point and tool) and, for direction changes, the last
+// direction. Costs are non-negative, so states no cheaper than the best finished plan are
+// dropped; with unit costs (removals) the first layer that finishes is optimal (breadth-first).
+// A memory guard stops with a clear error beyond `max_states` stored states.
+#include "planning/search_clock.h"
+#include "planning/solvers.h"
+
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace apart {
+namespace {
+
+struct Key {
+  Mask removed;
+  uint32_t last;  // 0: nothing removed yet; else 1 + part * cells_per_part + cell
+  friend bool operator==(const Key&, const Key&) = default;
+};
+struct KeyHash {
+  size_t operator()(const Key& k) const { return std::hash<Mask>()(k.removed * 0x9E3779B97F4A7C15ULL ^ k.last); }
+};
+struct Entry {
+  double cost;
+  Key parent;
+  StepChoice choice;
+};
+
+class ExactSolver : public Solver {
+ public:
+  explicit ExactSolver(const Params& p) : max_states_(static_cast<size_t>(p.integer("max_states"))) {}
+
+  SolveResult solve(const Problem& problem, const SolveOptions& options) override {
+    SearchClock clock(options, "exact");
+    SolveResult result;
+    Stats& st = result.stats;
+    const bool by_direction = problem.direction_matters();
+    const size_t cells = by_direction ? problem.table().cell_count() : 1;
+    auto last_of = [&](const StepChoice& c) { return static_cast<uint32_t>(1 + c.part * cells + (by_direction ? c.cell : 0)); };
+
+    std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
+    layers[0][Key{0, 0}] = Entry{0, Key{0, 0}, {0, 0}};
+    size_t stored = 1;
+    double best = std::numeric_limits<double>::infinity();
+    std::optional<std::pair<size_t, Key>> best_at;
+    const bool unit_costs = problem.objective().kind == ObjectiveKind::removals;
+    for (size_t depth = 0; !layers[depth].empty(); ++depth) {
+      layers.emplace_back();
+      auto& next = layers[depth + 1];
+      for (const auto& [key, entry] : layers[depth]) {
+        if (entry.cost >= best) continue;
+        Mask remaining = problem.all() & ~key.removed;
+        if (problem.done(remaining)) {
+          best = entry.cost, best_at = {depth, key};
+          if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
+          st.seconds_to_best = clock.seconds();
+          ++st.solutions_found;
+          continue;
+        }
+        ++st.nodes_expanded;
+        if (std::string why = clock.over_budget(st.nodes_expanded); !why.empty()) {
+          st.stopped_by = why;
+          return finish(problem, layers, best_at, result, clock);
+        }
+        clock.report(st.nodes_expanded, best);
+        std::optional<StepChoice> previous;
+        if (key.last) previous = entry.choice;
+        ++st.feasibility_tests;
+        for (const StepChoice& c : problem.choices(remaining)) {
+          double cost = entry.cost + problem.step_cost(previous, c);
+          if (cost >= best) {
+            ++st.branches_pruned;
+            continue;
+          }
+          Key child{key.removed | Mask(1) << c.part, last_of(c)};
+          auto [it, inserted] = next.try_emplace(child, Entry{cost, key, c});
+          if (inserted && ++stored > max_states_)
+            throw std::runtime_error("exact: more than " + std::to_string(max_states_) +
+                                     " states (raise max_states, or use bnb for this size)");
+          if (!inserted && cost < it->second.cost) it->second = Entry{cost, key, c};
+        }
+      }
+      if (unit_costs && best_at) break;  // breadth-first: the first finishing layer is optimal
+    }
+    st.proven_optimal = true;
+    return finish(problem, layers, best_at, result, clock);
+  }
+
+ private:
+  SolveResult& finish(const Problem& problem, const std::vector<std::unordered_map<Key, Entry, KeyHash>>& layers,
+                      const std::optional<std::pair<size_t, Key>>& best_at, SolveResult& result, SearchClock& clock) {
+    if (best_at) {
+      std::vector<StepChoice> choices;
+      Key key = best_at->second;
+      for (size_t depth = best_at->first; depth > 0; --depth) {
+        const Entry& e = layers[depth].at(key);
+        choices.insert(choices.begin(), e.choice);
+        key = e.parent;
+      }
+      result.plan = make_plan(problem, choices);
+    }
+    result.stats.seconds = clock.seconds();
+    return result;
+  }
+
+  size_t max_states_;
+};
+
+}  // namespace
+
+SolverInfo exact_solver_info() {
+  return {"exact",
+          "certified optimum: dynamic programming over removed sets (breadth-first for removals)",
+          {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9}},
+          [](const Params& p) { return std::make_unique<ExactSolver>(p); }};
+}
+
+}  // namespace apart

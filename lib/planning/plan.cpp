@@ -1,0 +1,57 @@
+#include "planning/plan.h"
+
+#include <cmath>
+
+namespace apart {
+
+Plan make_plan(const Problem& problem, const std::vector<StepChoice>& choices) {
+  Plan plan;
+  std::optional<StepChoice> previous;
+  for (const StepChoice& c : choices) {
+    PlanStep step{c.part, c.cell, problem.table().cells()[c.cell].representative, problem.step_cost(previous, c),
+                  problem.travel(previous, c.part), problem.tool_change(previous, c.part)};
+    plan.cost += step.cost;
+    plan.travel += step.travel;
+    plan.tool_changes += step.tool_change;
+    plan.steps.push_back(step);
+    previous = c;
+  }
+  return plan;
+}
+
+std::string validate_plan(const Problem& problem, const Plan& plan) {
+  const auto& names = problem.part_names();
+  Mask remaining = problem.all();
+  std::optional<StepChoice> previous;
+  double total = 0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
+    std::string where = "step " + std::to_string(i + 1) + ": ";
+    if (s.part >= problem.part_count()) return where + "no part " + std::to_string(s.part);
+    if (!(remaining >> s.part & 1)) return where + names[s.part] + " was already removed";
+    if (problem.fixed() >> s.part & 1) return where + names[s.part] + " is fixed";
+    if (s.cell >= problem.table().cell_count()) return where + "no direction cell " + std::to_string(s.cell);
+    if (!problem.free_in(s.part, s.cell, remaining))
+      return where + names[s.part] + " is blocked along " + to_string(s.direction) + " by " +
+             mask_to_string(remaining & ~(Mask(1) << s.part) & [&] {
+               Mask m = 0;
+               const PartSet& b = problem.table().blockers(s.part, s.cell, problem.scope());
+               for (size_t p = b.find_first(); p != PartSet::npos; p = b.find_next(p)) m |= Mask(1) << p;
+               return m;
+             }(), names);
+    if (!(s.direction == problem.table().cells()[s.cell].representative)) return where + "direction is not its cell's";
+    StepChoice choice{s.part, s.cell};
+    double cost = problem.step_cost(previous, choice);
+    // Costs are sums of the same doubles in the same order: equal, not approximately equal.
+    if (cost != s.cost) return where + "cost " + std::to_string(s.cost) + " recorded, the objective gives " + std::to_string(cost);
+    total += cost;
+    remaining &= ~(Mask(1) << s.part);
+    previous = choice;
+  }
+  if (!problem.done(remaining)) return "targets left at the end: " + mask_to_string(remaining & problem.targets(), names);
+  if (std::abs(total - plan.cost) > 1e-9 * std::max(1.0, std::abs(total)))
+    return "total cost " + std::to_string(plan.cost) + " recorded, the steps sum to " + std::to_string(total);
+  return "";
+}
+
+}  // namespace apart

@@ -1,0 +1,52 @@
+// A disassembly plan (ordered removals; the assembly sequence is its reverse), the search
+// statistics every solver reports, and the validator that re-checks a plan against the problem.
+#pragma once
+
+#include "planning/problem.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace apart {
+
+struct PlanStep {
+  size_t part;
+  size_t cell;        // the direction's cell in the table
+  Vec3 direction;     // exact primitive direction (the cell's representative)
+  double cost = 0;    // the objective's cost of this step
+  double travel = 0;  // metres from the previous reference point (or the start)
+  bool tool_change = false;
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+  double cost = 0;
+  double travel = 0;  // metres
+  size_t tool_changes = 0;
+};
+
+struct Stats {
+  size_t nodes_expanded = 0;   // search nodes whose removal options were computed
+  size_t branches_pruned = 0;  // options cut by the bound
+  size_t solutions_found = 0;  // improving complete plans met
+  size_t feasibility_tests = 0;  // part/remaining-set feasibility queries (what caching saves)
+  double seconds_to_first = -1, seconds_to_best = -1, seconds = 0;
+  bool proven_optimal = false;
+  std::string stopped_by;  // why the search ended early: "time", "nodes", "first", "threshold"; empty: finished
+};
+
+struct SolveResult {
+  std::optional<Plan> plan;  // none: no plan exists (proven) or none found within the budget
+  Stats stats;
+};
+
+// Builds a plan's steps (costs, travel, tool changes) from an ordered list of choices.
+Plan make_plan(const Problem& problem, const std::vector<StepChoice>& choices);
+
+// Empty when `plan` is valid: every step removes a present, non-fixed part along a cell that is
+// free of the parts still present, the recorded costs are the objective's, and at the end every
+// target is gone. Otherwise the first problem found.
+std::string validate_plan(const Problem& problem, const Plan& plan);
+
+}  // namespace apart

@@ -1,0 +1,87 @@
+#include "planning/plan_report.h"
+
+#include <iomanip>
+#include <sstream>
+
+namespace apart {
+
+std::string sequence_text(const Problem& problem, const Plan& plan) {
+  std::string out;
+  for (const PlanStep& s : plan.steps) out += (out.empty() ? "" : ", ") + problem.part_names()[s.part];
+  return out;
+}
+
+nlohmann::json stats_json(const Stats& s) {
+  return {{"nodes_expanded", s.nodes_expanded}, {"branches_pruned", s.branches_pruned},
+          {"solutions_found", s.solutions_found}, {"feasibility_tests", s.feasibility_tests},
+          {"seconds_to_first", s.seconds_to_first}, {"seconds_to_best", s.seconds_to_best},
+          {"seconds", s.seconds}, {"proven_optimal", s.proven_optimal}, {"stopped_by", s.stopped_by}};
+}
+
+nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
+  nlohmann::json out;
+  out["stats"] = stats_json(result.stats);
+  if (!result.plan) {
+    out["plan"] = nullptr;
+    nlohmann::json stuck = nlohmann::json::array();
+    Mask never = problem.never_removable();
+    for (size_t p = 0; p < problem.part_count(); ++p)
+      if (never >> p & 1) stuck.push_back(problem.part_names()[p]);
+    out["never_removable"] = stuck;
+    return out;
+  }
+  const Plan& plan = *result.plan;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const PlanStep& s : plan.steps)
+    steps.push_back({{"part", problem.part_names()[s.part]}, {"tool", problem.tools()[s.part]},
+                     {"direction", to_string(s.direction)}, {"cost", s.cost}, {"travel_m", s.travel},
+                     {"tool_change", s.tool_change}});
+  out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
+  nlohmann::json assembly = nlohmann::json::array();
+  for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) assembly.push_back(problem.part_names()[it->part]);
+  out["assembly_sequence"] = assembly;
+  return out;
+}
+
+void print_plan(std::ostream& out, const Problem& problem, const SolveResult& result) {
+  const Stats& st = result.stats;
+  if (!result.plan) {
+    Mask stuck = problem.never_removable();
+    if (stuck)
+      out << "no plan: " << mask_to_string(stuck, problem.part_names())
+          << " can never leave, even after every part that can has been removed\n";
+    else
+      out << (st.proven_optimal ? "no plan found\n" : "no plan found within the budget (" + st.stopped_by + ")\n");
+  } else {
+    const Plan& plan = *result.plan;
+    size_t name_width = 4, tool_width = 4;
+    for (const PlanStep& s : plan.steps) {
+      name_width = std::max(name_width, problem.part_names()[s.part].size());
+      tool_width = std::max(tool_width, problem.tools()[s.part].size());
+    }
+    out << std::left << std::setw(5) << "step" << "  " << std::setw(static_cast<int>(name_width)) << "part" << "  "
+        << std::setw(static_cast<int>(tool_width)) << "tool" << "  " << std::setw(22) << "direction" << std::right << std::setw(10)
+        << "travel m" << std::setw(10) << "cost" << "\n";
+    for (size_t i = 0; i < plan.steps.size(); ++i) {
+      const PlanStep& s = plan.steps[i];
+      out << std::left << std::setw(5) << i + 1 << "  " << std::setw(static_cast<int>(name_width)) << problem.part_names()[s.part]
+          << "  " << std::setw(static_cast<int>(tool_width)) << problem.tools()[s.part] << "  " << std::setw(22)
+          << to_string(s.direction) << std::right << std::fixed << std::setprecision(3) << std::setw(10) << s.travel
+          << std::setw(10) << s.cost << (s.tool_change ? "  tool change" : "") << "\n"
+          << std::defaultfloat;
+    }
+    out << std::fixed << std::setprecision(3) << "total cost " << plan.cost << ", travel " << plan.travel << " m, "
+        << plan.tool_changes << " tool changes\n" << std::defaultfloat;
+    std::string reversed;
+    for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it)
+      reversed += (reversed.empty() ? "" : ", ") + problem.part_names()[it->part];
+    out << "assembly sequence (the reverse): " << reversed << "\n";
+  }
+  out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found
+      << " solutions, " << st.feasibility_tests << " feasibility tests; " << std::setprecision(3) << st.seconds << " s"
+      << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
+      << (st.proven_optimal ? "; proven optimal" : "; not proven optimal" + (st.stopped_by.empty() ? std::string() : " (stopped by " + st.stopped_by + ")"))
+      << "\n";
+}
+
+}  // namespace apart

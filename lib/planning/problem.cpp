@@ -1,0 +1,134 @@
+#include "planning/problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace apart {
+
+std::optional<ObjectiveKind> parse_objective(const std::string& name) {
+  if (name == "costa") return ObjectiveKind::costa;
+  if (name == "removals") return ObjectiveKind::removals;
+  if (name == "tool-changes") return ObjectiveKind::tool_changes;
+  if (name == "direction-changes") return ObjectiveKind::direction_changes;
+  return std::nullopt;
+}
+
+std::string objective_name(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::costa: return "costa";
+    case ObjectiveKind::removals: return "removals";
+    case ObjectiveKind::tool_changes: return "tool-changes";
+    case ObjectiveKind::direction_changes: return "direction-changes";
+  }
+  return "?";
+}
+
+const char* objective_names() { return "costa, removals, tool-changes, direction-changes"; }
+
+std::optional<ReferencePoint> parse_reference(const std::string& name) {
+  if (name == "centroid") return ReferencePoint::centroid;
+  if (name == "bbox-centre" || name == "bbox-center") return ReferencePoint::bbox_centre;
+  if (name == "origin") return ReferencePoint::origin;
+  return std::nullopt;
+}
+
+Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask fixed, Mask targets, Objective objective,
+                 std::vector<std::string> tools, std::vector<std::array<double, 3>> points)
+    : table_(std::move(table)), names_(table_->part_names()), scope_(scope), objective_(std::move(objective)),
+      tools_(std::move(tools)), points_(std::move(points)) {
+  const size_t n = names_.size();
+  if (n > kMaxPlanningParts)
+    throw std::invalid_argument("planning supports at most " + std::to_string(kMaxPlanningParts) + " parts; this assembly has " +
+                                std::to_string(n));
+  if (tools_.size() != n || points_.size() != n) throw std::invalid_argument("Problem: tools and points need one entry per part");
+  all_ = n == 64 ? ~Mask(0) : (Mask(1) << n) - 1;
+  fixed_ = fixed & all_;
+  selective_ = (targets & all_) != 0;
+  targets_ = selective_ ? targets & all_ : all_ & ~fixed_;
+  if (targets_ & fixed_) throw std::invalid_argument("a target part is fixed: " + mask_to_string(targets_ & fixed_, names_));
+  // Simplest directions first (smallest |x| + |y| + |z| of the primitive representative, then
+  // table order): a part free along an axis leaves along it, not along a skew vertex cell.
+  cell_order_.resize(table_->cell_count());
+  std::vector<Rational> size(table_->cell_count());
+  for (size_t c = 0; c < table_->cell_count(); ++c) {
+    const Vec3& d = table_->cells()[c].representative;
+    size[c] = abs(d.x) + abs(d.y) + abs(d.z);
+    cell_order_[c] = c;
+  }
+  std::stable_sort(cell_order_.begin(), cell_order_.end(), [&](size_t a, size_t b) { return size[a] < size[b]; });
+  blockers_.assign(table_->cell_count() * n, 0);
+  for (size_t c = 0; c < table_->cell_count(); ++c)
+    for (size_t p = 0; p < n; ++p) {
+      const PartSet& set = table_->blockers(p, c, scope_);
+      Mask m = 0;
+      for (size_t b = set.find_first(); b != PartSet::npos; b = set.find_next(b)) m |= Mask(1) << b;
+      blockers_[c * n + p] = m;
+    }
+}
+
+std::optional<size_t> Problem::first_free_cell(size_t part, Mask remaining) const {
+  for (size_t c : cell_order_)
+    if (free_in(part, c, remaining)) return c;
+  return std::nullopt;
+}
+
+std::vector<StepChoice> Problem::choices(Mask remaining) const {
+  std::vector<StepChoice> out;
+  for (size_t p = 0; p < names_.size(); ++p) {
+    if (!(remaining >> p & 1) || (fixed_ >> p & 1)) continue;
+    if (direction_matters()) {
+      for (size_t c : cell_order_)
+        if (free_in(p, c, remaining)) out.push_back({p, c});
+    } else if (auto c = first_free_cell(p, remaining)) {
+      out.push_back({p, *c});
+    }
+  }
+  return out;
+}
+
+Mask Problem::never_removable() const {
+  Mask remaining = all_;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (size_t p = 0; p < names_.size(); ++p)
+      if ((remaining >> p & 1) && !(fixed_ >> p & 1) && first_free_cell(p, remaining)) remaining &= ~(Mask(1) << p), progress = true;
+  }
+  return remaining & targets_;
+}
+
+const std::string& Problem::tool_before(const std::optional<StepChoice>& previous) const {
+  return previous ? tools_[previous->part] : objective_.start_tool;
+}
+
+double Problem::travel(const std::optional<StepChoice>& previous, size_t part) const {
+  const std::array<double, 3>& from = previous ? points_[previous->part] : objective_.start;
+  const std::array<double, 3>& to = points_[part];
+  return std::sqrt((to[0] - from[0]) * (to[0] - from[0]) + (to[1] - from[1]) * (to[1] - from[1]) +
+                   (to[2] - from[2]) * (to[2] - from[2]));
+}
+
+bool Problem::tool_change(const std::optional<StepChoice>& previous, size_t part) const {
+  return tools_[part] != tool_before(previous);
+}
+
+double Problem::step_cost(const std::optional<StepChoice>& previous, const StepChoice& next) const {
+  switch (objective_.kind) {
+    case ObjectiveKind::costa:
+      return travel(previous, next.part) + (tool_change(previous, next.part) ? objective_.tool_change_penalty : 0.0);
+    case ObjectiveKind::removals: return 1;
+    case ObjectiveKind::tool_changes: return tool_change(previous, next.part) ? 1 : 0;
+    case ObjectiveKind::direction_changes:
+      return previous && !(table_->cells()[previous->cell].representative == table_->cells()[next.cell].representative) ? 1 : 0;
+  }
+  return 0;
+}
+
+std::string mask_to_string(Mask mask, const std::vector<std::string>& names) {
+  std::string out = "{";
+  for (size_t p = 0; p < names.size(); ++p)
+    if (mask >> p & 1) out += (out.size() > 1 ? ", " : "") + names[p];
+  return out + "}";
+}
+
+}  // namespace apart

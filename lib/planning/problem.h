@@ -1,0 +1,104 @@
+// What a solver sees: a disassembly planning problem built on the blocking table (or, later, a
+// precedence file), never the geometry. Solvers plan removals; the assembly sequence is the
+// reverse of a plan.
+#pragma once
+
+#include "blocking/blocking_table.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace apart {
+
+// Planning works on sets of up to 64 parts as machine words (the DP and the searches hash and
+// compare them by the billion); larger assemblies get a clear error at problem construction.
+using Mask = uint64_t;
+constexpr size_t kMaxPlanningParts = 64;
+
+enum class ObjectiveKind {
+  costa,              // Costa 2018: travel between consecutive parts + penalty per tool change
+  removals,           // number of removals (for selective disassembly of target parts)
+  tool_changes,       // number of tool changes
+  direction_changes,  // number of changes of removal direction between consecutive steps
+};
+std::optional<ObjectiveKind> parse_objective(const std::string& name);
+std::string objective_name(ObjectiveKind kind);
+const char* objective_names();  // "costa, removals, tool-changes, direction-changes"
+
+enum class ReferencePoint { centroid, bbox_centre, origin };
+std::optional<ReferencePoint> parse_reference(const std::string& name);
+
+struct Objective {
+  ObjectiveKind kind = ObjectiveKind::costa;
+  double tool_change_penalty = 0.5;     // cost units per tool change (Costa 2018: 0.5)
+  std::array<double, 3> start{0, 0, 0};  // metres, where the end effector starts
+  std::string start_tool = "Universal gripper";
+  ReferencePoint reference = ReferencePoint::centroid;
+};
+
+// One removal option: a part leaving along one cell (direction) of the table.
+struct StepChoice {
+  size_t part;
+  size_t cell;
+};
+
+class Problem {
+ public:
+  // `tools[p]` names part p's tool (empty: none); `points[p]` is its reference point in metres.
+  Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask fixed, Mask targets, Objective objective,
+          std::vector<std::string> tools, std::vector<std::array<double, 3>> points);
+
+  const BlockingTable& table() const { return *table_; }
+  size_t part_count() const { return names_.size(); }
+  const std::vector<std::string>& part_names() const { return names_; }
+  Scope scope() const { return scope_; }
+  const Objective& objective() const { return objective_; }
+  Mask all() const { return all_; }
+  Mask fixed() const { return fixed_; }
+  // Complete disassembly: every part that is not fixed. Selective: the targets.
+  Mask targets() const { return targets_; }
+  bool selective() const { return selective_; }
+  const std::vector<std::string>& tools() const { return tools_; }
+  const std::vector<std::array<double, 3>>& points() const { return points_; }
+
+  // Done when every target has been removed.
+  bool done(Mask remaining) const { return (remaining & targets_) == 0; }
+  // The first cell in which `part` leaves `remaining`, simplest direction first, if any.
+  std::optional<size_t> first_free_cell(size_t part, Mask remaining) const;
+  bool free_in(size_t part, size_t cell, Mask remaining) const {
+    return (blockers_[cell * names_.size() + part] & remaining & ~(Mask(1) << part)) == 0;
+  }
+  // Removal options from `remaining`: every non-fixed part with a free cell, in part order; one
+  // option per part (its first free cell) unless the objective depends on the direction.
+  std::vector<StepChoice> choices(Mask remaining) const;
+  // Removal only frees parts, so the parts that can ever leave are found by removing anything
+  // removable until nothing is: the targets left then can never be removed (none: a plan exists).
+  Mask never_removable() const;
+  bool direction_matters() const { return objective_.kind == ObjectiveKind::direction_changes; }
+
+  // Cost of taking `next` after `previous` (none: the first step, from the start point and tool).
+  double step_cost(const std::optional<StepChoice>& previous, const StepChoice& next) const;
+  double travel(const std::optional<StepChoice>& previous, size_t part) const;  // metres
+  bool tool_change(const std::optional<StepChoice>& previous, size_t part) const;
+  const std::string& tool_before(const std::optional<StepChoice>& previous) const;
+
+ private:
+  std::shared_ptr<const BlockingTable> table_;
+  std::vector<std::string> names_;
+  Scope scope_;
+  Mask all_, fixed_, targets_;
+  bool selective_;
+  Objective objective_;
+  std::vector<std::string> tools_;
+  std::vector<std::array<double, 3>> points_;
+  std::vector<Mask> blockers_;  // [cell * parts + part], for the scope
+  std::vector<size_t> cell_order_;
+};
+
+std::string mask_to_string(Mask mask, const std::vector<std::string>& names);  // "{a, b}"
+
+}  // namespace apart

@@ -1,0 +1,13 @@
+// The registered solvers (each in its own file).
+#pragma once
+
+#include "planning/solver.h"
+
+namespace apart {
+
+SolverInfo exact_solver_info();   // exact_solver.cpp: certified optimum by dynamic programming
+SolverInfo bnb_solver_info();     // bnb_solver.cpp: Costa 2018 Algorithm 1, plus bounds and dominance
+SolverInfo greedy_solver_info();  // greedy_solver.cpp: cheapest feasible step each time
+SolverInfo beam_solver_info();    // beam_solver.cpp: the w cheapest partial plans per depth
+
+}  // namespace apart

@@ -1,0 +1,117 @@
+// apart plan: a disassembly plan from the blocking table by a chosen solver, printed readably
+// or as JSON; the search tree as DOT for the tree searches.
+#include "commands.h"
+#include "input.h"
+#include "plan_options.h"
+#include "table_input.h"
+
+#include "core/error.h"
+#include "planning/plan_report.h"
+#include "planning/solver.h"
+
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace apart::cli {
+namespace {
+
+struct Options {
+  InputOptions input;
+  TableOptions table;
+  PlanningOptions planning;
+  std::string solver = "bnb", dot;
+  std::vector<std::string> params;
+  double seconds = 0;
+  size_t nodes = 0;
+  unsigned seed = 1;
+  bool json = false;
+};
+
+std::map<std::string, std::string> parse_params(const std::vector<std::string>& list, const std::string& path) {
+  std::map<std::string, std::string> out;
+  for (const std::string& item : list) {
+    auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw_input_error(path, 0, "solver parameter needs 'name=value', got '" + item + "'");
+    out[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  return out;
+}
+
+int run(const Options& o) {
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = make_solver(o.solver, parse_params(o.params, o.input.path));
+  } catch (const std::invalid_argument& e) {
+    throw_input_error(o.input.path, 0, e.what());
+  }
+  ProblemOptions problem_options = resolve_planning_options(o.planning, o.input.path);
+  Assembly assembly = load_input(o.input);
+  auto table = std::make_shared<const BlockingTable>(build_table(assembly, o.table, o.input.path));
+  Problem problem = make_problem(assembly, table, problem_options);
+
+  SolveOptions options;
+  options.budget = {o.seconds, o.nodes};
+  options.seed = o.seed;
+  options.progress = true;
+  std::ofstream dot;
+  if (!o.dot.empty()) {
+    dot.open(o.dot);
+    if (!dot) throw_input_error(o.dot, 0, "cannot write the search tree");
+    options.search_tree = &dot;
+  }
+  SolveResult result = solver->solve(problem, options);
+  if (result.plan) {
+    std::string invalid = validate_plan(problem, *result.plan);
+    if (!invalid.empty()) throw std::logic_error("solver " + o.solver + " returned an invalid plan: " + invalid);
+  }
+  if (o.json) {
+    nlohmann::json out = plan_json(problem, result);
+    out["file"] = assembly.source;
+    out["solver"] = o.solver;
+    out["objective"] = objective_name(problem.objective().kind);
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "plan for " << assembly.source << ": solver " << o.solver << ", objective "
+              << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "
+              << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
+    print_plan(std::cout, problem, result);
+  }
+  if (!o.dot.empty() && !dot.tellp()) std::cerr << "solver " << o.solver << " has no search tree to draw\n";
+  return result.plan ? 0 : 4;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app) {
+  auto* command = app.add_subcommand("plan", "a disassembly plan (and its reverse, the assembly sequence) by a chosen solver");
+  static Options o;
+  add_input_options(*command, o.input);
+  add_table_options(*command, o.table);
+  add_planning_options(*command, o.planning);
+  std::string solvers;
+  for (const SolverInfo& s : solver_registry()) solvers += (solvers.empty() ? "" : ", ") + s.name;
+  command->add_option("--solver", o.solver, "solver: " + solvers)->capture_default_str();
+  command->add_option("--param", o.params, "solver parameter name=value (repeatable; see apart solvers)");
+  command->add_option("--time-limit", o.seconds, "seconds; the best plan so far is returned, marked not proven");
+  command->add_option("--node-limit", o.nodes, "nodes expanded at most");
+  command->add_option("--seed", o.seed, "random seed")->capture_default_str();
+  command->add_flag("--json", o.json, "print the result as JSON");
+  command->add_option("--dot", o.dot, "write the search tree as Graphviz DOT (bnb)");
+  on_run(command, [] { return run(o); });
+}
+
+void add_solvers_command(CLI::App& app) {
+  auto* command = app.add_subcommand("solvers", "the solvers and their parameters");
+  on_run(command, [] {
+    for (const SolverInfo& s : solver_registry()) {
+      std::cout << s.name << ": " << s.summary << "\n";
+      for (const ParamSpec& p : s.params)
+        std::cout << "  " << p.name << " (" << (p.type == ParamSpec::Type::boolean ? "bool" : p.type == ParamSpec::Type::integer ? "int" : "real")
+                  << ", default " << p.default_value << ", range [" << p.min << ", " << p.max << "]): " << p.help << "\n";
+    }
+    return 0;
+  });
+}
+
+}  // namespace apart::cli

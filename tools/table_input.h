@@ -1,0 +1,25 @@
+// The options that choose how the blocking table is built (engine, direction set), shared by the
+// commands that need one (ndbg, plan, run).
+#pragma once
+
+#include "blocking/blocking_table.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace apart::cli {
+
+struct TableOptions {
+  bool axes = false, cube = false, cad = false;
+  std::string directions_file, engine = "auto";
+};
+
+void add_table_options(CLI::App& command, TableOptions& options);
+
+// Refuses assemblies with defective solids (blocking needs closed, manifold, outward ones) and
+// builds the table: continuous cells (cone engine) when no direction set is given.
+BlockingTable build_table(const Assembly& assembly, const TableOptions& options, const std::string& path,
+                          std::string* engine_used = nullptr);
+
+}  // namespace apart::cli
