@@ -38,3 +38,21 @@ if(APART_WITH_STEP)
            ${APART_BIN} ndbg --axes ${DATA}/costa2018-starter-motor/StarterMotor.step)
   set_tests_properties(cli.ndbg.defective_solids_are_refused PROPERTIES TIMEOUT 300)
 endif()
+
+# apart plan: a plan, "no plan" with exit 4, errors naming what is wrong.
+add_test(NAME cli.plan.box_stack COMMAND bash ${EXPECT} 0 "proven optimal" ${APART_BIN} plan --solver exact ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.json COMMAND bash ${EXPECT} 0 "\"assembly_sequence\"" ${APART_BIN} plan --json ${DATA}/peg-through-hole/assembly.yaml)
+add_test(NAME cli.plan.interlocked_has_no_plan COMMAND bash ${EXPECT} 4 "can never leave"
+         ${APART_BIN} plan ${DATA}/interlocked-three/assembly.yaml)
+add_test(NAME cli.plan.unknown_solver COMMAND bash ${EXPECT} 2 "valid: beam, bnb, exact, greedy"
+         ${APART_BIN} plan --solver annealing ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.unknown_parameter COMMAND bash ${EXPECT} 2 "has no parameter 'depth'"
+         ${APART_BIN} plan --param depth=3 ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.unknown_target COMMAND bash ${EXPECT} 2 "unknown target part 'lid'"
+         ${APART_BIN} plan --targets lid ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.unknown_objective COMMAND bash ${EXPECT} 2 "unknown objective 'speed'"
+         ${APART_BIN} plan --objective speed ${DATA}/box-stack/assembly.yaml)
+# The screw is threaded into the fixed bottom plate and passes through the top plate: taking
+# the top plate off needs the screw out first, two removals.
+add_test(NAME cli.plan.selective COMMAND bash ${EXPECT} 0 "total cost 2.000"
+         ${APART_BIN} plan --objective removals --targets top_plate --solver exact ${DATA}/screw-two-plates/assembly.yaml)

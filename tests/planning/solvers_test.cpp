@@ -1,0 +1,272 @@
+// Every solver against the exact oracle: hand-checked optima, random precedence problems and
+// random geometry, infeasible assemblies, determinism, parameters and budgets.
+#include "blocking/cone_table.h"
+#include "blocking/mesh_table.h"
+#include "datasets/random_cells.h"
+#include "model/assembly_io.h"
+#include "planning/assembly_problem.h"
+#include "planning/plan_report.h"
+#include "planning/solver.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+namespace apart {
+namespace {
+
+SolveResult solve(const std::string& solver, const Problem& problem, const std::map<std::string, std::string>& params = {}) {
+  SolveResult r = make_solver(solver, params)->solve(problem, SolveOptions{});
+  if (r.plan) {
+    std::string invalid = validate_plan(problem, *r.plan);
+    EXPECT_EQ(invalid, "") << solver;
+  }
+  return r;
+}
+
+// Three parts on a line at x = 1, 2, 3 m, nothing blocks; tools g, s, g; start at 0 with g.
+Problem line_problem(double penalty) {
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"p0", "p1", "p2"},
+                                               std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
+  Objective o;
+  o.tool_change_penalty = penalty;
+  o.start_tool = "g";
+  return Problem(table, Scope::global, 0, 0, o, {"g", "s", "g"}, {{{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}});
+}
+
+std::string order(const Problem& problem, const SolveResult& r) { return r.plan ? sequence_text(problem, *r.plan) : "none"; }
+
+TEST(Solvers, HandCheckedOptimaOnALine) {
+  // Penalty 0.5: p0 p1 p2 travels 3 with 2 changes = 4.0; p0 p2 p1 travels 4 with 1 change = 4.5.
+  Problem cheap = line_problem(0.5);
+  // Penalty 2: p0 p2 p1 = 4 + 2 = 6 beats p0 p1 p2 = 3 + 4 = 7.
+  Problem dear = line_problem(2);
+  for (const char* s : {"exact", "bnb"}) {
+    SolveResult a = solve(s, cheap), b = solve(s, dear);
+    EXPECT_EQ(order(cheap, a), "p0, p1, p2") << s;
+    EXPECT_DOUBLE_EQ(a.plan->cost, 4.0) << s;
+    EXPECT_EQ(order(dear, b), "p0, p2, p1") << s;
+    EXPECT_DOUBLE_EQ(b.plan->cost, 6.0) << s;
+    EXPECT_EQ(b.plan->tool_changes, 1u);
+    EXPECT_TRUE(a.stats.proven_optimal && b.stats.proven_optimal);
+  }
+  // Greedy takes the nearest part each time: on points 1, -1.5, 3 (one tool) it goes 1, 3, -1.5
+  // (1 + 2 + 4.5 = 7.5); the optimum goes -1.5, 1, 3 (1.5 + 2.5 + 2 = 6).
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"p0", "p1", "p2"},
+                                               std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
+  Objective o;
+  o.start_tool = "g";
+  Problem spread(table, Scope::global, 0, 0, o, {"g", "g", "g"}, {{{1, 0, 0}, {-1.5, 0, 0}, {3, 0, 0}}});
+  EXPECT_EQ(order(spread, solve("greedy", spread)), "p0, p2, p1");
+  EXPECT_DOUBLE_EQ(solve("greedy", spread).plan->cost, 7.5);
+  EXPECT_EQ(order(spread, solve("exact", spread)), "p1, p0, p2");
+  EXPECT_DOUBLE_EQ(solve("exact", spread).plan->cost, 6.0);
+  EXPECT_DOUBLE_EQ(solve("bnb", spread).plan->cost, 6.0);
+}
+
+TEST(Solvers, InterlockedAssemblyHasNoPlanAndSaysWhich) {
+  Assembly a = load_assembly(test::dataset("interlocked-three/assembly.yaml"));
+  auto table = std::make_shared<const BlockingTable>(build_cone_table(a, {}));
+  Problem problem = make_problem(a, table, {});
+  for (const SolverInfo& s : solver_registry()) {
+    SolveResult r = solve(s.name, problem);
+    EXPECT_FALSE(r.plan) << s.name;
+  }
+  EXPECT_TRUE(solve("exact", problem).stats.proven_optimal);
+  EXPECT_EQ(problem.never_removable(), problem.all());
+}
+
+// A random precedence problem: each part blocked in each cell by a random subset of the others.
+Problem random_problem(std::mt19937& rng, ObjectiveKind kind) {
+  std::uniform_int_distribution<int> parts_d(3, 8), cells_d(1, 4), coin(0, 99);
+  const size_t n = static_cast<size_t>(parts_d(rng)), cells = static_cast<size_t>(cells_d(rng));
+  std::vector<std::string> names;
+  for (size_t p = 0; p < n; ++p) names.push_back("p" + std::to_string(p));
+  std::vector<DirectionCell> cell_list;
+  for (size_t c = 0; c < cells; ++c) cell_list.push_back({0, datasets::random_direction(rng)});
+  auto table = std::make_shared<BlockingTable>(names, cell_list, false);
+  const int density = coin(rng) % 40 + 10;
+  for (size_t c = 0; c < cells; ++c)
+    for (size_t p = 0; p < n; ++p)
+      for (size_t b = 0; b < n; ++b)
+        if (b != p && coin(rng) < density) {
+          table->add_blocker(p, c, Scope::global, b);
+          if (coin(rng) < 50) table->add_blocker(p, c, Scope::local, b);
+        }
+  Objective o;
+  o.kind = kind;
+  o.tool_change_penalty = coin(rng) / 100.0;
+  o.start_tool = "t0";
+  std::vector<std::string> tools;
+  std::vector<std::array<double, 3>> points;
+  for (size_t p = 0; p < n; ++p) {
+    tools.push_back("t" + std::to_string(coin(rng) % 3));
+    points.push_back({coin(rng) / 100.0, coin(rng) / 100.0, coin(rng) / 100.0});
+  }
+  Mask fixed = coin(rng) < 30 ? Mask(1) << (n - 1) : 0;
+  Mask targets = 0;
+  if (kind == ObjectiveKind::removals || coin(rng) < 25)
+    for (size_t p = 0; p + 1 < n; ++p)
+      if (coin(rng) < 30) targets |= Mask(1) << p;
+  return Problem(table, coin(rng) < 80 ? Scope::global : Scope::local, fixed, targets & ~fixed, o, tools, points);
+}
+
+struct Tally {
+  size_t problems = 0, feasible = 0, disagreements = 0;
+};
+
+void check_against_exact(const Problem& problem, Tally& tally, const std::string& what) {
+  SolveResult oracle = solve("exact", problem);
+  ASSERT_TRUE(oracle.stats.proven_optimal);
+  ++tally.problems;
+  tally.feasible += oracle.plan.has_value();
+  const std::vector<std::map<std::string, std::string>> bnb_variants = {
+      {}, {{"cache", "0"}}, {{"tool_bound", "1"}, {"travel_bound", "1"}, {"count_bound", "1"}}, {{"dominance", "1"}},
+      {{"tool_bound", "1"}, {"travel_bound", "1"}, {"count_bound", "1"}, {"dominance", "1"}}};
+  for (const auto& params : bnb_variants) {
+    SolveResult r = solve("bnb", problem, params);
+    bool agree = r.plan.has_value() == oracle.plan.has_value() &&
+                 (!r.plan || std::abs(r.plan->cost - oracle.plan->cost) <= 1e-9 * std::max(1.0, oracle.plan->cost));
+    if (!agree) {
+      ++tally.disagreements;
+      ADD_FAILURE() << what << ": bnb " << Params(find_solver("bnb").params, params, "bnb").describe() << " gives "
+                    << (r.plan ? std::to_string(r.plan->cost) : "none") << ", exact "
+                    << (oracle.plan ? std::to_string(oracle.plan->cost) : "none");
+    }
+    EXPECT_TRUE(r.stats.proven_optimal);
+  }
+  // The baselines find a plan whenever one exists here? Not necessarily (they can get stuck
+  // only if removals could block, which they cannot): greedy and beam always finish.
+  for (const char* baseline : {"greedy", "beam"}) {
+    SolveResult r = solve(baseline, problem);
+    EXPECT_EQ(r.plan.has_value(), oracle.plan.has_value()) << what << " " << baseline;
+    if (r.plan && oracle.plan) EXPECT_GE(r.plan->cost, oracle.plan->cost - 1e-9) << what << " " << baseline;
+  }
+}
+
+TEST(Solvers, BranchAndBoundEqualsExactOnRandomPrecedence) {
+  std::mt19937 rng(2018);
+  Tally tally;
+  const ObjectiveKind kinds[] = {ObjectiveKind::costa, ObjectiveKind::removals, ObjectiveKind::tool_changes,
+                                 ObjectiveKind::direction_changes};
+  for (int i = 0; i < 320; ++i) {
+    Problem p = random_problem(rng, kinds[i % 4]);
+    check_against_exact(p, tally, "random problem " + std::to_string(i));
+  }
+  std::cout << "[ solvers  ] random precedence: " << tally.problems << " problems (" << tally.feasible
+            << " feasible), " << tally.disagreements << " disagreements\n";
+  EXPECT_EQ(tally.disagreements, 0u);
+  EXPECT_GT(tally.feasible, 100u);
+  EXPECT_LT(tally.feasible, tally.problems);  // some infeasible ones were tried too
+}
+
+TEST(Solvers, BranchAndBoundEqualsExactOnRandomGeometry) {
+  std::mt19937 rng(5);
+  Tally tally;
+  for (int i = 0; i < 24; ++i) {
+    Assembly a = datasets::random_assembly(rng, {6, 5, i % 2 == 0, false});
+    auto table = std::make_shared<const BlockingTable>(build_mesh_table(a, cube_directions(3)));
+    ProblemOptions options;
+    options.objective.kind = i % 3 == 0 ? ObjectiveKind::direction_changes : ObjectiveKind::costa;
+    for (size_t p = 0; p < a.parts.size(); ++p) a.parts[p].tool = p % 2 ? "screwdriver" : "gripper";
+    check_against_exact(make_problem(a, table, options), tally, "random assembly " + std::to_string(i));
+  }
+  std::cout << "[ solvers  ] random geometry: " << tally.problems << " assemblies (" << tally.feasible
+            << " feasible), " << tally.disagreements << " disagreements\n";
+  EXPECT_EQ(tally.disagreements, 0u);
+}
+
+TEST(Solvers, ShippedDatasetsBranchAndBoundEqualsExact) {
+  Tally tally;
+  for (const char* name : {"box-stack", "peg-blind-hole", "peg-through-hole", "screw-two-plates", "l-in-slot",
+                           "interlocked-three", "2d-peg-in-slot", "2d-interlocked"}) {
+    Assembly a = load_assembly(test::dataset(std::string(name) + "/assembly.yaml"));
+    auto table = std::make_shared<const BlockingTable>(build_cone_table(a, {}));
+    check_against_exact(make_problem(a, table, {}), tally, name);
+  }
+  EXPECT_EQ(tally.disagreements, 0u);
+}
+
+TEST(Solvers, SameSeedSameResult) {
+  std::mt19937 rng(99);
+  for (int i = 0; i < 10; ++i) {
+    Problem p = random_problem(rng, ObjectiveKind::costa);
+    for (const SolverInfo& s : solver_registry()) {
+      SolveResult a = solve(s.name, p), b = solve(s.name, p);
+      EXPECT_EQ(plan_json(p, a)["plan"], plan_json(p, b)["plan"]) << s.name;
+      EXPECT_EQ(a.stats.nodes_expanded, b.stats.nodes_expanded) << s.name;
+    }
+  }
+}
+
+TEST(Solvers, BoundsAndDominanceExpandFewerNodes) {
+  std::mt19937 rng(7);
+  size_t plain = 0, improved = 0;
+  for (int i = 0; i < 40; ++i) {
+    Problem p = random_problem(rng, ObjectiveKind::costa);
+    plain += solve("bnb", p).stats.nodes_expanded;
+    improved += solve("bnb", p, {{"tool_bound", "1"}, {"travel_bound", "1"}, {"dominance", "1"}}).stats.nodes_expanded;
+  }
+  EXPECT_LT(improved, plain);
+}
+
+TEST(Solvers, UnknownNamesAndBadParametersAreErrorsListingTheValidOnes) {
+  try {
+    make_solver("simulated-annealing", {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("valid: beam, bnb, exact, greedy"), std::string::npos) << e.what();
+  }
+  try {
+    make_solver("bnb", {{"depth", "3"}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cache"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_solver("beam", {{"width", "0"}}), std::invalid_argument);
+  EXPECT_THROW(make_solver("beam", {{"width", "2.5"}}), std::invalid_argument);
+  EXPECT_THROW(make_solver("bnb", {{"cache", "maybe"}}), std::invalid_argument);
+}
+
+TEST(Solvers, NodeBudgetReturnsTheBestSoFarNotProven) {
+  std::mt19937 rng(11);
+  Problem p = random_problem(rng, ObjectiveKind::costa);
+  while (!solve("exact", p).plan || solve("bnb", p).stats.nodes_expanded < 20) p = random_problem(rng, ObjectiveKind::costa);
+  SolveOptions options;
+  options.budget.nodes = 10;
+  SolveResult r = make_solver("bnb", {})->solve(p, options);
+  EXPECT_FALSE(r.stats.proven_optimal);
+  EXPECT_EQ(r.stats.stopped_by, "nodes");
+  if (r.plan) EXPECT_EQ(validate_plan(p, *r.plan), "");
+}
+
+TEST(Solvers, SearchTreeIsDrawnWithSolutionsAndPrunedBranches) {
+  Problem p = line_problem(2);
+  std::ostringstream dot;
+  SolveOptions options;
+  options.search_tree = &dot;
+  make_solver("bnb", {})->solve(p, options);
+  EXPECT_NE(dot.str().find("digraph search_tree"), std::string::npos);
+  EXPECT_NE(dot.str().find("darkgreen"), std::string::npos);
+  EXPECT_NE(dot.str().find("red"), std::string::npos);
+}
+
+TEST(Validator, RejectsBlockedStepsWrongCostsAndUnfinishedPlans) {
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"a", "b"}, std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
+  table->add_blocker(0, 0, Scope::global, 1);  // a is blocked by b
+  Objective o;
+  Problem p(table, Scope::global, 0, 0, o, {"g", "g"}, {{{0, 0, 0}, {0, 0, 0}}});
+  EXPECT_NE(validate_plan(p, make_plan(p, {{0, 0}, {1, 0}})).find("blocked"), std::string::npos);
+  EXPECT_EQ(validate_plan(p, make_plan(p, {{1, 0}, {0, 0}})), "");
+  EXPECT_NE(validate_plan(p, make_plan(p, {{1, 0}})).find("targets left"), std::string::npos);
+  Plan wrong = make_plan(p, {{1, 0}, {0, 0}});
+  wrong.steps[0].cost += 1;
+  EXPECT_NE(validate_plan(p, wrong).find("cost"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
