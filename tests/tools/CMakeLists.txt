@@ -56,3 +56,15 @@ add_test(NAME cli.plan.unknown_objective COMMAND bash ${EXPECT} 2 "unknown objec
 # the top plate off needs the screw out first, two removals.
 add_test(NAME cli.plan.selective COMMAND bash ${EXPECT} 0 "total cost 2.000"
          ${APART_BIN} plan --objective removals --targets top_plate --solver exact ${DATA}/screw-two-plates/assembly.yaml)
+
+# apart run: the grid, its records, determinism; config errors name the file and line.
+add_test(NAME cli.run.deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-small)
+add_test(NAME cli.run.unknown_key COMMAND bash ${EXPECT} 2 "bad-key.yaml:5: unknown key 'solverz'"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-key.yaml)
+add_test(NAME cli.run.unknown_solver COMMAND bash ${EXPECT} 2 "bad-solver.yaml:6: unknown solver 'tabu'"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-solver.yaml)
+add_test(NAME cli.run.missing_file COMMAND bash ${EXPECT} 2 "dataset file 'no/such.yaml' not found"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/missing-file.yaml)
+# Paths in configs are relative to the working directory: the repository, as for a user.
+set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

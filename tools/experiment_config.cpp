@@ -1,0 +1,178 @@
+#include "experiment_config.h"
+
+#include "core/error.h"
+#include "planning/solver.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+namespace apart::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    throw_input_error(path_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
+  }
+  int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+  void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const {
+    if (!map.IsMap()) fail(map, what + " must be a mapping");
+    for (const auto& kv : map) {
+      std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string valid;
+        for (const std::string& k : allowed) valid += (valid.empty() ? "" : ", ") + k;
+        fail(kv.first, "unknown key '" + key + "' in " + what + " (valid: " + valid + ")");
+      }
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a value");
+    return n.as<std::string>();
+  }
+  double number(const YAML::Node& n, const std::string& what) const {
+    try {
+      if (n.IsScalar()) return n.as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    fail(n, what + " must be a number");
+  }
+  std::vector<std::string> list(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence()) fail(n, what + " must be a list");
+    std::vector<std::string> out;
+    for (const auto& item : n) out.push_back(text(item, what + " entry"));
+    return out;
+  }
+  // Paths in a config are relative to the working directory, as on the command line.
+  std::string file(const YAML::Node& n, const std::string& what) const {
+    std::string p = text(n, what);
+    if (!fs::exists(p)) fail(n, what + " '" + p + "' not found");
+    return p;
+  }
+
+  DatasetConfig dataset(const YAML::Node& n) const {
+    keys(n, {"name", "file", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
+             "fixed", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "paper"},
+         "dataset");
+    DatasetConfig d;
+    d.line = line(n);
+    if (!n["name"] || !n["file"]) fail(n, "a dataset needs 'name' and 'file'");
+    d.name = text(n["name"], "dataset name");
+    d.input.path = file(n["file"], "dataset file");
+    d.input.progress = true;
+    if (n["exclude"]) d.input.exclude = list(n["exclude"], "exclude");
+    if (n["repair"]) d.input.repair = list(n["repair"], "repair");
+    if (n["clearance"]) d.input.clearance = text(n["clearance"], "clearance");
+    if (n["deflection"]) d.input.deflection = number(n["deflection"], "deflection");
+    if (n["angular"]) d.input.angular = number(n["angular"], "angular");
+    if (n["directions"]) {
+      std::string dirs = text(n["directions"], "directions");
+      if (dirs == "axes") d.table.axes = true;
+      else if (dirs == "cube") d.table.cube = true;
+      else if (dirs == "cad") d.table.cad = true;
+      else if (dirs != "continuous") d.table.directions_file = file(n["directions"], "directions (continuous, axes, cube, cad or a file)");
+    }
+    if (n["engine"]) d.table.engine = text(n["engine"], "engine");
+    if (n["threaded"]) {
+      if (!n["threaded"].IsSequence()) fail(n["threaded"], "threaded must be a list of [screw, part] pairs");
+      for (const auto& pair : n["threaded"]) {
+        if (!pair.IsSequence() || pair.size() != 2) fail(pair, "threaded entries are [screw, part] pairs");
+        d.threaded.emplace_back(text(pair[0], "screw"), text(pair[1], "part"));
+      }
+    }
+    ProblemOptions& p = d.planning.problem;
+    if (n["fixed"]) p.fixed = list(n["fixed"], "fixed");
+    if (n["targets"]) p.targets = list(n["targets"], "targets");
+    if (n["tools"]) p.tools_file = file(n["tools"], "tools file");
+    if (n["objective"]) d.planning.objective = text(n["objective"], "objective");
+    if (n["penalty"]) p.objective.tool_change_penalty = number(n["penalty"], "penalty");
+    if (n["start"]) {
+      auto s = list(n["start"], "start");
+      if (s.size() != 3) fail(n["start"], "start needs three coordinates (metres)");
+      d.planning.start = s[0] + "," + s[1] + "," + s[2];
+    }
+    if (n["start_tool"]) p.objective.start_tool = text(n["start_tool"], "start_tool");
+    if (n["reference"]) d.planning.reference = text(n["reference"], "reference");
+    if (n["scope"]) d.planning.scope = text(n["scope"], "scope");
+    if (n["paper"]) {
+      if (!n["paper"].IsMap()) fail(n["paper"], "paper must be a mapping of figures");
+      for (const auto& kv : n["paper"]) d.paper.emplace_back(kv.first.as<std::string>(), text(kv.second, "paper figure"));
+    }
+    resolve_planning_options(d.planning, path_);  // check objective, reference, scope, start now
+    return d;
+  }
+
+  SolverConfig solver(const YAML::Node& n) const {
+    keys(n, {"name", "solver", "params"}, "solver entry");
+    SolverConfig s;
+    s.line = line(n);
+    if (!n["solver"]) fail(n, "a solver entry needs 'solver'");
+    s.solver = text(n["solver"], "solver");
+    s.name = n["name"] ? text(n["name"], "solver name") : s.solver;
+    if (n["params"]) {
+      if (!n["params"].IsMap()) fail(n["params"], "params must be a mapping");
+      for (const auto& kv : n["params"]) s.params[kv.first.as<std::string>()] = text(kv.second, "parameter");
+    }
+    try {
+      make_solver(s.solver, s.params);
+    } catch (const std::invalid_argument& e) {
+      fail(n, e.what());
+    }
+    return s;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+ExperimentConfig load_experiment(const std::string& path) {
+  if (!fs::exists(path)) throw_input_error(path, 0, "experiment config not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  Reader r(path);
+  r.keys(root, {"name", "output", "budget", "seeds", "datasets", "solvers", "description"}, "experiment");
+  ExperimentConfig c;
+  c.path = path;
+  if (!root["name"]) throw_input_error(path, 0, "an experiment needs a 'name'");
+  c.name = r.text(root["name"], "name");
+  if (root["output"]) c.output = r.text(root["output"], "output");
+  if (root["budget"]) {
+    r.keys(root["budget"], {"seconds", "nodes"}, "budget");
+    if (root["budget"]["seconds"]) c.seconds = r.number(root["budget"]["seconds"], "budget seconds");
+    if (root["budget"]["nodes"]) c.nodes = static_cast<size_t>(r.number(root["budget"]["nodes"], "budget nodes"));
+  }
+  if (root["seeds"]) {
+    if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) r.fail(root["seeds"], "seeds must be a list of numbers");
+    c.seeds.clear();
+    for (const auto& s : root["seeds"]) c.seeds.push_back(static_cast<unsigned>(r.number(s, "seed")));
+  }
+  if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
+    throw_input_error(path, 0, "an experiment needs a list of 'datasets'");
+  if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0)
+    throw_input_error(path, 0, "an experiment needs a list of 'solvers'");
+  std::set<std::string> names;
+  for (const auto& d : root["datasets"]) {
+    c.datasets.push_back(r.dataset(d));
+    if (!names.insert("d:" + c.datasets.back().name).second) r.fail(d, "two datasets named '" + c.datasets.back().name + "'");
+  }
+  for (const auto& s : root["solvers"]) {
+    c.solvers.push_back(r.solver(s));
+    if (!names.insert("s:" + c.solvers.back().name).second) r.fail(s, "two solver entries named '" + c.solvers.back().name + "'");
+  }
+  return c;
+}
+
+}  // namespace apart::cli

@@ -1,0 +1,61 @@
+// An experiment config (YAML): a grid of datasets x solvers x seeds run by `apart run`.
+//
+//   name: costa2018                    # names the output directory under `output`
+//   output: out                        # default "out"
+//   budget: {seconds: 60, nodes: 0}    # per run; 0: none
+//   seeds: [1]
+//   datasets:
+//     - name: config1
+//       file: datasets/...step         # assembly YAML or STEP
+//       exclude: [A, B]  repair: [all]  clearance: 0.2  deflection: 0.5  angular: 0.5
+//       directions: cad                # continuous (cone engine), axes, cube, cad, or a direction file
+//       threaded: [[screw, part], ...] # annotations added to the assembly
+//       fixed: [...]  targets: [...]  tools: FILE
+//       objective: costa  penalty: 0.5  start: [0, 0, 0]  start_tool: Universal gripper
+//       reference: centroid  scope: global
+//       paper: {cost: "2.560", ...}    # figures to print beside ours (free text)
+//   solvers:
+//     - {name: bnb, solver: bnb, params: {cache: true}}
+//
+// Unknown keys, missing values and bad types are errors naming the file and line.
+#pragma once
+
+#include "input.h"
+#include "plan_options.h"
+#include "table_input.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace apart::cli {
+
+struct DatasetConfig {
+  std::string name;
+  InputOptions input;
+  TableOptions table;
+  PlanningOptions planning;
+  std::vector<std::pair<std::string, std::string>> threaded;
+  std::vector<std::pair<std::string, std::string>> paper;  // in file order
+  int line = 0;
+};
+
+struct SolverConfig {
+  std::string name, solver;
+  std::map<std::string, std::string> params;
+  int line = 0;
+};
+
+struct ExperimentConfig {
+  std::string path, name, output = "out";
+  double seconds = 0;
+  size_t nodes = 0;
+  std::vector<unsigned> seeds{1};
+  std::vector<DatasetConfig> datasets;
+  std::vector<SolverConfig> solvers;
+};
+
+// Throws InputError (file:line) on anything malformed or unknown, solver names and parameters included.
+ExperimentConfig load_experiment(const std::string& path);
+
+}  // namespace apart::cli
