@@ -9,6 +9,7 @@ packages=(
   libocct-foundation-dev libocct-ocaf-dev libocct-visualization-dev
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  graphviz
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   apart::cli::add_plan_command(app);
   apart::cli::add_solvers_command(app);
   apart::cli::add_run_command(app);
+  apart::cli::add_precedence_command(app);
   try {
     app.parse(argc, argv);
     return apart::cli::run_selected(app);

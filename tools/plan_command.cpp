@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "input.h"
 #include "plan_options.h"
+#include "problem_input.h"
 #include "table_input.h"
 
 #include "core/error.h"
@@ -46,9 +47,9 @@ int run(const Options& o) {
     throw_input_error(o.input.path, 0, e.what());
   }
   ProblemOptions problem_options = resolve_planning_options(o.planning, o.input.path);
-  Assembly assembly = load_input(o.input);
-  auto table = std::make_shared<const BlockingTable>(build_table(assembly, o.table, o.input.path));
-  Problem problem = make_problem(assembly, table, problem_options);
+  LoadedProblem loaded = load_problem(o.input, o.table, problem_options);
+  const Problem& problem = *loaded.problem;
+  const auto& table = loaded.table;
 
   SolveOptions options;
   options.budget = {o.seconds, o.nodes};
@@ -67,12 +68,12 @@ int run(const Options& o) {
   }
   if (o.json) {
     nlohmann::json out = plan_json(problem, result);
-    out["file"] = assembly.source;
+    out["file"] = loaded.source;
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << "plan for " << assembly.source << ": solver " << o.solver << ", objective "
+    std::cout << "plan for " << loaded.source << ": solver " << o.solver << ", objective "
               << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "
               << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
     print_plan(std::cout, problem, result);

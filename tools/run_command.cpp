@@ -2,6 +2,7 @@
 // CSV and JSON lines, and a Markdown table; every plan is re-checked by the validator.
 #include "commands.h"
 #include "experiment_config.h"
+#include "problem_input.h"
 
 #include "core/error.h"
 #include "planning/plan_report.h"
@@ -112,16 +113,11 @@ int run(const std::string& path) {
   size_t done = 0;
   for (const DatasetConfig& d : c.datasets) {
     std::cerr << "dataset " << d.name << ": loading " << d.input.path << "\n";
-    Assembly assembly = load_input(d.input);
-    for (const auto& [screw, part] : d.threaded) {
-      for (const std::string& n : {screw, part})
-        if (!assembly.find(n)) throw_input_error(c.path, d.line, "dataset '" + d.name + "': threaded names unknown part '" + n + "'");
-      assembly.annotations.push_back({"threaded", screw, part, d.line});
-    }
-    auto start = std::chrono::steady_clock::now();
-    auto table = std::make_shared<const BlockingTable>(build_table(assembly, d.table, d.input.path));
-    double table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    Problem problem = make_problem(assembly, table, resolve_planning_options(d.planning, c.path));
+    LoadedProblem loaded = load_problem(d.input, d.table, resolve_planning_options(d.planning, c.path), d.threaded,
+                                        c.path + ":" + std::to_string(d.line));
+    const Problem& problem = *loaded.problem;
+    const auto& table = loaded.table;
+    const double table_seconds = loaded.table_seconds;
     for (const SolverConfig& s : c.solvers)
       for (unsigned seed : c.seeds) {
         std::cerr << "[" << ++done << "/" << total << "] " << d.name << " x " << s.name << " (seed " << seed << ")\n";

@@ -64,7 +64,7 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
                       std::to_string(defects.size()) + " defective solids, blocking needs sound ones (see apart inspect; "
                       "--repair, --exclude):" + list);
   }
-  std::vector<Vec3> directions;
+  std::vector<Vec3> directions = o.directions;
   if (o.axes) directions = axis_directions(assembly.dimension);
   if (o.cube) directions = cube_directions(assembly.dimension);
   if (!o.directions_file.empty()) directions = read_directions(o.directions_file, assembly.dimension);

@@ -13,6 +13,7 @@ namespace apart::cli {
 struct TableOptions {
   bool axes = false, cube = false, cad = false;
   std::string directions_file, engine = "auto";
+  std::vector<Vec3> directions;  // given by a command itself (e.g. precedence --direction)
 };
 
 void add_table_options(CLI::App& command, TableOptions& options);

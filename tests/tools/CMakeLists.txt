@@ -68,3 +68,22 @@ add_test(NAME cli.run.missing_file COMMAND bash ${EXPECT} 2 "dataset file 'no/su
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/missing-file.yaml)
 # Paths in configs are relative to the working directory: the repository, as for a user.
 set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# apart precedence: each graph from the command line; a precedence file through apart plan.
+add_test(NAME cli.precedence.contact COMMAND bash ${EXPECT} 0 "middle -- top: face 100 mm\\^2"
+         ${APART_BIN} precedence --graph contact ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.precedence.dbg COMMAND bash ${EXPECT} 0 "separable along it: \\{top\\}"
+         ${APART_BIN} precedence --graph dbg --direction 0,0,1 ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.precedence.interference COMMAND bash ${EXPECT} 0 "x\\+  x-  y\\+  y-  z\\+  z-"
+         ${APART_BIN} precedence --graph interference ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.precedence.influence COMMAND bash ${EXPECT} 0 "bottom_plate: not disassemblable; mating adjacents \\{top_plate, screw\\}; removal influence from \\{screw\\}"
+         ${APART_BIN} precedence --graph influence --axes ${DATA}/screw-two-plates/assembly.yaml)
+add_test(NAME cli.precedence.andor COMMAND bash ${EXPECT} 0 "top_plate: after \\{screw\\} along 5 cells"
+         ${APART_BIN} precedence --graph andor --axes ${DATA}/screw-two-plates/assembly.yaml)
+add_test(NAME cli.precedence.subassemblies COMMAND bash ${EXPECT} 0 "no split by one translation"
+         ${APART_BIN} precedence --graph subassemblies ${DATA}/interlocked-three/assembly.yaml)
+add_test(NAME cli.precedence.unknown_graph COMMAND bash ${EXPECT} 2 "unknown graph 'tree'"
+         ${APART_BIN} precedence --graph tree ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.precedence.plan_from_file COMMAND bash ${EXPECT} 0 "assembly sequence \\(the reverse\\): jaw, screw, handle"
+         ${APART_BIN} plan --solver bnb ${CMAKE_CURRENT_SOURCE_DIR}/vice-precedence.yaml)
+add_test(NAME cli.precedence.svg COMMAND bash -c "'${APART_BIN}' precedence --graph contact --svg '${CMAKE_CURRENT_BINARY_DIR}/contact.svg' '${DATA}/box-stack/assembly.yaml' >/dev/null && grep -q '<svg' '${CMAKE_CURRENT_BINARY_DIR}/contact.svg'")

@@ -1,0 +1,15 @@
+// Graphviz DOT for the part graphs, and SVG through Graphviz's `dot` when it is installed.
+#pragma once
+
+#include "precedence/graphs.h"
+
+#include <ostream>
+#include <string>
+
+namespace apart {
+
+void write_dot(std::ostream& out, const PartGraph& graph, const std::string& title);
+// Runs `dot -Tsvg dot_path -o svg_path`; false (and nothing written) when Graphviz is missing.
+bool render_svg(const std::string& dot_path, const std::string& svg_path);
+
+}  // namespace apart

@@ -1,0 +1,286 @@
+// apart precedence: the graphs between blocking and planning, from the one exact table: the part
+// contact graph, a directional blocking graph with its strong components and separable
+// subassemblies, the NDBG, Srinivasan's removal influence, AND/OR precedence (and the precedence
+// file), Giri's interference matrix. Text, JSON, DOT, and SVG when Graphviz is installed.
+#include "commands.h"
+#include "input.h"
+#include "table_input.h"
+
+#include "blocking/mesh_table.h"
+#include "core/error.h"
+#include "precedence/and_or.h"
+#include "precedence/dot.h"
+#include "precedence/graphs.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iomanip>
+#include <set>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace apart::cli {
+namespace {
+
+struct Options {
+  InputOptions input;
+  TableOptions table;
+  std::string graph, direction, dot, svg, save, scope = "global";
+  std::vector<std::string> remaining;
+  long cell = -1;
+  bool json = false;
+};
+
+std::string set_text(const PartSet& s, const std::vector<std::string>& names) { return to_string(s, names); }
+nlohmann::json set_json(const PartSet& s, const std::vector<std::string>& names) {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t p = s.find_first(); p != PartSet::npos; p = s.find_next(p)) out.push_back(names[p]);
+  return out;
+}
+
+Vec3 parse_direction(const Options& o) {
+  std::istringstream in(o.direction);
+  Vec3 d;
+  std::string t;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::getline(in, t, ',')) throw_input_error(o.input.path, 0, "--direction needs 'x,y,z'");
+    try {
+      d[k] = parse_rational(t);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(o.input.path, 0, std::string("--direction: ") + e.what());
+    }
+  }
+  if (is_zero(d)) throw_input_error(o.input.path, 0, "--direction is the zero vector");
+  return primitive(d);
+}
+
+size_t pick_cell(const BlockingTable& table, const Options& o) {
+  if (o.cell >= 0) {
+    if (static_cast<size_t>(o.cell) >= table.cell_count())
+      throw_input_error(o.input.path, 0, "no cell " + std::to_string(o.cell) + " (the table has " + std::to_string(table.cell_count()) + ")");
+    return static_cast<size_t>(o.cell);
+  }
+  if (o.direction.empty()) throw_input_error(o.input.path, 0, "--graph dbg needs --direction x,y,z or --cell N");
+  Vec3 p = parse_direction(o);
+  for (size_t c = 0; c < table.cell_count(); ++c)
+    if (table.cells()[c].representative == p) return c;
+  throw_input_error(o.input.path, 0, "direction " + to_string(p) + " is no cell representative of this table (apart ndbg lists them; "
+                                     "--directions FILE builds a table on given directions)");
+}
+
+void emit(const Options& o, const PartGraph& graph, const std::string& title) {
+  if (!o.dot.empty() || !o.svg.empty()) {
+    std::string path = o.dot.empty() ? o.svg + ".dot" : o.dot;
+    std::ofstream out(path);
+    if (!out) throw_input_error(path, 0, "cannot write the DOT file");
+    write_dot(out, graph, title);
+    out.close();
+    if (!o.svg.empty()) {
+      if (!render_svg(path, o.svg)) throw_input_error(o.svg, 0, "cannot render SVG: Graphviz's dot is not installed (apt-get install graphviz)");
+      if (o.dot.empty()) std::filesystem::remove(path);
+    }
+  }
+}
+
+int run(const Options& o) {
+  const std::set<std::string> graphs = {"contact", "dbg", "ndbg", "influence", "andor", "interference", "subassemblies"};
+  if (!graphs.count(o.graph))
+    throw_input_error(o.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies)");
+  if (o.scope != "global" && o.scope != "local") throw_input_error(o.input.path, 0, "unknown scope '" + o.scope + "' (global or local)");
+  const Scope scope = o.scope == "global" ? Scope::global : Scope::local;
+
+  std::optional<Assembly> assembly;
+  std::shared_ptr<const BlockingTable> table;
+  std::vector<std::string> fixed;
+  if (is_precedence_file(o.input.path)) {
+    if (o.graph == "contact" || o.graph == "interference")
+      throw_input_error(o.input.path, 0, "the " + o.graph + " graph needs geometry, not a precedence file");
+    PrecedenceModel m = load_precedence(o.input.path);
+    table = m.table, fixed = m.fixed;
+  } else {
+    assembly = load_input(o.input);
+    for (const Part& p : assembly->parts)
+      if (p.fixed) fixed.push_back(p.name);
+    if (o.graph == "interference") {
+      // Giri 2019's layout is over the six axis directions, x+ x- y+ y- z+ z-.
+      TableOptions axes = o.table;
+      axes.axes = true, axes.cube = axes.cad = false, axes.directions_file.clear();
+      table = std::make_shared<const BlockingTable>(build_table(*assembly, axes, o.input.path));
+    } else if (o.graph != "contact") {
+      TableOptions options = o.table;
+      // A DBG along a given direction: a table on that direction alone, unless a set was asked for.
+      if (o.graph == "dbg" && !o.direction.empty() && !o.table.axes && !o.table.cube && !o.table.cad && o.table.directions_file.empty())
+        options.directions = {parse_direction(o)};
+      table = std::make_shared<const BlockingTable>(build_table(*assembly, options, o.input.path));
+    }
+  }
+  const std::vector<std::string>& names = table ? table->part_names() : std::vector<std::string>{};
+  PartSet remaining = table ? all_parts(table->part_count()) : PartSet();
+  if (table && !o.remaining.empty()) {
+    remaining.reset();
+    for (const std::string& n : o.remaining) {
+      auto it = std::find(names.begin(), names.end(), n);
+      if (it == names.end()) throw_input_error(o.input.path, 0, "unknown part '" + n + "' in --remaining");
+      remaining.set(static_cast<size_t>(it - names.begin()));
+    }
+  }
+  nlohmann::json out{{"file", o.input.path}, {"graph", o.graph}};
+  std::ostringstream text;
+
+  if (o.graph == "contact") {
+    AssemblyCheck check = check_assembly(*assembly);
+    if (!check.overlaps.empty()) throw_input_error(o.input.path, 0, "parts overlap (see apart inspect): contacts are undefined");
+    PartGraph g = contact_graph(*assembly, check);
+    text << "part contact graph of " << o.input.path << ": " << g.arcs.size() << " contacts\n";
+    for (const auto& a : g.arcs) {
+      text << "  " << g.names[a.from] << " -- " << g.names[a.to] << ": " << a.label << "\n";
+      out["contacts"].push_back({{"parts", {g.names[a.from], g.names[a.to]}}, {"contact", a.label}});
+    }
+    emit(o, g, "part contact graph");
+  } else if (o.graph == "dbg") {
+    size_t c = pick_cell(*table, o);
+    const Vec3& d = table->cells()[c].representative;
+    PartGraph g = directional_blocking_graph(*table, c, remaining, scope);
+    text << "directional blocking graph along " << to_string(d) << " (" << o.scope << "): arc p -> q when p moving hits q\n";
+    for (const auto& a : g.arcs) {
+      text << "  " << names[a.from] << " -> " << names[a.to] << "\n";
+      out["arcs"].push_back({names[a.from], names[a.to]});
+    }
+    text << "strong components:";
+    for (const PartSet& s : blocking_components(*table, c, remaining, scope)) {
+      text << " " << set_text(s, names);
+      out["components"].push_back(set_json(s, names));
+    }
+    text << "\nseparable along it:";
+    auto sets = separable_subassemblies(*table, c, remaining, scope);
+    if (sets.empty()) text << " none";
+    for (const PartSet& s : sets) {
+      text << " " << set_text(s, names);
+      out["separable"].push_back(set_json(s, names));
+    }
+    text << "\n";
+    out["direction"] = to_string(d);
+    emit(o, g, "DBG along " + to_string(d));
+  } else if (o.graph == "ndbg") {
+    auto entries = non_directional_blocking_graph(*table, scope);
+    text << "NDBG: " << entries.size() << " distinct directional blocking graphs over " << table->cell_count() << " cells\n";
+    for (size_t i = 0; i < entries.size(); ++i) {
+      size_t arcs = 0;
+      for (size_t p = 0; p < names.size(); ++p) arcs += (entries[i].blockers[p] - single_part(names.size(), p)).count();
+      text << "  graph " << i + 1 << ": " << arcs << " arcs, " << entries[i].cells.size() << " cells, e.g. "
+           << to_string(table->cells()[entries[i].cells.front()].representative) << "\n";
+      out["graphs"].push_back({{"arcs", arcs}, {"cells", entries[i].cells.size()},
+                               {"example", to_string(table->cells()[entries[i].cells.front()].representative)}});
+    }
+  } else if (o.graph == "influence") {
+    std::vector<PartSet> contacts;
+    if (assembly) {
+      AssemblyCheck check = check_assembly(*assembly);
+      contacts = contact_neighbours(*assembly, check);
+    }
+    SrinivasanAttributes a = srinivasan_attributes(*table, remaining, scope, contacts);
+    text << "Srinivasan & Gadh 2000 attributes (" << o.scope << " disassemblability):\n";
+    for (size_t p = remaining.find_first(); p != PartSet::npos; p = remaining.find_next(p)) {
+      text << "  " << names[p] << ": " << (a.disassemblable[p] ? "disassemblable" : "not disassemblable")
+           << "; mating adjacents " << set_text(a.mating_adjacents[p], names) << "; removal influence from "
+           << set_text(a.removal_influence[p], names) << "\n";
+      out["parts"].push_back({{"name", names[p]}, {"disassemblable", a.disassemblable[p]},
+                              {"mating_adjacents", set_json(a.mating_adjacents[p], names)},
+                              {"removal_influence", set_json(a.removal_influence[p], names)}});
+    }
+    emit(o, removal_influence_graph(*table, a, remaining), "removal influence graph (i -> j: i is freed by removing j)");
+  } else if (o.graph == "andor") {
+    auto families = and_or_precedence(*table, scope);
+    text << "AND/OR precedence (" << o.scope << "): a part is removable once every part of one family is gone\n";
+    for (size_t p = 0; p < names.size(); ++p) {
+      text << "  " << names[p] << ":";
+      nlohmann::json list = nlohmann::json::array();
+      for (const BlockerFamily& f : families[p]) {
+        text << " after " << set_text(f.blockers, names) << " along " << f.cells.size() << (f.cells.size() == 1 ? " cell" : " cells")
+             << " (e.g. " << to_string(table->cells()[f.cells.front()].representative) << ");";
+        list.push_back({{"after", set_json(f.blockers, names)}, {"cells", f.cells.size()},
+                        {"example", to_string(table->cells()[f.cells.front()].representative)}});
+      }
+      text << "\n";
+      out["parts"].push_back({{"name", names[p]}, {"families", list}});
+    }
+    if (!o.save.empty()) {
+      std::vector<std::string> tools;
+      std::vector<std::array<double, 3>> points;
+      if (assembly)
+        for (const Part& p : assembly->parts) tools.push_back(p.tool);
+      save_precedence(o.save, *table, scope, fixed, tools, points);
+      text << "wrote " << o.save << "\n";
+    }
+    PartGraph g;  // AND/OR as a graph: part -> each blocker of its first family
+    g.names = names;
+    for (size_t p = 0; p < names.size(); ++p)
+      for (size_t fi = 0; fi < families[p].size(); ++fi)
+        for (size_t b = families[p][fi].blockers.find_first(); b != PartSet::npos; b = families[p][fi].blockers.find_next(b))
+          g.arcs.push_back({p, b, families[p].size() > 1 ? "or " + std::to_string(fi + 1) : ""});
+    emit(o, g, "AND/OR precedence (p -> q: q must go first; arcs with the same 'or' label form one family)");
+  } else if (o.graph == "interference") {
+    InterferenceMatrix m = interference_matrix(*table, scope);
+    text << "interference matrix (Giri 2019, Table 1): 1 where the row's part obstructs the removal along the column\n";
+    for (size_t p = 0; p < m.names.size(); ++p) {
+      text << m.names[p] << "\n  " << std::string(20, ' ');
+      for (const std::string& d : m.directions) text << " " << std::setw(3) << d;
+      text << "\n";
+      nlohmann::json rows;
+      for (size_t q = 0; q < m.names.size(); ++q) {
+        if (q == p) continue;
+        std::string name = m.names[q].substr(0, 20);
+        text << "  " << name << std::string(20 - name.size(), ' ');
+        for (int v : m.obstructs[p][q]) text << " " << std::setw(3) << v;
+        text << "\n";
+        rows[m.names[q]] = m.obstructs[p][q];
+      }
+      out["matrix"][m.names[p]] = rows;
+    }
+    out["directions"] = m.directions;
+  } else if (o.graph == "subassemblies") {
+    text << "separable subassemblies of " << set_text(remaining, names) << " (" << o.scope << ", minimal, by cell):\n";
+    for (size_t c = 0; c < table->cell_count(); ++c) {
+      auto sets = separable_subassemblies(*table, c, remaining, scope);
+      if (sets.empty()) continue;
+      text << "  along " << to_string(table->cells()[c].representative) << ":";
+      nlohmann::json list = nlohmann::json::array();
+      for (const PartSet& s : sets) text << " " << set_text(s, names), list.push_back(set_json(s, names));
+      text << "\n";
+      out["cells"].push_back({{"direction", to_string(table->cells()[c].representative)}, {"separable", list}});
+    }
+    auto split = two_handed_split(*table, remaining, scope);
+    text << (split ? "two-handed: " + set_text(split->moving, names) + " leaves along " + to_string(table->cells()[split->cell].representative)
+                   : std::string("two-handed: no split by one translation (interlocked)"))
+         << "\n";
+    out["two_handed"] = split ? nlohmann::json{{"moving", set_json(split->moving, names)},
+                                               {"direction", to_string(table->cells()[split->cell].representative)}}
+                              : nlohmann::json(nullptr);
+  }
+  if (o.json) std::cout << out.dump(2) << "\n";
+  else std::cout << text.str();
+  return 0;
+}
+
+}  // namespace
+
+void add_precedence_command(CLI::App& app) {
+  auto* command = app.add_subcommand("precedence", "graphs for planning: contact, dbg, ndbg, influence, andor, interference, subassemblies");
+  static Options o;
+  add_input_options(*command, o.input);
+  add_table_options(*command, o.table);
+  command->add_option("--graph", o.graph, "contact, dbg, ndbg, influence, andor, interference, subassemblies")->required();
+  command->add_option("--direction", o.direction, "dbg: the direction x,y,z (a cell representative)");
+  command->add_option("--cell", o.cell, "dbg: the cell by index");
+  command->add_option("--remaining", o.remaining, "the parts still present (default all; comma separated)")->delimiter(',');
+  command->add_option("--scope", o.scope, "global or local blocking")->capture_default_str();
+  command->add_option("--dot", o.dot, "write the graph as Graphviz DOT");
+  command->add_option("--svg", o.svg, "render the graph as SVG (needs Graphviz's dot)");
+  command->add_option("--save-precedence", o.save, "andor: write the precedence file");
+  command->add_flag("--json", o.json, "print the result as JSON");
+  on_run(command, [] { return run(o); });
+}
+
+}  // namespace apart::cli
