@@ -103,6 +103,9 @@ SOLVER_BENCHMARKS(exact)
 SOLVER_BENCHMARKS(bnb)
 SOLVER_BENCHMARKS(bnb_bounds)
 SOLVER_BENCHMARKS(greedy)
+// Beyond what plain bnb proves in a minute: where exact and bounded bnb stop.
+BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Random, bnb_bounds_large, "bnb_bounds")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace apart

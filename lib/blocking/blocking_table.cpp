@@ -1,5 +1,7 @@
 #include "blocking/blocking_table.h"
 
+#include <algorithm>
+
 namespace apart {
 
 std::string to_string(const PartSet& set, const std::vector<std::string>& names) {
@@ -10,21 +12,38 @@ std::string to_string(const PartSet& set, const std::vector<std::string>& names)
 
 BlockingTable::BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous)
     : names_(std::move(part_names)), cells_(std::move(cells)), continuous_(continuous) {
-  for (auto& table : blockers_) table.assign(cells_.size() * names_.size(), PartSet(names_.size()));
+  words_ = std::max<size_t>(1, (names_.size() + 63) / 64);
+  for (auto& table : bits_) table.assign(cells_.size() * names_.size() * words_, 0);
 }
 
-const PartSet& BlockingTable::blockers(size_t part, size_t cell, Scope scope) const {
-  return blockers_[static_cast<int>(scope)][cell * names_.size() + part];
+PartSet BlockingTable::blockers(size_t part, size_t cell, Scope scope) const {
+  const uint64_t* r = row(part, cell, scope);
+  PartSet out(names_.size());
+  for (size_t w = 0; w < words_; ++w)
+    for (uint64_t bits = r[w]; bits; bits &= bits - 1) out.set(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)));
+  return out;
+}
+
+bool BlockingTable::blocks(size_t blocker, size_t part, size_t cell, Scope scope) const {
+  return row(part, cell, scope)[blocker / 64] >> (blocker % 64) & 1;
 }
 
 void BlockingTable::add_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
-  blockers_[static_cast<int>(scope)][cell * names_.size() + part].set(blocker);
+  bits_[static_cast<int>(scope)][(cell * names_.size() + part) * words_ + blocker / 64] |= uint64_t(1) << (blocker % 64);
+}
+
+bool BlockingTable::blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const {
+  const uint64_t* r = row(part, cell, scope);
+  for (size_t w = 0; w < words_; ++w)
+    for (uint64_t bits = r[w]; bits; bits &= bits - 1)
+      if (set.test(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)))) return true;
+  return false;
 }
 
 std::vector<size_t> BlockingTable::removable(size_t part, const PartSet& remaining, Scope scope) const {
   std::vector<size_t> free;
   for (size_t c = 0; c < cells_.size(); ++c)
-    if (!blockers(part, c, scope).intersects(remaining)) free.push_back(c);
+    if (!blocked_by_any(part, c, scope, remaining)) free.push_back(c);
   return free;
 }
 
@@ -34,7 +53,7 @@ std::vector<size_t> BlockingTable::separable(const PartSet& subset, const PartSe
   for (size_t c = 0; c < cells_.size(); ++c) {
     bool blocked = false;
     for (size_t p = subset.find_first(); p != PartSet::npos && !blocked; p = subset.find_next(p))
-      blocked = blockers(p, c, scope).intersects(rest);
+      blocked = blocked_by_any(p, c, scope, rest);
     if (!blocked) free.push_back(c);
   }
   return free;

@@ -17,6 +17,7 @@
 #include "blocking/part_set.h"
 #include "model/assembly.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,11 @@ class BlockingTable {
   bool continuous() const { return continuous_; }  // cells of the whole sphere, or a finite set
 
   // Parts that block `part` moving along the cell's directions.
-  const PartSet& blockers(size_t part, size_t cell, Scope scope) const;
+  PartSet blockers(size_t part, size_t cell, Scope scope) const;
+  bool blocks(size_t blocker, size_t part, size_t cell, Scope scope) const;
   void add_blocker(size_t part, size_t cell, Scope scope, size_t blocker);
+  // Whether some part of `set` blocks `part` along the cell: no copy.
+  bool blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const;
 
   // Cells in which `part` can leave the parts in `remaining` (which need not contain it).
   std::vector<size_t> removable(size_t part, const PartSet& remaining, Scope scope = Scope::global) const;
@@ -49,7 +53,13 @@ class BlockingTable {
   std::vector<std::string> names_;
   std::vector<DirectionCell> cells_;
   bool continuous_;
-  std::vector<PartSet> blockers_[2];  // [scope][cell * parts + part]
+  // One flat bit matrix per scope: words_ 64-bit words per (cell, part), row cell * parts + part.
+  // (A PartSet per entry meant millions of small allocations for fine cell arrangements.)
+  size_t words_ = 1;
+  std::vector<uint64_t> bits_[2];
+  const uint64_t* row(size_t part, size_t cell, Scope scope) const {
+    return bits_[static_cast<int>(scope)].data() + (cell * names_.size() + part) * words_;
+  }
 };
 
 // Threaded annotations as blockers in every cell.

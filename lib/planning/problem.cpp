@@ -60,9 +60,9 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
   blockers_.assign(table_->cell_count() * n, 0);
   for (size_t c = 0; c < table_->cell_count(); ++c)
     for (size_t p = 0; p < n; ++p) {
-      const PartSet& set = table_->blockers(p, c, scope_);
       Mask m = 0;
-      for (size_t b = set.find_first(); b != PartSet::npos; b = set.find_next(b)) m |= Mask(1) << b;
+      for (size_t b = 0; b < n; ++b)
+        if (table_->blocks(b, p, c, scope_)) m |= Mask(1) << b;
       blockers_[c * n + p] = m;
     }
 }
