@@ -59,7 +59,7 @@ class Reader {
 
   DatasetConfig dataset(const YAML::Node& n) const {
     keys(n, {"name", "file", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
-             "fixed", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "paper"},
+             "fixed", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
          "dataset");
     DatasetConfig d;
     d.line = line(n);
@@ -101,6 +101,11 @@ class Reader {
     if (n["start_tool"]) p.objective.start_tool = text(n["start_tool"], "start_tool");
     if (n["reference"]) d.planning.reference = text(n["reference"], "reference");
     if (n["scope"]) d.planning.scope = text(n["scope"], "scope");
+    if (n["subassemblies"]) {
+      std::string v = text(n["subassemblies"], "subassemblies");
+      if (v != "true" && v != "false") fail(n["subassemblies"], "subassemblies must be true or false");
+      p.subassemblies = v == "true";
+    }
     if (n["paper"]) {
       if (!n["paper"].IsMap()) fail(n["paper"], "paper must be a mapping of figures");
       for (const auto& kv : n["paper"]) d.paper.emplace_back(kv.first.as<std::string>(), text(kv.second, "paper figure"));

@@ -16,6 +16,7 @@ void add_planning_options(CLI::App& command, PlanningOptions& o) {
   command.add_option("--start", o.start, "start point of the end effector, metres 'x,y,z'")->capture_default_str();
   command.add_option("--start-tool", o.problem.objective.start_tool, "tool in hand at the start")->capture_default_str();
   command.add_option("--reference", o.reference, "part reference point: centroid, bbox-centre, origin")->capture_default_str();
+  command.add_flag("--subassemblies", o.problem.subassemblies, "steps may remove a subassembly that leaves in one piece");
   command.add_option("--scope", o.scope, "blocking: global (translation to infinity) or local (infinitesimal)")->capture_default_str();
 }
 

@@ -129,7 +129,9 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
   }
   Mask targets = names_to_mask(assembly, options.targets, "target");
   if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
-  return Problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
+  Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
+  problem.allow_subassemblies(options.subassemblies);
+  return problem;
 }
 
 }  // namespace apart

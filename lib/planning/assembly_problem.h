@@ -16,6 +16,7 @@ struct ProblemOptions {
   std::vector<std::string> targets;  // selective disassembly; empty: complete
   Objective objective;
   std::string tools_file;            // "Name -> Tool" lines (Costa's PartsTools format); see read_tools_file
+  bool subassemblies = false;        // steps may remove a subassembly (two-handed), not just one part
 };
 
 // Tools by name from a file of "Name -> Tool" lines ('#' comments). A name is a part name or a

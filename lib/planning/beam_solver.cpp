@@ -27,7 +27,7 @@ class BeamSolver : public Solver {
     std::optional<Partial> best;
     while (!beam.empty()) {
       std::vector<Partial> next;
-      std::map<std::pair<Mask, std::pair<size_t, size_t>>, size_t> index;  // state -> position in next
+      std::map<std::pair<Mask, std::pair<Mask, size_t>>, size_t> index;  // state -> position in next
       for (const Partial& b : beam) {
         if (problem.done(b.remaining)) {
           if (!best || b.cost < best->cost) {
@@ -42,9 +42,9 @@ class BeamSolver : public Solver {
         ++result.stats.feasibility_tests;
         std::optional<StepChoice> previous = b.steps.empty() ? std::nullopt : std::optional<StepChoice>(b.steps.back());
         for (const StepChoice& c : problem.choices(b.remaining)) {
-          Partial child{b.remaining & ~(Mask(1) << c.part), b.cost + problem.step_cost(previous, c), b.steps};
+          Partial child{b.remaining & ~moving_mask(c), b.cost + problem.step_cost(previous, c), b.steps};
           child.steps.push_back(c);
-          auto key = std::make_pair(child.remaining, std::make_pair(c.part, problem.direction_matters() ? c.cell : 0));
+          auto key = std::make_pair(child.remaining, std::make_pair(moving_mask(c), problem.direction_matters() ? c.cell : 0));
           auto [it, inserted] = index.try_emplace(key, next.size());
           if (inserted) next.push_back(std::move(child));
           else if (child.cost < next[it->second].cost) next[it->second] = std::move(child);

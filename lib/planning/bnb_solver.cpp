@@ -60,7 +60,7 @@ class BranchAndBound : public Solver {
     std::vector<StepChoice> applied, best_plan;              // G, B
     Mask remaining;
     bool stop = false;
-    std::unordered_map<Mask, std::vector<std::pair<uint32_t, double>>> seen;  // dominance: removed -> (last, H)
+    std::unordered_map<Mask, std::vector<std::pair<std::pair<Mask, size_t>, double>>> seen;  // dominance: removed -> (last step, H)
     SearchTree tree;
 
     Search(const Problem& p, const SolveOptions& o, const Settings& s)
@@ -74,7 +74,7 @@ class BranchAndBound : public Solver {
       }
       st.proven_optimal = st.stopped_by.empty();
       st.seconds = clock.seconds();
-      if (options.search_tree) tree.write_dot(*options.search_tree, problem.part_names());
+      if (options.search_tree) tree.write_dot(*options.search_tree);
       return result;
     }
 
@@ -83,7 +83,8 @@ class BranchAndBound : public Solver {
     }
 
     bool dominated() {
-      uint32_t last_key = applied.empty() ? 0 : static_cast<uint32_t>(1 + applied.back().part * 65536 + applied.back().cell);
+      std::pair<Mask, size_t> last_key = applied.empty() ? std::pair<Mask, size_t>{0, 0}
+                                                         : std::pair<Mask, size_t>{moving_mask(applied.back()), applied.back().cell};
       auto& list = seen[problem.all() & ~remaining];
       for (auto& [key, cost] : list)
         if (key == last_key) {
@@ -123,7 +124,7 @@ class BranchAndBound : public Solver {
       for (const Step& s : steps) {
         if (stop) return;
         double f = so_far + s.cost;
-        remaining &= ~(Mask(1) << s.choice.part);
+        remaining &= ~moving_mask(s.choice);
         applied.push_back(s.choice);
         double bound = settings.bounds.any() ? remaining_lower_bound(problem, remaining, s.choice, settings.bounds) : 0.0;
         bool prune = !(f + bound < best);  // prune branches
@@ -133,19 +134,19 @@ class BranchAndBound : public Solver {
           prune = dominated();
           so_far = saved;
         }
-        size_t child = tree.add(node, s.choice.part, f, prune);
+        size_t child = tree.add(node, problem.step_name(s.choice), f, prune);
         if (prune) {
           ++st.branches_pruned;
         } else {
           so_far = f;
           std::vector<StepChoice> below;
           for (const StepChoice& c : for_children)
-            if (c.part != s.choice.part) below.push_back(c);
+            if (!c.moving && !(moving_mask(s.choice) >> c.part & 1)) below.push_back(c);
           recurse(below, child);
           so_far -= s.cost;  // backtracking
         }
         applied.pop_back();
-        remaining |= Mask(1) << s.choice.part;
+        remaining |= moving_mask(s.choice);
       }
     }
 
@@ -166,6 +167,9 @@ class BranchAndBound : public Solver {
           ++result.stats.feasibility_tests;
           if (auto cell = problem.first_free_cell(p, remaining)) choices.push_back({p, *cell});
         }
+        // Subassemblies change with every removal: never cached.
+        if (problem.subassemblies())
+          for (const StepChoice& s : problem.subassembly_choices(remaining)) choices.push_back(s);
       }
       std::vector<Step> steps;
       for (const StepChoice& c : choices) steps.push_back({c, problem.step_cost(last(), c)});

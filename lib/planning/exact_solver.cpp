@@ -16,11 +16,14 @@ namespace {
 
 struct Key {
   Mask removed;
-  uint32_t last;  // 0: nothing removed yet; else 1 + part * cells_per_part + cell
+  Mask last;           // what the last step moved; 0: nothing removed yet
+  uint32_t last_cell;  // its cell, where the objective depends on the direction
   friend bool operator==(const Key&, const Key&) = default;
 };
 struct KeyHash {
-  size_t operator()(const Key& k) const { return std::hash<Mask>()(k.removed * 0x9E3779B97F4A7C15ULL ^ k.last); }
+  size_t operator()(const Key& k) const {
+    return std::hash<Mask>()(k.removed * 0x9E3779B97F4A7C15ULL ^ (k.last * 0xC2B2AE3D27D4EB4FULL) ^ k.last_cell);
+  }
 };
 struct Entry {
   double cost;
@@ -37,11 +40,9 @@ class ExactSolver : public Solver {
     SolveResult result;
     Stats& st = result.stats;
     const bool by_direction = problem.direction_matters();
-    const size_t cells = by_direction ? problem.table().cell_count() : 1;
-    auto last_of = [&](const StepChoice& c) { return static_cast<uint32_t>(1 + c.part * cells + (by_direction ? c.cell : 0)); };
 
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
-    layers[0][Key{0, 0}] = Entry{0, Key{0, 0}, {0, 0}};
+    layers[0][Key{0, 0, 0}] = Entry{0, Key{0, 0, 0}, {0, 0}};
     size_t stored = 1;
     double best = std::numeric_limits<double>::infinity();
     std::optional<std::pair<size_t, Key>> best_at;
@@ -74,7 +75,7 @@ class ExactSolver : public Solver {
             ++st.branches_pruned;
             continue;
           }
-          Key child{key.removed | Mask(1) << c.part, last_of(c)};
+          Key child{key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
           auto [it, inserted] = next.try_emplace(child, Entry{cost, key, c});
           if (inserted && ++stored > max_states_)
             throw std::runtime_error("exact: more than " + std::to_string(max_states_) +

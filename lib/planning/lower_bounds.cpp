@@ -36,7 +36,9 @@ double spanning_tree(const std::vector<std::array<double, 3>>& points) {
 double remaining_lower_bound(const Problem& problem, Mask remaining, const std::optional<StepChoice>& last,
                              const BoundOptions& options) {
   const Mask left = remaining & problem.targets();
-  if (!left) return 0;
+  // One subassembly step can take several targets at once, with the start tool, to a mean point:
+  // none of the bounds below holds then.
+  if (!left || problem.subassemblies()) return 0;
   const ObjectiveKind kind = problem.objective().kind;
   if (kind == ObjectiveKind::removals) return options.removals ? static_cast<double>(std::popcount(left)) : 0.0;
   double bound = 0;
@@ -47,7 +49,7 @@ double remaining_lower_bound(const Problem& problem, Mask remaining, const std::
     bound += static_cast<double>(needed.size()) * (kind == ObjectiveKind::costa ? problem.objective().tool_change_penalty : 1.0);
   }
   if (options.travel && kind == ObjectiveKind::costa) {
-    std::vector<std::array<double, 3>> points{last ? problem.points()[last->part] : problem.objective().start};
+    std::vector<std::array<double, 3>> points{last ? problem.step_point(*last) : problem.objective().start};
     for (size_t p = 0; p < problem.part_count(); ++p)
       if (left >> p & 1) points.push_back(problem.points()[p]);
     bound += spanning_tree(points);

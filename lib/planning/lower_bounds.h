@@ -5,6 +5,8 @@
 //   travel  a path from the current point through all remaining targets is a spanning tree of
 //           them, so at least their minimum spanning tree (Prim, exact order of doubles);
 //   removals every remaining target is one removal.
+// With subassembly steps allowed none holds (one step may take several targets with the start
+// tool), and the bound is 0.
 #pragma once
 
 #include "planning/problem.h"

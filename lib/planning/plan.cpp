@@ -1,5 +1,6 @@
 #include "planning/plan.h"
 
+#include <bit>
 #include <cmath>
 
 namespace apart {
@@ -8,8 +9,8 @@ Plan make_plan(const Problem& problem, const std::vector<StepChoice>& choices) {
   Plan plan;
   std::optional<StepChoice> previous;
   for (const StepChoice& c : choices) {
-    PlanStep step{c.part, c.cell, problem.table().cells()[c.cell].representative, problem.step_cost(previous, c),
-                  problem.travel(previous, c.part), problem.tool_change(previous, c.part)};
+    PlanStep step{c.part, c.moving, c.cell, problem.table().cells()[c.cell].representative, problem.step_cost(previous, c),
+                  problem.travel(previous, c), problem.tool_change(previous, c)};
     plan.cost += step.cost;
     plan.travel += step.travel;
     plan.tool_changes += step.tool_change;
@@ -28,10 +29,16 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
     const PlanStep& s = plan.steps[i];
     std::string where = "step " + std::to_string(i + 1) + ": ";
     if (s.part >= problem.part_count()) return where + "no part " + std::to_string(s.part);
-    if (!(remaining >> s.part & 1)) return where + names[s.part] + " was already removed";
-    if (problem.fixed() >> s.part & 1) return where + names[s.part] + " is fixed";
+    StepChoice choice{s.part, s.cell, s.moving};
+    const Mask moving = moving_mask(choice);
+    if (s.moving && (!problem.subassemblies() || std::popcount(s.moving) < 2 || !(s.moving >> s.part & 1)))
+      return where + "a subassembly step where none is allowed or malformed";
+    if ((moving & remaining) != moving) return where + problem.step_name(choice) + " was already removed";
+    if (moving & problem.fixed()) return where + problem.step_name(choice) + " holds a fixed part";
     if (s.cell >= problem.table().cell_count()) return where + "no direction cell " + std::to_string(s.cell);
-    if (!problem.free_in(s.part, s.cell, remaining))
+    if (s.moving && !problem.set_free_in(moving, s.cell, remaining))
+      return where + problem.step_name(choice) + " cannot leave together along " + to_string(s.direction);
+    if (!s.moving && !problem.free_in(s.part, s.cell, remaining))
       return where + names[s.part] + " is blocked along " + to_string(s.direction) + " by " +
              mask_to_string(remaining & ~(Mask(1) << s.part) & [&] {
                Mask m = 0;
@@ -40,12 +47,11 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
                return m;
              }(), names);
     if (!(s.direction == problem.table().cells()[s.cell].representative)) return where + "direction is not its cell's";
-    StepChoice choice{s.part, s.cell};
     double cost = problem.step_cost(previous, choice);
     // Costs are sums of the same doubles in the same order: equal, not approximately equal.
     if (cost != s.cost) return where + "cost " + std::to_string(s.cost) + " recorded, the objective gives " + std::to_string(cost);
     total += cost;
-    remaining &= ~(Mask(1) << s.part);
+    remaining &= ~moving;
     previous = choice;
   }
   if (!problem.done(remaining)) return "targets left at the end: " + mask_to_string(remaining & problem.targets(), names);

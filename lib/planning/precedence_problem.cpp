@@ -31,7 +31,9 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   for (std::string& t : tools)
     if (t.empty()) t = options.objective.start_tool;
   if (targets & fixed) throw_input_error(model.source, 0, "a target part is fixed");
-  return Problem(model.table, options.scope, fixed, targets, options.objective, tools, model.points);
+  Problem problem(model.table, options.scope, fixed, targets, options.objective, tools, model.points);
+  problem.allow_subassemblies(options.subassemblies);
+  return problem;
 }
 
 }  // namespace apart

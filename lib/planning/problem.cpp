@@ -1,6 +1,7 @@
 #include "planning/problem.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -73,6 +74,43 @@ std::optional<size_t> Problem::first_free_cell(size_t part, Mask remaining) cons
   return std::nullopt;
 }
 
+bool Problem::set_free_in(Mask moving, size_t cell, Mask remaining) const {
+  const Mask rest = remaining & ~moving;
+  for (size_t p = 0; p < names_.size(); ++p)
+    if ((moving >> p & 1) && (blockers_[cell * names_.size() + p] & rest)) return false;
+  return true;
+}
+
+std::vector<StepChoice> Problem::subassembly_choices(Mask remaining) const {
+  std::vector<StepChoice> out;
+  std::vector<Mask> seen;
+  for (size_t c : cell_order_)
+    for (size_t p = 0; p < names_.size(); ++p) {
+      if (!(remaining >> p & 1) || (fixed_ >> p & 1)) continue;
+      Mask reach = Mask(1) << p, frontier = reach;
+      while (frontier) {
+        Mask next = 0;
+        for (size_t q = 0; q < names_.size(); ++q)
+          if (frontier >> q & 1) next |= blockers_[c * names_.size() + q] & remaining;
+        frontier = next & ~reach;
+        reach |= next;
+      }
+      if (std::popcount(reach) < 2 || reach == remaining || (reach & fixed_)) continue;
+      if (std::find(seen.begin(), seen.end(), reach) != seen.end()) continue;
+      seen.push_back(reach);
+      out.push_back({static_cast<size_t>(std::countr_zero(reach)), c, reach});
+    }
+  // Minimal ones only: a set containing another one is that one's step followed by the rest.
+  std::vector<StepChoice> minimal;
+  for (const StepChoice& a : out) {
+    bool has_smaller = false;
+    for (const StepChoice& b : out) has_smaller = has_smaller || (b.moving != a.moving && (b.moving & ~a.moving) == 0);
+    if (!has_smaller) minimal.push_back(a);
+  }
+  std::stable_sort(minimal.begin(), minimal.end(), [](const StepChoice& a, const StepChoice& b) { return a.moving < b.moving; });
+  return minimal;
+}
+
 std::vector<StepChoice> Problem::choices(Mask remaining) const {
   std::vector<StepChoice> out;
   for (size_t p = 0; p < names_.size(); ++p) {
@@ -84,8 +122,27 @@ std::vector<StepChoice> Problem::choices(Mask remaining) const {
       out.push_back({p, *c});
     }
   }
+  if (subassemblies_)
+    for (const StepChoice& s : subassembly_choices(remaining)) out.push_back(s);
   return out;
 }
+
+std::array<double, 3> Problem::step_point(const StepChoice& c) const {
+  if (!c.moving) return points_[c.part];
+  std::array<double, 3> sum{0, 0, 0};
+  int count = 0;
+  for (size_t p = 0; p < names_.size(); ++p)
+    if (c.moving >> p & 1) {
+      for (int k = 0; k < 3; ++k) sum[static_cast<size_t>(k)] += points_[p][static_cast<size_t>(k)];
+      ++count;
+    }
+  for (double& v : sum) v /= count;
+  return sum;
+}
+
+const std::string& Problem::step_tool(const StepChoice& c) const { return c.moving ? objective_.start_tool : tools_[c.part]; }
+
+std::string Problem::step_name(const StepChoice& c) const { return c.moving ? mask_to_string(c.moving, names_) : names_[c.part]; }
 
 Mask Problem::never_removable() const {
   Mask remaining = all_;
@@ -98,26 +155,26 @@ Mask Problem::never_removable() const {
 }
 
 const std::string& Problem::tool_before(const std::optional<StepChoice>& previous) const {
-  return previous ? tools_[previous->part] : objective_.start_tool;
+  return previous ? step_tool(*previous) : objective_.start_tool;
 }
 
-double Problem::travel(const std::optional<StepChoice>& previous, size_t part) const {
-  const std::array<double, 3>& from = previous ? points_[previous->part] : objective_.start;
-  const std::array<double, 3>& to = points_[part];
+double Problem::travel(const std::optional<StepChoice>& previous, const StepChoice& next) const {
+  const std::array<double, 3> from = previous ? step_point(*previous) : objective_.start;
+  const std::array<double, 3> to = step_point(next);
   return std::sqrt((to[0] - from[0]) * (to[0] - from[0]) + (to[1] - from[1]) * (to[1] - from[1]) +
                    (to[2] - from[2]) * (to[2] - from[2]));
 }
 
-bool Problem::tool_change(const std::optional<StepChoice>& previous, size_t part) const {
-  return tools_[part] != tool_before(previous);
+bool Problem::tool_change(const std::optional<StepChoice>& previous, const StepChoice& next) const {
+  return step_tool(next) != tool_before(previous);
 }
 
 double Problem::step_cost(const std::optional<StepChoice>& previous, const StepChoice& next) const {
   switch (objective_.kind) {
     case ObjectiveKind::costa:
-      return travel(previous, next.part) + (tool_change(previous, next.part) ? objective_.tool_change_penalty : 0.0);
+      return travel(previous, next) + (tool_change(previous, next) ? objective_.tool_change_penalty : 0.0);
     case ObjectiveKind::removals: return 1;
-    case ObjectiveKind::tool_changes: return tool_change(previous, next.part) ? 1 : 0;
+    case ObjectiveKind::tool_changes: return tool_change(previous, next) ? 1 : 0;
     case ObjectiveKind::direction_changes:
       return previous && !(table_->cells()[previous->cell].representative == table_->cells()[next.cell].representative) ? 1 : 0;
   }

@@ -40,11 +40,15 @@ struct Objective {
   ReferencePoint reference = ReferencePoint::centroid;
 };
 
-// One removal option: a part leaving along one cell (direction) of the table.
+// One removal option: a part (or, where allowed, a subassembly) leaving along one cell
+// (direction) of the table. `moving` is 0 for the part alone, else the subassembly's parts;
+// `part` is then its first part.
 struct StepChoice {
   size_t part;
   size_t cell;
+  Mask moving = 0;
 };
+inline Mask moving_mask(const StepChoice& c) { return c.moving ? c.moving : Mask(1) << c.part; }
 
 class Problem {
  public:
@@ -73,8 +77,23 @@ class Problem {
     return (blockers_[cell * names_.size() + part] & remaining & ~(Mask(1) << part)) == 0;
   }
   // Removal options from `remaining`: every non-fixed part with a free cell, in part order; one
-  // option per part (its first free cell) unless the objective depends on the direction.
+  // option per part (its first free cell) unless the objective depends on the direction. With
+  // subassemblies allowed, also every minimal set of two or more parts (no fixed one) that can
+  // translate away together along a cell while the others stay (Wilson: the reach set of a part
+  // in the cell's blocking graph), once each, along its simplest cell.
   std::vector<StepChoice> choices(Mask remaining) const;
+  std::vector<StepChoice> subassembly_choices(Mask remaining) const;
+  void allow_subassemblies(bool allow) { subassemblies_ = allow; }
+  bool subassemblies() const { return subassemblies_; }
+  // Whether the parts `moving` can leave `remaining` together along the cell.
+  bool set_free_in(Mask moving, size_t cell, Mask remaining) const;
+
+  // What a step moves and how it is handled: a part's own reference point and tool; a
+  // subassembly's point is the mean of its parts' points, and it is taken with the start tool
+  // (our choice: Costa 2018 removes single parts only).
+  std::array<double, 3> step_point(const StepChoice& c) const;
+  const std::string& step_tool(const StepChoice& c) const;
+  std::string step_name(const StepChoice& c) const;
   // Removal only frees parts, so the parts that can ever leave are found by removing anything
   // removable until nothing is: the targets left then can never be removed (none: a plan exists).
   Mask never_removable() const;
@@ -82,8 +101,8 @@ class Problem {
 
   // Cost of taking `next` after `previous` (none: the first step, from the start point and tool).
   double step_cost(const std::optional<StepChoice>& previous, const StepChoice& next) const;
-  double travel(const std::optional<StepChoice>& previous, size_t part) const;  // metres
-  bool tool_change(const std::optional<StepChoice>& previous, size_t part) const;
+  double travel(const std::optional<StepChoice>& previous, const StepChoice& next) const;  // metres
+  bool tool_change(const std::optional<StepChoice>& previous, const StepChoice& next) const;
   const std::string& tool_before(const std::optional<StepChoice>& previous) const;
 
  private:
@@ -97,6 +116,7 @@ class Problem {
   std::vector<std::array<double, 3>> points_;
   std::vector<Mask> blockers_;  // [cell * parts + part], for the scope
   std::vector<size_t> cell_order_;
+  bool subassemblies_ = false;
 };
 
 std::string mask_to_string(Mask mask, const std::vector<std::string>& names);  // "{a, b}"

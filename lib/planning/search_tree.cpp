@@ -6,12 +6,12 @@
 
 namespace apart {
 
-size_t SearchTree::add(size_t parent, size_t part, double cost, bool pruned) {
+size_t SearchTree::add(size_t parent, const std::string& what, double cost, bool pruned) {
   if (parent == kNone || nodes_.size() >= limit_) {
     ++dropped_;
     return kNone;
   }
-  nodes_.push_back({parent, part, cost, pruned, false});
+  nodes_.push_back({parent, what, cost, pruned, false});
   return nodes_.size() - 1;
 }
 
@@ -21,7 +21,7 @@ void SearchTree::mark_solution(size_t node) {
   best_ = node;
 }
 
-void SearchTree::write_dot(std::ostream& out, const std::vector<std::string>& names) const {
+void SearchTree::write_dot(std::ostream& out) const {
   std::set<size_t> best_path;
   for (size_t n = best_; n != kNone; n = nodes_[n].parent) best_path.insert(n);
   out << "digraph search_tree {\n  node [shape=box, style=rounded, fontname=\"Helvetica\", fontsize=10];\n";
@@ -31,7 +31,7 @@ void SearchTree::write_dot(std::ostream& out, const std::vector<std::string>& na
     const Node& n = nodes_[i];
     std::ostringstream label;
     if (i == 0) label << "start";
-    else label << names[n.part] << "\\n" << std::fixed << std::setprecision(3) << n.cost;
+    else label << n.what << "\\n" << std::fixed << std::setprecision(3) << n.cost;
     std::string colour = best_path.count(i) ? "darkgreen" : n.solution ? "blue" : n.pruned ? "red" : "black";
     out << "  n" << i << " [label=\"" << label.str() << "\", color=" << colour
         << (best_path.count(i) || n.solution ? ", penwidth=2" : "") << "];\n";

@@ -13,18 +13,19 @@ namespace apart {
 class SearchTree {
  public:
   static constexpr size_t kNone = static_cast<size_t>(-1);
-  explicit SearchTree(size_t limit) : limit_(limit) { nodes_.push_back({kNone, kNone, 0, false, false}); }
+  explicit SearchTree(size_t limit) : limit_(limit) { nodes_.push_back({kNone, "start", 0, false, false}); }
 
   size_t root() const { return 0; }
-  // A child of `parent` removing `part` at cumulative cost `cost`; kNone past the limit.
-  size_t add(size_t parent, size_t part, double cost, bool pruned);
+  // A child of `parent` removing `what` at cumulative cost `cost`; kNone past the limit.
+  size_t add(size_t parent, const std::string& what, double cost, bool pruned);
   void mark_solution(size_t node);  // the latest solution is the best so far
-  void write_dot(std::ostream& out, const std::vector<std::string>& part_names) const;
+  void write_dot(std::ostream& out) const;
   size_t dropped() const { return dropped_; }
 
  private:
   struct Node {
-    size_t parent, part;
+    size_t parent;
+    std::string what;
     double cost;
     bool pruned, solution;
   };

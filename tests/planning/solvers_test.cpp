@@ -164,6 +164,46 @@ TEST(Solvers, BranchAndBoundEqualsExactOnRandomPrecedence) {
   EXPECT_LT(tally.feasible, tally.problems);  // some infeasible ones were tried too
 }
 
+// Two parts that block each other along the only free direction can leave only together.
+TEST(Solvers, SubassemblyStepsWhereSinglePartsAreStuck) {
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"a", "b", "base"},
+                                               std::vector<DirectionCell>{{0, {0, 0, 1}}, {0, {1, 0, 0}}}, false);
+  for (Scope s : {Scope::global, Scope::local}) {
+    table->add_blocker(0, 0, s, 1), table->add_blocker(1, 0, s, 0);  // along z: a and b hit each other
+    table->add_blocker(0, 1, s, 2), table->add_blocker(1, 1, s, 2);  // along x: the base holds both
+  }
+  Objective o;
+  o.start_tool = "g";
+  Problem single(table, Scope::global, Mask(1) << 2, 0, o, {"g", "g", "g"}, {{{0, 0, 1}, {0, 0, 2}, {0, 0, 0}}});
+  EXPECT_FALSE(solve("exact", single).plan);
+  Problem pairs = single;
+  pairs.allow_subassemblies(true);
+  for (const char* s : {"exact", "bnb", "greedy", "beam"}) {
+    SolveResult r = solve(s, pairs);
+    ASSERT_TRUE(r.plan) << s;
+    ASSERT_EQ(r.plan->steps.size(), 1u);
+    EXPECT_EQ(pairs.step_name({r.plan->steps[0].part, r.plan->steps[0].cell, r.plan->steps[0].moving}), "{a, b}");
+    EXPECT_DOUBLE_EQ(r.plan->cost, 1.5);  // travel to the mean point (0, 0, 1.5), no tool change
+  }
+  // A subassembly step is refused where none is allowed.
+  Plan p = make_plan(pairs, {{0, 0, 3}});
+  EXPECT_EQ(validate_plan(pairs, p), "");
+  EXPECT_NE(validate_plan(single, p), "");
+}
+
+TEST(Solvers, BranchAndBoundEqualsExactWithSubassemblySteps) {
+  std::mt19937 rng(31);
+  Tally tally;
+  for (int i = 0; i < 120; ++i) {
+    Problem p = random_problem(rng, i % 2 ? ObjectiveKind::costa : ObjectiveKind::removals);
+    p.allow_subassemblies(true);
+    check_against_exact(p, tally, "random problem with subassemblies " + std::to_string(i));
+  }
+  std::cout << "[ solvers  ] with subassembly steps: " << tally.problems << " problems (" << tally.feasible << " feasible), "
+            << tally.disagreements << " disagreements\n";
+  EXPECT_EQ(tally.disagreements, 0u);
+}
+
 TEST(Solvers, BranchAndBoundEqualsExactOnRandomGeometry) {
   std::mt19937 rng(5);
   Tally tally;
