@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "planning/solver.h"
 
-#include <yaml-cpp/yaml.h>
+#include "model/strict_yaml.h"
 
 #include <filesystem>
 #include <set>
@@ -13,49 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Reader {
+// The config's own sections on top of the strict YAML reading shared with other formats.
+class Reader : public StrictYaml {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
-    throw_input_error(path_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
-  }
+  using StrictYaml::StrictYaml;
   int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-  void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const {
-    if (!map.IsMap()) fail(map, what + " must be a mapping");
-    for (const auto& kv : map) {
-      std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string valid;
-        for (const std::string& k : allowed) valid += (valid.empty() ? "" : ", ") + k;
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (valid: " + valid + ")");
-      }
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a value");
-    return n.as<std::string>();
-  }
-  double number(const YAML::Node& n, const std::string& what) const {
-    try {
-      if (n.IsScalar()) return n.as<double>();
-    } catch (const YAML::Exception&) {
-    }
-    fail(n, what + " must be a number");
-  }
-  std::vector<std::string> list(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence()) fail(n, what + " must be a list");
-    std::vector<std::string> out;
-    for (const auto& item : n) out.push_back(text(item, what + " entry"));
-    return out;
-  }
-  // Paths in a config are relative to the working directory, as on the command line.
-  std::string file(const YAML::Node& n, const std::string& what) const {
-    std::string p = text(n, what);
-    if (!fs::exists(p)) fail(n, what + " '" + p + "' not found");
-    return p;
-  }
 
   DatasetConfig dataset(const YAML::Node& n) const {
     keys(n, {"name", "file", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
@@ -110,7 +72,7 @@ class Reader {
       if (!n["paper"].IsMap()) fail(n["paper"], "paper must be a mapping of figures");
       for (const auto& kv : n["paper"]) d.paper.emplace_back(kv.first.as<std::string>(), text(kv.second, "paper figure"));
     }
-    resolve_planning_options(d.planning, path_);  // check objective, reference, scope, start now
+    resolve_planning_options(d.planning, path());  // check objective, reference, scope, start now
     return d;
   }
 
@@ -132,22 +94,13 @@ class Reader {
     }
     return s;
   }
-
- private:
-  std::string path_;
 };
 
 }  // namespace
 
 ExperimentConfig load_experiment(const std::string& path) {
-  if (!fs::exists(path)) throw_input_error(path, 0, "experiment config not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
-  Reader r(path);
+  Reader r(path, "experiment config");
+  const YAML::Node& root = r.root();
   r.keys(root, {"name", "output", "budget", "seeds", "datasets", "solvers", "description"}, "experiment");
   ExperimentConfig c;
   c.path = path;

@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 
-#include <yaml-cpp/yaml.h>
+#include "model/strict_yaml.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -35,34 +35,6 @@ std::vector<std::vector<BlockerFamily>> and_or_precedence(const BlockingTable& t
   return out;
 }
 
-namespace {
-
-class Reader {
- public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
-    throw_input_error(path_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
-  }
-  void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const {
-    if (!map.IsMap()) fail(map, what + " must be a mapping");
-    for (const auto& kv : map)
-      if (!allowed.count(kv.first.as<std::string>())) fail(kv.first, "unknown key '" + kv.first.as<std::string>() + "' in " + what);
-  }
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a value");
-    return n.as<std::string>();
-  }
-  const YAML::Node& sequence(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence()) fail(n, what + " must be a list");
-    return n;
-  }
-
- private:
-  std::string path_;
-};
-
-}  // namespace
-
 bool is_precedence_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".yaml" && ext != ".yml") return false;
@@ -75,14 +47,8 @@ bool is_precedence_file(const std::string& path) {
 }
 
 PrecedenceModel load_precedence(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw_input_error(path, 0, "precedence file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
-  Reader r(path);
+  StrictYaml r(path, "precedence file");
+  const YAML::Node& root = r.root();
   r.keys(root, {"precedence", "parts", "fixed", "tools", "points", "directions", "removal", "description"}, "precedence file");
   if (!root["parts"] || !root["directions"] || !root["removal"])
     throw_input_error(path, 0, "a precedence file needs 'parts', 'directions' and 'removal'");

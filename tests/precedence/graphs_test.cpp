@@ -51,6 +51,19 @@ TEST(Graphs, BoxStackUpwardBlockingGraphComponentsAndSeparableSets) {
   EXPECT_EQ(local.arcs.size(), 3u);
 }
 
+// On the six axes the boxes slide sideways freely (four identical empty graphs), and up and down
+// give one graph each: three distinct DBGs.
+TEST(Graphs, BoxStackNdbgOnTheAxesHasThreeGraphs) {
+  Assembly a = load_assembly(test::dataset("box-stack/assembly.yaml"));
+  BlockingTable t = build_mesh_table(a, axis_directions(3));
+  auto ndbg = non_directional_blocking_graph(t, Scope::global);
+  ASSERT_EQ(ndbg.size(), 3u);
+  EXPECT_EQ(ndbg[0].cells, (std::vector<size_t>{0, 1, 2, 3}));
+  for (const PartSet& b : ndbg[0].blockers) EXPECT_TRUE(b.none());
+  EXPECT_EQ(ndbg[1].cells, (std::vector<size_t>{4}));
+  EXPECT_EQ(ndbg[2].cells, (std::vector<size_t>{5}));
+}
+
 TEST(Graphs, CyclesMoveTogether) {
   // a and b block each other along d (a sliding pair), c is blocked by nobody.
   BlockingTable t({"a", "b", "c"}, {{0, {1, 0, 0}}}, false);

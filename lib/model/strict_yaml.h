@@ -1,0 +1,34 @@
+// Strict reading of YAML files for apart's own formats (experiment configs, precedence files):
+// every complaint names the file and line; unknown keys list the valid ones.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace apart {
+
+class StrictYaml {
+ public:
+  // Loads the file; a missing file or a YAML syntax error is an InputError naming `what`.
+  StrictYaml(std::string path, const std::string& what);
+  const YAML::Node& root() const { return root_; }
+  const std::string& path() const { return path_; }
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const;
+  void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const;
+  std::string text(const YAML::Node& n, const std::string& what) const;
+  double number(const YAML::Node& n, const std::string& what) const;
+  const YAML::Node& sequence(const YAML::Node& n, const std::string& what) const;
+  std::vector<std::string> list(const YAML::Node& n, const std::string& what) const;
+  // A file the document names, relative to the working directory; it must exist.
+  std::string file(const YAML::Node& n, const std::string& what) const;
+
+ private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+}  // namespace apart
