@@ -33,6 +33,16 @@ Mask names_to_mask(const Assembly& a, const std::vector<std::string>& names, con
 
 }  // namespace
 
+std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
+                                          bool with_default) {
+  for (const std::string& key : {part, product_of(part), std::string("*")}) {
+    if (key == "*" && !with_default) break;
+    for (const auto& [name, tool] : file)
+      if (name == key) return tool;
+  }
+  return std::nullopt;
+}
+
 std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw_input_error(path, 0, "cannot open tools file");
@@ -115,12 +125,8 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
   Mask fixed = names_to_mask(assembly, options.fixed, "fixed");
   for (size_t i = 0; i < assembly.parts.size(); ++i) {
     const Part& p = assembly.parts[i];
-    std::optional<std::string> tool;
-    for (const auto& [name, t] : file)
-      if (name == p.name) tool = t;
-    if (!tool)
-      for (const auto& [name, t] : file)
-        if (name == product_of(p.name)) tool = t;
+    // The file's part or product entry overrides the assembly's tool; its default does not.
+    std::optional<std::string> tool = tool_from_file(file, p.name, false);
     if (!tool && !p.tool.empty()) tool = p.tool;
     if (!tool) tool = default_tool;
     tools.push_back(tool.value_or(options.objective.start_tool));

@@ -5,6 +5,7 @@
 #include "planning/problem.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct ProblemOptions {
 // product name (the part name without its "-N" instance suffix); "* -> Tool" sets the default.
 // Throws InputError naming the file and line for malformed lines.
 std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path);
+
+// A tools file's tool for a part: its own name's entry, else its product's, else (when asked) the
+// file's default ("*").
+std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
+                                          bool with_default = true);
 
 // Tools: the tools file's entry for the part name, else for its product, else the assembly's
 // `tool`, else the file's default, else the objective's start tool (a part that needs no special

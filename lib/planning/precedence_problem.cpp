@@ -25,8 +25,7 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   if (!options.tools_file.empty()) {
     auto file = read_tools_file(options.tools_file);
     for (size_t p = 0; p < names.size(); ++p)
-      for (const auto& [name, tool] : file)
-        if (name == names[p] || name == "*" || names[p].rfind(name + "-", 0) == 0) tools[p] = tool;
+      if (auto tool = tool_from_file(file, names[p])) tools[p] = *tool;
   }
   for (std::string& t : tools)
     if (t.empty()) t = options.objective.start_tool;

@@ -87,3 +87,8 @@ add_test(NAME cli.precedence.unknown_graph COMMAND bash ${EXPECT} 2 "unknown gra
 add_test(NAME cli.precedence.plan_from_file COMMAND bash ${EXPECT} 0 "assembly sequence \\(the reverse\\): jaw, screw, handle"
          ${APART_BIN} plan --solver bnb ${CMAKE_CURRENT_SOURCE_DIR}/vice-precedence.yaml)
 add_test(NAME cli.precedence.svg COMMAND bash -c "'${APART_BIN}' precedence --graph contact --svg '${CMAKE_CURRENT_BINARY_DIR}/contact.svg' '${DATA}/box-stack/assembly.yaml' >/dev/null && grep -q '<svg' '${CMAKE_CURRENT_BINARY_DIR}/contact.svg'")
+# Tools files: a malformed line and an unknown name are errors naming the file (and line).
+add_test(NAME cli.plan.malformed_tools_file COMMAND bash ${EXPECT} 2 "bad-tools.txt:1: expected 'Name -> Tool'"
+         ${APART_BIN} plan --tools ${CMAKE_CURRENT_SOURCE_DIR}/bad-tools.txt ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.unknown_tools_name COMMAND bash ${EXPECT} 2 "'lid' names no part or product"
+         ${APART_BIN} plan --tools ${CMAKE_CURRENT_SOURCE_DIR}/unknown-tools.txt ${DATA}/box-stack/assembly.yaml)
