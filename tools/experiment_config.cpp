@@ -6,6 +6,9 @@
 #include "model/strict_yaml.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <cstdio>
 #include <set>
 
 namespace apart::cli {
@@ -25,6 +28,7 @@ class Reader : public StrictYaml {
          "dataset");
     DatasetConfig d;
     d.line = line(n);
+    d.fingerprint = YAML::Dump(n);
     if (!n["name"] || !n["file"]) fail(n, "a dataset needs 'name' and 'file'");
     d.name = text(n["name"], "dataset name");
     d.input.path = file(n["file"], "dataset file");
@@ -80,6 +84,7 @@ class Reader : public StrictYaml {
     keys(n, {"name", "solver", "params"}, "solver entry");
     SolverConfig s;
     s.line = line(n);
+    s.fingerprint = YAML::Dump(n);
     if (!n["solver"]) fail(n, "a solver entry needs 'solver'");
     s.solver = text(n["solver"], "solver");
     s.name = n["name"] ? text(n["name"], "solver name") : s.solver;
@@ -98,12 +103,26 @@ class Reader : public StrictYaml {
 
 }  // namespace
 
+std::string stable_hash(const std::string& text) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 ExperimentConfig load_experiment(const std::string& path) {
   Reader r(path, "experiment config");
   const YAML::Node& root = r.root();
   r.keys(root, {"name", "output", "budget", "seeds", "datasets", "solvers", "description"}, "experiment");
   ExperimentConfig c;
   c.path = path;
+  {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    c.hash = stable_hash(text.str());
+  }
   if (!root["name"]) throw_input_error(path, 0, "an experiment needs a 'name'");
   c.name = r.text(root["name"], "name");
   if (root["output"]) c.output = r.text(root["output"], "output");

@@ -38,22 +38,28 @@ struct DatasetConfig {
   std::vector<std::pair<std::string, std::string>> threaded;
   std::vector<std::pair<std::string, std::string>> paper;  // in file order
   int line = 0;
+  std::string fingerprint;  // the entry as written (canonical YAML): part of each run's key
 };
 
 struct SolverConfig {
   std::string name, solver;
   std::map<std::string, std::string> params;
   int line = 0;
+  std::string fingerprint;
 };
 
 struct ExperimentConfig {
   std::string path, name, output = "out";
+  std::string hash;  // of the config file's text
   double seconds = 0;
   size_t nodes = 0;
   std::vector<unsigned> seeds{1};
   std::vector<DatasetConfig> datasets;
   std::vector<SolverConfig> solvers;
 };
+
+// 64-bit FNV-1a as 16 hex digits: stable across runs, machines and compilers (std::hash is not).
+std::string stable_hash(const std::string& text);
 
 // Throws InputError (file:line) on anything malformed or unknown, solver names and parameters included.
 ExperimentConfig load_experiment(const std::string& path);

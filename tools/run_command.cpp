@@ -1,37 +1,44 @@
-// apart run: an experiment config's grid (datasets x solvers x seeds), one record per run in
-// CSV and JSON lines, and a Markdown table; every plan is re-checked by the validator.
+// apart run: an experiment config's grid (datasets x solvers x seeds). Each finished run's record
+// goes durably into the store OUT/NAME/runs.jsonl; a rerun skips the runs already there (resume
+// after a kill) unless --fresh. Then runs.csv and results.md are written from the store, in grid
+// order. Every plan is re-checked by the validator.
 #include "commands.h"
 #include "experiment_config.h"
 #include "problem_input.h"
+#include "result_store.h"
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
+#ifndef APART_GIT_REVISION
+#define APART_GIT_REVISION "unknown"
+#endif
+
 namespace apart::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Record {
-  std::string dataset, solver_name, solver, params, objective, status, sequence;
-  unsigned seed;
-  size_t parts, directions;
-  double table_seconds;
-  std::optional<Plan> plan;
-  Stats stats;
+struct RunOptions {
+  std::string path;
+  bool fresh = false;
+  size_t jobs = 1;
 };
 
-std::string fixed3(double v) {
+std::string fixed3(const nlohmann::json& v) {
+  if (v.is_null()) return "";
   std::ostringstream s;
-  s << std::fixed << std::setprecision(3) << v;
+  s << std::fixed << std::setprecision(3) << v.get<double>();
   return s.str();
 }
 std::string seconds_text(double v) {
@@ -46,52 +53,60 @@ std::string csv_field(const std::string& v) {
   for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-
-nlohmann::json record_json(const std::string& experiment, const Record& r) {
-  nlohmann::json j{{"experiment", experiment}, {"dataset", r.dataset}, {"solver_name", r.solver_name}, {"solver", r.solver},
-                   {"params", r.params}, {"seed", r.seed}, {"objective", r.objective}, {"parts", r.parts},
-                   {"directions", r.directions}, {"table_seconds", r.table_seconds}, {"status", r.status},
-                   {"stats", stats_json(r.stats)}};
-  if (r.plan) {
-    j["cost"] = r.plan->cost, j["travel_m"] = r.plan->travel, j["tool_changes"] = r.plan->tool_changes;
-    j["steps"] = r.plan->steps.size(), j["sequence"] = r.sequence;
-  }
-  return j;
+std::string text_of(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
 }
 
-void write_outputs(const ExperimentConfig& c, const std::vector<Record>& records, const std::string& dir) {
-  fs::create_directories(dir);
-  std::ofstream csv(dir + "/runs.csv"), jsonl(dir + "/runs.jsonl"), md(dir + "/results.md");
-  if (!csv || !jsonl || !md) throw_input_error(dir, 0, "cannot write the results");
+std::string host_name() {
+  char name[256] = {0};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+std::string utc_now() {
+  std::time_t t = std::time(nullptr);
+  char out[32];
+  std::strftime(out, sizeof out, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return out;
+}
+
+void write_tables(const ExperimentConfig& c, const std::vector<nlohmann::json>& records, const std::string& dir) {
+  std::ofstream csv(dir + "/runs.csv"), md(dir + "/results.md");
+  if (!csv || !md) throw_input_error(dir, 0, "cannot write the results");
   csv << "experiment,dataset,solver_name,solver,params,seed,objective,parts,directions,status,cost,travel_m,tool_changes,"
          "steps,nodes_expanded,branches_pruned,solutions_found,feasibility_tests,seconds_to_first,seconds_to_best,seconds,"
-         "proven_optimal,stopped_by,table_seconds,sequence\n";
-  for (const Record& r : records) {
-    csv << csv_field(c.name) << "," << csv_field(r.dataset) << "," << csv_field(r.solver_name) << "," << r.solver << ","
-        << csv_field(r.params) << "," << r.seed << "," << r.objective << "," << r.parts << "," << r.directions << "," << r.status
-        << "," << (r.plan ? fixed3(r.plan->cost) : "") << "," << (r.plan ? fixed3(r.plan->travel) : "") << ","
-        << (r.plan ? std::to_string(r.plan->tool_changes) : "") << "," << (r.plan ? std::to_string(r.plan->steps.size()) : "")
-        << "," << r.stats.nodes_expanded << "," << r.stats.branches_pruned << "," << r.stats.solutions_found << ","
-        << r.stats.feasibility_tests << "," << r.stats.seconds_to_first << "," << r.stats.seconds_to_best << ","
-        << r.stats.seconds << "," << (r.stats.proven_optimal ? "true" : "false") << "," << r.stats.stopped_by << ","
-        << r.table_seconds << "," << csv_field(r.sequence) << "\n";
-    jsonl << record_json(c.name, r).dump() << "\n";
+         "proven_optimal,stopped_by,table_seconds,sequence,key,git_revision\n";
+  for (const auto& r : records) {
+    const auto& st = r["stats"];
+    csv << csv_field(c.name) << "," << csv_field(r["dataset"]) << "," << csv_field(r["solver_name"]) << "," << text_of(r["solver"])
+        << "," << csv_field(r["params"]) << "," << r["seed"] << "," << text_of(r["objective"]) << "," << r["parts"] << ","
+        << r["directions"] << "," << text_of(r["status"]) << "," << fixed3(r.value("cost", nlohmann::json())) << ","
+        << fixed3(r.value("travel_m", nlohmann::json())) << "," << text_of(r.value("tool_changes", nlohmann::json())) << ","
+        << text_of(r.value("steps", nlohmann::json())) << "," << st["nodes_expanded"] << "," << st["branches_pruned"] << ","
+        << st["solutions_found"] << "," << st["feasibility_tests"] << "," << st["seconds_to_first"] << "," << st["seconds_to_best"]
+        << "," << st["seconds"] << "," << (st["proven_optimal"].get<bool>() ? "true" : "false") << "," << text_of(st["stopped_by"])
+        << "," << r["table_seconds"] << "," << csv_field(r.value("sequence", std::string())) << "," << text_of(r["key"]) << ","
+        << text_of(r["git_revision"]) << "\n";
   }
   md << "# " << c.name << "\n\nFrom `apart run " << c.path << "`: " << records.size() << " runs. Costs in the objective's units"
      << " (costa: metres + penalty per tool change); times in seconds of solver time (the blocking table is built once per"
      << " dataset, its time in `runs.csv`).\n\n";
   md << "| dataset | solver | cost | travel m | tool changes | removals | nodes | pruned | solutions | feasibility tests | first s | best s | total s | proven | plan |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Record& r : records) {
-    md << "| " << r.dataset << " | " << r.solver_name << (c.seeds.size() > 1 ? " (seed " + std::to_string(r.seed) + ")" : "")
-       << " | " << (r.plan ? fixed3(r.plan->cost) : r.status) << " | " << (r.plan ? fixed3(r.plan->travel) : "")
-       << " | " << (r.plan ? std::to_string(r.plan->tool_changes) : "") << " | "
-       << (r.plan ? std::to_string(r.plan->steps.size()) : "") << " | " << r.stats.nodes_expanded << " | "
-       << r.stats.branches_pruned << " | " << r.stats.solutions_found << " | " << r.stats.feasibility_tests << " | "
-       << seconds_text(r.stats.seconds_to_first)
-       << " | " << seconds_text(r.stats.seconds_to_best) << " | " << seconds_text(r.stats.seconds) << " | "
-       << (r.stats.proven_optimal ? "yes" : "no" + (r.stats.stopped_by.empty() ? "" : " (" + r.stats.stopped_by + ")"))
-       << " | " << r.sequence << " |\n";
+  for (const auto& r : records) {
+    const auto& st = r["stats"];
+    bool plan = r["status"] == "plan";
+    std::string stopped = text_of(st["stopped_by"]);
+    md << "| " << text_of(r["dataset"]) << " | " << text_of(r["solver_name"])
+       << (c.seeds.size() > 1 ? " (seed " + text_of(r["seed"]) + ")" : "") << " | "
+       << (plan ? fixed3(r["cost"]) : text_of(r["status"])) << " | " << (plan ? fixed3(r["travel_m"]) : "") << " | "
+       << (plan ? text_of(r["tool_changes"]) : "") << " | " << (plan ? text_of(r["steps"]) : "") << " | " << st["nodes_expanded"]
+       << " | " << st["branches_pruned"] << " | " << st["solutions_found"] << " | " << st["feasibility_tests"] << " | "
+       << seconds_text(st["seconds_to_first"]) << " | " << seconds_text(st["seconds_to_best"]) << " | "
+       << seconds_text(st["seconds"]) << " | "
+       << (st["proven_optimal"].get<bool>() ? "yes" : "no" + (stopped.empty() ? "" : " (" + stopped + ")")) << " | "
+       << r.value("sequence", std::string()) << " |\n";
   }
   bool any_paper = false;
   for (const DatasetConfig& d : c.datasets) any_paper = any_paper || !d.paper.empty();
@@ -106,56 +121,114 @@ void write_outputs(const ExperimentConfig& c, const std::vector<Record>& records
   }
 }
 
-int run(const std::string& path) {
-  ExperimentConfig c = load_experiment(path);
-  std::vector<Record> records;
+// One cell of the grid: a solver entry and a seed on a dataset.
+struct GridRun {
+  const SolverConfig* solver;
+  unsigned seed;
+  std::string key;
+};
+
+std::string run_key(const ExperimentConfig& c, const DatasetConfig& d, const SolverConfig& s, unsigned seed) {
+  std::ostringstream what;
+  // The build's revision is part of the key: a rebuilt apart runs the grid again instead of
+  // resuming from another revision's records (which stay in the store).
+  what << d.fingerprint << "\n--\n" << s.fingerprint << "\n--\nseed " << seed << " budget " << c.seconds << " " << c.nodes
+       << "\nrevision " << APART_GIT_REVISION;
+  return stable_hash(what.str());
+}
+
+nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, const LoadedProblem& loaded, const GridRun& g,
+                         bool progress) {
+  const Problem& problem = *loaded.problem;
+  const SolverConfig& s = *g.solver;
+  SolveOptions options;
+  options.budget = {c.seconds, c.nodes};
+  options.seed = g.seed;
+  options.progress = progress;
+  const SolverInfo& info = find_solver(s.solver);
+  Params params(info.params, s.params, s.solver);
+  SolveResult result = info.make(params)->solve(problem, options);
+  nlohmann::json r{{"key", g.key}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
+                   {"solver_name", s.name}, {"solver", s.solver}, {"params", params.describe()}, {"seed", g.seed},
+                   {"objective", objective_name(problem.objective().kind)}, {"parts", problem.part_count()},
+                   {"directions", loaded.table->cell_count()}, {"table_seconds", loaded.table_seconds},
+                   {"stats", stats_json(result.stats)}, {"git_revision", APART_GIT_REVISION},
+                   {"compiler", __VERSION__}, {"host", host_name()}, {"finished_at", utc_now()}};
+  if (result.plan) {
+    std::string invalid = validate_plan(problem, *result.plan);
+    if (!invalid.empty()) throw std::logic_error("solver " + s.name + " returned an invalid plan on " + d.name + ": " + invalid);
+    r["status"] = "plan";
+    r["cost"] = result.plan->cost, r["travel_m"] = result.plan->travel, r["tool_changes"] = result.plan->tool_changes;
+    r["steps"] = result.plan->steps.size(), r["sequence"] = sequence_text(problem, *result.plan);
+  } else {
+    r["status"] = result.stats.proven_optimal ? "no plan" : "none found";
+  }
+  return r;
+}
+
+int run(const RunOptions& o) {
+  ExperimentConfig c = load_experiment(o.path);
+  const std::string dir = c.output + "/" + c.name;
+  ResultStore store(dir + "/runs.jsonl", o.fresh);
   const size_t total = c.datasets.size() * c.solvers.size() * c.seeds.size();
-  size_t done = 0;
+  std::vector<std::string> order;  // keys in grid order
+  size_t done = 0, skipped = 0;
+  double busy = 0;  // seconds of finished runs, for the ETA
+  std::mutex progress;
+  const auto started = std::chrono::steady_clock::now();
   for (const DatasetConfig& d : c.datasets) {
+    std::vector<GridRun> grid;
+    for (const SolverConfig& s : c.solvers)
+      for (unsigned seed : c.seeds) {
+        grid.push_back({&s, seed, run_key(c, d, s, seed)});
+        order.push_back(grid.back().key);
+      }
+    std::vector<GridRun> todo;
+    for (const GridRun& g : grid)
+      if (store.has(g.key)) ++skipped, ++done;
+      else todo.push_back(g);
+    if (todo.empty()) continue;
     std::cerr << "dataset " << d.name << ": loading " << d.input.path << "\n";
     LoadedProblem loaded = load_problem(d.input, d.table, resolve_planning_options(d.planning, c.path), d.threaded,
                                         c.path + ":" + std::to_string(d.line));
-    const Problem& problem = *loaded.problem;
-    const auto& table = loaded.table;
-    const double table_seconds = loaded.table_seconds;
-    for (const SolverConfig& s : c.solvers)
-      for (unsigned seed : c.seeds) {
-        std::cerr << "[" << ++done << "/" << total << "] " << d.name << " x " << s.name << " (seed " << seed << ")\n";
-        SolveOptions options;
-        options.budget = {c.seconds, c.nodes};
-        options.seed = seed;
-        options.progress = true;
-        const SolverInfo& info = find_solver(s.solver);
-        SolveResult result = info.make(Params(info.params, s.params, s.solver))->solve(problem, options);
-        Record r{d.name, s.name, s.solver, Params(info.params, s.params, s.solver).describe(),
-                 objective_name(problem.objective().kind), "", "", seed, problem.part_count(), table->cell_count(),
-                 table_seconds, result.plan, result.stats};
-        if (result.plan) {
-          std::string invalid = validate_plan(problem, *result.plan);
-          if (!invalid.empty()) throw std::logic_error("solver " + s.name + " returned an invalid plan on " + d.name + ": " + invalid);
-          r.status = "plan";
-          r.sequence = sequence_text(problem, *result.plan);
-        } else {
-          r.status = result.stats.proven_optimal ? "no plan" : "none found";
-        }
-        records.push_back(std::move(r));
-      }
+    parallel_for(
+        todo.size(),
+        [&](size_t i) {
+          const GridRun& g = todo[i];
+          auto start = std::chrono::steady_clock::now();
+          nlohmann::json record = solve_one(c, d, loaded, g, o.jobs == 1);
+          store.append(record);
+          std::lock_guard lock(progress);
+          busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          ++done;
+          size_t ran = done - skipped;
+          double eta = ran ? busy / static_cast<double>(ran) * static_cast<double>(total - done) / static_cast<double>(o.jobs) : 0;
+          std::cerr << "[" << done << "/" << total << "] " << d.name << " x " << g.solver->name << " (seed " << g.seed << "): "
+                    << text_of(record["status"]) << (record.contains("cost") ? " " + fixed3(record["cost"]) : "") << ", ETA "
+                    << std::fixed << std::setprecision(0) << eta << " s\n" << std::defaultfloat;
+        },
+        o.jobs);
   }
-  std::string dir = c.output + "/" + c.name;
-  write_outputs(c, records, dir);
+  if (skipped) std::cerr << "resumed: " << skipped << " of " << total << " runs were already in " << store.path() << "\n";
+  std::vector<nlohmann::json> records;
+  for (const std::string& key : order) records.push_back(store.get(key));
+  write_tables(c, records, dir);
   std::ifstream md(dir + "/results.md");
   std::cout << md.rdbuf();
-  std::cerr << "wrote " << dir << "/runs.csv, runs.jsonl, results.md\n";
+  std::cerr << "wrote " << dir << "/runs.jsonl (the store), runs.csv, results.md in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n";
   return 0;
 }
 
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto* command = app.add_subcommand("run", "run an experiment config: datasets x solvers x seeds, results as CSV, JSON lines, Markdown");
-  static std::string path;
-  command->add_option("config", path, "experiment config (YAML)")->required();
-  on_run(command, [] { return run(path); });
+  auto* command = app.add_subcommand("run", "run an experiment config: datasets x solvers x seeds into a durable store; CSV and Markdown tables");
+  static RunOptions o;
+  command->add_option("config", o.path, "experiment config (YAML)")->required();
+  command->add_flag("--fresh", o.fresh, "empty the store first instead of resuming");
+  command->add_option("--jobs", o.jobs, "runs in parallel (within a dataset)")->capture_default_str()->check(CLI::Range(1, 256));
+  on_run(command, [] { return run(o); });
 }
 
 }  // namespace apart::cli

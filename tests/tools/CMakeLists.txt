@@ -92,3 +92,5 @@ add_test(NAME cli.plan.malformed_tools_file COMMAND bash ${EXPECT} 2 "bad-tools.
          ${APART_BIN} plan --tools ${CMAKE_CURRENT_SOURCE_DIR}/bad-tools.txt ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.plan.unknown_tools_name COMMAND bash ${EXPECT} 2 "'lid' names no part or product"
          ${APART_BIN} plan --tools ${CMAKE_CURRENT_SOURCE_DIR}/unknown-tools.txt ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.run.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-resume)

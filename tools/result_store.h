@@ -1,0 +1,36 @@
+// The durable result store of `apart run`: one JSON record per line, appended and flushed to disk
+// (fsync) as each run finishes, so a run killed at any moment loses no finished record; a line
+// cut short by a kill is dropped on the next open. Records are keyed, so a rerun skips what is
+// already there.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <mutex>
+#include <string>
+
+namespace apart::cli {
+
+class ResultStore {
+ public:
+  // Opens (creating) the store; `fresh` empties it first.
+  ResultStore(std::string path, bool fresh);
+  ~ResultStore();
+  ResultStore(const ResultStore&) = delete;
+  ResultStore& operator=(const ResultStore&) = delete;
+
+  bool has(const std::string& key) const;
+  const nlohmann::json& get(const std::string& key) const { return records_.at(key); }
+  void append(const nlohmann::json& record);  // needs record["key"]; thread-safe
+  size_t size() const { return records_.size(); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::map<std::string, nlohmann::json> records_;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace apart::cli
