@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   apart::cli::add_solvers_command(app);
   apart::cli::add_run_command(app);
   apart::cli::add_precedence_command(app);
+  apart::cli::add_store_commands(app);
   try {
     app.parse(argc, argv);
     return apart::cli::run_selected(app);

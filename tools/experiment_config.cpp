@@ -23,15 +23,27 @@ class Reader : public StrictYaml {
   int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
   DatasetConfig dataset(const YAML::Node& n) const {
-    keys(n, {"name", "file", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
+    keys(n, {"name", "file", "generate", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
              "fixed", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
          "dataset");
     DatasetConfig d;
     d.line = line(n);
     d.fingerprint = YAML::Dump(n);
-    if (!n["name"] || !n["file"]) fail(n, "a dataset needs 'name' and 'file'");
+    if (!n["name"] || (!n["file"] == !n["generate"])) fail(n, "a dataset needs 'name' and either 'file' or 'generate'");
     d.name = text(n["name"], "dataset name");
-    d.input.path = file(n["file"], "dataset file");
+    if (n["file"]) {
+      d.input.path = file(n["file"], "dataset file");
+    } else {
+      const YAML::Node& g = n["generate"];
+      if (!g.IsMap() || !g["family"]) fail(g, "generate needs a 'family' and its parameters");
+      for (const auto& kv : g) {
+        std::string k = kv.first.as<std::string>();
+        if (k == "family") d.input.generator.family = text(kv.second, "family");
+        else d.input.generator.params[k] = text(kv.second, "generator parameter");
+      }
+      d.input.path = path() + ":" + std::to_string(line(g));
+      check_generator(d.input.generator, d.input.path);
+    }
     d.input.progress = true;
     if (n["exclude"]) d.input.exclude = list(n["exclude"], "exclude");
     if (n["repair"]) d.input.repair = list(n["repair"], "repair");
@@ -80,24 +92,52 @@ class Reader : public StrictYaml {
     return d;
   }
 
-  SolverConfig solver(const YAML::Node& n) const {
+  // A solver entry; a parameter given as a list is a grid: one entry per combination, named
+  // "name k=v ...".
+  std::vector<SolverConfig> solvers(const YAML::Node& n) const {
     keys(n, {"name", "solver", "params"}, "solver entry");
-    SolverConfig s;
-    s.line = line(n);
-    s.fingerprint = YAML::Dump(n);
+    SolverConfig base;
+    base.line = line(n);
     if (!n["solver"]) fail(n, "a solver entry needs 'solver'");
-    s.solver = text(n["solver"], "solver");
-    s.name = n["name"] ? text(n["name"], "solver name") : s.solver;
+    base.solver = text(n["solver"], "solver");
+    base.name = n["name"] ? text(n["name"], "solver name") : base.solver;
+    std::vector<std::pair<std::string, std::vector<std::string>>> grid;
     if (n["params"]) {
       if (!n["params"].IsMap()) fail(n["params"], "params must be a mapping");
-      for (const auto& kv : n["params"]) s.params[kv.first.as<std::string>()] = text(kv.second, "parameter");
+      for (const auto& kv : n["params"]) {
+        std::string k = kv.first.as<std::string>();
+        if (kv.second.IsSequence()) {
+          grid.push_back({k, list(kv.second, "parameter grid")});
+          if (grid.back().second.empty()) fail(kv.second, "an empty parameter grid");
+        } else {
+          base.params[k] = text(kv.second, "parameter");
+        }
+      }
     }
-    try {
-      make_solver(s.solver, s.params);
-    } catch (const std::invalid_argument& e) {
-      fail(n, e.what());
+    std::vector<SolverConfig> out{base};
+    for (const auto& [k, values] : grid) {
+      std::vector<SolverConfig> next;
+      for (const SolverConfig& s : out)
+        for (const std::string& v : values) {
+          SolverConfig t = s;
+          t.params[k] = v;
+          t.name += " " + k + "=" + v;
+          next.push_back(t);
+        }
+      out = next;
     }
-    return s;
+    for (SolverConfig& s : out) {
+      std::ostringstream fp;
+      fp << "name " << s.name << "\nsolver " << s.solver << "\n";
+      for (const auto& [k, v] : s.params) fp << k << "=" << v << "\n";
+      s.fingerprint = fp.str();
+      try {
+        make_solver(s.solver, s.params);
+      } catch (const std::invalid_argument& e) {
+        fail(n, e.what());
+      }
+    }
+    return out;
   }
 };
 
@@ -145,10 +185,11 @@ ExperimentConfig load_experiment(const std::string& path) {
     c.datasets.push_back(r.dataset(d));
     if (!names.insert("d:" + c.datasets.back().name).second) r.fail(d, "two datasets named '" + c.datasets.back().name + "'");
   }
-  for (const auto& s : root["solvers"]) {
-    c.solvers.push_back(r.solver(s));
-    if (!names.insert("s:" + c.solvers.back().name).second) r.fail(s, "two solver entries named '" + c.solvers.back().name + "'");
-  }
+  for (const auto& s : root["solvers"])
+    for (SolverConfig& entry : r.solvers(s)) {
+      if (!names.insert("s:" + entry.name).second) r.fail(s, "two solver entries named '" + entry.name + "'");
+      c.solvers.push_back(std::move(entry));
+    }
   return c;
 }
 

@@ -48,7 +48,9 @@ Assembly load_input(const InputOptions& options) {
   std::string ext = options.path.substr(options.path.find_last_of('.') + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   Assembly assembly;
-  if (ext == "step" || ext == "stp") {
+  if (!options.generator.family.empty()) {
+    assembly = generate_assembly(options.generator, options.path);
+  } else if (ext == "step" || ext == "stp") {
 #ifdef APART_WITH_STEP
     StepImportOptions step;
     step.linear_deflection = options.deflection;

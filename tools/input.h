@@ -2,6 +2,7 @@
 // user's exclusions and clearance. Shared options are declared once here.
 #pragma once
 
+#include "generated_input.h"
 #include "model/assembly.h"
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@ struct InputOptions {
   std::vector<std::string> repair;       // added to the file's repairs
   double deflection = 0.5, angular = 0.5;  // STEP tessellation
   bool progress = true;
+  GeneratorConfig generator;  // experiment configs: a generated dataset instead of `path`
 };
 
 void add_input_options(CLI::App& command, InputOptions& options);

@@ -11,9 +11,10 @@ LoadedProblem load_problem(const InputOptions& input, const TableOptions& table_
                            const std::vector<std::pair<std::string, std::string>>& threaded, const std::string& where) {
   LoadedProblem out;
   out.source = input.path;
-  if (is_precedence_file(input.path)) {
+  const bool generated_precedence = !input.generator.family.empty() && is_precedence_family(input.generator.family);
+  if (generated_precedence || (input.generator.family.empty() && is_precedence_file(input.path))) {
     if (!threaded.empty()) throw_input_error(where.empty() ? input.path : where, 0, "threaded annotations need geometry, not a precedence file");
-    PrecedenceModel model = load_precedence(input.path);
+    PrecedenceModel model = generated_precedence ? generate_precedence(input.generator, where) : load_precedence(input.path);
     out.table = model.table;
     out.problem.emplace(make_problem(model, options));
     return out;

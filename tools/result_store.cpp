@@ -10,6 +10,23 @@
 
 namespace apart::cli {
 
+std::vector<nlohmann::json> read_records(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, 0, "cannot read the result store");
+  std::vector<nlohmann::json> out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
+    if (record.is_discarded() || !record.contains("key")) {
+      if (in.eof()) break;  // the last record, cut short by a kill
+      throw_input_error(path, number, "not an apart result record");
+    }
+    out.push_back(std::move(record));
+  }
+  return out;
+}
+
 ResultStore::ResultStore(std::string path, bool fresh) : path_(std::move(path)) {
   std::filesystem::create_directories(std::filesystem::path(path_).parent_path());
   if (fresh) std::filesystem::remove(path_);

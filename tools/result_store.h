@@ -9,8 +9,13 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace apart::cli {
+
+// The complete records of a store file, in file order, without opening it for writing (a record
+// cut short at the end is skipped). Throws InputError for a file that is no store.
+std::vector<nlohmann::json> read_records(const std::string& path);
 
 class ResultStore {
  public:

@@ -30,10 +30,24 @@ namespace apart::cli {
 namespace {
 
 struct RunOptions {
-  std::string path;
+  std::string path, shard;
   bool fresh = false;
   size_t jobs = 1;
 };
+
+// "K/N": this machine runs the grid's runs whose index is K-1 modulo N.
+std::pair<size_t, size_t> parse_shard(const std::string& text) {
+  if (text.empty()) return {0, 1};
+  size_t slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      size_t k = std::stoul(text.substr(0, slash)), n = std::stoul(text.substr(slash + 1));
+      if (n >= 1 && k >= 1 && k <= n) return {k - 1, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw_input_error("--shard", 0, "expected K/N with 1 <= K <= N, got '" + text + "'");
+}
 
 std::string fixed3(const nlohmann::json& v) {
   if (v.is_null()) return "";
@@ -126,6 +140,7 @@ struct GridRun {
   const SolverConfig* solver;
   unsigned seed;
   std::string key;
+  size_t index;  // in the whole grid: tables sort by it, whichever shard or order ran it
 };
 
 std::string run_key(const ExperimentConfig& c, const DatasetConfig& d, const SolverConfig& s, unsigned seed) {
@@ -148,7 +163,7 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
   const SolverInfo& info = find_solver(s.solver);
   Params params(info.params, s.params, s.solver);
   SolveResult result = info.make(params)->solve(problem, options);
-  nlohmann::json r{{"key", g.key}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
+  nlohmann::json r{{"key", g.key}, {"grid_index", g.index}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
                    {"solver_name", s.name}, {"solver", s.solver}, {"params", params.describe()}, {"seed", g.seed},
                    {"objective", objective_name(problem.objective().kind)}, {"parts", problem.part_count()},
                    {"directions", loaded.table->cell_count()}, {"table_seconds", loaded.table_seconds},
@@ -168,11 +183,12 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
 
 int run(const RunOptions& o) {
   ExperimentConfig c = load_experiment(o.path);
+  const auto [shard, shards] = parse_shard(o.shard);
   const std::string dir = c.output + "/" + c.name;
   ResultStore store(dir + "/runs.jsonl", o.fresh);
   const size_t total = c.datasets.size() * c.solvers.size() * c.seeds.size();
   std::vector<std::string> order;  // keys in grid order
-  size_t done = 0, skipped = 0;
+  size_t done = 0, skipped = 0, index = 0, elsewhere = 0;
   double busy = 0;  // seconds of finished runs, for the ETA
   std::mutex progress;
   const auto started = std::chrono::steady_clock::now();
@@ -180,13 +196,15 @@ int run(const RunOptions& o) {
     std::vector<GridRun> grid;
     for (const SolverConfig& s : c.solvers)
       for (unsigned seed : c.seeds) {
-        grid.push_back({&s, seed, run_key(c, d, s, seed)});
+        grid.push_back({&s, seed, run_key(c, d, s, seed), order.size()});
         order.push_back(grid.back().key);
       }
     std::vector<GridRun> todo;
-    for (const GridRun& g : grid)
-      if (store.has(g.key)) ++skipped, ++done;
+    for (const GridRun& g : grid) {
+      if (index++ % shards != shard) ++elsewhere, ++done;  // another shard's run
+      else if (store.has(g.key)) ++skipped, ++done;
       else todo.push_back(g);
+    }
     if (todo.empty()) continue;
     std::cerr << "dataset " << d.name << ": loading " << d.input.path << "\n";
     LoadedProblem loaded = load_problem(d.input, d.table, resolve_planning_options(d.planning, c.path), d.threaded,
@@ -201,7 +219,7 @@ int run(const RunOptions& o) {
           std::lock_guard lock(progress);
           busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           ++done;
-          size_t ran = done - skipped;
+          size_t ran = done - skipped - elsewhere;
           double eta = ran ? busy / static_cast<double>(ran) * static_cast<double>(total - done) / static_cast<double>(o.jobs) : 0;
           std::cerr << "[" << done << "/" << total << "] " << d.name << " x " << g.solver->name << " (seed " << g.seed << "): "
                     << text_of(record["status"]) << (record.contains("cost") ? " " + fixed3(record["cost"]) : "") << ", ETA "
@@ -210,8 +228,10 @@ int run(const RunOptions& o) {
         o.jobs);
   }
   if (skipped) std::cerr << "resumed: " << skipped << " of " << total << " runs were already in " << store.path() << "\n";
-  std::vector<nlohmann::json> records;
-  for (const std::string& key : order) records.push_back(store.get(key));
+  if (elsewhere) std::cerr << "shard " << shard + 1 << "/" << shards << ": " << elsewhere << " runs left to the other shards\n";
+  std::vector<nlohmann::json> records;  // the grid's records this store holds, in grid order
+  for (const std::string& key : order)
+    if (store.has(key)) records.push_back(store.get(key));
   write_tables(c, records, dir);
   std::ifstream md(dir + "/results.md");
   std::cout << md.rdbuf();
@@ -228,6 +248,7 @@ void add_run_command(CLI::App& app) {
   command->add_option("config", o.path, "experiment config (YAML)")->required();
   command->add_flag("--fresh", o.fresh, "empty the store first instead of resuming");
   command->add_option("--jobs", o.jobs, "runs in parallel (within a dataset)")->capture_default_str()->check(CLI::Range(1, 256));
+  command->add_option("--shard", o.shard, "K/N: run only every N-th run of the grid, starting at the K-th (join with apart merge)");
   on_run(command, [] { return run(o); });
 }
 

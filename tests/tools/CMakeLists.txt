@@ -94,3 +94,10 @@ add_test(NAME cli.plan.unknown_tools_name COMMAND bash ${EXPECT} 2 "'lid' names 
          ${APART_BIN} plan --tools ${CMAKE_CURRENT_SOURCE_DIR}/unknown-tools.txt ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.run.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh ${APART_BIN}
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-resume)
+# Shards merged equal one run; tables from a store (golden gap table); generated datasets and a
+# parameter grid in the config.
+add_test(NAME cli.run.shard_merge_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/grid.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-shards
+         ${CMAKE_CURRENT_SOURCE_DIR}/grid-gap.md)
+add_test(NAME cli.run.unknown_generator COMMAND bash ${EXPECT} 2 "unknown generator family 'sphere_pack'"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-generator.yaml)

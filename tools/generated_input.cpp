@@ -1,0 +1,129 @@
+#include "generated_input.h"
+
+#include "core/error.h"
+#include "datasets/families.h"
+#include "datasets/random_cells.h"
+#include "datasets/random_precedence.h"
+
+#include <random>
+#include <set>
+
+namespace apart::cli {
+namespace {
+
+const std::map<std::string, std::map<std::string, std::string>>& families() {
+  // family -> parameter -> default
+  static const std::map<std::string, std::map<std::string, std::string>> all = {
+      {"cube_grid", {{"k", "3"}}},
+      {"plate_stack", {{"n", "2"}}},
+      {"woodpile", {{"n", "6"}, {"length", "6"}}},
+      {"log_cabin", {{"n", "6"}, {"length", "7"}}},
+      {"random_cells", {{"cells", "5"}, {"parts", "4"}, {"axis_aligned", "false"}, {"rotate", "false"}, {"seed", "1"}}},
+      {"random_precedence", {{"parts", "10"}, {"directions", "6"}, {"density", "0.2"}, {"tools", "3"}, {"seed", "1"}}},
+  };
+  return all;
+}
+
+class Values {
+ public:
+  Values(const GeneratorConfig& g, std::string where) : where_(std::move(where)) {
+    auto f = families().find(g.family);
+    if (f == families().end()) {
+      std::string valid;
+      for (const auto& [name, _] : families()) valid += (valid.empty() ? "" : ", ") + name;
+      throw_input_error(where_, 0, "unknown generator family '" + g.family + "' (valid: " + valid + ")");
+    }
+    values_ = f->second;
+    for (const auto& [k, v] : g.params) {
+      if (!values_.count(k)) {
+        std::string valid;
+        for (const auto& [name, _] : f->second) valid += (valid.empty() ? "" : ", ") + name;
+        throw_input_error(where_, 0, "generator " + g.family + " has no parameter '" + k + "' (valid: " + valid + ")");
+      }
+      values_[k] = v;
+    }
+  }
+  long integer(const std::string& k, long min, long max) const {
+    const std::string& v = values_.at(k);
+    size_t used = 0;
+    long x = 0;
+    try {
+      x = std::stol(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || x < min || x > max)
+      throw_input_error(where_, 0, "generator parameter '" + k + "' needs an integer in [" + std::to_string(min) + ", " +
+                                       std::to_string(max) + "], got '" + v + "'");
+    return x;
+  }
+  double real(const std::string& k, double min, double max) const {
+    const std::string& v = values_.at(k);
+    size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || x < min || x > max)
+      throw_input_error(where_, 0, "generator parameter '" + k + "' needs a number in [" + std::to_string(min) + ", " +
+                                       std::to_string(max) + "], got '" + v + "'");
+    return x;
+  }
+  bool boolean(const std::string& k) const {
+    const std::string& v = values_.at(k);
+    if (v == "true") return true;
+    if (v == "false") return false;
+    throw_input_error(where_, 0, "generator parameter '" + k + "' needs true or false, got '" + v + "'");
+  }
+
+ private:
+  std::string where_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace
+
+bool is_precedence_family(const std::string& family) { return family == "random_precedence"; }
+
+std::string generator_name(const GeneratorConfig& g) {
+  std::string out = g.family + "(";
+  bool first = true;
+  for (const auto& [k, v] : g.params) out += (first ? "" : ", ") + k + "=" + v, first = false;
+  return out + ")";
+}
+
+Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
+  Values v(g, where);
+  if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 6)));
+  if (g.family == "plate_stack") return datasets::plate_stack(static_cast<int>(v.integer("n", 1, 12)));
+  if (g.family == "woodpile") return datasets::woodpile(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 1, 40)));
+  if (g.family == "log_cabin") return datasets::log_cabin(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 7, 40)));
+  if (g.family == "random_cells") {
+    std::mt19937 rng(static_cast<unsigned>(v.integer("seed", 0, 1L << 31)));
+    Assembly a = datasets::random_assembly(rng, {static_cast<int>(v.integer("cells", 1, 40)), static_cast<int>(v.integer("parts", 1, 40)),
+                                                 v.boolean("axis_aligned"), v.boolean("rotate")});
+    a.source = generator_name(g);
+    return a;
+  }
+  throw_input_error(where, 0, "generator family '" + g.family + "' gives a precedence model, not an assembly");
+}
+
+PrecedenceModel generate_precedence(const GeneratorConfig& g, const std::string& where) {
+  Values v(g, where);
+  datasets::RandomPrecedenceOptions o;
+  o.parts = static_cast<size_t>(v.integer("parts", 1, 64));
+  o.directions = static_cast<size_t>(v.integer("directions", 1, 26));
+  o.density = v.real("density", 0, 1);
+  o.tools = static_cast<size_t>(v.integer("tools", 1, 64));
+  o.seed = static_cast<unsigned>(v.integer("seed", 0, 1L << 31));
+  return datasets::random_precedence(o);
+}
+
+void check_generator(const GeneratorConfig& g, const std::string& where) {
+  if (is_precedence_family(g.family)) generate_precedence(g, where);
+  else generate_assembly(g, where);  // cheap: the families are boxes
+}
+
+}  // namespace apart::cli
