@@ -1,0 +1,34 @@
+# Every solver on every shipped dataset and on generated ones: cost, gap to the exact optimum,
+# proven-optimal rate, time and nodes. `apart table out/shootout/runs.jsonl --metric gap` etc.
+# Budget 10 s per run: plain bnb does not finish the larger random problems in it.
+name: shootout
+output: out
+budget: {seconds: 10}
+seeds: [1]
+datasets:
+  - {name: box-stack, file: datasets/box-stack/assembly.yaml}
+  - {name: peg-blind-hole, file: datasets/peg-blind-hole/assembly.yaml}
+  - {name: peg-through-hole, file: datasets/peg-through-hole/assembly.yaml}
+  - {name: screw-two-plates, file: datasets/screw-two-plates/assembly.yaml}
+  - {name: l-in-slot, file: datasets/l-in-slot/assembly.yaml}
+  - {name: interlocked-three, file: datasets/interlocked-three/assembly.yaml}
+  - {name: 2d-peg-in-slot, file: datasets/2d-peg-in-slot/assembly.yaml}
+  - {name: 2d-interlocked, file: datasets/2d-interlocked/assembly.yaml}
+  - {name: cube-grid-2, generate: {family: cube_grid, k: 2}, directions: axes}
+  - {name: plate-stack-3, generate: {family: plate_stack, n: 3}, directions: cube}
+  - {name: log-cabin-9, generate: {family: log_cabin, n: 9}, directions: cube}
+  - {name: random-10-s1, generate: {family: random_precedence, parts: 10, seed: 1}}
+  - {name: random-10-s2, generate: {family: random_precedence, parts: 10, seed: 2}}
+  - {name: random-10-s3, generate: {family: random_precedence, parts: 10, seed: 3}}
+  - {name: random-14-s1, generate: {family: random_precedence, parts: 14, seed: 1}}
+  - {name: random-14-s2, generate: {family: random_precedence, parts: 14, seed: 2}}
+  - {name: random-14-s3, generate: {family: random_precedence, parts: 14, seed: 3}}
+  - {name: random-18-s1, generate: {family: random_precedence, parts: 18, seed: 1}}
+  - {name: random-18-s2, generate: {family: random_precedence, parts: 18, seed: 2}}
+  - {name: random-18-s3, generate: {family: random_precedence, parts: 18, seed: 3}}
+solvers:
+  - {solver: exact}
+  - {name: bnb, solver: bnb}
+  - {name: bnb+bounds, solver: bnb, params: {tool_bound: true, travel_bound: true, dominance: true}}
+  - {solver: greedy}
+  - {solver: beam, params: {width: [4, 32]}}
