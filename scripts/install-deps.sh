@@ -9,7 +9,7 @@ packages=(
   libocct-foundation-dev libocct-ocaf-dev libocct-visualization-dev
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  graphviz
+  graphviz gnuplot-nox
 )
 missing=()
 for p in "${packages[@]}"; do

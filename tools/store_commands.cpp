@@ -7,6 +7,8 @@
 #include "core/error.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <algorithm>
 #include <iomanip>
 #include <optional>
@@ -57,39 +59,56 @@ std::optional<double> number(const nlohmann::json& r, const std::string& name) {
   return std::nullopt;
 }
 
-int table(const TableOptions& o) {
-  if (o.format != "md" && o.format != "csv" && o.format != "latex")
-    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
-  std::vector<nlohmann::json> records = read_records(o.store);
-  if (records.empty()) throw_input_error(o.store, 0, "the store holds no records");
-  // Rows and columns in the grid's order, however the store was filled (shards, resumes, merges).
-  std::stable_sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.value("grid_index", size_t(0)) < b.value("grid_index", size_t(0));
-  });
-  // The gap: cost over the exact optimum of the same dataset and seed, minus one.
+// Each record's value of `metric` (a record or statistics field, or the gap to the exact
+// solver's proven optimum on the same dataset and seed), if it has one.
+std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::json>& records, const std::string& metric,
+                                                 const std::string& store) {
   std::map<std::pair<std::string, std::string>, double> optimum;
   for (const auto& r : records)
     if (field(r, "solver") == "exact" && field(r, "status") == "plan" && number(r, "proven_optimal").value_or(0) == 1)
       optimum[{field(r, "dataset"), field(r, "seed")}] = *number(r, "cost");
+  bool known = metric == "gap";
+  std::vector<std::optional<double>> out;
+  for (const auto& r : records) {
+    if (metric == "gap") {
+      auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
+      std::optional<double> cost = number(r, "cost");
+      out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
+                                                : std::nullopt);
+    } else {
+      known = known || r.contains(metric) || (r.contains("stats") && r["stats"].contains(metric));
+      out.push_back(number(r, metric));
+    }
+  }
+  if (!known) throw_input_error(store, 0, "records have no metric '" + metric + "'");
+  return out;
+}
+
+std::vector<nlohmann::json> sorted_records(const std::string& store) {
+  std::vector<nlohmann::json> records = read_records(store);
+  if (records.empty()) throw_input_error(store, 0, "the store holds no records");
+  // Grid order, however the store was filled (shards, resumes, merges).
+  std::stable_sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("grid_index", size_t(0)) < b.value("grid_index", size_t(0));
+  });
+  return records;
+}
+
+int table(const TableOptions& o) {
+  if (o.format != "md" && o.format != "csv" && o.format != "latex")
+    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
+  std::vector<nlohmann::json> records = sorted_records(o.store);
+  std::vector<std::optional<double>> values = metric_values(records, o.metric, o.store);
   std::vector<std::string> rows, cols;
   std::map<std::pair<std::string, std::string>, std::vector<double>> cells;
-  bool known_metric = o.metric == "gap";
-  for (const auto& r : records) {
+  for (size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
     std::string row = field(r, o.rows), col = field(r, o.cols);
     if (row.empty() || col.empty()) throw_input_error(o.store, 0, "records have no field '" + (row.empty() ? o.rows : o.cols) + "'");
     if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
     if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
-    std::optional<double> v;
-    if (o.metric == "gap") {
-      auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
-      if (it != optimum.end() && number(r, "cost")) v = it->second > 0 ? *number(r, "cost") / it->second - 1 : *number(r, "cost") - it->second;
-    } else {
-      known_metric = known_metric || r.contains(o.metric) || (r.contains("stats") && r["stats"].contains(o.metric));
-      v = number(r, o.metric);
-    }
-    if (v) cells[{row, col}].push_back(*v);
+    if (values[i]) cells[{row, col}].push_back(*values[i]);
   }
-  if (!known_metric) throw_input_error(o.store, 0, "records have no metric '" + o.metric + "'");
   auto cell_text = [&](const std::string& row, const std::string& col) {
     auto it = cells.find({row, col});
     if (it == cells.end() || it->second.empty()) return std::string("-");
@@ -145,6 +164,60 @@ int table(const TableOptions& o) {
   return 0;
 }
 
+struct PlotOptions {
+  std::string store, x = "parts", y = "seconds", by = "solver_name", out, title;
+  bool log_y = false;
+};
+
+// Writes OUT.dat (one block per series) and OUT.gp, then renders OUT (.svg or .png) with gnuplot.
+int plot(const PlotOptions& o) {
+  std::string ext = o.out.size() > 4 ? o.out.substr(o.out.size() - 4) : "";
+  if (ext != ".svg" && ext != ".png") throw_input_error(o.out, 0, "the plot file must end in .svg or .png");
+  std::vector<nlohmann::json> records = sorted_records(o.store);
+  std::vector<std::optional<double>> xs = metric_values(records, o.x, o.store), ys = metric_values(records, o.y, o.store);
+  std::vector<std::string> series;
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  for (size_t i = 0; i < records.size(); ++i) {
+    std::string s = field(records[i], o.by);
+    if (s.empty()) throw_input_error(o.store, 0, "records have no field '" + o.by + "'");
+    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
+    if (xs[i] && ys[i] && (!o.log_y || *ys[i] > 0)) points[s].push_back({*xs[i], *ys[i]});
+  }
+  const std::string stem = o.out.substr(0, o.out.size() - 4);
+  std::ofstream dat(stem + ".dat"), gp(stem + ".gp");
+  if (!dat || !gp) throw_input_error(o.out, 0, "cannot write the plot files");
+  for (const std::string& s : series) {
+    auto& list = points[s];
+    std::sort(list.begin(), list.end());
+    dat << "# " << s << "\n";
+    for (auto [x, y] : list) dat << std::setprecision(10) << x << " " << y << "\n";
+    dat << "\n\n";
+  }
+  auto quoted = [](const std::string& t) {
+    std::string q;
+    for (char c : t) q += c == '"' ? std::string("\\\"") : std::string(1, c);
+    return "\"" + q + "\"";
+  };
+  gp << "set terminal " << (ext == ".svg" ? "svg size 800,500 dynamic" : "png size 800,500") << "\n"
+     << "set termoption noenhanced\n"  // field names have underscores
+     << "set output " << quoted(o.out) << "\n"
+     << "set title " << quoted(o.title.empty() ? o.y + " against " + o.x + " by " + o.by : o.title) << "\n"
+     << "set xlabel " << quoted(o.x) << "\nset ylabel " << quoted(o.y) << "\nset key outside right\nset grid\n"
+     << (o.log_y ? "set logscale y\n" : "") << "plot ";
+  for (size_t i = 0; i < series.size(); ++i)
+    gp << (i ? ", " : "") << quoted(stem + ".dat") << " index " << i << " using 1:2 with points pointsize 1.2 title " << quoted(series[i]);
+  gp << "\n";
+  gp.close();
+  dat.close();  // gnuplot reads it next
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
+                                    ".dat and " + stem + ".gp");
+  std::string command = "gnuplot '" + stem + ".gp'";
+  if (std::system(command.c_str()) != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed");
+  std::cout << "wrote " << o.out << " (" << series.size() << " series; data " << stem << ".dat, script " << stem << ".gp)\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_store_commands(CLI::App& app) {
@@ -163,6 +236,17 @@ void add_store_commands(CLI::App& app) {
                                         "proven_optimal, ..., or gap (to the exact optimum)")->capture_default_str();
   t->add_option("--format", to.format, "md, csv or latex")->capture_default_str();
   on_run(t, [] { return table(to); });
+
+  auto* p = app.add_subcommand("plot", "plot one metric against another from a result store, a line per series (gnuplot; SVG or PNG)");
+  static PlotOptions po;
+  p->add_option("store", po.store, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
+  p->add_option("--x", po.x, "x: a record or statistics field, e.g. parts")->capture_default_str();
+  p->add_option("--y", po.y, "y: seconds, nodes_expanded, cost, gap, ...")->capture_default_str();
+  p->add_option("--by", po.by, "one line per value of this field")->capture_default_str();
+  p->add_flag("--log-y", po.log_y, "logarithmic y axis");
+  p->add_option("--title", po.title, "plot title");
+  p->add_option("--out", po.out, "FILE.svg or FILE.png")->required();
+  on_run(p, [] { return plot(po); });
 }
 
 }  // namespace apart::cli

@@ -101,3 +101,5 @@ add_test(NAME cli.run.shard_merge_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/grid-gap.md)
 add_test(NAME cli.run.unknown_generator COMMAND bash ${EXPECT} 2 "unknown generator family 'sphere_pack'"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-generator.yaml)
+add_test(NAME cli.run.plot COMMAND bash -c "set -e; '${APART_BIN}' run --fresh ${CMAKE_CURRENT_BINARY_DIR}/run-shards/one.yaml >/dev/null 2>&1; '${APART_BIN}' plot ${CMAKE_CURRENT_BINARY_DIR}/run-shards/one/grid/runs.jsonl --x parts --y gap --out ${CMAKE_CURRENT_BINARY_DIR}/gap.svg >/dev/null; grep -q '<svg' ${CMAKE_CURRENT_BINARY_DIR}/gap.svg; grep -q '</svg>' ${CMAKE_CURRENT_BINARY_DIR}/gap.svg")
+set_tests_properties(cli.run.plot PROPERTIES DEPENDS cli.run.shard_merge_table)
