@@ -1,9 +1,34 @@
 #!/usr/bin/env bash
-# The main job: install, build, then run the experiment config experiments/costa2018.yaml, the
-# Costa et al. 2018 starter-motor reproduction (4 datasets x 7 solvers). Records go to
-# out/costa2018/ (runs.csv, runs.jsonl, results.md); the Markdown table is printed on stdout.
+# The main job: install, build, then regenerate every paper table from its config in papers/:
+#   papers/costa2018/costa2018.yaml  the Costa et al. 2018 starter-motor reproduction (4 datasets x 7
+#                                    solver settings), matched figure by figure against the paper;
+#   papers/shootout/shootout.yaml    every solver on every shipped and generated dataset, with plots.
+# Records go to out/NAME/ (runs.jsonl, the durable store; runs.csv; results.md); the tables and
+# plots are copied beside the configs in papers/ and the Costa table is printed.
 # (scripts/inspect-datasets.sh runs apart inspect and apart ndbg on every shipped dataset.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/tools/apart run experiments/costa2018.yaml
+apart=./build/tools/apart
+$apart run papers/shootout/shootout.yaml > /dev/null
+cp out/shootout/results.md papers/shootout/results.md
+{
+  echo "# Solver shootout tables"
+  echo
+  echo "Written by \`bash scripts/main-job.sh\` from \`out/shootout/runs.jsonl\` with \`apart table\`."
+  for metric in gap proven_optimal seconds nodes_expanded; do
+    echo
+    echo "## $metric"
+    echo
+    $apart table out/shootout/runs.jsonl --metric "$metric"
+  done
+} > papers/shootout/tables.md
+for y in gap nodes_expanded seconds; do
+  log=$([ "$y" = gap ] || echo --log-y)
+  ext=$([ "$y" = nodes_expanded ] && echo png || echo svg)
+  name=$([ "$y" = nodes_expanded ] && echo nodes || { [ "$y" = seconds ] && echo time || echo gap; })
+  $apart plot out/shootout/runs.jsonl --x parts --y "$y" $log --out "papers/shootout/$name.$ext" > /dev/null
+  rm -f "papers/shootout/$name.dat" "papers/shootout/$name.gp"
+done
+$apart run papers/costa2018/costa2018.yaml
+cp out/costa2018/results.md papers/costa2018/results.md

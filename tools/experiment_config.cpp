@@ -84,10 +84,13 @@ class Reader : public StrictYaml {
       if (v != "true" && v != "false") fail(n["subassemblies"], "subassemblies must be true or false");
       p.subassemblies = v == "true";
     }
-    if (n["paper"]) {
-      if (!n["paper"].IsMap()) fail(n["paper"], "paper must be a mapping of figures");
-      for (const auto& kv : n["paper"]) d.paper.emplace_back(kv.first.as<std::string>(), text(kv.second, "paper figure"));
-    }
+    if (n["paper"])
+      for (const auto& f : sequence(n["paper"], "paper (a list of figures)")) {
+        keys(f, {"figure", "value", "solver", "metric"}, "paper figure");
+        if (!f["figure"] || !f["value"] || !f["solver"] || !f["metric"]) fail(f, "a paper figure needs figure, value, solver and metric");
+        d.paper.push_back({text(f["figure"], "figure"), text(f["value"], "value"), text(f["solver"], "solver"), text(f["metric"], "metric")});
+        number(f["value"], "a paper figure's value");
+      }
     resolve_planning_options(d.planning, path());  // check objective, reference, scope, start now
     return d;
   }
@@ -190,6 +193,10 @@ ExperimentConfig load_experiment(const std::string& path) {
       if (!names.insert("s:" + entry.name).second) r.fail(s, "two solver entries named '" + entry.name + "'");
       c.solvers.push_back(std::move(entry));
     }
+  for (const auto& d : c.datasets)
+    for (const auto& f : d.paper)
+      if (!names.count("s:" + f.solver))
+        throw_input_error(path, d.line, "dataset '" + d.name + "': paper figure '" + f.figure + "' names no solver entry '" + f.solver + "'");
   return c;
 }
 

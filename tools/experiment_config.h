@@ -13,7 +13,8 @@
 //       fixed: [...]  targets: [...]  tools: FILE
 //       objective: costa  penalty: 0.5  start: [0, 0, 0]  start_tool: Universal gripper
 //       reference: centroid  scope: global
-//       paper: {cost: "2.560", ...}    # figures to print beside ours (free text)
+//       paper:                         # the paper's figures, matched against our records
+//         - {figure: optimum cost, value: "2.560", solver: exact, metric: cost}
 //   solvers:
 //     - {name: bnb, solver: bnb, params: {cache: true}}
 //
@@ -36,7 +37,12 @@ struct DatasetConfig {
   TableOptions table;
   PlanningOptions planning;
   std::vector<std::pair<std::string, std::string>> threaded;
-  std::vector<std::pair<std::string, std::string>> paper;  // in file order
+  // A figure the paper printed and the record (solver entry, metric) it compares with. The value
+  // is kept as printed: a match means equal to the printed precision (half a unit of its last digit).
+  struct PaperFigure {
+    std::string figure, value, solver, metric;
+  };
+  std::vector<PaperFigure> paper;  // in file order
   int line = 0;
   std::string fingerprint;  // the entry as written (canonical YAML): part of each run's key
 };

@@ -40,7 +40,7 @@ ResultStore::ResultStore(std::string path, bool fresh) : path_(std::move(path)) 
     std::string line = text.substr(start, end - start);
     if (line.empty()) continue;
     nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
-    if (record.is_discarded() || !record.contains("key")) throw_input_error(path_, 0, "not an apart result store (a line is no record)");
+    if (record.is_discarded() || !record.contains("key")) throw_input_error(path_, 0, "not an apart result store (a line is no record); --fresh starts a new one");
     records_[record["key"].get<std::string>()] = record;
   }
   if (complete < text.size()) std::filesystem::resize_file(path_, complete);  // a record cut short by a kill

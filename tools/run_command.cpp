@@ -15,6 +15,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -125,13 +127,28 @@ void write_tables(const ExperimentConfig& c, const std::vector<nlohmann::json>& 
   bool any_paper = false;
   for (const DatasetConfig& d : c.datasets) any_paper = any_paper || !d.paper.empty();
   if (any_paper) {
-    md << "\n## Figures from the paper, for comparison\n\n";
-    for (const DatasetConfig& d : c.datasets) {
-      if (d.paper.empty()) continue;
-      md << "- **" << d.name << "**:";
-      for (size_t i = 0; i < d.paper.size(); ++i) md << (i ? ";" : "") << " " << d.paper[i].first << " " << d.paper[i].second;
-      md << "\n";
-    }
+    md << "\n## Beside the paper\n\nA figure matches (yes) when ours equals it to the precision the paper printed.\n\n"
+       << "| dataset | figure | paper | ours | match |\n|---|---|---|---|---|\n";
+    for (const DatasetConfig& d : c.datasets)
+      for (const auto& f : d.paper) {
+        const nlohmann::json* record = nullptr;
+        for (const auto& r : records)
+          if (r["dataset"] == d.name && r["solver_name"] == f.solver) record = &r;
+        std::optional<double> ours;
+        if (record) {
+          const nlohmann::json& v = record->contains(f.metric) ? (*record)[f.metric]
+                                    : (*record)["stats"].contains(f.metric) ? (*record)["stats"][f.metric] : nlohmann::json();
+          if (v.is_number()) ours = v.get<double>();
+        }
+        // Half a unit of the printed value's last digit.
+        size_t dot = f.value.find('.');
+        int decimals = dot == std::string::npos ? 0 : static_cast<int>(f.value.size() - dot - 1);
+        double paper = std::stod(f.value), tolerance = 0.5 * std::pow(10.0, -decimals);
+        std::ostringstream ours_text;
+        if (ours) ours_text << std::fixed << std::setprecision(decimals) << *ours;
+        md << "| " << d.name << " | " << f.figure << " | " << f.value << " | " << (ours ? ours_text.str() : "-") << " | "
+           << (ours && std::abs(*ours - paper) <= tolerance + 1e-12 ? "yes" : "no") << " |\n";
+      }
   }
 }
 

@@ -28,7 +28,17 @@ datasets:
     start: [0, 0, 0]
     start_tool: Universal gripper
     reference: centroid
-    paper: {first: "3.162 (0.662 m, 5 tool changes, 12 nodes, 3 min 2 s)", optimum: "2.560 (0.560 m, 4 tool changes)", search: "16339 expansions, 9060 pruned, 30 h 24 min"}
+    # Section V, Figures 3 and 4 (the first solution took 3 min 2 s, the optimum 30 h 24 min).
+    paper:
+      - {figure: first solution cost, value: "3.162", solver: bnb-first, metric: cost}
+      - {figure: first solution travel (m), value: "0.662", solver: bnb-first, metric: travel_m}
+      - {figure: first solution tool changes, value: "5", solver: bnb-first, metric: tool_changes}
+      - {figure: first solution nodes, value: "12", solver: bnb-first, metric: nodes_expanded}
+      - {figure: optimum cost, value: "2.560", solver: exact, metric: cost}
+      - {figure: optimum travel (m), value: "0.560", solver: exact, metric: travel_m}
+      - {figure: optimum tool changes, value: "4", solver: exact, metric: tool_changes}
+      - {figure: bnb tree expansions, value: "16339", solver: bnb, metric: nodes_expanded}
+      - {figure: bnb pruned branches, value: "9060", solver: bnb, metric: branches_pruned}
   - name: config2
     file: datasets/costa2018-starter-motor/StarterMotor.step
     deflection: 0.1
@@ -40,7 +50,15 @@ datasets:
     tools: datasets/costa2018-starter-motor/tools.txt
     objective: costa
     penalty: 0.5
-    paper: {first: "2.290 (0.290 m, 7 nodes, 1 min)", optimum: "1.771 (0.271 m)", search: "122 expansions, 37 pruned, 11 min 27 s"}
+    # Section V, Figures 5 and 6 (1 min to the first solution, 11 min 27 s to the optimum).
+    paper:
+      - {figure: first solution cost, value: "2.290", solver: bnb-first, metric: cost}
+      - {figure: first solution travel (m), value: "0.290", solver: bnb-first, metric: travel_m}
+      - {figure: first solution nodes, value: "7", solver: bnb-first, metric: nodes_expanded}
+      - {figure: optimum cost, value: "1.771", solver: exact, metric: cost}
+      - {figure: optimum travel (m), value: "0.271", solver: exact, metric: travel_m}
+      - {figure: bnb tree expansions, value: "122", solver: bnb, metric: nodes_expanded}
+      - {figure: bnb pruned branches, value: "37", solver: bnb, metric: branches_pruned}
   - name: config1-threaded
     file: datasets/costa2018-starter-motor/StarterMotor.step
     deflection: 0.1
