@@ -85,8 +85,19 @@ std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::jso
 }
 
 std::vector<nlohmann::json> sorted_records(const std::string& store) {
-  std::vector<nlohmann::json> records = read_records(store);
-  if (records.empty()) throw_input_error(store, 0, "the store holds no records");
+  std::vector<nlohmann::json> all = read_records(store);
+  if (all.empty()) throw_input_error(store, 0, "the store holds no records");
+  // The latest record of each run (experiment, dataset, solver entry, seed): a store keeps the
+  // records of earlier revisions too.
+  std::map<std::string, size_t> latest;
+  for (size_t i = 0; i < all.size(); ++i)
+    latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
+           field(all[i], "seed")] = i;
+  std::vector<nlohmann::json> records;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
+               field(all[i], "seed")] == i)
+      records.push_back(std::move(all[i]));
   // Grid order, however the store was filled (shards, resumes, merges).
   std::stable_sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return a.value("grid_index", size_t(0)) < b.value("grid_index", size_t(0));
