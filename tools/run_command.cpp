@@ -14,6 +14,13 @@
 
 #include <unistd.h>
 
+#include <CGAL/version.h>
+#include <boost/version.hpp>
+#include <gmp.h>
+#if __has_include(<Standard_Version.hxx>)
+#include <Standard_Version.hxx>
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -78,6 +85,14 @@ std::string text_of(const nlohmann::json& v) {
 std::string host_name() {
   char name[256] = {0};
   return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+nlohmann::json library_versions() {
+  nlohmann::json v{{"cgal", CGAL_VERSION_STR}, {"boost", BOOST_LIB_VERSION}, {"gmp", gmp_version}};
+#if __has_include(<Standard_Version.hxx>)
+  v["opencascade"] = OCC_VERSION_COMPLETE;
+#endif
+  return v;
 }
 
 std::string utc_now() {
@@ -185,7 +200,8 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
                    {"objective", objective_name(problem.objective().kind)}, {"parts", problem.part_count()},
                    {"directions", loaded.table->cell_count()}, {"table_seconds", loaded.table_seconds},
                    {"stats", stats_json(result.stats)}, {"git_revision", APART_GIT_REVISION},
-                   {"compiler", __VERSION__}, {"host", host_name()}, {"finished_at", utc_now()}};
+                   {"compiler", __VERSION__}, {"libraries", library_versions()}, {"host", host_name()},
+                   {"finished_at", utc_now()}};
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);
     if (!invalid.empty()) throw std::logic_error("solver " + s.name + " returned an invalid plan on " + d.name + ": " + invalid);
