@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <cstdio>
+#include <glob.h>
 #include <set>
 
 namespace apart::cli {
@@ -146,6 +147,15 @@ class Reader : public StrictYaml {
 
 }  // namespace
 
+std::vector<std::string> glob_files(const std::string& pattern) {
+  glob_t found{};
+  std::vector<std::string> out;
+  if (::glob(pattern.c_str(), 0, nullptr, &found) == 0)
+    for (size_t i = 0; i < found.gl_pathc; ++i) out.push_back(found.gl_pathv[i]);  // sorted by glob
+  globfree(&found);
+  return out;
+}
+
 std::string stable_hash(const std::string& text) {
   uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
@@ -185,8 +195,29 @@ ExperimentConfig load_experiment(const std::string& path) {
     throw_input_error(path, 0, "an experiment needs a list of 'solvers'");
   std::set<std::string> names;
   for (const auto& d : root["datasets"]) {
-    c.datasets.push_back(r.dataset(d));
-    if (!names.insert("d:" + c.datasets.back().name).second) r.fail(d, "two datasets named '" + c.datasets.back().name + "'");
+    std::vector<DatasetConfig> entries;
+    if (d.IsMap() && d["files"]) {
+      // A glob: one dataset per matching file, named "NAME/FOLDER" after the file's folder.
+      std::string pattern = r.text(d["files"], "files");
+      std::vector<std::string> matches = glob_files(pattern);
+      if (matches.empty()) r.fail(d["files"], "no file matches '" + pattern + "'");
+      for (const std::string& m : matches) {
+        YAML::Node one = YAML::Clone(d);
+        one.remove("files");
+        one["file"] = m;
+        std::filesystem::path p(m);
+        std::string label = p.parent_path().filename().string().empty() ? p.stem().string() : p.parent_path().filename().string();
+        one["name"] = (d["name"] ? r.text(d["name"], "name") + "/" : std::string()) + label;
+        entries.push_back(r.dataset(one));
+        entries.back().line = r.line(d);
+      }
+    } else {
+      entries.push_back(r.dataset(d));
+    }
+    for (DatasetConfig& e : entries) {
+      if (!names.insert("d:" + e.name).second) r.fail(d, "two datasets named '" + e.name + "'");
+      c.datasets.push_back(std::move(e));
+    }
   }
   for (const auto& s : root["solvers"])
     for (SolverConfig& entry : r.solvers(s)) {

@@ -64,6 +64,9 @@ struct ExperimentConfig {
   std::vector<SolverConfig> solvers;
 };
 
+// The files matching a shell pattern, sorted.
+std::vector<std::string> glob_files(const std::string& pattern);
+
 // 64-bit FNV-1a as 16 hex digits: stable across runs, machines and compilers (std::hash is not).
 std::string stable_hash(const std::string& text);
 
