@@ -32,3 +32,8 @@ for y in gap nodes_expanded seconds; do
 done
 $apart run papers/costa2018/costa2018.yaml
 cp out/costa2018/results.md papers/costa2018/results.md
+# The search tree of configuration 2 (the paper's Figure 1 draws the same one).
+$apart plan datasets/costa2018-starter-motor/StarterMotor.step --deflection 0.1 --repair all --clearance 0.2 \
+  --cad-directions --exclude Shaft-1,Pinon-1,RubberStopper-1,BraidedCable-1,Solenoid-1,MountingScrew-1,MountingScrew-2,MountingScrew-3 \
+  --fixed DriveGearCasing-1 --tools datasets/costa2018-starter-motor/tools.txt --solver bnb \
+  --svg papers/costa2018/search-tree-config2.svg > /dev/null 2>&1

@@ -10,6 +10,9 @@
 #include "planning/plan_report.h"
 #include "planning/solver.h"
 
+#include "precedence/dot.h"
+
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -21,7 +24,7 @@ struct Options {
   InputOptions input;
   TableOptions table;
   PlanningOptions planning;
-  std::string solver = "bnb", dot;
+  std::string solver = "bnb", dot, svg;
   std::vector<std::string> params;
   double seconds = 0;
   size_t nodes = 0;
@@ -56,9 +59,10 @@ int run(const Options& o) {
   options.seed = o.seed;
   options.progress = true;
   std::ofstream dot;
-  if (!o.dot.empty()) {
-    dot.open(o.dot);
-    if (!dot) throw_input_error(o.dot, 0, "cannot write the search tree");
+  const std::string dot_path = !o.dot.empty() ? o.dot : !o.svg.empty() ? o.svg + ".dot" : "";
+  if (!dot_path.empty()) {
+    dot.open(dot_path);
+    if (!dot) throw_input_error(dot_path, 0, "cannot write the search tree");
     options.search_tree = &dot;
   }
   SolveResult result = solver->solve(problem, options);
@@ -78,7 +82,16 @@ int run(const Options& o) {
               << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
     print_plan(std::cout, problem, result);
   }
-  if (!o.dot.empty() && !dot.tellp()) std::cerr << "solver " << o.solver << " has no search tree to draw\n";
+  if (!dot_path.empty()) {
+    bool drawn = dot.tellp() > 0;
+    dot.close();
+    if (!drawn) std::cerr << "solver " << o.solver << " has no search tree to draw\n";
+    else if (!o.svg.empty() && !render_svg(dot_path, o.svg))
+      std::cerr << "cannot render " << o.svg << ": Graphviz's dot is not installed (apt-get install graphviz); the DOT is in "
+                << dot_path << "\n";
+    else if (!o.svg.empty() && o.dot.empty())
+      std::filesystem::remove(dot_path);
+  }
   return result.plan ? 0 : 4;
 }
 
@@ -99,6 +112,7 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--seed", o.seed, "random seed")->capture_default_str();
   command->add_flag("--json", o.json, "print the result as JSON");
   command->add_option("--dot", o.dot, "write the search tree as Graphviz DOT (bnb)");
+  command->add_option("--svg", o.svg, "render the search tree as SVG (bnb; needs Graphviz's dot)");
   on_run(command, [] { return run(o); });
 }
 
