@@ -8,6 +8,7 @@
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "blocking/separation.h"
+#include "blocking/sphere_picture.h"
 #include "core/error.h"
 #include "model/check_topology.h"
 
@@ -26,6 +27,7 @@ struct Options {
   InputOptions input;
   TableOptions table;
   bool json = false;
+  std::string svg, part;
 };
 
 std::string direction_text(const Vec3& d, int dimension) {
@@ -106,6 +108,15 @@ int run(const Options& o) {
     out["separable"] = nullptr;
     if (!o.json) std::cout << "\nnot separable: no subassembly can be translated away (interlocked)\n";
   }
+  if (!o.svg.empty()) {
+    if (o.part.empty()) throw_input_error(o.input.path, 0, "--svg draws one part's directions: give --part NAME");
+    auto p = std::find(table.part_names().begin(), table.part_names().end(), o.part);
+    if (p == table.part_names().end()) throw_input_error(o.input.path, 0, "unknown part '" + o.part + "'");
+    std::ofstream svg(o.svg);
+    if (!svg) throw_input_error(o.svg, 0, "cannot write the picture");
+    write_sphere_svg(svg, table, static_cast<size_t>(p - table.part_names().begin()), everything, Scope::global,
+                     o.part + " in " + assembly.source);
+  }
   if (o.json) std::cout << out.dump(2) << "\n";
   return 0;
 }
@@ -118,6 +129,8 @@ void add_ndbg_command(CLI::App& app) {
   add_input_options(*command, o.input);
   command->add_flag("--json", o.json, "print the result as JSON");
   add_table_options(*command, o.table);
+  command->add_option("--svg", o.svg, "draw one part's free directions on the Gaussian sphere (with --part)");
+  command->add_option("--part", o.part, "the part drawn by --svg");
   on_run(command, [] { return run(o); });
 }
 

@@ -281,7 +281,9 @@ TEST(Solvers, NodeBudgetReturnsTheBestSoFarNotProven) {
   SolveResult r = make_solver("bnb", {})->solve(p, options);
   EXPECT_FALSE(r.stats.proven_optimal);
   EXPECT_EQ(r.stats.stopped_by, "nodes");
-  if (r.plan) EXPECT_EQ(validate_plan(p, *r.plan), "");
+  if (r.plan) {
+    EXPECT_EQ(validate_plan(p, *r.plan), "");
+  }
 }
 
 TEST(Solvers, SearchTreeIsDrawnWithSolutionsAndPrunedBranches) {
