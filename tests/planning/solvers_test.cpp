@@ -139,12 +139,14 @@ void check_against_exact(const Problem& problem, Tally& tally, const std::string
     }
     EXPECT_TRUE(r.stats.proven_optimal);
   }
-  // The baselines find a plan whenever one exists here? Not necessarily (they can get stuck
-  // only if removals could block, which they cannot): greedy and beam always finish.
+  // Removing parts never blocks others, so greedy and beam never get stuck: they find a plan
+  // exactly when one exists, and never a cheaper one than the optimum.
   for (const char* baseline : {"greedy", "beam"}) {
     SolveResult r = solve(baseline, problem);
     EXPECT_EQ(r.plan.has_value(), oracle.plan.has_value()) << what << " " << baseline;
-    if (r.plan && oracle.plan) EXPECT_GE(r.plan->cost, oracle.plan->cost - 1e-9) << what << " " << baseline;
+    if (r.plan && oracle.plan) {
+      EXPECT_GE(r.plan->cost, oracle.plan->cost - 1e-9) << what << " " << baseline;
+    }
   }
 }
 
