@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   apart::cli::add_run_command(app);
   apart::cli::add_precedence_command(app);
   apart::cli::add_store_commands(app);
+  apart::cli::add_explode_command(app);
   try {
     app.parse(argc, argv);
     return apart::cli::run_selected(app);

@@ -14,7 +14,8 @@ void add_plan_command(CLI::App& app);
 void add_solvers_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_precedence_command(CLI::App& app);
-void add_store_commands(CLI::App& app);  // merge, table
+void add_store_commands(CLI::App& app);  // merge, table, plot
+void add_explode_command(CLI::App& app);
 
 // Registers the action of a subcommand; run_selected runs the one the user chose.
 void on_run(CLI::App* command, std::function<int()> action);

@@ -107,3 +107,11 @@ add_test(NAME cli.run.glob COMMAND bash -c "set -e; sed 's|OUTDIR|${CMAKE_CURREN
 add_test(NAME cli.plan.search_tree_svg COMMAND bash -c "'${APART_BIN}' plan --solver bnb --svg '${CMAKE_CURRENT_BINARY_DIR}/tree.svg' '${DATA}/box-stack/assembly.yaml' >/dev/null && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/tree.svg'")
 add_test(NAME cli.ndbg.sphere_svg COMMAND bash -c "'${APART_BIN}' ndbg --svg '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' --part peg '${DATA}/peg-blind-hole/assembly.yaml' >/dev/null && grep -q 'free in 1 of' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg'")
 add_test(NAME cli.ndbg.sphere_needs_part COMMAND bash ${EXPECT} 2 "give --part NAME" ${APART_BIN} ndbg --svg x.svg ${DATA}/peg-blind-hole/assembly.yaml)
+# apart explode: the exploded view of a plan as a valid glTF 2.0 scene.
+find_program(PYTHON3 python3)
+if(PYTHON3)
+  add_test(NAME cli.explode.gltf COMMAND bash -c "set -e; '${APART_BIN}' plan --json '${DATA}/box-stack/assembly.yaml' > '${CMAKE_CURRENT_BINARY_DIR}/plan.json' 2>/dev/null; '${APART_BIN}' explode '${DATA}/box-stack/assembly.yaml' '${CMAKE_CURRENT_BINARY_DIR}/plan.json' --out '${CMAKE_CURRENT_BINARY_DIR}/explode' >/dev/null; '${PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py' '${CMAKE_CURRENT_BINARY_DIR}/explode/exploded.gltf' 4 3")
+else()
+  message(STATUS "python3 not found: the glTF validation test is skipped")
+endif()
+add_test(NAME cli.explode.no_plan COMMAND bash ${EXPECT} 2 "cannot open the plan" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml no-plan.json --out x)

@@ -1,0 +1,215 @@
+// apart explode: the exploded view of a plan as a glTF 2.0 scene (one node per part, named, with
+// its own colour) and an animation that moves each part in plan order along its removal
+// direction, one second per step, by a distance that clears the assembly (1.5 times the
+// diagonal of its bounding box). The .gltf embeds its buffer, so it opens alone in any glTF
+// viewer (Blender, online viewers). Costa 2018 section IV-C animates the best plan the same way.
+#include "commands.h"
+#include "input.h"
+
+#include "core/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace apart::cli {
+namespace {
+
+struct Options {
+  InputOptions input;
+  std::string plan, out;
+};
+
+std::string base64(const std::vector<unsigned char>& data) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < data.size(); i += 3) {
+    unsigned v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+    out += table[v >> 18 & 63], out += table[v >> 12 & 63], out += table[v >> 6 & 63], out += table[v & 63];
+  }
+  if (i + 1 == data.size()) {
+    unsigned v = data[i] << 16;
+    out += table[v >> 18 & 63], out += table[v >> 12 & 63], out += "==";
+  } else if (i + 2 == data.size()) {
+    unsigned v = (data[i] << 16) | (data[i + 1] << 8);
+    out += table[v >> 18 & 63], out += table[v >> 12 & 63], out += table[v >> 6 & 63], out += '=';
+  }
+  return out;
+}
+
+// A direction printed by apart, "(x, y, z)" with exact rationals.
+Vec3 parse_direction(const std::string& text, const std::string& path) {
+  std::string inner = text;
+  inner.erase(std::remove_if(inner.begin(), inner.end(), [](char c) { return c == '(' || c == ')' || c == ' '; }), inner.end());
+  std::istringstream in(inner);
+  Vec3 d{0, 0, 0};
+  std::string part;
+  for (int k = 0; k < 3 && std::getline(in, part, ','); ++k) {
+    try {
+      d[k] = parse_rational(part);
+    } catch (const std::invalid_argument&) {
+      throw_input_error(path, 0, "bad direction '" + text + "'");
+    }
+  }
+  if (is_zero(d)) throw_input_error(path, 0, "bad direction '" + text + "'");
+  return d;
+}
+
+class Buffer {
+ public:
+  size_t add(const void* data, size_t bytes) {
+    while (bytes_.size() % 4) bytes_.push_back(0);
+    size_t offset = bytes_.size();
+    const auto* p = static_cast<const unsigned char*>(data);
+    bytes_.insert(bytes_.end(), p, p + bytes);
+    return offset;
+  }
+  const std::vector<unsigned char>& bytes() const { return bytes_; }
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
+int run(const Options& o) {
+  Assembly assembly = load_input(o.input);
+  std::ifstream plan_file(o.plan);
+  if (!plan_file) throw_input_error(o.plan, 0, "cannot open the plan (write one with apart plan --json)");
+  nlohmann::json plan = nlohmann::json::parse(plan_file, nullptr, false);
+  if (plan.is_discarded() || !plan.contains("plan")) throw_input_error(o.plan, 0, "not a plan from apart plan --json");
+  if (plan["plan"].is_null()) throw_input_error(o.plan, 0, "the plan file holds no plan (the problem had none)");
+  const double scale = to_double(metres_per_unit(assembly.units).value_or(Rational(1, 1000)));
+
+  // Part geometry in metres; the assembly's bounding box for the explosion distance.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  Buffer buffer;
+  nlohmann::json accessors = nlohmann::json::array(), views = nlohmann::json::array(), meshes = nlohmann::json::array(),
+                 nodes = nlohmann::json::array(), materials = nlohmann::json::array();
+  auto view = [&](size_t offset, size_t length, std::optional<int> target) {
+    nlohmann::json v{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
+    if (target) v["target"] = *target;
+    views.push_back(v);
+    return views.size() - 1;
+  };
+  for (size_t p = 0; p < assembly.parts.size(); ++p) {
+    const Part& part = assembly.parts[p];
+    std::vector<float> positions;
+    std::vector<uint32_t> indices;
+    float pmin[3] = {1e30f, 1e30f, 1e30f}, pmax[3] = {-1e30f, -1e30f, -1e30f};
+    auto vertex = [&](double x, double y, double z) {
+      double c[3] = {x * scale, y * scale, z * scale};
+      for (int k = 0; k < 3; ++k) {
+        positions.push_back(static_cast<float>(c[k]));
+        pmin[k] = std::min(pmin[k], static_cast<float>(c[k])), pmax[k] = std::max(pmax[k], static_cast<float>(c[k]));
+        lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+      }
+    };
+    for (const TriangleMesh& m : part.placed_solids) {
+      uint32_t base = static_cast<uint32_t>(positions.size() / 3);
+      for (const Vec3& v : m.vertices) vertex(to_double(v.x), to_double(v.y), to_double(v.z));
+      for (const auto& t : m.triangles) indices.insert(indices.end(), {base + t[0], base + t[1], base + t[2]});
+    }
+    for (const Polygon2& poly : part.placed_polygons) {  // 2D: a flat polygon fan in the z = 0 plane
+      uint32_t base = static_cast<uint32_t>(positions.size() / 3);
+      for (const Vec2& v : poly.vertices) vertex(to_double(v.x), to_double(v.y), 0);
+      for (uint32_t k = 1; k + 1 < poly.vertices.size(); ++k) indices.insert(indices.end(), {base, base + k, base + k + 1});
+    }
+    size_t pv = view(buffer.add(positions.data(), positions.size() * sizeof(float)), positions.size() * sizeof(float), 34962);
+    accessors.push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", positions.size() / 3}, {"type", "VEC3"},
+                         {"min", {pmin[0], pmin[1], pmin[2]}}, {"max", {pmax[0], pmax[1], pmax[2]}}});
+    size_t iv = view(buffer.add(indices.data(), indices.size() * sizeof(uint32_t)), indices.size() * sizeof(uint32_t), 34963);
+    accessors.push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", indices.size()}, {"type", "SCALAR"}});
+    // A colour per part from the golden angle around the hue circle.
+    double hue = std::fmod(static_cast<double>(p) * 137.508, 360.0) / 60.0;
+    double x = 1 - std::abs(std::fmod(hue, 2.0) - 1);
+    double rgb[3] = {0, 0, 0};
+    int sector = static_cast<int>(hue);
+    const double c = 0.75, m = 0.2;
+    double table[6][3] = {{c, x * c, 0}, {x * c, c, 0}, {0, c, x * c}, {0, x * c, c}, {x * c, 0, c}, {c, 0, x * c}};
+    for (int k = 0; k < 3; ++k) rgb[k] = table[sector % 6][k] + m;
+    materials.push_back({{"name", part.name},
+                         {"pbrMetallicRoughness", {{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1.0}}, {"metallicFactor", 0.1},
+                                                   {"roughnessFactor", 0.7}}},
+                         {"doubleSided", true}});
+    meshes.push_back({{"name", part.name},
+                      {"primitives", {{{"attributes", {{"POSITION", accessors.size() - 2}}}, {"indices", accessors.size() - 1},
+                                       {"material", materials.size() - 1}}}}});
+    nodes.push_back({{"name", part.name}, {"mesh", meshes.size() - 1}});
+  }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double distance = 1.5 * diagonal;
+
+  // The animation: step k (from 0) moves its part during [k, k + 1] seconds and leaves it there.
+  const auto& steps = plan["plan"]["steps"];
+  const size_t n = steps.size();
+  nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array(), order = nlohmann::json::array();
+  for (size_t k = 0; k < n; ++k) {
+    std::string name = steps[k]["part"].get<std::string>();
+    auto index = assembly.find(name);
+    if (!index) throw_input_error(o.plan, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
+                                                 " (subassembly steps are not animated yet)");
+    Vec3 d = parse_direction(steps[k]["direction"].get<std::string>(), o.plan);
+    double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    float off[3] = {static_cast<float>(dx / len * distance), static_cast<float>(dy / len * distance), static_cast<float>(dz / len * distance)};
+    // Keyframes strictly increasing (glTF): rest until k, move until k + 1, stay until the end.
+    std::vector<float> times, values;
+    auto key = [&](double t, bool moved) {
+      times.push_back(static_cast<float>(t));
+      for (int c = 0; c < 3; ++c) values.push_back(moved ? off[c] : 0.0f);
+    };
+    if (k > 0) key(0, false);
+    key(static_cast<double>(k), false);
+    key(static_cast<double>(k + 1), true);
+    if (k + 1 < n) key(static_cast<double>(n), true);
+    size_t tv = view(buffer.add(times.data(), times.size() * sizeof(float)), times.size() * sizeof(float), std::nullopt);
+    accessors.push_back({{"bufferView", tv}, {"componentType", 5126}, {"count", times.size()}, {"type", "SCALAR"},
+                         {"min", {times.front()}}, {"max", {times.back()}}});
+    size_t vv = view(buffer.add(values.data(), values.size() * sizeof(float)), values.size() * sizeof(float), std::nullopt);
+    accessors.push_back({{"bufferView", vv}, {"componentType", 5126}, {"count", values.size() / 3}, {"type", "VEC3"}});
+    samplers.push_back({{"input", accessors.size() - 2}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", *index}, {"path", "translation"}}}});
+    order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].value("tool", "")}, {"direction", steps[k]["direction"]}});
+  }
+  nlohmann::json scene_nodes = nlohmann::json::array();
+  for (size_t i = 0; i < nodes.size(); ++i) scene_nodes.push_back(i);
+  nlohmann::json gltf{{"asset", {{"version", "2.0"}, {"generator", "apart explode"}}},
+                      {"scene", 0},
+                      {"scenes", {{{"name", assembly.source}, {"nodes", scene_nodes}}}},
+                      {"nodes", nodes},
+                      {"meshes", meshes},
+                      {"materials", materials},
+                      {"accessors", accessors},
+                      {"bufferViews", views},
+                      {"buffers", {{{"byteLength", buffer.bytes().size()},
+                                    {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes())}}}},
+                      {"extras", {{"plan", order}, {"seconds_per_step", 1}, {"explosion_distance_m", distance}}}};
+  if (n) gltf["animations"] = {{{"name", "disassembly"}, {"samplers", samplers}, {"channels", channels}}};
+  std::filesystem::create_directories(o.out);
+  std::string path = o.out + "/exploded.gltf";
+  std::ofstream out(path);
+  if (!out) throw_input_error(path, 0, "cannot write the scene");
+  out << gltf.dump() << "\n";
+  std::cout << "wrote " << path << ": " << nodes.size() << " parts, " << n << " animated steps (1 s each), explosion distance "
+            << distance << " m\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_explode_command(CLI::App& app) {
+  auto* command = app.add_subcommand("explode", "the exploded view of a plan as a glTF 2.0 scene with its animation");
+  static Options o;
+  add_input_options(*command, o.input);
+  command->add_option("plan", o.plan, "the plan, from apart plan --json")->required();
+  command->add_option("--out", o.out, "output folder (exploded.gltf)")->required();
+  on_run(command, [] { return run(o); });
+}
+
+}  // namespace apart::cli
