@@ -100,8 +100,15 @@ int run(const Options& o) {
     }
   }
   if (separation) {
-    std::string moving = to_string(separation->second, table.part_names());
-    std::string along = direction_text(table.cells()[separation->first].representative, dim);
+    // Moving a set along d is moving the rest along -d: name the side without fixed parts.
+    PartSet fixed(table.part_count());
+    for (size_t p = 0; p < assembly.parts.size(); ++p)
+      if (assembly.parts[p].fixed) fixed.set(p);
+    PartSet set = separation->second;
+    Vec3 d = table.cells()[separation->first].representative;
+    if (set.intersects(fixed) && !(everything - set).intersects(fixed)) set = everything - set, d = Rational(-1) * d;
+    std::string moving = to_string(set, table.part_names());
+    std::string along = direction_text(d, dim);
     out["separable"] = {{"moving", moving}, {"direction", along}};
     if (!o.json) std::cout << "\nseparable: " << moving << " can translate away along " << along << "\n";
   } else {

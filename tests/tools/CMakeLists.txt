@@ -115,3 +115,6 @@ else()
   message(STATUS "python3 not found: the glTF validation test is skipped")
 endif()
 add_test(NAME cli.explode.no_plan COMMAND bash ${EXPECT} 2 "cannot open the plan" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml no-plan.json --out x)
+# Separability names the side without fixed parts: the peg leaves the fixed block upwards.
+add_test(NAME cli.ndbg.separable_names_the_free_side COMMAND bash ${EXPECT} 0 "separable: \\{peg\\} can translate away along \\(0, 0, 1\\)"
+         ${APART_BIN} ndbg ${DATA}/peg-blind-hole/assembly.yaml)
