@@ -27,36 +27,10 @@ std::vector<Vec3> distinct_planes(const std::vector<Vec3>& normals) {
   return {planes.begin(), planes.end()};
 }
 
-// Angular order of directions on the circle of plane n, starting from basis vector u.
-struct AngleLess {
-  Vec3 n, u, v;  // v = n x u
-  int half(const Vec3& d) const {  // 0 for angles in [0, pi), 1 for [pi, 2 pi)
-    Rational y = dot(d, v), x = dot(d, u);
-    return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
-  }
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    int ha = half(a), hb = half(b);
-    if (ha != hb) return ha < hb;
-    return dot(cross(a, b), n) > 0;  // a comes first when b is counter-clockwise of a
-  }
-};
-
 Vec3 some_perpendicular(const Vec3& n) {
   Vec3 axis = n.x == 0 ? Vec3{1, 0, 0} : Vec3{0, 0, 1};
   if (is_zero(cross(n, axis))) axis = Vec3{0, 1, 0};
   return cross(n, axis);
-}
-
-// A direction strictly between consecutive directions a -> b counter-clockwise about n.
-Vec3 between(const Vec3& a, const Vec3& b, const Vec3& n) {
-  Rational turn = dot(cross(a, b), n);
-  if (turn > 0) {
-    // Less than half a turn: a positive combination lies strictly between. Scale both to the
-    // same length squared first would need roots; any positive combination works.
-    return a + b;
-  }
-  // Half a turn or more (antipodal, or a single vertex): the perpendicular counter-clockwise of a.
-  return cross(n, a);
 }
 
 // Integer arithmetic for the many evaluations: planes and directions as primitive integer vectors.
@@ -87,6 +61,14 @@ struct IntegerAngleLess {
     return sgn(zdot(zcross(zvec(a), zvec(b)), n)) > 0;
   }
 };
+
+// A direction strictly inside the arc from a counter-clockwise to b about n: a + b when they are
+// less than half a turn apart, else the perpendicular n x a (an antipodal pair, or a lone vertex).
+IntegerVector between(const IntegerVector& a, const IntegerVector& b, const ZVec& n, bool alone) {
+  ZVec za = zvec(a), zb = zvec(b);
+  bool less_than_half = !alone && sgn(zdot(zcross(za, zb), n)) > 0;
+  return primitive_z(less_than_half ? ZVec{za[0] + zb[0], za[1] + zb[1], za[2] + zb[2]} : zcross(n, za));
+}
 
 std::vector<int8_t> signs(const std::vector<IntegerVector>& planes, const IntegerVector& d) {
   std::vector<int8_t> s(planes.size());
@@ -137,13 +119,7 @@ std::vector<DirectionCell> sphere_cells(const std::vector<Vec3>& normals) {
     std::sort(ring.begin(), ring.end(), order);
     std::vector<IntegerVector> arcs;
     if (ring.empty()) arcs.push_back(u);  // a circle that meets no other: one closed edge
-    for (size_t i = 0; i < ring.size(); ++i) {
-      // Strictly between consecutive a -> b: a + b when less than half a turn apart, else the
-      // perpendicular n x a counter-clockwise of a (antipodal pair, or a single vertex).
-      ZVec a = zvec(ring[i]), b = zvec(ring[(i + 1) % ring.size()]);
-      bool less_than_half = ring.size() > 1 && sgn(zdot(zcross(a, b), n)) > 0;
-      arcs.push_back(primitive_z(less_than_half ? ZVec{a[0] + b[0], a[1] + b[1], a[2] + b[2]} : zcross(n, a)));
-    }
+    for (size_t i = 0; i < ring.size(); ++i) arcs.push_back(between(ring[i], ring[(i + 1) % ring.size()], n, ring.size() == 1));
     for (const IntegerVector& e : arcs) {
       cells.push_back({1, e.to_vec()});
       const ZVec ez = zvec(e);
@@ -181,20 +157,19 @@ std::vector<DirectionCell> circle_cells(const std::vector<Vec3>& normals) {
   std::vector<Vec3> flat;
   for (const Vec3& n : normals) flat.push_back({n.x, n.y, 0});
   std::vector<Vec3> lines = distinct_planes(flat);
-  const Vec3 z{0, 0, 1};
   if (lines.empty()) return {{1, {1, 0, 0}}};
-  std::vector<Vec3> points;
+  const ZVec z{0, 0, 1};
+  std::vector<IntegerVector> points;
   for (const Vec3& n : lines) {
-    Vec3 d = primitive(cross(z, n));  // on the line n.d = 0
+    IntegerVector d = primitive_z(zcross(z, zvec(IntegerVector(n))));  // on the line n.d = 0
     points.push_back(d);
-    points.push_back(Rational(-1) * d);
+    points.push_back(IntegerVector(-d[0], -d[1], -d[2]));
   }
-  AngleLess order{z, {1, 0, 0}, {0, 1, 0}};
-  std::sort(points.begin(), points.end(), order);
+  std::sort(points.begin(), points.end(), IntegerAngleLess{z, IntegerVector(Vec3{1, 0, 0}), IntegerVector(Vec3{0, 1, 0})});
   std::vector<DirectionCell> cells;
   for (size_t i = 0; i < points.size(); ++i) {
-    cells.push_back({0, points[i]});
-    cells.push_back({1, primitive(between(points[i], points[(i + 1) % points.size()], z))});
+    cells.push_back({0, points[i].to_vec()});
+    cells.push_back({1, between(points[i], points[(i + 1) % points.size()], z, points.size() == 1).to_vec()});
   }
   return cells;
 }
