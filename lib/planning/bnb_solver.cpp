@@ -69,9 +69,7 @@ class BranchAndBound : public Solver {
     SolveResult run() {
       recurse({}, tree.root());
       Stats& st = result.stats;
-      if (!best_plan.empty() || problem.done(problem.all())) {
-        if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
-      }
+      if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
       st.proven_optimal = st.stopped_by.empty();
       st.seconds = clock.seconds();
       if (options.search_tree) tree.write_dot(*options.search_tree);

@@ -29,7 +29,7 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
     const PlanStep& s = plan.steps[i];
     std::string where = "step " + std::to_string(i + 1) + ": ";
     if (s.part >= problem.part_count()) return where + "no part " + std::to_string(s.part);
-    StepChoice choice{s.part, s.cell, s.moving};
+    const StepChoice choice = s.choice();
     const Mask moving = moving_mask(choice);
     if (s.moving && (!problem.subassemblies() || std::popcount(s.moving) < 2 || !(s.moving >> s.part & 1)))
       return where + "a subassembly step where none is allowed or malformed";

@@ -18,6 +18,7 @@ struct PlanStep {
   double cost = 0;    // the objective's cost of this step
   double travel = 0;  // metres from the previous reference point (or the start)
   bool tool_change = false;
+  StepChoice choice() const { return {part, cell, moving}; }
 };
 
 struct Plan {

@@ -7,7 +7,7 @@ namespace apart {
 
 std::string sequence_text(const Problem& problem, const Plan& plan) {
   std::string out;
-  for (const PlanStep& s : plan.steps) out += (out.empty() ? "" : ", ") + problem.step_name({s.part, s.cell, s.moving});
+  for (const PlanStep& s : plan.steps) out += (out.empty() ? "" : ", ") + problem.step_name(s.choice());
   return out;
 }
 
@@ -33,12 +33,12 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   const Plan& plan = *result.plan;
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : plan.steps)
-    steps.push_back({{"part", problem.step_name({s.part, s.cell, s.moving})}, {"tool", problem.step_tool({s.part, s.cell, s.moving})},
+    steps.push_back({{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
                      {"direction", to_string(s.direction)}, {"cost", s.cost}, {"travel_m", s.travel},
                      {"tool_change", s.tool_change}});
   out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
   nlohmann::json assembly = nlohmann::json::array();
-  for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) assembly.push_back(problem.step_name({it->part, it->cell, it->moving}));
+  for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) assembly.push_back(problem.step_name(it->choice()));
   out["assembly_sequence"] = assembly;
   return out;
 }
@@ -56,15 +56,15 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
     const Plan& plan = *result.plan;
     size_t name_width = 4, tool_width = 4;
     for (const PlanStep& s : plan.steps) {
-      name_width = std::max(name_width, problem.step_name({s.part, s.cell, s.moving}).size());
-      tool_width = std::max(tool_width, problem.step_tool({s.part, s.cell, s.moving}).size());
+      name_width = std::max(name_width, problem.step_name(s.choice()).size());
+      tool_width = std::max(tool_width, problem.step_tool(s.choice()).size());
     }
     out << std::left << std::setw(5) << "step" << "  " << std::setw(static_cast<int>(name_width)) << "part" << "  "
         << std::setw(static_cast<int>(tool_width)) << "tool" << "  " << std::setw(22) << "direction" << std::right << std::setw(10)
         << "travel m" << std::setw(10) << "cost" << "\n";
     for (size_t i = 0; i < plan.steps.size(); ++i) {
       const PlanStep& s = plan.steps[i];
-      const StepChoice c{s.part, s.cell, s.moving};
+      const StepChoice c = s.choice();
       out << std::left << std::setw(5) << i + 1 << "  " << std::setw(static_cast<int>(name_width)) << problem.step_name(c)
           << "  " << std::setw(static_cast<int>(tool_width)) << problem.step_tool(c) << "  " << std::setw(22)
           << to_string(s.direction) << std::right << std::fixed << std::setprecision(3) << std::setw(10) << s.travel
@@ -75,7 +75,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
         << plan.tool_changes << " tool changes\n" << std::defaultfloat;
     std::string reversed;
     for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it)
-      reversed += (reversed.empty() ? "" : ", ") + problem.step_name({it->part, it->cell, it->moving});
+      reversed += (reversed.empty() ? "" : ", ") + problem.step_name(it->choice());
     out << "assembly sequence (the reverse): " << reversed << "\n";
   }
   out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found

@@ -184,7 +184,7 @@ TEST(Solvers, SubassemblyStepsWhereSinglePartsAreStuck) {
     SolveResult r = solve(s, pairs);
     ASSERT_TRUE(r.plan) << s;
     ASSERT_EQ(r.plan->steps.size(), 1u);
-    EXPECT_EQ(pairs.step_name({r.plan->steps[0].part, r.plan->steps[0].cell, r.plan->steps[0].moving}), "{a, b}");
+    EXPECT_EQ(pairs.step_name(r.plan->steps[0].choice()), "{a, b}");
     EXPECT_DOUBLE_EQ(r.plan->cost, 1.5);  // travel to the mean point (0, 0, 1.5), no tool change
   }
   // A subassembly step is refused where none is allowed.
