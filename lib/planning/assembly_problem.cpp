@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -21,17 +22,19 @@ std::string product_of(const std::string& part) {
   return part.substr(0, dash);
 }
 
-Mask names_to_mask(const Assembly& a, const std::vector<std::string>& names, const std::string& what) {
+
+}  // namespace
+
+Mask names_to_mask(const std::vector<std::string>& parts, const std::vector<std::string>& names, const std::string& what,
+                   const std::string& source) {
   Mask m = 0;
   for (const std::string& n : names) {
-    auto p = a.find(n);
-    if (!p) throw_input_error(a.source, 0, "unknown " + what + " part '" + n + "'");
-    m |= Mask(1) << *p;
+    auto it = std::find(parts.begin(), parts.end(), n);
+    if (it == parts.end()) throw_input_error(source, 0, "unknown " + what + " part '" + n + "'");
+    m |= Mask(1) << static_cast<size_t>(it - parts.begin());
   }
   return m;
 }
-
-}  // namespace
 
 std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
                                           bool with_default) {
@@ -122,7 +125,9 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     throw_input_error(assembly.source, 0, "planning supports at most 64 parts; this assembly has " + std::to_string(assembly.parts.size()));
   std::vector<std::string> tools;
   std::vector<std::array<double, 3>> points;
-  Mask fixed = names_to_mask(assembly, options.fixed, "fixed");
+  std::vector<std::string> part_names;
+  for (const Part& p : assembly.parts) part_names.push_back(p.name);
+  Mask fixed = names_to_mask(part_names, options.fixed, "fixed", assembly.source);
   for (size_t i = 0; i < assembly.parts.size(); ++i) {
     const Part& p = assembly.parts[i];
     // The file's part or product entry overrides the assembly's tool; its default does not.
@@ -133,7 +138,7 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     points.push_back(reference_point(assembly, p, options.objective.reference));
     if (p.fixed) fixed |= Mask(1) << i;
   }
-  Mask targets = names_to_mask(assembly, options.targets, "target");
+  Mask targets = names_to_mask(part_names, options.targets, "target", assembly.source);
   if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
   Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
   problem.allow_subassemblies(options.subassemblies);

@@ -25,6 +25,11 @@ struct ProblemOptions {
 // Throws InputError naming the file and line for malformed lines.
 std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path);
 
+// The parts `names` of `parts` as a mask; an unknown name is an InputError naming `source` and
+// what the list is ("fixed", "target").
+Mask names_to_mask(const std::vector<std::string>& parts, const std::vector<std::string>& names, const std::string& what,
+                   const std::string& source);
+
 // A tools file's tool for a part: its own name's entry, else its product's, else (when asked) the
 // file's default ("*").
 std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
