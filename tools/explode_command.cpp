@@ -5,6 +5,7 @@
 // viewer (Blender, online viewers). Costa 2018 section IV-C animates the best plan the same way.
 #include "commands.h"
 #include "input.h"
+#include "table_input.h"
 
 #include "core/error.h"
 
@@ -43,24 +44,6 @@ std::string base64(const std::vector<unsigned char>& data) {
     out += table[v >> 18 & 63], out += table[v >> 12 & 63], out += table[v >> 6 & 63], out += '=';
   }
   return out;
-}
-
-// A direction printed by apart, "(x, y, z)" with exact rationals.
-Vec3 parse_direction(const std::string& text, const std::string& path) {
-  std::string inner = text;
-  inner.erase(std::remove_if(inner.begin(), inner.end(), [](char c) { return c == '(' || c == ')' || c == ' '; }), inner.end());
-  std::istringstream in(inner);
-  Vec3 d{0, 0, 0};
-  std::string part;
-  for (int k = 0; k < 3 && std::getline(in, part, ','); ++k) {
-    try {
-      d[k] = parse_rational(part);
-    } catch (const std::invalid_argument&) {
-      throw_input_error(path, 0, "bad direction '" + text + "'");
-    }
-  }
-  if (is_zero(d)) throw_input_error(path, 0, "bad direction '" + text + "'");
-  return d;
 }
 
 class Buffer {
@@ -155,7 +138,7 @@ int run(const Options& o) {
     auto index = assembly.find(name);
     if (!index) throw_input_error(o.plan, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
                                                  " (subassembly steps are not animated yet)");
-    Vec3 d = parse_direction(steps[k]["direction"].get<std::string>(), o.plan);
+    Vec3 d = parse_direction_text(steps[k]["direction"].get<std::string>(), o.plan);
     double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
     float off[3] = {static_cast<float>(dx / len * distance), static_cast<float>(dy / len * distance), static_cast<float>(dz / len * distance)};
     // Keyframes strictly increasing (glTF): rest until k, move until k + 1, stay until the end.

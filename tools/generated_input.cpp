@@ -5,7 +5,9 @@
 #include "datasets/random_cells.h"
 #include "datasets/random_precedence.h"
 
+#include <cmath>
 #include <random>
+#include <sstream>
 #include <set>
 
 namespace apart::cli {
@@ -44,33 +46,9 @@ class Values {
     }
   }
   long integer(const std::string& k, long min, long max) const {
-    const std::string& v = values_.at(k);
-    size_t used = 0;
-    long x = 0;
-    try {
-      x = std::stol(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != v.size() || x < min || x > max)
-      throw_input_error(where_, 0, "generator parameter '" + k + "' needs an integer in [" + std::to_string(min) + ", " +
-                                       std::to_string(max) + "], got '" + v + "'");
-    return x;
+    return static_cast<long>(parsed(k, static_cast<double>(min), static_cast<double>(max), true));
   }
-  double real(const std::string& k, double min, double max) const {
-    const std::string& v = values_.at(k);
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != v.size() || x < min || x > max)
-      throw_input_error(where_, 0, "generator parameter '" + k + "' needs a number in [" + std::to_string(min) + ", " +
-                                       std::to_string(max) + "], got '" + v + "'");
-    return x;
-  }
+  double real(const std::string& k, double min, double max) const { return parsed(k, min, max, false); }
   bool boolean(const std::string& k) const {
     const std::string& v = values_.at(k);
     if (v == "true") return true;
@@ -79,6 +57,25 @@ class Values {
   }
 
  private:
+  // The whole text as a number (an integer where asked) inside [min, max], or an error naming it.
+  double parsed(const std::string& k, double min, double max, bool integral) const {
+    const std::string& v = values_.at(k);
+    size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v.size() || x < min || x > max || (integral && x != std::floor(x))) {
+      std::ostringstream range;
+      range << "[" << min << ", " << max << "]";
+      throw_input_error(where_, 0, "generator parameter '" + k + "' needs " + (integral ? "an integer" : "a number") + " in " +
+                                       range.str() + ", got '" + v + "'");
+    }
+    return x;
+  }
+
   std::string where_;
   std::map<std::string, std::string> values_;
 };

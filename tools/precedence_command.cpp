@@ -40,21 +40,7 @@ nlohmann::json set_json(const PartSet& s, const std::vector<std::string>& names)
   return out;
 }
 
-Vec3 parse_direction(const Options& o) {
-  std::istringstream in(o.direction);
-  Vec3 d;
-  std::string t;
-  for (int k = 0; k < 3; ++k) {
-    if (!std::getline(in, t, ',')) throw_input_error(o.input.path, 0, "--direction needs 'x,y,z'");
-    try {
-      d[k] = parse_rational(t);
-    } catch (const std::invalid_argument& e) {
-      throw_input_error(o.input.path, 0, std::string("--direction: ") + e.what());
-    }
-  }
-  if (is_zero(d)) throw_input_error(o.input.path, 0, "--direction is the zero vector");
-  return primitive(d);
-}
+Vec3 parse_direction(const Options& o) { return primitive(parse_direction_text(o.direction, o.input.path)); }
 
 size_t pick_cell(const BlockingTable& table, const Options& o) {
   if (o.cell >= 0) {

@@ -39,6 +39,26 @@ std::vector<Vec3> read_directions(const std::string& path, int dimension) {
 
 }  // namespace
 
+Vec3 parse_direction_text(const std::string& text, const std::string& where) {
+  std::string inner;
+  for (char c : text)
+    if (c != '(' && c != ')' && c != ' ') inner += c;
+  std::istringstream in(inner);
+  Vec3 d{0, 0, 0};
+  std::string t;
+  int k = 0;
+  for (; k < 3 && std::getline(in, t, ','); ++k) {
+    try {
+      d[k] = parse_rational(t);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(where, 0, "bad direction '" + text + "': " + e.what());
+    }
+  }
+  if (k != 3 || in.rdbuf()->in_avail() > 0) throw_input_error(where, 0, "a direction needs 'x,y,z', got '" + text + "'");
+  if (is_zero(d)) throw_input_error(where, 0, "the zero vector is not a direction");
+  return d;
+}
+
 void add_table_options(CLI::App& command, TableOptions& o) {
   auto* axes = command.add_flag("--axes", o.axes, "the six axis directions (four in 2D)");
   auto* cube = command.add_flag("--cube", o.cube, "the 26 directions of a cube (eight in 2D)");

@@ -18,6 +18,10 @@ struct TableOptions {
 
 void add_table_options(CLI::App& command, TableOptions& options);
 
+// A direction written "x,y,z" or as apart prints it, "(x, y, z)": exact rationals, not all zero.
+// Errors name `where`.
+Vec3 parse_direction_text(const std::string& text, const std::string& where);
+
 // Refuses assemblies with defective solids (blocking needs closed, manifold, outward ones) and
 // builds the table: continuous cells (cone engine) when no direction set is given.
 BlockingTable build_table(const Assembly& assembly, const TableOptions& options, const std::string& path,
