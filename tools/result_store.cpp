@@ -10,6 +10,12 @@
 
 namespace apart::cli {
 
+const nlohmann::json* record_value(const nlohmann::json& r, const std::string& name) {
+  if (r.contains(name)) return &r[name];
+  if (r.contains("stats") && r["stats"].contains(name)) return &r["stats"][name];
+  return nullptr;
+}
+
 std::vector<nlohmann::json> read_records(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, "cannot read the result store");

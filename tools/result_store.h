@@ -17,6 +17,9 @@ namespace apart::cli {
 // cut short at the end is skipped). Throws InputError for a file that is no store.
 std::vector<nlohmann::json> read_records(const std::string& path);
 
+// A record's field by name, looked up in the record and then in its "stats"; null when absent.
+const nlohmann::json* record_value(const nlohmann::json& record, const std::string& name);
+
 class ResultStore {
  public:
   // Opens (creating) the store; `fresh` empties it first.

@@ -150,11 +150,7 @@ void write_tables(const ExperimentConfig& c, const std::vector<nlohmann::json>& 
         for (const auto& r : records)
           if (r["dataset"] == d.name && r["solver_name"] == f.solver) record = &r;
         std::optional<double> ours;
-        if (record) {
-          const nlohmann::json& v = record->contains(f.metric) ? (*record)[f.metric]
-                                    : (*record)["stats"].contains(f.metric) ? (*record)["stats"][f.metric] : nlohmann::json();
-          if (v.is_number()) ours = v.get<double>();
-        }
+        if (const nlohmann::json* v = record ? record_value(*record, f.metric) : nullptr; v && v->is_number()) ours = v->get<double>();
         // Half a unit of the printed value's last digit.
         size_t dot = f.value.find('.');
         int decimals = dot == std::string::npos ? 0 : static_cast<int>(f.value.size() - dot - 1);

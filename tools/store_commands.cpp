@@ -46,13 +46,13 @@ struct TableOptions {
 };
 
 std::string field(const nlohmann::json& r, const std::string& name) {
-  const nlohmann::json* v = r.contains(name) ? &r[name] : (r.contains("stats") && r["stats"].contains(name) ? &r["stats"][name] : nullptr);
+  const nlohmann::json* v = record_value(r, name);
   if (!v || v->is_null()) return "";
   return v->is_string() ? v->get<std::string>() : v->dump();
 }
 
 std::optional<double> number(const nlohmann::json& r, const std::string& name) {
-  const nlohmann::json* v = r.contains(name) ? &r[name] : (r.contains("stats") && r["stats"].contains(name) ? &r["stats"][name] : nullptr);
+  const nlohmann::json* v = record_value(r, name);
   if (!v || v->is_null()) return std::nullopt;
   if (v->is_boolean()) return v->get<bool>() ? 1.0 : 0.0;
   if (v->is_number()) return v->get<double>();
@@ -76,7 +76,7 @@ std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::jso
       out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
                                                 : std::nullopt);
     } else {
-      known = known || r.contains(metric) || (r.contains("stats") && r["stats"].contains(metric));
+      known = known || record_value(r, metric);
       out.push_back(number(r, metric));
     }
   }
