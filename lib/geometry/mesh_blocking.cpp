@@ -261,7 +261,6 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
 }
 
 ExactBoundary::~ExactBoundary() = default;
-size_t ExactBoundary::part_count() const { return impl_->parts.size(); }
 
 namespace {
 

@@ -27,7 +27,6 @@ class ExactBoundary {
  public:
   explicit ExactBoundary(const Assembly& assembly);
   ~ExactBoundary();
-  size_t part_count() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
