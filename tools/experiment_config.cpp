@@ -25,7 +25,7 @@ class Reader : public StrictYaml {
 
   DatasetConfig dataset(const YAML::Node& n) const {
     keys(n, {"name", "file", "generate", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
-             "fixed", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
+             "fixed", "fasteners", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
          "dataset");
     DatasetConfig d;
     d.line = line(n);
@@ -68,6 +68,7 @@ class Reader : public StrictYaml {
     }
     ProblemOptions& p = d.planning.problem;
     if (n["fixed"]) p.fixed = list(n["fixed"], "fixed");
+    if (n["fasteners"]) p.fasteners = list(n["fasteners"], "fasteners");
     if (n["targets"]) p.targets = list(n["targets"], "targets");
     if (n["tools"]) p.tools_file = file(n["tools"], "tools file");
     if (n["objective"]) d.planning.objective = text(n["objective"], "objective");

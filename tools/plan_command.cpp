@@ -29,7 +29,7 @@ struct Options {
   double seconds = 0;
   size_t nodes = 0;
   unsigned seed = 1;
-  bool json = false;
+  bool json = false, trace = false;
 };
 
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& list, const std::string& path) {
@@ -65,6 +65,7 @@ int run(const Options& o) {
     if (!dot) throw_input_error(dot_path, 0, "cannot write the search tree");
     options.search_tree = &dot;
   }
+  if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
   SolveResult result = solver->solve(problem, options);
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);
@@ -111,6 +112,7 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--node-limit", o.nodes, "nodes expanded at most");
   command->add_option("--seed", o.seed, "random seed")->capture_default_str();
   command->add_flag("--json", o.json, "print the result as JSON");
+  command->add_flag("--trace", o.trace, "print the solver's working where it has one (mwp, pie: the waves and every event)");
   command->add_option("--dot", o.dot, "write the search tree as Graphviz DOT (bnb)");
   command->add_option("--svg", o.svg, "render the search tree as SVG (bnb; needs Graphviz's dot)");
   on_run(command, [] { return run(o); });

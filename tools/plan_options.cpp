@@ -10,6 +10,7 @@ void add_planning_options(CLI::App& command, PlanningOptions& o) {
   command.add_option("--objective", o.objective, std::string("what to minimise: ") + objective_names())->capture_default_str();
   command.add_option("--targets", o.problem.targets, "selective disassembly: remove these parts (comma separated)")->delimiter(',');
   command.add_option("--fixed", o.problem.fixed, "parts that stay (besides those marked fixed)")->delimiter(',');
+  command.add_option("--fasteners", o.problem.fasteners, "fasteners: mwp and pie plan without them, then insert them")->delimiter(',');
   command.add_option("--tools", o.problem.tools_file, "tools file: 'Name -> Tool' lines (Costa's PartsTools format)");
   command.add_option("--penalty", o.problem.objective.tool_change_penalty, "cost of one tool change (costa objective)")
       ->capture_default_str();

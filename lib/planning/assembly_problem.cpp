@@ -142,6 +142,7 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
   if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
   Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
   problem.allow_subassemblies(options.subassemblies);
+  problem.set_fasteners(names_to_mask(part_names, options.fasteners, "fastener", assembly.source));
   return problem;
 }
 

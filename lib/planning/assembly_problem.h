@@ -18,6 +18,7 @@ struct ProblemOptions {
   Objective objective;
   std::string tools_file;            // "Name -> Tool" lines (Costa's PartsTools format); see read_tools_file
   bool subassemblies = false;        // steps may remove a subassembly (two-handed), not just one part
+  std::vector<std::string> fasteners;  // parts planned around first, then inserted (mwp, pie)
 };
 
 // Tools by name from a file of "Name -> Tool" lines ('#' comments). A name is a part name or a

@@ -4,6 +4,7 @@
 
 #include "planning/problem.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ struct Stats {
   double seconds_to_first = -1, seconds_to_best = -1, seconds = 0;
   bool proven_optimal = false;
   std::string stopped_by;  // why the search ended early: "time", "nodes", "first", "threshold"; empty: finished
+  std::map<std::string, double> counters;  // a solver's own measures (mwp/pie: events, time_steps, n_s)
 };
 
 struct SolveResult {

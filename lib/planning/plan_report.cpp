@@ -12,10 +12,12 @@ std::string sequence_text(const Problem& problem, const Plan& plan) {
 }
 
 nlohmann::json stats_json(const Stats& s) {
-  return {{"nodes_expanded", s.nodes_expanded}, {"branches_pruned", s.branches_pruned},
+  nlohmann::json out = {{"nodes_expanded", s.nodes_expanded}, {"branches_pruned", s.branches_pruned},
           {"solutions_found", s.solutions_found}, {"feasibility_tests", s.feasibility_tests},
           {"seconds_to_first", s.seconds_to_first}, {"seconds_to_best", s.seconds_to_best},
           {"seconds", s.seconds}, {"proven_optimal", s.proven_optimal}, {"stopped_by", s.stopped_by}};
+  for (const auto& [name, value] : s.counters) out[name] = value;
+  return out;
 }
 
 nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
@@ -83,6 +85,15 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
       << (st.proven_optimal ? "; proven optimal" : "; not proven optimal" + (st.stopped_by.empty() ? std::string() : " (stopped by " + st.stopped_by + ")"))
       << "\n";
+  if (!st.counters.empty()) {
+    std::string line;
+    for (const auto& [name, value] : st.counters) {
+      std::ostringstream v;
+      v << name << " " << value;
+      line += (line.empty() ? "" : ", ") + v.str();
+    }
+    out << line << "\n";
+  }
 }
 
 }  // namespace apart

@@ -21,6 +21,8 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   if (targets & fixed) throw_input_error(model.source, 0, "a target part is fixed");
   Problem problem(model.table, options.scope, fixed, targets, options.objective, tools, model.points);
   problem.allow_subassemblies(options.subassemblies);
+  problem.set_fasteners(names_to_mask(names, model.fasteners, "fastener", model.source) |
+                        names_to_mask(names, options.fasteners, "fastener", model.source));
   return problem;
 }
 

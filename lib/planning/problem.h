@@ -85,6 +85,10 @@ class Problem {
   std::vector<StepChoice> subassembly_choices(Mask remaining) const;
   void allow_subassemblies(bool allow) { subassemblies_ = allow; }
   bool subassemblies() const { return subassemblies_; }
+  // Fasteners (screws, bolts, pins): parts an algorithm may first plan without, then insert where
+  // they must go (Srinivasan & Gadh 2000, section 4). Other solvers treat them as parts.
+  void set_fasteners(Mask fasteners) { fasteners_ = fasteners; }
+  Mask fasteners() const { return fasteners_; }
   // Whether the parts `moving` can leave `remaining` together along the cell.
   bool set_free_in(Mask moving, size_t cell, Mask remaining) const;
 
@@ -117,6 +121,7 @@ class Problem {
   std::vector<Mask> blockers_;  // [cell * parts + part], for the scope
   std::vector<size_t> cell_order_;
   bool subassemblies_ = false;
+  Mask fasteners_ = 0;
 };
 
 std::string mask_to_string(Mask mask, const std::vector<std::string>& names);  // "{a, b}"

@@ -47,6 +47,7 @@ struct SolveOptions {
   bool progress = false;                // a line on stderr every few seconds
   std::ostream* search_tree = nullptr;  // DOT of the search tree, where the solver has one
   size_t search_tree_limit = 2000;      // nodes drawn at most
+  std::ostream* trace = nullptr;        // the solver's working, for people, where it has one
 };
 
 class Solver {

@@ -10,6 +10,7 @@
 //   parts: [a, b, c]
 //   fixed: [c]                            # optional
 //   tools: {a: gripper, b: screwdriver}   # optional
+//   fasteners: [b]                        # optional: screws, bolts, pins (Srinivasan 2000, sec. 4)
 //   points: {a: [0, 0, 0.1]}              # optional reference points, metres (default origin)
 //   directions: {up: [0, 0, 1], x: [1, 0, 0]}
 //   removal:                              # every part that is not fixed needs an entry
@@ -41,6 +42,7 @@ struct PrecedenceModel {
   std::string source;
   std::shared_ptr<BlockingTable> table;  // the relations in both scopes
   std::vector<std::string> fixed;
+  std::vector<std::string> fasteners;
   std::vector<std::string> tools;                 // per part, empty when not given
   std::vector<std::array<double, 3>> points;      // per part, metres
 };

@@ -1,0 +1,65 @@
+#include "planning/fastener_insertion.h"
+
+#include <bit>
+
+namespace apart {
+namespace {
+
+Mask bit(size_t i) { return Mask(1) << i; }
+
+// Takes the fasteners of `set` out of `remaining`, each once it is free; false if some never is.
+bool remove_fasteners(const Problem& problem, Mask set, Mask& remaining, std::vector<StepChoice>* steps) {
+  while (set) {
+    bool progress = false;
+    for (Mask m = set; m; m &= m - 1) {
+      size_t f = static_cast<size_t>(std::countr_zero(m));
+      if (auto cell = problem.first_free_cell(f, remaining)) {
+        if (steps) steps->push_back({f, *cell, 0});
+        remaining &= ~bit(f);
+        set &= ~bit(f);
+        progress = true;
+      }
+    }
+    if (!progress) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, const std::vector<size_t>& sequence,
+                                                        std::string& why) {
+  std::vector<StepChoice> steps;
+  Mask remaining = problem.all();
+  for (size_t part : sequence) {
+    if (!(remaining & bit(part))) continue;
+    if (!problem.first_free_cell(part, remaining)) {
+      std::vector<size_t> present;
+      for (Mask m = problem.fasteners() & remaining; m; m &= m - 1) present.push_back(static_cast<size_t>(std::countr_zero(m)));
+      if (present.size() > 20) {
+        why = "more than 20 fasteners hold " + problem.part_names()[part];
+        return std::nullopt;
+      }
+      // The fewest fasteners first: subsets by size, then in numeric order of their index sets.
+      std::optional<Mask> pick;
+      for (int size = 1; size <= static_cast<int>(present.size()) && !pick; ++size)
+        for (Mask sub = 1; sub < (Mask(1) << present.size()) && !pick; ++sub) {
+          if (std::popcount(sub) != size) continue;
+          Mask set = 0;
+          for (Mask q = sub; q; q &= q - 1) set |= bit(present[static_cast<size_t>(std::countr_zero(q))]);
+          Mask after = remaining;
+          if (remove_fasteners(problem, set, after, nullptr) && problem.first_free_cell(part, after)) pick = set;
+        }
+      if (!pick) {
+        why = problem.part_names()[part] + " cannot leave after removing fasteners alone";
+        return std::nullopt;
+      }
+      remove_fasteners(problem, *pick, remaining, &steps);
+    }
+    steps.push_back({part, *problem.first_free_cell(part, remaining), 0});
+    remaining &= ~bit(part);
+  }
+  return steps;
+}
+
+}  // namespace apart
