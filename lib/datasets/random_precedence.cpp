@@ -26,15 +26,32 @@ PrecedenceModel random_precedence(const RandomPrecedenceOptions& o) {
   std::shuffle(order.begin(), order.end(), rng);
   for (size_t i = 0; i < o.parts; ++i) rank[order[i]] = i;
   std::uniform_real_distribution<double> unit(0, 1);
-  for (size_t p = 0; p < o.parts; ++p) {
+  auto block = [&](size_t p, size_t c, size_t b) {
+    for (Scope s : {Scope::global, Scope::local}) table->add_blocker(p, c, s, b);
+  };
+  for (size_t p = 0; p < o.parts && o.one_dependent; ++p) {
+    const size_t open = std::uniform_int_distribution<size_t>(0, cells.size() - 1)(rng);
+    for (size_t c = 0; c < cells.size(); ++c) {
+      if (c == open) {
+        if (rank[p] > 0 && unit(rng) >= o.density) block(p, c, order[std::uniform_int_distribution<size_t>(0, rank[p] - 1)(rng)]);
+      } else if (o.parts > 1 && unit(rng) < o.density) {
+        for (size_t b = 0; b < o.parts; ++b)
+          if (b != p) block(p, c, b);
+      } else if (o.parts > 1) {
+        size_t b = std::uniform_int_distribution<size_t>(0, o.parts - 2)(rng);
+        block(p, c, b < p ? b : b + 1);
+      }
+    }
+  }
+  for (size_t p = 0; p < o.parts && !o.one_dependent; ++p) {
     const size_t open = std::uniform_int_distribution<size_t>(0, cells.size() - 1)(rng);
     for (size_t c = 0; c < cells.size(); ++c)
       for (size_t b = 0; b < o.parts; ++b)
-        if (b != p && unit(rng) < o.density && (c != open || rank[b] < rank[p]))
-          for (Scope s : {Scope::global, Scope::local}) table->add_blocker(p, c, s, b);
+        if (b != p && unit(rng) < o.density && (c != open || rank[b] < rank[p])) block(p, c, b);
   }
   PrecedenceModel m;
-  m.source = "random_precedence(parts=" + std::to_string(o.parts) + ", seed=" + std::to_string(o.seed) + ")";
+  m.source = "random_precedence(parts=" + std::to_string(o.parts) + (o.one_dependent ? ", one_dependent" : "") +
+             ", seed=" + std::to_string(o.seed) + ")";
   m.table = table;
   for (size_t p = 0; p < o.parts; ++p) {
     m.tools.push_back("t" + std::to_string(std::uniform_int_distribution<size_t>(0, o.tools - 1)(rng)));

@@ -2,6 +2,10 @@
 // each part is blocked along each direction by every other part with a given probability,
 // except along one direction where only parts before it in the hidden order may block it (so
 // the hidden order is a plan). Random tools and reference points (metres, in the unit cube).
+// One-dependent (Srinivasan & Gadh 2000's assumption 3): each direction of a part is instead
+// either closed (blocked by every other part, with probability `density`) or blocked by one
+// random part; along the hidden-order direction that part comes earlier, or there is none for
+// the first part and, with probability `density`, for the others.
 #pragma once
 
 #include "precedence/and_or.h"
@@ -16,6 +20,7 @@ struct RandomPrecedenceOptions {
   double density = 0.2;   // probability that a part blocks another along a direction
   size_t tools = 3;
   unsigned seed = 1;
+  bool one_dependent = false;
 };
 
 PrecedenceModel random_precedence(const RandomPrecedenceOptions& options);

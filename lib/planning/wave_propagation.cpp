@@ -270,7 +270,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
   // can leave at once. Beyond the paper: the search stops once S meets it, checked after each
   // propagation step (T >= 1); nothing later can be shorter. This is what makes Fig. 14's counts
   // for the wheel support (13 and 7) come out: its waves keep growing after T = 1, where S = 4
-  // already meets the bound; run to the end, the counts are 19 and 11.
+  // already meets the bound; run to the end, the counts are 19 and 15.
   bool target_free = false;
   for (size_t x : w.targets) target_free |= (g.boundary & bit(x)) != 0;
   const size_t bound = s + (target_free ? 0 : 1);
