@@ -2,7 +2,9 @@
 # The main job: install, build, then regenerate every paper table from its config in papers/:
 #   papers/costa2018/costa2018.yaml  the Costa et al. 2018 starter-motor reproduction (4 datasets x 7
 #                                    solver settings), matched figure by figure against the paper;
-#   papers/shootout/shootout.yaml    every solver on every shipped and generated dataset, with plots.
+#   papers/shootout/shootout.yaml    every solver on every shipped and generated dataset, with plots;
+#   papers/srinivasan2000/*.yaml     Srinivasan & Gadh 2000's examples (MWP, PIE, exact), matched
+#                                    against the paper, and the validation on 750 random problems.
 # Records go to out/NAME/ (runs.jsonl, the durable store; runs.csv; results.md); the tables and
 # plots are copied beside the configs in papers/ and the Costa table is printed.
 # (scripts/inspect-datasets.sh runs apart inspect and apart ndbg on every shipped dataset.)
@@ -30,6 +32,26 @@ for y in gap nodes_expanded seconds; do
   $apart plot out/shootout/runs.jsonl --x parts --y "$y" $log --out "papers/shootout/$name.$ext" > /dev/null
   rm -f "papers/shootout/$name.dat" "papers/shootout/$name.gp"
 done
+$apart run papers/srinivasan2000/srinivasan2000.yaml > /dev/null
+cp out/srinivasan2000/results.md papers/srinivasan2000/results.md
+$apart run papers/srinivasan2000/validation.yaml --jobs 2 > /dev/null
+{
+  store=out/srinivasan2000-validation/runs.jsonl
+  echo "# MWP and PIE against the exact minimum number of removals"
+  echo
+  echo "Written by \`bash scripts/main-job.sh\` from \`$store\` (config \`papers/srinivasan2000/validation.yaml\`)"
+  echo "with \`apart table $store --rows group --metric M [--aggregate max]\`. Rows: kind, parts/targets; 125 problems each."
+  for spec in "found:share of problems with a plan" "optimal:share of problems solved with the fewest removals" \
+              "gap max:worst gap to the minimum (where a plan was found)" "gap:mean gap" "events:events evaluated (mean)" \
+              "seconds:solver seconds (mean)"; do
+    metric=${spec%%:*}; title=${spec#*:}
+    aggregate=mean; [ "${metric#* }" != "$metric" ] && aggregate=${metric#* } && metric=${metric%% *}
+    echo
+    echo "## $title"
+    echo
+    $apart table "$store" --rows group --metric "$metric" --aggregate "$aggregate"
+  done
+} > papers/srinivasan2000/validation.md
 $apart run papers/costa2018/costa2018.yaml
 cp out/costa2018/results.md papers/costa2018/results.md
 # The search tree of configuration 2 (the paper's Figure 1 draws the same one).

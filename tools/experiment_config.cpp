@@ -97,6 +97,31 @@ class Reader : public StrictYaml {
     return d;
   }
 
+  // A generator parameter's values: a list, an integer range "a..b", or one value.
+  std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key) const {
+    if (n.IsSequence()) {
+      std::vector<std::string> out = list(n, "parameter grid");
+      if (out.empty()) fail(n, "an empty parameter grid");
+      return out;
+    }
+    std::string v = text(n, "generator parameter");
+    size_t dots = v.find("..");
+    if (dots == std::string::npos) return {v};
+    long a = 0, b = 0;
+    try {
+      size_t used_a = 0, used_b = 0;
+      a = std::stol(v.substr(0, dots), &used_a);
+      b = std::stol(v.substr(dots + 2), &used_b);
+      if (used_a != dots || used_b != v.size() - dots - 2) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      fail(n, "generator parameter '" + key + "': a range is 'first..last' in integers, got '" + v + "'");
+    }
+    if (b < a || b - a >= 100000) fail(n, "generator parameter '" + key + "': the range " + v + " is empty or too long");
+    std::vector<std::string> out;
+    for (long x = a; x <= b; ++x) out.push_back(std::to_string(x));
+    return out;
+  }
+
   // A solver entry; a parameter given as a list is a grid: one entry per combination, named
   // "name k=v ...".
   std::vector<SolverConfig> solvers(const YAML::Node& n) const {
@@ -212,10 +237,34 @@ ExperimentConfig load_experiment(const std::string& path) {
         entries.push_back(r.dataset(one));
         entries.back().line = r.line(d);
       }
+    } else if (d.IsMap() && d["generate"] && d["generate"].IsMap() && d["name"]) {
+      // Generator parameters given as lists or integer ranges ("1..500") are a grid: one dataset
+      // per combination, named "NAME k=v ...", grouped under NAME for tables.
+      std::vector<YAML::Node> combos = {YAML::Clone(d)};
+      for (const auto& kv : d["generate"]) {
+        std::string k = kv.first.as<std::string>();
+        std::vector<std::string> values = r.grid_values(kv.second, k);
+        if (!kv.second.IsSequence() && kv.second.as<std::string>().find("..") == std::string::npos) continue;
+        std::vector<YAML::Node> next;
+        for (const YAML::Node& c : combos)
+          for (const std::string& v : values) {
+            YAML::Node one = YAML::Clone(c);
+            one["generate"][k] = v;
+            one["name"] = one["name"].as<std::string>() + " " + k + "=" + v;
+            next.push_back(one);
+          }
+        combos = next;
+      }
+      for (const YAML::Node& one : combos) {
+        entries.push_back(r.dataset(one));
+        entries.back().line = r.line(d);
+      }
+      for (DatasetConfig& e : entries) e.group = r.text(d["name"], "name");
     } else {
       entries.push_back(r.dataset(d));
     }
     for (DatasetConfig& e : entries) {
+      if (e.group.empty()) e.group = d["name"] ? r.text(d["name"], "name") : e.name;
       if (!names.insert("d:" + e.name).second) r.fail(d, "two datasets named '" + e.name + "'");
       c.datasets.push_back(std::move(e));
     }

@@ -6,7 +6,8 @@
 //   seeds: [1]
 //   datasets:
 //     - name: config1
-//       file: datasets/...step         # assembly YAML or STEP
+//       file: datasets/...step         # assembly YAML or STEP; or files: GLOB; or
+//       generate: {family: random_precedence, parts: 8, seed: 1..500}  # lists and ranges: a grid
 //       exclude: [A, B]  repair: [all]  clearance: 0.2  deflection: 0.5  angular: 0.5
 //       directions: cad                # continuous (cone engine), axes, cube, cad, or a direction file
 //       threaded: [[screw, part], ...] # annotations added to the assembly
@@ -45,6 +46,7 @@ struct DatasetConfig {
   std::vector<PaperFigure> paper;  // in file order
   int line = 0;
   std::string fingerprint;  // the entry as written (canonical YAML): part of each run's key
+  std::string group;        // the entry's name before a glob or generator grid expanded it
 };
 
 struct SolverConfig {

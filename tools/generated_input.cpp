@@ -21,7 +21,7 @@ const std::map<std::string, std::map<std::string, std::string>>& families() {
       {"woodpile", {{"n", "6"}, {"length", "6"}}},
       {"log_cabin", {{"n", "6"}, {"length", "7"}}},
       {"random_cells", {{"cells", "5"}, {"parts", "4"}, {"axis_aligned", "false"}, {"rotate", "false"}, {"seed", "1"}}},
-      {"random_precedence", {{"parts", "10"}, {"directions", "6"}, {"density", "0.2"}, {"tools", "3"}, {"seed", "1"}, {"one_dependent", "false"}}},
+      {"random_precedence", {{"parts", "10"}, {"directions", "6"}, {"density", "0.2"}, {"tools", "3"}, {"seed", "1"}, {"one_dependent", "false"}, {"targets", "0"}}},
   };
   return all;
 }
@@ -116,6 +116,8 @@ PrecedenceModel generate_precedence(const GeneratorConfig& g, const std::string&
   o.tools = static_cast<size_t>(v.integer("tools", 1, 64));
   o.seed = static_cast<unsigned>(v.integer("seed", 0, 1L << 31));
   o.one_dependent = v.boolean("one_dependent");
+  o.targets = static_cast<size_t>(v.integer("targets", 0, 64));
+  if (o.targets > o.parts) throw_input_error(where, 0, "random_precedence: targets exceeds parts");
   return datasets::random_precedence(o);
 }
 

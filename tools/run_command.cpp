@@ -192,7 +192,7 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
   Params params(info.params, s.params, s.solver);
   SolveResult result = info.make(params)->solve(problem, options);
   nlohmann::json r{{"key", g.key}, {"grid_index", g.index}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
-                   {"solver_name", s.name}, {"solver", s.solver}, {"params", params.describe()}, {"seed", g.seed},
+                   {"group", d.group}, {"solver_name", s.name}, {"solver", s.solver}, {"params", params.describe()}, {"seed", g.seed},
                    {"objective", objective_name(problem.objective().kind)}, {"parts", problem.part_count()},
                    {"directions", loaded.table->cell_count()}, {"table_seconds", loaded.table_seconds},
                    {"stats", stats_json(result.stats)}, {"git_revision", APART_GIT_REVISION},

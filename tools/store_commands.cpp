@@ -42,7 +42,7 @@ int merge(const MergeOptions& o) {
 }
 
 struct TableOptions {
-  std::string store, rows = "dataset", cols = "solver_name", metric = "cost", format = "md";
+  std::string store, rows = "dataset", cols = "solver_name", metric = "cost", format = "md", aggregate = "mean";
 };
 
 std::string field(const nlohmann::json& r, const std::string& name) {
@@ -67,14 +67,21 @@ std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::jso
   for (const auto& r : records)
     if (field(r, "solver") == "exact" && field(r, "status") == "plan" && number(r, "proven_optimal").value_or(0) == 1)
       optimum[{field(r, "dataset"), field(r, "seed")}] = *number(r, "cost");
-  bool known = metric == "gap";
+  bool known = metric == "gap" || metric == "optimal" || metric == "found";
   std::vector<std::optional<double>> out;
   for (const auto& r : records) {
+    auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
+    std::optional<double> cost = number(r, "cost");
     if (metric == "gap") {
-      auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
-      std::optional<double> cost = number(r, "cost");
       out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
                                                 : std::nullopt);
+    } else if (metric == "optimal") {
+      // 1 when the plan costs the proven optimum, 0 when it costs more or there is none; the
+      // costs are sums of doubles in different orders, so equal means within 1e-9 relative.
+      out.push_back(it == optimum.end() ? std::nullopt
+                                        : std::optional<double>(cost && *cost <= it->second + 1e-9 * std::max(1.0, it->second)));
+    } else if (metric == "found") {
+      out.push_back(field(r, "status") == "plan" ? 1.0 : 0.0);
     } else {
       known = known || record_value(r, metric);
       out.push_back(number(r, metric));
@@ -106,6 +113,8 @@ std::vector<nlohmann::json> sorted_records(const std::string& store) {
 }
 
 int table(const TableOptions& o) {
+  if (o.aggregate != "mean" && o.aggregate != "max" && o.aggregate != "min")
+    throw_input_error(o.store, 0, "unknown aggregate '" + o.aggregate + "' (mean, max or min)");
   if (o.format != "md" && o.format != "csv" && o.format != "latex")
     throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
   std::vector<nlohmann::json> records = sorted_records(o.store);
@@ -123,14 +132,14 @@ int table(const TableOptions& o) {
   auto cell_text = [&](const std::string& row, const std::string& col) {
     auto it = cells.find({row, col});
     if (it == cells.end() || it->second.empty()) return std::string("-");
-    double sum = 0;
-    for (double v : it->second) sum += v;
-    double mean = sum / static_cast<double>(it->second.size());
+    double sum = 0, low = it->second[0], high = it->second[0];
+    for (double v : it->second) sum += v, low = std::min(low, v), high = std::max(high, v);
+    double mean = o.aggregate == "max" ? high : o.aggregate == "min" ? low : sum / static_cast<double>(it->second.size());
     std::ostringstream s;
-    if (o.metric == "gap") s << std::fixed << std::setprecision(1) << 100 * mean << " %";
+    if (o.metric == "gap" || o.metric == "optimal" || o.metric == "found") s << std::fixed << std::setprecision(1) << 100 * mean << " %";
     else if (std::floor(mean) == mean && std::abs(mean) < 1e15) s << static_cast<long long>(mean);
     else s << std::setprecision(4) << mean;
-    if (it->second.size() > 1) s << " (mean of " << it->second.size() << ")";
+    if (it->second.size() > 1) s << " (" << o.aggregate << " of " << it->second.size() << ")";
     return s.str();
   };
   std::ostringstream out;
@@ -243,9 +252,10 @@ void add_store_commands(CLI::App& app) {
   t->add_option("store", to.store, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
   t->add_option("--rows", to.rows, "record field for the rows")->capture_default_str();
   t->add_option("--cols", to.cols, "record field for the columns")->capture_default_str();
-  t->add_option("--metric", to.metric, "cost, travel_m, tool_changes, steps, nodes_expanded, branches_pruned, seconds, "
+  t->add_option("--metric", to.metric, "cost, travel_m, tool_changes, steps, nodes_expanded, branches_pruned, seconds, optimal, found, "
                                         "proven_optimal, ..., or gap (to the exact optimum)")->capture_default_str();
   t->add_option("--format", to.format, "md, csv or latex")->capture_default_str();
+  t->add_option("--aggregate", to.aggregate, "several records in a cell: mean, max or min")->capture_default_str();
   on_run(t, [] { return table(to); });
 
   auto* p = app.add_subcommand("plot", "plot one metric against another from a result store, a line per series (gnuplot; SVG or PNG)");

@@ -57,6 +57,12 @@ PrecedenceModel random_precedence(const RandomPrecedenceOptions& o) {
     m.tools.push_back("t" + std::to_string(std::uniform_int_distribution<size_t>(0, o.tools - 1)(rng)));
     m.points.push_back({unit(rng), unit(rng), unit(rng)});
   }
+  if (o.targets > o.parts) throw std::invalid_argument("random precedence: more targets than parts");
+  std::vector<size_t> shuffled(o.parts);
+  for (size_t i = 0; i < o.parts; ++i) shuffled[i] = i;
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  std::sort(shuffled.begin(), shuffled.begin() + static_cast<long>(o.targets));
+  for (size_t i = 0; i < o.targets; ++i) m.targets.push_back(names[shuffled[i]]);
   return m;
 }
 

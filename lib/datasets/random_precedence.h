@@ -21,6 +21,7 @@ struct RandomPrecedenceOptions {
   size_t tools = 3;
   unsigned seed = 1;
   bool one_dependent = false;
+  size_t targets = 0;  // this many random parts become the model's targets (0: complete disassembly)
 };
 
 PrecedenceModel random_precedence(const RandomPrecedenceOptions& options);

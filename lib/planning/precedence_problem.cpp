@@ -9,7 +9,7 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   if (names.size() > kMaxPlanningParts)
     throw_input_error(model.source, 0, "planning supports at most 64 parts; this file has " + std::to_string(names.size()));
   Mask fixed = names_to_mask(names, model.fixed, "fixed", model.source) | names_to_mask(names, options.fixed, "fixed", model.source);
-  Mask targets = names_to_mask(names, options.targets, "target", model.source);
+  Mask targets = names_to_mask(names, options.targets.empty() ? model.targets : options.targets, "target", model.source);
   std::vector<std::string> tools = model.tools;
   if (!options.tools_file.empty()) {
     auto file = read_tools_file(options.tools_file);

@@ -49,7 +49,7 @@ bool is_precedence_file(const std::string& path) {
 PrecedenceModel load_precedence(const std::string& path) {
   StrictYaml r(path, "precedence file");
   const YAML::Node& root = r.root();
-  r.keys(root, {"precedence", "parts", "fixed", "fasteners", "tools", "points", "directions", "removal", "description"}, "precedence file");
+  r.keys(root, {"precedence", "parts", "fixed", "fasteners", "targets", "tools", "points", "directions", "removal", "description"}, "precedence file");
   if (!root["parts"] || !root["directions"] || !root["removal"])
     throw_input_error(path, 0, "a precedence file needs 'parts', 'directions' and 'removal'");
   std::vector<std::string> names;
@@ -90,6 +90,8 @@ PrecedenceModel load_precedence(const std::string& path) {
     for (const auto& f : r.sequence(root["fixed"], "fixed")) m.fixed.push_back(names[part(f)]);
   if (root["fasteners"])
     for (const auto& f : r.sequence(root["fasteners"], "fasteners")) m.fasteners.push_back(names[part(f)]);
+  if (root["targets"])
+    for (const auto& f : r.sequence(root["targets"], "targets")) m.targets.push_back(names[part(f)]);
   if (root["tools"]) {
     r.keys(root["tools"], std::set<std::string>(names.begin(), names.end()), "tools (part names)");
     for (const auto& kv : root["tools"]) m.tools[index.at(kv.first.as<std::string>())] = r.text(kv.second, "tool");

@@ -11,6 +11,7 @@
 //   fixed: [c]                            # optional
 //   tools: {a: gripper, b: screwdriver}   # optional
 //   fasteners: [b]                        # optional: screws, bolts, pins (Srinivasan 2000, sec. 4)
+//   targets: [a]                          # optional: the selective-disassembly targets by default
 //   points: {a: [0, 0, 0.1]}              # optional reference points, metres (default origin)
 //   directions: {up: [0, 0, 1], x: [1, 0, 0]}
 //   removal:                              # every part that is not fixed needs an entry
@@ -43,6 +44,7 @@ struct PrecedenceModel {
   std::shared_ptr<BlockingTable> table;  // the relations in both scopes
   std::vector<std::string> fixed;
   std::vector<std::string> fasteners;
+  std::vector<std::string> targets;               // default targets (a problem's own override them)
   std::vector<std::string> tools;                 // per part, empty when not given
   std::vector<std::array<double, 3>> points;      // per part, metres
 };
