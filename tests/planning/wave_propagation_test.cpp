@@ -1,5 +1,6 @@
 // Srinivasan & Gadh 2000 golden tests: every wave, event, sequence and count the paper states
 // for its five examples (datasets/srinivasan2000), run through the same solvers a user calls.
+#include "datasets/random_precedence.h"
 #include "planning/precedence_problem.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <iostream>
 
 namespace apart {
 namespace {
@@ -282,6 +284,48 @@ removal:
   Problem p = make_problem(m, o);
   for (const char* solver : {"mwp", "pie"}) EXPECT_FALSE(make_solver(solver, {})->solve(p, {}).plan) << solver;
   EXPECT_TRUE(make_solver("exact", {})->solve(p, {}).plan);
+}
+
+// Against the exact oracle on 600 random problems, one-dependent and general: every plan is valid
+// and never has fewer removals than the minimum; on one-dependent problems both always find one;
+// the lower-bound stop never changes n_S; the same problem gives the same plan.
+TEST(WavePropagation, NeverBetterThanExactAndAlwaysValidOnRandomProblems) {
+  size_t problems = 0, optimal[2] = {0, 0}, found[2] = {0, 0};
+  for (unsigned seed = 1; seed <= 300; ++seed)
+    for (bool one_dependent : {true, false}) {
+      datasets::RandomPrecedenceOptions ro;
+      ro.parts = 6 + seed % 7;
+      ro.targets = 1 + seed % 4;
+      ro.one_dependent = one_dependent;
+      ro.density = one_dependent ? 0.3 : 0.2;
+      ro.seed = seed;
+      PrecedenceModel m = datasets::random_precedence(ro);
+      ProblemOptions o;
+      o.objective.kind = ObjectiveKind::removals;
+      Problem p = make_problem(m, o);
+      ++problems;
+      SolveResult exact = make_solver("exact", {})->solve(p, {});
+      ASSERT_TRUE(exact.plan) << m.source;  // feasible by construction
+      for (int a = 0; a < 2; ++a) {
+        const char* name = a ? "pie" : "mwp";
+        SolveResult r = make_solver(name, {})->solve(p, {});
+        SolveResult again = make_solver(name, {})->solve(p, {});
+        SolveResult unstopped = make_solver(name, {{"stop_at_bound", "false"}})->solve(p, {});
+        ASSERT_EQ(r.plan.has_value(), unstopped.plan.has_value()) << name << " " << m.source;
+        if (one_dependent) EXPECT_TRUE(r.plan) << name << " " << m.source;
+        if (!r.plan) continue;
+        ++found[a];
+        EXPECT_EQ(validate_plan(p, *r.plan), "") << name << " " << m.source;
+        EXPECT_GE(r.plan->steps.size(), exact.plan->steps.size()) << name << " " << m.source;
+        EXPECT_EQ(unstopped.plan->steps.size(), r.plan->steps.size()) << name << " " << m.source;
+        EXPECT_EQ(sequence_text(p, *again.plan), sequence_text(p, *r.plan)) << name;
+        optimal[a] += r.plan->steps.size() == exact.plan->steps.size();
+      }
+    }
+  std::cout << "[ waves    ] " << problems << " random problems: mwp found " << found[0] << ", optimal " << optimal[0]
+            << "; pie found " << found[1] << ", optimal " << optimal[1] << "\n";
+  EXPECT_GT(optimal[1], problems / 2);  // usually optimal (validation.md has the rates)
+  EXPECT_LT(optimal[1], problems);      // but not always: a heuristic
 }
 
 }  // namespace

@@ -118,3 +118,20 @@ add_test(NAME cli.explode.no_plan COMMAND bash ${EXPECT} 2 "cannot open the plan
 # Separability names the side without fixed parts: the peg leaves the fixed block upwards.
 add_test(NAME cli.ndbg.separable_names_the_free_side COMMAND bash ${EXPECT} 0 "separable: \\{peg\\} can translate away along \\(0, 0, 1\\)"
          ${APART_BIN} ndbg ${DATA}/peg-blind-hole/assembly.yaml)
+
+# Wave propagation (Srinivasan & Gadh 2000) from the command line: the trace, the limiting time
+# step, fasteners; generator grids and aggregated tables in experiments.
+set(SRIN ${DATA}/srinivasan2000)
+add_test(NAME cli.plan.pie_trace COMMAND bash ${EXPECT} 0 "T=1  event 3  phi2  \\{C3, C5\\} at C4  S = \\{C1, C4, C3, C5\\} \\(4\\)"
+         ${APART_BIN} plan ${SRIN}/fig01-test-assembly.yaml --objective removals --targets C3,C5 --solver pie --trace)
+add_test(NAME cli.plan.mwp_time_step_limit COMMAND bash ${EXPECT} 0 "events 3, n_s 4, time_steps 1"
+         ${APART_BIN} plan ${SRIN}/fig01-test-assembly.yaml --objective removals --targets C3,C5 --solver mwp --param max_time_step=1)
+add_test(NAME cli.plan.gear_reducer_fasteners COMMAND bash ${EXPECT} 0 "assembly sequence \\(the reverse\\): C20, C21, C22, C23, J4, C16, C15, J3, C12, C13, C14, J2, C4, C3, C2, C1, J1"
+         ${APART_BIN} plan ${SRIN}/fig12-gear-reducer.yaml --objective removals --targets C2,C3,C4,C12,C13,C16,C20,C22 --solver pie)
+add_test(NAME cli.plan.unknown_fastener COMMAND bash ${EXPECT} 2 "unknown fastener part 'J9'"
+         ${APART_BIN} plan ${SRIN}/fig01-test-assembly.yaml --fasteners J9 --solver pie)
+add_test(NAME cli.run.generator_grid COMMAND bash -c "set -e; sed 's|OUTDIR|${CMAKE_CURRENT_BINARY_DIR}/run-gengrid|' ${CMAKE_CURRENT_SOURCE_DIR}/configs/generator-grid.yaml > ${CMAKE_CURRENT_BINARY_DIR}/gengrid.yaml; '${APART_BIN}' run --fresh ${CMAKE_CURRENT_BINARY_DIR}/gengrid.yaml >/dev/null 2>&1; s=${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl; test $(wc -l < $s) -eq 12; grep -q '\"dataset\":\"random seed=3 density=0.4\"' $s; '${APART_BIN}' table $s --rows group --metric found | grep -q '| random | 100.0 % (mean of 6) | 100.0 % (mean of 6) |'; '${APART_BIN}' table $s --rows group --metric gap --aggregate max | grep -q '| random | 0.0 % (max of 6) |'")
+add_test(NAME cli.run.bad_range COMMAND bash ${EXPECT} 2 "bad-range.yaml:4: generator parameter 'seed': the range 3..1 is empty or too long"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-range.yaml)
+add_test(NAME cli.table.unknown_aggregate COMMAND bash -c "'${APART_BIN}' table ${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl --aggregate median 2>&1 | grep -q \"unknown aggregate 'median'\"")
+set_tests_properties(cli.table.unknown_aggregate PROPERTIES DEPENDS cli.run.generator_grid)
