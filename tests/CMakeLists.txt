@@ -25,6 +25,7 @@ set(APART_TEST_SOURCES
   datasets/families_test.cpp
   planning/solvers_test.cpp
   planning/wave_propagation_test.cpp
+  planning/genetic_solver_test.cpp
   precedence/graphs_test.cpp
   precedence/and_or_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})

@@ -211,9 +211,14 @@ ExperimentConfig load_experiment(const std::string& path) {
     if (root["budget"]["nodes"]) c.nodes = static_cast<size_t>(r.number(root["budget"]["nodes"], "budget nodes"));
   }
   if (root["seeds"]) {
-    if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) r.fail(root["seeds"], "seeds must be a list of numbers");
     c.seeds.clear();
-    for (const auto& s : root["seeds"]) c.seeds.push_back(static_cast<unsigned>(r.number(s, "seed")));
+    if (root["seeds"].IsScalar()) {  // a range "1..30"
+      if (r.text(root["seeds"], "seeds").find("..") == std::string::npos) r.fail(root["seeds"], "seeds must be a list of numbers or a range a..b");
+      for (const std::string& v : r.grid_values(root["seeds"], "seeds")) c.seeds.push_back(static_cast<unsigned>(std::stoul(v)));
+    } else {
+      if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) r.fail(root["seeds"], "seeds must be a list of numbers or a range a..b");
+      for (const auto& s : root["seeds"]) c.seeds.push_back(static_cast<unsigned>(r.number(s, "seed")));
+    }
   }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
     throw_input_error(path, 0, "an experiment needs a list of 'datasets'");

@@ -3,7 +3,7 @@
 //   name: costa2018                    # names the output directory under `output`
 //   output: out                        # default "out"
 //   budget: {seconds: 60, nodes: 0}    # per run; 0: none
-//   seeds: [1]
+//   seeds: [1]                        # or a range: 1..30
 //   datasets:
 //     - name: config1
 //       file: datasets/...step         # assembly YAML or STEP; or files: GLOB; or

@@ -59,7 +59,7 @@ std::string Params::describe() const {
 
 const std::vector<SolverInfo>& solver_registry() {
   static const std::vector<SolverInfo> registry = [] {
-    std::vector<SolverInfo> all = {exact_solver_info(), bnb_solver_info(), greedy_solver_info(), beam_solver_info(), mwp_solver_info(), pie_solver_info()};
+    std::vector<SolverInfo> all = {exact_solver_info(), bnb_solver_info(), greedy_solver_info(), beam_solver_info(), mwp_solver_info(), pie_solver_info(), genetic_solver_info()};
     std::sort(all.begin(), all.end(), [](const SolverInfo& a, const SolverInfo& b) { return a.name < b.name; });
     return all;
   }();
