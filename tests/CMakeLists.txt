@@ -26,6 +26,7 @@ set(APART_TEST_SOURCES
   planning/solvers_test.cpp
   planning/wave_propagation_test.cpp
   planning/genetic_solver_test.cpp
+  planning/giri_examples_test.cpp
   precedence/graphs_test.cpp
   precedence/and_or_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})

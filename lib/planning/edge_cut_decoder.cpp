@@ -25,13 +25,13 @@ Mask component(size_t start, const std::vector<ContactEdge>& edges, const std::v
   return reached;
 }
 
-std::optional<size_t> free_cell(const Problem& problem, Mask moving, Mask among) {
+}  // namespace
+
+std::optional<size_t> separating_cell(const Problem& problem, Mask moving, Mask among) {
   for (size_t c = 0; c < problem.table().cell_count(); ++c)
     if (std::popcount(moving) == 1 ? problem.free_in(lowest(moving), c, among) : problem.set_free_in(moving, c, among)) return c;
   return std::nullopt;
 }
-
-}  // namespace
 
 std::vector<ContactEdge> contact_edges(const Problem& problem) {
   const BlockingTable& t = problem.table();
@@ -89,9 +89,9 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
     const Mask among = (from & ~main) == 0 ? main : from;
     std::optional<size_t> cell;
     if (!(fixed1 && fixed2)) {
-      cell = free_cell(problem, moving, among);
+      cell = separating_cell(problem, moving, among);
       if (!cell && !((moving == v1 ? fixed2 : fixed1))) {  // the other side may leave instead
-        if ((cell = free_cell(problem, stays, among))) std::swap(moving, stays);
+        if ((cell = separating_cell(problem, stays, among))) std::swap(moving, stays);
       }
     }
     CutOperation op{s + 1, moving, from, cell.has_value(), cell.value_or(0)};
@@ -140,8 +140,8 @@ std::string operations_text(const Problem& problem, const DecodedChromosome& d) 
     const int m = std::popcount(op.moving), r = std::popcount(rest);
     std::string text = m == 1 && r == 1 && !(rest & problem.fixed()) ? set_text(op.from)  // a two-part subassembly divided
                        : m == 1         ? set_text(op.moving)                     // a part removed
-                       : r == 1         ? "Sa" + set_text(op.moving) + " & " + set_text(rest)
-                                        : "Sa" + set_text(op.moving) + " & Sa" + set_text(rest);
+                       : r == 1         ? "Sa{" + set_text(op.moving) + "} & " + set_text(rest)
+                                        : "Sa{" + set_text(op.moving) + "} & Sa{" + set_text(rest) + "}";
     out += (out.empty() ? "" : " -> ") + text + (op.legal ? "" : " (illegal)");
   }
   return out;

@@ -9,6 +9,7 @@
 
 #include "planning/problem.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,7 +52,11 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
 // problem allows none.
 std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& problem, const DecodedChromosome& decoded);
 
-// The operations in Table 2's form: "p2", "Sa{1,2} & Sa{3,4}" for a split into two subassemblies.
+// A cell along which `moving` leaves the parts `among` (it among them), if any.
+std::optional<size_t> separating_cell(const Problem& problem, Mask moving, Mask among);
+
+// The operations in Table 2's form: "p2" (a part leaves), "p3,p4" (a two-part subassembly
+// divided), "Sa{p1,p2} & Sa{p3,p4}" (a split into two subassemblies, the first the one that moved).
 std::string operations_text(const Problem& problem, const DecodedChromosome& decoded);
 
 }  // namespace apart

@@ -45,7 +45,7 @@ TEST(GiriDecoder, ContactGraphAndFitnessByHand) {
   // subassembly: nothing blocks them upwards); then bottom-top splits a two-part subassembly.
   DecodedChromosome split = decode_chromosome(p, edges, {0, 1}, w);
   EXPECT_EQ(split.violations, 0u);
-  EXPECT_EQ(operations_text(p, split), "Sabottom,top & base -> bottom,top");
+  EXPECT_EQ(operations_text(p, split), "Sa{bottom,top} & base -> bottom,top");
   EXPECT_FALSE(main_assembly_steps(p, split));  // not without subassembly steps
   Problem with = p;
   with.allow_subassemblies(true);
