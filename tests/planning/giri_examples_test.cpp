@@ -6,6 +6,7 @@
 #include "model/assembly_io.h"
 #include "planning/assembly_problem.h"
 #include "planning/edge_cut_decoder.h"
+#include "precedence/graphs.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -110,6 +111,32 @@ TEST(GiriExamples, Table2SequencesAreFeasibleChromosomes) {
       EXPECT_TRUE(op.moving == moving || op.moving == (from & ~moving)) << "sequence " << s + 1 << " operation " << k + 1;
     }
   }
+}
+
+// Table 1: the interference matrix of part 5 (the gib) of the strap-type connecting-rod end,
+// along x+ x- y+ y- z+ z-, from exact blocking.
+TEST(GiriExamples, ConnectingRodTable1) {
+  Assembly a = load_assembly(test::dataset("giri2019-connecting-rod/assembly.yaml"));
+  BlockingTable table = build_cone_table(a, axis_directions(3));
+  InterferenceMatrix m = interference_matrix(table, Scope::global);
+  EXPECT_EQ(m.directions, (std::vector<std::string>{"x+", "x-", "y+", "y-", "z+", "z-"}));
+  const std::vector<std::vector<int>> table1 = {
+      {1, 1, 1, 1, 1, 1},  // p1
+      {1, 1, 1, 1, 1, 1},  // p2
+      {0, 1, 0, 0, 0, 0},  // p3
+      {0, 1, 0, 0, 0, 0},  // p4
+      {1, 0, 1, 0, 0, 0},  // p6
+      {1, 0, 0, 0, 0, 0},  // p7
+      {1, 0, 0, 0, 0, 0},  // p8
+  };
+  std::vector<std::vector<int>> ours;
+  for (size_t other = 0; other < 8; ++other)
+    if (other != 4) ours.push_back(m.obstructs[4][other]);
+  EXPECT_EQ(ours, table1);
+  // Held in all six directions by p1 and p2: no single translation takes the gib out, which is
+  // why the paper needs its rule 4 (two moves).
+  std::vector<size_t> free = table.removable(4, all_parts(8), Scope::global);
+  EXPECT_TRUE(free.empty());
 }
 
 }  // namespace
