@@ -22,6 +22,7 @@ set(APART_TEST_SOURCES
   blocking/cone_table_test.cpp
   blocking/engines_agree_test.cpp
   blocking/mesh_table_test.cpp
+  blocking/two_step_moves_test.cpp
   datasets/families_test.cpp
   planning/solvers_test.cpp
   planning/wave_propagation_test.cpp

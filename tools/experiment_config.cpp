@@ -24,7 +24,7 @@ class Reader : public StrictYaml {
   int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
   DatasetConfig dataset(const YAML::Node& n) const {
-    keys(n, {"name", "file", "generate", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "threaded",
+    keys(n, {"name", "file", "generate", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "two_step", "threaded",
              "fixed", "fasteners", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
          "dataset");
     DatasetConfig d;
@@ -59,6 +59,11 @@ class Reader : public StrictYaml {
       else if (dirs != "continuous") d.table.directions_file = file(n["directions"], "directions (continuous, axes, cube, cad or a file)");
     }
     if (n["engine"]) d.table.engine = text(n["engine"], "engine");
+    if (n["two_step"]) {
+      std::string v = text(n["two_step"], "two_step");
+      if (v != "true" && v != "false") fail(n["two_step"], "two_step must be true or false");
+      d.table.two_step = v == "true";
+    }
     if (n["threaded"]) {
       if (!n["threaded"].IsSequence()) fail(n["threaded"], "threaded must be a list of [screw, part] pairs");
       for (const auto& pair : n["threaded"]) {

@@ -2,6 +2,7 @@
 
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
+#include "blocking/two_step_moves.h"
 #include "core/error.h"
 #include "model/check_topology.h"
 
@@ -71,6 +72,8 @@ void add_table_options(CLI::App& command, TableOptions& o) {
   file->excludes(cad);
   command.add_option("--engine", o.engine, "cones (continuous cells or a direction set) or meshes (direction sets)")
       ->capture_default_str();
+  command.add_flag("--two-step", o.two_step, "also two-step moves: a finite move along one direction, then away along another "
+                                             "(Giri 2019 rules 1 and 4; needs a direction set)");
 }
 
 BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const std::string& path, std::string* engine_used) {
@@ -99,7 +102,10 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   if (engine == "meshes" && directions.empty())
     throw_input_error(path, 0, "the mesh engine needs a finite direction set (--axes, --cube or --directions)");
   if (engine_used) *engine_used = engine;
-  return engine == "cones" ? build_cone_table(assembly, directions) : build_mesh_table(assembly, directions, MeshTableOptions{true});
+  if (o.two_step && (directions.empty() || assembly.dimension != 3))
+    throw_input_error(path, 0, "two-step moves need a 3D assembly and a direction set (--axes, --cube, --directions, --cad-directions)");
+  BlockingTable table = engine == "cones" ? build_cone_table(assembly, directions) : build_mesh_table(assembly, directions, MeshTableOptions{true});
+  return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 
 }  // namespace apart::cli

@@ -14,6 +14,7 @@ struct TableOptions {
   bool axes = false, cube = false, cad = false;
   std::string directions_file, engine = "auto";
   std::vector<Vec3> directions;  // given by a command itself (e.g. precedence --direction)
+  bool two_step = false;         // add two-step moves (Giri 2019 rules 1 and 4)
 };
 
 void add_table_options(CLI::App& command, TableOptions& options);

@@ -22,6 +22,9 @@ namespace apart {
 struct DirectionCell {
   int dimension = 0;   // 0 vertex, 1 edge (arc), 2 face (3D only)
   Vec3 representative; // a primitive integer direction strictly inside the cell
+  Vec3 first_move{};   // two-step moves (blocking/two_step_moves.h): the displacement made before
+                       // leaving along the representative; zero for a single translation
+  friend bool operator==(const DirectionCell&, const DirectionCell&) = default;
 };
 
 // The plane through the origin with normal n, named once: the primitive normal whose first

@@ -11,6 +11,12 @@ std::string sequence_text(const Problem& problem, const Plan& plan) {
   return out;
 }
 
+// A step's motion: its direction, or "first move, then direction" for a two-step move.
+std::string motion_text(const Problem& problem, const PlanStep& s) {
+  const Vec3& first = problem.table().cells()[s.cell].first_move;
+  return first == Vec3{} ? to_string(s.direction) : "by " + to_string(first) + ", then " + to_string(s.direction);
+}
+
 nlohmann::json stats_json(const Stats& s) {
   nlohmann::json out = {{"nodes_expanded", s.nodes_expanded}, {"branches_pruned", s.branches_pruned},
           {"solutions_found", s.solutions_found}, {"feasibility_tests", s.feasibility_tests},
@@ -36,7 +42,7 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : plan.steps)
     steps.push_back({{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
-                     {"direction", to_string(s.direction)}, {"cost", s.cost}, {"travel_m", s.travel},
+                     {"direction", to_string(s.direction)}, {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel},
                      {"tool_change", s.tool_change}});
   out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
   nlohmann::json assembly = nlohmann::json::array();
@@ -69,7 +75,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       const StepChoice c = s.choice();
       out << std::left << std::setw(5) << i + 1 << "  " << std::setw(static_cast<int>(name_width)) << problem.step_name(c)
           << "  " << std::setw(static_cast<int>(tool_width)) << problem.step_tool(c) << "  " << std::setw(22)
-          << to_string(s.direction) << std::right << std::fixed << std::setprecision(3) << std::setw(10) << s.travel
+          << motion_text(problem, s) << std::right << std::fixed << std::setprecision(3) << std::setw(10) << s.travel
           << std::setw(10) << s.cost << (s.tool_change ? "  tool change" : "") << "\n"
           << std::defaultfloat;
     }

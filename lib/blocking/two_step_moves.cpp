@@ -1,0 +1,174 @@
+#include "blocking/two_step_moves.h"
+
+#include "core/error.h"
+#include "geometry/blocking_cone.h"
+#include "geometry/convex_pieces.h"
+
+#include <optional>
+#include <stdexcept>
+
+namespace apart {
+namespace {
+
+// The interior of M = A + (-B) (B's translations that overlap obstacle A) as strict half-spaces.
+struct Plane {
+  Vec3 normal;
+  Rational offset;  // interior: normal . x < offset
+};
+
+std::vector<Plane> obstacle_planes(const ConvexPiece& obstacle, const ConvexPiece& moving) {
+  std::vector<Vec3> differences;
+  for (const Vec3& a : obstacle.vertices)
+    for (const Vec3& b : moving.vertices) differences.push_back(a - b);
+  TriangleMesh hull = convex_hull_mesh(differences);
+  std::vector<Plane> planes;
+  for (const auto& t : hull.triangles) {
+    const Vec3 &p = hull.vertices[t[0]], &q = hull.vertices[t[1]], &r = hull.vertices[t[2]];
+    Vec3 n = primitive(cross(q - p, r - p));
+    planes.push_back({n, dot(n, p)});
+  }
+  return planes;
+}
+
+// The open interval of t for which origin + t d lies inside, clipped to t >= 0 (and t <= length
+// for a segment): its lower end when not empty.
+std::optional<Rational> first_inside(const std::vector<Plane>& planes, const Vec3& origin, const Vec3& d,
+                                     const std::optional<Rational>& length) {
+  std::optional<Rational> lo, hi;
+  for (const Plane& pl : planes) {
+    Rational a = dot(pl.normal, d), b = pl.offset - dot(pl.normal, origin);  // a t < b
+    if (a == 0) {
+      if (b <= 0) return std::nullopt;
+    } else if (a > 0) {
+      Rational t = b / a;
+      if (!hi || t < *hi) hi = t;
+    } else {
+      Rational t = b / a;
+      if (!lo || t > *lo) lo = t;
+    }
+  }
+  if (lo && hi && !(*lo < *hi)) return std::nullopt;
+  if (hi && !(*hi > 0)) return std::nullopt;
+  if (length && lo && !(*lo < *length)) return std::nullopt;
+  return lo && *lo > 0 ? *lo : Rational(0);
+}
+
+}  // namespace
+
+PartSet two_step_blockers(const Assembly& assembly, size_t part, const Vec3& first, const Vec3& then) {
+  const size_t n = assembly.parts.size();
+  std::vector<ConvexPiece> moving = convex_pieces(assembly.parts[part], 3, assembly.source);
+  PartSet out(n);
+  for (size_t q = 0; q < n; ++q) {
+    if (q == part) continue;
+    for (const ConvexPiece& a : convex_pieces(assembly.parts[q], 3, assembly.source))
+      for (const ConvexPiece& b : moving) {
+        std::vector<Plane> planes = obstacle_planes(a, b);
+        if (first_inside(planes, Vec3{}, first, Rational(1)) || first_inside(planes, first, then, std::nullopt)) out.set(q);
+      }
+  }
+  return out;
+}
+
+BlockingTable with_two_step_moves(const BlockingTable& table, const Assembly& assembly, TwoStepStats* stats) {
+  if (table.continuous()) throw std::invalid_argument("two-step moves need a finite direction set (axes, cube, cad or a file)");
+  if (assembly.dimension != 3) throw std::invalid_argument("two-step moves are computed for 3D assemblies only");
+  const size_t n = table.part_count();
+  std::vector<std::vector<ConvexPiece>> pieces;
+  for (const Part& part : assembly.parts) pieces.push_back(convex_pieces(part, 3, assembly.source));
+  // planes[p][q]: per piece pair, p moving, q the obstacle.
+  std::vector<std::vector<std::vector<std::vector<Plane>>>> planes(n, std::vector<std::vector<std::vector<Plane>>>(n));
+  for (size_t p = 0; p < n; ++p)
+    for (size_t q = 0; q < n; ++q)
+      if (p != q)
+        for (const ConvexPiece& a : pieces[q])
+          for (const ConvexPiece& b : pieces[p]) planes[p][q].push_back(obstacle_planes(a, b));
+  auto meets = [&](size_t p, size_t q, const Vec3& origin, const Vec3& d, const std::optional<Rational>& length) {
+    for (const auto& pl : planes[p][q])
+      if (first_inside(pl, origin, d, length)) return true;
+    return false;
+  };
+
+  std::vector<DirectionCell> cells = table.cells();
+  struct Move {
+    size_t part;
+    DirectionCell cell;
+    PartSet blockers;
+  };
+  std::vector<Move> moves;
+  TwoStepStats st;
+  const size_t base_cells = table.cell_count();
+  for (size_t p = 0; p < n; ++p) {
+    if (assembly.parts[p].fixed) continue;
+    for (size_t cu = 0; cu < base_cells; ++cu) {
+      const Vec3 u = table.cells()[cu].representative;
+      if (table.blockers(p, cu, Scope::global).none()) continue;  // one move will do
+      // The positive obstruction value along u: the nearest entry into a part not touched at once.
+      std::optional<Rational> reach;
+      for (size_t q = 0; q < n; ++q) {
+        if (q == p) continue;
+        for (const auto& pl : planes[p][q])
+          if (auto t = first_inside(pl, Vec3{}, u, std::nullopt); t && *t > 0 && (!reach || *t < *reach)) reach = *t;
+      }
+      if (!reach) continue;
+      // Rule 1's displacement: the part's own size along u, when shorter.
+      Rational low, high;
+      bool first = true;
+      for (const ConvexPiece& piece : pieces[p])
+        for (const Vec3& v : piece.vertices) {
+          Rational x = dot(v, u);
+          if (first || x < low) low = x;
+          if (first || x > high) high = x;
+          first = false;
+        }
+      std::vector<Rational> lengths;
+      Rational size = (high - low) / dot(u, u);  // in units of u
+      if (size > 0 && size < *reach) lengths.push_back(size);  // rule 1 first: the shorter move
+      lengths.push_back(*reach);
+      for (const Rational& length : lengths)
+        for (size_t cv = 0; cv < base_cells; ++cv) {
+          const Vec3 v = table.cells()[cv].representative;
+          if (primitive(v) == primitive(u) || primitive(v) == primitive(Vec3{} - u)) continue;
+          ++st.candidates;
+          const Vec3 shift = length * u;
+          PartSet blockers(n);
+          for (size_t q = 0; q < n; ++q)
+            if (q != p && (meets(p, q, Vec3{}, u, length) || meets(p, q, shift, v, std::nullopt))) blockers.set(q);
+          // Dominated when a single translation is blocked by a subset, or an earlier move is.
+          bool dominated = false;
+          for (size_t c = 0; c < base_cells && !dominated; ++c) {
+            PartSet single = table.blockers(p, c, Scope::global);
+            dominated = (single & ~blockers).none();
+          }
+          for (const Move& m : moves)
+            if (m.part == p && (m.blockers & ~blockers).none()) dominated = true;
+          if (dominated) continue;
+          moves.push_back({p, DirectionCell{0, v, shift}, blockers});
+        }
+    }
+  }
+  for (const Move& m : moves) cells.push_back(m.cell);
+  BlockingTable out(table.part_names(), cells, false);
+  for (Scope s : {Scope::global, Scope::local})
+    for (size_t c = 0; c < base_cells; ++c)
+      for (size_t p = 0; p < n; ++p) {
+        PartSet b = table.blockers(p, c, s);
+        for (size_t q = b.find_first(); q != PartSet::npos; q = b.find_next(q)) out.add_blocker(p, c, s, q);
+      }
+  for (size_t k = 0; k < moves.size(); ++k) {
+    const size_t c = base_cells + k;
+    for (size_t p = 0; p < n; ++p)
+      for (size_t q = 0; q < n; ++q) {
+        if (q == p) continue;
+        bool blocks = p == moves[k].part ? moves[k].blockers.test(q) : true;
+        if (blocks)
+          for (Scope s : {Scope::global, Scope::local}) out.add_blocker(p, c, s, q);
+      }
+  }
+  apply_annotations(out, assembly);  // a threaded part is held by its screw in two moves too
+  st.added = moves.size();
+  if (stats) *stats = st;
+  return out;
+}
+
+}  // namespace apart
