@@ -4,7 +4,9 @@
 #                                    solver settings), matched figure by figure against the paper;
 #   papers/shootout/shootout.yaml    every solver on every shipped and generated dataset, with plots;
 #   papers/srinivasan2000/*.yaml     Srinivasan & Gadh 2000's examples (MWP, PIE, exact), matched
-#                                    against the paper, and the validation on 750 random problems.
+#                                    against the paper, and the validation on 750 random problems;
+#   papers/giri2019/*.yaml           Giri 2019's examples (GA, exact), matched against the paper,
+#                                    and the GA against the exact optimum over 30 seeds.
 # Records go to out/NAME/ (runs.jsonl, the durable store; runs.csv; results.md); the tables and
 # plots are copied beside the configs in papers/ and the Costa table is printed.
 # (scripts/inspect-datasets.sh runs apart inspect and apart ndbg on every shipped dataset.)
@@ -52,6 +54,24 @@ $apart run papers/srinivasan2000/validation.yaml --jobs 2 > /dev/null
     $apart table "$store" --rows group --metric "$metric" --aggregate "$aggregate"
   done
 } > papers/srinivasan2000/validation.md
+$apart run papers/giri2019/giri2019.yaml > /dev/null
+cp out/giri2019/results.md papers/giri2019/results.md
+$apart run papers/giri2019/ga-vs-exact.yaml --jobs 2 > /dev/null
+{
+  store=out/giri2019-ga-vs-exact/runs.jsonl
+  echo "# The GA against the exact optimum, 30 seeds per problem"
+  echo
+  echo "Written by \`bash scripts/main-job.sh\` from \`$store\` (config \`papers/giri2019/ga-vs-exact.yaml\`)"
+  echo "with \`apart table $store --rows group --metric M\`. Objective costa, single-part steps."
+  for spec in "found:share of runs with a feasible plan" "optimal:share of runs reaching the optimum" \
+              "gap:mean gap to the optimum" "seconds:solver seconds (mean)"; do
+    metric=${spec%%:*}; title=${spec#*:}
+    echo
+    echo "## $title"
+    echo
+    $apart table "$store" --rows group --metric "$metric"
+  done
+} > papers/giri2019/ga-vs-exact.md
 $apart run papers/costa2018/costa2018.yaml
 cp out/costa2018/results.md papers/costa2018/results.md
 # The search tree of configuration 2 (the paper's Figure 1 draws the same one).

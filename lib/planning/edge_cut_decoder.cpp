@@ -8,9 +8,10 @@ namespace {
 Mask bit(size_t i) { return Mask(1) << i; }
 size_t lowest(Mask m) { return static_cast<size_t>(std::countr_zero(m)); }
 
-// The parts joined to `start` by live edges.
-Mask component(size_t start, const std::vector<ContactEdge>& edges, const std::vector<bool>& alive) {
+// The parts joined to `start` by live edges; the fixed parts count as one (they are the fixture).
+Mask component(size_t start, const std::vector<ContactEdge>& edges, const std::vector<bool>& alive, Mask fixed) {
   Mask reached = bit(start), frontier = reached;
+  if (reached & fixed) reached |= fixed, frontier = reached;
   while (frontier) {
     Mask next = 0;
     for (size_t e = 0; e < edges.size(); ++e) {
@@ -19,6 +20,7 @@ Mask component(size_t start, const std::vector<ContactEdge>& edges, const std::v
       if ((frontier & bit(a)) && !(reached & bit(b))) next |= bit(b);
       if ((frontier & bit(b)) && !(reached & bit(a))) next |= bit(a);
     }
+    if ((next & fixed) && !(reached & fixed)) next |= fixed;
     reached |= next;
     frontier = next;
   }
@@ -40,7 +42,9 @@ std::vector<ContactEdge> contact_edges(const Problem& problem) {
   auto touches = [&](size_t i, size_t j, Scope scope) {
     const bool i_moves = !(problem.fixed() >> i & 1), j_moves = !(problem.fixed() >> j & 1);
     for (size_t c = 0; c < t.cell_count(); ++c)
-      if ((i_moves && t.blocks(j, i, c, scope)) || (j_moves && t.blocks(i, j, c, scope))) return true;
+      if (t.cells()[c].first_move == Vec3{} &&  // single translations: a two-step cell is one part's own
+          ((i_moves && t.blocks(j, i, c, scope)) || (j_moves && t.blocks(i, j, c, scope))))
+        return true;
     return false;
   };
   std::vector<ContactEdge> edges;
@@ -70,9 +74,9 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
   for (size_t s = 0; s < chromosome.size(); ++s) {
     auto [pi, pj] = edges[chromosome[s]];
     alive[chromosome[s]] = false;
-    Mask v1 = component(pi, edges, alive);
+    Mask v1 = component(pi, edges, alive, problem.fixed());
     if (v1 & bit(pj)) continue;  // equation (4), fourth case: still connected, nothing moves
-    Mask v2 = component(pj, edges, alive);
+    Mask v2 = component(pj, edges, alive, problem.fixed());
     const Mask from = v1 | v2;
     const double k1 = static_cast<double>(n - (s + 1)) * w.a2;  // equation (5)
     // Which side leaves: the one without a fixed part; else the smaller (ties: the side without

@@ -27,6 +27,8 @@ struct GiriWeights {
   double a1 = 20, a2 = 2;  // the paper's edge value and edge cut constants
 };
 
+// The fixed parts count as one node (the fixture): a cut never separates two of them.
+
 // One cut that split a component: `moving` leaves `from` (the component before the cut) along
 // `cell`; illegal cuts have no cell.
 struct CutOperation {

@@ -54,13 +54,15 @@ class GeneticSolver : public Solver {
     std::set<std::string> feasible;  // distinct sequences without an illegal cut
     std::optional<Plan> best;
     double best_fitness = -1e300;
-    size_t evaluations = 0;
+    size_t evaluations = 0, fewest_operations = 0;  // 0: no feasible sequence yet
     auto evaluate = [&](const Chromosome& c) {
       ++evaluations;
       DecodedChromosome d = decode_chromosome(problem, edges, c, weights);
       if (d.violations == 0 && feasible.insert(operations_text(problem, d)).second && options.trace && feasible.size() <= 50)
         *options.trace << "ga: feasible " << feasible.size() << " (fitness " << d.fitness() << "): " << operations_text(problem, d) << "\n";
       best_fitness = std::max(best_fitness, d.fitness());
+      if (d.violations == 0 && (fewest_operations == 0 || d.operations.size() < fewest_operations))
+        fewest_operations = d.operations.size();
       if (auto steps = main_assembly_steps(problem, d)) {
         Plan plan = make_plan(problem, *steps);
         if (!best || plan.cost < best->cost) {
@@ -116,6 +118,7 @@ class GeneticSolver : public Solver {
     st.counters["edges"] = static_cast<double>(n);
     st.counters["distinct_feasible"] = static_cast<double>(feasible.size());
     st.counters["best_fitness"] = best_fitness;
+    st.counters["fewest_operations"] = static_cast<double>(fewest_operations);  // of a feasible sequence, subassembly splits included
     st.counters["tc1"] = static_cast<double>(n) * weights.a1;
     st.seconds = clock.seconds();
     return result;

@@ -44,7 +44,7 @@ add_test(NAME cli.plan.box_stack COMMAND bash ${EXPECT} 0 "proven optimal" ${APA
 add_test(NAME cli.plan.json COMMAND bash ${EXPECT} 0 "\"assembly_sequence\"" ${APART_BIN} plan --json ${DATA}/peg-through-hole/assembly.yaml)
 add_test(NAME cli.plan.interlocked_has_no_plan COMMAND bash ${EXPECT} 4 "can never leave"
          ${APART_BIN} plan ${DATA}/interlocked-three/assembly.yaml)
-add_test(NAME cli.plan.unknown_solver COMMAND bash ${EXPECT} 2 "valid: beam, bnb, exact, greedy"
+add_test(NAME cli.plan.unknown_solver COMMAND bash ${EXPECT} 2 "valid: beam, bnb, exact, ga, greedy, mwp, pie"
          ${APART_BIN} plan --solver annealing ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.plan.unknown_parameter COMMAND bash ${EXPECT} 2 "has no parameter 'depth'"
          ${APART_BIN} plan --param depth=3 ${DATA}/box-stack/assembly.yaml)
