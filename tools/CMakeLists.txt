@@ -1,12 +1,13 @@
 add_executable(apart apart.cpp commands.cpp input.cpp table_input.cpp plan_options.cpp problem_input.cpp plan_command.cpp precedence_command.cpp experiment_config.cpp result_store.cpp generated_input.cpp run_command.cpp store_commands.cpp explode_command.cpp inspect_command.cpp import_step_command.cpp ndbg_command.cpp)
 target_link_libraries(apart PRIVATE apart_planning apart_datasets CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
-# The revision the build was configured from, recorded in every experiment record.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE APART_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT APART_GIT_REVISION)
-  set(APART_GIT_REVISION unknown)
-endif()
-set_source_files_properties(run_command.cpp PROPERTIES COMPILE_DEFINITIONS APART_GIT_REVISION="${APART_GIT_REVISION}")
+# The revision the binary was built from (HEAD, "-dirty" with local changes), recorded in every
+# experiment record and part of each run's key: refreshed on every build, not only at configure.
+add_custom_target(apart_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_revision.h)
+add_dependencies(apart apart_git_revision)
+target_include_directories(apart PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 if(APART_WITH_STEP)
   target_link_libraries(apart PRIVATE apart_step)
   # input.cpp reads STEP too

@@ -31,6 +31,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "git_revision.h"  // APART_GIT_REVISION, written at build time
 #ifndef APART_GIT_REVISION
 #define APART_GIT_REVISION "unknown"
 #endif
