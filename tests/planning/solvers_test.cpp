@@ -261,7 +261,7 @@ TEST(Solvers, UnknownNamesAndBadParametersAreErrorsListingTheValidOnes) {
     make_solver("simulated-annealing", {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("valid: beam, bnb, exact, greedy"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("valid: beam, bnb, exact, ga, greedy, mwp, pie"), std::string::npos) << e.what();
   }
   try {
     make_solver("bnb", {{"depth", "3"}});

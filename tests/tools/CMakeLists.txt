@@ -135,3 +135,15 @@ add_test(NAME cli.run.bad_range COMMAND bash ${EXPECT} 2 "bad-range.yaml:4: gene
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-range.yaml)
 add_test(NAME cli.table.unknown_aggregate COMMAND bash -c "'${APART_BIN}' table ${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl --aggregate median 2>&1 | grep -q \"unknown aggregate 'median'\"")
 set_tests_properties(cli.table.unknown_aggregate PROPERTIES DEPENDS cli.run.generator_grid)
+
+# Giri 2019 from the command line: the GA's feasible sequences, two-step moves, their errors.
+add_test(NAME cli.plan.ga_cylinder COMMAND bash ${EXPECT} 0 "ga: feasible 1 \\(fitness 240\\)"
+         ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --two-step --subassemblies --solver ga --trace)
+add_test(NAME cli.plan.two_step_gib COMMAND bash ${EXPECT} 0 "p5 .* by \\(4, 0, 0\\), then \\(0, 1, 0\\)"
+         ${APART_BIN} plan ${DATA}/giri2019-connecting-rod/assembly.yaml --axes --two-step --solver exact --objective removals)
+add_test(NAME cli.plan.gib_needs_two_steps COMMAND bash ${EXPECT} 4 "\\{p1, p2, p5\\} can never leave"
+         ${APART_BIN} plan ${DATA}/giri2019-connecting-rod/assembly.yaml --axes --solver exact --objective removals)
+add_test(NAME cli.plan.two_step_needs_directions COMMAND bash ${EXPECT} 2 "two-step moves need a 3D assembly and a direction set"
+         ${APART_BIN} plan ${DATA}/giri2019-connecting-rod/assembly.yaml --two-step)
+add_test(NAME cli.precedence.giri_table1 COMMAND bash ${EXPECT} 0 "  p6                     1   0   1   0   0   0"
+         ${APART_BIN} precedence ${DATA}/giri2019-connecting-rod/assembly.yaml --graph interference --axes)
