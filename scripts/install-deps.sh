@@ -10,6 +10,7 @@ packages=(
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
+  nodejs chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -24,4 +25,11 @@ if [ "${#missing[@]}" -gt 0 ]; then
   echo "install-deps: installing ${missing[*]}" >&2
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+# npm builds the exploded-view page (viewer/); Debian ships it apart from nodejs, other builds of
+# nodejs bring their own.
+if ! command -v npm >/dev/null; then
+  as_root=()
+  [ "$(id -u)" -ne 0 ] && as_root=(sudo)
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends npm
 fi

@@ -1,8 +1,11 @@
 // apart explode: the exploded view of a plan as a glTF 2.0 scene (one node per part, named, with
 // its own colour) and an animation that moves each part in plan order along its removal
-// direction, one second per step, by a distance that clears the assembly (1.5 times the
-// diagonal of its bounding box). The .gltf embeds its buffer, so it opens alone in any glTF
-// viewer (Blender, online viewers). Costa 2018 section IV-C animates the best plan the same way.
+// direction (a two-step move: its first move, then the direction), one second per step, by a
+// distance that clears the assembly (1.5 times the diagonal of its bounding box). The .gltf
+// embeds its buffer, so it opens alone in any glTF viewer (Blender, online viewers); index.html
+// beside it is a page with the scene, a step slider, play/pause and the steps' part, tool and
+// direction, three.js inline (viewer/), that opens from disk; --png takes a picture of it through
+// headless Chromium. Costa 2018 section IV-C animates the best plan the same way.
 #include "commands.h"
 #include "input.h"
 #include "table_input.h"
@@ -14,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,8 +29,97 @@ namespace {
 
 struct Options {
   InputOptions input;
-  std::string plan, out;
+  std::string plan, out, png;
+  int step = -1;  // for --png: the step shown (-1: the last, everything apart)
 };
+
+#ifndef APART_VIEWER_DIR
+#define APART_VIEWER_DIR ""
+#endif
+
+// Where the bundled viewer script is: $APART_VIEWER_DIR, else the build's.
+std::string viewer_dir() {
+  const char* env = std::getenv("APART_VIEWER_DIR");
+  return env && *env ? env : APART_VIEWER_DIR;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string html_escape(const std::string& t) {
+  std::string out;
+  for (char c : t) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+// The page: controls, texts, the scene as data and the bundled script, all inline (a page opened
+// from disk may not fetch files or load module scripts).
+void write_page(const std::string& dir, const nlohmann::json& gltf, const std::string& title, const std::string& bundle,
+                const std::string& license) {
+  std::string data = nlohmann::json{{"title", title}, {"gltf", gltf}}.dump();
+  for (size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
+  std::ofstream page(dir + "/index.html");
+  if (!page) throw_input_error(dir + "/index.html", 0, "cannot write the page");
+  page << R"(<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>apart: )" << html_escape(title) << R"(</title>
+<style>
+ body { margin: 0; font: 14px sans-serif; overflow: hidden; }
+ #view { position: fixed; inset: 0; width: 100vw; height: 100vh; display: block; }
+ #panel { position: fixed; top: 8px; left: 8px; max-width: 360px; background: rgba(255,255,255,0.92); padding: 8px 12px; border-radius: 6px; }
+ #panel h1 { font-size: 15px; margin: 0 0 6px; }
+ #slider { width: 200px; vertical-align: middle; }
+ #order { margin: 6px 0 0; padding-left: 22px; max-height: 40vh; overflow: auto; }
+ #order li.gone { color: #999; }
+ .label { color: #555; }
+</style></head>
+<body>
+<canvas id="view"></canvas>
+<div id="panel">
+ <h1>)" << html_escape(title) << R"(</h1>
+ <div><button id="play">play</button> <input id="slider" type="range" min="0" step="0.01" value="0"> step <span id="step">0</span></div>
+ <div><span class="label">part</span> <span id="part">-</span></div>
+ <div><span class="label">tool</span> <span id="tool">-</span></div>
+ <div><span class="label">direction</span> <span id="direction">-</span></div>
+ <div id="message"></div>
+ <div class="label">assembly order (the plan reversed):</div>
+ <ol id="order"></ol>
+</div>
+<script>window.APART_EXPLODED = )" << data << R"(;</script>
+<script>
+/* apart's viewer (viewer/viewer.js) bundled with three.js. three.js:
+)" << license << R"(*/
+)" << bundle << R"(
+</script>
+</body></html>
+)";
+}
+
+// A PNG of the page at a step, through headless Chromium.
+void snapshot(const std::string& page, int step, const std::string& png) {
+  std::string browser;
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"})
+    if (std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0) {
+      browser = name;
+      break;
+    }
+  if (browser.empty())
+    throw_input_error(png, 0, "a PNG needs headless Chromium, which is not installed (apt-get install chromium); the page is " + page);
+  std::string profile = std::filesystem::path(png).parent_path().string();
+  profile = (profile.empty() ? "." : profile) + "/.chromium-profile";
+  std::string url = "file://" + std::filesystem::absolute(page).string() + (step >= 0 ? "?step=" + std::to_string(step) : "");
+  std::string command = browser + " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking"
+                        " --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions"
+                        " --hide-scrollbars --window-size=1200,800 --virtual-time-budget=4000 --user-data-dir='" + profile +
+                        "' --screenshot='" + std::filesystem::absolute(png).string() + "' '" + url + "' >/dev/null 2>&1";
+  int status = std::system(command.c_str());
+  std::filesystem::remove_all(profile);
+  if (status != 0 || !std::filesystem::exists(png) || std::filesystem::file_size(png) == 0)
+    throw_input_error(png, 0, "headless Chromium did not write the picture (" + browser + ")");
+}
 
 std::string base64(const std::vector<unsigned char>& data) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -141,16 +234,25 @@ int run(const Options& o) {
     Vec3 d = parse_direction_text(steps[k]["direction"].get<std::string>(), o.plan);
     double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
     float off[3] = {static_cast<float>(dx / len * distance), static_cast<float>(dy / len * distance), static_cast<float>(dz / len * distance)};
+    // A two-step move makes its first move in the first half of the step (in metres).
+    float first[3] = {0, 0, 0};
+    const bool two_step = steps[k].contains("first_move");
+    if (two_step) {
+      Vec3 f = parse_direction_text(steps[k]["first_move"].get<std::string>(), o.plan);
+      first[0] = static_cast<float>(to_double(f.x) * scale), first[1] = static_cast<float>(to_double(f.y) * scale),
+      first[2] = static_cast<float>(to_double(f.z) * scale);
+    }
     // Keyframes strictly increasing (glTF): rest until k, move until k + 1, stay until the end.
     std::vector<float> times, values;
-    auto key = [&](double t, bool moved) {
+    auto key = [&](double t, double along_first, double along_last) {
       times.push_back(static_cast<float>(t));
-      for (int c = 0; c < 3; ++c) values.push_back(moved ? off[c] : 0.0f);
+      for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(along_first * first[c] + along_last * off[c]));
     };
-    if (k > 0) key(0, false);
-    key(static_cast<double>(k), false);
-    key(static_cast<double>(k + 1), true);
-    if (k + 1 < n) key(static_cast<double>(n), true);
+    if (k > 0) key(0, 0, 0);
+    key(static_cast<double>(k), 0, 0);
+    if (two_step) key(static_cast<double>(k) + 0.5, 1, 0);
+    key(static_cast<double>(k + 1), 1, 1);
+    if (k + 1 < n) key(static_cast<double>(n), 1, 1);
     size_t tv = view(buffer.add(times.data(), times.size() * sizeof(float)), times.size() * sizeof(float), std::nullopt);
     accessors.push_back({{"bufferView", tv}, {"componentType", 5126}, {"count", times.size()}, {"type", "SCALAR"},
                          {"min", {times.front()}}, {"max", {times.back()}}});
@@ -158,7 +260,7 @@ int run(const Options& o) {
     accessors.push_back({{"bufferView", vv}, {"componentType", 5126}, {"count", values.size() / 3}, {"type", "VEC3"}});
     samplers.push_back({{"input", accessors.size() - 2}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", *index}, {"path", "translation"}}}});
-    order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].value("tool", "")}, {"direction", steps[k]["direction"]}});
+    order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].value("tool", "")}, {"direction", steps[k].value("motion", steps[k]["direction"].get<std::string>())}});
   }
   nlohmann::json scene_nodes = nlohmann::json::array();
   for (size_t i = 0; i < nodes.size(); ++i) scene_nodes.push_back(i);
@@ -181,6 +283,22 @@ int run(const Options& o) {
   out << gltf.dump() << "\n";
   std::cout << "wrote " << path << ": " << nodes.size() << " parts, " << n << " animated steps (1 s each), explosion distance "
             << distance << " m\n";
+  const std::string dir = viewer_dir();
+  if (dir.empty() || !std::filesystem::exists(dir + "/apart-viewer.js")) {
+    std::cout << "no web page: the viewer script was not built (npm missing when apart was built); open " << path
+              << " in any glTF viewer\n";
+    if (!o.png.empty()) throw_input_error(o.png, 0, "a PNG needs the web page, which needs the viewer script (install npm, rebuild)");
+    return 0;
+  }
+  const std::string page = o.out + "/index.html";
+  write_page(o.out, gltf, std::filesystem::path(assembly.source).filename().string() + ": " + std::to_string(n) + " steps",
+             read_text(dir + "/apart-viewer.js"), read_text(dir + "/three.js-LICENSE"));
+  std::filesystem::copy_file(dir + "/three.js-LICENSE", o.out + "/three.js-LICENSE", std::filesystem::copy_options::overwrite_existing);
+  std::cout << "wrote " << page << " (opens from disk: step slider, play, part, tool and direction of each step)\n";
+  if (!o.png.empty()) {
+    snapshot(page, o.step < 0 ? static_cast<int>(n) : o.step, o.png);
+    std::cout << "wrote " << o.png << "\n";
+  }
   return 0;
 }
 
@@ -191,7 +309,9 @@ void add_explode_command(CLI::App& app) {
   static Options o;
   add_input_options(*command, o.input);
   command->add_option("plan", o.plan, "the plan, from apart plan --json")->required();
-  command->add_option("--out", o.out, "output folder (exploded.gltf)")->required();
+  command->add_option("--out", o.out, "output folder (exploded.gltf, index.html)")->required();
+  command->add_option("--png", o.png, "also a picture of the page through headless Chromium");
+  command->add_option("--step", o.step, "the step the picture shows (default: the last)");
   on_run(command, [] { return run(o); });
 }
 

@@ -40,10 +40,13 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   }
   const Plan& plan = *result.plan;
   nlohmann::json steps = nlohmann::json::array();
-  for (const PlanStep& s : plan.steps)
+  for (const PlanStep& s : plan.steps) {
     steps.push_back({{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
                      {"direction", to_string(s.direction)}, {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel},
                      {"tool_change", s.tool_change}});
+    const Vec3& first = problem.table().cells()[s.cell].first_move;
+    if (!(first == Vec3{})) steps.back()["first_move"] = to_string(first);  // a two-step move: this, then `direction`
+  }
   out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
   nlohmann::json assembly = nlohmann::json::array();
   for (auto it = plan.steps.rbegin(); it != plan.steps.rend(); ++it) assembly.push_back(problem.step_name(it->choice()));

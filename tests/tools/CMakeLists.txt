@@ -147,3 +147,8 @@ add_test(NAME cli.plan.two_step_needs_directions COMMAND bash ${EXPECT} 2 "two-s
          ${APART_BIN} plan ${DATA}/giri2019-connecting-rod/assembly.yaml --two-step)
 add_test(NAME cli.precedence.giri_table1 COMMAND bash ${EXPECT} 0 "  p6                     1   0   1   0   0   0"
          ${APART_BIN} precedence ${DATA}/giri2019-connecting-rod/assembly.yaml --graph interference --axes)
+
+# The exploded-view page end to end in headless Chromium (skips, visibly, without it).
+add_test(NAME cli.explode.page_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh ${APART_BIN} ${DATA}
+         ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
+set_tests_properties(cli.explode.page_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
