@@ -86,3 +86,19 @@ $apart plan datasets/costa2018-starter-motor/StarterMotor.step --deflection 0.1 
 $apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
   --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 > /dev/null 2>&1
 cp out/costa2018/exploded.gltf papers/costa2018/exploded-config1.gltf
+# Pictures (exploded views as pages in out/, PNGs in papers/; graphs as SVG): the starter-motor
+# optimum, Giri's examples (exact plans with two-step moves) and its cylinder's contact graph,
+# Srinivasan's removal influence graphs (the paper's RG figures).
+$apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
+  --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --png papers/costa2018/exploded-config1.png > /dev/null 2>&1
+for d in cylinder connecting-rod machine-screw screwed-joint; do
+  $apart plan datasets/giri2019-$d/assembly.yaml --axes --two-step --solver exact --objective removals --json \
+    > out/giri2019/plan-$d.json 2>/dev/null
+  $apart explode datasets/giri2019-$d/assembly.yaml out/giri2019/plan-$d.json --out out/giri2019/$d \
+    --png papers/giri2019/exploded-$d.png > /dev/null
+done
+$apart precedence datasets/giri2019-cylinder/assembly.yaml --graph contact --svg papers/giri2019/contact-graph-cylinder.svg > /dev/null
+for f in datasets/srinivasan2000/fig*.yaml; do
+  $apart precedence "$f" --graph influence --svg "papers/srinivasan2000/rg-$(basename "$f" .yaml).svg" > /dev/null
+done
+echo "pages: out/costa2018/index.html, out/giri2019/*/index.html (open from disk); pictures in papers/*/"

@@ -1,7 +1,8 @@
 // apart explode: the exploded view of a plan as a glTF 2.0 scene (one node per part, named, with
 // its own colour) and an animation that moves each part in plan order along its removal
 // direction (a two-step move: its first move, then the direction), one second per step, by a
-// distance that clears the assembly (1.5 times the diagonal of its bounding box). The .gltf
+// distance that clears the assembly (1.5 times the diagonal of its bounding box; once more for
+// each later part leaving the same way, so that parts taken along one direction end up apart). The .gltf
 // embeds its buffer, so it opens alone in any glTF viewer (Blender, online viewers); index.html
 // beside it is a page with the scene, a step slider, play/pause and the steps' part, tool and
 // direction, three.js inline (viewer/), that opens from disk; --png takes a picture of it through
@@ -15,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <iomanip>
 #include <cmath>
 #include <optional>
 #include <cstdlib>
@@ -29,7 +32,7 @@ namespace {
 
 struct Options {
   InputOptions input;
-  std::string plan, out, png;
+  std::string plan, out, png, svg;
   int step = -1;  // for --png: the step shown (-1: the last, everything apart)
 };
 
@@ -96,6 +99,60 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
 </script>
 </body></html>
 )";
+}
+
+// A 2D assembly's exploded view as SVG, in the papers' style: the parts removed by `step` drawn
+// where the animation has taken them, each captioned with its step number and name.
+void write_exploded_svg(const std::string& path, const Assembly& assembly, const std::vector<int>& removed_at,
+                        const std::vector<std::array<double, 3>>& displacement, const std::vector<std::array<double, 3>>& colours, int step) {
+  if (assembly.dimension != 2) throw_input_error(path, 0, "--svg draws 2D assemblies; for 3D take a --png of the page");
+  struct Drawn {
+    std::vector<std::pair<double, double>> points;
+    size_t part;
+  };
+  std::vector<Drawn> drawn;
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (size_t p = 0; p < assembly.parts.size(); ++p) {
+    const bool moved = removed_at[p] > 0 && removed_at[p] <= step;
+    for (const Polygon2& poly : assembly.parts[p].placed_polygons) {
+      Drawn d{{}, p};
+      for (const Vec2& v : poly.vertices) {
+        double x = to_double(v.x) + (moved ? displacement[p][0] : 0), y = to_double(v.y) + (moved ? displacement[p][1] : 0);
+        d.points.push_back({x, y});
+        lo[0] = std::min(lo[0], x), lo[1] = std::min(lo[1], y), hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
+      }
+      drawn.push_back(d);
+    }
+  }
+  const double width = hi[0] - lo[0], height = hi[1] - lo[1], margin = 0.08 * std::max(width, height);
+  const double pixels = 640 / std::max(width + 2 * margin, height + 2 * margin);
+  auto X = [&](double x) { return (x - lo[0] + margin) * pixels; };
+  auto Y = [&](double y) { return (hi[1] - y + margin) * pixels; };  // SVG's y grows downwards
+  std::ofstream out(path);
+  if (!out) throw_input_error(path, 0, "cannot write the picture");
+  out << std::fixed << std::setprecision(2) << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << (width + 2 * margin) * pixels
+      << "\" height=\"" << (height + 2 * margin) * pixels + 24 << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const Drawn& d : drawn) {
+    const auto& c = colours[d.part];
+    out << "<polygon fill=\"rgb(" << int(255 * c[0]) << "," << int(255 * c[1]) << "," << int(255 * c[2])
+        << ")\" fill-opacity=\"0.75\" stroke=\"black\" stroke-width=\"1\" points=\"";
+    for (auto [x, y] : d.points) out << X(x) << "," << Y(y) << " ";
+    out << "\"/>\n";
+  }
+  for (size_t p = 0; p < assembly.parts.size(); ++p) {  // one caption per part, at its first polygon's centre
+    for (const Drawn& d : drawn)
+      if (d.part == p) {
+        double cx = 0, cy = 0;
+        for (auto [x, y] : d.points) cx += x, cy += y;
+        cx /= static_cast<double>(d.points.size()), cy /= static_cast<double>(d.points.size());
+        std::string caption = (removed_at[p] > 0 ? std::to_string(removed_at[p]) + ". " : std::string()) + assembly.parts[p].name;
+        out << "<text x=\"" << X(cx) << "\" y=\"" << Y(cy) << "\" text-anchor=\"middle\">" << html_escape(caption) << "</text>\n";
+        break;
+      }
+  }
+  out << "<text x=\"8\" y=\"" << (height + 2 * margin) * pixels + 18 << "\">exploded after step " << step
+      << "; numbers: removal order (assembly is the reverse)</text>\n</svg>\n";
 }
 
 // A PNG of the page at a step, through headless Chromium.
@@ -174,6 +231,7 @@ int run(const Options& o) {
     views.push_back(v);
     return views.size() - 1;
   };
+  std::vector<std::array<double, 3>> colours;  // per part
   for (size_t p = 0; p < assembly.parts.size(); ++p) {
     const Part& part = assembly.parts[p];
     std::vector<float> positions;
@@ -206,10 +264,11 @@ int run(const Options& o) {
     double hue = std::fmod(static_cast<double>(p) * 137.508, 360.0) / 60.0;
     double x = 1 - std::abs(std::fmod(hue, 2.0) - 1);
     double rgb[3] = {0, 0, 0};
+    colours.push_back({});
     int sector = static_cast<int>(hue);
     const double c = 0.75, m = 0.2;
     double table[6][3] = {{c, x * c, 0}, {x * c, c, 0}, {0, c, x * c}, {0, x * c, c}, {x * c, 0, c}, {c, 0, x * c}};
-    for (int k = 0; k < 3; ++k) rgb[k] = table[sector % 6][k] + m;
+    for (int k = 0; k < 3; ++k) rgb[k] = table[sector % 6][k] + m, colours.back()[k] = rgb[k];
     materials.push_back({{"name", part.name},
                          {"pbrMetallicRoughness", {{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1.0}}, {"metallicFactor", 0.1},
                                                    {"roughnessFactor", 0.7}}},
@@ -226,14 +285,23 @@ int run(const Options& o) {
   const auto& steps = plan["plan"]["steps"];
   const size_t n = steps.size();
   nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array(), order = nlohmann::json::array();
+  std::vector<int> removed_at(assembly.parts.size(), 0);  // 1-based step, 0: stays
+  double farthest = distance;
+  std::vector<std::array<double, 3>> displacement(assembly.parts.size(), {0, 0, 0});
   for (size_t k = 0; k < n; ++k) {
     std::string name = steps[k]["part"].get<std::string>();
     auto index = assembly.find(name);
     if (!index) throw_input_error(o.plan, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
                                                  " (subassembly steps are not animated yet)");
     Vec3 d = parse_direction_text(steps[k]["direction"].get<std::string>(), o.plan);
+    // Parts leaving the same way are spread out: the earlier a part leaves, the further it goes
+    // (one more distance per later step along the same direction), so the picture separates them.
+    double reach = distance;
+    for (size_t later = k + 1; later < n; ++later)
+      if (primitive(parse_direction_text(steps[later]["direction"].get<std::string>(), o.plan)) == primitive(d)) reach += distance;
+    farthest = std::max(farthest, reach);
     double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    float off[3] = {static_cast<float>(dx / len * distance), static_cast<float>(dy / len * distance), static_cast<float>(dz / len * distance)};
+    float off[3] = {static_cast<float>(dx / len * reach), static_cast<float>(dy / len * reach), static_cast<float>(dz / len * reach)};
     // A two-step move makes its first move in the first half of the step (in metres).
     float first[3] = {0, 0, 0};
     const bool two_step = steps[k].contains("first_move");
@@ -248,6 +316,8 @@ int run(const Options& o) {
       times.push_back(static_cast<float>(t));
       for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(along_first * first[c] + along_last * off[c]));
     };
+    removed_at[*index] = static_cast<int>(k + 1);
+    for (int c = 0; c < 3; ++c) displacement[*index][c] = (first[c] + off[c]) / scale;  // model units
     if (k > 0) key(0, 0, 0);
     key(static_cast<double>(k), 0, 0);
     if (two_step) key(static_cast<double>(k) + 0.5, 1, 0);
@@ -274,7 +344,7 @@ int run(const Options& o) {
                       {"bufferViews", views},
                       {"buffers", {{{"byteLength", buffer.bytes().size()},
                                     {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes())}}}},
-                      {"extras", {{"plan", order}, {"seconds_per_step", 1}, {"explosion_distance_m", distance}}}};
+                      {"extras", {{"plan", order}, {"seconds_per_step", 1}, {"explosion_distance_m", farthest}}}};
   if (n) gltf["animations"] = {{{"name", "disassembly"}, {"samplers", samplers}, {"channels", channels}}};
   std::filesystem::create_directories(o.out);
   std::string path = o.out + "/exploded.gltf";
@@ -283,6 +353,10 @@ int run(const Options& o) {
   out << gltf.dump() << "\n";
   std::cout << "wrote " << path << ": " << nodes.size() << " parts, " << n << " animated steps (1 s each), explosion distance "
             << distance << " m\n";
+  if (!o.svg.empty()) {
+    write_exploded_svg(o.svg, assembly, removed_at, displacement, colours, o.step < 0 ? static_cast<int>(n) : o.step);
+    std::cout << "wrote " << o.svg << "\n";
+  }
   const std::string dir = viewer_dir();
   if (dir.empty() || !std::filesystem::exists(dir + "/apart-viewer.js")) {
     std::cout << "no web page: the viewer script was not built (npm missing when apart was built); open " << path
@@ -311,7 +385,8 @@ void add_explode_command(CLI::App& app) {
   command->add_option("plan", o.plan, "the plan, from apart plan --json")->required();
   command->add_option("--out", o.out, "output folder (exploded.gltf, index.html)")->required();
   command->add_option("--png", o.png, "also a picture of the page through headless Chromium");
-  command->add_option("--step", o.step, "the step the picture shows (default: the last)");
+  command->add_option("--svg", o.svg, "2D assemblies: the exploded view as SVG, parts captioned with their step");
+  command->add_option("--step", o.step, "the step the pictures show (default: the last)");
   on_run(command, [] { return run(o); });
 }
 

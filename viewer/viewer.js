@@ -24,6 +24,15 @@ for (const s of [...plan].reverse()) {
 let time = 0;
 let playing = false;
 let mixer = null;
+let action = null;
+
+// Poses the scene at `t`: a finished LoopOnce action pauses itself, so it is woken each time.
+function pose(t) {
+  if (!mixer) return;
+  action.paused = false;
+  action.enabled = true;
+  mixer.setTime(t);
+}
 
 function show(t) {
   time = Math.max(0, Math.min(t, end));
@@ -36,7 +45,7 @@ function show(t) {
   $('slider').value = String(time / perStep);
   for (const li of $('order').children) li.classList.toggle('gone', Number(li.dataset.step) <= done);
   document.body.dataset.step = String(done);
-  if (mixer) mixer.setTime(time);
+  pose(time);
 }
 
 $('slider').max = String(plan.length);
@@ -75,21 +84,26 @@ if (renderer) {
   resize();
   new GLTFLoader().parse(JSON.stringify(data.gltf), '', (gltf) => {
     scene.add(gltf.scene);
-    const box = new THREE.Box3().setFromObject(gltf.scene);
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = box.getSize(new THREE.Vector3()).length() || 1;
-    const reach = size * (1 + 2 * (extras.explosion_distance_m || 0) / size);  // room for the exploded parts
-    camera.position.copy(centre).add(new THREE.Vector3(0.9, -1.4, 0.8).multiplyScalar(reach));
-    controls.target.copy(centre);
-    controls.update();
     if (gltf.animations.length) {
       mixer = new THREE.AnimationMixer(gltf.scene);
-      const action = mixer.clipAction(gltf.animations[0]);
+      action = mixer.clipAction(gltf.animations[0]);
       action.setLoop(THREE.LoopOnce, 1);
       action.clampWhenFinished = true;
       action.play();
-      mixer.setTime(time);
     }
+    // Frame the assembly and its exploded state together.
+    const box = new THREE.Box3().setFromObject(gltf.scene);
+    if (mixer) {
+      pose(end);
+      gltf.scene.updateMatrixWorld(true);
+      box.union(new THREE.Box3().setFromObject(gltf.scene));
+      pose(time);
+    }
+    const centre = box.getCenter(new THREE.Vector3());
+    const size = box.getSize(new THREE.Vector3()).length() || 1;
+    camera.position.copy(centre).add(new THREE.Vector3(0.55, -0.85, 0.5).multiplyScalar(size * 1.05));
+    controls.target.copy(centre);
+    controls.update();
     document.body.dataset.loaded = 'yes';
   }, (error) => { $('message').textContent = `Cannot read the scene: ${error.message || error}`; });
   const clock = new THREE.Clock();
