@@ -17,9 +17,6 @@
 #include <CGAL/version.h>
 #include <boost/version.hpp>
 #include <gmp.h>
-#if __has_include(<Standard_Version.hxx>)
-#include <Standard_Version.hxx>
-#endif
 
 #include <chrono>
 #include <cmath>
@@ -31,6 +28,9 @@
 #include <iostream>
 #include <sstream>
 
+#ifdef APART_WITH_STEP
+#include "step/step_import.h"
+#endif
 #include "git_revision.h"  // APART_GIT_REVISION, written at build time
 #ifndef APART_GIT_REVISION
 #define APART_GIT_REVISION "unknown"
@@ -90,8 +90,8 @@ std::string host_name() {
 
 nlohmann::json library_versions() {
   nlohmann::json v{{"cgal", CGAL_VERSION_STR}, {"boost", BOOST_LIB_VERSION}, {"gmp", gmp_version}};
-#if __has_include(<Standard_Version.hxx>)
-  v["opencascade"] = OCC_VERSION_COMPLETE;
+#ifdef APART_WITH_STEP
+  v["opencascade"] = opencascade_version();
 #endif
   return v;
 }

@@ -3,6 +3,7 @@
 #include "core/error.h"
 
 #include <BRepAdaptor_Surface.hxx>
+#include <Standard_Version.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -230,5 +231,7 @@ Assembly import_step(const std::string& path, const StepImportOptions& options, 
   StepImportReport local;
   return Importer(path, options).run(report ? *report : local);
 }
+
+std::string opencascade_version() { return OCC_VERSION_COMPLETE; }
 
 }  // namespace apart

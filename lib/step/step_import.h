@@ -34,4 +34,7 @@ struct StepImportReport {
 // Throws InputError naming the file when it cannot be read or holds no solids.
 Assembly import_step(const std::string& path, const StepImportOptions& options, StepImportReport* report = nullptr);
 
+// The OpenCASCADE version apart was built with ("7.6.3"), for experiment records.
+std::string opencascade_version();
+
 }  // namespace apart

@@ -154,3 +154,8 @@ add_test(NAME cli.explode.page_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(cli.explode.page_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli.explode.svg_2d COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-2d'; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/2d-peg-in-slot/assembly.yaml' > \"$d/plan.json\" 2>/dev/null; '${APART_BIN}' explode '${DATA}/2d-peg-in-slot/assembly.yaml' \"$d/plan.json\" --out \"$d\" --svg \"$d/exploded.svg\" >/dev/null; grep -q '>1. peg</text>' \"$d/exploded.svg\"; '${PYTHON3}' -c \"import sys, xml.dom.minidom as m; m.parse(sys.argv[1])\" \"$d/exploded.svg\"")
 add_test(NAME cli.explode.svg_needs_2d COMMAND bash -c "'${APART_BIN}' plan --json '${DATA}/box-stack/assembly.yaml' > '${CMAKE_CURRENT_BINARY_DIR}/plan3d.json' 2>/dev/null; '${APART_BIN}' explode '${DATA}/box-stack/assembly.yaml' '${CMAKE_CURRENT_BINARY_DIR}/plan3d.json' --out '${CMAKE_CURRENT_BINARY_DIR}/x3d' --svg x.svg 2>&1 | grep -q -- '--svg draws 2D assemblies'")
+if(APART_WITH_STEP)
+  # Records name the library versions, OpenCASCADE's included.
+  add_test(NAME cli.run.records_opencascade_version COMMAND bash -c "grep -q '\"opencascade\":\"7' ${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl")
+  set_tests_properties(cli.run.records_opencascade_version PROPERTIES DEPENDS cli.run.generator_grid)
+endif()
