@@ -18,6 +18,7 @@ set(APART_TEST_SOURCES
   geometry/repair_test.cpp
   geometry/blocking_cone_test.cpp
   geometry/mesh_blocking_test.cpp
+  geometry/visibility_test.cpp
   blocking/direction_cells_test.cpp
   blocking/cone_table_test.cpp
   blocking/engines_agree_test.cpp

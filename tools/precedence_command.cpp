@@ -8,6 +8,7 @@
 
 #include "blocking/mesh_table.h"
 #include "core/error.h"
+#include "geometry/visibility.h"
 #include "precedence/and_or.h"
 #include "precedence/dot.h"
 #include "precedence/graphs.h"
@@ -71,9 +72,9 @@ void emit(const Options& o, const PartGraph& graph, const std::string& title) {
 }
 
 int run(const Options& o) {
-  const std::set<std::string> graphs = {"contact", "dbg", "ndbg", "influence", "andor", "interference", "subassemblies"};
+  const std::set<std::string> graphs = {"contact", "dbg", "ndbg", "influence", "andor", "interference", "subassemblies", "visibility"};
   if (!graphs.count(o.graph))
-    throw_input_error(o.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies)");
+    throw_input_error(o.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies, visibility)");
   if (o.scope != "global" && o.scope != "local") throw_input_error(o.input.path, 0, "unknown scope '" + o.scope + "' (global or local)");
   const Scope scope = o.scope == "global" ? Scope::global : Scope::local;
 
@@ -81,7 +82,7 @@ int run(const Options& o) {
   std::shared_ptr<const BlockingTable> table;
   std::vector<std::string> fixed;
   if (is_precedence_file(o.input.path)) {
-    if (o.graph == "contact" || o.graph == "interference")
+    if (o.graph == "contact" || o.graph == "interference" || o.graph == "visibility")
       throw_input_error(o.input.path, 0, "the " + o.graph + " graph needs geometry, not a precedence file");
     PrecedenceModel m = load_precedence(o.input.path);
     table = m.table, fixed = m.fixed;
@@ -94,7 +95,7 @@ int run(const Options& o) {
       TableOptions axes = o.table;
       axes.axes = true, axes.cube = axes.cad = false, axes.directions_file.clear();
       table = std::make_shared<const BlockingTable>(build_table(*assembly, axes, o.input.path));
-    } else if (o.graph != "contact") {
+    } else if (o.graph != "contact" && o.graph != "visibility") {
       TableOptions options = o.table;
       // A DBG along a given direction: a table on that direction alone, unless a set was asked for.
       if (o.graph == "dbg" && !o.direction.empty() && !o.table.axes && !o.table.cube && !o.table.cad && o.table.directions_file.empty())
@@ -115,7 +116,22 @@ int run(const Options& o) {
   nlohmann::json out{{"file", o.input.path}, {"graph", o.graph}};
   std::ostringstream text;
 
-  if (o.graph == "contact") {
+  if (o.graph == "visibility") {
+    if (assembly->dimension != 3) throw_input_error(o.input.path, 0, "visibility from axis views is for 3D assemblies");
+    AxisVisibility v = axis_visibility(*assembly);
+    text << "visibility in the six axis views (Giri 2019: a part seen in no view is non-visible):\n";
+    std::string hidden;
+    for (size_t p = 0; p < assembly->parts.size(); ++p) {
+      std::string views;
+      nlohmann::json list = nlohmann::json::array();
+      for (size_t k = 0; k < kAxisViews.size(); ++k)
+        if (v.visible[p][k]) views += std::string(views.empty() ? "" : " ") + kAxisViews[k], list.push_back(kAxisViews[k]);
+      text << "  " << assembly->parts[p].name << ": " << (views.empty() ? "hidden" : "seen from " + views) << "\n";
+      if (v.hidden(p)) hidden += (hidden.empty() ? "" : ", ") + assembly->parts[p].name;
+      out["parts"][assembly->parts[p].name] = list;
+    }
+    text << "hidden: {" << hidden << "}\n";
+  } else if (o.graph == "contact") {
     AssemblyCheck check = check_assembly(*assembly);
     if (!check.overlaps.empty()) throw_input_error(o.input.path, 0, "parts overlap (see apart inspect): contacts are undefined");
     PartGraph g = contact_graph(*assembly, check);
@@ -253,11 +269,11 @@ int run(const Options& o) {
 }  // namespace
 
 void add_precedence_command(CLI::App& app) {
-  auto* command = app.add_subcommand("precedence", "graphs for planning: contact, dbg, ndbg, influence, andor, interference, subassemblies");
+  auto* command = app.add_subcommand("precedence", "graphs for planning: contact, dbg, ndbg, influence, andor, interference, subassemblies, visibility");
   static Options o;
   add_input_options(*command, o.input);
   add_table_options(*command, o.table);
-  command->add_option("--graph", o.graph, "contact, dbg, ndbg, influence, andor, interference, subassemblies")->required();
+  command->add_option("--graph", o.graph, "contact, dbg, ndbg, influence, andor, interference, subassemblies, visibility")->required();
   command->add_option("--direction", o.direction, "dbg: the direction x,y,z (a cell representative)");
   command->add_option("--cell", o.cell, "dbg: the cell by index");
   command->add_option("--remaining", o.remaining, "the parts still present (default all; comma separated)")->delimiter(',');

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "geometry/blocking_cone.h"
 #include "geometry/convex_pieces.h"
+#include "geometry/visibility.h"
 
 #include <optional>
 #include <stdexcept>
@@ -89,6 +90,8 @@ BlockingTable with_two_step_moves(const BlockingTable& table, const Assembly& as
     return false;
   };
 
+  // Rule 1 is for visible parts (seen in some axis view); rule 4 for every part.
+  const AxisVisibility visibility = axis_visibility(assembly);
   std::vector<DirectionCell> cells = table.cells();
   struct Move {
     size_t part;
@@ -123,7 +126,7 @@ BlockingTable with_two_step_moves(const BlockingTable& table, const Assembly& as
         }
       std::vector<Rational> lengths;
       Rational size = (high - low) / dot(u, u);  // in units of u
-      if (size > 0 && size < *reach) lengths.push_back(size);  // rule 1 first: the shorter move
+      if (size > 0 && size < *reach && !visibility.hidden(p)) lengths.push_back(size);  // rule 1 first: the shorter move
       lengths.push_back(*reach);
       for (const Rational& length : lengths)
         for (size_t cv = 0; cv < base_cells; ++cv) {

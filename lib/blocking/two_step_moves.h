@@ -6,8 +6,9 @@
 // as a cell of its own (the representative v, `first_move` the displacement); for every other part
 // that cell is blocked by all. The blockers of a move are the parts whose interior the part meets
 // anywhere along the path (segment, then ray), decided exactly on convex pieces; the distance is
-// fixed in the full assembly, so removing parts never invalidates a move. The paper applies the
-// rules to visible parts only, to save time; we try every part (the exact check decides).
+// fixed in the full assembly, so removing parts never invalidates a move. As in the paper, rule 1
+// applies to visible parts only (seen in some axis view, geometry/visibility.h); rule 4's move, up
+// to the obstruction, is tried for every part.
 #pragma once
 
 #include "blocking/blocking_table.h"

@@ -159,3 +159,5 @@ if(APART_WITH_STEP)
   add_test(NAME cli.run.records_opencascade_version COMMAND bash -c "grep -q '\"opencascade\":\"7' ${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl")
   set_tests_properties(cli.run.records_opencascade_version PROPERTIES DEPENDS cli.run.generator_grid)
 endif()
+add_test(NAME cli.precedence.visibility COMMAND bash ${EXPECT} 0 "hidden: \\{p4, p6\\}"
+         ${APART_BIN} precedence ${DATA}/giri2019-cylinder/assembly.yaml --graph visibility)
