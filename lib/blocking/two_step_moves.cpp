@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "geometry/blocking_cone.h"
 #include "geometry/convex_pieces.h"
+#include "geometry/half_spaces.h"
 #include "geometry/visibility.h"
 
 #include <optional>
@@ -11,47 +12,22 @@
 namespace apart {
 namespace {
 
-// The interior of M = A + (-B) (B's translations that overlap obstacle A) as strict half-spaces.
-struct Plane {
-  Vec3 normal;
-  Rational offset;  // interior: normal . x < offset
-};
+using Plane = HalfSpace;
 
+// The interior of M = A + (-B): B's translations that overlap obstacle A.
 std::vector<Plane> obstacle_planes(const ConvexPiece& obstacle, const ConvexPiece& moving) {
   std::vector<Vec3> differences;
   for (const Vec3& a : obstacle.vertices)
     for (const Vec3& b : moving.vertices) differences.push_back(a - b);
-  TriangleMesh hull = convex_hull_mesh(differences);
-  std::vector<Plane> planes;
-  for (const auto& t : hull.triangles) {
-    const Vec3 &p = hull.vertices[t[0]], &q = hull.vertices[t[1]], &r = hull.vertices[t[2]];
-    Vec3 n = primitive(cross(q - p, r - p));
-    planes.push_back({n, dot(n, p)});
-  }
-  return planes;
+  return hull_half_spaces(convex_hull_mesh(differences));
 }
 
-// The open interval of t for which origin + t d lies inside, clipped to t >= 0 (and t <= length
-// for a segment): its lower end when not empty.
+// Where origin + t d first lies inside M for t >= 0 (and t < length for a segment), if it does.
 std::optional<Rational> first_inside(const std::vector<Plane>& planes, const Vec3& origin, const Vec3& d,
                                      const std::optional<Rational>& length) {
-  std::optional<Rational> lo, hi;
-  for (const Plane& pl : planes) {
-    Rational a = dot(pl.normal, d), b = pl.offset - dot(pl.normal, origin);  // a t < b
-    if (a == 0) {
-      if (b <= 0) return std::nullopt;
-    } else if (a > 0) {
-      Rational t = b / a;
-      if (!hi || t < *hi) hi = t;
-    } else {
-      Rational t = b / a;
-      if (!lo || t > *lo) lo = t;
-    }
-  }
-  if (lo && hi && !(*lo < *hi)) return std::nullopt;
-  if (hi && !(*hi > 0)) return std::nullopt;
-  if (length && lo && !(*lo < *length)) return std::nullopt;
-  return lo && *lo > 0 ? *lo : Rational(0);
+  LineInterval i = line_interval(planes, origin, d, true);
+  if (i.empty || (i.hi && !(*i.hi > 0)) || (length && i.lo && !(*i.lo < *length))) return std::nullopt;
+  return i.lo && *i.lo > 0 ? *i.lo : Rational(0);
 }
 
 }  // namespace

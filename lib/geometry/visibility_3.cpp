@@ -5,6 +5,7 @@
 
 #include "geometry/blocking_cone.h"
 #include "geometry/convex_pieces.h"
+#include "geometry/half_spaces.h"
 #include "geometry/internal/cgal_types.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -22,27 +23,8 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_inter
 struct Piece {
   size_t part;
   TriangleMesh hull;
-  std::vector<std::pair<Vec3, Rational>> planes;  // inside: n . x <= offset
+  std::vector<HalfSpace> planes;
 };
-
-// The largest s with `origin + s e_axis` in the piece, if the line meets it.
-std::optional<Rational> far_end(const Piece& piece, const Vec3& origin, int axis) {
-  std::optional<Rational> lo, hi;
-  for (const auto& [n, offset] : piece.planes) {
-    Rational a = n[axis], b = offset - dot(n, origin);  // a s <= b
-    if (a == 0) {
-      if (b < 0) return std::nullopt;
-    } else if (a > 0) {
-      Rational t = b / a;
-      if (!hi || t < *hi) hi = t;
-    } else {
-      Rational t = b / a;
-      if (!lo || t > *lo) lo = t;
-    }
-  }
-  if (lo && hi && *lo > *hi) return std::nullopt;
-  return hi;
-}
 
 }  // namespace
 
@@ -58,11 +40,7 @@ AxisVisibility axis_visibility(const Assembly& assembly) {
   for (size_t p = 0; p < assembly.parts.size(); ++p)
     for (const ConvexPiece& c : convex_pieces(assembly.parts[p], 3, assembly.source)) {
       Piece piece{p, convex_hull_mesh(c.vertices), {}};
-      for (const auto& t : piece.hull.triangles) {
-        const Vec3 &a = piece.hull.vertices[t[0]], &b = piece.hull.vertices[t[1]], &c2 = piece.hull.vertices[t[2]];
-        Vec3 n = primitive(cross(b - a, c2 - a));
-        piece.planes.push_back({n, dot(n, a)});
-      }
+      piece.planes = hull_half_spaces(piece.hull);
       pieces.push_back(std::move(piece));
     }
   AxisVisibility out;
@@ -81,21 +59,17 @@ AxisVisibility axis_visibility(const Assembly& assembly) {
       K::Point_2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
       Vec3 origin;
       origin[u] = cgal::to_rational(c.x()), origin[v] = cgal::to_rational(c.y());
-      // The frontmost part from each side: the largest far end (view from the + side) and the
-      // smallest near end (the - side), found as the far end of the mirrored line.
+      // The frontmost part from each side: the largest far end of the piece along the view line
+      // (the viewer on the + side), and the smallest near end (the - side).
+      Vec3 d;
+      d[axis] = 1;
       std::optional<Rational> best_plus, best_minus;
       std::optional<size_t> plus, minus;
       for (const Piece& piece : pieces) {
-        if (auto s = far_end(piece, origin, axis); s && (!best_plus || *s > *best_plus)) best_plus = s, plus = piece.part;
-        // near end = -(far end along -axis): reuse far_end on the mirrored planes
-        std::optional<Rational> lo;
-        bool empty = false;
-        for (const auto& [n, offset] : piece.planes) {
-          Rational a = n[axis], b = offset - dot(n, origin);
-          if (a == 0) empty |= b < 0;
-          else if (a < 0 && (!lo || b / a > *lo)) lo = b / a;
-        }
-        if (!empty && far_end(piece, origin, axis) && lo && (!best_minus || *lo < *best_minus)) best_minus = lo, minus = piece.part;
+        LineInterval i = line_interval(piece.planes, origin, d, false);
+        if (i.empty) continue;  // a bounded piece always has both ends where the line meets it
+        if (!best_plus || *i.hi > *best_plus) best_plus = i.hi, plus = piece.part;
+        if (!best_minus || *i.lo < *best_minus) best_minus = i.lo, minus = piece.part;
       }
       if (plus) out.visible[*plus][2 * axis] = true;
       if (minus) out.visible[*minus][2 * axis + 1] = true;

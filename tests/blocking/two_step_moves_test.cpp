@@ -96,28 +96,9 @@ TEST(TwoStepMoves, BlockersAgreeWithABoxSweepOnRandomBoxes) {
   size_t checked = 0, blocked = 0;
   const std::vector<Vec3> axes = axis_directions(3);
   for (int trial = 0; trial < 30; ++trial) {
-    Assembly a;
-    a.source = "random boxes " + std::to_string(trial);
     std::vector<std::pair<Vec3, Vec3>> boxes;
-    std::uniform_int_distribution<int> coord(0, 9), size(1, 4);
-    while (boxes.size() < 6) {
-      Vec3 lo{coord(rng), coord(rng), coord(rng)};
-      Vec3 hi = lo + Vec3{size(rng), size(rng), size(rng)};
-      bool overlap = false;
-      for (auto& [l, h] : boxes) {
-        bool apart = false;
-        for (int k = 0; k < 3; ++k) apart |= hi[k] <= l[k] || h[k] <= lo[k];
-        overlap |= !apart;
-      }
-      if (overlap) continue;
-      boxes.push_back({lo, hi});
-      Part p;
-      p.name = "b" + std::to_string(boxes.size() - 1);
-      p.solids.push_back(box_mesh(lo, hi));
-      p.convex_pieces = true;
-      a.parts.push_back(p);
-    }
-    place_geometry(a);
+    Assembly a = test::random_boxes(rng, 6, 9, boxes);
+    a.source = "random boxes " + std::to_string(trial);
     std::uniform_int_distribution<size_t> axis(0, 5), length(1, 6);
     for (int move = 0; move < 20; ++move) {
       size_t p = static_cast<size_t>(move) % boxes.size();

@@ -51,28 +51,9 @@ TEST(Visibility, AgreesWithAGridCheckOnRandomBoxes) {
   std::mt19937 rng(2019);
   size_t checked = 0, hidden = 0;
   for (int trial = 0; trial < 25; ++trial) {
-    Assembly a;
-    a.source = "random boxes " + std::to_string(trial);
     std::vector<std::pair<Vec3, Vec3>> boxes;
-    std::uniform_int_distribution<int> coord(0, 6), size(1, 4);
-    while (boxes.size() < 8) {
-      Vec3 lo{coord(rng), coord(rng), coord(rng)};
-      Vec3 hi = lo + Vec3{size(rng), size(rng), size(rng)};
-      bool overlap = false;
-      for (auto& [l, h] : boxes) {
-        bool apart = false;
-        for (int k = 0; k < 3; ++k) apart |= hi[k] <= l[k] || h[k] <= lo[k];
-        overlap |= !apart;
-      }
-      if (overlap) continue;
-      boxes.push_back({lo, hi});
-      Part p;
-      p.name = "b" + std::to_string(boxes.size() - 1);
-      p.solids.push_back(box_mesh(lo, hi));
-      p.convex_pieces = true;
-      a.parts.push_back(p);
-    }
-    place_geometry(a);
+    Assembly a = test::random_boxes(rng, 8, 6, boxes);
+    a.source = "random boxes " + std::to_string(trial);
     AxisVisibility v = axis_visibility(a);
     for (size_t p = 0; p < boxes.size(); ++p)
       for (int view = 0; view < 6; ++view) {

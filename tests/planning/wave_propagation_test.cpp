@@ -45,6 +45,14 @@ std::string names(const Problem& p, const std::vector<size_t>& parts) {
   return out;
 }
 
+// A precedence file's problem: fewest removals to take out `targets`.
+Problem removals_problem(const std::string& file, const std::vector<std::string>& targets) {
+  ProblemOptions o;
+  o.objective.kind = ObjectiveKind::removals;
+  o.targets = targets;
+  return make_problem(load_precedence(file), o);
+}
+
 // The waves and the search, without fasteners, as the solvers run them.
 struct WaveRun {
   InfluenceGraph graph;
@@ -252,11 +260,7 @@ removal:
   j2: [{after: [], along: [up]}]
   j3: [{after: [], along: [up]}]
 )");
-  PrecedenceModel m = load_precedence(file);
-  ProblemOptions o;
-  o.objective.kind = ObjectiveKind::removals;
-  o.targets = {"t"};
-  Problem p = make_problem(m, o);
+  Problem p = removals_problem(file, {"t"});
   for (const char* solver : {"mwp", "pie"}) {
     SolveResult r = make_solver(solver, {})->solve(p, {});
     ASSERT_TRUE(r.plan);
@@ -277,11 +281,7 @@ removal:
   a: [{after: [], along: [up]}]
   b: [{after: [], along: [up]}]
 )");
-  PrecedenceModel m = load_precedence(file);
-  ProblemOptions o;
-  o.objective.kind = ObjectiveKind::removals;
-  o.targets = {"t"};
-  Problem p = make_problem(m, o);
+  Problem p = removals_problem(file, {"t"});
   for (const char* solver : {"mwp", "pie"}) EXPECT_FALSE(make_solver(solver, {})->solve(p, {}).plan) << solver;
   EXPECT_TRUE(make_solver("exact", {})->solve(p, {}).plan);
 }

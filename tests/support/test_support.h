@@ -3,7 +3,10 @@
 
 #include "model/assembly.h"
 
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace apart::test {
 
@@ -16,6 +19,10 @@ std::string write_file(const std::string& name, const std::string& content);
 
 // The unit right-corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1), closed and outward.
 TriangleMesh tetrahedron();
+
+// `count` non-overlapping axis-aligned boxes with integer corners in [0, span + 4]^3 (sides 1 to
+// 4), each a part "bK" of a 3D assembly; `boxes` gets their corners.
+Assembly random_boxes(std::mt19937& rng, size_t count, int span, std::vector<std::pair<Vec3, Vec3>>& boxes);
 
 // The message of the InputError a callable throws, or "" if it throws none.
 template <typename F>
