@@ -72,6 +72,14 @@ $apart run papers/giri2019/ga-vs-exact.yaml --jobs 2 > /dev/null
     $apart table "$store" --rows group --metric "$metric"
   done
 } > papers/giri2019/ga-vs-exact.md
+{
+  echo "# Table 2's sequences among the GA's feasible sequences (double-acting cylinder)"
+  echo
+  echo "Written by \`bash scripts/main-job.sh\`: \`python3 experiments/giri_table2.py build/tools/apart datasets/giri2019-cylinder/assembly.yaml 30\`"
+  echo "(GA defaults, subassembly steps, two-step moves, seeds 1 to 30)."
+  echo
+  python3 experiments/giri_table2.py "$apart" datasets/giri2019-cylinder/assembly.yaml 30
+} > papers/giri2019/table2-found.md
 $apart run papers/costa2018/costa2018.yaml
 cp out/costa2018/results.md papers/costa2018/results.md
 # The search tree of configuration 2 (the paper's Figure 1 draws the same one).

@@ -58,7 +58,7 @@ class GeneticSolver : public Solver {
     auto evaluate = [&](const Chromosome& c) {
       ++evaluations;
       DecodedChromosome d = decode_chromosome(problem, edges, c, weights);
-      if (d.violations == 0 && feasible.insert(operations_text(problem, d)).second && options.trace && feasible.size() <= 50)
+      if (d.violations == 0 && feasible.insert(operations_text(problem, d)).second && options.trace && feasible.size() <= 100000)
         *options.trace << "ga: feasible " << feasible.size() << " (fitness " << d.fitness() << "): " << operations_text(problem, d) << "\n";
       best_fitness = std::max(best_fitness, d.fitness());
       if (d.violations == 0 && (fewest_operations == 0 || d.operations.size() < fewest_operations))

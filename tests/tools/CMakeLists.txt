@@ -161,3 +161,5 @@ if(APART_WITH_STEP)
 endif()
 add_test(NAME cli.precedence.visibility COMMAND bash ${EXPECT} 0 "hidden: \\{p4, p6\\}"
          ${APART_BIN} precedence ${DATA}/giri2019-cylinder/assembly.yaml --graph visibility)
+add_test(NAME cli.plan.ga_finds_table2_sequences COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/experiments/giri_table2.py ${APART_BIN}
+         ${DATA}/giri2019-cylinder/assembly.yaml 6)
