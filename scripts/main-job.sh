@@ -20,7 +20,7 @@ cp out/shootout/results.md papers/shootout/results.md
   echo "# Solver shootout tables"
   echo
   echo "Written by \`bash scripts/main-job.sh\` from \`out/shootout/runs.jsonl\` with \`apart table\`."
-  for metric in gap proven_optimal seconds nodes_expanded; do
+  for metric in gap found proven_optimal seconds nodes_expanded; do
     echo
     echo "## $metric"
     echo

@@ -1,4 +1,5 @@
-# Every solver on every shipped dataset and on generated ones: cost, gap to the exact optimum,
+# Every solver on every shipped dataset and on generated ones (mwp and pie plan by their wave
+# rules, ga by its edge cuts: where they find no plan the table says so): cost, gap to the exact optimum,
 # proven-optimal rate, time and nodes. `apart table out/shootout/runs.jsonl --metric gap` etc.
 # Budget 10 s per run: plain bnb does not finish the larger random problems in it.
 name: shootout
@@ -32,3 +33,6 @@ solvers:
   - {name: bnb+bounds, solver: bnb, params: {tool_bound: true, travel_bound: true, dominance: true}}
   - {solver: greedy}
   - {solver: beam, params: {width: [4, 32]}}
+  - {solver: mwp}
+  - {solver: pie}
+  - {solver: ga}
