@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <map>
 #include <optional>
 #include <set>
@@ -257,7 +258,16 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
              << e.sequence.size() << ")\n";
     result.events.push_back(std::move(e));
   };
-  auto out_of_events = [&] { return options.max_events && result.events.size() >= options.max_events; };
+  const auto started = std::chrono::steady_clock::now();
+  auto out_of_time = [&] {
+    return options.max_seconds > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= options.max_seconds;
+  };
+  bool timed_out = false;
+  auto out_of_events = [&] {
+    if (!timed_out && (result.events.size() & 1023) == 1023) timed_out = out_of_time();
+    return timed_out || (options.max_events && result.events.size() >= options.max_events);
+  };
 
   // T = 0: the disjoint sequence of every target the beta wave reaches (PIE's phi-1 events).
   for (size_t k = 0; k < s; ++k)
@@ -285,8 +295,9 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
       result.stopped_by = "time step limit";
       break;
     }
+    if (!timed_out) timed_out = out_of_time();
     if (out_of_events()) {
-      result.stopped_by = "event limit";
+      result.stopped_by = timed_out ? "time limit" : "event limit";
       break;
     }
     result.time_steps = T;
@@ -357,6 +368,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
     if (!candidate.empty() && (best.empty() || candidate.size() < best.size())) best = candidate;  // only when better
     result.best_by_time.push_back(best);
     if (trace) *trace << "T=" << T << "  S for C = " << (best.empty() ? "none" : names_text(best, names) + " (" + std::to_string(best.size()) + ")") << "\n";
+    if (result.stopped_by.empty() && out_of_events()) result.stopped_by = timed_out ? "time limit" : "event limit";
     if (!result.stopped_by.empty()) break;
     if (options.stop_at_bound && !best.empty() && best.size() <= bound) {
       result.stopped_by = "lower bound";

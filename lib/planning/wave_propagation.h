@@ -58,6 +58,7 @@ struct WaveOptions {
   int max_time_step = 0;       // MWP's limiting time step T' (0: none)
   bool stop_at_bound = true;   // stop once S reaches the lower bound (see wave_propagation.cpp)
   size_t max_events = 0;       // 0: no limit
+  double max_seconds = 0;      // 0: no limit; checked at each time step and every 1024 events
   std::ostream* trace = nullptr;
 };
 
@@ -66,7 +67,7 @@ struct WaveResult {
   std::vector<WaveEvent> events;     // every event evaluated, in order
   std::vector<std::vector<size_t>> best_by_time;  // S for C after each time step (empty: none yet)
   int time_steps = 0;                // the last time step processed
-  std::string stopped_by;            // "waves ended", "lower bound", "time step limit", "event limit"
+  std::string stopped_by;            // "waves ended", "lower bound", "time step limit", "event limit", "time limit"
 };
 
 WaveResult wave_search(const InfluenceGraph& graph, const Waves& waves, const std::vector<std::string>& names,

@@ -32,6 +32,7 @@ class WaveSolver : public Solver {
     o.max_time_step = pie ? 0 : static_cast<int>(params_.integer("max_time_step"));
     o.stop_at_bound = params_.boolean("stop_at_bound");
     o.max_events = options.budget.nodes;
+    o.max_seconds = options.budget.seconds;
     o.trace = options.trace;
     WaveResult waved = wave_search(graph, waves, problem.part_names(), o);
 
@@ -47,6 +48,7 @@ class WaveSolver : public Solver {
       st.counters["phi1"] = phi[0], st.counters["phi2"] = phi[1], st.counters["phi3"] = phi[2];
     }
     if (waved.stopped_by == "event limit") st.stopped_by = "nodes";
+    if (waved.stopped_by == "time limit") st.stopped_by = "time";
 
     bool have = !waved.sequence.empty() || targets.empty();
     if (have) {

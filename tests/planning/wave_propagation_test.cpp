@@ -245,6 +245,19 @@ TEST(WavePropagation, Fig12GearReducerOptimalSequenceWithAndWithoutFasteners) {
   EXPECT_EQ(solve(e, "exact").plan->steps.size(), 17u);  // the stated OS is optimal here
 }
 
+// A node budget caps the events (MWP's 2022 on the gear reducer) and says so; the best S so far
+// is still a valid plan.
+TEST(WavePropagation, NodeBudgetStopsTheEvents) {
+  Example e = example("fig12-gear-reducer", {"C2", "C3", "C4", "C12", "C13", "C16", "C20", "C22"});
+  SolveOptions o;
+  o.budget.nodes = 50;
+  SolveResult r = make_solver("mwp", {})->solve(e.problem, o);
+  EXPECT_EQ(r.stats.counters.at("events"), 50);
+  EXPECT_EQ(r.stats.stopped_by, "nodes");
+  ASSERT_TRUE(r.plan);
+  EXPECT_EQ(validate_plan(e.problem, *r.plan), "");
+}
+
 // Section 4's fasteners go in before the part they hold. The two stages can miss the optimum:
 // t leaves at once once its three screws are out, or after the plain part a; planned without
 // fasteners t looks free, so the screws are inserted (4 removals) where a, t takes 2.
