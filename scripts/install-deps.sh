@@ -10,8 +10,11 @@ packages=(
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
-  nodejs chromium
 )
+# Wanted but not required: the exploded-view page needs npm at build time, its pictures and its
+# test headless Chromium; without them apart still builds and the test says it skipped.
+optional=(nodejs chromium)
+updated=0
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -24,12 +27,20 @@ if [ "${#missing[@]}" -gt 0 ]; then
   fi
   echo "install-deps: installing ${missing[*]}" >&2
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  updated=1
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 fi
-# npm builds the exploded-view page (viewer/); Debian ships it apart from nodejs, other builds of
-# nodejs bring their own.
+as_root=()
+[ "$(id -u)" -ne 0 ] && as_root=(sudo)
+for p in "${optional[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue
+  if [ "$updated" -eq 0 ]; then "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update || true; updated=1; fi
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$p" ||
+    echo "install-deps: could not install $p (optional; see README, Dependencies)" >&2
+done
+# Debian ships npm apart from nodejs; other builds of nodejs bring their own.
 if ! command -v npm >/dev/null; then
-  as_root=()
-  [ "$(id -u)" -ne 0 ] && as_root=(sudo)
-  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends npm
+  if [ "$updated" -eq 0 ]; then "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update || true; updated=1; fi
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends npm ||
+    echo "install-deps: could not install npm (optional: apart explode then writes the glTF without its page)" >&2
 fi
