@@ -6,7 +6,9 @@
 #include "blocking/mesh_table.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
+#include "datasets/random_precedence.h"
 #include "planning/assembly_problem.h"
+#include "planning/precedence_problem.h"
 #include "planning/solver.h"
 
 #include <benchmark/benchmark.h>
@@ -24,6 +26,9 @@ const std::map<std::string, std::pair<std::string, SolverParams>> kSolvers = {
     {"bnb", {"bnb", {}}},
     {"bnb_bounds", {"bnb", {{"tool_bound", "1"}, {"travel_bound", "1"}, {"dominance", "1"}}}},
     {"greedy", {"greedy", {}}},
+    {"mwp", {"mwp", {}}},
+    {"pie", {"pie", {}}},
+    {"ga", {"ga", {}}},
 };
 
 void record(benchmark::State& state, const SolveResult& r) {
@@ -72,6 +77,29 @@ Problem random_problem(size_t n, unsigned seed) {
   return Problem(table, Scope::global, 0, 0, Objective{}, tools, points);
 }
 
+// Selective disassembly on one-dependent random precedence (Srinivasan & Gadh 2000's class): n
+// parts, 4 random targets, fewest removals.
+void BM_Selective(benchmark::State& state, const std::string& solver) {
+  datasets::RandomPrecedenceOptions ro;
+  ro.parts = static_cast<size_t>(state.range(0));
+  ro.one_dependent = true;
+  ro.density = 0.3;
+  ro.targets = 4;
+  ProblemOptions o;
+  o.objective.kind = ObjectiveKind::removals;
+  Problem problem = make_problem(datasets::random_precedence(ro), o);
+  const auto& [name, params] = kSolvers.at(solver);
+  SolveOptions options;
+  options.budget.seconds = 60;
+  for (auto _ : state) {
+    SolveResult r = make_solver(name, params)->solve(problem, options);
+    record(state, r);
+    state.counters["removals"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
+    if (r.stats.counters.count("events")) state.counters["events"] = r.stats.counters.at("events");
+  }
+  state.counters["parts"] = static_cast<double>(problem.part_count());
+}
+
 void BM_PlateStack(benchmark::State& state, const std::string& solver) {
   Problem problem = plate_stack_problem(static_cast<int>(state.range(0)));
   const auto& [name, params] = kSolvers.at(solver);
@@ -104,6 +132,12 @@ SOLVER_BENCHMARKS(bnb)
 SOLVER_BENCHMARKS(bnb_bounds)
 SOLVER_BENCHMARKS(greedy)
 // Beyond what plain bnb proves in a minute: where exact and bounded bnb stop.
+#define SELECTIVE_BENCHMARKS(solver) \
+  BENCHMARK_CAPTURE(BM_Selective, solver, #solver)->DenseRange(8, 40, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
+SELECTIVE_BENCHMARKS(exact)
+SELECTIVE_BENCHMARKS(mwp)
+SELECTIVE_BENCHMARKS(pie)
+SELECTIVE_BENCHMARKS(ga)
 BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, bnb_bounds_large, "bnb_bounds")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
