@@ -8,18 +8,15 @@ namespace {
 Mask bit(size_t i) { return Mask(1) << i; }
 size_t lowest(Mask m) { return static_cast<size_t>(std::countr_zero(m)); }
 
-// The parts joined to `start` by live edges; the fixed parts count as one (they are the fixture).
-Mask component(size_t start, const std::vector<ContactEdge>& edges, const std::vector<bool>& alive, Mask fixed) {
+// The parts joined to `start` by live edges (`neighbours[p]`: p's live neighbours); the fixed
+// parts count as one (they are the fixture).
+Mask component(size_t start, const std::vector<Mask>& neighbours, Mask fixed) {
   Mask reached = bit(start), frontier = reached;
   if (reached & fixed) reached |= fixed, frontier = reached;
   while (frontier) {
     Mask next = 0;
-    for (size_t e = 0; e < edges.size(); ++e) {
-      if (!alive[e]) continue;
-      auto [a, b] = edges[e];
-      if ((frontier & bit(a)) && !(reached & bit(b))) next |= bit(b);
-      if ((frontier & bit(b)) && !(reached & bit(a))) next |= bit(a);
-    }
+    for (Mask f = frontier; f; f &= f - 1) next |= neighbours[lowest(f)];
+    next &= ~reached;
     if ((next & fixed) && !(reached & fixed)) next |= fixed;
     reached |= next;
     frontier = next;
@@ -69,14 +66,15 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
   DecodedChromosome d;
   const size_t n = edges.size();
   d.tc1 = static_cast<double>(n) * w.a1;
-  std::vector<bool> alive(n, true);
+  std::vector<Mask> neighbours(problem.part_count(), 0);
+  for (auto [a, b] : edges) neighbours[a] |= bit(b), neighbours[b] |= bit(a);
   Mask main = problem.all();  // the parts still in the assembly; a subassembly that leaves, leaves it
   for (size_t s = 0; s < chromosome.size(); ++s) {
     auto [pi, pj] = edges[chromosome[s]];
-    alive[chromosome[s]] = false;
-    Mask v1 = component(pi, edges, alive, problem.fixed());
+    neighbours[pi] &= ~bit(pj), neighbours[pj] &= ~bit(pi);
+    Mask v1 = component(pi, neighbours, problem.fixed());
     if (v1 & bit(pj)) continue;  // equation (4), fourth case: still connected, nothing moves
-    Mask v2 = component(pj, edges, alive, problem.fixed());
+    Mask v2 = component(pj, neighbours, problem.fixed());
     const Mask from = v1 | v2;
     const double k1 = static_cast<double>(n - (s + 1)) * w.a2;  // equation (5)
     // Which side leaves: the one without a fixed part; else the smaller (ties: the side without
