@@ -5,17 +5,14 @@
 namespace apart {
 namespace {
 
-Mask bit(size_t i) { return Mask(1) << i; }
-size_t lowest(Mask m) { return static_cast<size_t>(std::countr_zero(m)); }
-
 // The parts joined to `start` by live edges (`neighbours[p]`: p's live neighbours); the fixed
 // parts count as one (they are the fixture).
 Mask component(size_t start, const std::vector<Mask>& neighbours, Mask fixed) {
-  Mask reached = bit(start), frontier = reached;
+  Mask reached = part_bit(start), frontier = reached;
   if (reached & fixed) reached |= fixed, frontier = reached;
   while (frontier) {
     Mask next = 0;
-    for (Mask f = frontier; f; f &= f - 1) next |= neighbours[lowest(f)];
+    for (size_t f : parts_of(frontier)) next |= neighbours[f];
     next &= ~reached;
     if ((next & fixed) && !(reached & fixed)) next |= fixed;
     reached |= next;
@@ -28,7 +25,7 @@ Mask component(size_t start, const std::vector<Mask>& neighbours, Mask fixed) {
 
 std::optional<size_t> separating_cell(const Problem& problem, Mask moving, Mask among) {
   for (size_t c = 0; c < problem.table().cell_count(); ++c)
-    if (std::popcount(moving) == 1 ? problem.free_in(lowest(moving), c, among) : problem.set_free_in(moving, c, among)) return c;
+    if (std::popcount(moving) == 1 ? problem.free_in(first_part(moving), c, among) : problem.set_free_in(moving, c, among)) return c;
   return std::nullopt;
 }
 
@@ -67,13 +64,13 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
   const size_t n = edges.size();
   d.tc1 = static_cast<double>(n) * w.a1;
   std::vector<Mask> neighbours(problem.part_count(), 0);
-  for (auto [a, b] : edges) neighbours[a] |= bit(b), neighbours[b] |= bit(a);
+  for (auto [a, b] : edges) neighbours[a] |= part_bit(b), neighbours[b] |= part_bit(a);
   Mask main = problem.all();  // the parts still in the assembly; a subassembly that leaves, leaves it
   for (size_t s = 0; s < chromosome.size(); ++s) {
     auto [pi, pj] = edges[chromosome[s]];
-    neighbours[pi] &= ~bit(pj), neighbours[pj] &= ~bit(pi);
+    neighbours[pi] &= ~part_bit(pj), neighbours[pj] &= ~part_bit(pi);
     Mask v1 = component(pi, neighbours, problem.fixed());
-    if (v1 & bit(pj)) continue;  // equation (4), fourth case: still connected, nothing moves
+    if (v1 & part_bit(pj)) continue;  // equation (4), fourth case: still connected, nothing moves
     Mask v2 = component(pj, neighbours, problem.fixed());
     const Mask from = v1 | v2;
     const double k1 = static_cast<double>(n - (s + 1)) * w.a2;  // equation (5)
@@ -86,7 +83,7 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
     bool fixed1 = (v1 & problem.fixed()) != 0, fixed2 = (v2 & problem.fixed()) != 0;
     if (fixed1 && !fixed2) std::swap(moving, stays);
     else if (fixed1 == fixed2 && (std::popcount(v2) < std::popcount(v1) ||
-                                  (std::popcount(v2) == std::popcount(v1) && lowest(v2) > lowest(v1))))
+                                  (std::popcount(v2) == std::popcount(v1) && first_part(v2) > first_part(v1))))
       std::swap(moving, stays);
     const Mask among = (from & ~main) == 0 ? main : from;
     std::optional<size_t> cell;
@@ -115,16 +112,16 @@ std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& proble
     if ((op.from & ~main) != 0) continue;  // inside a subassembly that has left
     if (!op.legal) return std::nullopt;
     if (std::popcount(op.moving) > 1 && !problem.subassemblies()) return std::nullopt;
-    steps.push_back({lowest(op.moving), op.cell, std::popcount(op.moving) > 1 ? op.moving : 0});
+    steps.push_back({first_part(op.moving), op.cell, std::popcount(op.moving) > 1 ? op.moving : 0});
     main &= ~op.moving;
   }
   // Parts no edge reaches are free of every other: take them last.
-  for (Mask m = main & ~problem.fixed(); m && !problem.done(main); m &= m - 1) {
-    size_t p = lowest(m);
+  for (size_t p : parts_of(main & ~problem.fixed())) {
+    if (problem.done(main)) break;
     auto cell = problem.first_free_cell(p, main);
     if (!cell) return std::nullopt;
     steps.push_back({p, *cell, 0});
-    main &= ~bit(p);
+    main &= ~part_bit(p);
   }
   if (!problem.done(main)) return std::nullopt;
   return steps;
@@ -133,7 +130,7 @@ std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& proble
 std::string operations_text(const Problem& problem, const DecodedChromosome& d) {
   auto set_text = [&](Mask m) {
     std::string out;
-    for (; m; m &= m - 1) out += (out.empty() ? "" : ",") + problem.part_names()[lowest(m)];
+    for (size_t p : parts_of(m)) out += (out.empty() ? "" : ",") + problem.part_names()[p];
     return out;
   };
   std::string out;

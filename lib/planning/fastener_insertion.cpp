@@ -5,18 +5,15 @@
 namespace apart {
 namespace {
 
-Mask bit(size_t i) { return Mask(1) << i; }
-
 // Takes the fasteners of `set` out of `remaining`, each once it is free; false if some never is.
 bool remove_fasteners(const Problem& problem, Mask set, Mask& remaining, std::vector<StepChoice>* steps) {
   while (set) {
     bool progress = false;
-    for (Mask m = set; m; m &= m - 1) {
-      size_t f = static_cast<size_t>(std::countr_zero(m));
+    for (size_t f : parts_of(set)) {
       if (auto cell = problem.first_free_cell(f, remaining)) {
         if (steps) steps->push_back({f, *cell, 0});
-        remaining &= ~bit(f);
-        set &= ~bit(f);
+        remaining &= ~part_bit(f);
+        set &= ~part_bit(f);
         progress = true;
       }
     }
@@ -32,10 +29,9 @@ std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, 
   std::vector<StepChoice> steps;
   Mask remaining = problem.all();
   for (size_t part : sequence) {
-    if (!(remaining & bit(part))) continue;
+    if (!(remaining & part_bit(part))) continue;
     if (!problem.first_free_cell(part, remaining)) {
-      std::vector<size_t> present;
-      for (Mask m = problem.fasteners() & remaining; m; m &= m - 1) present.push_back(static_cast<size_t>(std::countr_zero(m)));
+      std::vector<size_t> present = parts_of(problem.fasteners() & remaining);
       if (present.size() > 20) {
         why = "more than 20 fasteners hold " + problem.part_names()[part];
         return std::nullopt;
@@ -46,7 +42,7 @@ std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, 
         for (Mask sub = 1; sub < (Mask(1) << present.size()) && !pick; ++sub) {
           if (std::popcount(sub) != size) continue;
           Mask set = 0;
-          for (Mask q = sub; q; q &= q - 1) set |= bit(present[static_cast<size_t>(std::countr_zero(q))]);
+          for (size_t q : parts_of(sub)) set |= part_bit(present[q]);
           Mask after = remaining;
           if (remove_fasteners(problem, set, after, nullptr) && problem.first_free_cell(part, after)) pick = set;
         }
@@ -57,7 +53,7 @@ std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, 
       remove_fasteners(problem, *pick, remaining, &steps);
     }
     steps.push_back({part, *problem.first_free_cell(part, remaining), 0});
-    remaining &= ~bit(part);
+    remaining &= ~part_bit(part);
   }
   return steps;
 }

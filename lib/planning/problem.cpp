@@ -181,6 +181,12 @@ double Problem::step_cost(const std::optional<StepChoice>& previous, const StepC
   return 0;
 }
 
+std::vector<size_t> parts_of(Mask mask) {
+  std::vector<size_t> out;
+  for (; mask; mask &= mask - 1) out.push_back(first_part(mask));
+  return out;
+}
+
 std::string mask_to_string(Mask mask, const std::vector<std::string>& names) {
   std::string out = "{";
   for (size_t p = 0; p < names.size(); ++p)

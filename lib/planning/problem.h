@@ -6,6 +6,7 @@
 #include "blocking/blocking_table.h"
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -125,5 +126,9 @@ class Problem {
 };
 
 std::string mask_to_string(Mask mask, const std::vector<std::string>& names);  // "{a, b}"
+
+inline Mask part_bit(size_t part) { return Mask(1) << part; }
+inline size_t first_part(Mask mask) { return static_cast<size_t>(std::countr_zero(mask)); }  // mask != 0
+std::vector<size_t> parts_of(Mask mask);  // in part order
 
 }  // namespace apart

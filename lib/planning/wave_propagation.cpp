@@ -11,14 +11,6 @@
 namespace apart {
 namespace {
 
-Mask bit(size_t i) { return Mask(1) << i; }
-
-std::vector<size_t> parts_of(Mask m) {
-  std::vector<size_t> out;
-  for (; m; m &= m - 1) out.push_back(static_cast<size_t>(std::countr_zero(m)));
-  return out;
-}
-
 std::string names_text(const std::vector<size_t>& parts, const std::vector<std::string>& names) {
   std::string out = "{";
   for (size_t i = 0; i < parts.size(); ++i) out += (i ? ", " : "") + names[parts[i]];
@@ -50,7 +42,7 @@ std::vector<size_t> tau_path(const InfluenceGraph& g, const Waves& w, size_t k, 
   for (size_t cur = meeting; cur != w.targets[k];) {
     size_t parent = 0;
     for (size_t i = 0; i < level.size(); ++i)
-      if (level[i] == level[cur] - 1 && !(g.boundary & bit(i)) && (g.influence[i] & bit(cur))) {
+      if (level[i] == level[cur] - 1 && !(g.boundary & part_bit(i)) && (g.influence[i] & part_bit(cur))) {
         parent = i;
         break;
       }
@@ -69,13 +61,13 @@ InfluenceGraph influence_graph(const Problem& problem, Mask components) {
   Mask movable = components & ~problem.fixed();
   for (size_t i : parts_of(movable)) {
     if (problem.first_free_cell(i, components)) {
-      g.boundary |= bit(i);
+      g.boundary |= part_bit(i);
       continue;
     }
     // Every other component, not only the mating adjacents: with global blocking a part can be
     // held by one it does not touch (the paper's section 4.2 extension to collision checking).
-    for (size_t j : parts_of(movable & ~bit(i)))
-      if (problem.first_free_cell(i, components & ~bit(j))) g.influence[i] |= bit(j);
+    for (size_t j : parts_of(movable & ~part_bit(i)))
+      if (problem.first_free_cell(i, components & ~part_bit(j))) g.influence[i] |= part_bit(j);
   }
   return g;
 }
@@ -92,7 +84,7 @@ Waves propagate_waves(const InfluenceGraph& g, const std::vector<size_t>& target
   for (int a = 2; front; ++a) {
     Mask next = 0;
     for (size_t i : parts_of(g.components))
-      if (w.beta[i] == 0 && (g.influence[i] & front)) next |= bit(i);
+      if (w.beta[i] == 0 && (g.influence[i] & front)) next |= part_bit(i);
     for (size_t i : parts_of(next)) w.beta[i] = a;
     front = next;
   }
@@ -104,7 +96,7 @@ Waves propagate_waves(const InfluenceGraph& g, const std::vector<size_t>& target
     for (int a = 1; !wave.empty(); ++a) {
       std::vector<size_t> next;
       for (size_t i : wave) {
-        if (g.boundary & bit(i)) continue;
+        if (g.boundary & part_bit(i)) continue;
         for (size_t j : parts_of(g.influence[i]))
           if (level[j] < 0) level[j] = a, next.push_back(j);
       }
@@ -121,10 +113,10 @@ std::vector<size_t> event_sequence(const InfluenceGraph& g, const Waves& w, size
   std::vector<size_t> seq = beta_path(g, w, meeting);
   if (seq.empty()) return seq;
   Mask in = 0;
-  for (size_t p : seq) in |= bit(p);
+  for (size_t p : seq) in |= part_bit(p);
   for (size_t k : targets)
     for (size_t p : tau_path(g, w, k, meeting))
-      if (!(in & bit(p))) in |= bit(p), seq.push_back(p);
+      if (!(in & part_bit(p))) in |= part_bit(p), seq.push_back(p);
   return seq;
 }
 
@@ -157,7 +149,7 @@ class Combiner {
 
   std::vector<size_t> best() {
     memo_.clear();
-    Mask all = targets_ == 64 ? ~Mask(0) : bit(targets_) - 1;
+    Mask all = targets_ == 64 ? ~Mask(0) : part_bit(targets_) - 1;
     auto r = targets_ <= 12 ? cover(all) : greedy(all);
     return r ? r->second : std::vector<size_t>{};
   }
@@ -167,9 +159,9 @@ class Combiner {
 
   static Cover join(const std::vector<size_t>& first, const Cover& rest) {
     std::pair<Mask, std::vector<size_t>> out{0, first};
-    for (size_t p : first) out.first |= bit(p);
+    for (size_t p : first) out.first |= part_bit(p);
     for (size_t p : rest->second)
-      if (!(out.first & bit(p))) out.first |= bit(p), out.second.push_back(p);
+      if (!(out.first & part_bit(p))) out.first |= part_bit(p), out.second.push_back(p);
     return out;
   }
 
@@ -199,7 +191,7 @@ class Combiner {
       for (const auto& entry : best_) {
         if ((entry.first & ~u) != 0) continue;
         size_t fresh = 0;
-        for (size_t p : entry.second) fresh += !(out.first & bit(p));
+        for (size_t p : entry.second) fresh += !(out.first & part_bit(p));
         double ratio = double(fresh) / std::popcount(entry.first);
         if (!pick || ratio < pick_ratio) pick = &entry, pick_ratio = ratio;
       }
@@ -250,7 +242,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
   auto evaluate = [&](int time, WaveEvent::Kind kind, size_t meeting, const std::vector<size_t>& ks) {
     WaveEvent e{time, kind, meeting, {}, event_sequence(g, w, meeting, ks)};
     Mask subset = 0;
-    for (size_t k : ks) e.targets.push_back(w.targets[k]), subset |= bit(k);
+    for (size_t k : ks) e.targets.push_back(w.targets[k]), subset |= part_bit(k);
     combiner.add(subset, e.sequence);
     if (trace)
       *trace << "T=" << time << "  event " << result.events.size() + 1 << "  " << event_kind_name(kind) << "  "
@@ -282,7 +274,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
   // for the wheel support (13 and 7) come out: its waves keep growing after T = 1, where S = 4
   // already meets the bound; run to the end, the counts are 19 and 15.
   bool target_free = false;
-  for (size_t x : w.targets) target_free |= (g.boundary & bit(x)) != 0;
+  for (size_t x : w.targets) target_free |= (g.boundary & part_bit(x)) != 0;
   const size_t bound = s + (target_free ? 0 : 1);
 
   std::set<std::tuple<size_t, int, Mask>> pie_seen;  // (C_w, kind, C'): each phi event once
@@ -328,7 +320,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
           result.stopped_by = "event limit";
           break;
         }
-        for (Mask sub = 1; sub < bit(m) && !out_of_events(); ++sub) {
+        for (Mask sub = 1; sub < part_bit(m) && !out_of_events(); ++sub) {
           if (std::popcount(sub) < 2) continue;
           std::vector<size_t> ks;
           bool fresh = false;
@@ -342,7 +334,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
         if (prime[k]) psi_prime.push_back(k);
       auto subset_of = [](const std::vector<size_t>& ks) {
         Mask m = 0;
-        for (size_t k : ks) m |= bit(k);
+        for (size_t k : ks) m |= part_bit(k);
         return m;
       };
       const int mu = static_cast<int>(psi.size()), nu = static_cast<int>(psi_prime.size());

@@ -23,8 +23,7 @@ class WaveSolver : public Solver {
     // The waves run over the components without the fasteners (section 4); complete disassembly
     // makes every part that is not fixed a target.
     const Mask components = problem.all() & ~problem.fasteners();
-    std::vector<size_t> targets;
-    for (Mask m = problem.targets() & components; m; m &= m - 1) targets.push_back(static_cast<size_t>(std::countr_zero(m)));
+    const std::vector<size_t> targets = parts_of(problem.targets() & components);
     InfluenceGraph graph = influence_graph(problem, components);
     Waves waves = propagate_waves(graph, targets);
     WaveOptions o;
@@ -53,7 +52,7 @@ class WaveSolver : public Solver {
     bool have = !waved.sequence.empty() || targets.empty();
     if (have) {
       std::vector<size_t> order = waved.sequence;
-      for (Mask m = problem.targets() & problem.fasteners(); m; m &= m - 1) order.push_back(static_cast<size_t>(std::countr_zero(m)));
+      for (size_t f : parts_of(problem.targets() & problem.fasteners())) order.push_back(f);
       std::string why;
       auto steps = insert_fasteners(problem, order, why);
       if (steps) {
