@@ -1,5 +1,7 @@
 #include "planning/wave_propagation.h"
 
+#include "precedence/graphs.h"
+
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -55,19 +57,29 @@ std::vector<size_t> tau_path(const InfluenceGraph& g, const Waves& w, size_t k, 
 }  // namespace
 
 InfluenceGraph influence_graph(const Problem& problem, Mask components) {
+  const size_t n = problem.part_count();
+  auto to_set = [n](Mask m) {
+    PartSet set(n);
+    for (size_t p : parts_of(m)) set.set(p);
+    return set;
+  };
+  // Section 2.2's attributes from the precedence stage, with every component a candidate for
+  // RI, not only the mating adjacents: with global blocking a part can be held by one it does not
+  // touch (the paper's section 4.2 extension to collision checking). Fixed parts never leave.
+  const Mask movable = components & ~problem.fixed();
+  SrinivasanAttributes a = srinivasan_attributes(problem.table(), to_set(components), problem.scope(),
+                                                 std::vector<PartSet>(n, to_set(movable)));
   InfluenceGraph g;
   g.components = components;
-  g.influence.assign(problem.part_count(), 0);
-  Mask movable = components & ~problem.fixed();
+  g.influence.assign(n, 0);
   for (size_t i : parts_of(movable)) {
-    if (problem.first_free_cell(i, components)) {
+    if (a.disassemblable[i]) {
       g.boundary |= part_bit(i);
       continue;
     }
-    // Every other component, not only the mating adjacents: with global blocking a part can be
-    // held by one it does not touch (the paper's section 4.2 extension to collision checking).
-    for (size_t j : parts_of(movable & ~part_bit(i)))
-      if (problem.first_free_cell(i, components & ~part_bit(j))) g.influence[i] |= part_bit(j);
+    const PartSet& ri = a.removal_influence[i];
+    for (size_t j = ri.find_first(); j != PartSet::npos; j = ri.find_next(j))
+      if (movable & part_bit(j)) g.influence[i] |= part_bit(j);
   }
   return g;
 }
