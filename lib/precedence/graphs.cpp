@@ -177,7 +177,8 @@ SrinivasanAttributes srinivasan_attributes(const BlockingTable& table, const Par
   for (size_t p = remaining.find_first(); p != PartSet::npos; p = remaining.find_next(p)) {
     PartSet ma(n);
     if (p < contacts.size()) ma |= contacts[p];
-    for (size_t c = 0; c < table.cell_count(); ++c) ma |= table.blockers(p, c, Scope::local);  // in contact where they block
+    for (size_t c = 0; c < table.cell_count(); ++c)  // in contact where they block a single translation
+      if (table.cells()[c].first_move == Vec3{}) ma |= table.blockers(p, c, Scope::local);
     ma.reset(p);
     a.mating_adjacents[p] = ma & remaining;
     a.disassemblable[p] = free_in(p, remaining);

@@ -4,6 +4,7 @@
 #include "blocking/mesh_table.h"
 #include "blocking/two_step_moves.h"
 #include "model/assembly_io.h"
+#include "precedence/graphs.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,18 @@ TEST(TwoStepMoves, ConnectingRodGibLeavesByXThenYOnceP6AndP8AreOut) {
   EXPECT_TRUE(t.removable(gib, all & ~named(t, {"p6"}), Scope::global).empty());
   EXPECT_TRUE(t.removable(gib, all & ~named(t, {"p8"}), Scope::global).empty());
   EXPECT_GT(stats.candidates, stats.added);
+}
+
+// A two-step cell is one part's own (blocked by all for the others): it says nothing about who
+// touches whom, so Srinivasan's mating adjacents are those of the single translations.
+TEST(TwoStepMoves, MatingAdjacentsComeFromSingleTranslationsOnly) {
+  Assembly a = load_assembly(test::dataset("giri2019-connecting-rod/assembly.yaml"));
+  BlockingTable single = build_cone_table(a, axis_directions(3));
+  BlockingTable t = with_two_step_moves(single, a);
+  ASSERT_GT(t.cell_count(), single.cell_count());
+  PartSet all = all_parts(t.part_count());
+  EXPECT_EQ(srinivasan_attributes(t, all, Scope::global, {}).mating_adjacents,
+            srinivasan_attributes(single, all, Scope::global, {}).mating_adjacents);
 }
 
 // Rule 1: the machine screw, held in its hole along all but z+ and under the handle's arm further
