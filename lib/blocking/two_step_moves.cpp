@@ -12,10 +12,8 @@
 namespace apart {
 namespace {
 
-using Plane = HalfSpace;
-
 // The interior of M = A + (-B): B's translations that overlap obstacle A.
-std::vector<Plane> obstacle_planes(const ConvexPiece& obstacle, const ConvexPiece& moving) {
+std::vector<HalfSpace> obstacle_planes(const ConvexPiece& obstacle, const ConvexPiece& moving) {
   std::vector<Vec3> differences;
   for (const Vec3& a : obstacle.vertices)
     for (const Vec3& b : moving.vertices) differences.push_back(a - b);
@@ -23,27 +21,36 @@ std::vector<Plane> obstacle_planes(const ConvexPiece& obstacle, const ConvexPiec
 }
 
 // Where origin + t d first lies inside M for t >= 0 (and t < length for a segment), if it does.
-std::optional<Rational> first_inside(const std::vector<Plane>& planes, const Vec3& origin, const Vec3& d,
+std::optional<Rational> first_inside(const std::vector<HalfSpace>& planes, const Vec3& origin, const Vec3& d,
                                      const std::optional<Rational>& length) {
   LineInterval i = line_interval(planes, origin, d, true);
   if (i.empty || (i.hi && !(*i.hi > 0)) || (length && i.lo && !(*i.lo < *length))) return std::nullopt;
   return i.lo && *i.lo > 0 ? *i.lo : Rational(0);
 }
 
+// Per piece pair of `moving` against `obstacle`, the translations that overlap.
+using Obstacles = std::vector<std::vector<HalfSpace>>;
+Obstacles obstacles(const std::vector<ConvexPiece>& obstacle, const std::vector<ConvexPiece>& moving) {
+  Obstacles out;
+  for (const ConvexPiece& a : obstacle)
+    for (const ConvexPiece& b : moving) out.push_back(obstacle_planes(a, b));
+  return out;
+}
+
+// Whether moving by `first` (the segment), then along `then` to infinity, meets an obstacle.
+bool path_meets(const Obstacles& obstacles, const Vec3& first, const Vec3& then) {
+  for (const auto& planes : obstacles)
+    if (first_inside(planes, Vec3{}, first, Rational(1)) || first_inside(planes, first, then, std::nullopt)) return true;
+  return false;
+}
+
 }  // namespace
 
 PartSet two_step_blockers(const Assembly& assembly, size_t part, const Vec3& first, const Vec3& then) {
-  const size_t n = assembly.parts.size();
-  std::vector<ConvexPiece> moving = convex_pieces(assembly.parts[part], 3, assembly.source);
-  PartSet out(n);
-  for (size_t q = 0; q < n; ++q) {
-    if (q == part) continue;
-    for (const ConvexPiece& a : convex_pieces(assembly.parts[q], 3, assembly.source))
-      for (const ConvexPiece& b : moving) {
-        std::vector<Plane> planes = obstacle_planes(a, b);
-        if (first_inside(planes, Vec3{}, first, Rational(1)) || first_inside(planes, first, then, std::nullopt)) out.set(q);
-      }
-  }
+  const std::vector<ConvexPiece> moving = convex_pieces(assembly.parts[part], 3, assembly.source);
+  PartSet out(assembly.parts.size());
+  for (size_t q = 0; q < assembly.parts.size(); ++q)
+    if (q != part && path_meets(obstacles(convex_pieces(assembly.parts[q], 3, assembly.source), moving), first, then)) out.set(q);
   return out;
 }
 
@@ -53,18 +60,10 @@ BlockingTable with_two_step_moves(const BlockingTable& table, const Assembly& as
   const size_t n = table.part_count();
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) pieces.push_back(convex_pieces(part, 3, assembly.source));
-  // planes[p][q]: per piece pair, p moving, q the obstacle.
-  std::vector<std::vector<std::vector<std::vector<Plane>>>> planes(n, std::vector<std::vector<std::vector<Plane>>>(n));
+  std::vector<std::vector<Obstacles>> planes(n, std::vector<Obstacles>(n));  // [p moving][q obstacle]
   for (size_t p = 0; p < n; ++p)
     for (size_t q = 0; q < n; ++q)
-      if (p != q)
-        for (const ConvexPiece& a : pieces[q])
-          for (const ConvexPiece& b : pieces[p]) planes[p][q].push_back(obstacle_planes(a, b));
-  auto meets = [&](size_t p, size_t q, const Vec3& origin, const Vec3& d, const std::optional<Rational>& length) {
-    for (const auto& pl : planes[p][q])
-      if (first_inside(pl, origin, d, length)) return true;
-    return false;
-  };
+      if (p != q) planes[p][q] = obstacles(pieces[q], pieces[p]);
 
   // Rule 1 is for visible parts (seen in some axis view); rule 4 for every part.
   const AxisVisibility visibility = axis_visibility(assembly);
@@ -112,7 +111,7 @@ BlockingTable with_two_step_moves(const BlockingTable& table, const Assembly& as
           const Vec3 shift = length * u;
           PartSet blockers(n);
           for (size_t q = 0; q < n; ++q)
-            if (q != p && (meets(p, q, Vec3{}, u, length) || meets(p, q, shift, v, std::nullopt))) blockers.set(q);
+            if (q != p && path_meets(planes[p][q], shift, v)) blockers.set(q);
           // Dominated when a single translation is blocked by a subset, or an earlier move is.
           bool dominated = false;
           for (size_t c = 0; c < base_cells && !dominated; ++c) {

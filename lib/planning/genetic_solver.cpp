@@ -110,7 +110,6 @@ class GeneticSolver : public Solver {
       for (size_t i = 0; i < population; ++i) fitness[i] = evaluate(pop[i]);
       clock.report(evaluations, best ? best->cost : 0);
     }
-    if (n <= 1 && !best) evaluate(Chromosome(n, 0));  // nothing to permute
     result.plan = best;
     st.nodes_expanded = evaluations;
     st.counters["evaluations"] = static_cast<double>(evaluations);
