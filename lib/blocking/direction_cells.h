@@ -24,6 +24,7 @@ struct DirectionCell {
   Vec3 representative; // a primitive integer direction strictly inside the cell
   Vec3 first_move{};   // two-step moves (blocking/two_step_moves.h): the displacement made before
                        // leaving along the representative; zero for a single translation
+  bool two_step() const { return !(first_move == Vec3{}); }
   friend bool operator==(const DirectionCell&, const DirectionCell&) = default;
 };
 

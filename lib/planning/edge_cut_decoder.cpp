@@ -36,7 +36,7 @@ std::vector<ContactEdge> contact_edges(const Problem& problem) {
   auto touches = [&](size_t i, size_t j, Scope scope) {
     const bool i_moves = !(problem.fixed() >> i & 1), j_moves = !(problem.fixed() >> j & 1);
     for (size_t c = 0; c < t.cell_count(); ++c)
-      if (t.cells()[c].first_move == Vec3{} &&  // single translations: a two-step cell is one part's own
+      if (!t.cells()[c].two_step() &&  // single translations: a two-step cell is one part's own
           ((i_moves && t.blocks(j, i, c, scope)) || (j_moves && t.blocks(i, j, c, scope))))
         return true;
     return false;

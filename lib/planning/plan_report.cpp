@@ -13,8 +13,8 @@ std::string sequence_text(const Problem& problem, const Plan& plan) {
 
 // A step's motion: its direction, or "first move, then direction" for a two-step move.
 std::string motion_text(const Problem& problem, const PlanStep& s) {
-  const Vec3& first = problem.table().cells()[s.cell].first_move;
-  return first == Vec3{} ? to_string(s.direction) : "by " + to_string(first) + ", then " + to_string(s.direction);
+  const DirectionCell& cell = problem.table().cells()[s.cell];
+  return cell.two_step() ? "by " + to_string(cell.first_move) + ", then " + to_string(s.direction) : to_string(s.direction);
 }
 
 nlohmann::json stats_json(const Stats& s) {
@@ -44,8 +44,8 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
     steps.push_back({{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
                      {"direction", to_string(s.direction)}, {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel},
                      {"tool_change", s.tool_change}});
-    const Vec3& first = problem.table().cells()[s.cell].first_move;
-    if (!(first == Vec3{})) steps.back()["first_move"] = to_string(first);  // a two-step move: this, then `direction`
+    const DirectionCell& cell = problem.table().cells()[s.cell];
+    if (cell.two_step()) steps.back()["first_move"] = to_string(cell.first_move);  // a two-step move: this, then `direction`
   }
   out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
   nlohmann::json assembly = nlohmann::json::array();

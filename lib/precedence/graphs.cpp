@@ -178,7 +178,7 @@ SrinivasanAttributes srinivasan_attributes(const BlockingTable& table, const Par
     PartSet ma(n);
     if (p < contacts.size()) ma |= contacts[p];
     for (size_t c = 0; c < table.cell_count(); ++c)  // in contact where they block a single translation
-      if (table.cells()[c].first_move == Vec3{}) ma |= table.blockers(p, c, Scope::local);
+      if (!table.cells()[c].two_step()) ma |= table.blockers(p, c, Scope::local);
     ma.reset(p);
     a.mating_adjacents[p] = ma & remaining;
     a.disassemblable[p] = free_in(p, remaining);
