@@ -1,9 +1,17 @@
-// The subcommands of the apart tool. Each registers itself on the app and runs when selected.
+// The subcommands of the apart tool. Each registers itself on the app with its options as
+// values owned by its action, and runs when selected. Flags and printing only: the work is
+// the library's (lib/pipeline, lib/experiments).
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace apart {
+struct Reporter;
+}  // namespace apart
 
 namespace apart::cli {
 

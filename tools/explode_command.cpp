@@ -8,11 +8,15 @@
 // direction, three.js inline (viewer/), that opens from disk; --png takes a picture of it through
 // headless Chromium. Costa 2018 section IV-C animates the best plan the same way.
 #include "commands.h"
-#include "input.h"
-#include "table_input.h"
+#include "pipeline_flags.h"
+#include "terminal_report.h"
+
+#include "pipeline/option_schema.h"
+#include "pipeline/pipeline.h"
 
 #include "core/error.h"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -31,7 +35,8 @@ namespace apart::cli {
 namespace {
 
 struct Options {
-  InputOptions input;
+  explicit Options(CLI::App& command) : flags(command, {OptionGroup::input}) {}
+  PipelineFlags flags;
   std::string plan, out, png, svg;
   int step = -1;  // for --png: the step shown (-1: the last, everything apart)
 };
@@ -212,7 +217,7 @@ class Buffer {
 };
 
 int run(const Options& o) {
-  Assembly assembly = load_input(o.input);
+  Assembly assembly = load_input(o.flags.options().input, terminal_reporter());
   std::ifstream plan_file(o.plan);
   if (!plan_file) throw_input_error(o.plan, 0, "cannot open the plan (write one with apart plan --json)");
   nlohmann::json plan = nlohmann::json::parse(plan_file, nullptr, false);
@@ -380,14 +385,14 @@ int run(const Options& o) {
 
 void add_explode_command(CLI::App& app) {
   auto* command = app.add_subcommand("explode", "the exploded view of a plan as a glTF 2.0 scene with its animation");
-  static Options o;
-  add_input_options(*command, o.input);
+  auto options = std::make_shared<Options>(*command);
+  Options& o = *options;
   command->add_option("plan", o.plan, "the plan, from apart plan --json")->required();
   command->add_option("--out", o.out, "output folder (exploded.gltf, index.html)")->required();
   command->add_option("--png", o.png, "also a picture of the page through headless Chromium");
   command->add_option("--svg", o.svg, "2D assemblies: the exploded view as SVG, parts captioned with their step");
   command->add_option("--step", o.step, "the step the pictures show (default: the last)");
-  on_run(command, [] { return run(o); });
+  on_run(command, [options] { return run(*options); });
 }
 
 }  // namespace apart::cli

@@ -1,9 +1,13 @@
 // apart inspect: what an assembly holds and whether it is valid, decided exactly.
 #include "commands.h"
-#include "input.h"
+#include "pipeline_flags.h"
+#include "terminal_report.h"
+
+#include "pipeline/pipeline.h"
 
 #include "geometry/check_assembly.h"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -132,17 +136,22 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
 
 void add_inspect_command(CLI::App& app) {
   auto* command = app.add_subcommand("inspect", "load an assembly, check it exactly and say what it holds");
-  static InputOptions input;
-  static bool json = false, no_contacts = false;
-  add_input_options(*command, input);
-  command->add_flag("--json", json, "print the report as JSON");
-  command->add_flag("--no-contacts", no_contacts, "skip contact classification (faster on large CAD)");
-  on_run(command, [] {
+  struct Options {
+    explicit Options(CLI::App& command) : flags(command, {OptionGroup::input}) {}
+    PipelineFlags flags;
+    bool json = false, no_contacts = false;
+  };
+  auto o = std::make_shared<Options>(*command);
+  command->add_flag("--json", o->json, "print the report as JSON");
+  command->add_flag("--no-contacts", o->no_contacts, "skip contact classification (faster on large CAD)");
+  on_run(command, [o] {
+    const bool json = o->json;
     auto start = std::chrono::steady_clock::now();
-    Assembly assembly = load_input(input);
+    const Reporter report = terminal_reporter();
+    Assembly assembly = load_input(o->flags.options().input, report);
     CheckOptions options;
-    options.contacts = !no_contacts;
-    options.progress = true;
+    options.contacts = !o->no_contacts;
+    options.report = report;
     AssemblyCheck check = check_assembly(assembly, options);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<PartSummary> parts;

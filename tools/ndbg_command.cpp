@@ -2,8 +2,10 @@
 // each part's free directions, the distinct directional blocking graphs, and whether any
 // subassembly can be separated by one translation.
 #include "commands.h"
-#include "input.h"
-#include "table_input.h"
+#include "pipeline_flags.h"
+#include "terminal_report.h"
+
+#include "pipeline/pipeline.h"
 
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
@@ -12,6 +14,7 @@
 #include "core/error.h"
 #include "model/check_topology.h"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -24,8 +27,8 @@ namespace apart::cli {
 namespace {
 
 struct Options {
-  InputOptions input;
-  TableOptions table;
+  explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table}) {}
+  PipelineFlags flags;
   bool json = false;
   std::string svg, part;
 };
@@ -43,9 +46,12 @@ const char* cell_kind(int dimension, int assembly_dimension, bool continuous = t
 }
 
 int run(const Options& o) {
-  Assembly assembly = load_input(o.input);
-  std::string engine;
-  BlockingTable table = build_table(assembly, o.table, o.input.path, &engine);
+  const PipelineOptions options = o.flags.options();
+  const Reporter report = terminal_reporter();
+  Assembly assembly = load_input(options.input, report);
+  Engine engine_used = Engine::automatic;
+  BlockingTable table = build_table(assembly, options.table, options.input.path, report, &engine_used);
+  const std::string engine = engine_name(engine_used);
   const int dim = assembly.dimension;
   PartSet everything = all_parts(table.part_count());
 
@@ -116,9 +122,9 @@ int run(const Options& o) {
     if (!o.json) std::cout << "\nnot separable: no subassembly can be translated away (interlocked)\n";
   }
   if (!o.svg.empty()) {
-    if (o.part.empty()) throw_input_error(o.input.path, 0, "--svg draws one part's directions: give --part NAME");
+    if (o.part.empty()) throw_input_error(options.input.path, 0, "--svg draws one part's directions: give --part NAME");
     auto p = std::find(table.part_names().begin(), table.part_names().end(), o.part);
-    if (p == table.part_names().end()) throw_input_error(o.input.path, 0, "unknown part '" + o.part + "'");
+    if (p == table.part_names().end()) throw_input_error(options.input.path, 0, "unknown part '" + o.part + "'");
     std::ofstream svg(o.svg);
     if (!svg) throw_input_error(o.svg, 0, "cannot write the picture");
     write_sphere_svg(svg, table, static_cast<size_t>(p - table.part_names().begin()), everything, Scope::global,
@@ -132,13 +138,11 @@ int run(const Options& o) {
 
 void add_ndbg_command(CLI::App& app) {
   auto* command = app.add_subcommand("ndbg", "exact blocking: direction cells, free directions, blocking graphs");
-  static Options o;
-  add_input_options(*command, o.input);
-  command->add_flag("--json", o.json, "print the result as JSON");
-  add_table_options(*command, o.table);
-  command->add_option("--svg", o.svg, "draw one part's free directions on the Gaussian sphere (with --part)");
-  command->add_option("--part", o.part, "the part drawn by --svg");
-  on_run(command, [] { return run(o); });
+  auto o = std::make_shared<Options>(*command);
+  command->add_flag("--json", o->json, "print the result as JSON");
+  command->add_option("--svg", o->svg, "draw one part's free directions on the Gaussian sphere (with --part)");
+  command->add_option("--part", o->part, "the part drawn by --svg");
+  on_run(command, [o] { return run(*o); });
 }
 
 }  // namespace apart::cli

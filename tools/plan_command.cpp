@@ -1,29 +1,29 @@
 // apart plan: a disassembly plan from the blocking table by a chosen solver, printed readably
 // or as JSON; the search tree as DOT for the tree searches.
 #include "commands.h"
-#include "input.h"
-#include "plan_options.h"
-#include "problem_input.h"
-#include "table_input.h"
+#include "pipeline_flags.h"
+#include "terminal_report.h"
 
 #include "core/error.h"
+#include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
-
 #include "precedence/dot.h"
+
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 
 namespace apart::cli {
 namespace {
 
 struct Options {
-  InputOptions input;
-  TableOptions table;
-  PlanningOptions planning;
+  explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table, OptionGroup::planning}) {}
+  PipelineFlags flags;
   std::string solver = "bnb", dot, svg;
   std::vector<std::string> params;
   double seconds = 0;
@@ -32,45 +32,48 @@ struct Options {
   bool json = false, trace = false;
 };
 
-std::map<std::string, std::string> parse_params(const std::vector<std::string>& list, const std::string& path) {
+std::map<std::string, std::string> parse_params(const std::vector<std::string>& list) {
   std::map<std::string, std::string> out;
   for (const std::string& item : list) {
     auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) throw_input_error(path, 0, "solver parameter needs 'name=value', got '" + item + "'");
+    if (eq == std::string::npos || eq == 0) throw_input_error("--param", 0, "solver parameter needs 'name=value', got '" + item + "'");
     out[item.substr(0, eq)] = item.substr(eq + 1);
   }
   return out;
 }
 
 int run(const Options& o) {
-  std::unique_ptr<Solver> solver;
+  const PipelineOptions pipeline = o.flags.options();
+  const std::string& path = pipeline.input.path;
+  // The solver, its parameters and what it can do are checked before any geometry is loaded.
+  const SolverInfo* info = nullptr;
+  Params params;
+  SolveOptions options;
+  std::ofstream dot;
+  const std::string dot_path = !o.dot.empty() ? o.dot : !o.svg.empty() ? o.svg + ".dot" : "";
   try {
-    solver = make_solver(o.solver, parse_params(o.params, o.input.path));
+    info = &find_solver(o.solver);
+    params = Params(info->params, parse_params(o.params), o.solver);
+    options.search_tree = dot_path.empty() ? nullptr : &dot;
+    options.trace = o.trace ? &std::cout : nullptr;
+    check_solve_options(*info, options);
   } catch (const std::invalid_argument& e) {
-    throw_input_error(o.input.path, 0, e.what());
+    throw_input_error(path, 0, e.what());
   }
-  ProblemOptions problem_options = resolve_planning_options(o.planning, o.input.path);
-  LoadedProblem loaded = load_problem(o.input, o.table, problem_options);
+  const Reporter report = terminal_reporter();
+  LoadedProblem loaded = load_problem(pipeline, "", report);
   const Problem& problem = *loaded.problem;
   const auto& table = loaded.table;
 
-  SolveOptions options;
   options.budget = {o.seconds, o.nodes};
   options.seed = o.seed;
-  options.progress = true;
-  std::ofstream dot;
-  const std::string dot_path = !o.dot.empty() ? o.dot : !o.svg.empty() ? o.svg + ".dot" : "";
+  options.report = report;
   if (!dot_path.empty()) {
     dot.open(dot_path);
     if (!dot) throw_input_error(dot_path, 0, "cannot write the search tree");
-    options.search_tree = &dot;
   }
   if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
-  SolveResult result = solver->solve(problem, options);
-  if (result.plan) {
-    std::string invalid = validate_plan(problem, *result.plan);
-    if (!invalid.empty()) throw std::logic_error("solver " + o.solver + " returned an invalid plan: " + invalid);
-  }
+  SolveResult result = solve_and_validate(*info, params, problem, options);
   if (o.json) {
     nlohmann::json out = plan_json(problem, result);
     out["file"] = loaded.source;
@@ -84,10 +87,8 @@ int run(const Options& o) {
     print_plan(std::cout, problem, result);
   }
   if (!dot_path.empty()) {
-    bool drawn = dot.tellp() > 0;
     dot.close();
-    if (!drawn) std::cerr << "solver " << o.solver << " has no search tree to draw\n";
-    else if (!o.svg.empty() && !render_svg(dot_path, o.svg))
+    if (!o.svg.empty() && !render_svg(dot_path, o.svg))
       std::cerr << "cannot render " << o.svg << ": Graphviz's dot is not installed (apt-get install graphviz); the DOT is in "
                 << dot_path << "\n";
     else if (!o.svg.empty() && o.dot.empty())
@@ -100,29 +101,42 @@ int run(const Options& o) {
 
 void add_plan_command(CLI::App& app) {
   auto* command = app.add_subcommand("plan", "a disassembly plan (and its reverse, the assembly sequence) by a chosen solver");
-  static Options o;
-  add_input_options(*command, o.input);
-  add_table_options(*command, o.table);
-  add_planning_options(*command, o.planning);
+  auto o = std::make_shared<Options>(*command);
   std::string solvers;
   for (const SolverInfo& s : solver_registry()) solvers += (solvers.empty() ? "" : ", ") + s.name;
-  command->add_option("--solver", o.solver, "solver: " + solvers)->capture_default_str();
-  command->add_option("--param", o.params, "solver parameter name=value (repeatable; see apart solvers)");
-  command->add_option("--time-limit", o.seconds, "seconds; the best plan so far is returned, marked not proven");
-  command->add_option("--node-limit", o.nodes, "nodes expanded at most");
-  command->add_option("--seed", o.seed, "random seed")->capture_default_str();
-  command->add_flag("--json", o.json, "print the result as JSON");
-  command->add_flag("--trace", o.trace, "print the solver's working where it has one (mwp, pie: the waves and every event)");
-  command->add_option("--dot", o.dot, "write the search tree as Graphviz DOT (bnb)");
-  command->add_option("--svg", o.svg, "render the search tree as SVG (bnb; needs Graphviz's dot)");
-  on_run(command, [] { return run(o); });
+  command->add_option("--solver", o->solver, "solver: " + solvers)->capture_default_str();
+  command->add_option("--param", o->params, "solver parameter name=value (repeatable; see apart solvers)");
+  command->add_option("--time-limit", o->seconds, "seconds; the best plan so far is returned, marked not proven");
+  command->add_option("--node-limit", o->nodes, "nodes expanded at most");
+  command->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  command->add_flag("--json", o->json, "print the result as JSON");
+  command->add_flag("--trace", o->trace, "print the solver's working (solvers that have one: see apart solvers)");
+  command->add_option("--dot", o->dot, "write the search tree as Graphviz DOT (solvers that draw one: see apart solvers)");
+  command->add_option("--svg", o->svg, "render the search tree as SVG (needs Graphviz's dot)");
+  on_run(command, [o] { return run(*o); });
 }
 
 void add_solvers_command(CLI::App& app) {
-  auto* command = app.add_subcommand("solvers", "the solvers and their parameters");
+  auto* command = app.add_subcommand("solvers", "the solvers, what they can do, and their parameters");
   on_run(command, [] {
     for (const SolverInfo& s : solver_registry()) {
-      std::cout << s.name << ": " << s.summary << "\n";
+      const SolverCapabilities& c = s.capabilities;
+      std::string can;
+      auto add = [&](bool yes, const char* what) {
+        if (yes) can += (can.empty() ? "" : ", ") + std::string(what);
+      };
+      add(c.proves_optimality, "proves optimality");
+      add(c.search_tree, "draws its search tree (--dot)");
+      add(c.trace, "traces (--trace)");
+      add(c.seeded, "randomised (--seed)");
+      add(c.subassemblies, "subassembly steps");
+      std::string minimises = "every objective";
+      if (!c.minimises.empty()) {
+        minimises.clear();
+        for (ObjectiveKind k : c.minimises) minimises += (minimises.empty() ? "" : ", ") + std::string(objective_name(k));
+        minimises += " (plans by its own rule otherwise)";
+      }
+      std::cout << s.name << ": " << s.summary << "\n  minimises " << minimises << (can.empty() ? "" : "; " + can) << "\n";
       for (const ParamSpec& p : s.params)
         std::cout << "  " << p.name << " (" << (p.type == ParamSpec::Type::boolean ? "bool" : p.type == ParamSpec::Type::integer ? "int" : "real")
                   << ", default " << p.default_value << ", range [" << p.min << ", " << p.max << "]): " << p.help << "\n";

@@ -3,8 +3,11 @@
 // subassemblies, the NDBG, Srinivasan's removal influence, AND/OR precedence (and the precedence
 // file), Giri's interference matrix. Text, JSON, DOT, and SVG when Graphviz is installed.
 #include "commands.h"
-#include "input.h"
-#include "table_input.h"
+#include "pipeline_flags.h"
+#include "terminal_report.h"
+
+#include "pipeline/option_schema.h"
+#include "pipeline/pipeline.h"
 
 #include "blocking/mesh_table.h"
 #include "core/error.h"
@@ -13,6 +16,7 @@
 #include "precedence/dot.h"
 #include "precedence/graphs.h"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -26,8 +30,9 @@ namespace apart::cli {
 namespace {
 
 struct Options {
-  InputOptions input;
-  TableOptions table;
+  explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table}) {}
+  PipelineFlags flags;
+  PipelineOptions pipeline;  // filled from the flags when the command runs
   std::string graph, direction, dot, svg, save, scope = "global";
   std::vector<std::string> remaining;
   long cell = -1;
@@ -41,19 +46,19 @@ nlohmann::json set_json(const PartSet& s, const std::vector<std::string>& names)
   return out;
 }
 
-Vec3 parse_direction(const Options& o) { return primitive(parse_direction_text(o.direction, o.input.path)); }
+Vec3 parse_direction(const Options& o) { return primitive(parse_direction_text(o.direction, "--direction")); }
 
 size_t pick_cell(const BlockingTable& table, const Options& o) {
   if (o.cell >= 0) {
     if (static_cast<size_t>(o.cell) >= table.cell_count())
-      throw_input_error(o.input.path, 0, "no cell " + std::to_string(o.cell) + " (the table has " + std::to_string(table.cell_count()) + ")");
+      throw_input_error(o.pipeline.input.path, 0, "no cell " + std::to_string(o.cell) + " (the table has " + std::to_string(table.cell_count()) + ")");
     return static_cast<size_t>(o.cell);
   }
-  if (o.direction.empty()) throw_input_error(o.input.path, 0, "--graph dbg needs --direction x,y,z or --cell N");
+  if (o.direction.empty()) throw_input_error(o.pipeline.input.path, 0, "--graph dbg needs --direction x,y,z or --cell N");
   Vec3 p = parse_direction(o);
   for (size_t c = 0; c < table.cell_count(); ++c)
     if (table.cells()[c].representative == p) return c;
-  throw_input_error(o.input.path, 0, "direction " + to_string(p) + " is no cell representative of this table (apart ndbg lists them; "
+  throw_input_error(o.pipeline.input.path, 0, "direction " + to_string(p) + " is no cell representative of this table (apart ndbg lists them; "
                                      "--directions FILE builds a table on given directions)");
 }
 
@@ -71,36 +76,41 @@ void emit(const Options& o, const PartGraph& graph, const std::string& title) {
   }
 }
 
-int run(const Options& o) {
+int run(Options& o) {
+  o.pipeline = o.flags.options();
+  const Reporter report = terminal_reporter();
   const std::set<std::string> graphs = {"contact", "dbg", "ndbg", "influence", "andor", "interference", "subassemblies", "visibility"};
   if (!graphs.count(o.graph))
-    throw_input_error(o.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies, visibility)");
-  if (o.scope != "global" && o.scope != "local") throw_input_error(o.input.path, 0, "unknown scope '" + o.scope + "' (global or local)");
-  const Scope scope = o.scope == "global" ? Scope::global : Scope::local;
+    throw_input_error(o.pipeline.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies, visibility)");
+  PipelineOptions scoped;  // the planning options' scope parser, for this command's --scope
+  find_option_by_key("scope")->apply(scoped, {o.scope}, "--scope");
+  const Scope scope = scoped.problem.scope;
 
   std::optional<Assembly> assembly;
   std::shared_ptr<const BlockingTable> table;
   std::vector<std::string> fixed;
-  if (is_precedence_file(o.input.path)) {
+  if (is_precedence_file(o.pipeline.input.path)) {
     if (o.graph == "contact" || o.graph == "interference" || o.graph == "visibility")
-      throw_input_error(o.input.path, 0, "the " + o.graph + " graph needs geometry, not a precedence file");
-    PrecedenceModel m = load_precedence(o.input.path);
+      throw_input_error(o.pipeline.input.path, 0, "the " + o.graph + " graph needs geometry, not a precedence file");
+    PrecedenceModel m = load_precedence(o.pipeline.input.path);
     table = m.table, fixed = m.fixed;
   } else {
-    assembly = load_input(o.input);
+    assembly = load_input(o.pipeline.input, report);
     for (const Part& p : assembly->parts)
       if (p.fixed) fixed.push_back(p.name);
     if (o.graph == "interference") {
       // Giri 2019's layout is over the six axis directions, x+ x- y+ y- z+ z-.
-      TableOptions axes = o.table;
-      axes.axes = true, axes.cube = axes.cad = false, axes.directions_file.clear();
-      table = std::make_shared<const BlockingTable>(build_table(*assembly, axes, o.input.path));
+      TableOptions axes = o.pipeline.table;
+      axes.directions = DirectionSet::axes;
+      table = std::make_shared<const BlockingTable>(build_table(*assembly, axes, o.pipeline.input.path, report));
     } else if (o.graph != "contact" && o.graph != "visibility") {
-      TableOptions options = o.table;
+      TableOptions options = o.pipeline.table;
       // A DBG along a given direction: a table on that direction alone, unless a set was asked for.
-      if (o.graph == "dbg" && !o.direction.empty() && !o.table.axes && !o.table.cube && !o.table.cad && o.table.directions_file.empty())
-        options.directions = {parse_direction(o)};
-      table = std::make_shared<const BlockingTable>(build_table(*assembly, options, o.input.path));
+      if (o.graph == "dbg" && !o.direction.empty() && options.directions == DirectionSet::continuous) {
+        options.directions = DirectionSet::given;
+        options.given = {parse_direction(o)};
+      }
+      table = std::make_shared<const BlockingTable>(build_table(*assembly, options, o.pipeline.input.path, report));
     }
   }
   const std::vector<std::string>& names = table ? table->part_names() : std::vector<std::string>{};
@@ -109,15 +119,15 @@ int run(const Options& o) {
     remaining.reset();
     for (const std::string& n : o.remaining) {
       auto it = std::find(names.begin(), names.end(), n);
-      if (it == names.end()) throw_input_error(o.input.path, 0, "unknown part '" + n + "' in --remaining");
+      if (it == names.end()) throw_input_error(o.pipeline.input.path, 0, "unknown part '" + n + "' in --remaining");
       remaining.set(static_cast<size_t>(it - names.begin()));
     }
   }
-  nlohmann::json out{{"file", o.input.path}, {"graph", o.graph}};
+  nlohmann::json out{{"file", o.pipeline.input.path}, {"graph", o.graph}};
   std::ostringstream text;
 
   if (o.graph == "visibility") {
-    if (assembly->dimension != 3) throw_input_error(o.input.path, 0, "visibility from axis views is for 3D assemblies");
+    if (assembly->dimension != 3) throw_input_error(o.pipeline.input.path, 0, "visibility from axis views is for 3D assemblies");
     AxisVisibility v = axis_visibility(*assembly);
     text << "visibility in the six axis views (Giri 2019: a part seen in no view is non-visible):\n";
     std::string hidden;
@@ -133,9 +143,9 @@ int run(const Options& o) {
     text << "hidden: {" << hidden << "}\n";
   } else if (o.graph == "contact") {
     AssemblyCheck check = check_assembly(*assembly);
-    if (!check.overlaps.empty()) throw_input_error(o.input.path, 0, "parts overlap (see apart inspect): contacts are undefined");
+    if (!check.overlaps.empty()) throw_input_error(o.pipeline.input.path, 0, "parts overlap (see apart inspect): contacts are undefined");
     PartGraph g = contact_graph(*assembly, check);
-    text << "part contact graph of " << o.input.path << ": " << g.arcs.size() << " contacts\n";
+    text << "part contact graph of " << o.pipeline.input.path << ": " << g.arcs.size() << " contacts\n";
     for (const auto& a : g.arcs) {
       text << "  " << g.names[a.from] << " -- " << g.names[a.to] << ": " << a.label << "\n";
       out["contacts"].push_back({{"parts", {g.names[a.from], g.names[a.to]}}, {"contact", a.label}});
@@ -270,9 +280,8 @@ int run(const Options& o) {
 
 void add_precedence_command(CLI::App& app) {
   auto* command = app.add_subcommand("precedence", "graphs for planning: contact, dbg, ndbg, influence, andor, interference, subassemblies, visibility");
-  static Options o;
-  add_input_options(*command, o.input);
-  add_table_options(*command, o.table);
+  auto options = std::make_shared<Options>(*command);
+  Options& o = *options;
   command->add_option("--graph", o.graph, "contact, dbg, ndbg, influence, andor, interference, subassemblies, visibility")->required();
   command->add_option("--direction", o.direction, "dbg: the direction x,y,z (a cell representative)");
   command->add_option("--cell", o.cell, "dbg: the cell by index");
@@ -282,7 +291,7 @@ void add_precedence_command(CLI::App& app) {
   command->add_option("--svg", o.svg, "render the graph as SVG (needs Graphviz's dot)");
   command->add_option("--save-precedence", o.save, "andor: write the precedence file");
   command->add_flag("--json", o.json, "print the result as JSON");
-  on_run(command, [] { return run(o); });
+  on_run(command, [options] { return run(*options); });
 }
 
 }  // namespace apart::cli

@@ -1,254 +1,33 @@
-// apart merge: join result stores (shards of one grid, or runs on many machines) by run key.
-// apart table: a table from a store: rows x columns of one metric, in Markdown, CSV or LaTeX,
-// with the optimality gap against the exact solver's records as a built-in metric.
+// apart merge, table, plot: result stores through the library (experiments/store_tables.h).
 #include "commands.h"
-#include "result_store.h"
 
-#include "core/error.h"
+#include "experiments/store_tables.h"
 
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <algorithm>
-#include <iomanip>
-#include <optional>
+#include <CLI/CLI.hpp>
+
 #include <iostream>
-#include <map>
-#include <set>
-#include <sstream>
+#include <memory>
 
 namespace apart::cli {
-namespace {
-
-struct MergeOptions {
-  std::string out;
-  std::vector<std::string> stores;
-};
-
-int merge(const MergeOptions& o) {
-  ResultStore out(o.out, false);
-  size_t added = 0, present = 0;
-  for (const std::string& path : o.stores)
-    for (const nlohmann::json& r : read_records(path)) {
-      if (out.has(r["key"].get<std::string>())) {
-        ++present;
-        continue;
-      }
-      out.append(r);
-      ++added;
-    }
-  std::cout << "merged " << added << " records into " << o.out << " (" << present << " already there), " << out.size() << " in all\n";
-  return 0;
-}
-
-struct TableOptions {
-  std::string store, rows = "dataset", cols = "solver_name", metric = "cost", format = "md", aggregate = "mean";
-};
-
-std::string field(const nlohmann::json& r, const std::string& name) {
-  const nlohmann::json* v = record_value(r, name);
-  if (!v || v->is_null()) return "";
-  return v->is_string() ? v->get<std::string>() : v->dump();
-}
-
-std::optional<double> number(const nlohmann::json& r, const std::string& name) {
-  const nlohmann::json* v = record_value(r, name);
-  if (!v || v->is_null()) return std::nullopt;
-  if (v->is_boolean()) return v->get<bool>() ? 1.0 : 0.0;
-  if (v->is_number()) return v->get<double>();
-  return std::nullopt;
-}
-
-// Each record's value of `metric` (a record or statistics field, or the gap to the exact
-// solver's proven optimum on the same dataset and seed), if it has one.
-std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::json>& records, const std::string& metric,
-                                                 const std::string& store) {
-  std::map<std::pair<std::string, std::string>, double> optimum;
-  for (const auto& r : records)
-    if (field(r, "solver") == "exact" && field(r, "status") == "plan" && number(r, "proven_optimal").value_or(0) == 1)
-      optimum[{field(r, "dataset"), field(r, "seed")}] = *number(r, "cost");
-  bool known = metric == "gap" || metric == "optimal" || metric == "found";
-  std::vector<std::optional<double>> out;
-  for (const auto& r : records) {
-    auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
-    std::optional<double> cost = number(r, "cost");
-    if (metric == "gap") {
-      out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
-                                                : std::nullopt);
-    } else if (metric == "optimal") {
-      // 1 when the plan costs the proven optimum, 0 when it costs more or there is none; the
-      // costs are sums of doubles in different orders, so equal means within 1e-9 relative.
-      out.push_back(it == optimum.end() ? std::nullopt
-                                        : std::optional<double>(cost && *cost <= it->second + 1e-9 * std::max(1.0, it->second)));
-    } else if (metric == "found") {
-      out.push_back(field(r, "status") == "plan" ? 1.0 : 0.0);
-    } else {
-      known = known || record_value(r, metric);
-      out.push_back(number(r, metric));
-    }
-  }
-  if (!known) throw_input_error(store, 0, "records have no metric '" + metric + "'");
-  return out;
-}
-
-std::vector<nlohmann::json> sorted_records(const std::string& store) {
-  std::vector<nlohmann::json> all = read_records(store);
-  if (all.empty()) throw_input_error(store, 0, "the store holds no records");
-  // The latest record of each run (experiment, dataset, solver entry, seed): a store keeps the
-  // records of earlier revisions too.
-  std::map<std::string, size_t> latest;
-  for (size_t i = 0; i < all.size(); ++i)
-    latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
-           field(all[i], "seed")] = i;
-  std::vector<nlohmann::json> records;
-  for (size_t i = 0; i < all.size(); ++i)
-    if (latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
-               field(all[i], "seed")] == i)
-      records.push_back(std::move(all[i]));
-  // Grid order, however the store was filled (shards, resumes, merges).
-  std::stable_sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.value("grid_index", size_t(0)) < b.value("grid_index", size_t(0));
-  });
-  return records;
-}
-
-int table(const TableOptions& o) {
-  if (o.aggregate != "mean" && o.aggregate != "max" && o.aggregate != "min")
-    throw_input_error(o.store, 0, "unknown aggregate '" + o.aggregate + "' (mean, max or min)");
-  if (o.format != "md" && o.format != "csv" && o.format != "latex")
-    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
-  std::vector<nlohmann::json> records = sorted_records(o.store);
-  std::vector<std::optional<double>> values = metric_values(records, o.metric, o.store);
-  std::vector<std::string> rows, cols;
-  std::map<std::pair<std::string, std::string>, std::vector<double>> cells;
-  for (size_t i = 0; i < records.size(); ++i) {
-    const auto& r = records[i];
-    std::string row = field(r, o.rows), col = field(r, o.cols);
-    if (row.empty() || col.empty()) throw_input_error(o.store, 0, "records have no field '" + (row.empty() ? o.rows : o.cols) + "'");
-    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
-    if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
-    if (values[i]) cells[{row, col}].push_back(*values[i]);
-  }
-  auto cell_text = [&](const std::string& row, const std::string& col) {
-    auto it = cells.find({row, col});
-    if (it == cells.end() || it->second.empty()) return std::string("-");
-    double sum = 0, low = it->second[0], high = it->second[0];
-    for (double v : it->second) sum += v, low = std::min(low, v), high = std::max(high, v);
-    double mean = o.aggregate == "max" ? high : o.aggregate == "min" ? low : sum / static_cast<double>(it->second.size());
-    std::ostringstream s;
-    if (o.metric == "gap" || o.metric == "optimal" || o.metric == "found") s << std::fixed << std::setprecision(1) << 100 * mean << " %";
-    else if (std::floor(mean) == mean && std::abs(mean) < 1e15) s << static_cast<long long>(mean);
-    else s << std::setprecision(4) << mean;
-    if (it->second.size() > 1) s << " (" << o.aggregate << " of " << it->second.size() << ")";
-    return s.str();
-  };
-  std::ostringstream out;
-  const std::string title = o.metric + " by " + o.rows + " and " + o.cols;
-  if (o.format == "md") {
-    out << "| " << o.rows << " | ";
-    for (const auto& c : cols) out << c << " | ";
-    out << "\n|---|";
-    for (size_t i = 0; i < cols.size(); ++i) out << "---|";
-    out << "\n";
-    for (const auto& r : rows) {
-      out << "| " << r << " | ";
-      for (const auto& c : cols) out << cell_text(r, c) << " | ";
-      out << "\n";
-    }
-  } else if (o.format == "csv") {
-    out << o.rows;
-    for (const auto& c : cols) out << "," << c;
-    out << "\n";
-    for (const auto& r : rows) {
-      out << r;
-      for (const auto& c : cols) out << "," << cell_text(r, c);
-      out << "\n";
-    }
-  } else {
-    auto tex = [](std::string s) {
-      std::string t;
-      for (char ch : s) t += (ch == '_' || ch == '%' || ch == '&' || ch == '#') ? std::string("\\") + ch : std::string(1, ch);
-      return t;
-    };
-    out << "% " << title << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);
-    for (const auto& c : cols) out << " & " << tex(c);
-    out << " \\\\\n\\hline\n";
-    for (const auto& r : rows) {
-      out << tex(r);
-      for (const auto& c : cols) out << " & " << tex(cell_text(r, c));
-      out << " \\\\\n";
-    }
-    out << "\\hline\n\\end{tabular}\n";
-  }
-  std::cout << out.str();
-  return 0;
-}
-
-struct PlotOptions {
-  std::string store, x = "parts", y = "seconds", by = "solver_name", out, title;
-  bool log_y = false;
-};
-
-// Writes OUT.dat (one block per series) and OUT.gp, then renders OUT (.svg or .png) with gnuplot.
-int plot(const PlotOptions& o) {
-  std::string ext = o.out.size() > 4 ? o.out.substr(o.out.size() - 4) : "";
-  if (ext != ".svg" && ext != ".png") throw_input_error(o.out, 0, "the plot file must end in .svg or .png");
-  std::vector<nlohmann::json> records = sorted_records(o.store);
-  std::vector<std::optional<double>> xs = metric_values(records, o.x, o.store), ys = metric_values(records, o.y, o.store);
-  std::vector<std::string> series;
-  std::map<std::string, std::vector<std::pair<double, double>>> points;
-  for (size_t i = 0; i < records.size(); ++i) {
-    std::string s = field(records[i], o.by);
-    if (s.empty()) throw_input_error(o.store, 0, "records have no field '" + o.by + "'");
-    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
-    if (xs[i] && ys[i] && (!o.log_y || *ys[i] > 0)) points[s].push_back({*xs[i], *ys[i]});
-  }
-  const std::string stem = o.out.substr(0, o.out.size() - 4);
-  std::ofstream dat(stem + ".dat"), gp(stem + ".gp");
-  if (!dat || !gp) throw_input_error(o.out, 0, "cannot write the plot files");
-  for (const std::string& s : series) {
-    auto& list = points[s];
-    std::sort(list.begin(), list.end());
-    dat << "# " << s << "\n";
-    for (auto [x, y] : list) dat << std::setprecision(10) << x << " " << y << "\n";
-    dat << "\n\n";
-  }
-  auto quoted = [](const std::string& t) {
-    std::string q;
-    for (char c : t) q += c == '"' ? std::string("\\\"") : std::string(1, c);
-    return "\"" + q + "\"";
-  };
-  gp << "set terminal " << (ext == ".svg" ? "svg size 800,500 dynamic" : "png size 800,500") << "\n"
-     << "set termoption noenhanced\n"  // field names have underscores
-     << "set output " << quoted(o.out) << "\n"
-     << "set title " << quoted(o.title.empty() ? o.y + " against " + o.x + " by " + o.by : o.title) << "\n"
-     << "set xlabel " << quoted(o.x) << "\nset ylabel " << quoted(o.y) << "\nset key outside right\nset grid\n"
-     << (o.log_y ? "set logscale y\n" : "") << "plot ";
-  for (size_t i = 0; i < series.size(); ++i)
-    gp << (i ? ", " : "") << quoted(stem + ".dat") << " index " << i << " using 1:2 with points pointsize 1.2 title " << quoted(series[i]);
-  gp << "\n";
-  gp.close();
-  dat.close();  // gnuplot reads it next
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
-                                    ".dat and " + stem + ".gp");
-  std::string command = "gnuplot '" + stem + ".gp'";
-  if (std::system(command.c_str()) != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed");
-  std::cout << "wrote " << o.out << " (" << series.size() << " series; data " << stem << ".dat, script " << stem << ".gp)\n";
-  return 0;
-}
-
-}  // namespace
 
 void add_store_commands(CLI::App& app) {
   auto* m = app.add_subcommand("merge", "join result stores (runs.jsonl of shards or machines) into one, by run key");
-  static MergeOptions mo;
-  m->add_option("out", mo.out, "the store to write (created or extended)")->required();
-  m->add_option("stores", mo.stores, "stores to read")->required()->check(CLI::ExistingFile);
-  on_run(m, [] { return merge(mo); });
+  struct MergeOptions {
+    std::string out;
+    std::vector<std::string> stores;
+  };
+  auto mo = std::make_shared<MergeOptions>();
+  m->add_option("out", mo->out, "the store to write (created or extended)")->required();
+  m->add_option("stores", mo->stores, "stores to read")->required()->check(CLI::ExistingFile);
+  on_run(m, [mo] {
+    MergeSummary s = merge_stores(mo->out, mo->stores);
+    std::cout << "merged " << s.added << " records into " << mo->out << " (" << s.present << " already there), " << s.total << " in all\n";
+    return 0;
+  });
 
   auto* t = app.add_subcommand("table", "a table of one metric from a result store: rows x columns, Markdown, CSV or LaTeX");
-  static TableOptions to;
+  auto table = std::make_shared<StoreTableOptions>();
+  StoreTableOptions& to = *table;
   t->add_option("store", to.store, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
   t->add_option("--rows", to.rows, "record field for the rows")->capture_default_str();
   t->add_option("--cols", to.cols, "record field for the columns")->capture_default_str();
@@ -256,10 +35,14 @@ void add_store_commands(CLI::App& app) {
                                         "proven_optimal, ..., or gap (to the exact optimum)")->capture_default_str();
   t->add_option("--format", to.format, "md, csv or latex")->capture_default_str();
   t->add_option("--aggregate", to.aggregate, "several records in a cell: mean, max or min")->capture_default_str();
-  on_run(t, [] { return table(to); });
+  on_run(t, [table] {
+    std::cout << metric_table(*table);
+    return 0;
+  });
 
   auto* p = app.add_subcommand("plot", "plot one metric against another from a result store, a line per series (gnuplot; SVG or PNG)");
-  static PlotOptions po;
+  auto plot = std::make_shared<StorePlotOptions>();
+  StorePlotOptions& po = *plot;
   p->add_option("store", po.store, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
   p->add_option("--x", po.x, "x: a record or statistics field, e.g. parts")->capture_default_str();
   p->add_option("--y", po.y, "y: seconds, nodes_expanded, cost, gap, ...")->capture_default_str();
@@ -267,7 +50,10 @@ void add_store_commands(CLI::App& app) {
   p->add_flag("--log-y", po.log_y, "logarithmic y axis");
   p->add_option("--title", po.title, "plot title");
   p->add_option("--out", po.out, "FILE.svg or FILE.png")->required();
-  on_run(p, [] { return plot(po); });
+  on_run(p, [plot] {
+    std::cout << plot_store(*plot) << "\n";
+    return 0;
+  });
 }
 
 }  // namespace apart::cli

@@ -1,12 +1,14 @@
 // The starter motor (Costa 2018) through the mesh engine, stage by stage, from the STEP file:
 // import (read + tessellate at 0.5 mm / 0.5 rad), preparation (repairs and 0.2 mm clearance, as
 // the README's runs use), and the blocking table for each direction set. A full run from the
-// STEP is import + preparation + one table.
+// STEP is import + preparation + one table (BM_Motor_Pipeline_*: the library pipeline, as
+// apart plan runs it, from the STEP file to the Problem).
 //
 //   build/experiments/benchmarks/starter_motor_benchmark [--benchmark_out=motor.json]
 #include "blocking/mesh_table.h"
 #include "geometry/clearance.h"
 #include "geometry/repair.h"
+#include "pipeline/pipeline.h"
 #include "step/step_import.h"
 
 #include <benchmark/benchmark.h>
@@ -24,8 +26,18 @@ Assembly prepare(Assembly a) {
   return a;
 }
 
+// The README's preparation: all repairs and a 0.2 mm clearance.
+PipelineOptions motor_options(DirectionSet directions) {
+  PipelineOptions o;
+  o.input.path = kStep;
+  o.input.repair = {"all"};
+  o.input.clearance = Rational(1, 5);
+  o.table.directions = directions;
+  return o;
+}
+
 const Assembly& motor() {
-  static const Assembly prepared = prepare(import_step(kStep, StepImportOptions{}));
+  static const Assembly prepared = load_input(motor_options(DirectionSet::continuous).input);
   return prepared;
 }
 
@@ -59,11 +71,24 @@ void BM_Motor_Table_Axes(benchmark::State& s) { table(s, axis_directions(3)); }
 void BM_Motor_Table_Cube26(benchmark::State& s) { table(s, cube_directions(3)); }
 void BM_Motor_Table_CadDirections(benchmark::State& s) { table(s, motor().candidate_directions); }
 
+void pipeline(benchmark::State& state, DirectionSet directions) {
+  for (auto _ : state) {
+    LoadedProblem loaded = load_problem(motor_options(directions));
+    state.counters["directions"] = static_cast<double>(loaded.table->cell_count());
+    state.counters["table_s"] = loaded.table_seconds;
+  }
+}
+
+void BM_Motor_Pipeline_Axes(benchmark::State& s) { pipeline(s, DirectionSet::axes); }
+void BM_Motor_Pipeline_CadDirections(benchmark::State& s) { pipeline(s, DirectionSet::cad); }
+
 BENCHMARK(BM_Motor_Import)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Motor_RepairAndClearance)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Motor_Table_Axes)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_Motor_Table_Cube26)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_Motor_Table_CadDirections)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Motor_Pipeline_Axes)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Motor_Pipeline_CadDirections)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace apart

@@ -4,6 +4,7 @@
 #include "core/integer_vector.h"
 #include "core/parallel.h"
 #include "geometry/blocking_cone.h"
+#include "model/check_topology.h"
 
 #include <boost/dynamic_bitset.hpp>
 
@@ -54,6 +55,7 @@ struct PartPairCones {
 }  // namespace
 
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats) {
+  require_sound_solids(assembly, assembly.source);
   ConeTableStats local_stats;
   ConeTableStats& st = stats ? *stats : local_stats;
   auto start = std::chrono::steady_clock::now();

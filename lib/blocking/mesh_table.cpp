@@ -2,13 +2,14 @@
 
 #include "core/parallel.h"
 #include "geometry/blocking_cone.h"
+#include "model/check_topology.h"
 #include "geometry/mesh_blocking.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <iomanip>
-#include <iostream>
+#include <sstream>
 #include <mutex>
 #include <optional>
 
@@ -16,6 +17,7 @@ namespace apart {
 
 BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>& directions,
                                const MeshTableOptions& options, MeshTableStats* stats) {
+  require_sound_solids(assembly, assembly.source);  // the projections presume closed, outward solids
   std::vector<DirectionCell> cells;
   for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   std::vector<std::string> names;
@@ -33,9 +35,9 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
       [&](size_t c) {
         projections[c].emplace(boundary, cells[c].representative);
         size_t finished = ++done;
-        if (options.progress) {
+        if (options.report.wants_progress()) {
           std::lock_guard lock(progress);
-          std::cerr << "\rmesh engine: direction " << finished << "/" << cells.size() << std::flush;
+          options.report.progress("mesh engine", finished, cells.size());
         }
       },
       threads);
@@ -43,9 +45,12 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   MeshTableStats& st = stats ? *stats : local;
   for (const auto& p : projections) st.face_pairs += p->witness_tests(), st.exact += p->exact_tests();
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (options.progress)
-    std::cerr << "\nmesh engine: " << st.face_pairs << " face pairs tested, " << st.exact << " decided exactly (filter failed), "
-              << std::fixed << std::setprecision(2) << st.seconds << " s on " << threads << " threads\n" << std::defaultfloat;
+  {
+    std::ostringstream summary;
+    summary << st.face_pairs << " face pairs tested, " << st.exact << " decided exactly (filter failed), " << std::fixed
+            << std::setprecision(2) << st.seconds << " s on " << threads << " threads";
+    options.report.message("mesh engine", summary.str());
+  }
   for (size_t c = 0; c < cells.size(); ++c)
     for (size_t moving = 0; moving < names.size(); ++moving)
       for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {

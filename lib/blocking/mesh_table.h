@@ -2,11 +2,12 @@
 #pragma once
 
 #include "blocking/blocking_table.h"
+#include "core/report.h"
 
 namespace apart {
 
 struct MeshTableOptions {
-  bool progress = false;  // directions done on stderr
+  Reporter report;      // stage "mesh engine": directions done, then a summary
   size_t threads = 0;     // 0: one per core; the table is the same for any number
 };
 

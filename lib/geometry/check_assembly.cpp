@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iostream>
-#include <unistd.h>
 #include <set>
 
 namespace apart {
@@ -74,13 +72,12 @@ class Checker {
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));
     size_t total_pairs = a_.parts.size() * (a_.parts.size() - 1) / 2, done = 0;
-    const bool interactive = isatty(2);
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (size_t j = i + 1; j < a_.parts.size(); ++j, ++done) {
-        if (o_.progress && interactive) std::cerr << "\rcheck: part pairs " << done << "/" << total_pairs << std::flush;
+        o_.report.progress("check: part pairs", done, total_pairs);
         check_pair_3(i, j, boxes);
       }
-    if (o_.progress) std::cerr << "\rcheck: part pairs " << total_pairs << "/" << total_pairs << "\n";
+    o_.report.progress("check: part pairs", total_pairs, total_pairs);
   }
 
   void check_pair_3(size_t i, size_t j, const std::vector<std::vector<Box3>>& boxes) {

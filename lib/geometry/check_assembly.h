@@ -5,6 +5,7 @@
 // The header is free of CGAL; the work happens in separate translation units.
 #pragma once
 
+#include "core/report.h"
 #include "model/assembly.h"
 #include "model/finding.h"
 
@@ -40,7 +41,7 @@ struct AssemblyCheck {
 
 struct CheckOptions {
   bool contacts = true;          // classify contacts (the slowest check on tessellated CAD)
-  bool progress = false;         // report pairs done on stderr
+  Reporter report;               // stage "check": part pairs done
 };
 
 // Runs the topological checks (model/check_topology.h) and the geometric ones.

@@ -3,6 +3,8 @@
 // exceptions, which convex_pieces() turns into an error naming the part.
 #include "geometry/convex_pieces.h"
 #include "geometry/internal/cgal_types.h"
+#include "geometry/internal/solid_checks.h"
+#include "model/check_topology.h"
 
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polyhedron_3.h>
@@ -13,6 +15,11 @@ namespace apart {
 
 std::vector<ConvexPiece> decompose_solid(const TriangleMesh& mesh) {
   using Nef = CGAL::Nef_polyhedron_3<cgal::Kernel>;
+  // CGAL's Nef construction has preconditions it does not check in release builds (a flipped
+  // face crashed it): refuse what is not a closed, outward, non-self-intersecting solid.
+  if (Findings defects = check_mesh_topology(mesh); !defects.empty())
+    throw std::invalid_argument(std::string("the solid is not sound: ") + to_string(defects.front().defect));
+  if (internal::self_intersections(mesh).pairs > 0) throw std::invalid_argument("the solid intersects itself");
   cgal::Mesh sm = cgal::to_surface_mesh(mesh);
   Nef nef(sm);
   CGAL::convex_decomposition_3(nef);

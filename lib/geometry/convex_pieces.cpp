@@ -23,7 +23,14 @@ std::vector<ConvexPiece> convex_pieces(const Part& part, int dimension, const st
     }
     return pieces;
   }
-  for (const TriangleMesh& mesh : part.placed_solids) {
+  for (size_t s = 0; s < part.placed_solids.size(); ++s) {
+    const TriangleMesh& mesh = part.placed_solids[s];
+    // Convexity and decomposition presume a closed, outward solid.
+    if (Findings defects = check_mesh_topology(mesh); !defects.empty()) {
+      Finding& first = defects.front();
+      first.part = part.name, first.solid = static_cast<int>(s);
+      throw_input_error(source, part.line, first.describe() + "; blocking needs sound solids (see apart inspect; --repair, --exclude)");
+    }
     if (part.convex_pieces || is_convex(mesh)) {
       pieces.push_back({mesh.vertices});
       continue;

@@ -20,6 +20,7 @@ struct ConvexPiece {
 std::vector<ConvexPiece> convex_pieces(const Part& part, int dimension, const std::string& source);
 
 // The exact decomposition of one closed, outward, non-self-intersecting solid (Nef polyhedra).
+// Throws std::invalid_argument for a solid that is not one (checked first: CGAL would crash).
 std::vector<ConvexPiece> decompose_solid(const TriangleMesh& mesh);
 
 }  // namespace apart

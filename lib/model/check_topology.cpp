@@ -1,5 +1,7 @@
 #include "model/check_topology.h"
 
+#include "core/error.h"
+
 #include <map>
 #include <numeric>
 
@@ -168,6 +170,16 @@ Findings check_topology(const Assembly& assembly) {
     }
   }
   return all;
+}
+
+void require_sound_solids(const Assembly& assembly, const std::string& source) {
+  Findings defects = check_topology(assembly);
+  if (defects.empty()) return;
+  std::string list;
+  for (const Finding& f : defects) list += "\n  " + f.describe();
+  throw_input_error(source, 0,
+                    std::to_string(defects.size()) + " defective solids, blocking needs sound ones (see apart inspect; "
+                    "--repair, --exclude):" + list);
 }
 
 }  // namespace apart

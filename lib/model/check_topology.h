@@ -17,4 +17,9 @@ Findings check_polygon(const Polygon2& polygon);
 // Every solid of every part (placed geometry).
 Findings check_topology(const Assembly& assembly);
 
+// Throws InputError naming `source` and listing every defective solid: the blocking engines
+// need closed, manifold, outward, non-degenerate solids and refuse others rather than answer
+// wrongly (or crash inside CGAL).
+void require_sound_solids(const Assembly& assembly, const std::string& source);
+
 }  // namespace apart

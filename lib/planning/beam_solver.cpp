@@ -56,7 +56,7 @@ class BeamSolver : public Solver {
         next.resize(width_);
       }
       beam = std::move(next);
-      if (std::string why = clock.over_budget(result.stats.nodes_expanded); !why.empty()) {
+      if (StopReason why = clock.over_budget(result.stats.nodes_expanded); why != StopReason::finished) {
         result.stats.stopped_by = why;
         break;
       }
@@ -76,7 +76,8 @@ SolverInfo beam_solver_info() {
   return {"beam",
           "baseline: beam search keeping the cheapest partial plans per depth",
           {{ParamSpec::Type::integer, "width", "partial plans kept per depth", 8, 1, 1e7}},
-          [](const Params& p) { return std::make_unique<BeamSolver>(p); }};
+          [](const Params& p) { return std::make_unique<BeamSolver>(p); },
+          {.proves_optimality = false}};
 }
 
 }  // namespace apart

@@ -70,7 +70,7 @@ class BranchAndBound : public Solver {
       recurse({}, tree.root());
       Stats& st = result.stats;
       if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
-      st.proven_optimal = st.stopped_by.empty();
+      st.proven_optimal = st.stopped_by == StopReason::finished;
       st.seconds = clock.seconds();
       if (options.search_tree) tree.write_dot(*options.search_tree);
       return result;
@@ -104,12 +104,12 @@ class BranchAndBound : public Solver {
           if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
           st.seconds_to_best = clock.seconds();
           tree.mark_solution(node);
-          if (settings.stop_at_first) stop = true, st.stopped_by = "first";
-          if (settings.threshold > 0 && best < settings.threshold) stop = true, st.stopped_by = "threshold";
+          if (settings.stop_at_first) stop = true, st.stopped_by = StopReason::first_solution;
+          if (settings.threshold > 0 && best < settings.threshold) stop = true, st.stopped_by = StopReason::threshold;
         }
         return;
       }
-      if (std::string why = clock.over_budget(st.nodes_expanded + 1); !why.empty()) {
+      if (StopReason why = clock.over_budget(st.nodes_expanded + 1); why != StopReason::finished) {
         stop = true, st.stopped_by = why;
         return;
       }
@@ -192,7 +192,8 @@ SolverInfo bnb_solver_info() {
            {T::boolean, "travel_bound", "lower bound: spanning tree of the remaining points (beyond the paper)", 0, 0, 1},
            {T::boolean, "count_bound", "lower bound: one unit per remaining target, removals objective", 0, 0, 1},
            {T::boolean, "dominance", "prune a (removed set, last step) state reached again at no lower cost", 0, 0, 1}},
-          [](const Params& p) { return std::make_unique<BranchAndBound>(p); }};
+          [](const Params& p) { return std::make_unique<BranchAndBound>(p); },
+          {.proves_optimality = true, .search_tree = true}};
 }
 
 }  // namespace apart

@@ -3,7 +3,8 @@
 // depends on: the last part (its reference point and tool) and, for direction changes, the last
 // direction. Costs are non-negative, so states no cheaper than the best finished plan are
 // dropped; with unit costs (removals) the first layer that finishes is optimal (breadth-first).
-// A memory guard stops with a clear error beyond `max_states` stored states.
+// A memory guard stops beyond `max_states` stored states (stop reason "states", the best plan so
+// far if any, not proven).
 #include "planning/search_clock.h"
 #include "planning/solvers.h"
 
@@ -61,7 +62,7 @@ class ExactSolver : public Solver {
           continue;
         }
         ++st.nodes_expanded;
-        if (std::string why = clock.over_budget(st.nodes_expanded); !why.empty()) {
+        if (StopReason why = clock.over_budget(st.nodes_expanded); why != StopReason::finished) {
           st.stopped_by = why;
           return finish(problem, layers, best_at, result, clock);
         }
@@ -77,9 +78,12 @@ class ExactSolver : public Solver {
           }
           Key child{key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
           auto [it, inserted] = next.try_emplace(child, Entry{cost, key, c});
-          if (inserted && ++stored > max_states_)
-            throw std::runtime_error("exact: more than " + std::to_string(max_states_) +
-                                     " states (raise max_states, or use bnb for this size)");
+          if (inserted && ++stored > max_states_) {
+            // A guard, not an error: the best plan so far (if any) comes back, not proven.
+            st.stopped_by = StopReason::state_guard;
+            st.counters["states"] = static_cast<double>(stored);
+            return finish(problem, layers, best_at, result, clock);
+          }
           if (!inserted && cost < it->second.cost) it->second = Entry{cost, key, c};
         }
       }
@@ -115,7 +119,8 @@ SolverInfo exact_solver_info() {
   return {"exact",
           "certified optimum: dynamic programming over removed sets (breadth-first for removals)",
           {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9}},
-          [](const Params& p) { return std::make_unique<ExactSolver>(p); }};
+          [](const Params& p) { return std::make_unique<ExactSolver>(p); },
+          {.proves_optimality = true}};
 }
 
 }  // namespace apart

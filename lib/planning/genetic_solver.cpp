@@ -85,7 +85,7 @@ class GeneticSolver : public Solver {
     }
     long g = 0;
     for (; g < generations && n > 1; ++g) {
-      if (std::string why = clock.over_budget(evaluations); !why.empty()) {
+      if (StopReason why = clock.over_budget(evaluations); why != StopReason::finished) {
         st.stopped_by = why;
         break;
       }
@@ -139,7 +139,8 @@ SolverInfo genetic_solver_info() {
            {T::real, "pmut", "mutation probability per gene", 0.01, 0, 1},
            {T::real, "a1", "edge value constant (TC1 = n a1)", 20, 0, 1e9},
            {T::real, "a2", "edge cut constant (k1 = (n - s1) a2)", 2, 0, 1e9}},
-          [](const Params& p) { return std::make_unique<GeneticSolver>(p); }};
+          [](const Params& p) { return std::make_unique<GeneticSolver>(p); },
+          {.trace = true, .seeded = true}};
 }
 
 }  // namespace apart

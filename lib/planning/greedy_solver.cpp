@@ -40,7 +40,8 @@ class GreedySolver : public Solver {
 }  // namespace
 
 SolverInfo greedy_solver_info() {
-  return {"greedy", "baseline: the cheapest feasible step each time", {}, [](const Params&) { return std::make_unique<GreedySolver>(); }};
+  return {"greedy", "baseline: the cheapest feasible step each time", {}, [](const Params&) { return std::make_unique<GreedySolver>(); },
+          {.proves_optimality = false}};
 }
 
 }  // namespace apart

@@ -29,6 +29,19 @@ struct Plan {
   size_t tool_changes = 0;
 };
 
+// Why a search ended. Budgets and guards are not errors: the best plan so far (if any) comes
+// with them, marked not proven.
+enum class StopReason {
+  finished,        // the search ran to its end
+  time_limit,      // the time budget was spent
+  node_limit,      // the node (event, evaluation) budget was spent
+  first_solution,  // asked to stop at the first plan (bnb stop_at_first)
+  threshold,       // a plan below the asked threshold was found (bnb threshold)
+  state_guard,     // the exact solver's memory guard (max_states)
+};
+// "" for finished, else "time", "nodes", "first", "threshold", "states": the names in records.
+const char* stop_reason_name(StopReason reason);
+
 struct Stats {
   size_t nodes_expanded = 0;   // search nodes whose removal options were computed
   size_t branches_pruned = 0;  // options cut by the bound
@@ -36,7 +49,7 @@ struct Stats {
   size_t feasibility_tests = 0;  // part/remaining-set feasibility queries (what caching saves)
   double seconds_to_first = -1, seconds_to_best = -1, seconds = 0;
   bool proven_optimal = false;
-  std::string stopped_by;  // why the search ended early: "time", "nodes", "first", "threshold"; empty: finished
+  StopReason stopped_by = StopReason::finished;
   std::map<std::string, double> counters;  // a solver's own measures (mwp/pie: events, time_steps, n_s)
 };
 

@@ -21,7 +21,7 @@ nlohmann::json stats_json(const Stats& s) {
   nlohmann::json out = {{"nodes_expanded", s.nodes_expanded}, {"branches_pruned", s.branches_pruned},
           {"solutions_found", s.solutions_found}, {"feasibility_tests", s.feasibility_tests},
           {"seconds_to_first", s.seconds_to_first}, {"seconds_to_best", s.seconds_to_best},
-          {"seconds", s.seconds}, {"proven_optimal", s.proven_optimal}, {"stopped_by", s.stopped_by}};
+          {"seconds", s.seconds}, {"proven_optimal", s.proven_optimal}, {"stopped_by", stop_reason_name(s.stopped_by)}};
   for (const auto& [name, value] : s.counters) out[name] = value;
   return out;
 }
@@ -62,7 +62,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       out << "no plan: " << mask_to_string(stuck, problem.part_names())
           << " can never leave, even after every part that can has been removed\n";
     else
-      out << (st.proven_optimal ? "no plan found\n" : "no plan found within the budget (" + st.stopped_by + ")\n");
+      out << (st.proven_optimal ? "no plan found\n" : std::string("no plan found within the budget (") + stop_reason_name(st.stopped_by) + ")\n");
   } else {
     const Plan& plan = *result.plan;
     size_t name_width = 4, tool_width = 4;
@@ -92,7 +92,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
   out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found
       << " solutions, " << st.feasibility_tests << " feasibility tests; " << std::setprecision(3) << st.seconds << " s"
       << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
-      << (st.proven_optimal ? "; proven optimal" : "; not proven optimal" + (st.stopped_by.empty() ? std::string() : " (stopped by " + st.stopped_by + ")"))
+      << (st.proven_optimal ? "; proven optimal" : "; not proven optimal" + (st.stopped_by == StopReason::finished ? std::string() : std::string(" (stopped by ") + stop_reason_name(st.stopped_by) + ")"))
       << "\n";
   if (!st.counters.empty()) {
     std::string line;

@@ -1,10 +1,10 @@
-// Time and node budgets, time stamps for the statistics, and progress lines on stderr.
+// Time and node budgets, time stamps for the statistics, and progress messages.
 #pragma once
 
 #include "planning/solver.h"
 
 #include <chrono>
-#include <iostream>
+#include <sstream>
 
 namespace apart {
 
@@ -15,20 +15,22 @@ class SearchClock {
 
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
-  // Checked every so many nodes: "time" or "nodes" when a budget is spent, else empty.
-  std::string over_budget(size_t nodes) {
-    if (options_.budget.nodes && nodes >= options_.budget.nodes) return "nodes";
-    if ((nodes & 1023) == 0 && options_.budget.seconds > 0 && seconds() >= options_.budget.seconds) return "time";
-    return "";
+  // Checked every so many nodes: time_limit or node_limit when a budget is spent, else finished.
+  StopReason over_budget(size_t nodes) {
+    if (options_.budget.nodes && nodes >= options_.budget.nodes) return StopReason::node_limit;
+    if ((nodes & 1023) == 0 && options_.budget.seconds > 0 && seconds() >= options_.budget.seconds) return StopReason::time_limit;
+    return StopReason::finished;
   }
 
-  // A progress line every two seconds when asked for.
+  // A progress message every two seconds when someone listens.
   void report(size_t nodes, double best) {
-    if (!options_.progress || (nodes & 4095) != 0) return;
+    if (!options_.report.on_message || (nodes & 4095) != 0) return;
     auto now = std::chrono::steady_clock::now();
     if (now - last_report_ < std::chrono::seconds(2)) return;
     last_report_ = now;
-    std::cerr << solver_ << ": " << nodes << " nodes, " << seconds() << " s, best " << best << "\n";
+    std::ostringstream line;
+    line << nodes << " nodes, " << seconds() << " s, best " << best;
+    options_.report.message(solver_, line.str());
   }
 
  private:

@@ -80,3 +80,57 @@ std::unique_ptr<Solver> make_solver(const std::string& name, const std::map<std:
 }
 
 }  // namespace apart
+
+namespace apart {
+
+bool SolverCapabilities::minimises_objective(ObjectiveKind kind) const {
+  return minimises.empty() || std::find(minimises.begin(), minimises.end(), kind) != minimises.end();
+}
+
+const char* stop_reason_name(StopReason reason) {
+  switch (reason) {
+    case StopReason::finished: return "";
+    case StopReason::time_limit: return "time";
+    case StopReason::node_limit: return "nodes";
+    case StopReason::first_solution: return "first";
+    case StopReason::threshold: return "threshold";
+    case StopReason::state_guard: return "states";
+  }
+  return "";
+}
+
+namespace {
+std::string solvers_with(bool SolverCapabilities::*capability) {
+  std::string out;
+  for (const SolverInfo& s : solver_registry())
+    if (s.capabilities.*capability) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+}  // namespace
+
+void check_solve_options(const SolverInfo& info, const SolveOptions& options) {
+  if (options.search_tree && !info.capabilities.search_tree)
+    throw std::invalid_argument("solver '" + info.name + "' has no search tree to draw (solvers that do: " +
+                                solvers_with(&SolverCapabilities::search_tree) + ")");
+  if (options.trace && !info.capabilities.trace)
+    throw std::invalid_argument("solver '" + info.name + "' has no trace (solvers that do: " +
+                                solvers_with(&SolverCapabilities::trace) + ")");
+}
+
+SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem, const SolveOptions& options) {
+  check_solve_options(info, options);
+  SolveResult result = info.make(params)->solve(problem, options);
+  if (result.plan) {
+    std::string invalid = validate_plan(problem, *result.plan);
+    if (!invalid.empty()) throw std::logic_error("solver " + info.name + " returned an invalid plan: " + invalid);
+  }
+  return result;
+}
+
+SolveResult solve_and_validate(const std::string& solver, const std::map<std::string, std::string>& params,
+                               const Problem& problem, const SolveOptions& options) {
+  const SolverInfo& info = find_solver(solver);
+  return solve_and_validate(info, Params(info.params, params, solver), problem, options);
+}
+
+}  // namespace apart

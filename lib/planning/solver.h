@@ -2,6 +2,7 @@
 // default, range), is created by name from the registry, and solves a Problem within a budget.
 #pragma once
 
+#include "core/report.h"
 #include "planning/plan.h"
 
 #include <functional>
@@ -44,7 +45,7 @@ struct Budget {
 struct SolveOptions {
   Budget budget;
   unsigned seed = 1;
-  bool progress = false;                // a line on stderr every few seconds
+  Reporter report;                      // a progress message every few seconds
   std::ostream* search_tree = nullptr;  // DOT of the search tree, where the solver has one
   size_t search_tree_limit = 2000;      // nodes drawn at most
   std::ostream* trace = nullptr;        // the solver's working, for people, where it has one
@@ -56,10 +57,25 @@ class Solver {
   virtual SolveResult solve(const Problem& problem, const SolveOptions& options) = 0;
 };
 
+// What a solver can do, declared so that the command line, the runner and the bindings can
+// refuse what it cannot (the OMPL PlannerSpecs idea) instead of silently ignoring an option.
+struct SolverCapabilities {
+  bool proves_optimality = false;  // can certify that its plan is optimal (or that none exists)
+  bool search_tree = false;        // draws its search tree (SolveOptions::search_tree, --dot)
+  bool trace = false;              // writes its working for people (SolveOptions::trace, --trace)
+  bool seeded = false;             // randomised: the result depends on SolveOptions::seed
+  bool subassemblies = true;       // takes subassembly steps when the problem allows them
+  // The objectives it minimises; on others it plans by its own rule and the plan is costed by
+  // the problem's objective. Empty: every objective.
+  std::vector<ObjectiveKind> minimises;
+  bool minimises_objective(ObjectiveKind kind) const;
+};
+
 struct SolverInfo {
   std::string name, summary;
   std::vector<ParamSpec> params;
   std::function<std::unique_ptr<Solver>(const Params&)> make;
+  SolverCapabilities capabilities;
 };
 
 // All solvers, in name order.
@@ -67,5 +83,17 @@ const std::vector<SolverInfo>& solver_registry();
 // Throws std::invalid_argument for an unknown name, listing the valid ones.
 const SolverInfo& find_solver(const std::string& name);
 std::unique_ptr<Solver> make_solver(const std::string& name, const std::map<std::string, std::string>& params);
+
+// Throws std::invalid_argument when `options` asks for something the solver cannot do (a
+// search tree, a trace), naming the solver and the option.
+void check_solve_options(const SolverInfo& info, const SolveOptions& options);
+
+// The one way to solve: checks the options against the solver's capabilities, solves, and
+// re-checks the plan with validate_plan. An invalid plan is a solver bug: std::logic_error
+// naming the solver and what is wrong.
+SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem,
+                               const SolveOptions& options);
+SolveResult solve_and_validate(const std::string& solver, const std::map<std::string, std::string>& params,
+                               const Problem& problem, const SolveOptions& options);
 
 }  // namespace apart

@@ -46,8 +46,8 @@ class WaveSolver : public Solver {
         phi[e.kind == WaveEvent::Kind::phi1 ? 0 : e.kind == WaveEvent::Kind::phi2 ? 1 : 2] += 1;
       st.counters["phi1"] = phi[0], st.counters["phi2"] = phi[1], st.counters["phi3"] = phi[2];
     }
-    if (waved.stopped_by == "event limit") st.stopped_by = "nodes";
-    if (waved.stopped_by == "time limit") st.stopped_by = "time";
+    if (waved.stopped_by == "event limit") st.stopped_by = StopReason::node_limit;
+    if (waved.stopped_by == "time limit") st.stopped_by = StopReason::time_limit;
 
     bool have = !waved.sequence.empty() || targets.empty();
     if (have) {
@@ -80,18 +80,25 @@ ParamSpec stop_at_bound_param() {
 
 }  // namespace
 
+// Single-part removals (fasteners inserted after), fewest removals by the paper's rules.
+static SolverCapabilities wave_capabilities() {
+  return {.trace = true, .subassemblies = false, .minimises = {ObjectiveKind::removals}};
+}
+
 SolverInfo mwp_solver_info() {
   return {"mwp",
           "Srinivasan & Gadh 2000 multiple wave propagation: every intersection of target waves, by time step",
           {{ParamSpec::Type::integer, "max_time_step", "limiting time step T' (0: until the waves end)", 0, 0, 1e6}, stop_at_bound_param()},
-          [](const Params& p) { return std::make_unique<WaveSolver>(WaveAlgorithm::mwp, p); }};
+          [](const Params& p) { return std::make_unique<WaveSolver>(WaveAlgorithm::mwp, p); },
+          wave_capabilities()};
 }
 
 SolverInfo pie_solver_info() {
   return {"pie",
           "Srinivasan & Gadh 2000 priority intersection events: the phi-1, phi-2 and phi-3 events only",
           {stop_at_bound_param()},
-          [](const Params& p) { return std::make_unique<WaveSolver>(WaveAlgorithm::pie, p); }};
+          [](const Params& p) { return std::make_unique<WaveSolver>(WaveAlgorithm::pie, p); },
+          wave_capabilities()};
 }
 
 }  // namespace apart

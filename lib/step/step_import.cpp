@@ -25,7 +25,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <set>
 
@@ -37,6 +36,12 @@ std::string label_name(const TDF_Label& label) {
   if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
   TCollection_AsciiString ascii(name->Get());
   return ascii.ToCString();
+}
+
+std::string seconds_text(double seconds) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f s", seconds);
+  return buffer;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -56,7 +61,7 @@ class Importer {
     if (reader.ReadFile(path_.c_str()) != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
     if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     report.read_seconds = seconds_since(start);
-    if (options_.progress) std::cerr << "step: read " << report.read_seconds << " s\n";
+    options_.report.message("step", "read " + seconds_text(report.read_seconds));
 
     shapes_ = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
     TDF_LabelSequence roots;
@@ -69,7 +74,7 @@ class Importer {
     report.products = meshed_.size();
     report.instances = assembly_.parts.size();
     for (const Part& p : assembly_.parts) report.triangles += p.triangle_count();
-    if (options_.progress) std::cerr << "step: tessellated " << report.tessellate_seconds << " s\n";
+    options_.report.message("step", "tessellated " + seconds_text(report.tessellate_seconds));
     assembly_.source = path_;
     assembly_.units = "mm";
     place_geometry(assembly_);

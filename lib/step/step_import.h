@@ -14,6 +14,7 @@
 // duplicates merged). They go to Assembly::candidate_directions.
 #pragma once
 
+#include "core/report.h"
 #include "model/assembly.h"
 
 #include <string>
@@ -23,7 +24,7 @@ namespace apart {
 struct StepImportOptions {
   double linear_deflection = 0.5;   // chordal tolerance, mm
   double angular_deflection = 0.5;  // radians
-  bool progress = false;            // stage timings on stderr
+  Reporter report;                  // stage "step": read and tessellation times
 };
 
 struct StepImportReport {

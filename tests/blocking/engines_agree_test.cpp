@@ -44,7 +44,7 @@ void run_family(const char* name, datasets::RandomAssemblyOptions options, int c
     options.cells = 3 + k % 4;
     options.parts = 2 + k % 3;
     Assembly a = datasets::random_assembly(rng, options);
-    ASSERT_TRUE(check_assembly(a, CheckOptions{false, false}).valid()) << name << " assembly " << k;
+    ASSERT_TRUE(check_assembly(a, CheckOptions{.contacts = false}).valid()) << name << " assembly " << k;
     std::vector<Vec3> directions;
     BlockingTable continuous = build_cone_table(a);
     for (const DirectionCell& cell : continuous.cells()) directions.push_back(cell.representative);

@@ -282,7 +282,7 @@ TEST(Solvers, NodeBudgetReturnsTheBestSoFarNotProven) {
   options.budget.nodes = 10;
   SolveResult r = make_solver("bnb", {})->solve(p, options);
   EXPECT_FALSE(r.stats.proven_optimal);
-  EXPECT_EQ(r.stats.stopped_by, "nodes");
+  EXPECT_EQ(r.stats.stopped_by, StopReason::node_limit);
   if (r.plan) {
     EXPECT_EQ(validate_plan(p, *r.plan), "");
   }

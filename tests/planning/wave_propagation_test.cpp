@@ -253,7 +253,7 @@ TEST(WavePropagation, NodeBudgetStopsTheEvents) {
   o.budget.nodes = 50;
   SolveResult r = make_solver("mwp", {})->solve(e.problem, o);
   EXPECT_EQ(r.stats.counters.at("events"), 50);
-  EXPECT_EQ(r.stats.stopped_by, "nodes");
+  EXPECT_EQ(r.stats.stopped_by, StopReason::node_limit);
   ASSERT_TRUE(r.plan);
   EXPECT_EQ(validate_plan(e.problem, *r.plan), "");
 }

@@ -50,7 +50,7 @@ TEST_F(StarterMotor, HasSixteenNamedInstances) {
 }
 
 TEST_F(StarterMotor, CadDefectsAreFoundAndNamed) {
-  AssemblyCheck check = check_assembly(*motor_, CheckOptions{false, false});
+  AssemblyCheck check = check_assembly(*motor_, CheckOptions{.contacts = false});
   auto has = [&](const std::string& part, Defect defect) {
     return std::any_of(check.findings.begin(), check.findings.end(),
                        [&](const Finding& f) { return f.part == part && f.defect == defect; });
@@ -62,7 +62,7 @@ TEST_F(StarterMotor, CadDefectsAreFoundAndNamed) {
 
 TEST_F(StarterMotor, RepairedItReportsTheShaftPinonOverlap) {
   Assembly a = repaired();
-  AssemblyCheck check = check_assembly(a, CheckOptions{false, false});
+  AssemblyCheck check = check_assembly(a, CheckOptions{.contacts = false});
   auto overlap = std::find_if(check.overlaps.begin(), check.overlaps.end(), [&](const Overlap& o) {
     return a.parts[o.first].name == "Shaft-1" && a.parts[o.second].name == "Pinon-1";
   });
@@ -81,7 +81,7 @@ TEST_F(StarterMotor, LoadsWithoutOverlapsAtTheStatedClearance) {
   Assembly a = repaired();
   exclude_parts(a, {"Shaft-1", "Pinon-1"});  // modelled interference, not tessellation
   apply_clearance(a, Rational(1, 5));
-  AssemblyCheck check = check_assembly(a, CheckOptions{false, false});
+  AssemblyCheck check = check_assembly(a, CheckOptions{.contacts = false});
   EXPECT_TRUE(check.overlaps.empty());
   ASSERT_EQ(check.findings.size(), 1u);
   EXPECT_EQ(check.findings[0].part, "DriveGearCasing-1");

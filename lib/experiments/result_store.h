@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace apart::cli {
+namespace apart {
 
 // The complete records of a store file, in file order, without opening it for writing (a record
 // cut short at the end is skipped). Throws InputError for a file that is no store.
@@ -41,4 +41,4 @@ class ResultStore {
   mutable std::mutex mutex_;
 };
 
-}  // namespace apart::cli
+}  // namespace apart

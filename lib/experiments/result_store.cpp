@@ -1,4 +1,4 @@
-#include "result_store.h"
+#include "experiments/result_store.h"
 
 #include "core/error.h"
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace apart::cli {
+namespace apart {
 
 const nlohmann::json* record_value(const nlohmann::json& r, const std::string& name) {
   if (r.contains(name)) return &r[name];
@@ -75,4 +75,4 @@ void ResultStore::append(const nlohmann::json& record) {
   records_[record["key"].get<std::string>()] = record;
 }
 
-}  // namespace apart::cli
+}  // namespace apart

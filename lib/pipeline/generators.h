@@ -10,7 +10,7 @@
 #include <map>
 #include <string>
 
-namespace apart::cli {
+namespace apart {
 
 struct GeneratorConfig {
   std::string family;
@@ -25,4 +25,4 @@ PrecedenceModel generate_precedence(const GeneratorConfig& g, const std::string&
 void check_generator(const GeneratorConfig& g, const std::string& where);
 std::string generator_name(const GeneratorConfig& g);  // "cube_grid(k=3)"
 
-}  // namespace apart::cli
+}  // namespace apart

@@ -1,4 +1,4 @@
-#include "generated_input.h"
+#include "pipeline/generators.h"
 
 #include "core/error.h"
 #include "datasets/families.h"
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <set>
 
-namespace apart::cli {
+namespace apart {
 namespace {
 
 const std::map<std::string, std::map<std::string, std::string>>& families() {
@@ -126,4 +126,4 @@ void check_generator(const GeneratorConfig& g, const std::string& where) {
   else generate_assembly(g, where);  // cheap: the families are boxes
 }
 
-}  // namespace apart::cli
+}  // namespace apart

@@ -8,6 +8,8 @@
 //     - name: config1
 //       file: datasets/...step         # assembly YAML or STEP; or files: GLOB; or
 //       generate: {family: random_precedence, parts: 8, seed: 1..500}  # lists and ranges: a grid
+//       (any key of the pipeline's option schema, pipeline/option_schema.h, the same values as the
+//       command line's flags:)
 //       exclude: [A, B]  repair: [all]  clearance: 0.2  deflection: 0.5  angular: 0.5
 //       directions: cad                # continuous (cone engine), axes, cube, cad, or a direction file
 //       threaded: [[screw, part], ...] # annotations added to the assembly
@@ -22,22 +24,17 @@
 // Unknown keys, missing values and bad types are errors naming the file and line.
 #pragma once
 
-#include "input.h"
-#include "plan_options.h"
-#include "table_input.h"
+#include "pipeline/options.h"
 
 #include <map>
 #include <string>
 #include <vector>
 
-namespace apart::cli {
+namespace apart {
 
 struct DatasetConfig {
   std::string name;
-  InputOptions input;
-  TableOptions table;
-  PlanningOptions planning;
-  std::vector<std::pair<std::string, std::string>> threaded;
+  PipelineOptions options;  // the keys of the pipeline's option schema (pipeline/option_schema.h)
   // A figure the paper printed and the record (solver entry, metric) it compares with. The value
   // is kept as printed: a match means equal to the printed precision (half a unit of its last digit).
   struct PaperFigure {
@@ -75,4 +72,4 @@ std::string stable_hash(const std::string& text);
 // Throws InputError (file:line) on anything malformed or unknown, solver names and parameters included.
 ExperimentConfig load_experiment(const std::string& path);
 
-}  // namespace apart::cli
+}  // namespace apart

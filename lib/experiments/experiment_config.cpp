@@ -1,9 +1,10 @@
-#include "experiment_config.h"
+#include "experiments/experiment_config.h"
 
 #include "core/error.h"
 #include "planning/solver.h"
 
 #include "model/strict_yaml.h"
+#include "pipeline/option_schema.h"
 
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,7 @@
 #include <glob.h>
 #include <set>
 
-namespace apart::cli {
+namespace apart {
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,73 +25,31 @@ class Reader : public StrictYaml {
   int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
   DatasetConfig dataset(const YAML::Node& n) const {
-    keys(n, {"name", "file", "generate", "exclude", "repair", "clearance", "deflection", "angular", "directions", "engine", "two_step", "threaded",
-             "fixed", "fasteners", "targets", "tools", "objective", "penalty", "start", "start_tool", "reference", "scope", "subassemblies", "paper"},
-         "dataset");
+    std::set<std::string> allowed = {"name", "file", "generate", "paper"};
+    for (const OptionSpec& spec : pipeline_option_schema()) allowed.insert(spec.key);
+    keys(n, allowed, "dataset");
     DatasetConfig d;
     d.line = line(n);
     d.fingerprint = YAML::Dump(n);
     if (!n["name"] || (!n["file"] == !n["generate"])) fail(n, "a dataset needs 'name' and either 'file' or 'generate'");
     d.name = text(n["name"], "dataset name");
+    InputOptions& input = d.options.input;
     if (n["file"]) {
-      d.input.path = file(n["file"], "dataset file");
+      input.path = file(n["file"], "dataset file");
     } else {
       const YAML::Node& g = n["generate"];
       if (!g.IsMap() || !g["family"]) fail(g, "generate needs a 'family' and its parameters");
       for (const auto& kv : g) {
         std::string k = kv.first.as<std::string>();
-        if (k == "family") d.input.generator.family = text(kv.second, "family");
-        else d.input.generator.params[k] = text(kv.second, "generator parameter");
+        if (k == "family") input.generator.family = text(kv.second, "family");
+        else input.generator.params[k] = text(kv.second, "generator parameter");
       }
-      d.input.path = path() + ":" + std::to_string(line(g));
-      check_generator(d.input.generator, d.input.path);
+      input.path = path() + ":" + std::to_string(line(g));
+      check_generator(input.generator, input.path);
     }
-    d.input.progress = true;
-    if (n["exclude"]) d.input.exclude = list(n["exclude"], "exclude");
-    if (n["repair"]) d.input.repair = list(n["repair"], "repair");
-    if (n["clearance"]) d.input.clearance = text(n["clearance"], "clearance");
-    if (n["deflection"]) d.input.deflection = number(n["deflection"], "deflection");
-    if (n["angular"]) d.input.angular = number(n["angular"], "angular");
-    if (n["directions"]) {
-      std::string dirs = text(n["directions"], "directions");
-      if (dirs == "axes") d.table.axes = true;
-      else if (dirs == "cube") d.table.cube = true;
-      else if (dirs == "cad") d.table.cad = true;
-      else if (dirs != "continuous") d.table.directions_file = file(n["directions"], "directions (continuous, axes, cube, cad or a file)");
-    }
-    if (n["engine"]) d.table.engine = text(n["engine"], "engine");
-    if (n["two_step"]) {
-      std::string v = text(n["two_step"], "two_step");
-      if (v != "true" && v != "false") fail(n["two_step"], "two_step must be true or false");
-      d.table.two_step = v == "true";
-    }
-    if (n["threaded"]) {
-      if (!n["threaded"].IsSequence()) fail(n["threaded"], "threaded must be a list of [screw, part] pairs");
-      for (const auto& pair : n["threaded"]) {
-        if (!pair.IsSequence() || pair.size() != 2) fail(pair, "threaded entries are [screw, part] pairs");
-        d.threaded.emplace_back(text(pair[0], "screw"), text(pair[1], "part"));
-      }
-    }
-    ProblemOptions& p = d.planning.problem;
-    if (n["fixed"]) p.fixed = list(n["fixed"], "fixed");
-    if (n["fasteners"]) p.fasteners = list(n["fasteners"], "fasteners");
-    if (n["targets"]) p.targets = list(n["targets"], "targets");
-    if (n["tools"]) p.tools_file = file(n["tools"], "tools file");
-    if (n["objective"]) d.planning.objective = text(n["objective"], "objective");
-    if (n["penalty"]) p.objective.tool_change_penalty = number(n["penalty"], "penalty");
-    if (n["start"]) {
-      auto s = list(n["start"], "start");
-      if (s.size() != 3) fail(n["start"], "start needs three coordinates (metres)");
-      d.planning.start = s[0] + "," + s[1] + "," + s[2];
-    }
-    if (n["start_tool"]) p.objective.start_tool = text(n["start_tool"], "start_tool");
-    if (n["reference"]) d.planning.reference = text(n["reference"], "reference");
-    if (n["scope"]) d.planning.scope = text(n["scope"], "scope");
-    if (n["subassemblies"]) {
-      std::string v = text(n["subassemblies"], "subassemblies");
-      if (v != "true" && v != "false") fail(n["subassemblies"], "subassemblies must be true or false");
-      p.subassemblies = v == "true";
-    }
+    // Every other key is a pipeline option, read by the parser the command line uses too.
+    for (const OptionSpec& spec : pipeline_option_schema())
+      if (const YAML::Node& v = n[spec.key]) spec.apply(d.options, option_values(v, spec), path() + ":" + std::to_string(line(v)));
     if (n["paper"])
       for (const auto& f : sequence(n["paper"], "paper (a list of figures)")) {
         keys(f, {"figure", "value", "solver", "metric"}, "paper figure");
@@ -98,8 +57,28 @@ class Reader : public StrictYaml {
         d.paper.push_back({text(f["figure"], "figure"), text(f["value"], "value"), text(f["solver"], "solver"), text(f["metric"], "metric")});
         number(f["value"], "a paper figure's value");
       }
-    resolve_planning_options(d.planning, path());  // check objective, reference, scope, start now
     return d;
+  }
+
+  // A pipeline option's values as text, in the shape its arity asks for.
+  std::vector<std::string> option_values(const YAML::Node& v, const OptionSpec& spec) const {
+    switch (spec.arity) {
+      case OptionArity::flag:
+      case OptionArity::value:
+        return {text(v, spec.key)};
+      case OptionArity::list:
+        return list(v, spec.key);
+      case OptionArity::pairs: {
+        if (!v.IsSequence()) fail(v, spec.key + " must be a list of [" + spec.value_name + "] pairs");
+        std::vector<std::string> out;
+        for (const auto& pair : v) {
+          if (!pair.IsSequence() || pair.size() != 2) fail(pair, spec.key + " entries are [" + spec.value_name + "] pairs");
+          out.push_back(text(pair[0], spec.key)), out.push_back(text(pair[1], spec.key));
+        }
+        return out;
+      }
+    }
+    return {};
   }
 
   // A generator parameter's values: a list, an integer range "a..b", or one value.
@@ -291,4 +270,4 @@ ExperimentConfig load_experiment(const std::string& path) {
   return c;
 }
 
-}  // namespace apart::cli
+}  // namespace apart

@@ -1,0 +1,17 @@
+// What built this apart and where it runs, for experiment records: the git revision the binary
+// was built from ("-dirty" with local changes), the compiler, the libraries, the host, the time.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace apart {
+
+std::string build_revision();
+std::string build_compiler();
+nlohmann::json library_versions();  // cgal, boost, gmp, opencascade (when built with STEP)
+std::string host_name();
+std::string utc_now();  // "2026-12-15T14:00:00Z"
+
+}  // namespace apart

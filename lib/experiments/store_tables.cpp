@@ -1,0 +1,226 @@
+// Reading result stores: merging them by run key, tables of one metric (Markdown, CSV, LaTeX)
+// with the optimality gap against the exact solver's records as a built-in metric, and plots
+// through gnuplot.
+#include "experiments/store_tables.h"
+
+#include "core/error.h"
+#include "experiments/result_store.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace apart {
+
+MergeSummary merge_stores(const std::string& into, const std::vector<std::string>& stores) {
+  ResultStore out(into, false);
+  size_t added = 0, present = 0;
+  for (const std::string& path : stores)
+    for (const nlohmann::json& r : read_records(path)) {
+      if (out.has(r["key"].get<std::string>())) {
+        ++present;
+        continue;
+      }
+      out.append(r);
+      ++added;
+    }
+  return {added, present, out.size()};
+}
+
+namespace {
+
+std::string field(const nlohmann::json& r, const std::string& name) {
+  const nlohmann::json* v = record_value(r, name);
+  if (!v || v->is_null()) return "";
+  return v->is_string() ? v->get<std::string>() : v->dump();
+}
+
+std::optional<double> number(const nlohmann::json& r, const std::string& name) {
+  const nlohmann::json* v = record_value(r, name);
+  if (!v || v->is_null()) return std::nullopt;
+  if (v->is_boolean()) return v->get<bool>() ? 1.0 : 0.0;
+  if (v->is_number()) return v->get<double>();
+  return std::nullopt;
+}
+
+// Each record's value of `metric` (a record or statistics field, or the gap to the exact
+// solver's proven optimum on the same dataset and seed), if it has one.
+std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::json>& records, const std::string& metric,
+                                                 const std::string& store) {
+  std::map<std::pair<std::string, std::string>, double> optimum;
+  for (const auto& r : records)
+    if (field(r, "solver") == "exact" && field(r, "status") == "plan" && number(r, "proven_optimal").value_or(0) == 1)
+      optimum[{field(r, "dataset"), field(r, "seed")}] = *number(r, "cost");
+  bool known = metric == "gap" || metric == "optimal" || metric == "found";
+  std::vector<std::optional<double>> out;
+  for (const auto& r : records) {
+    auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
+    std::optional<double> cost = number(r, "cost");
+    if (metric == "gap") {
+      out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
+                                                : std::nullopt);
+    } else if (metric == "optimal") {
+      // 1 when the plan costs the proven optimum, 0 when it costs more or there is none; the
+      // costs are sums of doubles in different orders, so equal means within 1e-9 relative.
+      out.push_back(it == optimum.end() ? std::nullopt
+                                        : std::optional<double>(cost && *cost <= it->second + 1e-9 * std::max(1.0, it->second)));
+    } else if (metric == "found") {
+      out.push_back(field(r, "status") == "plan" ? 1.0 : 0.0);
+    } else {
+      known = known || record_value(r, metric);
+      out.push_back(number(r, metric));
+    }
+  }
+  if (!known) throw_input_error(store, 0, "records have no metric '" + metric + "'");
+  return out;
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> sorted_records(const std::string& store) {
+  std::vector<nlohmann::json> all = read_records(store);
+  if (all.empty()) throw_input_error(store, 0, "the store holds no records");
+  // The latest record of each run (experiment, dataset, solver entry, seed): a store keeps the
+  // records of earlier revisions too.
+  std::map<std::string, size_t> latest;
+  for (size_t i = 0; i < all.size(); ++i)
+    latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
+           field(all[i], "seed")] = i;
+  std::vector<nlohmann::json> records;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +
+               field(all[i], "seed")] == i)
+      records.push_back(std::move(all[i]));
+  // Grid order, however the store was filled (shards, resumes, merges).
+  std::stable_sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("grid_index", size_t(0)) < b.value("grid_index", size_t(0));
+  });
+  return records;
+}
+
+std::string metric_table(const StoreTableOptions& o) {
+  if (o.aggregate != "mean" && o.aggregate != "max" && o.aggregate != "min")
+    throw_input_error(o.store, 0, "unknown aggregate '" + o.aggregate + "' (mean, max or min)");
+  if (o.format != "md" && o.format != "csv" && o.format != "latex")
+    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
+  std::vector<nlohmann::json> records = sorted_records(o.store);
+  std::vector<std::optional<double>> values = metric_values(records, o.metric, o.store);
+  std::vector<std::string> rows, cols;
+  std::map<std::pair<std::string, std::string>, std::vector<double>> cells;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
+    std::string row = field(r, o.rows), col = field(r, o.cols);
+    if (row.empty() || col.empty()) throw_input_error(o.store, 0, "records have no field '" + (row.empty() ? o.rows : o.cols) + "'");
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
+    if (values[i]) cells[{row, col}].push_back(*values[i]);
+  }
+  auto cell_text = [&](const std::string& row, const std::string& col) {
+    auto it = cells.find({row, col});
+    if (it == cells.end() || it->second.empty()) return std::string("-");
+    double sum = 0, low = it->second[0], high = it->second[0];
+    for (double v : it->second) sum += v, low = std::min(low, v), high = std::max(high, v);
+    double mean = o.aggregate == "max" ? high : o.aggregate == "min" ? low : sum / static_cast<double>(it->second.size());
+    std::ostringstream s;
+    if (o.metric == "gap" || o.metric == "optimal" || o.metric == "found") s << std::fixed << std::setprecision(1) << 100 * mean << " %";
+    else if (std::floor(mean) == mean && std::abs(mean) < 1e15) s << static_cast<long long>(mean);
+    else s << std::setprecision(4) << mean;
+    if (it->second.size() > 1) s << " (" << o.aggregate << " of " << it->second.size() << ")";
+    return s.str();
+  };
+  std::ostringstream out;
+  const std::string title = o.metric + " by " + o.rows + " and " + o.cols;
+  if (o.format == "md") {
+    out << "| " << o.rows << " | ";
+    for (const auto& c : cols) out << c << " | ";
+    out << "\n|---|";
+    for (size_t i = 0; i < cols.size(); ++i) out << "---|";
+    out << "\n";
+    for (const auto& r : rows) {
+      out << "| " << r << " | ";
+      for (const auto& c : cols) out << cell_text(r, c) << " | ";
+      out << "\n";
+    }
+  } else if (o.format == "csv") {
+    out << o.rows;
+    for (const auto& c : cols) out << "," << c;
+    out << "\n";
+    for (const auto& r : rows) {
+      out << r;
+      for (const auto& c : cols) out << "," << cell_text(r, c);
+      out << "\n";
+    }
+  } else {
+    auto tex = [](std::string s) {
+      std::string t;
+      for (char ch : s) t += (ch == '_' || ch == '%' || ch == '&' || ch == '#') ? std::string("\\") + ch : std::string(1, ch);
+      return t;
+    };
+    out << "% " << title << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);
+    for (const auto& c : cols) out << " & " << tex(c);
+    out << " \\\\\n\\hline\n";
+    for (const auto& r : rows) {
+      out << tex(r);
+      for (const auto& c : cols) out << " & " << tex(cell_text(r, c));
+      out << " \\\\\n";
+    }
+    out << "\\hline\n\\end{tabular}\n";
+  }
+  return out.str();
+}
+
+// Writes OUT.dat (one block per series) and OUT.gp, then renders OUT (.svg or .png) with gnuplot.
+std::string plot_store(const StorePlotOptions& o) {
+  std::string ext = o.out.size() > 4 ? o.out.substr(o.out.size() - 4) : "";
+  if (ext != ".svg" && ext != ".png") throw_input_error(o.out, 0, "the plot file must end in .svg or .png");
+  std::vector<nlohmann::json> records = sorted_records(o.store);
+  std::vector<std::optional<double>> xs = metric_values(records, o.x, o.store), ys = metric_values(records, o.y, o.store);
+  std::vector<std::string> series;
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  for (size_t i = 0; i < records.size(); ++i) {
+    std::string s = field(records[i], o.by);
+    if (s.empty()) throw_input_error(o.store, 0, "records have no field '" + o.by + "'");
+    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
+    if (xs[i] && ys[i] && (!o.log_y || *ys[i] > 0)) points[s].push_back({*xs[i], *ys[i]});
+  }
+  const std::string stem = o.out.substr(0, o.out.size() - 4);
+  std::ofstream dat(stem + ".dat"), gp(stem + ".gp");
+  if (!dat || !gp) throw_input_error(o.out, 0, "cannot write the plot files");
+  for (const std::string& s : series) {
+    auto& list = points[s];
+    std::sort(list.begin(), list.end());
+    dat << "# " << s << "\n";
+    for (auto [x, y] : list) dat << std::setprecision(10) << x << " " << y << "\n";
+    dat << "\n\n";
+  }
+  auto quoted = [](const std::string& t) {
+    std::string q;
+    for (char c : t) q += c == '"' ? std::string("\\\"") : std::string(1, c);
+    return "\"" + q + "\"";
+  };
+  gp << "set terminal " << (ext == ".svg" ? "svg size 800,500 dynamic" : "png size 800,500") << "\n"
+     << "set termoption noenhanced\n"  // field names have underscores
+     << "set output " << quoted(o.out) << "\n"
+     << "set title " << quoted(o.title.empty() ? o.y + " against " + o.x + " by " + o.by : o.title) << "\n"
+     << "set xlabel " << quoted(o.x) << "\nset ylabel " << quoted(o.y) << "\nset key outside right\nset grid\n"
+     << (o.log_y ? "set logscale y\n" : "") << "plot ";
+  for (size_t i = 0; i < series.size(); ++i)
+    gp << (i ? ", " : "") << quoted(stem + ".dat") << " index " << i << " using 1:2 with points pointsize 1.2 title " << quoted(series[i]);
+  gp << "\n";
+  gp.close();
+  dat.close();  // gnuplot reads it next
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
+                                    ".dat and " + stem + ".gp");
+  std::string command = "gnuplot '" + stem + ".gp'";
+  if (std::system(command.c_str()) != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed");
+  return "wrote " + o.out + " (" + std::to_string(series.size()) + " series; data " + stem + ".dat, script " + stem + ".gp)";
+}
+
+}  // namespace apart

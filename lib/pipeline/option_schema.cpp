@@ -1,0 +1,236 @@
+#include "pipeline/option_schema.h"
+
+#include "core/error.h"
+#include "geometry/repair.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace apart {
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& message) { throw_input_error(where, 0, message); }
+
+const std::string& one(const std::vector<std::string>& values, const std::string& key, const std::string& where) {
+  if (values.size() != 1) fail(where, key + " takes one value");
+  return values.front();
+}
+
+// A file an option names, relative to the working directory; it must exist.
+std::string existing_file(const std::string& path, const std::string& what, const std::string& where) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) fail(where, what + " '" + path + "' not found");
+  return path;
+}
+
+double positive(const std::string& text, const std::string& what, const std::string& where) {
+  double v = parse_finite(text, what, where);
+  if (v <= 0) fail(where, what + " must be positive, got " + text);
+  return v;
+}
+
+std::vector<OptionSpec> make_schema() {
+  using G = OptionGroup;
+  using A = OptionArity;
+  using V = const std::vector<std::string>&;
+  using W = const std::string&;
+  return {
+      // Loading.
+      {"exclude", "--exclude", "PART,...", "leave these parts out (comma separated)", G::input, A::list,
+       [](PipelineOptions& o, V v, W) { o.input.exclude.insert(o.input.exclude.end(), v.begin(), v.end()); }},
+      {"repair", "--repair", "NAME,...", "repairs to apply: collapsed, holes, all (comma separated)", G::input, A::list,
+       [](PipelineOptions& o, V v, W where) {
+         try {
+           parse_repairs(v);
+         } catch (const std::invalid_argument& e) {
+           fail(where, e.what());
+         }
+         o.input.repair.insert(o.input.repair.end(), v.begin(), v.end());
+       }},
+      {"clearance", "--clearance", "C", "shrink every solid by this distance (exact rational, assembly units) before checking",
+       G::input, A::value, [](PipelineOptions& o, V v, W where) { o.input.clearance = parse_clearance(one(v, "clearance", where), where); }},
+      {"deflection", "--deflection", "MM", "STEP: linear tessellation tolerance, mm (default 0.5)", G::input, A::value,
+       [](PipelineOptions& o, V v, W where) { o.input.deflection = positive(one(v, "deflection", where), "deflection", where); }},
+      {"angular", "--angular", "RAD", "STEP: angular tessellation tolerance, radians (default 0.5)", G::input, A::value,
+       [](PipelineOptions& o, V v, W where) { o.input.angular = positive(one(v, "angular", where), "angular", where); }},
+      {"threaded", "--threaded", "SCREW,PART",
+       "a threaded annotation: the screw must be unscrewed before the part moves (repeatable)", G::input, A::pairs,
+       [](PipelineOptions& o, V v, W where) {
+         if (v.size() % 2) fail(where, "threaded entries are [screw, part] pairs");
+         for (size_t i = 0; i < v.size(); i += 2) o.threaded.emplace_back(v[i], v[i + 1]);
+       }},
+      // The blocking table.
+      {"directions", "--directions", "SET",
+       "directions: continuous, axes, cube, cad, or a file of 'x y z' lines (default continuous)", G::table, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         o.table.directions = parse_direction_set(one(v, "directions", where), o.table.directions_file, where);
+       }},
+      {"engine", "--engine", "ENGINE", "cones (continuous cells or a direction set) or meshes (direction sets); default auto",
+       G::table, A::value, [](PipelineOptions& o, V v, W where) { o.table.engine = parse_engine(one(v, "engine", where), where); }},
+      {"two_step", "--two-step", "",
+       "also two-step moves: a finite move along one direction, then away along another (Giri 2019 rules 1 and 4; needs "
+       "a direction set)",
+       G::table, A::flag, [](PipelineOptions& o, V v, W where) { o.table.two_step = parse_switch(one(v, "two_step", where), "two_step", where); }},
+      // The planning problem.
+      {"objective", "--objective", "NAME", std::string("what to minimise: ") + objective_names() + " (default costa)",
+       G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         const std::string& name = one(v, "objective", where);
+         auto kind = parse_objective(name);
+         if (!kind) fail(where, "unknown objective '" + name + "' (valid: " + objective_names() + ")");
+         o.problem.objective.kind = *kind;
+       }},
+      {"targets", "--targets", "PART,...", "selective disassembly: remove these parts (comma separated)", G::planning, A::list,
+       [](PipelineOptions& o, V v, W) { o.problem.targets.insert(o.problem.targets.end(), v.begin(), v.end()); }},
+      {"fixed", "--fixed", "PART,...", "parts that stay (besides those marked fixed)", G::planning, A::list,
+       [](PipelineOptions& o, V v, W) { o.problem.fixed.insert(o.problem.fixed.end(), v.begin(), v.end()); }},
+      {"fasteners", "--fasteners", "PART,...", "fasteners: mwp and pie plan without them, then insert them", G::planning, A::list,
+       [](PipelineOptions& o, V v, W) { o.problem.fasteners.insert(o.problem.fasteners.end(), v.begin(), v.end()); }},
+      {"tools", "--tools", "FILE", "tools file: 'Name -> Tool' lines (Costa's PartsTools format)", G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) { o.problem.tools_file = existing_file(one(v, "tools", where), "tools file", where); }},
+      {"penalty", "--penalty", "X", "cost of one tool change (costa objective; default 0.5)", G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         double p = parse_finite(one(v, "penalty", where), "the tool change penalty", where);
+         if (p < 0) fail(where, "the tool change penalty must not be negative");
+         o.problem.objective.tool_change_penalty = p;
+       }},
+      {"start", "--start", "X,Y,Z", "start point of the end effector, metres (default 0,0,0)", G::planning, A::list,
+       [](PipelineOptions& o, V v, W where) {
+         if (v.size() != 3) fail(where, "start needs three coordinates x,y,z (metres)");
+         for (int k = 0; k < 3; ++k) o.problem.objective.start[k] = parse_finite(v[k], "a start coordinate", where);
+       }},
+      {"start_tool", "--start-tool", "TOOL", "tool in hand at the start (default Universal gripper)", G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) { o.problem.objective.start_tool = one(v, "start_tool", where); }},
+      {"reference", "--reference", "POINT", "part reference point: centroid, bbox-centre, origin (default centroid)",
+       G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         const std::string& name = one(v, "reference", where);
+         auto reference = parse_reference(name);
+         if (!reference) fail(where, "unknown reference point '" + name + "' (valid: centroid, bbox-centre, origin)");
+         o.problem.objective.reference = *reference;
+       }},
+      {"scope", "--scope", "SCOPE", "blocking: global (translation to infinity) or local (infinitesimal); default global",
+       G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         const std::string& name = one(v, "scope", where);
+         if (name != "global" && name != "local") fail(where, "unknown scope '" + name + "' (global or local)");
+         o.problem.scope = name == "global" ? Scope::global : Scope::local;
+       }},
+      {"subassemblies", "--subassemblies", "", "steps may remove a subassembly that leaves in one piece", G::planning, A::flag,
+       [](PipelineOptions& o, V v, W where) {
+         o.problem.subassemblies = parse_switch(one(v, "subassemblies", where), "subassemblies", where);
+       }},
+  };
+}
+
+}  // namespace
+
+const std::vector<OptionSpec>& pipeline_option_schema() {
+  static const std::vector<OptionSpec> schema = make_schema();
+  return schema;
+}
+
+const OptionSpec* find_option_by_key(const std::string& key) {
+  for (const OptionSpec& s : pipeline_option_schema())
+    if (s.key == key) return &s;
+  return nullptr;
+}
+
+const std::vector<OptionShorthand>& pipeline_option_shorthands() {
+  static const std::vector<OptionShorthand> all = {
+      {"--axes", "directions", "axes", "the six axis directions (four in 2D)"},
+      {"--cube", "directions", "cube", "the 26 directions of a cube (eight in 2D)"},
+      {"--cad-directions", "directions", "cad",
+       "the model's candidate directions: plane normals, cylinder and cone axes of the STEP B-rep (or the assembly file's "
+       "'directions')"},
+  };
+  return all;
+}
+
+const char* direction_set_name(DirectionSet set) {
+  switch (set) {
+    case DirectionSet::continuous: return "continuous";
+    case DirectionSet::axes: return "axes";
+    case DirectionSet::cube: return "cube";
+    case DirectionSet::cad: return "cad";
+    case DirectionSet::file: return "file";
+    case DirectionSet::given: return "given";
+  }
+  return "";
+}
+
+const char* engine_name(Engine engine) {
+  switch (engine) {
+    case Engine::automatic: return "auto";
+    case Engine::cones: return "cones";
+    case Engine::meshes: return "meshes";
+  }
+  return "";
+}
+
+Rational parse_clearance(const std::string& text, const std::string& where) {
+  Rational value;
+  try {
+    value = parse_rational(text);
+  } catch (const std::invalid_argument& e) {
+    fail(where, std::string("bad clearance '") + text + "': " + e.what());
+  }
+  if (value < 0) fail(where, "clearance must not be negative, got " + text);
+  return value;
+}
+
+DirectionSet parse_direction_set(const std::string& text, std::string& file, const std::string& where) {
+  if (text == "continuous") return DirectionSet::continuous;
+  if (text == "axes") return DirectionSet::axes;
+  if (text == "cube") return DirectionSet::cube;
+  if (text == "cad") return DirectionSet::cad;
+  file = existing_file(text, "direction file (or continuous, axes, cube, cad)", where);
+  return DirectionSet::file;
+}
+
+Engine parse_engine(const std::string& text, const std::string& where) {
+  if (text == "auto") return Engine::automatic;
+  if (text == "cones") return Engine::cones;
+  if (text == "meshes") return Engine::meshes;
+  fail(where, "unknown engine '" + text + "' (cones or meshes)");
+}
+
+Vec3 parse_direction_text(const std::string& text, const std::string& where) {
+  std::vector<std::string> t(1);
+  for (char c : text) {
+    if (c == '(' || c == ')' || c == ' ') continue;
+    if (c == ',') t.emplace_back();
+    else t.back() += c;
+  }
+  if (t.size() != 3) fail(where, "a direction needs 'x,y,z', got '" + text + "'");
+  Vec3 d{0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    try {
+      d[k] = parse_rational(t[static_cast<size_t>(k)]);
+    } catch (const std::invalid_argument& e) {
+      fail(where, "bad direction '" + text + "': " + e.what());
+    }
+  }
+  if (is_zero(d)) fail(where, "the zero vector is not a direction");
+  return d;
+}
+
+bool parse_switch(const std::string& text, const std::string& what, const std::string& where) {
+  if (text == "true" || text == "yes" || text == "on" || text == "1") return true;
+  if (text == "false" || text == "no" || text == "off" || text == "0") return false;
+  fail(where, what + " must be true or false, got '" + text + "'");
+}
+
+double parse_finite(const std::string& text, const std::string& what, const std::string& where) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) fail(where, what + " needs a finite number, got '" + text + "'");
+  return v;
+}
+
+}  // namespace apart

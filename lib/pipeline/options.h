@@ -1,0 +1,64 @@
+// The options of the pipeline as plain typed values: what to load, how to build the blocking
+// table, and the planning problem. The command line and experiment configs fill them through
+// one schema (pipeline/option_schema.h); C++ and Python callers may fill them directly.
+#pragma once
+
+#include "core/rational.h"
+#include "core/vector.h"
+#include "pipeline/generators.h"
+#include "planning/assembly_problem.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace apart {
+
+// Loading: an assembly file (YAML), a STEP file, a precedence file, or a generated dataset.
+struct InputOptions {
+  std::string path;                   // the file; for a generated dataset, where it was asked for
+  GeneratorConfig generator;          // a generated dataset instead of a file (family empty: none)
+  std::optional<Rational> clearance;  // overrides the file's clearance
+  std::vector<std::string> exclude;   // parts left out, with their annotations
+  std::vector<std::string> repair;    // repairs added to the file's: collapsed, holes, all
+  double deflection = 0.5;            // STEP tessellation: chordal tolerance, mm
+  double angular = 0.5;               // STEP tessellation: radians
+};
+
+// Which directions the blocking table covers.
+enum class DirectionSet {
+  continuous,  // every direction: exact cells on the sphere (cone engine)
+  axes,        // the six axis directions (four in 2D)
+  cube,        // the 26 directions of a cube (eight in 2D)
+  cad,         // the model's candidate directions (STEP B-rep axes and normals, or the file's)
+  file,        // a direction file (TableOptions::directions_file)
+  given,       // TableOptions::given, set by a caller
+};
+const char* direction_set_name(DirectionSet set);
+
+enum class Engine {
+  automatic,  // cones for continuous cells, meshes for a direction set
+  cones,      // convex pieces and Minkowski cones (any direction set)
+  meshes,     // projections of the meshes (finite direction sets only)
+};
+const char* engine_name(Engine engine);
+
+struct TableOptions {
+  DirectionSet directions = DirectionSet::continuous;
+  std::string directions_file;  // for DirectionSet::file: one "x y z" per line, exact rationals
+  std::vector<Vec3> given;      // for DirectionSet::given
+  Engine engine = Engine::automatic;
+  bool two_step = false;        // add two-step moves (Giri 2019 rules 1 and 4; a 3D direction set)
+};
+
+// Everything from an input to a Problem.
+struct PipelineOptions {
+  InputOptions input;
+  TableOptions table;
+  ProblemOptions problem;
+  // `threaded` annotations added to the assembly before its table is built: (screw, part).
+  std::vector<std::pair<std::string, std::string>> threaded;
+};
+
+}  // namespace apart

@@ -1,0 +1,193 @@
+#include "pipeline/pipeline.h"
+
+#include "blocking/cone_table.h"
+#include "blocking/mesh_table.h"
+#include "blocking/two_step_moves.h"
+#include "core/error.h"
+#include "geometry/clearance.h"
+#include "geometry/repair.h"
+#include "model/assembly_io.h"
+#include "planning/assembly_problem.h"
+#include "planning/precedence_problem.h"
+#include "precedence/and_or.h"
+#ifdef APART_WITH_STEP
+#include "step/step_import.h"
+#endif
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace apart {
+namespace {
+
+// Reports how long a stage took when it ends.
+class StageTimer {
+ public:
+  StageTimer(const Reporter& report, std::string stage)
+      : report_(report), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start_;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", took.count());
+    report_.message(stage_, text);
+  }
+
+ private:
+  const Reporter& report_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = path.substr(path.find_last_of('.') + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::vector<Vec3> read_directions(const std::string& path, int dimension) {
+  std::ifstream in(path);
+  if (!in) throw_input_error(path, 0, "cannot open direction file");
+  std::vector<Vec3> out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::vector<std::string> t;
+    for (std::string w; words >> w;) t.push_back(w);
+    if (t.empty()) continue;
+    if (t.size() != static_cast<size_t>(dimension))
+      throw_input_error(path, number, "a direction needs " + std::to_string(dimension) + " numbers");
+    Vec3 d{0, 0, 0};
+    try {
+      for (size_t k = 0; k < t.size(); ++k) d[static_cast<int>(k)] = parse_rational(t[k]);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(path, number, e.what());
+    }
+    if (is_zero(d)) throw_input_error(path, number, "the zero vector is not a direction");
+    out.push_back(d);
+  }
+  if (out.empty()) throw_input_error(path, 0, "no directions in file");
+  return out;
+}
+
+}  // namespace
+
+bool is_precedence_input(const InputOptions& input) {
+  if (!input.generator.family.empty()) return is_precedence_family(input.generator.family);
+  return is_precedence_file(input.path);
+}
+
+Assembly load_input(const InputOptions& options, const Reporter& report) {
+  const std::string ext = lowercase_extension(options.path);
+  Assembly assembly;
+  if (!options.generator.family.empty()) {
+    assembly = generate_assembly(options.generator, options.path);
+  } else if (ext == "step" || ext == "stp") {
+#ifdef APART_WITH_STEP
+    StepImportOptions step;
+    step.linear_deflection = options.deflection;
+    step.angular_deflection = options.angular;
+    step.report = report;
+    StageTimer timer(report, "import");
+    assembly = import_step(options.path, step);
+#else
+    throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
+#endif
+  } else {
+    assembly = load_assembly(options.path);
+  }
+  exclude_parts(assembly, options.exclude);
+  std::vector<std::string> repairs = assembly.repairs;
+  repairs.insert(repairs.end(), options.repair.begin(), options.repair.end());
+  if (!repairs.empty()) {
+    RepairOptions repair;
+    try {
+      repair = parse_repairs(repairs);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(options.path, 0, e.what());
+    }
+    StageTimer timer(report, "repair");
+    for (const std::string& line : repair_assembly(assembly, repair).lines) report.message("repair", line);
+    assembly.repairs = repairs;
+  }
+  std::optional<Rational> clearance = options.clearance;
+  if (!clearance && !assembly.clearance.empty()) {
+    try {
+      clearance = parse_rational(assembly.clearance);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(options.path, 0, std::string("bad clearance: ") + e.what());
+    }
+    if (*clearance < 0) throw_input_error(options.path, 0, "clearance must not be negative");
+  }
+  assembly.clearance.clear();
+  if (clearance) {
+    StageTimer timer(report, "clearance");
+    for (const std::string& line : apply_clearance(assembly, *clearance).reduced) report.message("clearance", line);
+  }
+  return assembly;
+}
+
+std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions& o, const std::string& where) {
+  switch (o.directions) {
+    case DirectionSet::continuous: return {};
+    case DirectionSet::axes: return axis_directions(assembly.dimension);
+    case DirectionSet::cube: return cube_directions(assembly.dimension);
+    case DirectionSet::file: return read_directions(o.directions_file, assembly.dimension);
+    case DirectionSet::given:
+      if (o.given.empty()) throw_input_error(where, 0, "an empty direction set");
+      return o.given;
+    case DirectionSet::cad:
+      if (assembly.candidate_directions.empty())
+        throw_input_error(where, 0, "no candidate directions: give a STEP file or an assembly file with 'directions'");
+      return assembly.candidate_directions;
+  }
+  return {};
+}
+
+BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const std::string& where, const Reporter& report,
+                          Engine* engine_used) {
+  // The engines refuse unsound solids themselves (require_sound_solids); self-intersections and
+  // overlaps are what `apart inspect` / check_assembly decide, the blocking stage does not check them again.
+  std::vector<Vec3> directions = table_directions(assembly, o, where);
+  Engine engine = o.engine;
+  if (engine == Engine::automatic) engine = directions.empty() ? Engine::cones : Engine::meshes;
+  if (engine == Engine::meshes && directions.empty())
+    throw_input_error(where, 0, "the mesh engine needs a finite direction set (--axes, --cube or --directions)");
+  if (engine_used) *engine_used = engine;
+  if (o.two_step && (directions.empty() || assembly.dimension != 3))
+    throw_input_error(where, 0, "two-step moves need a 3D assembly and a direction set (--axes, --cube, --directions, --cad-directions)");
+  MeshTableOptions mesh;
+  mesh.report = report;
+  BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions) : build_mesh_table(assembly, directions, mesh);
+  return o.two_step ? with_two_step_moves(table, assembly) : table;
+}
+
+LoadedProblem load_problem(const PipelineOptions& options, const std::string& where, const Reporter& report) {
+  const InputOptions& input = options.input;
+  const std::string& named = where.empty() ? input.path : where;
+  LoadedProblem out;
+  out.source = input.path;
+  if (is_precedence_input(input)) {
+    if (!options.threaded.empty()) throw_input_error(named, 0, "threaded annotations need geometry, not a precedence file");
+    PrecedenceModel model = input.generator.family.empty() ? load_precedence(input.path) : generate_precedence(input.generator, named);
+    out.table = model.table;
+    out.problem.emplace(make_problem(model, options.problem));
+    return out;
+  }
+  Assembly assembly = load_input(input, report);
+  for (const auto& [screw, part] : options.threaded) {
+    for (const std::string& n : {screw, part})
+      if (!assembly.find(n)) throw_input_error(named, 0, "threaded names unknown part '" + n + "'");
+    assembly.annotations.push_back({"threaded", screw, part, 0});
+  }
+  auto start = std::chrono::steady_clock::now();
+  out.table = std::make_shared<const BlockingTable>(build_table(assembly, options.table, input.path, report));
+  out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.problem.emplace(make_problem(assembly, out.table, options.problem));
+  out.assembly = std::move(assembly);
+  return out;
+}
+
+}  // namespace apart

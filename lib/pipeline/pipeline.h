@@ -1,0 +1,56 @@
+// The pipeline in one place: from an input and typed options to a checked assembly, its
+// blocking table and a planning Problem. The command line, the experiment runner, the
+// benchmarks and the Python module all go through here, so the order of the stages
+// (load -> exclude -> repair -> clearance -> annotations -> table -> problem) lives nowhere else.
+//
+// Every function validates what it is given and throws InputError with a message naming the
+// file (and line, part, solid) for bad input; unsound solids are refused before any geometry
+// library sees them. Progress and messages go to the Reporter; nothing is printed.
+//
+//   apart::PipelineOptions o;
+//   o.input.path = "datasets/box-stack/assembly.yaml";
+//   o.table.directions = apart::DirectionSet::axes;
+//   apart::LoadedProblem loaded = apart::load_problem(o);
+//   apart::SolveResult r = apart::solve_and_validate("exact", {}, *loaded.problem, {});
+#pragma once
+
+#include "blocking/blocking_table.h"
+#include "core/report.h"
+#include "model/assembly.h"
+#include "pipeline/options.h"
+#include "planning/problem.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace apart {
+
+// True for a precedence file or a generated precedence dataset: no geometry, a table straight.
+bool is_precedence_input(const InputOptions& input);
+
+// The assembly (YAML, STEP or generated), with exclusions, repairs and clearance applied (in
+// that order). Repairs and clearance report what they changed through `report`.
+Assembly load_input(const InputOptions& input, const Reporter& report = {});
+
+// The direction set the options ask for, on this assembly; empty for continuous cells.
+std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions& options, const std::string& where);
+
+// The blocking table: continuous cells (cone engine) when no direction set is given, else the
+// asked (or automatic) engine; two-step moves added on request. `where` names the input in errors.
+BlockingTable build_table(const Assembly& assembly, const TableOptions& options, const std::string& where,
+                          const Reporter& report = {}, Engine* engine_used = nullptr);
+
+struct LoadedProblem {
+  std::string source;                         // the input's path (or generator)
+  std::optional<Assembly> assembly;           // none for precedence inputs
+  std::shared_ptr<const BlockingTable> table;
+  std::optional<Problem> problem;
+  double table_seconds = 0;                   // building the table
+};
+
+// The whole pipeline. `where` names the caller's source of the options in errors about them (a
+// config's "file:line"); empty: the input's path.
+LoadedProblem load_problem(const PipelineOptions& options, const std::string& where = "", const Reporter& report = {});
+
+}  // namespace apart

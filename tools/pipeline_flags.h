@@ -1,0 +1,49 @@
+// The pipeline's option schema (pipeline/option_schema.h) as command-line flags: each option's
+// flag is bound to text, and after parsing the schema's own parser turns it into the typed
+// PipelineOptions, so a flag and a config key accept exactly the same values. CLI11 stays in
+// the .cpp files of the commands.
+#pragma once
+
+#include "pipeline/option_schema.h"
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace apart::cli {
+
+class PipelineFlags {
+ public:
+  // Binds the positional input file and the flags of the given groups on `command`.
+  PipelineFlags(CLI::App& command, const std::vector<OptionGroup>& groups, bool input_file = true);
+  // The options the user gave, applied in schema order over `defaults`. Throws InputError naming
+  // the flag for a bad value.
+  PipelineOptions options(PipelineOptions defaults = {}) const;
+  // Whether the user gave this option (by its config key), in any spelling.
+  bool given(const std::string& key) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Bound {
+    const OptionSpec* spec;
+    std::vector<std::string> values;
+    bool on = false;
+    CLI::Option* option = nullptr;
+  };
+  struct Shorthand {
+    const OptionShorthand* shorthand;
+    bool on = false;
+    CLI::Option* option = nullptr;
+  };
+  std::string path_;
+  std::deque<Bound> bound_;  // stable addresses: CLI11 writes into them
+  std::deque<Shorthand> shorthands_;
+};
+
+}  // namespace apart::cli
