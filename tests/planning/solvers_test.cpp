@@ -2,6 +2,7 @@
 // random geometry, infeasible assemblies, determinism, parameters and budgets.
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
+#include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "model/assembly_io.h"
 #include "planning/assembly_problem.h"
@@ -310,6 +311,44 @@ TEST(Validator, RejectsBlockedStepsWrongCostsAndUnfinishedPlans) {
   Plan wrong = make_plan(p, {{1, 0}, {0, 0}});
   wrong.steps[0].cost += 1;
   EXPECT_NE(validate_plan(p, wrong).find("cost"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// Capabilities are declared, and what a solver cannot do is refused, not ignored.
+TEST(SolverCapabilities, RefuseWhatASolverCannotDo) {
+  std::ostringstream sink;
+  for (const SolverInfo& s : solver_registry()) {
+    SolveOptions tree;
+    tree.search_tree = &sink;
+    SolveOptions trace;
+    trace.trace = &sink;
+    if (s.capabilities.search_tree) EXPECT_NO_THROW(check_solve_options(s, tree)) << s.name;
+    else EXPECT_THROW(check_solve_options(s, tree), std::invalid_argument) << s.name;
+    if (s.capabilities.trace) EXPECT_NO_THROW(check_solve_options(s, trace)) << s.name;
+    else EXPECT_THROW(check_solve_options(s, trace), std::invalid_argument) << s.name;
+  }
+  EXPECT_TRUE(find_solver("exact").capabilities.proves_optimality);
+  EXPECT_TRUE(find_solver("bnb").capabilities.search_tree);
+  EXPECT_FALSE(find_solver("mwp").capabilities.minimises_objective(ObjectiveKind::costa));
+  EXPECT_TRUE(find_solver("mwp").capabilities.minimises_objective(ObjectiveKind::removals));
+  EXPECT_TRUE(find_solver("ga").capabilities.seeded);
+}
+
+// The exact solver's memory guard is a stop reason, not an error.
+TEST(ExactSolver, StateGuardStopsWithAReasonNotAnError) {
+  Assembly a = datasets::cube_grid(2);
+  auto table = std::make_shared<const BlockingTable>(build_cone_table(a, axis_directions(3)));
+  Problem problem = make_problem(a, table, ProblemOptions{});
+  SolveResult r;
+  EXPECT_NO_THROW(r = solve_and_validate("exact", {{"max_states", "3"}}, problem, {}));
+  EXPECT_EQ(r.stats.stopped_by, StopReason::state_guard);
+  EXPECT_FALSE(r.stats.proven_optimal);
+  EXPECT_STREQ(stop_reason_name(r.stats.stopped_by), "states");
 }
 
 }  // namespace

@@ -163,3 +163,22 @@ add_test(NAME cli.precedence.visibility COMMAND bash ${EXPECT} 0 "hidden: \\{p4,
          ${APART_BIN} precedence ${DATA}/giri2019-cylinder/assembly.yaml --graph visibility)
 add_test(NAME cli.plan.ga_finds_table2_sequences COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/experiments/giri_table2.py ${APART_BIN}
          ${DATA}/giri2019-cylinder/assembly.yaml 6)
+
+# Solver capabilities: what a solver cannot do is refused with the reason (exit 2), not ignored.
+add_test(NAME cli.plan.dot_needs_a_search_tree COMMAND bash ${EXPECT} 2 "solver 'exact' has no search tree to draw \\(solvers that do: bnb\\)"
+         ${APART_BIN} plan --solver exact --dot ${CMAKE_CURRENT_BINARY_DIR}/never.dot ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.trace_needs_a_trace COMMAND bash ${EXPECT} 2 "solver 'bnb' has no trace"
+         ${APART_BIN} plan --solver bnb --trace ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.solvers.capabilities COMMAND bash ${EXPECT} 0 "^  minimises removals \\(plans by its own rule otherwise\\); traces"
+         ${APART_BIN} solvers)
+# Non-finite numbers are refused where they enter (flags and config keys share the parser).
+add_test(NAME cli.plan.start_not_finite COMMAND bash ${EXPECT} 2 "--start: a start coordinate needs a finite number, got 'nan'"
+         ${APART_BIN} plan --start nan,0,0 ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.penalty_not_finite COMMAND bash ${EXPECT} 2 "--penalty: the tool change penalty needs a finite number, got '1e400'"
+         ${APART_BIN} plan --penalty 1e400 ${DATA}/box-stack/assembly.yaml)
+# threaded annotations from the command line, for any input (a STEP file too): with middle
+# threaded into top, top (alone one removal) waits for middle to be unscrewed.
+add_test(NAME cli.plan.threaded_flag COMMAND bash ${EXPECT} 0 "total cost 2.000"
+         ${APART_BIN} plan --objective removals --targets top --solver exact --threaded middle,top ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.plan.threaded_unknown_part COMMAND bash ${EXPECT} 2 "threaded names unknown part 'lid'"
+         ${APART_BIN} plan --threaded lid,middle ${DATA}/box-stack/assembly.yaml)

@@ -1,0 +1,89 @@
+// The experiment runner as a library class: the grid's records in grid order, resume from the
+// store, shards that add up to the whole grid, the config's keys read by the pipeline's parsers.
+#include "experiments/experiment_config.h"
+#include "experiments/result_store.h"
+#include "experiments/runner.h"
+#include "experiments/store_tables.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace apart {
+namespace {
+
+using test::dataset;
+using test::input_error_of;
+
+std::string small_config(const std::string& out) {
+  return "name: small\noutput: " + out + "\ndatasets:\n  - {name: stack, file: " + dataset("box-stack/assembly.yaml") +
+         "}\n  - {name: screw, file: " + dataset("screw-two-plates/assembly.yaml") +
+         ", directions: cube, objective: removals, targets: [top_plate]}\nsolvers:\n  - {solver: exact}\n  - {solver: greedy}\n";
+}
+
+TEST(ExperimentRunner, RunsTheGridResumesAndShards) {
+  const std::string dir = test::scratch_dir();
+  const std::string config = test::write_file("small.yaml", small_config(dir + "/out"));
+  std::vector<std::string> lines;
+  RunnerOptions options;
+  options.report.on_message = [&](const std::string& stage, const std::string& text) { lines.push_back(stage + ": " + text); };
+  RunSummary first = ExperimentRunner(load_experiment(config), options).run();
+  ASSERT_EQ(first.records.size(), 4u);
+  EXPECT_EQ(first.ran, 4u);
+  EXPECT_EQ(first.records[0]["dataset"], "stack");
+  EXPECT_EQ(first.records[0]["solver_name"], "exact");
+  EXPECT_EQ(first.records[3]["dataset"], "screw");
+  EXPECT_EQ(first.records[3]["status"], "plan");
+  EXPECT_DOUBLE_EQ(first.records[2]["cost"].get<double>(), 2.0);  // exact: the screw, then the top plate
+  EXPECT_FALSE(lines.empty());
+
+  RunSummary again = ExperimentRunner(load_experiment(config)).run();
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.resumed, 4u);
+  ASSERT_EQ(again.records.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(again.records[i]["key"], first.records[i]["key"]);
+
+  // Two shards into two stores, merged: the same keys as one run.
+  std::vector<std::string> stores;
+  for (size_t k = 0; k < 2; ++k) {
+    const std::string sharded = test::write_file("shard" + std::to_string(k) + ".yaml", small_config(dir + "/shard" + std::to_string(k)));
+    RunnerOptions o;
+    o.shard = k, o.shards = 2;
+    RunSummary s = ExperimentRunner(load_experiment(sharded), o).run();
+    EXPECT_EQ(s.ran, 2u);
+    EXPECT_EQ(s.elsewhere, 2u);
+    stores.push_back(s.directory + "/runs.jsonl");
+  }
+  MergeSummary merged = merge_stores(dir + "/merged.jsonl", stores);
+  EXPECT_EQ(merged.added, 4u);
+  std::set<std::string> keys, merged_keys;
+  for (const auto& r : first.records) keys.insert(r["key"]);
+  for (const auto& r : read_records(dir + "/merged.jsonl")) merged_keys.insert(r["key"]);
+  EXPECT_EQ(keys, merged_keys);
+  EXPECT_NE(metric_table({dir + "/merged.jsonl", "dataset", "solver_name", "cost", "md", "mean"}).find("| screw | 2 | 2 |"),
+            std::string::npos);
+}
+
+TEST(ExperimentConfig, DatasetKeysGoThroughThePipelinesParsers) {
+  auto error = [](const std::string& dataset_line) {
+    std::string path = test::write_file("c.yaml", "name: c\ndatasets:\n  - {name: d, file: " + dataset("box-stack/assembly.yaml") +
+                                                      ", " + dataset_line + "}\nsolvers:\n  - {solver: greedy}\n");
+    return input_error_of([&] { load_experiment(path); });
+  };
+  EXPECT_NE(error("clearance: -1").find("c.yaml:3: clearance must not be negative"), std::string::npos) << error("clearance: -1");
+  EXPECT_NE(error("penalty: .nan").find("c.yaml:3: the tool change penalty needs a finite number"), std::string::npos);
+  EXPECT_NE(error("objective: speed").find("c.yaml:3: unknown objective 'speed'"), std::string::npos);
+  EXPECT_NE(error("clearence: 1").find("unknown key 'clearence'"), std::string::npos);
+  std::string ok = test::write_file("ok.yaml", "name: ok\ndatasets:\n  - {name: d, file: " + dataset("box-stack/assembly.yaml") +
+                                                   ", clearance: 1/100, directions: axes, start: [1, 2, 3], threaded: [[top, middle]]}\n"
+                                                   "solvers:\n  - {solver: greedy}\n");
+  ExperimentConfig c = load_experiment(ok);
+  const PipelineOptions& o = c.datasets.at(0).options;
+  EXPECT_EQ(*o.input.clearance, Rational(1, 100));
+  EXPECT_EQ(o.table.directions, DirectionSet::axes);
+  EXPECT_EQ(o.problem.objective.start, (std::array<double, 3>{1, 2, 3}));
+  ASSERT_EQ(o.threaded.size(), 1u);
+  EXPECT_EQ(o.threaded[0].first, "top");
+}
+
+}  // namespace
+}  // namespace apart

@@ -1,0 +1,175 @@
+// The library pipeline: the same Problem as the stages called by hand, unsound solids refused
+// with a message naming the part (never a crash inside CGAL), the option schema's parsers shared
+// by flags and config keys, and no output of its own: everything goes to the Reporter.
+#include "blocking/cone_table.h"
+#include "blocking/mesh_table.h"
+#include "geometry/convex_pieces.h"
+#include "model/assembly_io.h"
+#include "pipeline/option_schema.h"
+#include "pipeline/pipeline.h"
+#include "planning/assembly_problem.h"
+#include "planning/solver.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace apart {
+namespace {
+
+using test::dataset;
+using test::input_error_of;
+
+// A closed tetrahedron with one face turned the wrong way: consistently oriented nowhere.
+TriangleMesh flipped_tetrahedron() {
+  TriangleMesh m = test::tetrahedron();
+  std::swap(m.triangles[3][1], m.triangles[3][2]);
+  return m;
+}
+
+Assembly one_part(const TriangleMesh& mesh, bool declared_convex) {
+  Assembly a;
+  a.source = "flipped.yaml";
+  Part p;
+  p.name = "wedge";
+  p.solids.push_back(mesh);
+  p.convex_pieces = declared_convex;
+  a.parts.push_back(p);
+  Part q;
+  q.name = "block";
+  q.solids.push_back(box_mesh({5, 5, 5}, {6, 6, 6}));
+  q.convex_pieces = true;
+  a.parts.push_back(q);
+  place_geometry(a);
+  return a;
+}
+
+TEST(Pipeline, GivesTheProblemTheStagesGiveByHand) {
+  PipelineOptions o;
+  o.input.path = dataset("screw-two-plates/assembly.yaml");
+  o.table.directions = DirectionSet::cube;
+  o.problem.objective.kind = ObjectiveKind::removals;
+  o.problem.targets = {"top_plate"};
+  LoadedProblem loaded = load_problem(o);
+  ASSERT_TRUE(loaded.problem && loaded.assembly);
+
+  Assembly a = load_assembly(o.input.path);
+  auto table = std::make_shared<const BlockingTable>(build_mesh_table(a, cube_directions(3)));
+  Problem by_hand = make_problem(a, table, o.problem);
+  ASSERT_EQ(loaded.table->cell_count(), table->cell_count());
+  for (size_t p = 0; p < table->part_count(); ++p)
+    for (size_t c = 0; c < table->cell_count(); ++c)
+      EXPECT_EQ(loaded.table->blockers(p, c, Scope::global), table->blockers(p, c, Scope::global)) << p << " " << c;
+  SolveResult a1 = solve_and_validate("exact", {}, *loaded.problem, {});
+  SolveResult a2 = solve_and_validate("exact", {}, by_hand, {});
+  ASSERT_TRUE(a1.plan && a2.plan);
+  EXPECT_EQ(a1.plan->cost, 2);  // the screw, then the top plate
+  EXPECT_EQ(a1.plan->cost, a2.plan->cost);
+}
+
+TEST(Pipeline, PrecedenceFilesGoStraightToAProblem) {
+  PipelineOptions o;
+  o.input.path = dataset("srinivasan2000/fig01-test-assembly.yaml");
+  LoadedProblem loaded = load_problem(o);
+  EXPECT_FALSE(loaded.assembly);
+  ASSERT_TRUE(loaded.problem);
+  EXPECT_GT(loaded.problem->part_count(), 0u);
+  o.threaded = {{"C1", "C2"}};
+  EXPECT_NE(input_error_of([&] { load_problem(o); }).find("threaded annotations need geometry"), std::string::npos);
+}
+
+TEST(Pipeline, UnsoundSolidsAreRefusedBeforeCgalSeesThem) {
+  // Called straight, the decomposition refuses instead of crashing inside the Nef construction.
+  EXPECT_THROW(decompose_solid(flipped_tetrahedron()), std::invalid_argument);
+  for (bool declared : {false, true}) {
+    Assembly a = one_part(flipped_tetrahedron(), declared);
+    std::string cones = input_error_of([&] { build_cone_table(a, {}); });
+    EXPECT_NE(cones.find("part 'wedge' solid 0: inconsistent"), std::string::npos) << cones;
+    EXPECT_NE(cones.find("flipped.yaml"), std::string::npos) << cones;
+    std::string meshes = input_error_of([&] { build_mesh_table(a, axis_directions(3)); });
+    EXPECT_NE(meshes.find("part 'wedge'"), std::string::npos) << meshes;
+    std::string pieces = input_error_of([&] { convex_pieces(a.parts[0], 3, a.source); });
+    EXPECT_NE(pieces.find("part 'wedge' solid 0"), std::string::npos) << pieces;
+  }
+  // The sound tetrahedron goes through.
+  Assembly sound = one_part(test::tetrahedron(), false);
+  EXPECT_GT(build_cone_table(sound, {}).cell_count(), 0u);
+}
+
+TEST(Pipeline, NeverWritesToTheTerminalAndReportsThroughTheReporter) {
+  std::ostringstream out, err;
+  auto* old_out = std::cout.rdbuf(out.rdbuf());
+  auto* old_err = std::cerr.rdbuf(err.rdbuf());
+  std::vector<std::string> messages;
+  size_t progress = 0;
+  Reporter report;
+  report.on_message = [&](const std::string& stage, const std::string& text) { messages.push_back(stage + ": " + text); };
+  report.on_progress = [&](const std::string&, size_t, size_t) { ++progress; };
+  PipelineOptions o;
+  o.input.path = dataset("box-stack/assembly.yaml");
+  o.input.clearance = Rational(1, 100);
+  o.table.directions = DirectionSet::axes;
+  LoadedProblem loaded = load_problem(o, "", report);
+  SolveOptions solve;
+  solve.report = report;
+  SolveResult r = solve_and_validate("bnb", {}, *loaded.problem, solve);
+  std::cout.rdbuf(old_out);
+  std::cerr.rdbuf(old_err);
+  EXPECT_EQ(out.str(), "");
+  EXPECT_EQ(err.str(), "");
+  EXPECT_TRUE(r.plan);
+  bool clearance = false, mesh = false;
+  for (const std::string& m : messages) clearance |= m.rfind("clearance: ", 0) == 0, mesh |= m.rfind("mesh engine: ", 0) == 0;
+  EXPECT_TRUE(clearance && mesh);
+  EXPECT_GE(progress, 6u);  // a direction at a time
+}
+
+TEST(OptionSchema, EveryOptionHasAKeyAFlagAndHelp) {
+  std::set<std::string> keys, flags;
+  for (const OptionSpec& s : pipeline_option_schema()) {
+    EXPECT_TRUE(keys.insert(s.key).second) << s.key;
+    EXPECT_TRUE(flags.insert(s.flag).second) << s.flag;
+    EXPECT_FALSE(s.help.empty()) << s.key;
+    EXPECT_EQ(find_option_by_key(s.key), &s);
+  }
+  for (const OptionShorthand& s : pipeline_option_shorthands()) EXPECT_TRUE(find_option_by_key(s.key)) << s.flag;
+}
+
+TEST(OptionSchema, ParsersAreExactAndRefuseBadValuesNamingWhere) {
+  auto apply = [](const std::string& key, std::vector<std::string> values) {
+    PipelineOptions o;
+    find_option_by_key(key)->apply(o, values, "config.yaml:7");
+    return o;
+  };
+  EXPECT_EQ(*apply("clearance", {"1/3"}).input.clearance, Rational(1, 3));
+  EXPECT_EQ(*apply("clearance", {"0.1"}).input.clearance, Rational(1, 10));
+  EXPECT_EQ(apply("directions", {"cube"}).table.directions, DirectionSet::cube);
+  EXPECT_EQ(apply("engine", {"meshes"}).table.engine, Engine::meshes);
+  EXPECT_EQ(apply("scope", {"local"}).problem.scope, Scope::local);
+  EXPECT_EQ(apply("start", {"1", "2.5", "-3"}).problem.objective.start, (std::array<double, 3>{1, 2.5, -3}));
+  EXPECT_EQ(apply("threaded", {"s", "p", "t", "q"}).threaded.size(), 2u);
+  EXPECT_TRUE(apply("subassemblies", {"true"}).problem.subassemblies);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> bad = {
+      {"clearance", {"-1"}}, {"clearance", {"wide"}}, {"penalty", {"nan"}}, {"penalty", {"1e400"}},
+      {"penalty", {"-2"}}, {"start", {"nan", "0", "0"}}, {"start", {"inf", "0", "0"}}, {"start", {"1", "2"}},
+      {"objective", {"speed"}}, {"scope", {"far"}}, {"engine", {"rays"}}, {"directions", {"no/such/file"}},
+      {"repair", {"magic"}}, {"deflection", {"0"}}, {"two_step", {"maybe"}}, {"threaded", {"s"}}};
+  for (const auto& [key, values] : bad) {
+    std::string e = input_error_of([&] { apply(key, values); });
+    EXPECT_EQ(e.rfind("config.yaml:7: ", 0), 0u) << key << ": " << e;
+  }
+}
+
+TEST(OptionSchema, ParsesDirectionsAsWrittenOrAsPrinted) {
+  EXPECT_EQ(parse_direction_text("1,-2,1/3", "x"), (Vec3{1, -2, Rational(1, 3)}));
+  EXPECT_EQ(parse_direction_text("(0, 0, 1)", "x"), (Vec3{0, 0, 1}));
+  EXPECT_NE(input_error_of([] { parse_direction_text("0,0,0", "--direction"); }).find("zero vector"), std::string::npos);
+  EXPECT_NE(input_error_of([] { parse_direction_text("1,2", "--direction"); }).find("needs 'x,y,z'"), std::string::npos);
+  EXPECT_NE(input_error_of([] { parse_direction_text("1,2,3,4", "--direction"); }).find("needs 'x,y,z'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
