@@ -45,3 +45,15 @@ endif()
 
 # The command line: exit codes and messages a user sees.
 add_subdirectory(tools)
+
+# The installed CMake package, used by an external project (examples/ built on its own).
+add_test(NAME package.external_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/external_project.sh
+         ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package)
+set_tests_properties(package.external_project PROPERTIES TIMEOUT 900)
+
+# The Python module: pytest through ctest, and the example script on the starter motor.
+if(TARGET apart_python)
+  add_test(NAME python.pytest COMMAND ${APART_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python.example_starter_motor COMMAND bash -c "set -o pipefail; '${APART_PYTHON}' '${PROJECT_SOURCE_DIR}/examples/python/plan_starter_motor.py' 2>/dev/null | tee /dev/stderr | grep -q '^exact: cost 2.536 (proven optimal): Bolt-1, Bolt-2, Screw-1, Screw-2, CoverCap-1'")
+  set_tests_properties(python.pytest python.example_starter_motor PROPERTIES ENVIRONMENT "PYTHONPATH=${APART_PYTHON_DIR}" TIMEOUT 600)
+endif()

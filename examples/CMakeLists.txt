@@ -1,0 +1,14 @@
+# Three small programs that use apart as a library, without its command line. Built by apart's
+# own build (add_subdirectory) and, in a test, as a project of its own against the installed
+# package: cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX
+cmake_minimum_required(VERSION 3.20)
+project(apart_examples LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT TARGET apart::apart)
+  find_package(apart 0.1 REQUIRED)
+endif()
+foreach(example inspect_assembly plan_two_solvers run_config)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE apart::apart)
+endforeach()

@@ -1,0 +1,15 @@
+# The Python module `apart` (pybind11 from Debian), built for Debian's python3, where pytest and
+# NumPy come from (python3-pytest, python3-numpy). Skipped with a message when pybind11 is absent.
+if(EXISTS /usr/bin/python3 AND NOT PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+endif()
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found (apt-get install pybind11-dev python3-dev): the Python module is not built")
+  return()
+endif()
+pybind11_add_module(apart_python apart_module.cpp)
+set_target_properties(apart_python PROPERTIES OUTPUT_NAME apart LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(apart_python PRIVATE apart_all)
+set(APART_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
+set(APART_PYTHON ${PYTHON_EXECUTABLE} PARENT_SCOPE)

@@ -1,0 +1,143 @@
+"""The Python module against the library's own answers: loading, checking, blocking tables,
+problems, every solver, validation, experiment configs, NumPy meshes in and out, errors."""
+import os
+import pathlib
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import apart
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DATA = ROOT / "datasets"
+
+
+def box(lo, hi):
+    """An axis-aligned box as (vertices, triangles), outward."""
+    (x0, y0, z0), (x1, y1, z1) = lo, hi
+    v = np.array([[x0, y0, z0], [x1, y0, z0], [x1, y1, z0], [x0, y1, z0],
+                  [x0, y0, z1], [x1, y0, z1], [x1, y1, z1], [x0, y1, z1]], dtype=float)
+    t = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
+                  [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
+    return v, t
+
+
+def test_load_and_inspect_box_stack():
+    a = apart.load(str(DATA / "box-stack/assembly.yaml"))
+    assert a.part_names == ["base", "bottom", "middle", "top"]
+    report = apart.inspect(a)
+    assert report["valid"] and report["findings"] == []
+    assert sorted(c["parts"] for c in report["contacts"]) == [("base", "bottom"), ("bottom", "middle"), ("middle", "top")]
+    assert all(c["kind"] == "face" for c in report["contacts"])
+
+
+def test_meshes_in_and_out_as_numpy_arrays():
+    v, t = box((0, 0, 0), (1, 1, 1))
+    a = apart.assembly_from_meshes([
+        {"name": "base", "vertices": v * 4 - [0, 0, 4], "triangles": t, "fixed": True},
+        {"name": "cube", "vertices": v, "triangles": t},
+    ])
+    out_v, out_t = a.meshes("cube")[0]
+    assert out_v.dtype == np.float64 and out_v.shape == (8, 3)
+    np.testing.assert_array_equal(out_v, v)
+    np.testing.assert_array_equal(out_t, t)
+    table = apart.blocking_table(a, directions="axes")
+    free = sorted(table.cell(c)["direction"] for c in table.removable("cube"))
+    assert free == sorted([(1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0)])
+    # It rests on the base: blocked downward by it, locally too.
+    down = [c for c in range(table.cell_count) if table.cell(c)["direction"] == (0.0, 0.0, -1.0)][0]
+    assert table.blockers("cube", down) == ["base"]
+    assert table.blockers("cube", down, scope="local") == ["base"]
+
+
+def test_doubles_convert_exactly_and_overlaps_have_exact_volumes():
+    v, t = box((0, 0, 0), (1, 1, 1))
+    a = apart.assembly_from_meshes([
+        {"name": "a", "vertices": v, "triangles": t},
+        {"name": "b", "vertices": v + [0.1, 0, 0], "triangles": t},
+    ])
+    report = apart.inspect(a)
+    assert not report["valid"]
+    # The overlap is 1 x 1 x (1 - 0.1) with 0.1 the double it really is, not a tenth.
+    assert Fraction(report["overlaps"][0]["measure"]) == 1 - Fraction(0.1)
+    assert Fraction(report["overlaps"][0]["measure"]) != Fraction(9, 10)
+
+
+def test_unsound_solids_raise_naming_the_part_instead_of_crashing():
+    v, t = box((0, 0, 0), (1, 1, 1))
+    flipped = t.copy()
+    flipped[0] = flipped[0][::-1]
+    a = apart.assembly_from_meshes([{"name": "lid", "vertices": v, "triangles": flipped},
+                                    {"name": "cube", "vertices": v + 5, "triangles": t}])
+    with pytest.raises(apart.InputError, match="part 'lid' solid 0"):
+        apart.blocking_table(a)
+    with pytest.raises(apart.InputError, match="triangle 0 names vertex 9 of 8"):
+        apart.assembly_from_meshes([{"name": "x", "vertices": v, "triangles": t + 9 - t[0, 0]}])
+
+
+def test_every_solver_plans_and_none_beats_the_exact_optimum():
+    loaded = apart.load_problem(str(DATA / "screw-two-plates/assembly.yaml"), directions="cube", objective="removals",
+                                targets=["top_plate"])
+    problem = loaded["problem"]
+    assert problem.part_names == ["bottom_plate", "top_plate", "screw"]
+    exact = apart.solve(problem, "exact")
+    assert exact.found and exact.proven_optimal and exact.cost == 2.0
+    assert exact.sequence == ["screw", "top_plate"]
+    for solver in apart.solvers():
+        r = apart.solve(problem, solver["name"], seed=3)
+        assert r.found, solver["name"]
+        assert r.cost >= exact.cost, solver["name"]
+        assert apart.validate(problem, r.sequence) == "", solver["name"]
+    assert apart.validate(problem, ["top_plate"]) == "step 1: top_plate cannot leave"
+    plan = exact.json()
+    assert [s["part"] for s in plan["plan"]["steps"]] == ["screw", "top_plate"]
+
+
+def test_solver_registry_declares_parameters_and_capabilities():
+    solvers = {s["name"]: s for s in apart.solvers()}
+    assert set(solvers) == {"beam", "bnb", "exact", "ga", "greedy", "mwp", "pie"}
+    assert solvers["exact"]["capabilities"]["proves_optimality"]
+    assert solvers["bnb"]["capabilities"]["search_tree"]
+    assert solvers["mwp"]["capabilities"]["minimises"] == ["removals"]
+    assert {p["name"] for p in solvers["beam"]["params"]} == {"width"}
+
+
+def test_errors_carry_the_librarys_messages():
+    path = str(DATA / "box-stack/assembly.yaml")
+    with pytest.raises(apart.InputError, match="clearance must not be negative"):
+        apart.load_problem(path, clearance="-1")
+    with pytest.raises(apart.InputError, match="unknown option 'clearence'"):
+        apart.load_problem(path, clearence="1")
+    with pytest.raises(apart.InputError, match="a start coordinate needs a finite number, got 'nan'"):
+        apart.load_problem(path, start=[float("nan"), 0, 0])
+    with pytest.raises(apart.InputError, match="unknown target part 'lid'"):
+        apart.load_problem(path, targets="lid")
+    with pytest.raises(apart.InputError, match="assembly file not found"):
+        apart.load(str(DATA / "nowhere.yaml"))
+    problem = apart.load_problem(path, directions="axes")["problem"]
+    with pytest.raises(apart.InputError, match="has no parameter 'depth'"):
+        apart.solve(problem, "beam", params={"depth": "3"})
+    with pytest.raises(apart.InputError, match="unknown solver 'tabu'"):
+        apart.solve(problem, "tabu")
+
+
+def test_messages_go_to_the_callback():
+    seen = []
+    apart.load_problem(str(DATA / "box-stack/assembly.yaml"), directions="axes", clearance="1/100",
+                       on_message=lambda stage, text: seen.append(stage))
+    assert "clearance" in seen and "mesh engine" in seen
+
+
+def test_run_a_config_into_a_store(tmp_path):
+    config = (ROOT / "tests/tools/configs/small.yaml").read_text()
+    config = config.replace("OUTDIR", str(tmp_path / "out")).replace("DATA", str(DATA))
+    path = tmp_path / "small.yaml"
+    path.write_text(config)
+    first = apart.run(str(path))
+    assert first["ran"] == 6 and len(first["records"]) == 6
+    assert first["records"][0]["dataset"] == "stack" and first["records"][0]["solver"] == "exact"
+    assert os.path.exists(os.path.join(first["directory"], "runs.jsonl"))
+    again = apart.run(str(path))
+    assert again["ran"] == 0 and again["resumed"] == 6
+    assert [r["key"] for r in again["records"]] == [r["key"] for r in first["records"]]
