@@ -10,6 +10,8 @@ packages=(
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
+  pybind11-dev python3-dev python3-pytest python3-numpy
+  slurm-wlm munge
 )
 # Wanted but not required: the exploded-view page needs npm at build time, its pictures and its
 # test headless Chromium; without them apart still builds and the test says it skipped.

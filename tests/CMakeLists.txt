@@ -57,3 +57,9 @@ if(TARGET apart_python)
   add_test(NAME python.example_starter_motor COMMAND bash -c "set -o pipefail; '${APART_PYTHON}' '${PROJECT_SOURCE_DIR}/examples/python/plan_starter_motor.py' 2>/dev/null | tee /dev/stderr | grep -q '^exact: cost 2.536 (proven optimal): Bolt-1, Bolt-2, Screw-1, Screw-2, CoverCap-1'")
   set_tests_properties(python.pytest python.example_starter_motor PROPERTIES ENVIRONMENT "PYTHONPATH=${APART_PYTHON_DIR}" TIMEOUT 600)
 endif()
+
+# A real cluster sweep: a single-node Slurm started by the test (as root), a job array of 3 over
+# a small grid, merged and compared with a single-machine run. Skips (77) where Slurm cannot start.
+add_test(NAME slurm.job_array_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep.sh $<TARGET_FILE:apart>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.job_array_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -16,7 +16,7 @@ namespace apart::cli {
 void add_run_command(CLI::App& app) {
   auto* command = app.add_subcommand("run", "run an experiment config: datasets x solvers x seeds into a durable store; CSV and Markdown tables");
   struct Options {
-    std::string path, shard;
+    std::string path, shard, output;
     bool fresh = false;
     size_t jobs = 1;
   };
@@ -24,6 +24,7 @@ void add_run_command(CLI::App& app) {
   command->add_option("config", o->path, "experiment config (YAML)")->required();
   command->add_flag("--fresh", o->fresh, "empty the store first instead of resuming");
   command->add_option("--jobs", o->jobs, "runs in parallel (within a dataset)")->capture_default_str()->check(CLI::Range(1, 256));
+  command->add_option("--output", o->output, "write the store and tables under this folder instead of the config's 'output'");
   command->add_option("--shard", o->shard, "K/N: run only every N-th run of the grid, starting at the K-th (join with apart merge)");
   on_run(command, [o] {
     RunnerOptions options;
@@ -37,7 +38,9 @@ void add_run_command(CLI::App& app) {
       if (stage == "run") std::cerr << text << "\n";
       else lines(stage, text);
     };
-    ExperimentRunner runner(load_experiment(o->path), options);
+    ExperimentConfig config = load_experiment(o->path);
+    if (!o->output.empty()) config.output = o->output;
+    ExperimentRunner runner(std::move(config), options);
     RunSummary summary = runner.run();
     std::ifstream md(summary.directory + "/results.md");
     std::cout << md.rdbuf();
