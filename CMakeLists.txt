@@ -13,8 +13,12 @@ option(APART_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(APART_WITH_STEP "Build STEP import through OpenCASCADE" ON)
 option(APART_BUILD_EXAMPLES "Build the example programs (examples/)" ON)
 option(APART_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 and Python are found" ON)
-# Static libraries that the Python module (a shared object) links too.
+option(APART_FUZZ "Build the parsers' fuzz targets as libFuzzer fuzzers (clang; scripts/sanitize.sh)" OFF)
+# Static libraries that the Python module (a shared object) links too. Position-independent code
+# would otherwise keep calls within a translation unit from being inlined (symbols may be
+# interposed in a shared object); nothing of apart's is, so say so: bnb lost ~6 % without it.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # All dependencies are Debian packages; scripts/install-deps.sh installs them.
 find_package(PkgConfig REQUIRED)
@@ -29,6 +33,14 @@ if(APART_WITH_STEP)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Build type Sanitize (scripts/sanitize.sh, with clang): AddressSanitizer and UndefinedBehavior-
+# Sanitizer, stopping at the first report; with APART_FUZZ, libFuzzer's coverage everywhere.
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+if(APART_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(tools)

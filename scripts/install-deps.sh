@@ -12,6 +12,7 @@ packages=(
   graphviz gnuplot-nox
   pybind11-dev python3-dev python3-pytest python3-numpy
   slurm-wlm munge
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 # Wanted but not required: the exploded-view page needs npm at build time, its pictures and its
 # test headless Chromium; without them apart still builds and the test says it skipped.

@@ -46,6 +46,9 @@ endif()
 # The command line: exit codes and messages a user sees.
 add_subdirectory(tools)
 
+# The parsers' fuzz targets: fuzzers in the sanitizer build, regression replays here.
+add_subdirectory(fuzz)
+
 # The installed CMake package, used by an external project (examples/ built on its own).
 add_test(NAME package.external_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/external_project.sh
          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package)

@@ -15,6 +15,7 @@
 #include "pipeline/pipeline.h"
 
 #include "core/error.h"
+#include "planning/plan_file.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -218,11 +219,8 @@ class Buffer {
 
 int run(const Options& o) {
   Assembly assembly = load_input(o.flags.options().input, terminal_reporter());
-  std::ifstream plan_file(o.plan);
-  if (!plan_file) throw_input_error(o.plan, 0, "cannot open the plan (write one with apart plan --json)");
-  nlohmann::json plan = nlohmann::json::parse(plan_file, nullptr, false);
-  if (plan.is_discarded() || !plan.contains("plan")) throw_input_error(o.plan, 0, "not a plan from apart plan --json");
-  if (plan["plan"].is_null()) throw_input_error(o.plan, 0, "the plan file holds no plan (the problem had none)");
+  if (!std::filesystem::exists(o.plan)) throw_input_error(o.plan, 0, "cannot open the plan (write one with apart plan --json)");
+  const PlanFile plan = read_plan_file(o.plan);
   const double scale = to_double(metres_per_unit(assembly.units).value_or(Rational(1, 1000)));
 
   // Part geometry in metres; the assembly's bounding box for the explosion distance.
@@ -287,31 +285,31 @@ int run(const Options& o) {
   const double distance = 1.5 * diagonal;
 
   // The animation: step k (from 0) moves its part during [k, k + 1] seconds and leaves it there.
-  const auto& steps = plan["plan"]["steps"];
+  const auto& steps = plan.steps;
   const size_t n = steps.size();
   nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array(), order = nlohmann::json::array();
   std::vector<int> removed_at(assembly.parts.size(), 0);  // 1-based step, 0: stays
   double farthest = distance;
   std::vector<std::array<double, 3>> displacement(assembly.parts.size(), {0, 0, 0});
   for (size_t k = 0; k < n; ++k) {
-    std::string name = steps[k]["part"].get<std::string>();
+    const std::string& name = steps[k].part;
     auto index = assembly.find(name);
     if (!index) throw_input_error(o.plan, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
                                                  " (subassembly steps are not animated yet)");
-    Vec3 d = parse_direction_text(steps[k]["direction"].get<std::string>(), o.plan);
+    const Vec3& d = steps[k].direction;
     // Parts leaving the same way are spread out: the earlier a part leaves, the further it goes
     // (one more distance per later step along the same direction), so the picture separates them.
     double reach = distance;
     for (size_t later = k + 1; later < n; ++later)
-      if (primitive(parse_direction_text(steps[later]["direction"].get<std::string>(), o.plan)) == primitive(d)) reach += distance;
+      if (primitive(steps[later].direction) == primitive(d)) reach += distance;
     farthest = std::max(farthest, reach);
     double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
     float off[3] = {static_cast<float>(dx / len * reach), static_cast<float>(dy / len * reach), static_cast<float>(dz / len * reach)};
     // A two-step move makes its first move in the first half of the step (in metres).
     float first[3] = {0, 0, 0};
-    const bool two_step = steps[k].contains("first_move");
+    const bool two_step = steps[k].first_move.has_value();
     if (two_step) {
-      Vec3 f = parse_direction_text(steps[k]["first_move"].get<std::string>(), o.plan);
+      const Vec3& f = *steps[k].first_move;
       first[0] = static_cast<float>(to_double(f.x) * scale), first[1] = static_cast<float>(to_double(f.y) * scale),
       first[2] = static_cast<float>(to_double(f.z) * scale);
     }
@@ -335,7 +333,7 @@ int run(const Options& o) {
     accessors.push_back({{"bufferView", vv}, {"componentType", 5126}, {"count", values.size() / 3}, {"type", "VEC3"}});
     samplers.push_back({{"input", accessors.size() - 2}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", *index}, {"path", "translation"}}}});
-    order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].value("tool", "")}, {"direction", steps[k].value("motion", steps[k]["direction"].get<std::string>())}});
+    order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].tool}, {"direction", steps[k].motion}});
   }
   nlohmann::json scene_nodes = nlohmann::json::array();
   for (size_t i = 0; i < nodes.size(); ++i) scene_nodes.push_back(i);

@@ -5,6 +5,7 @@
 #include "terminal_report.h"
 
 #include "core/error.h"
+#include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
@@ -26,8 +27,7 @@ struct Options {
   PipelineFlags flags;
   std::string solver = "bnb", dot, svg;
   std::vector<std::string> params;
-  double seconds = 0;
-  size_t nodes = 0;
+  std::string seconds = "0", nodes = "0";
   unsigned seed = 1;
   bool json = false, trace = false;
 };
@@ -51,6 +51,7 @@ int run(const Options& o) {
   SolveOptions options;
   std::ofstream dot;
   const std::string dot_path = !o.dot.empty() ? o.dot : !o.svg.empty() ? o.svg + ".dot" : "";
+  options.budget = {parse_time_budget(o.seconds, "--time-limit"), parse_node_budget(o.nodes, "--node-limit")};
   try {
     info = &find_solver(o.solver);
     params = Params(info->params, parse_params(o.params), o.solver);
@@ -65,7 +66,6 @@ int run(const Options& o) {
   const Problem& problem = *loaded.problem;
   const auto& table = loaded.table;
 
-  options.budget = {o.seconds, o.nodes};
   options.seed = o.seed;
   options.report = report;
   if (!dot_path.empty()) {

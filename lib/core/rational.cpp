@@ -55,6 +55,11 @@ Rational parse_decimal(std::string_view text, std::string_view original) {
     if (!all_digits(text)) bad_number(original);
     digits = std::string(text);
   }
+  // Limits that keep a number's cost bounded (10^999999 alone takes seconds, and everything
+  // computed from it more): documented in rational.h.
+  if (digits.size() > kMaxDigits || exponent > kMaxExponent || exponent < -kMaxExponent)
+    throw std::invalid_argument("number out of range: '" + std::string(original) + "' (at most " + std::to_string(kMaxDigits) +
+                                " digits and a decimal exponent of at most " + std::to_string(kMaxExponent) + ")");
   Rational value{mpz_class(digits, 10)};
   if (exponent > 0) value *= power_of_ten(static_cast<unsigned long>(exponent));
   if (exponent < 0) value /= power_of_ten(static_cast<unsigned long>(-exponent));

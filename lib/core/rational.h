@@ -14,8 +14,14 @@ namespace apart {
 
 using Rational = mpq_class;
 
+// Input limits: a number (each side of a fraction) has at most kMaxDigits digits and a decimal
+// exponent (after the point is moved) of at most kMaxExponent in magnitude. They keep reading
+// bounded (a six-line file with 1e999999 took minutes) and cover every value apart writes.
+inline constexpr size_t kMaxDigits = 4000;
+inline constexpr long kMaxExponent = 1000;
+
 // Parses an integer, a decimal with optional exponent ("-1.25e-3") or a fraction ("3/4").
-// Throws std::invalid_argument naming the text when it is none of these.
+// Throws std::invalid_argument naming the text when it is none of these or it is out of range.
 Rational parse_rational(std::string_view text);
 
 // Exact text: "3", "-0.125" when the value is a finite decimal, otherwise "p/q".

@@ -1,6 +1,8 @@
 #include "core/vector.h"
 
 #include <cstdio>
+#include <stdexcept>
+#include <vector>
 
 namespace apart {
 
@@ -70,5 +72,16 @@ std::string approx(const Vec3& v) {
   return "(" + short_number(v.x) + ", " + short_number(v.y) + ", " + short_number(v.z) + ")";
 }
 std::string approx(const Vec2& v) { return "(" + short_number(v.x) + ", " + short_number(v.y) + ")"; }
+
+Vec3 parse_vector_text(const std::string& text) {
+  std::vector<std::string> t(1);
+  for (char c : text) {
+    if (c == '(' || c == ')' || c == ' ') continue;
+    if (c == ',') t.emplace_back();
+    else t.back() += c;
+  }
+  if (t.size() != 3) throw std::invalid_argument("a vector needs 'x,y,z'");
+  return {parse_rational(t[0]), parse_rational(t[1]), parse_rational(t[2])};
+}
 
 }  // namespace apart

@@ -54,6 +54,8 @@ bool is_rotation(const Mat3& a);
 Vec3 primitive(const Vec3& v);
 
 std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
+// The inverse: "x,y,z" or "(x, y, z)" with exact rationals; std::invalid_argument otherwise.
+Vec3 parse_vector_text(const std::string& text);
 std::string to_string(const Vec2& v);
 // "(x, y, z)" rounded to 10 significant digits: for locations in messages, never for decisions.
 std::string approx(const Vec3& v);

@@ -191,8 +191,9 @@ ExperimentConfig load_experiment(const std::string& path) {
   if (root["output"]) c.output = r.text(root["output"], "output");
   if (root["budget"]) {
     r.keys(root["budget"], {"seconds", "nodes"}, "budget");
-    if (root["budget"]["seconds"]) c.seconds = r.number(root["budget"]["seconds"], "budget seconds");
-    if (root["budget"]["nodes"]) c.nodes = static_cast<size_t>(r.number(root["budget"]["nodes"], "budget nodes"));
+    auto where = [&](const YAML::Node& n) { return path + ":" + std::to_string(r.line(n)); };
+    if (const YAML::Node& s = root["budget"]["seconds"]) c.seconds = parse_time_budget(r.text(s, "budget seconds"), where(s));
+    if (const YAML::Node& n = root["budget"]["nodes"]) c.nodes = parse_node_budget(r.text(n, "budget nodes"), where(n));
   }
   if (root["seeds"]) {
     c.seeds.clear();

@@ -22,7 +22,8 @@ const nlohmann::json* record_value(const nlohmann::json& record, const std::stri
 
 class ResultStore {
  public:
-  // Opens (creating) the store; `fresh` empties it first.
+  // Opens (creating) the store and locks it for this process (flock: a second writer is refused
+  // with a message, never allowed to duplicate work); `fresh` empties it first.
   ResultStore(std::string path, bool fresh);
   ~ResultStore();
   ResultStore(const ResultStore&) = delete;

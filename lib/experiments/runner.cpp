@@ -1,6 +1,7 @@
 #include "experiments/runner.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/parallel.h"
 #include "experiments/build_info.h"
 #include "experiments/result_store.h"
@@ -111,7 +112,7 @@ std::string run_key(const ExperimentConfig& c, const DatasetConfig& d, const Sol
 
 void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::json>& records, const std::string& dir) {
   std::ofstream csv(dir + "/runs.csv"), md(dir + "/results.md");
-  if (!csv || !md) throw_input_error(dir, 0, "cannot write the results");
+  if (!csv || !md) throw_input_error(dir, 0, "cannot write runs.csv and results.md: " + system_reason(errno));
   csv << "experiment,dataset,solver_name,solver,params,seed,objective,parts,directions,status,cost,travel_m,tool_changes,"
          "steps,nodes_expanded,branches_pruned,solutions_found,feasibility_tests,seconds_to_first,seconds_to_best,seconds,"
          "proven_optimal,stopped_by,table_seconds,sequence,key,git_revision\n";

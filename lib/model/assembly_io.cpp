@@ -1,6 +1,7 @@
 #include "model/assembly_io.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "model/mesh_io.h"
 
 #include <yaml-cpp/yaml.h>
@@ -24,8 +25,11 @@ class Reader {
 
   void allow_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& context) const {
     if (!map.IsMap()) fail(map, context + " must be a mapping");
+    std::set<std::string> seen;
     for (const auto& entry : map) {
       std::string key = entry.first.as<std::string>();
+      // YAML forbids it and yaml-cpp would keep the first silently: say so instead.
+      if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + context);
       bool known = false;
       for (const char* k : keys) known = known || key == k;
       if (!known) {
@@ -78,7 +82,11 @@ class Reader {
       fs::path file = fs::path(node.Scalar());
       if (file.is_relative()) file = dir_ / file;
       if (!fs::exists(file)) fail(node, "mesh file not found: " + file.string());
-      return read_mesh_file(file.string());
+      try {
+        return read_mesh_file(file.string());
+      } catch (const InputError& e) {
+        fail(node, e.what());  // where the assembly names the file, then what is wrong in it
+      }
     }
     allow_keys(node, {"vertices", "faces"}, "inline mesh");
     if (!node["vertices"] || !node["faces"]) fail(node, "inline mesh needs vertices and faces");
@@ -306,11 +314,12 @@ void emit_point(YAML::Emitter& out, const Vec3& p, int dimension) {
 
 }  // namespace
 
-Assembly load_assembly(const std::string& path) {
-  if (!fs::exists(path)) throw_input_error(path, 0, "assembly file not found");
+Assembly load_assembly(const std::string& path) { return parse_assembly(read_input_file(path, "assembly file"), path); }
+
+Assembly parse_assembly(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }

@@ -12,6 +12,8 @@ namespace apart {
 // syntax or reference error. Geometric validity is checked separately (model/validate.h and
 // geometry/check_assembly.h) so that every defect can be reported at once.
 Assembly load_assembly(const std::string& path);
+// The same from the text of such a file; `path` names it in errors and anchors relative mesh paths.
+Assembly parse_assembly(const std::string& text, const std::string& path);
 
 // Writes the assembly file and its meshes (OFF, exact coordinates) into `<stem>-meshes/` beside it.
 // load_assembly(path) gives back an equal assembly.

@@ -1,11 +1,13 @@
 #include "model/mesh_io.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 #include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -26,13 +28,7 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open mesh file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+std::string read_whole_file(const std::string& path) { return read_input_file(path, "mesh file"); }
 
 // Splits text into lines, keeping line numbers; '#' starts a comment.
 struct LineReader {
@@ -226,6 +222,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
       words >> p.type;
       if (p.type == "list") words >> p.count_type >> p.type;
       words >> p.name;
+      // Every type is checked here, where the line is known, for ASCII files too.
+      static const std::set<std::string> types = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16",
+                                                  "int", "uint", "int32", "uint32", "float", "float32", "double", "float64"};
+      for (const std::string& t : {p.type, p.count_type})
+        if (!t.empty() && !types.count(t)) throw_input_error(path, line_number, "unknown PLY property type '" + t + "'");
+      if (p.name.empty()) throw_input_error(path, line_number, "a PLY property needs a type and a name");
       elements.back().properties.push_back(p);
     }
   }
@@ -271,6 +273,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
       for (const Property& p : e.properties) {
         if (!p.count_type.empty()) {
           Rational k = read_value(p.count_type);
+          if (k < 0 || k.get_den() != 1 || k > 1000000) throw_input_error(path, 0, "bad PLY list length " + format_rational(k));
           for (long j = 0; j < k.get_num().get_si(); ++j) {
             Rational index = read_value(p.type);
             if (index < 0 || index.get_den() != 1) throw_input_error(path, 0, "bad face index in PLY");
@@ -321,7 +324,12 @@ TriangleMesh read_mesh_file(const std::string& path) {
   std::string ext = lower_extension(path);
   if (ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
     throw_input_error(path, 0, "unknown mesh format '." + ext + "' (expected .off, .obj, .stl or .ply)");
-  std::string text = read_whole_file(path);
+  return parse_mesh(read_whole_file(path), ext, path);
+}
+
+TriangleMesh parse_mesh(const std::string& text, const std::string& ext, const std::string& path) {
+  if (ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
+    throw_input_error(path, 0, "unknown mesh format '." + ext + "' (expected .off, .obj, .stl or .ply)");
   PolygonSoup soup = ext == "off" ? read_off(path, text)
                      : ext == "obj" ? read_obj(path, text)
                      : ext == "stl" ? read_stl(path, text)

@@ -13,6 +13,8 @@
 namespace apart {
 
 TriangleMesh read_mesh_file(const std::string& path);  // format chosen by the extension
+// The same from a file's bytes; `format` is off, obj, stl or ply; `path` names it in errors.
+TriangleMesh parse_mesh(const std::string& text, const std::string& format, const std::string& path);
 
 // OFF with exact coordinates (decimals where finite, fractions otherwise).
 void write_off(const TriangleMesh& mesh, const std::string& path);

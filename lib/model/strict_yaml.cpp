@@ -1,15 +1,17 @@
 #include "model/strict_yaml.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace apart {
 
 StrictYaml::StrictYaml(std::string path, const std::string& what) : path_(std::move(path)) {
-  if (!std::filesystem::exists(path_)) throw_input_error(path_, 0, what + " not found");
+  const std::string text = read_input_file(path_, what);
   try {
-    root_ = YAML::LoadFile(path_);
+    root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw_input_error(path_, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
@@ -22,8 +24,11 @@ void StrictYaml::fail(const YAML::Node& at, const std::string& what) const {
 
 void StrictYaml::keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const {
   if (!map.IsMap()) fail(map, what + " must be a mapping");
+  std::set<std::string> seen;
   for (const auto& kv : map) {
     std::string key = kv.first.as<std::string>();
+    // YAML forbids it and yaml-cpp would keep the first silently: say so instead.
+    if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "' in " + what);
     if (allowed.count(key)) continue;
     std::string valid;
     for (const std::string& k : allowed) valid += (valid.empty() ? "" : ", ") + k;
@@ -37,11 +42,16 @@ std::string StrictYaml::text(const YAML::Node& n, const std::string& what) const
 }
 
 double StrictYaml::number(const YAML::Node& n, const std::string& what) const {
+  double v = 0;
   try {
-    if (n.IsScalar()) return n.as<double>();
+    if (!n.IsScalar()) fail(n, what + " must be a number");
+    v = n.as<double>();
   } catch (const YAML::Exception&) {
+    fail(n, what + " must be a number");
   }
-  fail(n, what + " must be a number");
+  // .nan, .inf and 1e400 parse as doubles but are no values to plan with.
+  if (!std::isfinite(v)) fail(n, what + " must be a finite number, got '" + n.as<std::string>() + "'");
+  return v;
 }
 
 const YAML::Node& StrictYaml::sequence(const YAML::Node& n, const std::string& what) const {

@@ -196,20 +196,12 @@ Engine parse_engine(const std::string& text, const std::string& where) {
 }
 
 Vec3 parse_direction_text(const std::string& text, const std::string& where) {
-  std::vector<std::string> t(1);
-  for (char c : text) {
-    if (c == '(' || c == ')' || c == ' ') continue;
-    if (c == ',') t.emplace_back();
-    else t.back() += c;
-  }
-  if (t.size() != 3) fail(where, "a direction needs 'x,y,z', got '" + text + "'");
-  Vec3 d{0, 0, 0};
-  for (int k = 0; k < 3; ++k) {
-    try {
-      d[k] = parse_rational(t[static_cast<size_t>(k)]);
-    } catch (const std::invalid_argument& e) {
-      fail(where, "bad direction '" + text + "': " + e.what());
-    }
+  Vec3 d;
+  try {
+    d = parse_vector_text(text);
+  } catch (const std::invalid_argument& e) {
+    if (std::string(e.what()).rfind("a vector", 0) == 0) fail(where, "a direction needs 'x,y,z', got '" + text + "'");
+    fail(where, "bad direction '" + text + "': " + e.what());
   }
   if (is_zero(d)) fail(where, "the zero vector is not a direction");
   return d;
@@ -231,6 +223,18 @@ double parse_finite(const std::string& text, const std::string& what, const std:
   }
   if (used == 0 || used != text.size() || !std::isfinite(v)) fail(where, what + " needs a finite number, got '" + text + "'");
   return v;
+}
+
+double parse_time_budget(const std::string& text, const std::string& where) {
+  double v = parse_finite(text, "the time budget (seconds)", where);
+  if (v < 0) fail(where, "the time budget must not be negative, got " + text);
+  return v;
+}
+
+size_t parse_node_budget(const std::string& text, const std::string& where) {
+  double v = parse_finite(text, "the node budget", where);
+  if (v < 0 || v != std::floor(v) || v > 1e18) fail(where, "the node budget needs a whole number of nodes >= 0, got " + text);
+  return static_cast<size_t>(v);
 }
 
 }  // namespace apart

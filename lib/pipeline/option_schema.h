@@ -59,5 +59,9 @@ Vec3 parse_direction_text(const std::string& text, const std::string& where);
 bool parse_switch(const std::string& text, const std::string& what, const std::string& where);
 // A finite decimal number; `what` names it in the error.
 double parse_finite(const std::string& text, const std::string& what, const std::string& where);
+// Solver budgets (a run's, not the pipeline's, but read the same way by `apart plan` and configs):
+// seconds >= 0 and a whole number of nodes >= 0; 0 means none.
+double parse_time_budget(const std::string& text, const std::string& where);
+size_t parse_node_budget(const std::string& text, const std::string& where);
 
 }  // namespace apart

@@ -4,6 +4,7 @@
 #include "blocking/mesh_table.h"
 #include "blocking/two_step_moves.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "geometry/clearance.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
@@ -46,9 +47,10 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
-std::vector<Vec3> read_directions(const std::string& path, int dimension) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, 0, "cannot open direction file");
+}  // namespace
+
+std::vector<Vec3> read_direction_file(const std::string& path, int dimension) {
+  std::istringstream in(read_input_file(path, "direction file"));
   std::vector<Vec3> out;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -71,8 +73,6 @@ std::vector<Vec3> read_directions(const std::string& path, int dimension) {
   if (out.empty()) throw_input_error(path, 0, "no directions in file");
   return out;
 }
-
-}  // namespace
 
 bool is_precedence_input(const InputOptions& input) {
   if (!input.generator.family.empty()) return is_precedence_family(input.generator.family);
@@ -134,7 +134,7 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
     case DirectionSet::continuous: return {};
     case DirectionSet::axes: return axis_directions(assembly.dimension);
     case DirectionSet::cube: return cube_directions(assembly.dimension);
-    case DirectionSet::file: return read_directions(o.directions_file, assembly.dimension);
+    case DirectionSet::file: return read_direction_file(o.directions_file, assembly.dimension);
     case DirectionSet::given:
       if (o.given.empty()) throw_input_error(where, 0, "an empty direction set");
       return o.given;
@@ -173,7 +173,12 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
     if (!options.threaded.empty()) throw_input_error(named, 0, "threaded annotations need geometry, not a precedence file");
     PrecedenceModel model = input.generator.family.empty() ? load_precedence(input.path) : generate_precedence(input.generator, named);
     out.table = model.table;
-    out.problem.emplace(make_problem(model, options.problem));
+    try {
+      out.problem.emplace(make_problem(model, options.problem));
+    } catch (const InputError& e) {
+      if (where.empty()) throw;
+      throw_input_error(where, 0, e.what());
+    }
     return out;
   }
   Assembly assembly = load_input(input, report);
@@ -185,7 +190,13 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   auto start = std::chrono::steady_clock::now();
   out.table = std::make_shared<const BlockingTable>(build_table(assembly, options.table, input.path, report));
   out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.problem.emplace(make_problem(assembly, out.table, options.problem));
+  try {
+    out.problem.emplace(make_problem(assembly, out.table, options.problem));
+  } catch (const InputError& e) {
+    // Fixed, target and tool names come from the caller's options: name where they were given.
+    if (where.empty()) throw;
+    throw_input_error(where, 0, e.what());
+  }
   out.assembly = std::move(assembly);
   return out;
 }

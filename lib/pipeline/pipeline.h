@@ -33,6 +33,10 @@ bool is_precedence_input(const InputOptions& input);
 // that order). Repairs and clearance report what they changed through `report`.
 Assembly load_input(const InputOptions& input, const Reporter& report = {});
 
+// A direction file: one direction per line ("x y z", or "x y" in 2D), exact rationals, '#'
+// comments. InputError naming the file and line.
+std::vector<Vec3> read_direction_file(const std::string& path, int dimension);
+
 // The direction set the options ask for, on this assembly; empty for continuous cells.
 std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions& options, const std::string& where);
 

@@ -1,10 +1,12 @@
 #include "planning/assembly_problem.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 #include <algorithm>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace apart {
 namespace {
@@ -47,8 +49,7 @@ std::optional<std::string> tool_from_file(const std::vector<std::pair<std::strin
 }
 
 std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, 0, "cannot open tools file");
+  std::istringstream in(read_input_file(path, "tools file"));
   std::vector<std::pair<std::string, std::string>> out;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -109,6 +110,18 @@ std::array<double, 3> reference_point(const Assembly& assembly, const Part& part
   return {to_double(point.x * scale), to_double(point.y * scale), to_double(point.z * scale)};
 }
 
+void check_start_tool(const std::vector<std::string>& tools, const Objective& objective, const std::string& source) {
+  if (objective.start_tool == Objective{}.start_tool) return;
+  std::set<std::string> used;
+  for (const std::string& t : tools) {
+    if (t.empty() || t == objective.start_tool) return;  // a part is taken with it
+    used.insert(t);
+  }
+  std::string list;
+  for (const std::string& t : used) list += (list.empty() ? "" : ", ") + t;
+  throw_input_error(source, 0, "start tool '" + objective.start_tool + "' is no part's tool (tools: " + list + ")");
+}
+
 Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTable> table, const ProblemOptions& options) {
   std::vector<std::pair<std::string, std::string>> file;
   if (!options.tools_file.empty()) file = read_tools_file(options.tools_file);
@@ -123,7 +136,7 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
   }
   if (assembly.parts.size() > kMaxPlanningParts)
     throw_input_error(assembly.source, 0, "planning supports at most 64 parts; this assembly has " + std::to_string(assembly.parts.size()));
-  std::vector<std::string> tools;
+  std::vector<std::string> tools, own_tools;
   std::vector<std::array<double, 3>> points;
   std::vector<std::string> part_names;
   for (const Part& p : assembly.parts) part_names.push_back(p.name);
@@ -134,12 +147,17 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     std::optional<std::string> tool = tool_from_file(file, p.name, false);
     if (!tool && !p.tool.empty()) tool = p.tool;
     if (!tool) tool = default_tool;
+    own_tools.push_back(tool.value_or(""));
     tools.push_back(tool.value_or(options.objective.start_tool));
     points.push_back(reference_point(assembly, p, options.objective.reference));
     if (p.fixed) fixed |= Mask(1) << i;
   }
   Mask targets = names_to_mask(part_names, options.targets, "target", assembly.source);
   if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
+  std::vector<std::string> movable_tools;  // a fixed part's tool is never picked up
+  for (size_t i = 0; i < own_tools.size(); ++i)
+    if (!(fixed >> i & 1)) movable_tools.push_back(own_tools[i]);
+  check_start_tool(movable_tools, options.objective, assembly.source);
   Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
   problem.allow_subassemblies(options.subassemblies);
   problem.set_fasteners(names_to_mask(part_names, options.fasteners, "fastener", assembly.source));

@@ -36,6 +36,11 @@ Mask names_to_mask(const std::vector<std::string>& parts, const std::vector<std:
 std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
                                           bool with_default = true);
 
+// A start tool other than the default must be one the parts use, unless some part has no tool of
+// its own (it is then taken with the start tool): a misspelt tool would cost a tool change
+// silently. `tools` are the removable parts' own tools (empty: none); InputError names `source`.
+void check_start_tool(const std::vector<std::string>& tools, const Objective& objective, const std::string& source);
+
 // Tools: the tools file's entry for the part name, else for its product, else the assembly's
 // `tool`, else the file's default, else the objective's start tool (a part that needs no special
 // tool is taken with the one in hand). A tools-file name matching no part, and unknown fixed or

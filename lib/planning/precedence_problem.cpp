@@ -1,6 +1,7 @@
 #include "planning/precedence_problem.h"
 
 #include "core/error.h"
+#include "planning/assembly_problem.h"
 
 namespace apart {
 
@@ -16,6 +17,10 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
     for (size_t p = 0; p < names.size(); ++p)
       if (auto tool = tool_from_file(file, names[p])) tools[p] = *tool;
   }
+  std::vector<std::string> movable_tools;  // a fixed part's tool is never picked up
+  for (size_t p = 0; p < tools.size(); ++p)
+    if (!(fixed >> p & 1)) movable_tools.push_back(tools[p]);
+  check_start_tool(movable_tools, options.objective, model.source);
   for (std::string& t : tools)
     if (t.empty()) t = options.objective.start_tool;
   if (targets & fixed) throw_input_error(model.source, 0, "a target part is fixed");

@@ -50,6 +50,8 @@ PrecedenceModel load_precedence(const std::string& path) {
   StrictYaml r(path, "precedence file");
   const YAML::Node& root = r.root();
   r.keys(root, {"precedence", "parts", "fixed", "fasteners", "targets", "tools", "points", "directions", "removal", "description"}, "precedence file");
+  if (r.text(root["precedence"], "precedence (the format's version)") != "1")
+    r.fail(root["precedence"], "unknown precedence file version '" + root["precedence"].as<std::string>() + "' (this apart reads version 1)");
   if (!root["parts"] || !root["directions"] || !root["removal"])
     throw_input_error(path, 0, "a precedence file needs 'parts', 'directions' and 'removal'");
   std::vector<std::string> names;
@@ -101,13 +103,7 @@ PrecedenceModel load_precedence(const std::string& path) {
     for (const auto& kv : root["points"]) {
       const YAML::Node& v = r.sequence(kv.second, "point");
       if (v.size() != 3) r.fail(kv.second, "a point needs three numbers (metres)");
-      for (size_t k = 0; k < 3; ++k) {
-        try {
-          m.points[index.at(kv.first.as<std::string>())][k] = v[k].as<double>();
-        } catch (const YAML::Exception&) {
-          r.fail(v[k], "a point needs numbers");
-        }
-      }
+      for (size_t k = 0; k < 3; ++k) m.points[index.at(kv.first.as<std::string>())][k] = r.number(v[k], "a point's coordinate (metres)");
     }
   }
   const size_t n = names.size();

@@ -7,6 +7,16 @@
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <Interface_InterfaceModel.hxx>
+#include <TCollection_HAsciiString.hxx>
+#include <XSControl_Reader.hxx>
+#include <XSControl_WorkSession.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_Printer.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <TDF_ChildIterator.hxx>
@@ -26,10 +36,52 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <set>
 
 namespace apart {
 namespace {
+
+// OpenCASCADE reports through its default messenger, whose printer writes to stdout (a syntax
+// error in a STEP file comes out there, in colour, and breaks `--json`). While apart reads a
+// file its messages go here instead, all of them: the reader's check lists ("**** ERR StepFile :
+// Incorrect Syntax ...") come at any gravity, so the error apart raises looks at their text.
+class CollectingPrinter : public Message_Printer {
+ public:
+  std::vector<std::string> lines;
+
+ protected:
+  void send(const TCollection_AsciiString& text, const Message_Gravity) const override {
+    const_cast<CollectingPrinter*>(this)->lines.push_back(text.ToCString());
+  }
+};
+
+// Swaps the default messenger's printers for a collecting one for its lifetime. OpenCASCADE's
+// messenger is global: reads are serialised.
+class QuietOpenCascade {
+ public:
+  QuietOpenCascade() : lock_(mutex()), printer_(new CollectingPrinter) {
+    const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
+    saved_ = messenger->Printers();
+    messenger->ChangePrinters().Clear();
+    messenger->AddPrinter(printer_);
+  }
+  ~QuietOpenCascade() {
+    const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
+    messenger->ChangePrinters().Clear();
+    for (Message_SequenceOfPrinters::Iterator it(saved_); it.More(); it.Next()) messenger->AddPrinter(it.Value());
+  }
+  const std::vector<std::string>& lines() const { return printer_->lines; }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  Handle(CollectingPrinter) printer_;
+  Message_SequenceOfPrinters saved_;
+};
 
 std::string label_name(const TDF_Label& label) {
   Handle(TDataStd_Name) name;
@@ -58,7 +110,34 @@ class Importer {
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
     STEPCAFControl_Reader reader;
     reader.SetNameMode(true);
-    if (reader.ReadFile(path_.c_str()) != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
+    QuietOpenCascade quiet;
+    const IFSelect_ReturnStatus read = reader.ReadFile(path_.c_str());
+    // A syntax error in one entity line: OpenCASCADE skips the entity and reads on, so a corrupt
+    // file would give a plan for what is left. Refuse it, naming what was wrong.
+    std::string syntax;
+    for (const std::string& line : quiet.lines()) {
+      if (line.find("ERR") == std::string::npos) continue;
+      std::string trimmed = line;
+      for (char c : {'*', ' '})
+        while (!trimmed.empty() && (trimmed.front() == c || trimmed.front() == ' ')) trimmed.erase(trimmed.begin());
+      while (!trimmed.empty() && (trimmed.back() == '*' || trimmed.back() == ' ')) trimmed.pop_back();
+      syntax += (syntax.empty() ? "" : "; ") + trimmed;
+    }
+    if (!syntax.empty()) {
+      // Name the entities the reader failed on, as the file labels them (#30), where it can.
+      std::string entities;
+      Handle(Interface_InterfaceModel) model = reader.ChangeReader().WS()->Model();
+      Interface_CheckIterator checks = reader.ChangeReader().WS()->ModelCheckList();
+      size_t named = 0;
+      for (checks.Start(); checks.More() && named < 5; checks.Next()) {
+        const Handle(Interface_Check)& check = checks.Value();
+        if (check.IsNull() || check->NbFails() == 0 || checks.Number() <= 0 || model.IsNull()) continue;
+        Handle(TCollection_HAsciiString) label = model->StringLabel(model->Value(checks.Number()));
+        entities += std::string(named++ ? ", " : "") + (label.IsNull() ? "?" : label->ToCString()) + " (" + check->CFail(1) + ")";
+      }
+      throw_input_error(path_, 0, "the STEP file is corrupt: " + syntax + (entities.empty() ? "" : "; at " + entities));
+    }
+    if (read != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
     if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     report.read_seconds = seconds_since(start);
     options_.report.message("step", "read " + seconds_text(report.read_seconds));

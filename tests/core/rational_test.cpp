@@ -58,3 +58,30 @@ TEST(Vector, RotationCheckIsExact) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// Input limits keep reading bounded: 1e999999 took minutes before.
+TEST(Rational, RefusesNumbersBeyondTheDocumentedLimits) {
+  EXPECT_EQ(parse_rational("1e1000"), Rational(mpz_class("1" + std::string(1000, '0'))));
+  EXPECT_EQ(parse_rational("1e-1000") * parse_rational("1e1000"), 1);
+  EXPECT_THROW(parse_rational("1e1001"), std::invalid_argument);
+  EXPECT_THROW(parse_rational("1e-1001"), std::invalid_argument);
+  EXPECT_THROW(parse_rational("1e999999"), std::invalid_argument);
+  EXPECT_THROW(parse_rational("0.0" + std::string(1000, '0') + "1"), std::invalid_argument);  // exponent -1002
+  EXPECT_NO_THROW(parse_rational(std::string(kMaxDigits, '7')));
+  EXPECT_THROW(parse_rational(std::string(kMaxDigits + 1, '7')), std::invalid_argument);
+  EXPECT_THROW(parse_rational("1/" + std::string(kMaxDigits + 1, '3')), std::invalid_argument);
+  try {
+    parse_rational("1e999999");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("number out of range: '1e999999'"), std::string::npos) << e.what();
+  }
+  // Every double's exact value stays readable after format_rational.
+  for (double d : {0.1, 1e-300, 4.9406564584124654e-324, 1.7976931348623157e308})
+    EXPECT_EQ(parse_rational(format_rational(rational_from_double(d))), rational_from_double(d)) << d;
+}
+
+}  // namespace
+}  // namespace apart

@@ -112,7 +112,7 @@ TEST(MeshIo, BadIndicesNumbersAndFormatsAreErrors) {
                 .find("n.off:3: not a number: 'zero'"),
             std::string::npos);
   EXPECT_NE(input_error_of([] { read_mesh_file(write_file("m.3ds", "x")); }).find("unknown mesh format"), std::string::npos);
-  EXPECT_NE(input_error_of([] { read_mesh_file("/nonexistent/apart/x.off"); }).find("cannot open mesh file"), std::string::npos);
+  EXPECT_NE(input_error_of([] { read_mesh_file("/nonexistent/apart/x.off"); }).find("mesh file not found"), std::string::npos);
 }
 
 }  // namespace

@@ -182,3 +182,32 @@ add_test(NAME cli.plan.threaded_flag COMMAND bash ${EXPECT} 0 "total cost 2.000"
          ${APART_BIN} plan --objective removals --targets top --solver exact --threaded middle,top ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.plan.threaded_unknown_part COMMAND bash ${EXPECT} 2 "threaded names unknown part 'lid'"
          ${APART_BIN} plan --threaded lid,middle ${DATA}/box-stack/assembly.yaml)
+
+# Hardening: user mistakes get a clear message and exit 2, never an internal error or exit 0.
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+add_test(NAME cli.bad.duplicate_yaml_key COMMAND bash ${EXPECT} 2 "duplicate-key.yaml:6: duplicate key 'box'" ${APART_BIN} inspect ${BAD}/duplicate-key.yaml)
+add_test(NAME cli.bad.huge_exponent COMMAND bash ${EXPECT} 2 "number out of range: '1e999999'" ${APART_BIN} inspect ${BAD}/huge-exponent.yaml)
+set_tests_properties(cli.bad.huge_exponent PROPERTIES TIMEOUT 20)
+add_test(NAME cli.bad.precedence_version COMMAND bash ${EXPECT} 2 "precedence-version-2.yaml:2: unknown precedence file version '2'" ${APART_BIN} plan ${BAD}/precedence-version-2.yaml)
+add_test(NAME cli.bad.precedence_nan_point COMMAND bash ${EXPECT} 2 "precedence-nan-point.yaml:5: a point's coordinate \\(metres\\) must be a finite number" ${APART_BIN} plan ${BAD}/precedence-nan-point.yaml)
+add_test(NAME cli.bad.assembly_is_a_folder COMMAND bash ${EXPECT} 2 "assembly file is a folder, not a file" ${APART_BIN} inspect ${DATA}/box-stack)
+add_test(NAME cli.bad.assembly_is_proc_mem COMMAND bash ${EXPECT} 2 "mem" ${APART_BIN} inspect /proc/self/mem)
+add_test(NAME cli.bad.plan_steps_not_a_list COMMAND bash ${EXPECT} 2 "the plan needs 'steps', a list" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-steps-not-a-list.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
+add_test(NAME cli.bad.plan_step_without_direction COMMAND bash ${EXPECT} 2 "step 1 needs 'direction' as a string" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-step-without-direction.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
+add_test(NAME cli.bad.negative_time_limit COMMAND bash ${EXPECT} 2 "--time-limit: the time budget must not be negative" ${APART_BIN} plan --time-limit -1 ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.bad.negative_node_limit COMMAND bash ${EXPECT} 2 "--node-limit: the node budget needs a whole number of nodes >= 0, got -5" ${APART_BIN} plan --node-limit -5 ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.bad.nan_time_limit COMMAND bash ${EXPECT} 2 "--time-limit: the time budget \\(seconds\\) needs a finite number, got 'nan'" ${APART_BIN} plan --time-limit nan ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.bad.config_negative_budget COMMAND bash ${EXPECT} 2 "negative-budget.yaml:3: the time budget must not be negative" ${APART_BIN} run ${BAD}/negative-budget.yaml)
+add_test(NAME cli.bad.unknown_start_tool COMMAND bash ${EXPECT} 2 "start tool 'ghost' is no part's tool \\(tools: gripper, suction\\)" ${APART_BIN} plan --start-tool ghost ${DATA}/box-stack/assembly.yaml)
+add_test(NAME cli.bad.unwritable_output COMMAND bash ${EXPECT} 2 "cannot create the folder /proc/apart-cannot-write-here/unwritable: " ${APART_BIN} run ${BAD}/unwritable-output.yaml)
+set_tests_properties(cli.bad.config_negative_budget cli.bad.unwritable_output PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The README's own merge example: an output store without a folder part.
+add_test(NAME cli.bad.merge_into_a_bare_file_name COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/merge-bare'; rm -rf \"$d\"; mkdir -p \"$d\"; cd \"$d\"; sed 's|OUTDIR|out|; s|DATA|${DATA}|g' '${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml' > small.yaml; '${APART_BIN}' run small.yaml >/dev/null 2>&1; '${APART_BIN}' merge all.jsonl out/small/runs.jsonl | grep -q 'merged 6 records into all.jsonl'")
+# One writer per store: a second run on a store in use is refused, and does no work.
+add_test(NAME cli.bad.store_in_use COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_lock.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/store-lock)
+if(APART_WITH_STEP)
+  add_test(NAME cli.bad.corrupt_step COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_step.sh ${APART_BIN}
+           ${DATA}/costa2018-starter-motor/StarterMotor.step ${CMAKE_CURRENT_BINARY_DIR}/corrupt-step)
+  set_tests_properties(cli.bad.corrupt_step PROPERTIES TIMEOUT 300)
+endif()

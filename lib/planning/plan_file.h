@@ -1,0 +1,29 @@
+// Reading back a plan that `apart plan --json` wrote (for exploded views and other tools): each
+// step's part, exact direction, optional first move of a two-step move, tool and motion text.
+// Every field is checked before it is used; a hand-edited or truncated file gets an InputError
+// naming the file and the step, never a JSON library's type error.
+#pragma once
+
+#include "core/vector.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace apart {
+
+struct PlanFileStep {
+  std::string part;
+  Vec3 direction;                 // exact, as written: "(x, y, z)"
+  std::optional<Vec3> first_move; // a two-step move's first move (assembly units)
+  std::string tool, motion;       // as written; motion defaults to the direction's text
+};
+
+struct PlanFile {
+  std::vector<PlanFileStep> steps;
+};
+
+PlanFile parse_plan_json(const std::string& text, const std::string& path);
+PlanFile read_plan_file(const std::string& path);
+
+}  // namespace apart
