@@ -11,14 +11,15 @@ if(APART_WITH_STEP)
 endif()
 add_subdirectory(pipeline)
 add_subdirectory(experiments)
+add_subdirectory(reports)
 
 # apart::apart (target apart_all here: `apart` is the command), everything: what an external project links (find_package(apart)).
 add_library(apart_all INTERFACE)
 set_target_properties(apart_all PROPERTIES EXPORT_NAME apart)
-target_link_libraries(apart_all INTERFACE apart_experiments apart_pipeline apart_planning apart_precedence apart_datasets apart_blocking
+target_link_libraries(apart_all INTERFACE apart_reports apart_experiments apart_pipeline apart_planning apart_precedence apart_datasets apart_blocking
                                       apart_geometry apart_model apart_core)
 set(APART_LIBRARIES apart_core apart_model apart_geometry apart_blocking apart_datasets apart_precedence apart_planning
-    apart_pipeline apart_experiments)
+    apart_pipeline apart_experiments apart_reports)
 if(APART_WITH_STEP)
   target_link_libraries(apart_all INTERFACE apart_step)
   list(APPEND APART_LIBRARIES apart_step)

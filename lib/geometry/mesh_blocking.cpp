@@ -200,8 +200,9 @@ Witness exact_witness_3(const Corners& ca, const Heights& ha, const Corners& cb,
 
 Witness exact_witness_2(const Corners& ca, const Heights& ha, const Corners& cb, const Heights& hb) {
   auto ordered = [](const Corners& c) { return c[0].x < c[1].x ? std::pair{0, 1} : std::pair{1, 0}; };
-  auto [a0, a1] = ordered(ca);
-  auto [b0, b1] = ordered(cb);
+  // Plain variables, not structured bindings: clang 14 (the sanitizer build) cannot capture those.
+  const std::pair<int, int> a = ordered(ca), b = ordered(cb);
+  const int a0 = a.first, a1 = a.second, b0 = b.first, b1 = b.second;
   const Z &xa0 = ca[a0].x, &xa1 = ca[a1].x, &xb0 = cb[b0].x, &xb1 = cb[b1].x;
   Z lo = std::max(xa0, xb0), hi = std::min(xa1, xb1);
   if (!(lo < hi)) return Witness::none;
