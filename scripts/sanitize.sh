@@ -14,8 +14,9 @@ build=${APART_SANITIZE_BUILD:-build-sanitize}
 seconds=${FUZZ_SECONDS:-60}
 jobs=${APART_JOBS:-2}
 start=$(date +%s)
+mkdir -p "$build"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-      -DAPART_FUZZ=ON -DAPART_BUILD_PYTHON=OFF -DAPART_BUILD_EXAMPLES=OFF -DAPART_BUILD_BENCHMARKS=OFF > "$build.configure.log"
+      -DAPART_FUZZ=ON -DAPART_BUILD_PYTHON=OFF -DAPART_BUILD_EXAMPLES=OFF -DAPART_BUILD_BENCHMARKS=OFF > "$build/configure.log"
 cmake --build "$build" -j"$jobs"
 echo "sanitize: built in $(( $(date +%s) - start )) s" >&2
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0

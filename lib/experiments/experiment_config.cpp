@@ -174,7 +174,7 @@ std::string stable_hash(const std::string& text) {
   return out;
 }
 
-ExperimentConfig load_experiment(const std::string& path) {
+static ExperimentConfig read_experiment_unguarded(const std::string& path) {
   Reader r(path, "experiment config");
   const YAML::Node& root = r.root();
   r.keys(root, {"name", "output", "budget", "seeds", "datasets", "solvers", "description"}, "experiment");
@@ -269,6 +269,16 @@ ExperimentConfig load_experiment(const std::string& path) {
       if (!names.count("s:" + f.solver))
         throw_input_error(path, d.line, "dataset '" + d.name + "': paper figure '" + f.figure + "' names no solver entry '" + f.solver + "'");
   return c;
+}
+
+// yaml-cpp throws its own exceptions for shapes the reader did not foresee (a key that is a list,
+// say): they are input errors too, with the line.
+ExperimentConfig load_experiment(const std::string& path) {
+  try {
+    return read_experiment_unguarded(path);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
+  }
 }
 
 }  // namespace apart

@@ -27,6 +27,7 @@ class Reader {
     if (!map.IsMap()) fail(map, context + " must be a mapping");
     std::set<std::string> seen;
     for (const auto& entry : map) {
+      if (!entry.first.IsScalar()) fail(entry.first, "a key in " + context + " must be a plain name");
       std::string key = entry.first.as<std::string>();
       // YAML forbids it and yaml-cpp would keep the first silently: say so instead.
       if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + context);
@@ -323,7 +324,13 @@ Assembly parse_assembly(const std::string& text, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
-  Assembly a = Reader(path).assembly(root);
+  Assembly a;
+  try {
+    a = Reader(path).assembly(root);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own exceptions for shapes the reader did not foresee (a key that is a list).
+    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
+  }
   place_geometry(a);
   return a;
 }

@@ -59,6 +59,8 @@ struct LineReader {
   }
   unsigned long index(const std::string& token) const {
     if (token.empty() || !std::all_of(token.begin(), token.end(), ::isdigit)) fail("bad index '" + token + "'");
+    // Vertex indices are 32-bit: a longer number is no index (and would overflow counts).
+    if (token.size() > 10 || std::stoull(token) > 0xFFFFFFFFull) fail("index out of range '" + token + "'");
     return std::stoul(token);
   }
 };
@@ -201,7 +203,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
     if (end == std::string::npos) end = text.size();
     std::string line = text.substr(pos, end - pos);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    pos = end + 1;
+    pos = std::min(end + 1, text.size());  // a header ending without a newline ends the file
     ++line_number;
     return line;
   };
@@ -215,6 +217,9 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
     else if (key == "element") {
       Element e;
       words >> e.name >> e.count;
+      // A count the file cannot hold is a broken header (and would loop for ever below).
+      if (words.fail() || e.count > kMaxMeshElements || e.count > text.size())
+        throw_input_error(path, line_number, "bad PLY element count for '" + e.name + "' (at most " + std::to_string(kMaxMeshElements) + ")");
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw_input_error(path, line_number, "property before any element");
@@ -267,6 +272,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
     return Rational(static_cast<unsigned long>(load_binary<uint32_t>(p, big)));
   };
   for (const Element& e : elements) {
+    if (e.properties.empty()) continue;  // nothing to read
     for (unsigned long i = 0; i < e.count; ++i) {
       Vec3 point;
       std::vector<uint32_t> face;

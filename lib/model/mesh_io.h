@@ -12,6 +12,9 @@
 
 namespace apart {
 
+// Files hold at most kMaxMeshElements vertices and faces each (and at most kMaxInputBytes).
+inline constexpr unsigned long kMaxMeshElements = 100000000;
+
 TriangleMesh read_mesh_file(const std::string& path);  // format chosen by the extension
 // The same from a file's bytes; `format` is off, obj, stl or ply; `path` names it in errors.
 TriangleMesh parse_mesh(const std::string& text, const std::string& format, const std::string& path);

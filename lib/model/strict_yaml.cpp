@@ -26,6 +26,7 @@ void StrictYaml::keys(const YAML::Node& map, const std::set<std::string>& allowe
   if (!map.IsMap()) fail(map, what + " must be a mapping");
   std::set<std::string> seen;
   for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) fail(kv.first, "a key in " + what + " must be a plain name");
     std::string key = kv.first.as<std::string>();
     // YAML forbids it and yaml-cpp would keep the first silently: say so instead.
     if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "' in " + what);
@@ -54,7 +55,7 @@ double StrictYaml::number(const YAML::Node& n, const std::string& what) const {
   return v;
 }
 
-const YAML::Node& StrictYaml::sequence(const YAML::Node& n, const std::string& what) const {
+YAML::Node StrictYaml::sequence(const YAML::Node& n, const std::string& what) const {
   if (!n.IsSequence()) fail(n, what + " must be a list");
   return n;
 }

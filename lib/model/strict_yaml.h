@@ -21,7 +21,8 @@ class StrictYaml {
   void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const;
   std::string text(const YAML::Node& n, const std::string& what) const;
   double number(const YAML::Node& n, const std::string& what) const;  // finite only
-  const YAML::Node& sequence(const YAML::Node& n, const std::string& what) const;
+  // By value: callers pass temporaries (root["parts"]) and iterate the result.
+  YAML::Node sequence(const YAML::Node& n, const std::string& what) const;
   std::vector<std::string> list(const YAML::Node& n, const std::string& what) const;
   // A file the document names, relative to the working directory; it must exist.
   std::string file(const YAML::Node& n, const std::string& what) const;

@@ -11,7 +11,8 @@ namespace apart {
 
 Params::Params(const std::vector<ParamSpec>& specs, const std::map<std::string, std::string>& given, const std::string& solver) {
   for (const ParamSpec& s : specs) values_[s.name] = s.default_value;
-  for (const auto& [name, text] : given) {
+  for (const auto& entry : given) {
+    const std::string &name = entry.first, &text = entry.second;  // not a structured binding: the lambda captures it
     auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (spec == specs.end()) {
       std::string valid;

@@ -46,7 +46,7 @@ bool is_precedence_file(const std::string& path) {
   }
 }
 
-PrecedenceModel load_precedence(const std::string& path) {
+static PrecedenceModel read_precedence_unguarded(const std::string& path) {
   StrictYaml r(path, "precedence file");
   const YAML::Node& root = r.root();
   r.keys(root, {"precedence", "parts", "fixed", "fasteners", "targets", "tools", "points", "directions", "removal", "description"}, "precedence file");
@@ -206,6 +206,16 @@ void save_precedence(const std::string& path, const BlockingTable& table, Scope 
   std::ofstream file(path);
   if (!file) throw_input_error(path, 0, "cannot write precedence file");
   file << out.str();
+}
+
+// yaml-cpp throws its own exceptions for shapes the reader did not foresee (a key that is a list,
+// say): they are input errors too, with the line.
+PrecedenceModel load_precedence(const std::string& path) {
+  try {
+    return read_precedence_unguarded(path);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
+  }
 }
 
 }  // namespace apart

@@ -157,8 +157,9 @@ TEST(OptionSchema, ParsersAreExactAndRefuseBadValuesNamingWhere) {
       {"penalty", {"-2"}}, {"start", {"nan", "0", "0"}}, {"start", {"inf", "0", "0"}}, {"start", {"1", "2"}},
       {"objective", {"speed"}}, {"scope", {"far"}}, {"engine", {"rays"}}, {"directions", {"no/such/file"}},
       {"repair", {"magic"}}, {"deflection", {"0"}}, {"two_step", {"maybe"}}, {"threaded", {"s"}}};
-  for (const auto& [key, values] : bad) {
-    std::string e = input_error_of([&] { apply(key, values); });
+  for (const auto& entry : bad) {
+    const auto& [key, values] = entry;
+    std::string e = input_error_of([&] { apply(entry.first, entry.second); });
     EXPECT_EQ(e.rfind("config.yaml:7: ", 0), 0u) << key << ": " << e;
   }
 }
