@@ -4,6 +4,7 @@
 #include "core/input_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -240,7 +241,14 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
     throw_input_error(path, line_number, "unknown PLY format '" + format + "'");
   bool big = format == "binary_big_endian";
   PolygonSoup soup;
-  std::istringstream ascii_in(format == "ascii" ? text.substr(pos) : std::string());
+  // ASCII bodies are read token by token with their line numbers, for the messages.
+  int body_line = line_number + 1;
+  auto next_token = [&]() -> std::string {
+    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) body_line += text[pos++] == '\n';
+    size_t start = pos;
+    while (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+    return text.substr(start, pos - start);
+  };
   auto size_of = [&](const std::string& type) -> size_t {
     if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
     if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
@@ -250,12 +258,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
   };
   auto read_value = [&](const std::string& type) -> Rational {
     if (format == "ascii") {
-      std::string token;
-      if (!(ascii_in >> token)) throw_input_error(path, 0, "truncated PLY body");
+      std::string token = next_token();
+      if (token.empty()) throw_input_error(path, body_line, "truncated PLY body");
       try {
         return parse_rational(token);
       } catch (const std::invalid_argument& e) {
-        throw_input_error(path, 0, e.what());
+        throw_input_error(path, body_line, e.what());
       }
     }
     size_t n = size_of(type);
@@ -279,10 +287,11 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
       for (const Property& p : e.properties) {
         if (!p.count_type.empty()) {
           Rational k = read_value(p.count_type);
-          if (k < 0 || k.get_den() != 1 || k > 1000000) throw_input_error(path, 0, "bad PLY list length " + format_rational(k));
+          if (k < 0 || k.get_den() != 1 || k > 1000000)
+            throw_input_error(path, format == "ascii" ? body_line : 0, "bad PLY list length " + format_rational(k));
           for (long j = 0; j < k.get_num().get_si(); ++j) {
             Rational index = read_value(p.type);
-            if (index < 0 || index.get_den() != 1) throw_input_error(path, 0, "bad face index in PLY");
+            if (index < 0 || index.get_den() != 1) throw_input_error(path, format == "ascii" ? body_line : 0, "bad face index in PLY");
             face.push_back(static_cast<uint32_t>(index.get_num().get_ui()));
           }
           continue;

@@ -90,6 +90,24 @@ TEST(MeshIo, ReadsAsciiAndBinaryPly) {
   EXPECT_EQ(read_mesh_file(write_file("b.ply", bin)), a);
 }
 
+// ASCII PLY errors name the line of the body they are on; unknown types the header line.
+TEST(MeshIo, AsciiPlyErrorsNameTheirLine) {
+  std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string bad_number = "0 0 0\n1 0 0\n0 1 zero\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_NE(input_error_of([&] { read_mesh_file(write_file("n.ply", header + bad_number)); }).find("n.ply:12: "), std::string::npos)
+      << input_error_of([&] { read_mesh_file(write_file("n.ply", header + bad_number)); });
+  std::string bad_index = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 -2\n3 1 2 3\n";
+  EXPECT_NE(input_error_of([&] { read_mesh_file(write_file("i.ply", header + bad_index)); }).find("i.ply:16: bad face index"),
+            std::string::npos);
+  std::string truncated = "0 0 0\n1 0 0\n";
+  EXPECT_NE(input_error_of([&] { read_mesh_file(write_file("t.ply", header + truncated)); }).find("truncated PLY body"),
+            std::string::npos);
+  std::string unknown_type = "ply\nformat ascii 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n0\n";
+  EXPECT_NE(input_error_of([&] { read_mesh_file(write_file("u.ply", unknown_type)); }).find("u.ply:4: unknown PLY property type 'quaternion'"),
+            std::string::npos);
+}
+
 TEST(MeshIo, TruncatedObjIsAnError) {
   std::string message = input_error_of([] { read_mesh_file(write_file("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1")); });
   EXPECT_NE(message.find("broken.obj:3"), std::string::npos) << message;
