@@ -271,14 +271,8 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
   return c;
 }
 
-// yaml-cpp throws its own exceptions for shapes the reader did not foresee (a key that is a list,
-// say): they are input errors too, with the line.
 ExperimentConfig load_experiment(const std::string& path) {
-  try {
-    return read_experiment_unguarded(path);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
-  }
+  return with_yaml_errors(path, [&] { return read_experiment_unguarded(path); });
 }
 
 }  // namespace apart

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "model/mesh_io.h"
+#include "model/strict_yaml.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -324,13 +325,7 @@ Assembly parse_assembly(const std::string& text, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
-  Assembly a;
-  try {
-    a = Reader(path).assembly(root);
-  } catch (const YAML::Exception& e) {
-    // yaml-cpp's own exceptions for shapes the reader did not foresee (a key that is a list).
-    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
-  }
+  Assembly a = with_yaml_errors(path, [&] { return Reader(path).assembly(root); });
   place_geometry(a);
   return a;
 }

@@ -2,6 +2,8 @@
 // every complaint names the file and line; unknown keys list the valid ones.
 #pragma once
 
+#include "core/error.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <set>
@@ -9,6 +11,17 @@
 #include <vector>
 
 namespace apart {
+
+// Runs a reader of `path`: yaml-cpp's own exceptions (shapes the reader did not foresee, a key
+// that is a list, say) become InputErrors with the line, like every other complaint.
+template <typename Read>
+auto with_yaml_errors(const std::string& path, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
+  }
+}
 
 class StrictYaml {
  public:

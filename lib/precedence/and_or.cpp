@@ -208,14 +208,8 @@ void save_precedence(const std::string& path, const BlockingTable& table, Scope 
   file << out.str();
 }
 
-// yaml-cpp throws its own exceptions for shapes the reader did not foresee (a key that is a list,
-// say): they are input errors too, with the line.
 PrecedenceModel load_precedence(const std::string& path) {
-  try {
-    return read_precedence_unguarded(path);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(path, e.mark.is_null() ? 0 : e.mark.line + 1, "unexpected YAML here: " + e.msg);
-  }
+  return with_yaml_errors(path, [&] { return read_precedence_unguarded(path); });
 }
 
 }  // namespace apart
