@@ -9,6 +9,7 @@ target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT
 set(APART_TEST_SOURCES
   core/rational_test.cpp
   core/integer_vector_test.cpp
+  core/files_test.cpp
   model/mesh_test.cpp
   model/mesh_io_test.cpp
   model/assembly_io_test.cpp

@@ -12,6 +12,7 @@
 #include "blocking/separation.h"
 #include "blocking/sphere_picture.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "model/check_topology.h"
 
 #include <CLI/CLI.hpp>
@@ -125,10 +126,10 @@ int run(const Options& o) {
     if (o.part.empty()) throw_input_error(options.input.path, 0, "--svg draws one part's directions: give --part NAME");
     auto p = std::find(table.part_names().begin(), table.part_names().end(), o.part);
     if (p == table.part_names().end()) throw_input_error(options.input.path, 0, "unknown part '" + o.part + "'");
-    std::ofstream svg(o.svg);
-    if (!svg) throw_input_error(o.svg, 0, "cannot write the picture");
+    std::ostringstream svg;
     write_sphere_svg(svg, table, static_cast<size_t>(p - table.part_names().begin()), everything, Scope::global,
                      o.part + " in " + assembly.source);
+    write_output_file(o.svg, svg.str(), "picture");
   }
   if (o.json) std::cout << out.dump(2) << "\n";
   return 0;

@@ -5,6 +5,7 @@
 #include "terminal_report.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
@@ -13,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -74,6 +76,11 @@ int run(const Options& o) {
   }
   if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
   SolveResult result = solve_and_validate(*info, params, problem, options);
+  if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
+    errno = 0;
+    dot.close();
+    if (dot.fail()) throw_input_error(dot_path, 0, "cannot write the search tree: " + system_reason(errno ? errno : EIO));
+  }
   if (o.json) {
     nlohmann::json out = plan_json(problem, result);
     out["file"] = loaded.source;
@@ -87,7 +94,6 @@ int run(const Options& o) {
     print_plan(std::cout, problem, result);
   }
   if (!dot_path.empty()) {
-    dot.close();
     if (!o.svg.empty() && !render_svg(dot_path, o.svg))
       std::cerr << "cannot render " << o.svg << ": Graphviz's dot is not installed (apt-get install graphviz); the DOT is in "
                 << dot_path << "\n";

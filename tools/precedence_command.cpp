@@ -11,6 +11,7 @@
 
 #include "blocking/mesh_table.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "geometry/visibility.h"
 #include "precedence/and_or.h"
 #include "precedence/dot.h"
@@ -65,10 +66,9 @@ size_t pick_cell(const BlockingTable& table, const Options& o) {
 void emit(const Options& o, const PartGraph& graph, const std::string& title) {
   if (!o.dot.empty() || !o.svg.empty()) {
     std::string path = o.dot.empty() ? o.svg + ".dot" : o.dot;
-    std::ofstream out(path);
-    if (!out) throw_input_error(path, 0, "cannot write the DOT file");
+    std::ostringstream out;
     write_dot(out, graph, title);
-    out.close();
+    write_output_file(path, out.str(), "DOT file");
     if (!o.svg.empty()) {
       if (!render_svg(path, o.svg)) throw_input_error(o.svg, 0, "cannot render SVG: Graphviz's dot is not installed (apt-get install graphviz)");
       if (o.dot.empty()) std::filesystem::remove(path);

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/output_file.h"
 #include "core/parallel.h"
 #include "experiments/build_info.h"
 #include "experiments/result_store.h"
@@ -111,8 +112,7 @@ std::string run_key(const ExperimentConfig& c, const DatasetConfig& d, const Sol
 }
 
 void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::json>& records, const std::string& dir) {
-  std::ofstream csv(dir + "/runs.csv"), md(dir + "/results.md");
-  if (!csv || !md) throw_input_error(dir, 0, "cannot write runs.csv and results.md: " + system_reason(errno));
+  std::ostringstream csv, md;
   csv << "experiment,dataset,solver_name,solver,params,seed,objective,parts,directions,status,cost,travel_m,tool_changes,"
          "steps,nodes_expanded,branches_pruned,solutions_found,feasibility_tests,seconds_to_first,seconds_to_best,seconds,"
          "proven_optimal,stopped_by,table_seconds,sequence,key,git_revision\n";
@@ -169,6 +169,8 @@ void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::jso
            << (ours && std::abs(*ours - paper) <= tolerance + 1e-12 ? "yes" : "no") << " |\n";
       }
   }
+  write_output_file(dir + "/runs.csv", csv.str(), "run table");
+  write_output_file(dir + "/results.md", md.str(), "results page");
 }
 
 ExperimentRunner::ExperimentRunner(ExperimentConfig config, RunnerOptions options)

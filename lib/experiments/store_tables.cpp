@@ -4,6 +4,7 @@
 #include "experiments/store_tables.h"
 
 #include "core/error.h"
+#include "core/output_file.h"
 #include "experiments/result_store.h"
 
 #include <algorithm>
@@ -190,8 +191,7 @@ std::string plot_store(const StorePlotOptions& o) {
     if (xs[i] && ys[i] && (!o.log_y || *ys[i] > 0)) points[s].push_back({*xs[i], *ys[i]});
   }
   const std::string stem = o.out.substr(0, o.out.size() - 4);
-  std::ofstream dat(stem + ".dat"), gp(stem + ".gp");
-  if (!dat || !gp) throw_input_error(o.out, 0, "cannot write the plot files");
+  std::ostringstream dat, gp;
   for (const std::string& s : series) {
     auto& list = points[s];
     std::sort(list.begin(), list.end());
@@ -213,8 +213,8 @@ std::string plot_store(const StorePlotOptions& o) {
   for (size_t i = 0; i < series.size(); ++i)
     gp << (i ? ", " : "") << quoted(stem + ".dat") << " index " << i << " using 1:2 with points pointsize 1.2 title " << quoted(series[i]);
   gp << "\n";
-  gp.close();
-  dat.close();  // gnuplot reads it next
+  write_output_file(stem + ".dat", dat.str(), "plot data");  // gnuplot reads both next
+  write_output_file(stem + ".gp", gp.str(), "plot script");
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
                                     ".dat and " + stem + ".gp");

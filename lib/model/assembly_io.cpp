@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/output_file.h"
 #include "model/mesh_io.h"
 #include "model/strict_yaml.h"
 
@@ -333,7 +334,7 @@ Assembly parse_assembly(const std::string& text, const std::string& path) {
 void save_assembly(const Assembly& a, const std::string& path) {
   fs::path target(path);
   fs::path mesh_dir_name = target.stem().string() + "-meshes";
-  if (a.dimension == 3) fs::create_directories(target.parent_path() / mesh_dir_name);
+  if (a.dimension == 3) make_output_folder((target.parent_path() / mesh_dir_name).string(), "meshes");
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "units" << YAML::Value << a.units;
@@ -388,9 +389,7 @@ void save_assembly(const Assembly& a, const std::string& path) {
     out << YAML::EndSeq;
   }
   out << YAML::EndMap;
-  std::ofstream file(path);
-  if (!file) throw_input_error(path, 0, "cannot write assembly file");
-  file << out.c_str() << '\n';
+  write_output_file(path, std::string(out.c_str()) + "\n", "assembly file");
 }
 
 }  // namespace apart

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/output_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -354,13 +355,12 @@ TriangleMesh parse_mesh(const std::string& text, const std::string& ext, const s
 }
 
 void write_off(const TriangleMesh& mesh, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw_input_error(path, 0, "cannot write mesh file");
+  std::ostringstream out;
   out << "OFF\n" << mesh.vertices.size() << ' ' << mesh.triangles.size() << " 0\n";
   for (const Vec3& p : mesh.vertices)
     out << format_rational(p.x) << ' ' << format_rational(p.y) << ' ' << format_rational(p.z) << '\n';
   for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-  if (!out) throw_input_error(path, 0, "error while writing mesh file");
+  write_output_file(path, out.str(), "mesh file");
 }
 
 }  // namespace apart

@@ -1,6 +1,7 @@
 #include "precedence/and_or.h"
 
 #include "core/error.h"
+#include "core/output_file.h"
 
 #include "model/strict_yaml.h"
 
@@ -203,9 +204,7 @@ void save_precedence(const std::string& path, const BlockingTable& table, Scope 
       out << "]}\n";
     }
   }
-  std::ofstream file(path);
-  if (!file) throw_input_error(path, 0, "cannot write precedence file");
-  file << out.str();
+  write_output_file(path, out.str(), "precedence file");
 }
 
 PrecedenceModel load_precedence(const std::string& path) {

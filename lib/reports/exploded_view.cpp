@@ -10,6 +10,7 @@
 #include "reports/exploded_view.h"
 
 #include "core/error.h"
+#include "core/output_file.h"
 
 #include <nlohmann/json.hpp>
 #include <algorithm>
@@ -55,8 +56,7 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
                 const std::string& license) {
   std::string data = nlohmann::json{{"title", title}, {"gltf", gltf}}.dump();
   for (size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
-  std::ofstream page(dir + "/index.html");
-  if (!page) throw_input_error(dir + "/index.html", 0, "cannot write the page");
+  std::ostringstream page;
   page << R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>apart: )" << html_escape(title) << R"(</title>
 <style>
@@ -89,6 +89,7 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
 </script>
 </body></html>
 )";
+  write_output_file(dir + "/index.html", page.str(), "page");
 }
 
 // A 2D assembly's exploded view as SVG, in the papers' style: the parts removed by `step` drawn
@@ -118,8 +119,7 @@ void write_exploded_svg(const std::string& path, const Assembly& assembly, const
   const double pixels = 640 / std::max(width + 2 * margin, height + 2 * margin);
   auto X = [&](double x) { return (x - lo[0] + margin) * pixels; };
   auto Y = [&](double y) { return (hi[1] - y + margin) * pixels; };  // SVG's y grows downwards
-  std::ofstream out(path);
-  if (!out) throw_input_error(path, 0, "cannot write the picture");
+  std::ostringstream out;
   out << std::fixed << std::setprecision(2) << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << (width + 2 * margin) * pixels
       << "\" height=\"" << (height + 2 * margin) * pixels + 24 << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
@@ -143,6 +143,7 @@ void write_exploded_svg(const std::string& path, const Assembly& assembly, const
   }
   out << "<text x=\"8\" y=\"" << (height + 2 * margin) * pixels + 18 << "\">exploded after step " << step
       << "; numbers: removal order (assembly is the reverse)</text>\n</svg>\n";
+  write_output_file(path, out.str(), "picture");
 }
 
 // A PNG of the page at a step, through headless Chromium.
@@ -333,11 +334,9 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
                                     {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes())}}}},
                       {"extras", {{"plan", order}, {"seconds_per_step", 1}, {"explosion_distance_m", farthest}}}};
   if (n) gltf["animations"] = {{{"name", "disassembly"}, {"samplers", samplers}, {"channels", channels}}};
-  std::filesystem::create_directories(o.out);
+  make_output_folder(o.out, "exploded view");
   std::string path = o.out + "/exploded.gltf";
-  std::ofstream out(path);
-  if (!out) throw_input_error(path, 0, "cannot write the scene");
-  out << gltf.dump() << "\n";
+  write_output_file(path, gltf.dump() + "\n", "scene");
   {
     std::ostringstream line;
     line << "wrote " << path << ": " << nodes.size() << " parts, " << n << " animated steps (1 s each), explosion distance "

@@ -206,6 +206,13 @@ add_test(NAME cli.bad.merge_into_a_bare_file_name COMMAND bash -c "set -e; d='${
 # One writer per store: a second run on a store in use is refused, and does no work.
 add_test(NAME cli.bad.store_in_use COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_lock.sh ${APART_BIN}
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/store-lock)
+set(STEP_FOR_DISK_TEST "")
+if(APART_WITH_STEP)
+  set(STEP_FOR_DISK_TEST ${DATA}/costa2018-starter-motor/StarterMotor.step)
+endif()
+add_test(NAME cli.bad.disk_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/disk-errors ${STEP_FOR_DISK_TEST})
+set_tests_properties(cli.bad.disk_errors PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 if(APART_WITH_STEP)
   add_test(NAME cli.bad.corrupt_step COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_step.sh ${APART_BIN}
            ${DATA}/costa2018-starter-motor/StarterMotor.step ${CMAKE_CURRENT_BINARY_DIR}/corrupt-step)

@@ -1,0 +1,19 @@
+// Writing an output file whole, with the checks every writer needs: the parent folders are made,
+// the text goes to a temporary file beside PATH that is renamed over it only when every byte is
+// on disk, so a full disk or a killed run never leaves a half-written table or page behind.
+// Errors are InputErrors naming the file, `what` it is ("plan", "picture", ...) and the system's
+// reason ("No space left on device", "Permission denied"). Paths that are not regular files
+// (/dev/stdout, a pipe) are written in place.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace apart {
+
+void write_output_file(const std::string& path, std::string_view text, const std::string& what);
+
+// Makes DIR and its parents (nothing if it exists); an InputError with the system's reason if not.
+void make_output_folder(const std::string& dir, const std::string& what);
+
+}  // namespace apart
