@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <limits>
 #include <optional>
 
@@ -28,7 +30,15 @@ constexpr double kMaxMitre = 3.0;
 
 }  // namespace
 
-TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance) {
+namespace {
+
+struct Shrunk {
+  TriangleMesh mesh;
+  size_t limited = 0;                                          // vertices an altitude held back
+  double least = std::numeric_limits<double>::infinity();  // the smallest face offset at those
+};
+
+Shrunk shrink_counted(const TriangleMesh& mesh, const Rational& clearance) {
   size_t n = mesh.vertices.size();
   std::vector<D3> points(n), normal(n, D3{0, 0, 0});
   for (size_t i = 0; i < n; ++i) points[i] = to_d(mesh.vertices[i]);
@@ -52,16 +62,40 @@ TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance) {
     }
   }
   double c = to_double(clearance);
-  TriangleMesh out = mesh;
+  Shrunk out{mesh};
   for (size_t i = 0; i < n; ++i) {
     D3 m = unit(normal[i]);
     double least = 1;
     for (const D3& fn : face_normals[i]) least = std::min(least, dot(fn, m));
-    double scale = std::min(limit[i], c * std::min(kMaxMitre, least > 1 / kMaxMitre ? 1 / least : kMaxMitre));
-    for (int k = 0; k < 3; ++k) out.vertices[i][k] -= rational_from_double(scale * m[k]);
+    double mitre = std::min(kMaxMitre, least > 1 / kMaxMitre ? 1 / least : kMaxMitre);
+    double scale = std::min(limit[i], c * mitre);
+    if (scale < c * mitre) {
+      ++out.limited;
+      out.least = std::min(out.least, scale / mitre);
+    }
+    for (int k = 0; k < 3; ++k) out.mesh.vertices[i][k] -= rational_from_double(scale * m[k]);
   }
   return out;
 }
+
+// The smallest side of the solid's bounding box: a clearance of half of it or more would turn
+// the whole solid inside out, whatever its triangles.
+Rational smallest_side(const TriangleMesh& mesh) {
+  Box3 box = bounding_box(mesh);
+  Rational side = box.max.x - box.min.x;
+  for (int k = 1; k < 3; ++k) side = std::min(side, Rational(box.max[k] - box.min[k]));
+  return side;
+}
+
+std::string round_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+}  // namespace
+
+TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance) { return shrink_counted(mesh, clearance).mesh; }
 
 Polygon2 shrink(const Polygon2& polygon, const Rational& clearance) {
   const auto& v = polygon.vertices;
@@ -87,29 +121,60 @@ Polygon2 shrink(const Polygon2& polygon, const Rational& clearance) {
 ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
   ClearanceReport report;
   if (clearance == 0) return report;
+  // A clearance no solid can take is a mistake (units, a stray digit), not something to cut
+  // down quietly: refused, with the size it was meant for.
+  std::optional<Rational> thickest;
+  auto consider = [&](const Rational& side) {
+    if (!thickest || side > *thickest) thickest = side;
+  };
+  for (const Part& part : assembly.parts) {
+    for (const TriangleMesh& mesh : part.placed_solids)
+      if (!mesh.triangles.empty()) consider(smallest_side(mesh));
+    for (const Polygon2& polygon : part.placed_polygons)
+      if (!polygon.vertices.empty()) {
+        auto [x0, x1] = std::minmax_element(polygon.vertices.begin(), polygon.vertices.end(), [](auto& a, auto& b) { return a.x < b.x; });
+        auto [y0, y1] = std::minmax_element(polygon.vertices.begin(), polygon.vertices.end(), [](auto& a, auto& b) { return a.y < b.y; });
+        consider(std::min(Rational(x1->x - x0->x), Rational(y1->y - y0->y)));
+      }
+  }
+  if (thickest && 2 * clearance >= *thickest)
+    throw std::invalid_argument("clearance " + format_rational(clearance) + " is more than every solid can take: the thickest solid's"
+                                " smallest bounding-box side is " + format_rational(*thickest) + ", so every solid would vanish"
+                                " (clearance is meant for the chordal error of tessellated curved faces, a small fraction of a part)");
+  bool held_back = false;
   for (Part& part : assembly.parts) {
     for (size_t s = 0; s < part.placed_solids.size(); ++s) {
       TriangleMesh& mesh = part.placed_solids[s];
+      const std::string solid = "part '" + part.name + "' solid " + std::to_string(s);
       // A solid that already self-intersects (a defect reported elsewhere) may not get worse;
       // its own count is only needed when the shrunk one is not clean.
       std::optional<size_t> allowed;
       Rational c = clearance;
+      Shrunk applied;
       for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
-        TriangleMesh shrunk = shrink(mesh, c);
-        size_t pairs = internal::self_intersections(shrunk).pairs;
+        Shrunk shrunk = shrink_counted(mesh, c);
+        size_t pairs = internal::self_intersections(shrunk.mesh).pairs;
         if (pairs > 0 && !allowed) allowed = internal::self_intersections(mesh).pairs;
         if (pairs == 0 || pairs <= *allowed) {
-          mesh = std::move(shrunk);
+          applied = std::move(shrunk);
+          mesh = applied.mesh;
           break;
         }
         if (attempt == 8) c = 0;
       }
       if (c != clearance)
-        report.reduced.push_back("part '" + part.name + "' solid " + std::to_string(s) + ": clearance " + format_rational(c) +
-                                 " (a thinner wall would self-intersect)");
+        report.reduced.push_back(solid + ": clearance " + format_rational(c) + " (a thinner wall would self-intersect)");
+      else if (applied.limited > 0)
+      {
+        report.reduced.push_back(solid + ": " + std::to_string(applied.limited) + " of " + std::to_string(mesh.vertices.size()) +
+                                 " vertices moved less than the clearance, the least by " + round_text(applied.least));
+        held_back = true;
+      }
     }
     for (auto& polygon : part.placed_polygons) polygon = shrink(polygon, clearance);
   }
+  if (held_back)
+    report.reduced.push_back("(a vertex moves at most a third of its triangles' smallest altitude, so that no triangle folds)");
   assembly.clearance = format_rational(clearance);
   return report;
 }

@@ -8,7 +8,10 @@
 // normal is computed in floating point and the displacement rounded to doubles once; from there
 // on everything is exact. A shrunk solid that self-intersects (a wall thinner than 2c) is shrunk
 // again with half the clearance, up to 8 times, then left as it was; the clearance each solid
-// got is reported. 2D polygons use the same rule with edge normals. Exact inputs need none.
+// got is reported, and so are solids where altitudes held vertices back. A clearance of half the
+// smallest bounding-box side of the thickest solid or more (1000 on 1 mm parts) is refused
+// (std::invalid_argument): no solid could take it. 2D polygons use the same rule with edge
+// normals. Exact inputs need none.
 #pragma once
 
 #include "model/assembly.h"
@@ -22,7 +25,8 @@ TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance);
 Polygon2 shrink(const Polygon2& polygon, const Rational& clearance);
 
 struct ClearanceReport {
-  std::vector<std::string> reduced;  // "part 'P' solid s: clearance c" where less than asked was applied
+  // "part 'P' solid s: clearance c ..." or "... N of M vertices moved less ...": where less than asked was applied
+  std::vector<std::string> reduced;
 };
 
 // Shrinks every part's placed geometry and records the clearance in the assembly.

@@ -124,7 +124,13 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   assembly.clearance.clear();
   if (clearance) {
     StageTimer timer(report, "clearance");
-    for (const std::string& line : apply_clearance(assembly, *clearance).reduced) report.message("clearance", line);
+    ClearanceReport applied;
+    try {
+      applied = apply_clearance(assembly, *clearance);
+    } catch (const std::invalid_argument& e) {
+      throw_input_error(options.path, 0, e.what());
+    }
+    for (const std::string& line : applied.reduced) report.message("clearance", line);
   }
   return assembly;
 }

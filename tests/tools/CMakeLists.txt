@@ -187,6 +187,7 @@ add_test(NAME cli.plan.threaded_unknown_part COMMAND bash ${EXPECT} 2 "threaded 
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 add_test(NAME cli.bad.duplicate_yaml_key COMMAND bash ${EXPECT} 2 "duplicate-key.yaml:6: duplicate key 'box'" ${APART_BIN} inspect ${BAD}/duplicate-key.yaml)
 add_test(NAME cli.bad.huge_exponent COMMAND bash ${EXPECT} 2 "number out of range: '1e999999'" ${APART_BIN} inspect ${BAD}/huge-exponent.yaml)
+add_test(NAME cli.bad.clearance_too_big COMMAND bash ${EXPECT} 2 "clearance 1000 is more than every solid can take" ${APART_BIN} inspect ${BAD}/clearance-too-big.yaml)
 set_tests_properties(cli.bad.huge_exponent PROPERTIES TIMEOUT 20)
 add_test(NAME cli.bad.precedence_version COMMAND bash ${EXPECT} 2 "precedence-version-2.yaml:2: unknown precedence file version '2'" ${APART_BIN} plan ${BAD}/precedence-version-2.yaml)
 add_test(NAME cli.bad.precedence_nan_point COMMAND bash ${EXPECT} 2 "precedence-nan-point.yaml:5: a point's coordinate \\(metres\\) must be a finite number" ${APART_BIN} plan ${BAD}/precedence-nan-point.yaml)
