@@ -11,6 +11,7 @@ set(APART_TEST_SOURCES
   core/integer_vector_test.cpp
   core/files_test.cpp
   model/mesh_test.cpp
+  model/integer_coordinates_test.cpp
   model/mesh_io_test.cpp
   model/assembly_io_test.cpp
   model/check_topology_test.cpp

@@ -44,7 +44,9 @@ class Checker {
   Checker(const Assembly& a, const CheckOptions& o) : a_(a), o_(o) {}
 
   AssemblyCheck run() {
+    o_.report.progress("check: topology", 0, 1);  // one long step on a million-triangle part
     result_.findings = check_topology(a_);
+    o_.report.progress("check: topology", 1, 1);
     for (const Finding& f : result_.findings) unsound_.insert({*a_.find(f.part), static_cast<size_t>(f.solid)});
     if (a_.dimension == 3) run_3();
     else run_2();
@@ -56,8 +58,13 @@ class Checker {
   bool sound(size_t part, size_t solid) const { return !unsound_.count({part, solid}); }
 
   void run_3() {
+    size_t triangles = 0, checked = 0;  // progress in triangles: one big part is most of the work
+    for (const Part& part : a_.parts)
+      for (const TriangleMesh& mesh : part.placed_solids) triangles += mesh.triangles.size();
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (size_t s = 0; s < a_.parts[i].placed_solids.size(); ++s) {
+        o_.report.progress("check: self-intersections (triangles)", checked, triangles);
+        checked += a_.parts[i].placed_solids[s].triangles.size();
         if (!sound(i, s)) continue;
         auto self = internal::self_intersections(a_.parts[i].placed_solids[s]);
         if (self.pairs == 0) continue;
@@ -68,6 +75,7 @@ class Checker {
                                                          : "")});
         unsound_.insert({i, s});
       }
+    o_.report.progress("check: self-intersections (triangles)", triangles, triangles);
     std::vector<std::vector<Box3>> boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));

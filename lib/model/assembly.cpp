@@ -31,8 +31,9 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
 void place_geometry(Assembly& assembly) {
   for (Part& part : assembly.parts) {
     part.placed_solids = part.solids;
-    for (TriangleMesh& mesh : part.placed_solids)
-      for (Vec3& p : mesh.vertices) p = part.placement.apply(p);
+    if (part.placement != Placement{})  // most parts of a mesh file sit where they are
+      for (TriangleMesh& mesh : part.placed_solids)
+        for (Vec3& p : mesh.vertices) p = part.placement.apply(p);
     part.placed_polygons = part.polygons;
     for (Polygon2& polygon : part.placed_polygons)
       for (Vec2& p : polygon.vertices) {

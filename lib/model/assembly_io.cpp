@@ -19,7 +19,7 @@ namespace {
 
 class Reader {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)), dir_(fs::path(path_).parent_path()) {}
+  Reader(std::string path, const Reporter& report) : path_(std::move(path)), dir_(fs::path(path_).parent_path()), report_(report) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
     throw_input_error(path_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
@@ -86,7 +86,7 @@ class Reader {
       if (file.is_relative()) file = dir_ / file;
       if (!fs::exists(file)) fail(node, "mesh file not found: " + file.string());
       try {
-        return read_mesh_file(file.string());
+        return read_mesh_file(file.string(), report_);
       } catch (const InputError& e) {
         fail(node, e.what());  // where the assembly names the file, then what is wrong in it
       }
@@ -274,6 +274,7 @@ class Reader {
     if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
       fail(root, "the assembly needs a non-empty list 'parts'");
     std::set<std::string> names;
+    a.parts.reserve(root["parts"].size());  // a Part is copied, not moved, when the vector grows
     for (const auto& p : root["parts"]) {
       a.parts.push_back(part(p, a.dimension));
       if (!names.insert(a.parts.back().name).second) fail(p["name"], "duplicate part name '" + a.parts.back().name + "'");
@@ -297,6 +298,7 @@ class Reader {
  private:
   std::string path_;
   fs::path dir_;
+  const Reporter& report_;
 };
 
 std::string file_safe(const std::string& name) {
@@ -317,16 +319,18 @@ void emit_point(YAML::Emitter& out, const Vec3& p, int dimension) {
 
 }  // namespace
 
-Assembly load_assembly(const std::string& path) { return parse_assembly(read_input_file(path, "assembly file"), path); }
+Assembly load_assembly(const std::string& path, const Reporter& report) {
+  return parse_assembly(read_input_file(path, "assembly file"), path, report);
+}
 
-Assembly parse_assembly(const std::string& text, const std::string& path) {
+Assembly parse_assembly(const std::string& text, const std::string& path, const Reporter& report) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
-  Assembly a = with_yaml_errors(path, [&] { return Reader(path).assembly(root); });
+  Assembly a = with_yaml_errors(path, [&] { return Reader(path, report).assembly(root); });
   place_geometry(a);
   return a;
 }

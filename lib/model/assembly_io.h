@@ -2,6 +2,7 @@
 // The format is described in README.md ("Assembly files"). Mesh paths are relative to the file.
 #pragma once
 
+#include "core/report.h"
 #include "model/assembly.h"
 
 #include <string>
@@ -11,9 +12,10 @@ namespace apart {
 // Reads, parses and places an assembly. Throws InputError ("file:line: problem") on any
 // syntax or reference error. Geometric validity is checked separately (model/validate.h and
 // geometry/check_assembly.h) so that every defect can be reported at once.
-Assembly load_assembly(const std::string& path);
+// `report` hears the mesh files' reading progress.
+Assembly load_assembly(const std::string& path, const Reporter& report = {});
 // The same from the text of such a file; `path` names it in errors and anchors relative mesh paths.
-Assembly parse_assembly(const std::string& text, const std::string& path);
+Assembly parse_assembly(const std::string& text, const std::string& path, const Reporter& report = {});
 
 // Writes the assembly file and its meshes (OFF, exact coordinates) into `<stem>-meshes/` beside it.
 // load_assembly(path) gives back an equal assembly.

@@ -1,8 +1,11 @@
 #include "model/check_topology.h"
 
 #include "core/error.h"
+#include "model/integer_coordinates.h"
 
-#include <map>
+#include <algorithm>
+#include <optional>
+#include <tuple>
 #include <numeric>
 
 namespace apart {
@@ -46,26 +49,40 @@ Findings check_mesh_topology(const TriangleMesh& mesh) {
   Findings out;
   size_t degenerate = 0;
   std::string first_degenerate;
+  // Collinear corners, decided on integer coordinates where they fit (a similarity: the same answer).
+  const std::optional<IntegerCoordinates> integers = integer_coordinates(mesh.vertices, 62);
+  auto collinear = [&](const std::array<uint32_t, 3>& t) {
+    if (!integers)
+      return is_zero(cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]));
+    const auto &a = integers->points[t[0]], &b = integers->points[t[1]], &c = integers->points[t[2]];
+    __int128 u[3], v[3];
+    for (int k = 0; k < 3; ++k) u[k] = static_cast<__int128>(b[k]) - a[k], v[k] = static_cast<__int128>(c[k]) - a[k];
+    return u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+  };
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    bool bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-               is_zero(cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]));
+    bool bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear(t);
     if (bad && degenerate++ == 0) first_degenerate = "face " + std::to_string(f) + " " + approx(mesh.vertices[t[0]]);
   }
   add(out, Defect::degenerate_face, degenerate, "degenerate faces", first_degenerate);
 
   // Each undirected edge with the faces using it and the direction they traverse it.
-  struct Use {
+  // One record per face side, sorted so that the sides of an edge are neighbours.
+  struct Side {
+    uint32_t low, high;
     size_t face;
     bool forward;  // traversed from the smaller to the larger vertex index
+    bool operator<(const Side& o) const { return std::tie(low, high, face) < std::tie(o.low, o.high, o.face); }
   };
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<Use>> edges;
+  std::vector<Side> sides;
+  sides.reserve(3 * mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
       if (a == b) continue;
-      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+      sides.push_back({std::min(a, b), std::max(a, b), f, a < b});
     }
+  std::sort(sides.begin(), sides.end());
   size_t open = 0, nonmanifold = 0, flipped = 0;
   std::string first_open, first_nonmanifold, first_flipped;
   UnionFind corners(3 * mesh.triangles.size());
@@ -74,12 +91,16 @@ Findings check_mesh_topology(const TriangleMesh& mesh) {
       if (mesh.triangles[face][k] == v) return 3 * face + k;
     return 3 * face;
   };
-  for (const auto& [edge, uses] : edges) {
-    if (uses.size() == 1 && open++ == 0) first_open = edge_text(mesh, edge.first, edge.second);
-    if (uses.size() > 2 && nonmanifold++ == 0) first_nonmanifold = edge_text(mesh, edge.first, edge.second);
-    if (uses.size() == 2) {
-      if (uses[0].forward == uses[1].forward && flipped++ == 0) first_flipped = edge_text(mesh, edge.first, edge.second);
-      for (uint32_t v : {edge.first, edge.second}) corners.join(corner_of(uses[0].face, v), corner_of(uses[1].face, v));
+  for (size_t begin = 0, end = 0; begin < sides.size(); begin = end) {
+    const Side& edge = sides[begin];
+    while (end < sides.size() && sides[end].low == edge.low && sides[end].high == edge.high) ++end;
+    const size_t uses = end - begin;
+    if (uses == 1 && open++ == 0) first_open = edge_text(mesh, edge.low, edge.high);
+    if (uses > 2 && nonmanifold++ == 0) first_nonmanifold = edge_text(mesh, edge.low, edge.high);
+    if (uses == 2) {
+      const Side& other = sides[begin + 1];
+      if (edge.forward == other.forward && flipped++ == 0) first_flipped = edge_text(mesh, edge.low, edge.high);
+      for (uint32_t v : {edge.low, edge.high}) corners.join(corner_of(edge.face, v), corner_of(other.face, v));
     }
   }
   add(out, Defect::open_boundary, open, "boundary edges", first_open);

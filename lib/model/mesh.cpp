@@ -1,7 +1,12 @@
 #include "model/mesh.h"
 
+#include "model/integer_coordinates.h"
+
 #include <algorithm>
 #include <map>
+#include <unordered_map>
+#include <optional>
+#include <vector>
 
 namespace apart {
 namespace {
@@ -94,32 +99,99 @@ long reflex_corner(const Polygon2& polygon) {
   return -1;
 }
 
-void weld_equal_vertices(TriangleMesh& mesh) {
-  auto less = [](const Vec3& a, const Vec3& b) {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
-  };
-  std::map<Vec3, uint32_t, decltype(less)> index(less);
-  std::vector<Vec3> welded;
-  std::vector<uint32_t> remap(mesh.vertices.size());
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    auto [it, inserted] = index.emplace(mesh.vertices[i], static_cast<uint32_t>(welded.size()));
-    if (inserted) welded.push_back(mesh.vertices[i]);
-    remap[i] = it->second;
-  }
-  for (auto& t : mesh.triangles)
-    for (auto& v : t) v = remap[v];
-  mesh.vertices = std::move(welded);
+namespace {
+
+// A hash of an exact rational from its canonical numerator and denominator limbs: equal values
+// hash equally (GMP keeps mpq canonical), so welding needs no ordered comparisons.
+size_t hash_integer(mpz_srcptr z, size_t seed) {
+  const size_t limbs = mpz_size(z);
+  seed ^= static_cast<size_t>(mpz_sgn(z)) + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2);
+  for (size_t i = 0; i < limbs; ++i) seed ^= static_cast<size_t>(mpz_getlimbn(z, static_cast<mp_size_t>(i))) + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2);
+  return seed;
 }
 
-Rational six_signed_volume(const TriangleMesh& mesh) {
+struct Vec3Hash {
+  size_t operator()(const Vec3& v) const {
+    size_t seed = 0;
+    for (int k = 0; k < 3; ++k) seed = hash_integer(mpq_denref(v[k].get_mpq_t()), hash_integer(mpq_numref(v[k].get_mpq_t()), seed));
+    return seed;
+  }
+};
+
+// Six times the signed volume the plain way, for coordinates without a small common denominator.
+Rational six_signed_volume_rational(const TriangleMesh& mesh) {
   Rational sum = 0;
   for (const auto& t : mesh.triangles) {
     const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     sum += dot(a, cross(b, c));
   }
   return sum;
+}
+
+void add_to(mpz_class& sum, __int128 value) {
+  const bool negative = value < 0;
+  unsigned __int128 magnitude = negative ? -static_cast<unsigned __int128>(value) : static_cast<unsigned __int128>(value);
+  mpz_class part = static_cast<unsigned long>(magnitude >> 64);
+  part <<= 64;
+  part += static_cast<unsigned long>(magnitude & 0xFFFFFFFFFFFFFFFFull);
+  if (negative) sum -= part;
+  else sum += part;
+}
+
+// Coordinates below 2^40 keep each triple product below 2^123: it fits a 128-bit integer.
+constexpr int kVolumeBits = 40;
+
+}  // namespace
+
+void weld_equal_vertices(TriangleMesh& mesh) {
+  // Keyed by the index of each coordinate triple's first occurrence: no copies of rationals.
+  const std::vector<Vec3>& v = mesh.vertices;
+  auto hash = [&](uint32_t i) { return Vec3Hash()(v[i]); };
+  auto equal = [&](uint32_t i, uint32_t j) { return v[i] == v[j]; };
+  std::unordered_map<uint32_t, uint32_t, decltype(hash), decltype(equal)> index(v.size(), hash, equal);
+  std::vector<uint32_t> remap(v.size()), kept;
+  for (uint32_t i = 0; i < v.size(); ++i) {
+    auto [it, inserted] = index.try_emplace(i, static_cast<uint32_t>(kept.size()));
+    if (inserted) kept.push_back(i);
+    remap[i] = it->second;
+  }
+  if (kept.size() == v.size()) return;
+  std::vector<Vec3> welded;
+  welded.reserve(kept.size());
+  for (uint32_t i : kept) welded.push_back(std::move(mesh.vertices[i]));
+  for (auto& t : mesh.triangles)
+    for (auto& k : t) k = remap[k];
+  mesh.vertices = std::move(welded);
+}
+
+// Exact either way: on integer coordinates (model/integer_coordinates.h) each triple product
+// is a 128-bit integer, summed without overflow into a GMP integer and divided by D^3 once.
+Rational six_signed_volume(const TriangleMesh& mesh) {
+  std::optional<IntegerCoordinates> integers = integer_coordinates(mesh.vertices, kVolumeBits);
+  if (!integers) return six_signed_volume_rational(mesh);
+  const auto& p = integers->points;
+  mpz_class sum = 0;
+  __int128 partial = 0;
+  for (const auto& t : mesh.triangles) {
+    const auto &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
+    __int128 term = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int u = (k + 1) % 3, v = (k + 2) % 3;
+      term += static_cast<__int128>(a[k]) * (static_cast<__int128>(b[u]) * c[v] - static_cast<__int128>(b[v]) * c[u]);
+    }
+    __int128 next;
+    if (__builtin_add_overflow(partial, term, &next)) {
+      add_to(sum, partial);
+      partial = term;
+    } else {
+      partial = next;
+    }
+  }
+  add_to(sum, partial);
+  const mpz_class& d = integers->denominator;
+  Rational volume(sum, d * d * d);
+  volume.canonicalize();
+  return volume;
 }
 
 Rational twice_signed_area(const Polygon2& polygon) {

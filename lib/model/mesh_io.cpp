@@ -8,9 +8,10 @@
 #include <cctype>
 #include <bit>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace apart {
@@ -32,21 +33,38 @@ std::string lower_extension(const std::string& path) {
 
 std::string read_whole_file(const std::string& path) { return read_input_file(path, "mesh file"); }
 
-// Splits text into lines, keeping line numbers; '#' starts a comment.
+// How often a reader reports progress: every this many lines or faces.
+constexpr unsigned long kProgressEvery = 1ul << 16;
+
+std::string progress_stage(const std::string& path) { return "reading " + std::filesystem::path(path).filename().string(); }
+
+// Splits text into lines, keeping line numbers; '#' starts a comment. Scans the text in place
+// (a million-vertex OBJ is 80 MB) and reports how far it got.
 struct LineReader {
-  std::istringstream in;
+  std::string_view text;
+  size_t at = 0;
   std::string path;
   int line_number = 0;
-  LineReader(const std::string& text, std::string file) : in(text), path(std::move(file)) {}
+  const Reporter& report;
+  std::string stage;
+  LineReader(const std::string& file_text, std::string file, const Reporter& reporter)
+      : text(file_text), path(std::move(file)), report(reporter), stage(progress_stage(path)) {}
   // Next non-empty line split into tokens; false at end of file.
   bool next(std::vector<std::string>& tokens) {
-    std::string line;
-    while (std::getline(in, line)) {
-      ++line_number;
-      if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-      std::istringstream words(line);
+    auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    while (at < text.size()) {
+      size_t end = std::min(text.find('\n', at), text.size());
+      std::string_view line = text.substr(at, end - at);
+      at = end + 1;
+      if ((++line_number & (kProgressEvery - 1)) == 0) report.progress(stage, std::min(at, text.size()), text.size());
+      if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
       tokens.clear();
-      for (std::string w; words >> w;) tokens.push_back(w);
+      for (size_t i = 0; i < line.size();) {
+        while (i < line.size() && space(line[i])) ++i;
+        size_t start = i;
+        while (i < line.size() && !space(line[i])) ++i;
+        if (i > start) tokens.emplace_back(line.substr(start, i - start));
+      }
       if (!tokens.empty()) return true;
     }
     return false;
@@ -67,8 +85,8 @@ struct LineReader {
   }
 };
 
-PolygonSoup read_off(const std::string& path, const std::string& text) {
-  LineReader reader(text, path);
+PolygonSoup read_off(const std::string& path, const std::string& text, const Reporter& report) {
+  LineReader reader(text, path, report);
   std::vector<std::string> t;
   if (!reader.next(t)) reader.fail("empty OFF file");
   if (t[0] != "OFF") reader.fail("not an OFF file (no OFF header)");
@@ -94,8 +112,8 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
   return soup;
 }
 
-PolygonSoup read_obj(const std::string& path, const std::string& text) {
-  LineReader reader(text, path);
+PolygonSoup read_obj(const std::string& path, const std::string& text, const Reporter& report) {
+  LineReader reader(text, path, report);
   std::vector<std::string> t;
   PolygonSoup soup;
   while (reader.next(t)) {
@@ -133,7 +151,7 @@ T load_binary(const char* p, bool big_endian) {
   return value;
 }
 
-PolygonSoup read_stl(const std::string& path, const std::string& text) {
+PolygonSoup read_stl(const std::string& path, const std::string& text, const Reporter& report) {
   PolygonSoup soup;
   bool ascii = text.compare(0, 5, "solid") == 0 && text.find("facet") != std::string::npos;
   if (!ascii) {
@@ -143,6 +161,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& text) {
       throw_input_error(path, 0, "truncated binary STL: header says " + std::to_string(n) + " triangles, file holds " +
                                      std::to_string((text.size() - 84) / 50));
     for (uint32_t i = 0; i < n; ++i) {
+      if ((i & (kProgressEvery - 1)) == 0) report.progress(progress_stage(path), i, n);
       const char* record = text.data() + 84 + 50ull * i + 12;  // skip the stored normal
       std::vector<uint32_t> face;
       for (int v = 0; v < 3; ++v) {
@@ -163,7 +182,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& text) {
     }
     return soup;
   }
-  LineReader reader(text, path);
+  LineReader reader(text, path, report);
   std::vector<std::string> t;
   std::vector<uint32_t> face;
   bool ended = false;
@@ -185,7 +204,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& text) {
   return soup;
 }
 
-PolygonSoup read_ply(const std::string& path, const std::string& text) {
+PolygonSoup read_ply(const std::string& path, const std::string& text, const Reporter& report) {
   // Header: format, then elements with their properties; we need vertex x/y/z and face lists.
   struct Property {
     std::string name, type, count_type;  // count_type non-empty for lists
@@ -283,6 +302,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
   for (const Element& e : elements) {
     if (e.properties.empty()) continue;  // nothing to read
     for (unsigned long i = 0; i < e.count; ++i) {
+      if ((i & (kProgressEvery - 1)) == 0) report.progress(progress_stage(path) + ": " + e.name, i, e.count);
       Vec3 point;
       std::vector<uint32_t> face;
       for (const Property& p : e.properties) {
@@ -336,20 +356,20 @@ TriangleMesh triangulate_soup(const std::string& path, const PolygonSoup& soup) 
 
 }  // namespace
 
-TriangleMesh read_mesh_file(const std::string& path) {
+TriangleMesh read_mesh_file(const std::string& path, const Reporter& report) {
   std::string ext = lower_extension(path);
   if (ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
     throw_input_error(path, 0, "unknown mesh format '." + ext + "' (expected .off, .obj, .stl or .ply)");
-  return parse_mesh(read_whole_file(path), ext, path);
+  return parse_mesh(read_whole_file(path), ext, path, report);
 }
 
-TriangleMesh parse_mesh(const std::string& text, const std::string& ext, const std::string& path) {
+TriangleMesh parse_mesh(const std::string& text, const std::string& ext, const std::string& path, const Reporter& report) {
   if (ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
     throw_input_error(path, 0, "unknown mesh format '." + ext + "' (expected .off, .obj, .stl or .ply)");
-  PolygonSoup soup = ext == "off" ? read_off(path, text)
-                     : ext == "obj" ? read_obj(path, text)
-                     : ext == "stl" ? read_stl(path, text)
-                                    : read_ply(path, text);
+  PolygonSoup soup = ext == "off" ? read_off(path, text, report)
+                     : ext == "obj" ? read_obj(path, text, report)
+                     : ext == "stl" ? read_stl(path, text, report)
+                                    : read_ply(path, text, report);
   if (soup.faces.empty()) throw_input_error(path, 0, "mesh has no faces");
   return triangulate_soup(path, soup);
 }

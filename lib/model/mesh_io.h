@@ -6,6 +6,7 @@
 // raises InputError naming the file, the line where it has one, and what is wrong.
 #pragma once
 
+#include "core/report.h"
 #include "model/mesh.h"
 
 #include <string>
@@ -15,9 +16,10 @@ namespace apart {
 // Files hold at most kMaxMeshElements vertices and faces each (and at most kMaxInputBytes).
 inline constexpr unsigned long kMaxMeshElements = 100000000;
 
-TriangleMesh read_mesh_file(const std::string& path);  // format chosen by the extension
+// The format is chosen by the extension; `report` hears "reading FILE" progress (bytes or faces).
+TriangleMesh read_mesh_file(const std::string& path, const Reporter& report = {});
 // The same from a file's bytes; `format` is off, obj, stl or ply; `path` names it in errors.
-TriangleMesh parse_mesh(const std::string& text, const std::string& format, const std::string& path);
+TriangleMesh parse_mesh(const std::string& text, const std::string& format, const std::string& path, const Reporter& report = {});
 
 // OFF with exact coordinates (decimals where finite, fractions otherwise).
 void write_off(const TriangleMesh& mesh, const std::string& path);

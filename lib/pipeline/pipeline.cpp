@@ -96,7 +96,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
 #endif
   } else {
-    assembly = load_assembly(options.path);
+    assembly = load_assembly(options.path, report);
   }
   exclude_parts(assembly, options.exclude);
   std::vector<std::string> repairs = assembly.repairs;
