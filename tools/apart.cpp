@@ -1,5 +1,6 @@
 // apart: exact disassembly planning from geometry. Subcommands live in their own files.
 #include "commands.h"
+#include "terminal_report.h"
 
 #include "core/error.h"
 
@@ -11,6 +12,9 @@ int main(int argc, char** argv) {
   CLI::App app{"apart: plans how to take a mechanical product apart from its exact geometry"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "apart 0.1.0");
+  bool quiet = false;
+  app.add_flag("--quiet,-q", quiet, "no progress and no messages on stderr (errors still are); before or after the subcommand");
+  app.fallthrough();  // so that `apart plan FILE --quiet` reaches the flag above
   apart::cli::add_inspect_command(app);
   apart::cli::add_import_step_command(app);
   apart::cli::add_ndbg_command(app);
@@ -22,9 +26,13 @@ int main(int argc, char** argv) {
   apart::cli::add_explode_command(app);
   try {
     app.parse(argc, argv);
+    apart::cli::set_quiet(quiet);
     return apart::cli::run_selected(app);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error exits 2, as the README's table says
+    // (CLI11's own codes, 104-109, would read as something else).
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const apart::InputError& e) {
     std::cerr << "apart: error: " << e.what() << "\n";
     return 2;

@@ -16,10 +16,12 @@
 #include "precedence/and_or.h"
 #include "precedence/dot.h"
 #include "precedence/graphs.h"
+#include "planning/assembly_problem.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <set>
@@ -38,7 +40,22 @@ struct Options {
   std::vector<std::string> remaining;
   long cell = -1;
   bool json = false;
+  // Options that apply to some graphs only: given with another graph, they are refused (exit 2).
+  std::vector<std::pair<CLI::Option*, std::vector<std::string>>> graph_only;
 };
+
+std::string joined(const std::vector<std::string>& graphs) {
+  std::string text;
+  for (size_t i = 0; i < graphs.size(); ++i) text += (i == 0 ? "" : i + 1 == graphs.size() ? " and " : ", ") + graphs[i];
+  return text;
+}
+
+void check_applicable(const Options& o) {
+  for (const auto& [option, graphs] : o.graph_only)
+    if (option->count() > 0 && std::find(graphs.begin(), graphs.end(), o.graph) == graphs.end())
+      throw CLI::ValidationError(option->get_name(), "does not apply to --graph " + o.graph + ": it is for the " + joined(graphs) +
+                                                         (graphs.size() == 1 ? " graph" : " graphs"));
+}
 
 std::string set_text(const PartSet& s, const std::vector<std::string>& names) { return to_string(s, names); }
 nlohmann::json set_json(const PartSet& s, const std::vector<std::string>& names) {
@@ -82,22 +99,29 @@ int run(Options& o) {
   const std::set<std::string> graphs = {"contact", "dbg", "ndbg", "influence", "andor", "interference", "subassemblies", "visibility"};
   if (!graphs.count(o.graph))
     throw_input_error(o.pipeline.input.path, 0, "unknown graph '" + o.graph + "' (valid: andor, contact, dbg, influence, interference, ndbg, subassemblies, visibility)");
+  check_applicable(o);
   PipelineOptions scoped;  // the planning options' scope parser, for this command's --scope
   find_option_by_key("scope")->apply(scoped, {o.scope}, "--scope");
   const Scope scope = scoped.problem.scope;
 
   std::optional<Assembly> assembly;
   std::shared_ptr<const BlockingTable> table;
-  std::vector<std::string> fixed;
+  std::vector<std::string> fixed, tools;        // what a saved precedence file keeps of the parts:
+  std::vector<std::array<double, 3>> points;     // their tools and reference points (travel costs)
   if (is_precedence_file(o.pipeline.input.path)) {
     if (o.graph == "contact" || o.graph == "interference" || o.graph == "visibility")
       throw_input_error(o.pipeline.input.path, 0, "the " + o.graph + " graph needs geometry, not a precedence file");
     PrecedenceModel m = load_precedence(o.pipeline.input.path);
-    table = m.table, fixed = m.fixed;
+    table = m.table, fixed = m.fixed, tools = m.tools;
+    for (const auto& point : m.points)  // a file without points reads as all zeros: none to write
+      if (point != std::array<double, 3>{0, 0, 0}) points = m.points;
   } else {
     assembly = load_input(o.pipeline.input, report);
-    for (const Part& p : assembly->parts)
+    for (const Part& p : assembly->parts) {
       if (p.fixed) fixed.push_back(p.name);
+      tools.push_back(p.tool);
+      points.push_back(reference_point(*assembly, p, ProblemOptions{}.objective.reference));
+    }
     if (o.graph == "interference") {
       // Giri 2019's layout is over the six axis directions, x+ x- y+ y- z+ z-.
       TableOptions axes = o.pipeline.table;
@@ -219,10 +243,6 @@ int run(Options& o) {
       out["parts"].push_back({{"name", names[p]}, {"families", list}});
     }
     if (!o.save.empty()) {
-      std::vector<std::string> tools;
-      std::vector<std::array<double, 3>> points;
-      if (assembly)
-        for (const Part& p : assembly->parts) tools.push_back(p.tool);
       save_precedence(o.save, *table, scope, fixed, tools, points);
       text << "wrote " << o.save << "\n";
     }
@@ -283,13 +303,21 @@ void add_precedence_command(CLI::App& app) {
   auto options = std::make_shared<Options>(*command);
   Options& o = *options;
   command->add_option("--graph", o.graph, "contact, dbg, ndbg, influence, andor, interference, subassemblies, visibility")->required();
-  command->add_option("--direction", o.direction, "dbg: the direction x,y,z (a cell representative)");
-  command->add_option("--cell", o.cell, "dbg: the cell by index");
-  command->add_option("--remaining", o.remaining, "the parts still present (default all; comma separated)")->delimiter(',');
-  command->add_option("--scope", o.scope, "global or local blocking")->capture_default_str();
-  command->add_option("--dot", o.dot, "write the graph as Graphviz DOT");
-  command->add_option("--svg", o.svg, "render the graph as SVG (needs Graphviz's dot)");
-  command->add_option("--save-precedence", o.save, "andor: write the precedence file");
+  const std::vector<std::string> drawn = {"contact", "dbg", "influence", "andor"};
+  auto only = [&](CLI::Option* option, std::vector<std::string> graphs) {
+    option->description(option->get_description() + " [" + joined(graphs) + "]");
+    o.graph_only.push_back({option, std::move(graphs)});
+  };
+  only(command->add_option("--direction", o.direction, "the direction x,y,z (a cell representative)"), {"dbg"});
+  only(command->add_option("--cell", o.cell, "the cell by index"), {"dbg"});
+  only(command->add_option("--remaining", o.remaining, "the parts still present (default all; comma separated)")->delimiter(','),
+       {"dbg", "influence", "subassemblies"});
+  only(command->add_option("--scope", o.scope, "global or local blocking")->capture_default_str(),
+       {"dbg", "ndbg", "influence", "andor", "interference", "subassemblies"});
+  only(command->add_option("--dot", o.dot, "write the graph as Graphviz DOT"), drawn);
+  only(command->add_option("--svg", o.svg, "render the graph as SVG (needs Graphviz's dot)"), drawn);
+  only(command->add_option("--save-precedence", o.save, "write the precedence file (with the parts' tools and reference points)"),
+       {"andor"});
   command->add_flag("--json", o.json, "print the result as JSON");
   on_run(command, [options] { return run(*options); });
 }

@@ -6,19 +6,26 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <set>
 
 namespace apart::cli {
 namespace {
+
+bool quiet_output = false;
 
 struct Terminal {
   std::mutex mutex;
   bool line_open = false;  // a progress line waits for its end
   std::chrono::steady_clock::time_point last{};
+  std::set<std::string> finished;  // stages already given their line (not a terminal)
 };
 
 }  // namespace
 
+void set_quiet(bool quiet) { quiet_output = quiet; }
+
 Reporter terminal_reporter() {
+  if (quiet_output) return {};
   auto terminal = std::make_shared<Terminal>();
   Reporter r;
   r.on_message = [terminal](const std::string& stage, const std::string& text) {
@@ -33,11 +40,18 @@ Reporter terminal_reporter() {
       const bool last = total > 0 && done >= total;
       if (!last && now - terminal->last < std::chrono::milliseconds(100)) return;  // a redraw every 0.1 s at most
       terminal->last = now;
-      std::cerr << "\r" << stage << ": " << done;
+      std::cerr << "\r\033[K" << stage << ": " << done;  // \033[K: clear what a longer line left
       if (total) std::cerr << "/" << total;
       std::cerr << std::flush;
       terminal->line_open = !last;
       if (last) std::cerr << "\n";
+    };
+  } else {
+    r.on_progress = [terminal](const std::string& stage, size_t done, size_t total) {
+      if (total == 0 || done < total) return;
+      std::lock_guard lock(terminal->mutex);
+      if (!terminal->finished.insert(stage).second) return;
+      std::cerr << stage << ": " << done << "/" << total << " done\n";
     };
   }
   return r;

@@ -1,11 +1,15 @@
-// The command line's Reporter: the library's messages as "stage: text" lines on stderr, and its
-// progress as one line redrawn in place, only when stderr is a terminal (a log or a pipe gets
-// the messages alone, one line each). --quiet-style silence is an empty Reporter.
+// The command line's Reporter: the library's messages as "stage: text" lines on stderr; progress
+// as one line redrawn in place when stderr is a terminal, and as one line per finished stage when
+// it is a log or a pipe (no carriage returns in files). `--quiet` silences both (errors are not
+// messages: they still go to stderr).
 #pragma once
 
 #include "core/report.h"
 
 namespace apart::cli {
+
+// Set once from `--quiet` before a command runs.
+void set_quiet(bool quiet);
 
 Reporter terminal_reporter();
 

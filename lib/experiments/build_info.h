@@ -9,6 +9,9 @@
 namespace apart {
 
 std::string build_revision();
+// The commit alone, without "-dirty": run keys use it, so that local changes (the main job's own
+// outputs, an edited config) do not make every finished run look new.
+std::string build_commit();
 std::string build_compiler();
 nlohmann::json library_versions();  // cgal, boost, gmp, opencascade (when built with STEP)
 std::string host_name();

@@ -104,10 +104,11 @@ std::pair<size_t, size_t> parse_shard(const std::string& text) {
 
 std::string run_key(const ExperimentConfig& c, const DatasetConfig& d, const SolverConfig& s, unsigned seed) {
   std::ostringstream what;
-  // The build's revision is part of the key: a rebuilt apart runs the grid again instead of
-  // resuming from another revision's records (which stay in the store).
+  // The build's commit is part of the key: an apart built from another commit runs the grid again
+  // instead of resuming from its records (which stay in the store). Local changes ("-dirty") are
+  // not: the record keeps the full revision, and resuming stays possible while a tree is edited.
   what << d.fingerprint << "\n--\n" << s.fingerprint << "\n--\nseed " << seed << " budget " << c.seconds << " " << c.nodes
-       << "\nrevision " << build_revision();
+       << "\nrevision " << build_commit();
   return stable_hash(what.str());
 }
 

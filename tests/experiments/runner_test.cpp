@@ -1,5 +1,6 @@
 // The experiment runner as a library class: the grid's records in grid order, resume from the
 // store, shards that add up to the whole grid, the config's keys read by the pipeline's parsers.
+#include "experiments/build_info.h"
 #include "experiments/experiment_config.h"
 #include "experiments/result_store.h"
 #include "experiments/runner.h"
@@ -83,6 +84,21 @@ TEST(ExperimentConfig, DatasetKeysGoThroughThePipelinesParsers) {
   EXPECT_EQ(o.problem.objective.start, (std::array<double, 3>{1, 2, 3}));
   ASSERT_EQ(o.threaded.size(), 1u);
   EXPECT_EQ(o.threaded[0].first, "top");
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+TEST(BuildInfo, RunKeysUseTheCommitWithoutLocalChanges) {
+  // The record keeps the full revision; the key only the commit, so an edited work tree (the
+  // main job's outputs, a changed config) still resumes the runs it finished.
+  const std::string revision = build_revision(), commit = build_commit();
+  EXPECT_EQ(revision.rfind(commit, 0), 0u) << revision;
+  EXPECT_TRUE(commit.size() < 6 || commit.compare(commit.size() - 6, 6, "-dirty") != 0) << commit;
+  EXPECT_TRUE(revision == commit || revision == commit + "-dirty") << revision;
 }
 
 }  // namespace

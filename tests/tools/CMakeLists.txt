@@ -208,7 +208,7 @@ add_test(NAME cli.bad.merge_into_a_bare_file_name COMMAND bash -c "set -e; d='${
 add_test(NAME cli.bad.store_in_use COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_lock.sh ${APART_BIN}
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/store-lock)
 set(STEP_FOR_DISK_TEST "")
-if(APART_WITH_STEP)
+if(APART_WITH_STEP AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")  # OpenCASCADE's own leaks stop a sanitized import
   set(STEP_FOR_DISK_TEST ${DATA}/costa2018-starter-motor/StarterMotor.step)
 endif()
 add_test(NAME cli.bad.disk_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh ${APART_BIN}
@@ -219,3 +219,8 @@ if(APART_WITH_STEP)
            ${DATA}/costa2018-starter-motor/StarterMotor.step ${CMAKE_CURRENT_BINARY_DIR}/corrupt-step)
   set_tests_properties(cli.bad.corrupt_step PROPERTIES TIMEOUT 300)
 endif()
+
+# The README's exit-code table, and what stderr gets in a log and with --quiet.
+add_test(NAME cli.exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh ${APART_BIN} ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/exit-codes)
+add_test(NAME cli.progress_lines_and_quiet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_lines.sh ${APART_BIN} ${DATA}
+         ${CMAKE_CURRENT_BINARY_DIR}/progress-lines)
