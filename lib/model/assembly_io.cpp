@@ -8,7 +8,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 
@@ -333,6 +336,78 @@ Assembly parse_assembly(const std::string& text, const std::string& path, const 
   Assembly a = with_yaml_errors(path, [&] { return Reader(path, report).assembly(root); });
   place_geometry(a);
   return a;
+}
+
+Assembly load_mesh_folder(const std::string& dir, const Reporter& report) {
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) throw_input_error(dir, 0, "not a folder");
+  // One part per mesh file, in name order (a folder lists its files in no fixed order).
+  std::vector<fs::path> meshes;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (entry.is_regular_file() && (ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off")) meshes.push_back(entry.path());
+  }
+  if (error) throw_input_error(dir, 0, "cannot list the folder: " + error.message());
+  if (meshes.empty()) throw_input_error(dir, 0, "no mesh files (.obj, .stl, .ply, .off) in this folder");
+  std::sort(meshes.begin(), meshes.end());
+  // The sidecar: the keys of an assembly file but `parts`, whose entries add to the parts made
+  // from the files (by name: tool, fixed, fastener, placement).
+  const fs::path sidecar = fs::path(dir) / kMeshFolderSidecar;
+  const std::string where = fs::exists(sidecar) ? sidecar.string() : (fs::path(dir) / "").string();
+  YAML::Node root(YAML::NodeType::Map);
+  if (fs::exists(sidecar)) {
+    try {
+      root = YAML::Load(read_input_file(sidecar.string(), "folder's assembly sidecar"));
+    } catch (const YAML::Exception& e) {
+      throw_input_error(sidecar.string(), e.mark.line + 1, "YAML syntax error: " + e.msg);
+    }
+    if (!root.IsMap()) throw_input_error(sidecar.string(), 0, "the sidecar must be a mapping (units, annotations, parts, ...)");
+  }
+  return with_yaml_errors(where, [&] {
+    Reader reader(where, report);
+    reader.allow_keys(root, {"units", "parts", "annotations", "clearance", "repair", "directions", "description"}, "folder sidecar");
+    YAML::Node extra = root["parts"];
+    if (extra && !extra.IsMap()) reader.fail(extra, "parts in a folder's sidecar map file names (without extension) to part keys");
+    std::set<std::string> named;
+    if (extra)
+      for (const auto& kv : extra)
+        if (!named.insert(kv.first.as<std::string>()).second) reader.fail(kv.first, "duplicate key '" + kv.first.as<std::string>() + "' in parts");
+    std::map<std::string, fs::path> by_name;
+    YAML::Node parts(YAML::NodeType::Sequence);
+    for (const fs::path& file : meshes) {
+      const std::string name = file.stem().string();
+      if (auto [it, fresh] = by_name.emplace(name, file); !fresh)
+        throw_input_error(dir, 0, "two mesh files make part '" + name + "': " + it->second.filename().string() + " and " + file.filename().string());
+      YAML::Node part(YAML::NodeType::Map);
+      part["name"] = name;
+      part["mesh"] = file.filename().string();
+      if (extra && extra[name]) {
+        if (!extra[name].IsMap()) reader.fail(extra[name], "part '" + name + "' in the sidecar needs a mapping (tool, fixed, fastener, placement)");
+        for (const auto& kv : extra[name]) {
+          const std::string key = kv.first.as<std::string>();
+          if (key == "name" || key == "mesh") reader.fail(kv.first, "'" + key + "' comes from the file name");
+          part[key] = kv.second;
+        }
+      }
+      parts.push_back(part);
+    }
+    if (extra)
+      for (const auto& kv : extra)
+        if (!by_name.count(kv.first.as<std::string>()))
+          reader.fail(kv.first, "no mesh file for part '" + kv.first.as<std::string>() + "' in " + dir);
+    YAML::Node assembly(YAML::NodeType::Map);
+    for (const auto& kv : root)
+      if (kv.first.as<std::string>() != "parts") assembly[kv.first.as<std::string>()] = kv.second;
+    if (!assembly["units"]) {
+      assembly["units"] = "mm";
+      report.message("load", dir + ": units mm (a " + std::string(kMeshFolderSidecar) + " beside the meshes may say otherwise)");
+    }
+    assembly["parts"] = parts;
+    Assembly a = reader.assembly(assembly);
+    place_geometry(a);
+    return a;
+  });
 }
 
 void save_assembly(const Assembly& a, const std::string& path) {

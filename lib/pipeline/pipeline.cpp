@@ -16,6 +16,7 @@
 #endif
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -95,6 +96,8 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
 #else
     throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
 #endif
+  } else if (std::filesystem::is_directory(options.path)) {
+    assembly = load_mesh_folder(options.path, report);
   } else {
     assembly = load_assembly(options.path, report);
   }

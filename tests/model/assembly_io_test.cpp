@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace apart {
 namespace {
 
@@ -131,6 +133,66 @@ TEST(AssemblyIo, ExcludingPartsDropsTheirAnnotations) {
   EXPECT_EQ(a.parts.size(), 2u);
   EXPECT_TRUE(a.annotations.empty());
   EXPECT_NE(input_error_of([&] { exclude_parts(a, {"bolt"}); }).find("cannot exclude unknown part 'bolt'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// A unit cube as OBJ, shifted by x (one part per file, the layout of public assembly datasets).
+std::string cube_obj(int x) {
+  std::string v;
+  for (int i = 0; i < 8; ++i)
+    v += "v " + std::to_string(x + (i & 1)) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+  return v + "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+}
+
+TEST(MeshFolder, OnePartPerFileNamedByTheFile) {
+  test::write_file("folder/plain/b-right.obj", cube_obj(1));
+  std::string dir = std::filesystem::path(test::write_file("folder/plain/a-left.OBJ", cube_obj(0))).parent_path().string();
+  test::write_file("folder/plain/notes.txt", "not a mesh");
+  Assembly a = load_mesh_folder(dir);
+  ASSERT_EQ(a.parts.size(), 2u);
+  EXPECT_EQ(a.parts[0].name, "a-left");
+  EXPECT_EQ(a.parts[1].name, "b-right");
+  EXPECT_EQ(a.units, "mm");
+  EXPECT_EQ(six_signed_volume(a.parts[1].placed_solids[0]), 6);
+  EXPECT_EQ(bounding_box(a.parts[1].placed_solids[0]).min.x, 1);
+}
+
+TEST(MeshFolder, TheSidecarAddsUnitsAnnotationsAndPartKeys) {
+  test::write_file("folder/sidecar/screw.obj", cube_obj(1));
+  test::write_file("folder/sidecar/plate.obj", cube_obj(0));
+  std::string sidecar = test::write_file("folder/sidecar/apart.yaml",
+                                         "units: cm\nannotations:\n  - {threaded: [screw, plate]}\n"
+                                         "parts:\n  plate: {fixed: true}\n  screw: {tool: hex-key, fastener: screw}\n");
+  Assembly a = load_mesh_folder(std::filesystem::path(sidecar).parent_path().string());
+  EXPECT_EQ(a.units, "cm");
+  ASSERT_EQ(a.parts.size(), 2u);
+  EXPECT_TRUE(a.parts[0].fixed);
+  EXPECT_EQ(a.parts[1].tool, "hex-key");
+  EXPECT_EQ(a.parts[1].fastener, "screw");
+  ASSERT_EQ(a.annotations.size(), 1u);
+  EXPECT_EQ(a.annotations[0].first, "screw");
+}
+
+TEST(MeshFolder, MistakesAreNamed) {
+  std::string empty = std::filesystem::path(test::write_file("folder/empty/readme.txt", "")).parent_path().string();
+  EXPECT_EQ(input_error_of([&] { load_mesh_folder(empty); }), empty + ": no mesh files (.obj, .stl, .ply, .off) in this folder");
+  test::write_file("folder/twice/gear.obj", cube_obj(0));
+  std::string twice = std::filesystem::path(test::write_file("folder/twice/gear.stl", "solid x\nendsolid x\n")).parent_path().string();
+  EXPECT_EQ(input_error_of([&] { load_mesh_folder(twice); }), twice + ": two mesh files make part 'gear': gear.obj and gear.stl");
+  test::write_file("folder/ghost/a.obj", cube_obj(0));
+  std::string ghost = test::write_file("folder/ghost/apart.yaml", "units: mm\nparts:\n  a: {fixed: true}\n  b: {tool: x}\n");
+  EXPECT_NE(input_error_of([&] { load_mesh_folder(std::filesystem::path(ghost).parent_path().string()); })
+                .find("apart.yaml:4: no mesh file for part 'b'"),
+            std::string::npos);
+  test::write_file("folder/badkey/a.obj", cube_obj(0));
+  std::string badkey = test::write_file("folder/badkey/apart.yaml", "units: mm\ncolour: red\n");
+  EXPECT_NE(input_error_of([&] { load_mesh_folder(std::filesystem::path(badkey).parent_path().string()); }).find("apart.yaml:2: unknown key 'colour'"),
+            std::string::npos);
 }
 
 }  // namespace

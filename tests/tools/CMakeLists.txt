@@ -224,3 +224,4 @@ endif()
 add_test(NAME cli.exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh ${APART_BIN} ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/exit-codes)
 add_test(NAME cli.progress_lines_and_quiet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_lines.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/progress-lines)
+add_test(NAME cli.mesh_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh_folder.sh ${APART_BIN} ${CMAKE_CURRENT_BINARY_DIR}/mesh-folder)
