@@ -6,7 +6,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 out=$1
 mkdir -p "$out"
-cp "$here/package.json" "$here/package-lock.json" "$here/viewer.js" "$out/"
+cp "$here/package.json" "$here/package-lock.json" "$here/viewer.js" "$here/validate-gltf.mjs" "$out/"
 cd "$out"
 npm ci --no-audit --no-fund --loglevel=error
 node_modules/.bin/esbuild viewer.js --bundle --format=iife --minify --legal-comments=inline \

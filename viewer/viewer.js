@@ -1,7 +1,10 @@
 // apart's exploded-view page (written by `apart explode`): the plan's glTF scene with its
-// animation, a step slider, play/pause, and the current step's part, tool and direction. The
-// page carries its data (window.APART_EXPLODED) and this bundle inline, so it opens from disk
-// with no server and no network. Without WebGL the controls and texts still work.
+// animation, a step slider, play/pause, the current step's part, tool and direction, and a label
+// with a leader line on every part (its removal step and name). The camera frames what is in
+// view at the current step; `?step=N` opens at a step, `&figure=1` drops the controls for a
+// picture (the PNG `apart explode --png` takes). The page carries its data
+// (window.APART_EXPLODED) and this bundle inline, so it opens from disk with no server and no
+// network. Without WebGL the controls and texts still work.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -9,9 +12,13 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 const data = window.APART_EXPLODED;
 const extras = data.gltf.extras || {};
 const plan = extras.plan || [];
+const parts = extras.parts || [];
 const perStep = extras.seconds_per_step || 1;
 const end = plan.length * perStep;
 const $ = (id) => document.getElementById(id);
+const query = new URLSearchParams(window.location.search);
+const figure = query.get('figure') === '1';
+if (figure) document.body.classList.add('figure');
 
 // The assembly order is the plan reversed.
 for (const s of [...plan].reverse()) {
@@ -21,10 +28,22 @@ for (const s of [...plan].reverse()) {
   $('order').appendChild(li);
 }
 
+// One label per part: "step  name", or the name and "stays" / "fixed" for parts the plan keeps.
+const labels = parts.map((p) => {
+  const div = document.createElement('div');
+  div.className = 'tag' + (p.step ? '' : ' stays');
+  div.textContent = p.step ? `${p.step}  ${p.part}` : `${p.part} (${p.fixed ? 'fixed' : 'stays'})`;
+  $('tags').appendChild(div);
+  const line = document.createElementNS('http://www.w3.org/2000/svg', 'line');
+  $('leaders').appendChild(line);
+  return { div, line, part: p };
+});
+
 let time = 0;
 let playing = false;
 let mixer = null;
 let action = null;
+let refit = () => {};
 
 // Poses the scene at `t`: a finished LoopOnce action pauses itself, so it is woken each time.
 function pose(t) {
@@ -42,10 +61,13 @@ function show(t) {
   $('part').textContent = current ? current.part : '(assembled)';
   $('tool').textContent = current ? current.tool : '-';
   $('direction').textContent = current ? current.direction : '-';
+  $('caption').textContent = current ? `step ${done} of ${plan.length}: ${current.part} along ${current.direction}`
+                                     : `assembled (${plan.length} steps to take it apart)`;
   $('slider').value = String(time / perStep);
   for (const li of $('order').children) li.classList.toggle('gone', Number(li.dataset.step) <= done);
   document.body.dataset.step = String(done);
   pose(time);
+  refit();
 }
 
 $('slider').max = String(plan.length);
@@ -55,7 +77,6 @@ $('play').addEventListener('click', () => {
   if (playing && time >= end) show(0);
   $('play').textContent = playing ? 'pause' : 'play';
 });
-const query = new URLSearchParams(window.location.search);
 show((Number(query.get('step')) || 0) * perStep);
 
 let renderer;
@@ -66,24 +87,148 @@ try {
 }
 if (renderer) {
   const scene = new THREE.Scene();
-  scene.background = new THREE.Color(0xf4f4f4);
+  scene.background = new THREE.Color(0xffffff);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x666666, 2.5));
   const sun = new THREE.DirectionalLight(0xffffff, 2);
-  sun.position.set(1, 2, 3);
+  sun.position.set(1, 3, 2);
   scene.add(sun);
-  const camera = new THREE.PerspectiveCamera(40, 1, 1e-4, 1e4);
-  camera.up.set(0, 0, 1);
+  const camera = new THREE.PerspectiveCamera(30, 1, 1e-4, 1e4);
+  camera.up.set(0, 1, 0);  // glTF is +Y up (the scene's root turns the assembly's +Z to +Y)
+  // A 2D assembly is seen from above (its +Y up on screen). A 3D one from the side, from above,
+  // out of the 8 x 3 directions between the axes the one that looks most across the directions
+  // the parts leave along, so that the explosion spreads on screen instead of along the line of
+  // sight. (The plan's directions are in the assembly's frame: (x, y, z) is (x, z, -y) here.)
+  const flat = extras.dimension === 2;
+  const leaving = plan.map((s) => {
+    const m = /\(([^,]+), ([^,]+), ([^)]+)\)/.exec(s.direction || '');
+    const v = m ? new THREE.Vector3(Number(m[1]), Number(m[3]), -Number(m[2])) : new THREE.Vector3();
+    return v.lengthSq() > 0 && v.x === v.x ? v.normalize() : null;
+  }).filter(Boolean);
+  let viewDirection = new THREE.Vector3(0.55, 0.5, 0.85).normalize();
+  if (flat) {
+    viewDirection = new THREE.Vector3(0, 1, 0);
+    camera.up.set(0, 0, -1);
+  } else if (leaving.length) {
+    let best = -1;
+    for (const sx of [-1, 1]) for (const sz of [-1, 1]) for (const [a, b, c] of [[0.55, 0.5, 0.85], [0.85, 0.5, 0.55], [0.7, 0.35, 0.7]]) {
+      const v = new THREE.Vector3(sx * a, b, sz * c).normalize();
+      const score = Math.min(...leaving.map((d) => 1 - Math.abs(v.dot(d))));
+      if (score > best + 1e-9) { best = score; viewDirection = v; }
+    }
+  }
   const controls = new OrbitControls(camera, renderer.domElement);
+  let userMoved = false;
+  controls.addEventListener('start', () => { userMoved = true; });
+  let nodes = [];
+  // The free area: right of the panel when it shows.
+  const area = () => {
+    const w = window.innerWidth, h = window.innerHeight;
+    const panel = figure ? null : $('panel').getBoundingClientRect();
+    const left = panel && panel.right < w * 0.5 ? panel.right + 8 : 0;
+    return { left, top: 0, width: w - left, height: h - (figure ? 40 : 0) };
+  };
   const resize = () => {
     const w = window.innerWidth, h = window.innerHeight;
     renderer.setSize(w, h, false);
-    camera.aspect = w / h;
+    const a = area();
+    camera.aspect = a.width / a.height;
+    // The picture is drawn in the free area only.
+    renderer.setViewport(a.left, h - a.top - a.height, a.width, a.height);
+    renderer.setScissor(a.left, h - a.top - a.height, a.width, a.height);
     camera.updateProjectionMatrix();
+    refit();
   };
+  // Fits the camera to what is in view now: the assembled product at step 0, the product and the
+  // parts taken out so far later on. The labels get a margin.
+  const fit = () => {
+    if (!nodes.length) return;
+    const box = new THREE.Box3();
+    for (const n of nodes) box.expandByObject(n);
+    if (box.isEmpty()) return;
+    const centre = box.getCenter(new THREE.Vector3());
+    const radius = box.getSize(new THREE.Vector3()).length() / 2 || 1;
+    const vertical = THREE.MathUtils.degToRad(camera.fov) / 2;
+    const horizontal = Math.atan(Math.tan(vertical) * camera.aspect);
+    let distance = (radius / Math.sin(Math.min(vertical, horizontal))) * 1.08;  // the bounding sphere fits
+    const corners = [];
+    for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z])
+      corners.push(new THREE.Vector3(x, y, z));
+    // Then closer, until the box's corners fill 85 % of the frame (the labels need the rest).
+    for (let pass = 0; pass < 4; ++pass) {
+      camera.position.copy(centre).addScaledVector(viewDirection, distance);
+      camera.near = distance / 100;
+      camera.far = distance * 100;
+      camera.updateProjectionMatrix();
+      camera.lookAt(centre);
+      camera.updateMatrixWorld(true);
+      const reach = Math.max(...corners.map((c) => { const p = c.clone().project(camera); return Math.max(Math.abs(p.x), Math.abs(p.y)); }));
+      if (!(reach > 0)) break;
+      distance *= 0.5 + 0.5 * reach / 0.85;
+    }
+    camera.position.copy(centre).addScaledVector(viewDirection, distance);
+    camera.near = distance / 100;
+    camera.far = distance * 100;
+    camera.updateProjectionMatrix();
+    controls.target.copy(centre);
+    controls.update();
+  };
+  refit = () => { if (!userMoved) fit(); };
   window.addEventListener('resize', resize);
-  resize();
+  // Labels: each at its part's centre on screen, pushed outwards from the picture's centre, kept
+  // inside the free area; a leader line joins them.
+  const placeLabels = () => {
+    const a = area();
+    const cx = a.left + a.width / 2, cy = a.top + a.height / 2;
+    let inside = 0;
+    const placed = [];
+    for (const l of labels) {
+      const node = nodes.find((n) => n.name === l.part.part);
+      if (!node) continue;
+      const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
+      const px = a.left + (c.x + 1) / 2 * a.width, py = a.top + (1 - c.y) / 2 * a.height;
+      let dx = px - cx, dy = py - cy;
+      const len = Math.hypot(dx, dy) || 1;
+      dx /= len; dy /= len;
+      const w = l.div.offsetWidth, h = l.div.offsetHeight;
+      let lx = px + dx * 36 - (dx < 0 ? w : 0), ly = py + dy * 28 - h / 2;
+      lx = Math.max(a.left + 4, Math.min(lx, a.left + a.width - w - 4));
+      ly = Math.max(a.top + 4, Math.min(ly, a.top + a.height - h - 4));
+      // Away from labels already placed: down (or up at the bottom) until it is free.
+      for (let tries = 0; tries < 40; ++tries) {
+        const hit = placed.find((r) => lx < r.x + r.w + 2 && r.x < lx + w + 2 && ly < r.y + r.h + 1 && r.y < ly + h + 1);
+        if (!hit) break;
+        ly = dy >= 0 ? hit.y + hit.h + 2 : hit.y - h - 2;
+        if (ly + h > a.top + a.height - 4 || ly < a.top + 4) { ly = Math.max(a.top + 4, Math.min(ly, a.top + a.height - h - 4)); lx += (dx < 0 ? -1 : 1) * (w / 2); }
+        lx = Math.max(a.left + 4, Math.min(lx, a.left + a.width - w - 4));
+      }
+      placed.push({ x: lx, y: ly, w, h });
+      l.div.style.left = `${lx}px`;
+      l.div.style.top = `${ly}px`;
+      const ax = dx < 0 ? lx + w : lx, ay = ly + h / 2;
+      l.line.setAttribute('x1', px); l.line.setAttribute('y1', py);
+      l.line.setAttribute('x2', ax); l.line.setAttribute('y2', ay);
+      if (lx >= 0 && ly >= 0 && lx + w <= window.innerWidth && ly + h <= window.innerHeight) inside++;
+    }
+    document.body.dataset.labelsInside = String(inside);
+    document.body.dataset.labels = String(labels.length);
+  };
+  // The share of the free area the product covers on screen (for the tests and for people).
+  const productShare = () => {
+    const box = new THREE.Box3();
+    for (const n of nodes) box.expandByObject(n);
+    const corners = [];
+    for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z])
+      corners.push(new THREE.Vector3(x, y, z).project(camera));
+    const xs = corners.map((p) => p.x), ys = corners.map((p) => p.y);
+    return Math.max((Math.max(...xs) - Math.min(...xs)) / 2, (Math.max(...ys) - Math.min(...ys)) / 2);
+  };
   new GLTFLoader().parse(JSON.stringify(data.gltf), '', (gltf) => {
     scene.add(gltf.scene);
+    nodes = parts.map((p) => gltf.scene.getObjectByName(p.part)).filter(Boolean);
+    for (const n of nodes) {
+      const p = parts.find((q) => q.part === n.name);
+      if (p && !p.step) n.traverse((o) => { if (o.material) { o.material = o.material.clone(); o.material.color.set(0xb8b8b8); } });
+    }
     if (gltf.animations.length) {
       mixer = new THREE.AnimationMixer(gltf.scene);
       action = mixer.clipAction(gltf.animations[0]);
@@ -91,21 +236,16 @@ if (renderer) {
       action.clampWhenFinished = true;
       action.play();
     }
-    // Frame the assembly and its exploded state together.
-    const box = new THREE.Box3().setFromObject(gltf.scene);
-    if (mixer) {
-      pose(end);
-      gltf.scene.updateMatrixWorld(true);
-      box.union(new THREE.Box3().setFromObject(gltf.scene));
-      pose(time);
-    }
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = box.getSize(new THREE.Vector3()).length() || 1;
-    camera.position.copy(centre).add(new THREE.Vector3(0.55, -0.85, 0.5).multiplyScalar(size * 1.05));
-    controls.target.copy(centre);
-    controls.update();
+    pose(time);
+    gltf.scene.updateMatrixWorld(true);
+    resize();
+    fit();
+    renderer.render(scene, camera);
+    placeLabels();
+    document.body.dataset.productShare = productShare().toFixed(3);
     document.body.dataset.loaded = 'yes';
   }, (error) => { $('message').textContent = `Cannot read the scene: ${error.message || error}`; });
+  renderer.setScissorTest(true);
   const clock = new THREE.Clock();
   renderer.setAnimationLoop(() => {
     const dt = clock.getDelta();
@@ -115,5 +255,6 @@ if (renderer) {
     }
     controls.update();
     renderer.render(scene, camera);
+    placeLabels();
   });
 }

@@ -349,7 +349,13 @@ Assembly load_mesh_folder(const std::string& dir, const Reporter& report) {
     if (entry.is_regular_file() && (ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off")) meshes.push_back(entry.path());
   }
   if (error) throw_input_error(dir, 0, "cannot list the folder: " + error.message());
-  if (meshes.empty()) throw_input_error(dir, 0, "no mesh files (.obj, .stl, .ply, .off) in this folder");
+  if (meshes.empty()) {
+    std::string hint;  // a folder holding an assembly file: the user meant the file
+    for (const auto& entry : fs::directory_iterator(dir, error))
+      if (entry.path().extension() == ".yaml" && entry.path().filename() != kMeshFolderSidecar && hint.empty())
+        hint = "; an assembly file is given by its path: " + entry.path().string();
+    throw_input_error(dir, 0, "no mesh files (.obj, .stl, .ply, .off) in this folder" + hint);
+  }
   std::sort(meshes.begin(), meshes.end());
   // The sidecar: the keys of an assembly file but `parts`, whose entries add to the parts made
   // from the files (by name: tool, fixed, fastener, placement).

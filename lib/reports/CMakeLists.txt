@@ -9,7 +9,7 @@ if(APART_NPM)
   set(viewer_src ${PROJECT_SOURCE_DIR}/viewer)
   add_custom_command(OUTPUT ${APART_VIEWER_DIR}/apart-viewer.js
     COMMAND bash ${viewer_src}/build.sh ${APART_VIEWER_DIR}
-    DEPENDS ${viewer_src}/viewer.js ${viewer_src}/package.json ${viewer_src}/package-lock.json ${viewer_src}/build.sh
+    DEPENDS ${viewer_src}/viewer.js ${viewer_src}/package.json ${viewer_src}/package-lock.json ${viewer_src}/build.sh ${viewer_src}/validate-gltf.mjs
     COMMENT "Bundling the exploded-view page (three.js from npm)")
   add_custom_target(apart_viewer ALL DEPENDS ${APART_VIEWER_DIR}/apart-viewer.js)
   set_property(SOURCE exploded_view.cpp APPEND PROPERTY COMPILE_DEFINITIONS APART_VIEWER_DIR="${APART_VIEWER_DIR}")

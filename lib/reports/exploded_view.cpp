@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <iomanip>
+#include <map>
 #include <cmath>
 #include <optional>
 #include <cstdlib>
@@ -68,9 +69,21 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
  #order { margin: 6px 0 0; padding-left: 22px; max-height: 40vh; overflow: auto; }
  #order li.gone { color: #999; }
  .label { color: #555; }
+ #leaders { position: fixed; inset: 0; width: 100vw; height: 100vh; pointer-events: none; }
+ #leaders line { stroke: #444; stroke-width: 1; }
+ #tags .tag { position: fixed; font: 12px sans-serif; white-space: nowrap; padding: 1px 4px; background: rgba(255,255,255,0.85);
+              border: 1px solid #999; border-radius: 3px; pointer-events: none; }
+ #tags .tag.stays { color: #666; font-style: italic; }
+ #caption { display: none; position: fixed; left: 0; right: 0; bottom: 0; height: 40px; line-height: 40px; text-align: center;
+            font: 15px sans-serif; background: #fff; }
+ body.figure #panel { display: none; }
+ body.figure #caption { display: block; }
 </style></head>
 <body>
 <canvas id="view"></canvas>
+<svg id="leaders"></svg>
+<div id="tags"></div>
+<div id="caption"></div>
 <div id="panel">
  <h1>)" << html_escape(title) << R"(</h1>
  <div><button id="play">play</button> <input id="slider" type="range" min="0" step="0.01" value="0"> step <span id="step">0</span></div>
@@ -158,10 +171,10 @@ void snapshot(const std::string& page, int step, const std::string& png) {
     throw_input_error(png, 0, "a PNG needs headless Chromium, which is not installed (apt-get install chromium); the page is " + page);
   std::string profile = std::filesystem::path(png).parent_path().string();
   profile = (profile.empty() ? "." : profile) + "/.chromium-profile";
-  std::string url = "file://" + std::filesystem::absolute(page).string() + (step >= 0 ? "?step=" + std::to_string(step) : "");
+  std::string url = "file://" + std::filesystem::absolute(page).string() + "?figure=1" + (step >= 0 ? "&step=" + std::to_string(step) : "");
   std::string command = browser + " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking"
                         " --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions"
-                        " --hide-scrollbars --window-size=1200,800 --virtual-time-budget=4000 --user-data-dir='" + profile +
+                        " --hide-scrollbars --window-size=1600,1000 --virtual-time-budget=4000 --user-data-dir='" + profile +
                         "' --screenshot='" + std::filesystem::absolute(png).string() + "' '" + url + "' >/dev/null 2>&1";
   int status = std::system(command.c_str());
   std::filesystem::remove_all(profile);
@@ -267,11 +280,49 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     nodes.push_back({{"name", part.name}, {"mesh", meshes.size() - 1}});
   }
   const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double distance = 1.5 * diagonal;
-
-  // The animation: step k (from 0) moves its part during [k, k + 1] seconds and leaves it there.
+  // Offsets the way CAD exploded views look: a part moves along its exact direction until it
+  // clears the whole assembly by a gap, and parts leaving the same way are stacked beyond each
+  // other (the earlier a part leaves, the further out it sits), each by its own extent along the
+  // direction. So the explosion stays about as compact as the product instead of growing with
+  // the number of steps.
+  const double gap = 0.1 * diagonal;  // between the product and the first part out
+  auto spacing = [&](double own) { return 0.03 * diagonal + 0.2 * own; };  // between parts of one stack
+  auto extent = [&](const Part& part, const double u[3]) {  // [min, max] of v . u over the part (metres)
+    double e[2] = {1e300, -1e300};
+    auto add = [&](double x, double y, double z) {
+      double t = (x * u[0] + y * u[1] + z * u[2]) * scale;
+      e[0] = std::min(e[0], t), e[1] = std::max(e[1], t);
+    };
+    for (const TriangleMesh& m : part.placed_solids)
+      for (const Vec3& v : m.vertices) add(to_double(v.x), to_double(v.y), to_double(v.z));
+    for (const Polygon2& poly : part.placed_polygons)
+      for (const Vec2& v : poly.vertices) add(to_double(v.x), to_double(v.y), 0);
+    return std::array<double, 2>{e[0], e[1]};
+  };
   const auto& steps = plan.steps;
   const size_t n = steps.size();
+  std::vector<double> reach_of(n, 0);
+  {
+    std::map<std::string, double> stacked;  // per direction: how far out the stack already reaches
+    for (size_t k = n; k-- > 0;) {
+      auto index = assembly.find(steps[k].part);
+      if (!index) continue;  // named below, with the step
+      const Vec3& d = steps[k].direction;
+      double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double u[3] = {dx / len, dy / len, dz / len};
+      double assembly_front = -1e300;
+      for (const Part& part : assembly.parts) assembly_front = std::max(assembly_front, extent(part, u)[1]);
+      const auto own = extent(assembly.parts[*index], u);
+      const std::string key = to_string(primitive(d));
+      const bool first = !stacked.count(key);
+      const double start = (first ? assembly_front + gap : stacked[key] + spacing(own[1] - own[0]));
+      reach_of[k] = start - own[0];  // its nearest side just beyond the product or the stack
+      stacked[key] = start + (own[1] - own[0]);
+    }
+  }
+  const double distance = n ? *std::max_element(reach_of.begin(), reach_of.end()) : 0;
+
+  // The animation: step k (from 0) moves its part during [k, k + 1] seconds and leaves it there.
   nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array(), order = nlohmann::json::array();
   std::vector<int> removed_at(assembly.parts.size(), 0);  // 1-based step, 0: stays
   double farthest = distance;
@@ -282,12 +333,7 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     if (!index) throw_input_error(o.plan_path, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
                                                  " (subassembly steps are not animated yet)");
     const Vec3& d = steps[k].direction;
-    // Parts leaving the same way are spread out: the earlier a part leaves, the further it goes
-    // (one more distance per later step along the same direction), so the picture separates them.
-    double reach = distance;
-    for (size_t later = k + 1; later < n; ++later)
-      if (primitive(steps[later].direction) == primitive(d)) reach += distance;
-    farthest = std::max(farthest, reach);
+    const double reach = reach_of[k];
     double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
     float off[3] = {static_cast<float>(dx / len * reach), static_cast<float>(dy / len * reach), static_cast<float>(dz / len * reach)};
     // A two-step move makes its first move in the first half of the step (in metres).
@@ -320,8 +366,17 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", *index}, {"path", "translation"}}}});
     order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].tool}, {"direction", steps[k].motion}});
   }
-  nlohmann::json scene_nodes = nlohmann::json::array();
-  for (size_t i = 0; i < nodes.size(); ++i) scene_nodes.push_back(i);
+  // glTF is +Y up; assemblies are +Z up. One root node turns the assembly (a quarter turn about
+  // x: +Z to +Y, +Y to -Z); the parts and their animation stay in the assembly's own frame.
+  const size_t part_nodes = nodes.size();
+  nlohmann::json children = nlohmann::json::array();
+  for (size_t i = 0; i < part_nodes; ++i) children.push_back(i);
+  const double half = std::sqrt(0.5);
+  nodes.push_back({{"name", "assembly (+Z up, turned to glTF's +Y up)"}, {"children", children}, {"rotation", {-half, 0.0, 0.0, half}}});
+  nlohmann::json scene_nodes = nlohmann::json::array({part_nodes});
+  nlohmann::json labels = nlohmann::json::array();  // per part: its step (0: stays) and whether it is fixed
+  for (size_t p = 0; p < assembly.parts.size(); ++p)
+    labels.push_back({{"part", assembly.parts[p].name}, {"step", removed_at[p]}, {"fixed", assembly.parts[p].fixed}});
   nlohmann::json gltf{{"asset", {{"version", "2.0"}, {"generator", "apart explode"}}},
                       {"scene", 0},
                       {"scenes", {{{"name", assembly.source}, {"nodes", scene_nodes}}}},
@@ -332,14 +387,15 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
                       {"bufferViews", views},
                       {"buffers", {{{"byteLength", buffer.bytes().size()},
                                     {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes())}}}},
-                      {"extras", {{"plan", order}, {"seconds_per_step", 1}, {"explosion_distance_m", farthest}}}};
+                      {"extras", {{"plan", order}, {"parts", labels}, {"seconds_per_step", 1}, {"explosion_distance_m", farthest},
+                                  {"dimension", assembly.dimension}}}};
   if (n) gltf["animations"] = {{{"name", "disassembly"}, {"samplers", samplers}, {"channels", channels}}};
   make_output_folder(o.out, "exploded view");
   std::string path = o.out + "/exploded.gltf";
   write_output_file(path, gltf.dump() + "\n", "scene");
   {
     std::ostringstream line;
-    line << "wrote " << path << ": " << nodes.size() << " parts, " << n << " animated steps (1 s each), explosion distance "
+    line << "wrote " << path << ": " << part_nodes << " parts, " << n << " animated steps (1 s each), explosion distance "
          << distance << " m";
     written.push_back(line.str());
   }

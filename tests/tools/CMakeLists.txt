@@ -152,6 +152,9 @@ add_test(NAME cli.precedence.giri_table1 COMMAND bash ${EXPECT} 0 "  p6         
 add_test(NAME cli.explode.page_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
 set_tests_properties(cli.explode.page_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME cli.explode.gltf_validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.sh ${APART_BIN} ${DATA}
+         ${PROJECT_BINARY_DIR}/viewer ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator)
+set_tests_properties(cli.explode.gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME cli.explode.svg_2d COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-2d'; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/2d-peg-in-slot/assembly.yaml' > \"$d/plan.json\" 2>/dev/null; '${APART_BIN}' explode '${DATA}/2d-peg-in-slot/assembly.yaml' \"$d/plan.json\" --out \"$d\" --svg \"$d/exploded.svg\" >/dev/null; grep -q '>1. peg</text>' \"$d/exploded.svg\"; '${PYTHON3}' -c \"import sys, xml.dom.minidom as m; m.parse(sys.argv[1])\" \"$d/exploded.svg\"")
 add_test(NAME cli.explode.svg_needs_2d COMMAND bash -c "'${APART_BIN}' plan --json '${DATA}/box-stack/assembly.yaml' > '${CMAKE_CURRENT_BINARY_DIR}/plan3d.json' 2>/dev/null; '${APART_BIN}' explode '${DATA}/box-stack/assembly.yaml' '${CMAKE_CURRENT_BINARY_DIR}/plan3d.json' --out '${CMAKE_CURRENT_BINARY_DIR}/x3d' --svg x.svg 2>&1 | grep -q -- '--svg draws 2D assemblies'")
 if(APART_WITH_STEP)
@@ -191,7 +194,7 @@ add_test(NAME cli.bad.clearance_too_big COMMAND bash ${EXPECT} 2 "clearance 1000
 set_tests_properties(cli.bad.huge_exponent PROPERTIES TIMEOUT 20)
 add_test(NAME cli.bad.precedence_version COMMAND bash ${EXPECT} 2 "precedence-version-2.yaml:2: unknown precedence file version '2'" ${APART_BIN} plan ${BAD}/precedence-version-2.yaml)
 add_test(NAME cli.bad.precedence_nan_point COMMAND bash ${EXPECT} 2 "precedence-nan-point.yaml:5: a point's coordinate \\(metres\\) must be a finite number" ${APART_BIN} plan ${BAD}/precedence-nan-point.yaml)
-add_test(NAME cli.bad.assembly_is_a_folder COMMAND bash ${EXPECT} 2 "assembly file is a folder, not a file" ${APART_BIN} inspect ${DATA}/box-stack)
+add_test(NAME cli.bad.assembly_is_a_folder COMMAND bash ${EXPECT} 2 "box-stack: no mesh files .* in this folder; an assembly file is given by its path: .*box-stack/assembly.yaml" ${APART_BIN} inspect ${DATA}/box-stack)
 add_test(NAME cli.bad.assembly_is_proc_mem COMMAND bash ${EXPECT} 2 "mem" ${APART_BIN} inspect /proc/self/mem)
 add_test(NAME cli.bad.plan_steps_not_a_list COMMAND bash ${EXPECT} 2 "the plan needs 'steps', a list" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-steps-not-a-list.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
 add_test(NAME cli.bad.plan_step_without_direction COMMAND bash ${EXPECT} 2 "step 1 needs 'direction' as a string" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-step-without-direction.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)

@@ -1,6 +1,6 @@
 """Checks an exploded-view glTF 2.0 file: structure, every accessor inside its buffer view and
-the buffer, POSITION min/max, strictly increasing keyframes, one node per part, one animation
-channel per step.  usage: check_gltf.py FILE.gltf PARTS STEPS"""
+the buffer, POSITION min/max, strictly increasing keyframes, one node per part under one +Y-up
+root, one animation channel per step.  usage: check_gltf.py FILE.gltf PARTS STEPS"""
 import base64, json, struct, sys
 
 path, parts, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
@@ -17,7 +17,15 @@ for a in g["accessors"]:
 for m in g["meshes"]:
     pos = g["accessors"][m["primitives"][0]["attributes"]["POSITION"]]
     assert "min" in pos and "max" in pos
-assert len(g["nodes"]) == parts, len(g["nodes"])
+part_nodes = [n for n in g["nodes"] if "mesh" in n]
+assert len(part_nodes) == parts, len(part_nodes)
+# +Y up: the scene's one root turns the assembly's +Z to +Y (a quarter turn about x).
+roots = g["scenes"][g["scene"]]["nodes"]
+assert len(roots) == 1, roots
+root = g["nodes"][roots[0]]
+assert sorted(root["children"]) == [i for i, n in enumerate(g["nodes"]) if "mesh" in n], root
+qx, qy, qz, qw = root["rotation"]
+assert abs(qx + 0.5 ** 0.5) < 1e-9 and qy == 0 and qz == 0 and abs(qw - 0.5 ** 0.5) < 1e-9, root["rotation"]
 channels = g.get("animations", [{"channels": []}])[0]["channels"]
 assert len(channels) == steps, len(channels)
 for s in g.get("animations", [{"samplers": []}])[0]["samplers"]:
