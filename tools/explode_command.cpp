@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/plan_check.h"
 #include "planning/plan_file.h"
 #include "reports/exploded_view.h"
 
@@ -35,7 +36,9 @@ void add_explode_command(CLI::App& app) {
     if (!std::filesystem::exists(o->plan)) throw_input_error(o->plan, 0, "cannot open the plan (write one with apart plan --json)");
     ExplodedViewOptions view = o->view;
     view.plan_path = o->plan;
-    for (const std::string& line : write_exploded_view(assembly, read_plan_file(o->plan), view)) std::cout << line << "\n";
+    const PlanFile plan = read_plan_file(o->plan);
+    check_plan_file(assembly, plan, o->plan, terminal_reporter());  // refuses a plan made for other parts or options
+    for (const std::string& line : write_exploded_view(assembly, plan, view)) std::cout << line << "\n";
     return 0;
   });
 }

@@ -5,6 +5,7 @@
 #include "core/output_file.h"
 #include "core/parallel.h"
 #include "experiments/build_info.h"
+#include "experiments/csv_field.h"
 #include "experiments/result_store.h"
 #include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
@@ -32,12 +33,6 @@ std::string seconds_text(double v) {
   std::ostringstream s;
   s << std::setprecision(3) << v;
   return s.str();
-}
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\n") == std::string::npos) return v;
-  std::string out = "\"";
-  for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 std::string text_of(const nlohmann::json& v) {
   if (v.is_null()) return "";
@@ -119,8 +114,8 @@ void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::jso
          "proven_optimal,stopped_by,table_seconds,sequence,key,git_revision\n";
   for (const auto& r : records) {
     const auto& st = r["stats"];
-    csv << csv_field(c.name) << "," << csv_field(r["dataset"]) << "," << csv_field(r["solver_name"]) << "," << text_of(r["solver"])
-        << "," << csv_field(r["params"]) << "," << r["seed"] << "," << text_of(r["objective"]) << "," << r["parts"] << ","
+    csv << csv_field(c.name) << "," << csv_field(text_of(r["dataset"])) << "," << csv_field(text_of(r["solver_name"])) << "," << text_of(r["solver"])
+        << "," << csv_field(text_of(r["params"])) << "," << r["seed"] << "," << text_of(r["objective"]) << "," << r["parts"] << ","
         << r["directions"] << "," << text_of(r["status"]) << "," << fixed3(r.value("cost", nlohmann::json())) << ","
         << fixed3(r.value("travel_m", nlohmann::json())) << "," << text_of(r.value("tool_changes", nlohmann::json())) << ","
         << text_of(r.value("steps", nlohmann::json())) << "," << st["nodes_expanded"] << "," << st["branches_pruned"] << ","
@@ -187,7 +182,13 @@ RunSummary ExperimentRunner::run() {
   RunSummary summary;
   summary.directory = c.output + "/" + c.name;
   ResultStore store(summary.directory + "/runs.jsonl", options_.fresh);
-  const size_t total = c.datasets.size() * c.solvers.size() * c.seeds.size();
+  // A solver that draws no random numbers gives the same run for every seed: it runs once per
+  // dataset and settings, with the first seed (its records say which).
+  auto seeds_of = [&](const SolverConfig& s) {
+    return find_solver(s.solver).capabilities.seeded ? c.seeds : std::vector<unsigned>{c.seeds.front()};
+  };
+  size_t total = 0;
+  for (const SolverConfig& s : c.solvers) total += c.datasets.size() * seeds_of(s).size();
   summary.total = total;
   std::vector<std::string> order;  // keys in grid order
   size_t done = 0, index = 0;
@@ -197,7 +198,7 @@ RunSummary ExperimentRunner::run() {
   for (const DatasetConfig& d : c.datasets) {
     std::vector<GridRun> grid;
     for (const SolverConfig& s : c.solvers)
-      for (unsigned seed : c.seeds) {
+      for (unsigned seed : seeds_of(s)) {
         grid.push_back({&s, seed, run_key(c, d, s, seed), order.size()});
         order.push_back(grid.back().key);
       }

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/output_file.h"
+#include "experiments/csv_field.h"
 #include "experiments/result_store.h"
 
 #include <algorithm>
@@ -51,17 +52,18 @@ std::optional<double> number(const nlohmann::json& r, const std::string& name) {
 }
 
 // Each record's value of `metric` (a record or statistics field, or the gap to the exact
-// solver's proven optimum on the same dataset and seed), if it has one.
+// solver's proven optimum on the same dataset), if it has one. The optimum is the problem's, not
+// the seed's: the exact solver runs once per dataset, whatever seeds the other solvers take.
 std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::json>& records, const std::string& metric,
                                                  const std::string& store) {
   std::map<std::pair<std::string, std::string>, double> optimum;
   for (const auto& r : records)
     if (field(r, "solver") == "exact" && field(r, "status") == "plan" && number(r, "proven_optimal").value_or(0) == 1)
-      optimum[{field(r, "dataset"), field(r, "seed")}] = *number(r, "cost");
+      optimum[{field(r, "experiment"), field(r, "dataset")}] = *number(r, "cost");
   bool known = metric == "gap" || metric == "optimal" || metric == "found";
   std::vector<std::optional<double>> out;
   for (const auto& r : records) {
-    auto it = optimum.find({field(r, "dataset"), field(r, "seed")});
+    auto it = optimum.find({field(r, "experiment"), field(r, "dataset")});
     std::optional<double> cost = number(r, "cost");
     if (metric == "gap") {
       out.push_back(it != optimum.end() && cost ? std::optional<double>(it->second > 0 ? *cost / it->second - 1 : *cost - it->second)
@@ -149,18 +151,41 @@ std::string metric_table(const StoreTableOptions& o) {
       out << "\n";
     }
   } else if (o.format == "csv") {
-    out << o.rows;
-    for (const auto& c : cols) out << "," << c;
-    out << "\n";
-    for (const auto& r : rows) {
-      out << r;
-      for (const auto& c : cols) out << "," << cell_text(r, c);
-      out << "\n";
-    }
+    // Data, not a picture of a table: one line per cell with one value per column (the
+    // aggregate, n, mean, sample standard deviation, min, max), shares as fractions, not "%".
+    auto number = [](double v) {
+      std::ostringstream t;
+      t << std::setprecision(12) << v;
+      return t.str();
+    };
+    out << csv_field(o.rows) << "," << csv_field(o.cols) << ",metric,aggregate,value,n,mean,sd,min,max\n";
+    for (const auto& r : rows)
+      for (const auto& c : cols) {
+        auto it = cells.find({r, c});
+        if (it == cells.end() || it->second.empty()) continue;
+        const std::vector<double>& v = it->second;
+        double sum = 0, low = v[0], high = v[0];
+        for (double x : v) sum += x, low = std::min(low, x), high = std::max(high, x);
+        const double mean = sum / static_cast<double>(v.size());
+        double squares = 0;
+        for (double x : v) squares += (x - mean) * (x - mean);
+        const double value = o.aggregate == "max" ? high : o.aggregate == "min" ? low : mean;
+        out << csv_field(r) << "," << csv_field(c) << "," << csv_field(o.metric) << "," << o.aggregate << "," << number(value) << ","
+            << v.size() << "," << number(mean) << "," << (v.size() > 1 ? number(std::sqrt(squares / static_cast<double>(v.size() - 1))) : "")
+            << "," << number(low) << "," << number(high) << "\n";
+      }
   } else {
-    auto tex = [](std::string s) {
+    auto tex = [](const std::string& s) {  // every character LaTeX treats specially, in text mode
       std::string t;
-      for (char ch : s) t += (ch == '_' || ch == '%' || ch == '&' || ch == '#') ? std::string("\\") + ch : std::string(1, ch);
+      for (char ch : s) {
+        switch (ch) {
+          case '\\': t += "\\textbackslash{}"; break;
+          case '~': t += "\\textasciitilde{}"; break;
+          case '^': t += "\\textasciicircum{}"; break;
+          case '&': case '%': case '$': case '#': case '_': case '{': case '}': t += std::string("\\") + ch; break;
+          default: t += ch;
+        }
+      }
       return t;
     };
     out << "% " << title << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);

@@ -103,3 +103,35 @@ TEST(BuildInfo, RunKeysUseTheCommitWithoutLocalChanges) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+TEST(ExperimentRunner, DeterministicSolversRunOncePerSettingsAndTablesAreData) {
+  // Three seeds: the GA (randomised) runs three times, exact once; the GA's gap is taken against
+  // the one exact optimum for every seed.
+  const std::string dir = test::scratch_dir() + "/seeds";
+  const std::string config = test::write_file(
+      "seeds.yaml", "name: seeds\noutput: " + dir + "\nseeds: [1, 2, 3]\ndatasets:\n  - {name: \"stack, plain_1\", file: " +
+                        test::dataset("box-stack/assembly.yaml") + "}\nsolvers:\n  - {solver: exact}\n  - {solver: ga, params: {generations: 5}}\n");
+  RunSummary run = ExperimentRunner(load_experiment(config)).run();
+  EXPECT_EQ(run.total, 4u);
+  ASSERT_EQ(run.records.size(), 4u);
+  EXPECT_EQ(run.records[0]["solver"], "exact");
+  EXPECT_EQ(run.records[0]["seed"], 1);
+  for (size_t i = 1; i < 4; ++i) EXPECT_EQ(run.records[i]["seed"], i);
+  const std::string store = dir + "/seeds/runs.jsonl";
+  // CSV: one line per cell, one value per column, fields with commas quoted.
+  const std::string csv = metric_table({store, "dataset", "solver_name", "gap", "csv", "mean"});
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "dataset,solver_name,metric,aggregate,value,n,mean,sd,min,max");
+  EXPECT_NE(csv.find("\n\"stack, plain_1\",exact,gap,mean,0,1,0,,0,0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n\"stack, plain_1\",ga,gap,mean,"), std::string::npos) << csv;
+  const std::string ga_line = csv.substr(csv.find("\n\"stack, plain_1\",ga,") + 1);
+  EXPECT_NE(ga_line.find(",3,"), std::string::npos) << ga_line;  // n = 3 seeds, each with a gap
+  // LaTeX: the characters it treats specially are escaped.
+  const std::string latex = metric_table({store, "dataset", "solver_name", "cost", "latex", "mean"});
+  EXPECT_NE(latex.find("stack, plain\\_1 &"), std::string::npos) << latex;
+}
+
+}  // namespace
+}  // namespace apart

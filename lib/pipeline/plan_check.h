@@ -1,0 +1,21 @@
+// A plan read back from a file (apart plan --json), checked against the assembly it is to be
+// shown on before anything trusts it (apart explode): a plan made with other options (--exclude
+// a nut, say) on this assembly would otherwise be animated through the parts it never saw.
+#pragma once
+
+#include "core/report.h"
+#include "model/assembly.h"
+#include "planning/plan_file.h"
+
+#include <string>
+
+namespace apart {
+
+// Every step names a part of the assembly, no part leaves twice, no fixed part leaves, and each
+// single-move step's part can leave along its exact direction once the steps before it are done
+// (exact blocking on the plan's own directions, global scope: nothing still present in its
+// way). A two-step move's final direction is not checked (its first move is what frees it).
+// Throws InputError naming the plan file and the step.
+void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::string& plan_path, const Reporter& report = {});
+
+}  // namespace apart
