@@ -10,7 +10,7 @@ packages=(
   libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcsv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
-  pybind11-dev python3-dev python3-pytest python3-numpy
+  pybind11-dev python3-dev python3-pytest python3-numpy python3-jsonschema
   slurm-wlm munge
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )

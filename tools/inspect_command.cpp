@@ -8,6 +8,8 @@
 #include "geometry/check_assembly.h"
 
 #include <CLI/CLI.hpp>
+#include "planning/json_values.h"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -50,6 +52,7 @@ std::string fixed_text(double value) {
 
 nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts, const AssemblyCheck& check) {
   nlohmann::json out;
+  out["schema"] = kInspectSchema;
   out["file"] = a.source;
   out["dimension"] = a.dimension;
   out["units"] = a.units;
@@ -58,22 +61,24 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto& p = parts[i];
     const Part& part = a.parts[i];
-    out["parts"].push_back({{"name", p.name},
-                            {"solids", p.solids},
-                            {"triangles", p.triangles},
-                            {a.dimension == 3 ? "volume" : "area", format_rational(p.size)},
-                            {"bbox_min", to_string(p.min)},
-                            {"bbox_max", to_string(p.max)},
-                            {"tool", part.tool},
-                            {"fixed", part.fixed},
-                            {"fastener", part.fastener}});
+    nlohmann::json entry{{"name", p.name},
+                         {"solids", p.solids},
+                         {"triangles", p.triangles},
+                         {a.dimension == 3 ? "volume" : "area", to_double(p.size)},
+                         {a.dimension == 3 ? "volume_exact" : "area_exact", format_rational(p.size)},
+                         {"tool", part.tool},
+                         {"fixed", part.fixed},
+                         {"fastener", part.fastener}};
+    put_vector(entry, "bbox_min", p.min, a.dimension);
+    put_vector(entry, "bbox_max", p.max, a.dimension);
+    out["parts"].push_back(entry);
   }
   out["contacts"] = nlohmann::json::array();
-  for (const Contact& c : check.contacts)
-    out["contacts"].push_back({{"parts", {a.parts[c.first].name, a.parts[c.second].name}},
-                               {"kind", to_string(c.kind)},
-                               {"measure", c.measure},
-                               {"at", c.where}});
+  for (const Contact& c : check.contacts) {
+    nlohmann::json contact{{"parts", {a.parts[c.first].name, a.parts[c.second].name}}, {"kind", to_string(c.kind)}, {"measure", c.measure}};
+    put_vector(contact, "at", c.point, a.dimension);
+    out["contacts"].push_back(contact);
+  }
   out["defects"] = nlohmann::json::array();
   for (const Finding& f : check.findings)
     out["defects"].push_back(
@@ -84,9 +89,10 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   out["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
-                               {"measure", format_rational(o.measure)},
-                               {"measure_approx", to_double(o.measure)}});
-  for (const Annotation& an : a.annotations) out["annotations"].push_back({{an.kind, {an.first, an.second}}});
+                               {"measure", to_double(o.measure)},
+                               {"measure_exact", format_rational(o.measure)}});
+  out["annotations"] = nlohmann::json::array();
+  for (const Annotation& an : a.annotations) out["annotations"].push_back({{"kind", an.kind}, {"parts", {an.first, an.second}}});
   return out;
 }
 

@@ -47,15 +47,21 @@ bool PipelineFlags::given(const std::string& key) const {
   return false;
 }
 
-PipelineOptions PipelineFlags::options(PipelineOptions o) const {
-  if (!path_.empty()) o.input.path = path_;
+std::vector<std::pair<std::string, std::vector<std::string>>> PipelineFlags::given_values() const {
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
   for (const Bound& b : bound_) {
     std::vector<std::string> values;
     for (const Shorthand& h : shorthands_)
       if (h.on && h.shorthand->key == b.spec->key) values = {h.shorthand->value};
     if (b.option->count() > 0) values = b.spec->arity == OptionArity::flag ? std::vector<std::string>{"true"} : b.values;
-    if (!values.empty()) b.spec->apply(o, values, b.spec->flag);
+    if (!values.empty()) out.emplace_back(b.spec->key, std::move(values));
   }
+  return out;
+}
+
+PipelineOptions PipelineFlags::options(PipelineOptions o) const {
+  if (!path_.empty()) o.input.path = path_;
+  for (const auto& [key, values] : given_values()) find_option_by_key(key)->apply(o, values, find_option_by_key(key)->flag);
   return o;
 }
 

@@ -9,6 +9,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CLI {
@@ -25,6 +26,9 @@ class PipelineFlags {
   // The options the user gave, applied in schema order over `defaults`. Throws InputError naming
   // the flag for a bad value.
   PipelineOptions options(PipelineOptions defaults = {}) const;
+  // The options the user gave, by config key, in schema order, values as written (a shorthand
+  // such as --axes as its key and value): what a plan records of how it was made.
+  std::vector<std::pair<std::string, std::vector<std::string>>> given_values() const;
   // Whether the user gave this option (by its config key), in any spelling.
   bool given(const std::string& key) const;
   const std::string& path() const { return path_; }

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "experiments/experiment_config.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
@@ -84,6 +85,21 @@ int run(const Options& o) {
   if (o.json) {
     nlohmann::json out = plan_json(problem, result);
     out["file"] = loaded.source;
+    // How the plan was made: the input (its size and FNV-1a hash, to tell a changed file) and
+    // every option given, by config key, so that it can be made again.
+    nlohmann::json input{{"file", path}};
+    if (std::filesystem::is_regular_file(path)) {
+      const std::string bytes = read_input_file(path, "input file");
+      input["bytes"] = bytes.size();
+      input["fnv1a64"] = stable_hash(bytes);
+    }
+    nlohmann::json given = nlohmann::json::object();
+    for (const auto& [key, values] : o.flags.given_values()) given[key] = values;
+    given["solver"] = {o.solver};
+    if (!o.params.empty()) given["params"] = o.params;
+    if (info->capabilities.seeded) given["seed"] = {std::to_string(o.seed)};
+    input["options"] = given;
+    out["input"] = input;
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     std::cout << out.dump(2) << "\n";

@@ -20,7 +20,8 @@ struct Contact {
   size_t first = 0, second = 0;  // part indices, first < second
   ContactKind kind = ContactKind::point;
   double measure = 0;            // face: area (3D) / length (2D); edge: length (3D); point: 0. In assembly units.
-  std::string where;             // an exact point of the contact
+  std::string where;             // a point of the contact, for people
+  Vec3 point{0, 0, 0};           // the same point, exact
 };
 
 struct Overlap {

@@ -95,7 +95,8 @@ std::optional<Contact> internal::contact_3(const std::vector<const TriangleMesh*
     if (!best || static_cast<int>(kind) > static_cast<int>(best->kind)) {
       best = Contact{};
       best->kind = kind;
-      best->where = approx(Vec3{at.x(), at.y(), at.z()});
+      best->point = Vec3{at.x(), at.y(), at.z()};
+      best->where = approx(best->point);
     }
   };
   auto visit = [&](const Box& ba, const Box& bb) {

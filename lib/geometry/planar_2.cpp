@@ -7,6 +7,8 @@
 namespace apart {
 namespace {
 
+Vec3 on_plane(const Vec2& v) { return {v.x, v.y, 0}; }
+
 using Triangle = std::array<Vec2, 3>;
 
 std::vector<Triangle> triangles_of(const std::vector<Polygon2>& polygons) {
@@ -78,13 +80,13 @@ std::optional<Contact> internal::contact_2(const std::vector<Polygon2>& a, const
           length += std::sqrt(to_double((hi - lo) * (hi - lo) / dd));
           if (!best || best->kind != ContactKind::face) {
             Rational at = lo / dd;
-            best = Contact{0, 0, ContactKind::face, 0, approx(Vec2{s.a.x + at * d.x, s.a.y + at * d.y})};
+            best = Contact{0, 0, ContactKind::face, 0, approx(Vec2{s.a.x + at * d.x, s.a.y + at * d.y}), on_plane(Vec2{s.a.x + at * d.x, s.a.y + at * d.y})};
           }
           continue;
         }
         if (lo == hi && !best) {
           Rational at = lo / dd;
-          best = Contact{0, 0, ContactKind::point, 0, approx(Vec2{s.a.x + at * d.x, s.a.y + at * d.y})};
+          best = Contact{0, 0, ContactKind::point, 0, approx(Vec2{s.a.x + at * d.x, s.a.y + at * d.y}), on_plane(Vec2{s.a.x + at * d.x, s.a.y + at * d.y})};
         }
         continue;
       }
@@ -93,7 +95,7 @@ std::optional<Contact> internal::contact_2(const std::vector<Polygon2>& a, const
       if (denominator == 0) continue;  // parallel, not collinear
       Rational u = cross(t.a - s.a, e) / denominator, v = cross(t.a - s.a, d) / denominator;
       if (u >= 0 && u <= 1 && v >= 0 && v <= 1 && !best)
-        best = Contact{0, 0, ContactKind::point, 0, approx(Vec2{s.a.x + u * d.x, s.a.y + u * d.y})};
+        best = Contact{0, 0, ContactKind::point, 0, approx(Vec2{s.a.x + u * d.x, s.a.y + u * d.y}), on_plane(Vec2{s.a.x + u * d.x, s.a.y + u * d.y})};
     }
   if (best && best->kind == ContactKind::face) best->measure = length;
   return best;

@@ -2,20 +2,29 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "planning/json_values.h"
 
 #include <nlohmann/json.hpp>
 
 namespace apart {
 namespace {
 
+// A vector of a step: the exact rational strings of schema 2 (`direction_exact`), or the text
+// "(x, y, z)" of plans written before it.
 Vec3 vector_field(const nlohmann::json& step, const char* field, const std::string& where, const std::string& path) {
-  const std::string text = step[field].get<std::string>();
+  const std::string exact = std::string(field) + "_exact";
   try {
-    Vec3 v = parse_vector_text(text);
+    Vec3 v;
+    if (step.contains(exact)) {
+      v = vector_from_exact(step[exact]);
+    } else {
+      if (!step[field].is_string()) throw std::invalid_argument("expected \"" + exact + "\" (rational strings) or the text \"(x, y, z)\"");
+      v = parse_vector_text(step[field].get<std::string>());
+    }
     if (is_zero(v)) throw std::invalid_argument("the zero vector is not a direction");
     return v;
   } catch (const std::invalid_argument& e) {
-    throw_input_error(path, 0, where + ": bad " + field + " '" + text + "': " + e.what());
+    throw_input_error(path, 0, where + ": bad " + field + ": " + e.what());
   }
 }
 
@@ -33,16 +42,16 @@ PlanFile parse_plan_json(const std::string& text, const std::string& path) {
     const nlohmann::json& step = plan["steps"][k];
     const std::string where = "step " + std::to_string(k + 1);
     if (!step.is_object()) throw_input_error(path, 0, where + " is not an object");
-    for (const char* field : {"part", "direction"})
-      if (!step.contains(field) || !step[field].is_string()) throw_input_error(path, 0, where + " needs '" + field + "' as a string");
-    for (const char* field : {"first_move", "tool", "motion"})
+    if (!step.contains("part") || !step["part"].is_string()) throw_input_error(path, 0, where + " needs 'part' as a string");
+    if (!step.contains("direction") && !step.contains("direction_exact")) throw_input_error(path, 0, where + " needs 'direction'");
+    for (const char* field : {"tool", "motion"})
       if (step.contains(field) && !step[field].is_string()) throw_input_error(path, 0, where + ": '" + field + "' must be a string");
     PlanFileStep s;
     s.part = step["part"].get<std::string>();
     s.direction = vector_field(step, "direction", where, path);
-    if (step.contains("first_move")) s.first_move = vector_field(step, "first_move", where, path);
+    if (step.contains("first_move") || step.contains("first_move_exact")) s.first_move = vector_field(step, "first_move", where, path);
     s.tool = step.value("tool", "");
-    s.motion = step.value("motion", step["direction"].get<std::string>());
+    s.motion = step.value("motion", to_string(s.direction));
     out.steps.push_back(std::move(s));
   }
   return out;

@@ -1,5 +1,7 @@
 #include "planning/plan_report.h"
 
+#include "planning/json_values.h"
+
 #include <iomanip>
 #include <sstream>
 
@@ -28,6 +30,7 @@ nlohmann::json stats_json(const Stats& s) {
 
 nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   nlohmann::json out;
+  out["schema"] = kPlanSchema;
   out["stats"] = stats_json(result.stats);
   if (!result.plan) {
     out["plan"] = nullptr;
@@ -41,11 +44,17 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   const Plan& plan = *result.plan;
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : plan.steps) {
-    steps.push_back({{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
-                     {"direction", to_string(s.direction)}, {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel},
-                     {"tool_change", s.tool_change}});
+    nlohmann::json step{{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
+                        {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel}, {"tool_change", s.tool_change}};
+    nlohmann::json moving = nlohmann::json::array();  // the parts that move: the part, or a subassembly's parts
+    if (s.moving == 0) moving.push_back(problem.part_names()[s.part]);
+    for (size_t p = 0; p < problem.part_count(); ++p)
+      if (s.moving >> p & 1) moving.push_back(problem.part_names()[p]);
+    step["moving"] = moving;
+    put_vector(step, "direction", s.direction);
     const DirectionCell& cell = problem.table().cells()[s.cell];
-    if (cell.two_step()) steps.back()["first_move"] = to_string(cell.first_move);  // a two-step move: this, then `direction`
+    if (cell.two_step()) put_vector(step, "first_move", cell.first_move);  // a two-step move: this, then `direction`
+    steps.push_back(step);
   }
   out["plan"] = {{"cost", plan.cost}, {"travel_m", plan.travel}, {"tool_changes", plan.tool_changes}, {"steps", steps}};
   nlohmann::json assembly = nlohmann::json::array();

@@ -197,7 +197,7 @@ add_test(NAME cli.bad.precedence_nan_point COMMAND bash ${EXPECT} 2 "precedence-
 add_test(NAME cli.bad.assembly_is_a_folder COMMAND bash ${EXPECT} 2 "box-stack: no mesh files .* in this folder; an assembly file is given by its path: .*box-stack/assembly.yaml" ${APART_BIN} inspect ${DATA}/box-stack)
 add_test(NAME cli.bad.assembly_is_proc_mem COMMAND bash ${EXPECT} 2 "mem" ${APART_BIN} inspect /proc/self/mem)
 add_test(NAME cli.bad.plan_steps_not_a_list COMMAND bash ${EXPECT} 2 "the plan needs 'steps', a list" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-steps-not-a-list.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
-add_test(NAME cli.bad.plan_step_without_direction COMMAND bash ${EXPECT} 2 "step 1 needs 'direction' as a string" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-step-without-direction.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
+add_test(NAME cli.bad.plan_step_without_direction COMMAND bash ${EXPECT} 2 "step 1 needs 'direction'" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-step-without-direction.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-explode)
 add_test(NAME cli.bad.negative_time_limit COMMAND bash ${EXPECT} 2 "--time-limit: the time budget must not be negative" ${APART_BIN} plan --time-limit -1 ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.bad.negative_node_limit COMMAND bash ${EXPECT} 2 "--node-limit: the node budget needs a whole number of nodes >= 0, got -5" ${APART_BIN} plan --node-limit -5 ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.bad.nan_time_limit COMMAND bash ${EXPECT} 2 "--time-limit: the time budget \\(seconds\\) needs a finite number, got 'nan'" ${APART_BIN} plan --time-limit nan ${DATA}/box-stack/assembly.yaml)
@@ -237,3 +237,7 @@ add_test(NAME cli.explode.refuses_moving_the_fixed_base COMMAND bash ${EXPECT} 2
 add_test(NAME cli.explode.refuses_a_move_through_a_part COMMAND bash ${EXPECT} 2 "step 1: 'middle' cannot leave along \\(0, 0, 1\\) .*\\{top\\} still in its way"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-through-a-part.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_a_plan_made_with_exclude COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-exclude'; rm -rf \"$d\"; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/screw-two-plates/assembly.yaml' --exclude screw > \"$d/plan.json\" 2>/dev/null; set +e; out=$('${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --out \"$d/view\" 2>&1); code=$?; set -e; echo \"$out\"; test $code -eq 2; grep -q \"{screw} still in its way\" <<< \"$out\"; test ! -e \"$d/view/exploded.gltf\"; '${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --exclude screw --out \"$d/view\" --quiet > /dev/null")
+# Every JSON output validates against its JSON Schema in schemas/.
+add_test(NAME cli.json_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_schemas.sh ${APART_BIN} ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/json-schemas)
+set_tests_properties(cli.json_schemas PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
