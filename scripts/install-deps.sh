@@ -16,7 +16,7 @@ packages=(
 )
 # Wanted but not required: the exploded-view page needs npm at build time, its pictures and its
 # test headless Chromium; without them apart still builds and the test says it skipped.
-optional=(nodejs chromium)
+optional=(nodejs chromium ompl-demos)
 updated=0
 missing=()
 for p in "${packages[@]}"; do

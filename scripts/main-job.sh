@@ -32,13 +32,16 @@ cp out/shootout/results.md "$papers"/shootout/results.md
     $apart table out/shootout/runs.jsonl --metric "$metric"
   done
 } > "$papers"/shootout/tables.md
-for y in gap nodes_expanded seconds; do
-  log=$([ "$y" = gap ] || echo --log-y)
-  ext=$([ "$y" = nodes_expanded ] && echo png || echo svg)
-  name=$([ "$y" = nodes_expanded ] && echo nodes || { [ "$y" = seconds ] && echo time || echo gap; })
-  $apart plot out/shootout/runs.jsonl --x parts --y "$y" $log --out "$papers/shootout/$name.$ext" > /dev/null
-  rm -f "$papers/shootout/$name.dat" "$papers/shootout/$name.gp"
-done
+# Plots in the manner of OMPL's benchmark plots (papers/shootout/README.md says which is which).
+plot() {  # NAME.EXT ARGS...
+  local out="$papers/shootout/$1"; shift
+  $apart plot out/shootout/runs.jsonl "$@" --out "$out" > /dev/null
+  rm -f "${out%.*}.dat" "${out%.*}.gp"
+}
+plot nodes.png --kind median --x parts --y nodes_expanded --log-y
+plot time.svg --kind box --y seconds --log-y
+plot success.svg --kind success --x parts
+plot gap.svg --kind points --x parts --y gap
 $apart run papers/srinivasan2000/srinivasan2000.yaml > /dev/null
 cp out/srinivasan2000/results.md "$papers"/srinivasan2000/results.md
 $apart run papers/srinivasan2000/validation.yaml --jobs 2 > /dev/null

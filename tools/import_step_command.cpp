@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <sstream>
 #include <memory>
 
 namespace apart::cli {
@@ -33,8 +34,10 @@ void add_import_step_command(CLI::App& app) {
     save_assembly(assembly, o->output);
     size_t triangles = 0;
     for (const Part& p : assembly.parts) triangles += p.triangle_count();
-    std::cerr << "import-step: " << assembly.parts.size() << " parts, " << triangles << " triangles at deflection "
-              << input.deflection << " mm / " << input.angular << " rad -> " << o->output << "\n";
+    std::ostringstream line;
+    line << assembly.parts.size() << " parts, " << triangles << " triangles at deflection " << input.deflection << " mm / "
+         << input.angular << " rad -> " << o->output;
+    terminal_reporter().message("import-step", line.str());
     return 0;
   });
 }

@@ -34,17 +34,19 @@ void add_run_command(CLI::App& app) {
     options.report = terminal_reporter();
     // The runner's own lines ("[3/6] dataset x solver ...", "resumed: ...") stand alone.
     auto lines = options.report.on_message;
-    options.report.on_message = [lines](const std::string& stage, const std::string& text) {
-      if (stage == "run") std::cerr << text << "\n";
-      else lines(stage, text);
-    };
+    const bool quiet = !lines;  // --quiet: no messages at all
+    if (!quiet)
+      options.report.on_message = [lines](const std::string& stage, const std::string& text) {
+        if (stage == "run") std::cerr << text << "\n";
+        else lines(stage, text);
+      };
     ExperimentConfig config = load_experiment(o->path);
     if (!o->output.empty()) config.output = o->output;
     ExperimentRunner runner(std::move(config), options);
     RunSummary summary = runner.run();
     std::ifstream md(summary.directory + "/results.md");
     std::cout << md.rdbuf();
-    std::cerr << "wrote " << summary.directory << "/runs.jsonl (the store), runs.csv, results.md in " << summary.seconds << " s\n";
+    if (!quiet) std::cerr << "wrote " << summary.directory << "/runs.jsonl (the store), runs.csv, results.md in " << summary.seconds << " s\n";
     return 0;
   });
 }

@@ -1,6 +1,7 @@
 // apart merge, table, plot: result stores through the library (experiments/store_tables.h).
 #include "commands.h"
 
+#include "experiments/ompl_log.h"
 #include "experiments/store_tables.h"
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,15 @@ void add_store_commands(CLI::App& app) {
     return 0;
   });
 
+  auto* x = app.add_subcommand("export-ompl", "a result store as OMPL benchmark logs (one per dataset), for ompl_benchmark_statistics and Planner Arena");
+  auto xo = std::make_shared<std::pair<std::string, std::string>>();
+  x->add_option("store", xo->first, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
+  x->add_option("dir", xo->second, "folder for the logs (created)")->required();
+  on_run(x, [xo] {
+    for (const std::string& path : write_ompl_logs(xo->first, xo->second)) std::cout << "wrote " << path << "\n";
+    return 0;
+  });
+
   auto* t = app.add_subcommand("table", "a table of one metric from a result store: rows x columns, Markdown, CSV or LaTeX");
   auto table = std::make_shared<StoreTableOptions>();
   StoreTableOptions& to = *table;
@@ -44,13 +54,17 @@ void add_store_commands(CLI::App& app) {
   auto plot = std::make_shared<StorePlotOptions>();
   StorePlotOptions& po = *plot;
   p->add_option("store", po.store, "result store (runs.jsonl)")->required()->check(CLI::ExistingFile);
-  p->add_option("--x", po.x, "x: a record or statistics field, e.g. parts")->capture_default_str();
-  p->add_option("--y", po.y, "y: seconds, nodes_expanded, cost, gap, ...")->capture_default_str();
-  p->add_option("--by", po.by, "one line per value of this field")->capture_default_str();
+  p->add_option("--kind", po.kind, "points (y against x), box (y per series), success (runs with a plan against x), median (y against x)")
+      ->capture_default_str();
+  CLI::Option* x_option = p->add_option("--x", po.x, "x: a record or statistics field, e.g. parts [points, success, median]")->capture_default_str();
+  CLI::Option* y_option = p->add_option("--y", po.y, "y: seconds, nodes_expanded, cost, gap, ... [points, box, median]")->capture_default_str();
+  p->add_option("--by", po.by, "one series per value of this field")->capture_default_str();
   p->add_flag("--log-y", po.log_y, "logarithmic y axis");
   p->add_option("--title", po.title, "plot title");
   p->add_option("--out", po.out, "FILE.svg or FILE.png")->required();
-  on_run(p, [plot] {
+  on_run(p, [plot, x_option, y_option] {
+    if (plot->kind == "box" && x_option->count() > 0) throw CLI::ValidationError("--x", "does not apply to --kind box (a box per series)");
+    if (plot->kind == "success" && y_option->count() > 0) throw CLI::ValidationError("--y", "does not apply to --kind success (the share of runs with a plan)");
     std::cout << plot_store(*plot) << "\n";
     return 0;
   });

@@ -1,6 +1,6 @@
 # Experiments: configs (datasets x solvers x seeds), the durable result store, the runner, and
 # tables and plots from stores. Everything `apart run`, `merge`, `table` and `plot` do, as a library.
-add_library(apart_experiments STATIC experiment_config.cpp result_store.cpp runner.cpp store_tables.cpp build_info.cpp csv_field.cpp)
+add_library(apart_experiments STATIC experiment_config.cpp result_store.cpp runner.cpp store_tables.cpp build_info.cpp csv_field.cpp ompl_log.cpp store_plots.cpp)
 target_link_libraries(apart_experiments PUBLIC apart_pipeline nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${CSV_LIBRARY})
 target_include_directories(apart_experiments PRIVATE ${CSV_INCLUDE_DIR})
 # The revision the library was built from (HEAD, "-dirty" with local changes), recorded in every

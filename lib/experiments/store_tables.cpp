@@ -51,6 +51,10 @@ std::optional<double> number(const nlohmann::json& r, const std::string& name) {
   return std::nullopt;
 }
 
+}  // namespace
+
+std::string record_field(const nlohmann::json& record, const std::string& name) { return field(record, name); }
+
 // Each record's value of `metric` (a record or statistics field, or the gap to the exact
 // solver's proven optimum on the same dataset), if it has one. The optimum is the problem's, not
 // the seed's: the exact solver runs once per dataset, whatever seeds the other solvers take.
@@ -84,7 +88,7 @@ std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::jso
   return out;
 }
 
-}  // namespace
+
 
 std::vector<nlohmann::json> sorted_records(const std::string& store) {
   std::vector<nlohmann::json> all = read_records(store);
@@ -199,53 +203,6 @@ std::string metric_table(const StoreTableOptions& o) {
     out << "\\hline\n\\end{tabular}\n";
   }
   return out.str();
-}
-
-// Writes OUT.dat (one block per series) and OUT.gp, then renders OUT (.svg or .png) with gnuplot.
-std::string plot_store(const StorePlotOptions& o) {
-  std::string ext = o.out.size() > 4 ? o.out.substr(o.out.size() - 4) : "";
-  if (ext != ".svg" && ext != ".png") throw_input_error(o.out, 0, "the plot file must end in .svg or .png");
-  std::vector<nlohmann::json> records = sorted_records(o.store);
-  std::vector<std::optional<double>> xs = metric_values(records, o.x, o.store), ys = metric_values(records, o.y, o.store);
-  std::vector<std::string> series;
-  std::map<std::string, std::vector<std::pair<double, double>>> points;
-  for (size_t i = 0; i < records.size(); ++i) {
-    std::string s = field(records[i], o.by);
-    if (s.empty()) throw_input_error(o.store, 0, "records have no field '" + o.by + "'");
-    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
-    if (xs[i] && ys[i] && (!o.log_y || *ys[i] > 0)) points[s].push_back({*xs[i], *ys[i]});
-  }
-  const std::string stem = o.out.substr(0, o.out.size() - 4);
-  std::ostringstream dat, gp;
-  for (const std::string& s : series) {
-    auto& list = points[s];
-    std::sort(list.begin(), list.end());
-    dat << "# " << s << "\n";
-    for (auto [x, y] : list) dat << std::setprecision(10) << x << " " << y << "\n";
-    dat << "\n\n";
-  }
-  auto quoted = [](const std::string& t) {
-    std::string q;
-    for (char c : t) q += c == '"' ? std::string("\\\"") : std::string(1, c);
-    return "\"" + q + "\"";
-  };
-  gp << "set terminal " << (ext == ".svg" ? "svg size 800,500 dynamic" : "png size 800,500") << "\n"
-     << "set termoption noenhanced\n"  // field names have underscores
-     << "set output " << quoted(o.out) << "\n"
-     << "set title " << quoted(o.title.empty() ? o.y + " against " + o.x + " by " + o.by : o.title) << "\n"
-     << "set xlabel " << quoted(o.x) << "\nset ylabel " << quoted(o.y) << "\nset key outside right\nset grid\n"
-     << (o.log_y ? "set logscale y\n" : "") << "plot ";
-  for (size_t i = 0; i < series.size(); ++i)
-    gp << (i ? ", " : "") << quoted(stem + ".dat") << " index " << i << " using 1:2 with points pointsize 1.2 title " << quoted(series[i]);
-  gp << "\n";
-  write_output_file(stem + ".dat", dat.str(), "plot data");  // gnuplot reads both next
-  write_output_file(stem + ".gp", gp.str(), "plot script");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
-                                    ".dat and " + stem + ".gp");
-  std::string command = "gnuplot '" + stem + ".gp'";
-  if (std::system(command.c_str()) != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed");
-  return "wrote " + o.out + " (" + std::to_string(series.size()) + " series; data " + stem + ".dat, script " + stem + ".gp)";
 }
 
 }  // namespace apart

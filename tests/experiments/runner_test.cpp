@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 namespace apart {
 namespace {
 
@@ -131,6 +135,39 @@ TEST(ExperimentRunner, DeterministicSolversRunOncePerSettingsAndTablesAreData) {
   // LaTeX: the characters it treats specially are escaped.
   const std::string latex = metric_table({store, "dataset", "solver_name", "cost", "latex", "mean"});
   EXPECT_NE(latex.find("stack, plain\\_1 &"), std::string::npos) << latex;
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+TEST(StorePlots, BoxSuccessAndMedianPlotsHoldTheRightNumbers) {
+  const std::string dir = test::scratch_dir() + "/plots";
+  const std::string config = test::write_file("plots.yaml", small_config(dir));
+  ExperimentRunner(load_experiment(config)).run();
+  const std::string store = dir + "/small/runs.jsonl";
+  auto data = [](const std::string& stem) {
+    std::ifstream in(stem + ".dat");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  StorePlotOptions o;
+  o.store = store;
+  o.kind = "median", o.x = "parts", o.y = "cost", o.out = dir + "/median.svg";
+  EXPECT_NE(plot_store(o).find("median, 2 series"), std::string::npos);
+  // exact on the stack (4 parts, cost of its plan) and on the screw (3 parts, cost 2): one run each.
+  EXPECT_NE(data(dir + "/median").find("# exact\n3 2 1\n"), std::string::npos) << data(dir + "/median");
+  o.kind = "success", o.out = dir + "/success.png";
+  plot_store(o);
+  EXPECT_NE(data(dir + "/success").find("# greedy\n3 100 1\n4 100 1\n"), std::string::npos) << data(dir + "/success");
+  o.kind = "box", o.y = "nodes_expanded", o.out = dir + "/box.svg";
+  plot_store(o);
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/box.svg") > 1000);
+  o.kind = "violin";
+  EXPECT_NE(input_error_of([&] { plot_store(o); }).find("unknown plot kind 'violin'"), std::string::npos);
 }
 
 }  // namespace

@@ -241,3 +241,6 @@ add_test(NAME cli.explode.refuses_a_plan_made_with_exclude COMMAND bash -c "set 
 add_test(NAME cli.json_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_schemas.sh ${APART_BIN} ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/json-schemas)
 set_tests_properties(cli.json_schemas PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME cli.export_ompl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ompl_export.sh ${APART_BIN}
+         ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/export-ompl)
+set_tests_properties(cli.export_ompl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,126 @@
+#include "experiments/ompl_log.h"
+
+#include "core/error.h"
+#include "core/output_file.h"
+#include "experiments/store_tables.h"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace apart {
+namespace {
+
+// OMPL's parser splits on spaces: names keep their words joined.
+std::string token(std::string text) {
+  for (char& c : text)
+    if (c == ' ' || c == '\t' || c == '\n' || c == ';' || c == ',') c = '_';
+  return text.empty() ? "-" : text;
+}
+
+std::string text_of(const nlohmann::json& r, const char* name) {
+  if (!r.contains(name) || r[name].is_null()) return "";
+  return r[name].is_string() ? r[name].get<std::string>() : r[name].dump();
+}
+
+std::string number(const std::optional<double>& v) {
+  if (!v) return "";  // OMPL reads an empty value as missing
+  std::ostringstream out;
+  out.precision(12);
+  out << *v;
+  return out.str();
+}
+
+struct Property {
+  const char* name;
+  const char* type;
+};
+const Property kProperties[] = {{"time", "REAL"},           {"solved", "BOOLEAN"},          {"cost", "REAL"},
+                                {"gap", "REAL"},            {"optimal", "BOOLEAN"},         {"travel_m", "REAL"},
+                                {"tool_changes", "INTEGER"}, {"removals", "INTEGER"},        {"nodes_expanded", "INTEGER"},
+                                {"branches_pruned", "INTEGER"}, {"solutions_found", "INTEGER"}, {"feasibility_tests", "INTEGER"},
+                                {"time_to_first", "REAL"},  {"proven_optimal", "BOOLEAN"}};
+
+}  // namespace
+
+std::vector<std::string> write_ompl_logs(const std::string& store, const std::string& dir) {
+  const std::vector<nlohmann::json> records = sorted_records(store);
+  const auto gap = metric_values(records, "gap", store), optimal = metric_values(records, "optimal", store);
+  // (experiment, dataset) -> solver entry -> record indices, in grid order.
+  std::map<std::pair<std::string, std::string>, std::vector<std::pair<std::string, std::vector<size_t>>>> logs;
+  for (size_t i = 0; i < records.size(); ++i) {
+    auto& planners = logs[{text_of(records[i], "experiment"), text_of(records[i], "dataset")}];
+    const std::string solver = text_of(records[i], "solver_name");
+    auto it = std::find_if(planners.begin(), planners.end(), [&](const auto& p) { return p.first == solver; });
+    if (it == planners.end()) planners.push_back({solver, {}}), it = planners.end() - 1;
+    it->second.push_back(i);
+  }
+  make_output_folder(dir, "OMPL logs");
+  std::vector<std::string> written;
+  for (const auto& [name, planners] : logs) {
+    const nlohmann::json& first = records[planners.front().second.front()];
+    size_t runs = 0;
+    double total = 0;
+    for (const auto& [solver, indices] : planners)
+      for (size_t i : indices) runs = std::max(runs, indices.size()), total += records[i]["stats"].value("seconds", 0.0);
+    std::ostringstream log;
+    log << "apart version " << token(text_of(first, "git_revision")) << "\n"
+        << "Experiment " << token(name.first + "-" + name.second) << "\n"
+        << "Running on " << token(text_of(first, "host")) << "\n"
+        << "Starting at " << text_of(first, "finished_at") << "\n"
+        << "<<<|\n"
+        << "apart experiment " << name.first << ", dataset " << name.second << " (" << text_of(first, "parts") << " parts, "
+        << text_of(first, "directions") << " directions, objective " << text_of(first, "objective") << "); store " << store << "\n"
+        << "|>>>\n"
+        << "<<<|\n|>>>\n"
+        << text_of(first, "seed") << " is the random seed\n"
+        << "0 seconds per run\n"  // apart's budgets are per solver entry; 0: none recorded here
+        << "0 MB per run\n"
+        << runs << " runs per planner\n"
+        << total << " seconds spent to collect the data\n"
+        << "0 enum types\n"
+        << planners.size() << " planners\n";
+    for (const auto& [solver, indices] : planners) {
+      const nlohmann::json& r0 = records[indices.front()];
+      log << token(solver) << "\n"
+          << "2 common properties\n"
+          << "solver STRING = " << token(text_of(r0, "solver")) << "\n"
+          << "params STRING = " << token(text_of(r0, "params")) << "\n"
+          << std::size(kProperties) << " properties for each run\n";
+      for (const Property& p : kProperties) log << p.name << " " << p.type << "\n";
+      log << indices.size() << " runs\n";
+      for (size_t i : indices) {
+        const nlohmann::json& r = records[i];
+        const nlohmann::json& st = r["stats"];
+        const bool solved = text_of(r, "status") == "plan";
+        auto field = [&](const char* key) -> std::optional<double> {
+          if (!r.contains(key) || !r[key].is_number()) return std::nullopt;
+          return r[key].get<double>();
+        };
+        auto stat = [&](const char* key) -> std::optional<double> {
+          if (!st.contains(key)) return std::nullopt;
+          if (st[key].is_boolean()) return st[key].get<bool>() ? 1.0 : 0.0;
+          if (!st[key].is_number() || st[key].get<double>() < 0) return std::nullopt;
+          return st[key].get<double>();
+        };
+        const std::optional<double> values[] = {stat("seconds"),          solved ? 1.0 : 0.0,        solved ? field("cost") : std::nullopt,
+                                                gap[i],                   optimal[i],               solved ? field("travel_m") : std::nullopt,
+                                                solved ? field("tool_changes") : std::nullopt, solved ? field("steps") : std::nullopt,
+                                                stat("nodes_expanded"),   stat("branches_pruned"),  stat("solutions_found"),
+                                                stat("feasibility_tests"), solved ? stat("seconds_to_first") : std::nullopt,
+                                                stat("proven_optimal")};
+        for (const auto& v : values) log << number(v) << "; ";
+        log << "\n";
+      }
+      log << ".\n";
+    }
+    const std::string path = dir + "/" + token(name.first) + "-" + token(name.second) + ".log";
+    write_output_file(path, log.str(), "OMPL log");
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace apart
