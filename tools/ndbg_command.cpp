@@ -16,6 +16,8 @@
 #include "model/check_topology.h"
 
 #include <CLI/CLI.hpp>
+#include "planning/json_values.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -69,6 +71,7 @@ int run(const Options& o) {
     if (auto s = separating_subassembly(table, c, everything)) separation = {c, *s};
 
   nlohmann::json out;
+  out["schema"] = kNdbgSchema;
   out["file"] = assembly.source;
   out["engine"] = engine;
   out["continuous"] = table.continuous();
@@ -91,9 +94,12 @@ int run(const Options& o) {
     std::vector<size_t> free = table.removable(p, everything);
     std::vector<size_t> free_local = table.removable(p, everything, Scope::local);
     nlohmann::json part{{"name", table.part_names()[p]}, {"free_cells", free.size()}, {"locally_free_cells", free_local.size()}};
-    for (size_t c : free)
-      part["free"].push_back({{"cell", cell_kind(table.cells()[c].dimension, dim, table.continuous())},
-                              {"direction", direction_text(table.cells()[c].representative, dim)}});
+    part["free"] = nlohmann::json::array();
+    for (size_t c : free) {
+      nlohmann::json cell{{"index", c}, {"cell", cell_kind(table.cells()[c].dimension, dim, table.continuous())}};
+      put_vector(cell, "direction", table.cells()[c].representative, dim);
+      part["free"].push_back(cell);
+    }
     out["parts"].push_back(part);
     if (o.json) continue;
     std::cout << table.part_names()[p] << ": ";
@@ -116,7 +122,10 @@ int run(const Options& o) {
     if (set.intersects(fixed) && !(everything - set).intersects(fixed)) set = everything - set, d = Rational(-1) * d;
     std::string moving = to_string(set, table.part_names());
     std::string along = direction_text(d, dim);
-    out["separable"] = {{"moving", moving}, {"direction", along}};
+    nlohmann::json moving_parts = nlohmann::json::array();
+    for (size_t p = set.find_first(); p != PartSet::npos; p = set.find_next(p)) moving_parts.push_back(table.part_names()[p]);
+    out["separable"] = {{"moving", moving_parts}};
+    put_vector(out["separable"], "direction", d, dim);
     if (!o.json) std::cout << "\nseparable: " << moving << " can translate away along " << along << "\n";
   } else {
     out["separable"] = nullptr;

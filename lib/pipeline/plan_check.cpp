@@ -30,7 +30,14 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
   TableOptions options;
   options.directions = DirectionSet::given;
   options.given = directions;
-  const BlockingTable table = build_table(assembly, options, plan_path, report);
+  BlockingTable table = [&] {
+    try {
+      return build_table(assembly, options, plan_path, report);
+    } catch (const InputError& e) {  // defective solids: most often the plan was made with repairs or a clearance
+      throw InputError(std::string(e.what()) + "\n(checking the plan needs the assembly it was made on: give the options it was made with," +
+                       " recorded in the plan under input.options, e.g. --repair all --clearance 0.2)");
+    }
+  }();
   PartSet remaining = all_parts(table.part_count());
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanFileStep& step = plan.steps[k];

@@ -14,6 +14,7 @@ namespace apart {
 
 inline constexpr const char* kPlanSchema = "apart-plan/2";
 inline constexpr const char* kInspectSchema = "apart-inspect/2";
+inline constexpr const char* kNdbgSchema = "apart-ndbg/2";
 
 // [x, y, z] (or [x, y] for a 2D assembly) as doubles, and as exact rational strings.
 nlohmann::json vector_numbers(const Vec3& v, int dimension = 3);
