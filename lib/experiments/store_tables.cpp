@@ -93,8 +93,21 @@ std::vector<std::optional<double>> metric_values(const std::vector<nlohmann::jso
 std::vector<nlohmann::json> sorted_records(const std::string& store) {
   std::vector<nlohmann::json> all = read_records(store);
   if (all.empty()) throw_input_error(store, 0, "the store holds no records");
-  // The latest record of each run (experiment, dataset, solver entry, seed): a store keeps the
-  // records of earlier revisions too.
+  // A store keeps the records of earlier builds (another commit: the whole grid ran again). Only
+  // each experiment's newest commit counts, or a grid that shrank (a solver that now runs once
+  // instead of once per seed) would mix in runs of another build.
+  auto commit = [](const nlohmann::json& r) {
+    std::string revision = field(r, "git_revision");
+    if (revision.size() > 6 && revision.compare(revision.size() - 6, 6, "-dirty") == 0) revision.resize(revision.size() - 6);
+    return revision;
+  };
+  std::map<std::string, std::pair<std::string, std::string>> newest;  // experiment -> (finished_at, commit)
+  for (const auto& r : all) {
+    auto& n = newest[field(r, "experiment")];
+    if (field(r, "finished_at") >= n.first) n = {field(r, "finished_at"), commit(r)};
+  }
+  std::erase_if(all, [&](const nlohmann::json& r) { return commit(r) != newest[field(r, "experiment")].second; });
+  // The latest record of each run (experiment, dataset, solver entry, seed).
   std::map<std::string, size_t> latest;
   for (size_t i = 0; i < all.size(); ++i)
     latest[field(all[i], "experiment") + "\n" + field(all[i], "dataset") + "\n" + field(all[i], "solver_name") + "\n" +

@@ -18,7 +18,8 @@ struct MergeSummary {
 // Appends to `into` (created) every record of `stores` whose key it does not hold yet.
 MergeSummary merge_stores(const std::string& into, const std::vector<std::string>& stores);
 
-// The latest record of each run (a store keeps earlier revisions' records too), in grid order.
+// The latest record of each run of each experiment's newest commit (a store keeps earlier builds'
+// records too), in grid order.
 std::vector<nlohmann::json> sorted_records(const std::string& store);
 
 // A record's field (or statistics field) as text, "" when it has none.

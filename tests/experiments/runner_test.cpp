@@ -172,3 +172,26 @@ TEST(StorePlots, BoxSuccessAndMedianPlotsHoldTheRightNumbers) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+TEST(StoreTables, OnlyTheNewestCommitOfAnExperimentCounts) {
+  // Commit aaa ran exact on seeds 1 and 2; commit bbb (newer, with local changes) once: bbb's
+  // single run is the table, not a mix with aaa's seed 2.
+  auto record = [](const std::string& revision, int seed, const std::string& at, double cost) {
+    return nlohmann::json{{"experiment", "e"}, {"dataset", "d"}, {"solver_name", "exact"}, {"solver", "exact"}, {"seed", seed},
+                          {"git_revision", revision}, {"finished_at", at}, {"cost", cost}, {"status", "plan"},
+                          {"key", revision + std::to_string(seed)}, {"stats", {{"proven_optimal", true}}}};
+  };
+  const std::string store = test::write_file("two-commits.jsonl", record("aaa", 1, "2026-12-01T10:00:00Z", 3).dump() + "\n" +
+                                                                      record("aaa", 2, "2026-12-01T10:00:01Z", 3).dump() + "\n" +
+                                                                      record("bbb-dirty", 1, "2026-12-02T10:00:00Z", 2).dump() + "\n");
+  std::vector<nlohmann::json> records = sorted_records(store);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["git_revision"], "bbb-dirty");
+  EXPECT_NE(metric_table({store, "dataset", "solver_name", "cost", "md", "mean"}).find("| d | 2 |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
