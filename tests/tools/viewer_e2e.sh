@@ -37,60 +37,8 @@ timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratc
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
   >/dev/null 2>&1
 "$apart" explode "$data/box-stack/assembly.yaml" "$scratch/plan.json" --out "$scratch/page" --png "$scratch/figure.png" --step 0 > /dev/null
-python3 - "$scratch/shot0.png" "$scratch/figure.png" <<'PY'
-import struct, sys, zlib
-def rgb_rows(path):
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-    width, height, depth, colour = struct.unpack(">IIBB", data[16:26])
-    assert depth == 8 and colour in (2, 6), (depth, colour)
-    n = 3 if colour == 2 else 4
-    chunks, at = b"", 8
-    while at < len(data):
-        length, kind = struct.unpack(">I4s", data[at:at + 8])
-        if kind == b"IDAT":
-            chunks += data[at + 8:at + 8 + length]
-        at += 12 + length
-    raw, rows, prev, stride = zlib.decompress(chunks), [], bytearray(width * n), width * n
-    for y in range(height):  # undo the PNG filters
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - n] if i >= n else 0
-            b, c = prev[i], prev[i - n] if i >= n else 0
-            p = a + b - c
-            pred = [0, a, b, (a + b) // 2, a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else (b if abs(p - b) <= abs(p - c) else c)][f]
-            line[i] = (line[i] + pred) & 255
-        rows.append(line)
-        prev = line
-    return width, height, n, rows
-for path in sys.argv[1:]:
-    width, height, n, rows = rgb_rows(path)
-    # Coloured pixels (the parts; labels and leaders are grey): their bounding box.
-    xs, ys = [], []
-    for y in range(0, height, 2):
-        r = rows[y]
-        for x in range(0, width, 2):
-            p = r[x * n:x * n + 3]
-            if max(p) - min(p) > 40:
-                xs.append(x), ys.append(y)
-    assert xs, path + ": no coloured pixels: the parts are not drawn"
-    share = max((max(xs) - min(xs)) / width, (max(ys) - min(ys)) / height)
-    print("%s: %dx%d, the parts span %.2f of the frame" % (path, width, height, share))
-    assert share >= 0.4, path + ": the assembled product is a speck in the frame"
-PY
-python3 - "$scratch/shot.png" <<'PY'
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-width, height = struct.unpack(">II", data[16:24])
-assert (width, height) == (800, 600), (width, height)
-chunks, at = b"", 8
-while at < len(data):
-    length, kind = struct.unpack(">I4s", data[at:at + 8])
-    if kind == b"IDAT":
-        chunks += data[at + 8:at + 8 + length]
-    at += 12 + length
-pixels = zlib.decompress(chunks)
-assert len(set(pixels[1:4000])) > 3 or len(set(pixels)) > 16, "the screenshot is blank"
-print("page names each step's part; screenshot", width, "x", height, "with", len(set(pixels)), "distinct byte values")
-PY
+here=$(dirname "$0")
+python3 "$here/png_check.py" "$scratch/shot0.png" --size 800x600 --min-share 0.4
+python3 "$here/png_check.py" "$scratch/figure.png" --size 1600x1000 --min-share 0.4
+python3 "$here/png_check.py" "$scratch/shot.png" --size 800x600
+echo "page names each step's part; the pictures are not blank and the product fills the frame at step 0"
