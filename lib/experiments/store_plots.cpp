@@ -87,7 +87,9 @@ std::string plot_store(const StorePlotOptions& o) {
         if (o.kind == "points") {
           for (double v : list) dat << x << " " << (share ? 100 * v : v) << "\n";
         } else {
-          double y = o.kind == "median" ? median(list) : [&] { double sum = 0; for (double v : list) sum += v; return sum / list.size(); }();
+          double sum = 0;
+          for (double v : list) sum += v;
+          const double y = o.kind == "median" ? median(list) : sum / static_cast<double>(list.size());
           dat << x << " " << (share ? 100 * y : y) << " " << list.size() << "\n";
         }
       }
