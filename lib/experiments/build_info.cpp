@@ -22,13 +22,14 @@ namespace apart {
 
 std::string build_revision() { return APART_GIT_REVISION; }
 
-std::string build_commit() {
-  std::string revision = build_revision();
+std::string commit_of(std::string revision) {
   const std::string dirty = "-dirty";
   if (revision.size() >= dirty.size() && revision.compare(revision.size() - dirty.size(), dirty.size(), dirty) == 0)
     revision.resize(revision.size() - dirty.size());
   return revision;
 }
+
+std::string build_commit() { return commit_of(build_revision()); }
 
 std::string build_compiler() { return __VERSION__; }
 

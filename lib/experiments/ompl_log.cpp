@@ -20,11 +20,6 @@ std::string token(std::string text) {
   return text.empty() ? "-" : text;
 }
 
-std::string text_of(const nlohmann::json& r, const char* name) {
-  if (!r.contains(name) || r[name].is_null()) return "";
-  return r[name].is_string() ? r[name].get<std::string>() : r[name].dump();
-}
-
 std::string number(const std::optional<double>& v) {
   if (!v) return "";  // OMPL reads an empty value as missing
   std::ostringstream out;
@@ -51,8 +46,8 @@ std::vector<std::string> write_ompl_logs(const std::string& store, const std::st
   // (experiment, dataset) -> solver entry -> record indices, in grid order.
   std::map<std::pair<std::string, std::string>, std::vector<std::pair<std::string, std::vector<size_t>>>> logs;
   for (size_t i = 0; i < records.size(); ++i) {
-    auto& planners = logs[{text_of(records[i], "experiment"), text_of(records[i], "dataset")}];
-    const std::string solver = text_of(records[i], "solver_name");
+    auto& planners = logs[{record_field(records[i], "experiment"), record_field(records[i], "dataset")}];
+    const std::string solver = record_field(records[i], "solver_name");
     auto it = std::find_if(planners.begin(), planners.end(), [&](const auto& p) { return p.first == solver; });
     if (it == planners.end()) planners.push_back({solver, {}}), it = planners.end() - 1;
     it->second.push_back(i);
@@ -66,16 +61,16 @@ std::vector<std::string> write_ompl_logs(const std::string& store, const std::st
     for (const auto& [solver, indices] : planners)
       for (size_t i : indices) runs = std::max(runs, indices.size()), total += records[i]["stats"].value("seconds", 0.0);
     std::ostringstream log;
-    log << "apart version " << token(text_of(first, "git_revision")) << "\n"
+    log << "apart version " << token(record_field(first, "git_revision")) << "\n"
         << "Experiment " << token(name.first + "-" + name.second) << "\n"
-        << "Running on " << token(text_of(first, "host")) << "\n"
-        << "Starting at " << text_of(first, "finished_at") << "\n"
+        << "Running on " << token(record_field(first, "host")) << "\n"
+        << "Starting at " << record_field(first, "finished_at") << "\n"
         << "<<<|\n"
-        << "apart experiment " << name.first << ", dataset " << name.second << " (" << text_of(first, "parts") << " parts, "
-        << text_of(first, "directions") << " directions, objective " << text_of(first, "objective") << "); store " << store << "\n"
+        << "apart experiment " << name.first << ", dataset " << name.second << " (" << record_field(first, "parts") << " parts, "
+        << record_field(first, "directions") << " directions, objective " << record_field(first, "objective") << "); store " << store << "\n"
         << "|>>>\n"
         << "<<<|\n|>>>\n"
-        << text_of(first, "seed") << " is the random seed\n"
+        << record_field(first, "seed") << " is the random seed\n"
         << "0 seconds per run\n"  // apart's budgets are per solver entry; 0: none recorded here
         << "0 MB per run\n"
         << runs << " runs per planner\n"
@@ -86,15 +81,15 @@ std::vector<std::string> write_ompl_logs(const std::string& store, const std::st
       const nlohmann::json& r0 = records[indices.front()];
       log << token(solver) << "\n"
           << "2 common properties\n"
-          << "solver STRING = " << token(text_of(r0, "solver")) << "\n"
-          << "params STRING = " << token(text_of(r0, "params")) << "\n"
+          << "solver STRING = " << token(record_field(r0, "solver")) << "\n"
+          << "params STRING = " << token(record_field(r0, "params")) << "\n"
           << std::size(kProperties) << " properties for each run\n";
       for (const Property& p : kProperties) log << p.name << " " << p.type << "\n";
       log << indices.size() << " runs\n";
       for (size_t i : indices) {
         const nlohmann::json& r = records[i];
         const nlohmann::json& st = r["stats"];
-        const bool solved = text_of(r, "status") == "plan";
+        const bool solved = record_field(r, "status") == "plan";
         auto field = [&](const char* key) -> std::optional<double> {
           if (!r.contains(key) || !r[key].is_number()) return std::nullopt;
           return r[key].get<double>();

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/output_file.h"
+#include "experiments/build_info.h"
 #include "experiments/csv_field.h"
 #include "experiments/result_store.h"
 
@@ -96,11 +97,7 @@ std::vector<nlohmann::json> sorted_records(const std::string& store) {
   // A store keeps the records of earlier builds (another commit: the whole grid ran again). Only
   // each experiment's newest commit counts, or a grid that shrank (a solver that now runs once
   // instead of once per seed) would mix in runs of another build.
-  auto commit = [](const nlohmann::json& r) {
-    std::string revision = field(r, "git_revision");
-    if (revision.size() > 6 && revision.compare(revision.size() - 6, 6, "-dirty") == 0) revision.resize(revision.size() - 6);
-    return revision;
-  };
+  auto commit = [](const nlohmann::json& r) { return commit_of(field(r, "git_revision")); };
   std::map<std::string, std::pair<std::string, std::string>> newest;  // experiment -> (finished_at, commit)
   for (const auto& r : all) {
     auto& n = newest[field(r, "experiment")];

@@ -103,6 +103,8 @@ TEST(BuildInfo, RunKeysUseTheCommitWithoutLocalChanges) {
   EXPECT_EQ(revision.rfind(commit, 0), 0u) << revision;
   EXPECT_TRUE(commit.size() < 6 || commit.compare(commit.size() - 6, 6, "-dirty") != 0) << commit;
   EXPECT_TRUE(revision == commit || revision == commit + "-dirty") << revision;
+  EXPECT_EQ(commit_of("0123abcd-dirty"), "0123abcd");
+  EXPECT_EQ(commit_of("0123abcd"), "0123abcd");
 }
 
 }  // namespace
