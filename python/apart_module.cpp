@@ -368,6 +368,8 @@ PYBIND11_MODULE(apart, m) {
       })
       .def_property_readonly("proven_optimal", [](const PyResult& r) { return r.result.stats.proven_optimal; })
       .def_property_readonly("stopped_by", [](const PyResult& r) { return stop_reason_name(r.result.stats.stopped_by); })
+      .def_property_readonly("lower_bound", [](const PyResult& r) { return r.result.stats.lower_bound; },
+                             "a proven lower bound on the optimum (exact, bnb), None where the solver proves none")
       .def_property_readonly("stats", [](const PyResult& r) { return to_python(stats_json(r.result.stats)); })
       .def("json", [](const PyResult& r) { return to_python(plan_json(*r.problem, r.result)); }, "the plan as `apart plan --json` prints it");
 

@@ -1,5 +1,6 @@
 // apart inspect: what an assembly holds and whether it is valid, decided exactly.
 #include "commands.h"
+#include "json_output.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -74,11 +75,7 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
     out["parts"].push_back(entry);
   }
   out["contacts"] = nlohmann::json::array();
-  for (const Contact& c : check.contacts) {
-    nlohmann::json contact{{"parts", {a.parts[c.first].name, a.parts[c.second].name}}, {"kind", to_string(c.kind)}, {"measure", c.measure}};
-    put_vector(contact, "at", c.point, a.dimension);
-    out["contacts"].push_back(contact);
-  }
+  for (const Contact& c : check.contacts) out["contacts"].push_back(contact_json(a, c));
   out["defects"] = nlohmann::json::array();
   for (const Finding& f : check.findings)
     out["defects"].push_back(

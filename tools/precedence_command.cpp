@@ -3,6 +3,7 @@
 // subassemblies, the NDBG, Srinivasan's removal influence, AND/OR precedence (and the precedence
 // file), Giri's interference matrix. Text, JSON, DOT, and SVG when Graphviz is installed.
 #include "commands.h"
+#include "json_output.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -17,6 +18,7 @@
 #include "precedence/dot.h"
 #include "precedence/graphs.h"
 #include "planning/assembly_problem.h"
+#include "planning/json_values.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -27,6 +29,7 @@
 #include <set>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace apart::cli {
@@ -147,7 +150,18 @@ int run(Options& o) {
       remaining.set(static_cast<size_t>(it - names.begin()));
     }
   }
-  nlohmann::json out{{"file", o.pipeline.input.path}, {"graph", o.graph}};
+  nlohmann::json out{{"schema", kPrecedenceSchema}, {"file", o.pipeline.input.path}, {"graph", o.graph}};
+  const int dimension = assembly ? assembly->dimension : 3;
+  auto direction_of = [&](nlohmann::json& object, const std::string& name, size_t cell) {
+    put_vector(object, name, table->cells()[cell].representative, dimension);
+  };
+  if (o.graph != "contact" && o.graph != "visibility") out["scope"] = o.scope;
+  // Every list a graph has is in its document, empty or not.
+  const std::map<std::string, std::vector<std::string>> lists = {
+      {"dbg", {"arcs", "components", "separable"}}, {"ndbg", {"graphs"}}, {"influence", {"parts"}},
+      {"andor", {"parts"}}, {"subassemblies", {"cells"}}, {"visibility", {"hidden"}}};
+  if (auto it = lists.find(o.graph); it != lists.end())
+    for (const std::string& name : it->second) out[name] = nlohmann::json::array();
   std::ostringstream text;
 
   if (o.graph == "visibility") {
@@ -161,8 +175,8 @@ int run(Options& o) {
       for (size_t k = 0; k < kAxisViews.size(); ++k)
         if (v.visible[p][k]) views += std::string(views.empty() ? "" : " ") + kAxisViews[k], list.push_back(kAxisViews[k]);
       text << "  " << assembly->parts[p].name << ": " << (views.empty() ? "hidden" : "seen from " + views) << "\n";
-      if (v.hidden(p)) hidden += (hidden.empty() ? "" : ", ") + assembly->parts[p].name;
-      out["parts"][assembly->parts[p].name] = list;
+      if (v.hidden(p)) hidden += (hidden.empty() ? "" : ", ") + assembly->parts[p].name, out["hidden"].push_back(assembly->parts[p].name);
+      out["views"][assembly->parts[p].name] = list;
     }
     text << "hidden: {" << hidden << "}\n";
   } else if (o.graph == "contact") {
@@ -172,8 +186,9 @@ int run(Options& o) {
     text << "part contact graph of " << o.pipeline.input.path << ": " << g.arcs.size() << " contacts\n";
     for (const auto& a : g.arcs) {
       text << "  " << g.names[a.from] << " -- " << g.names[a.to] << ": " << a.label << "\n";
-      out["contacts"].push_back({{"parts", {g.names[a.from], g.names[a.to]}}, {"contact", a.label}});
     }
+    out["contacts"] = nlohmann::json::array();
+    for (const Contact& c : check.contacts) out["contacts"].push_back(contact_json(*assembly, c));
     emit(o, g, "part contact graph");
   } else if (o.graph == "dbg") {
     size_t c = pick_cell(*table, o);
@@ -197,7 +212,7 @@ int run(Options& o) {
       out["separable"].push_back(set_json(s, names));
     }
     text << "\n";
-    out["direction"] = to_string(d);
+    direction_of(out, "direction", c);
     emit(o, g, "DBG along " + to_string(d));
   } else if (o.graph == "ndbg") {
     auto entries = non_directional_blocking_graph(*table, scope);
@@ -207,8 +222,9 @@ int run(Options& o) {
       for (size_t p = 0; p < names.size(); ++p) arcs += (entries[i].blockers[p] - single_part(names.size(), p)).count();
       text << "  graph " << i + 1 << ": " << arcs << " arcs, " << entries[i].cells.size() << " cells, e.g. "
            << to_string(table->cells()[entries[i].cells.front()].representative) << "\n";
-      out["graphs"].push_back({{"arcs", arcs}, {"cells", entries[i].cells.size()},
-                               {"example", to_string(table->cells()[entries[i].cells.front()].representative)}});
+      nlohmann::json entry{{"arcs", arcs}, {"cells", entries[i].cells.size()}};
+      direction_of(entry, "example", entries[i].cells.front());
+      out["graphs"].push_back(entry);
     }
   } else if (o.graph == "influence") {
     std::vector<PartSet> contacts;
@@ -236,8 +252,9 @@ int run(Options& o) {
       for (const BlockerFamily& f : families[p]) {
         text << " after " << set_text(f.blockers, names) << " along " << f.cells.size() << (f.cells.size() == 1 ? " cell" : " cells")
              << " (e.g. " << to_string(table->cells()[f.cells.front()].representative) << ");";
-        list.push_back({{"after", set_json(f.blockers, names)}, {"cells", f.cells.size()},
-                        {"example", to_string(table->cells()[f.cells.front()].representative)}});
+        nlohmann::json family{{"after", set_json(f.blockers, names)}, {"cells", f.cells.size()}};
+        direction_of(family, "example", f.cells.front());
+        list.push_back(family);
       }
       text << "\n";
       out["parts"].push_back({{"name", names[p]}, {"families", list}});
@@ -281,15 +298,19 @@ int run(Options& o) {
       nlohmann::json list = nlohmann::json::array();
       for (const PartSet& s : sets) text << " " << set_text(s, names), list.push_back(set_json(s, names));
       text << "\n";
-      out["cells"].push_back({{"direction", to_string(table->cells()[c].representative)}, {"separable", list}});
+      nlohmann::json cell{{"separable", list}};
+      direction_of(cell, "direction", c);
+      out["cells"].push_back(cell);
     }
     auto split = two_handed_split(*table, remaining, scope);
     text << (split ? "two-handed: " + set_text(split->moving, names) + " leaves along " + to_string(table->cells()[split->cell].representative)
                    : std::string("two-handed: no split by one translation (interlocked)"))
          << "\n";
-    out["two_handed"] = split ? nlohmann::json{{"moving", set_json(split->moving, names)},
-                                               {"direction", to_string(table->cells()[split->cell].representative)}}
-                              : nlohmann::json(nullptr);
+    out["two_handed"] = nullptr;
+    if (split) {
+      out["two_handed"] = {{"moving", set_json(split->moving, names)}};
+      direction_of(out["two_handed"], "direction", split->cell);
+    }
   }
   if (o.json) std::cout << out.dump(2) << "\n";
   else std::cout << text.str();

@@ -43,7 +43,7 @@ void add_store_commands(CLI::App& app) {
   t->add_option("--cols", to.cols, "record field for the columns")->capture_default_str();
   t->add_option("--metric", to.metric, "cost, travel_m, tool_changes, steps, nodes_expanded, branches_pruned, seconds, optimal, found, "
                                         "proven_optimal, ..., or gap (to the exact optimum)")->capture_default_str();
-  t->add_option("--format", to.format, "md, csv or latex")->capture_default_str();
+  t->add_option("--format", to.format, "md, csv, latex or json")->capture_default_str();
   t->add_option("--aggregate", to.aggregate, "several records in a cell: mean, max or min")->capture_default_str();
   on_run(t, [table] {
     std::cout << metric_table(*table);

@@ -8,6 +8,7 @@
 #include "experiments/csv_field.h"
 #include "experiments/result_store.h"
 #include "pipeline/pipeline.h"
+#include "planning/json_values.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
 
@@ -33,6 +34,16 @@ std::string seconds_text(double v) {
   std::ostringstream s;
   s << std::setprecision(3) << v;
   return s.str();
+}
+// A record's removal order as one line: an array of step names (apart-run/1), or the
+// comma-joined text of records written before it.
+std::string sequence_of(const nlohmann::json& record) {
+  const nlohmann::json sequence = record.value("sequence", nlohmann::json());
+  if (sequence.is_string()) return sequence.get<std::string>();
+  std::string out;
+  if (sequence.is_array())
+    for (const auto& step : sequence) out += (out.empty() ? "" : ", ") + (step.is_string() ? step.get<std::string>() : step.dump());
+  return out;
 }
 std::string text_of(const nlohmann::json& v) {
   if (v.is_null()) return "";
@@ -64,7 +75,7 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
   } catch (const std::logic_error& e) {
     throw std::logic_error(std::string(e.what()) + " (dataset " + d.name + ")");
   }
-  nlohmann::json r{{"key", g.key}, {"grid_index", g.index}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
+  nlohmann::json r{{"schema", kRunSchema}, {"key", g.key}, {"grid_index", g.index}, {"experiment", c.name}, {"config_hash", c.hash}, {"dataset", d.name},
                    {"group", d.group}, {"solver_name", s.name}, {"solver", s.solver}, {"params", params.describe()}, {"seed", g.seed},
                    {"objective", objective_name(problem.objective().kind)}, {"parts", problem.part_count()},
                    {"directions", loaded.table->cell_count()}, {"table_seconds", loaded.table_seconds},
@@ -74,7 +85,9 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
   if (result.plan) {
     r["status"] = "plan";
     r["cost"] = result.plan->cost, r["travel_m"] = result.plan->travel, r["tool_changes"] = result.plan->tool_changes;
-    r["steps"] = result.plan->steps.size(), r["sequence"] = sequence_text(problem, *result.plan);
+    r["steps"] = result.plan->steps.size();
+    r["sequence"] = nlohmann::json::array();
+    for (const PlanStep& step : result.plan->steps) r["sequence"].push_back(problem.step_name(step.choice()));
   } else {
     r["status"] = result.stats.proven_optimal ? "no plan" : "none found";
   }
@@ -121,7 +134,7 @@ void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::jso
         << text_of(r.value("steps", nlohmann::json())) << "," << st["nodes_expanded"] << "," << st["branches_pruned"] << ","
         << st["solutions_found"] << "," << st["feasibility_tests"] << "," << st["seconds_to_first"] << "," << st["seconds_to_best"]
         << "," << st["seconds"] << "," << (st["proven_optimal"].get<bool>() ? "true" : "false") << "," << text_of(st["stopped_by"])
-        << "," << r["table_seconds"] << "," << csv_field(r.value("sequence", std::string())) << "," << text_of(r["key"]) << ","
+        << "," << r["table_seconds"] << "," << csv_field(sequence_of(r)) << "," << text_of(r["key"]) << ","
         << text_of(r["git_revision"]) << "\n";
   }
   md << "# " << c.name << "\n\nFrom `apart run " << c.path << "`: " << records.size() << " runs. Costs in the objective's units"
@@ -141,7 +154,7 @@ void write_run_tables(const ExperimentConfig& c, const std::vector<nlohmann::jso
        << seconds_text(st["seconds_to_first"]) << " | " << seconds_text(st["seconds_to_best"]) << " | "
        << seconds_text(st["seconds"]) << " | "
        << (st["proven_optimal"].get<bool>() ? "yes" : "no" + (stopped.empty() ? "" : " (" + stopped + ")")) << " | "
-       << r.value("sequence", std::string()) << " |\n";
+       << sequence_of(r) << " |\n";
   }
   bool any_paper = false;
   for (const DatasetConfig& d : c.datasets) any_paper = any_paper || !d.paper.empty();

@@ -8,6 +8,7 @@
 #include "experiments/build_info.h"
 #include "experiments/csv_field.h"
 #include "experiments/result_store.h"
+#include "planning/json_values.h"
 
 #include <algorithm>
 #include <cmath>
@@ -124,8 +125,8 @@ std::vector<nlohmann::json> sorted_records(const std::string& store) {
 std::string metric_table(const StoreTableOptions& o) {
   if (o.aggregate != "mean" && o.aggregate != "max" && o.aggregate != "min")
     throw_input_error(o.store, 0, "unknown aggregate '" + o.aggregate + "' (mean, max or min)");
-  if (o.format != "md" && o.format != "csv" && o.format != "latex")
-    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv or latex)");
+  if (o.format != "md" && o.format != "csv" && o.format != "latex" && o.format != "json")
+    throw_input_error(o.store, 0, "unknown format '" + o.format + "' (md, csv, latex or json)");
   std::vector<nlohmann::json> records = sorted_records(o.store);
   std::vector<std::optional<double>> values = metric_values(records, o.metric, o.store);
   std::vector<std::string> rows, cols;
@@ -138,17 +139,31 @@ std::string metric_table(const StoreTableOptions& o) {
     if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
     if (values[i]) cells[{row, col}].push_back(*values[i]);
   }
-  auto cell_text = [&](const std::string& row, const std::string& col) {
+  // A cell's values summed up: the aggregate asked for, n, mean, sample standard deviation, min, max.
+  struct CellStatistics {
+    double value, mean, sd, min, max;
+    size_t n;
+  };
+  auto cell_statistics = [&](const std::string& row, const std::string& col) -> std::optional<CellStatistics> {
     auto it = cells.find({row, col});
-    if (it == cells.end() || it->second.empty()) return std::string("-");
-    double sum = 0, low = it->second[0], high = it->second[0];
-    for (double v : it->second) sum += v, low = std::min(low, v), high = std::max(high, v);
-    double mean = o.aggregate == "max" ? high : o.aggregate == "min" ? low : sum / static_cast<double>(it->second.size());
+    if (it == cells.end() || it->second.empty()) return std::nullopt;
+    const std::vector<double>& v = it->second;
+    double sum = 0, low = v[0], high = v[0];
+    for (double x : v) sum += x, low = std::min(low, x), high = std::max(high, x);
+    const double mean = sum / static_cast<double>(v.size());
+    double squares = 0;
+    for (double x : v) squares += (x - mean) * (x - mean);
+    const double sd = v.size() > 1 ? std::sqrt(squares / static_cast<double>(v.size() - 1)) : 0;
+    return CellStatistics{o.aggregate == "max" ? high : o.aggregate == "min" ? low : mean, mean, sd, low, high, v.size()};
+  };
+  auto cell_text = [&](const std::string& row, const std::string& col) {
+    auto st = cell_statistics(row, col);
+    if (!st) return std::string("-");
     std::ostringstream s;
-    if (o.metric == "gap" || o.metric == "optimal" || o.metric == "found") s << std::fixed << std::setprecision(1) << 100 * mean << " %";
-    else if (std::floor(mean) == mean && std::abs(mean) < 1e15) s << static_cast<long long>(mean);
-    else s << std::setprecision(4) << mean;
-    if (it->second.size() > 1) s << " (" << o.aggregate << " of " << it->second.size() << ")";
+    if (o.metric == "gap" || o.metric == "optimal" || o.metric == "found") s << std::fixed << std::setprecision(1) << 100 * st->value << " %";
+    else if (std::floor(st->value) == st->value && std::abs(st->value) < 1e15) s << static_cast<long long>(st->value);
+    else s << std::setprecision(4) << st->value;
+    if (st->n > 1) s << " (" << o.aggregate << " of " << st->n << ")";
     return s.str();
   };
   std::ostringstream out;
@@ -174,20 +189,21 @@ std::string metric_table(const StoreTableOptions& o) {
     };
     out << csv_field(o.rows) << "," << csv_field(o.cols) << ",metric,aggregate,value,n,mean,sd,min,max\n";
     for (const auto& r : rows)
-      for (const auto& c : cols) {
-        auto it = cells.find({r, c});
-        if (it == cells.end() || it->second.empty()) continue;
-        const std::vector<double>& v = it->second;
-        double sum = 0, low = v[0], high = v[0];
-        for (double x : v) sum += x, low = std::min(low, x), high = std::max(high, x);
-        const double mean = sum / static_cast<double>(v.size());
-        double squares = 0;
-        for (double x : v) squares += (x - mean) * (x - mean);
-        const double value = o.aggregate == "max" ? high : o.aggregate == "min" ? low : mean;
-        out << csv_field(r) << "," << csv_field(c) << "," << csv_field(o.metric) << "," << o.aggregate << "," << number(value) << ","
-            << v.size() << "," << number(mean) << "," << (v.size() > 1 ? number(std::sqrt(squares / static_cast<double>(v.size() - 1))) : "")
-            << "," << number(low) << "," << number(high) << "\n";
-      }
+      for (const auto& c : cols)
+        if (auto st = cell_statistics(r, c))
+          out << csv_field(r) << "," << csv_field(c) << "," << csv_field(o.metric) << "," << o.aggregate << "," << number(st->value) << ","
+              << st->n << "," << number(st->mean) << "," << (st->n > 1 ? number(st->sd) : "") << "," << number(st->min) << ","
+              << number(st->max) << "\n";
+  } else if (o.format == "json") {
+    nlohmann::json doc{{"schema", kTableSchema}, {"store", o.store},   {"metric", o.metric}, {"aggregate", o.aggregate},
+                       {"rows_field", o.rows}, {"cols_field", o.cols}, {"rows", rows},       {"cols", cols},
+                       {"cells", nlohmann::json::array()}};
+    for (const auto& r : rows)
+      for (const auto& c : cols)
+        if (auto st = cell_statistics(r, c))
+          doc["cells"].push_back({{"row", r}, {"col", c}, {"value", st->value}, {"n", st->n}, {"mean", st->mean},
+                                  {"sd", st->n > 1 ? nlohmann::json(st->sd) : nlohmann::json(nullptr)}, {"min", st->min}, {"max", st->max}});
+    out << doc.dump(2) << "\n";
   } else {
     auto tex = [](const std::string& s) {  // every character LaTeX treats specially, in text mode
       std::string t;

@@ -1,5 +1,5 @@
 // Result stores (runs.jsonl) as tables and plots: merging stores by run key, one metric as rows x
-// columns (Markdown, CSV or LaTeX), a metric against another through gnuplot. Metrics are record
+// columns (Markdown, CSV, LaTeX or JSON: schemas/table.schema.json), a metric against another through gnuplot. Metrics are record
 // or statistics fields, or `gap` (cost over the exact solver's proven optimum on the same dataset,
 // minus one), `optimal` (1 at that optimum) and `found` (1 where there is a plan).
 #pragma once

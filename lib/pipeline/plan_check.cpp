@@ -13,6 +13,12 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
   std::vector<size_t> part_of(plan.steps.size());
   std::set<size_t> gone;
   std::vector<Vec3> directions;
+  std::set<size_t> held;  // what the plan held in place: named in the assembly, and never moved
+  for (const std::string& name : plan.fixed) {
+    std::optional<size_t> index = assembly.find(name);
+    if (!index) throw_input_error(plan_path, 0, "fixed part '" + name + "' is not in " + assembly.source + " (was the plan made for another assembly?)");
+    held.insert(*index);
+  }
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanFileStep& step = plan.steps[k];
     const std::string at = "step " + std::to_string(k + 1);
@@ -20,6 +26,7 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
     if (!index) throw_input_error(plan_path, 0, at + ": no part '" + step.part + "' in " + assembly.source + " (was the plan made for another assembly?)");
     if (!gone.insert(*index).second) throw_input_error(plan_path, 0, at + ": '" + step.part + "' was removed before");
     if (assembly.parts[*index].fixed) throw_input_error(plan_path, 0, at + ": '" + step.part + "' is fixed in " + assembly.source);
+    if (held.count(*index)) throw_input_error(plan_path, 0, at + ": '" + step.part + "' is one of the plan's own fixed parts");
     part_of[k] = *index;
     if (!step.first_move) {
       const Vec3 d = primitive(step.direction);

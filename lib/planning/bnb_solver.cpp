@@ -57,6 +57,8 @@ class BranchAndBound : public Solver {
     SolveResult result;
     double best = std::numeric_limits<double>::infinity();  // C
     double so_far = 0;                                       // H
+    // After a stop: the least (cost so far + admissible bound) over the nodes left unexplored.
+    double open_bound = std::numeric_limits<double>::infinity();
     std::vector<StepChoice> applied, best_plan;              // G, B
     Mask remaining;
     bool stop = false;
@@ -71,9 +73,17 @@ class BranchAndBound : public Solver {
       Stats& st = result.stats;
       if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
       st.proven_optimal = st.stopped_by == StopReason::finished;
+      // Every plan not met yet lies below an unexplored node, whose bound is admissible: the
+      // optimum is at least the least of those and the best plan found.
+      if (!st.proven_optimal) st.lower_bound = std::min(best, open_bound);
       st.seconds = clock.seconds();
       if (options.search_tree) tree.write_dot(*options.search_tree);
       return result;
+    }
+
+    // The admissible bound on what is left to pay from `left` after `step` (0 with bounds off).
+    double bound_below(Mask left, const std::optional<StepChoice>& step) const {
+      return settings.bounds.any() ? remaining_lower_bound(problem, left, step, settings.bounds) : 0.0;
     }
 
     std::optional<StepChoice> last() const {
@@ -111,6 +121,7 @@ class BranchAndBound : public Solver {
       }
       if (StopReason why = clock.over_budget(st.nodes_expanded + 1); why != StopReason::finished) {
         stop = true, st.stopped_by = why;
+        open_bound = std::min(open_bound, so_far + bound_below(remaining, last()));
         return;
       }
       ++st.nodes_expanded;
@@ -119,12 +130,17 @@ class BranchAndBound : public Solver {
       std::vector<StepChoice> for_children;              // z = S + u
       if (settings.cache && !problem.direction_matters())
         for (const Step& s : steps) for_children.push_back(s.choice);
-      for (const Step& s : steps) {
-        if (stop) return;
+      for (size_t i = 0; i < steps.size(); ++i) {
+        const Step& s = steps[i];
+        if (stop) {  // the steps not taken stay open
+          for (size_t j = i; j < steps.size(); ++j)
+            open_bound = std::min(open_bound, so_far + steps[j].cost + bound_below(remaining & ~moving_mask(steps[j].choice), steps[j].choice));
+          return;
+        }
         double f = so_far + s.cost;
         remaining &= ~moving_mask(s.choice);
         applied.push_back(s.choice);
-        double bound = settings.bounds.any() ? remaining_lower_bound(problem, remaining, s.choice, settings.bounds) : 0.0;
+        double bound = bound_below(remaining, s.choice);
         bool prune = !(f + bound < best);  // prune branches
         if (!prune && settings.dominance) {
           double saved = so_far;

@@ -64,6 +64,7 @@ class ExactSolver : public Solver {
         ++st.nodes_expanded;
         if (StopReason why = clock.over_budget(st.nodes_expanded); why != StopReason::finished) {
           st.stopped_by = why;
+          st.lower_bound = frontier_bound(layers[depth], best);
           return finish(problem, layers, best_at, result, clock);
         }
         clock.report(st.nodes_expanded, best);
@@ -82,6 +83,7 @@ class ExactSolver : public Solver {
             // A guard, not an error: the best plan so far (if any) comes back, not proven.
             st.stopped_by = StopReason::state_guard;
             st.counters["states"] = static_cast<double>(stored);
+            st.lower_bound = frontier_bound(layers[depth], best);
             return finish(problem, layers, best_at, result, clock);
           }
           if (!inserted && cost < it->second.cost) it->second = Entry{cost, key, c};
@@ -94,6 +96,16 @@ class ExactSolver : public Solver {
   }
 
  private:
+  // Stopped while expanding layer `depth`: a plan not found yet has at least `depth` steps
+  // (shorter ones have all been met) and so passes through a state of that layer, whose cost it
+  // cannot undercut (costs are non-negative). So the optimum is at least the least of those
+  // costs, or the best plan found.
+  static double frontier_bound(const std::unordered_map<Key, Entry, KeyHash>& layer, double best) {
+    double bound = best;
+    for (const auto& [key, entry] : layer) bound = std::min(bound, entry.cost);
+    return bound;
+  }
+
   SolveResult& finish(const Problem& problem, const std::vector<std::unordered_map<Key, Entry, KeyHash>>& layers,
                       const std::optional<std::pair<size_t, Key>>& best_at, SolveResult& result, SearchClock& clock) {
     if (best_at) {

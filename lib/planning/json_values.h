@@ -15,6 +15,9 @@ namespace apart {
 inline constexpr const char* kPlanSchema = "apart-plan/2";
 inline constexpr const char* kInspectSchema = "apart-inspect/2";
 inline constexpr const char* kNdbgSchema = "apart-ndbg/2";
+inline constexpr const char* kPrecedenceSchema = "apart-precedence/1";
+inline constexpr const char* kTableSchema = "apart-table/1";
+inline constexpr const char* kRunSchema = "apart-run/1";
 
 // [x, y, z] (or [x, y] for a 2D assembly) as doubles, and as exact rational strings.
 nlohmann::json vector_numbers(const Vec3& v, int dimension = 3);

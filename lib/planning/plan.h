@@ -49,6 +49,10 @@ struct Stats {
   size_t feasibility_tests = 0;  // part/remaining-set feasibility queries (what caching saves)
   double seconds_to_first = -1, seconds_to_best = -1, seconds = 0;
   bool proven_optimal = false;
+  // A proven lower bound on the optimum's cost, from solvers that prove one (exact, bnb): the
+  // cost itself when proven optimal; after a budget or guard stop, what the unexplored part of
+  // the search can still reach (the gap to the plan found); none when no plan exists (proven).
+  std::optional<double> lower_bound;
   StopReason stopped_by = StopReason::finished;
   std::map<std::string, double> counters;  // a solver's own measures (mwp/pie: events, time_steps, n_s)
 };

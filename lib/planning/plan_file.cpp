@@ -38,6 +38,13 @@ PlanFile parse_plan_json(const std::string& text, const std::string& path) {
   if (!plan.is_object() || !plan.contains("steps") || !plan["steps"].is_array())
     throw_input_error(path, 0, "the plan needs 'steps', a list (as apart plan --json writes)");
   PlanFile out;
+  if (file.contains("fixed")) {
+    if (!file["fixed"].is_array()) throw_input_error(path, 0, "'fixed' must be a list of part names");
+    for (const auto& name : file["fixed"]) {
+      if (!name.is_string()) throw_input_error(path, 0, "'fixed' must be a list of part names");
+      out.fixed.push_back(name.get<std::string>());
+    }
+  }
   for (size_t k = 0; k < plan["steps"].size(); ++k) {
     const nlohmann::json& step = plan["steps"][k];
     const std::string where = "step " + std::to_string(k + 1);

@@ -21,6 +21,7 @@ struct PlanFileStep {
 
 struct PlanFile {
   std::vector<PlanFileStep> steps;
+  std::vector<std::string> fixed;  // the parts the plan held in place (none in plans written before it)
 };
 
 PlanFile parse_plan_json(const std::string& text, const std::string& path);

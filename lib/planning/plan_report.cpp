@@ -24,6 +24,7 @@ nlohmann::json stats_json(const Stats& s) {
           {"solutions_found", s.solutions_found}, {"feasibility_tests", s.feasibility_tests},
           {"seconds_to_first", s.seconds_to_first}, {"seconds_to_best", s.seconds_to_best},
           {"seconds", s.seconds}, {"proven_optimal", s.proven_optimal}, {"stopped_by", stop_reason_name(s.stopped_by)}};
+  if (s.lower_bound) out["lower_bound"] = *s.lower_bound;
   for (const auto& [name, value] : s.counters) out[name] = value;
   return out;
 }
@@ -32,6 +33,10 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   nlohmann::json out;
   out["schema"] = kPlanSchema;
   out["stats"] = stats_json(result.stats);
+  nlohmann::json fixed = nlohmann::json::array();  // the parts the plan holds (the base): they never move
+  for (size_t p = 0; p < problem.part_count(); ++p)
+    if (problem.fixed() >> p & 1) fixed.push_back(problem.part_names()[p]);
+  out["fixed"] = fixed;
   if (!result.plan) {
     out["plan"] = nullptr;
     nlohmann::json stuck = nlohmann::json::array();
@@ -101,8 +106,16 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
   out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found
       << " solutions, " << st.feasibility_tests << " feasibility tests; " << std::setprecision(3) << st.seconds << " s"
       << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
-      << (st.proven_optimal ? "; proven optimal" : "; not proven optimal" + (st.stopped_by == StopReason::finished ? std::string() : std::string(" (stopped by ") + stop_reason_name(st.stopped_by) + ")"))
+      << (st.proven_optimal ? (result.plan ? "; proven optimal" : "; proven: no plan exists")
+                            : "; not proven optimal" + (st.stopped_by == StopReason::finished ? std::string() : std::string(" (stopped by ") + stop_reason_name(st.stopped_by) + ")"))
       << "\n";
+  if (!st.proven_optimal && st.lower_bound) {  // what the search proved before it stopped
+    std::ostringstream bound;
+    bound << std::setprecision(6) << "lower bound " << *st.lower_bound << " on the optimum";
+    if (result.plan && result.plan->cost > 0)
+      bound << std::fixed << std::setprecision(1) << " (gap at most " << 100 * (result.plan->cost - *st.lower_bound) / result.plan->cost << " %)";
+    out << bound.str() << "\n";
+  }
   if (!st.counters.empty()) {
     std::string line;
     for (const auto& [name, value] : st.counters) {

@@ -124,6 +124,11 @@ SolveResult solve_and_validate(const SolverInfo& info, const Params& params, con
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);
     if (!invalid.empty()) throw std::logic_error("solver " + info.name + " returned an invalid plan: " + invalid);
+    if (result.stats.proven_optimal) result.stats.lower_bound = result.plan->cost;
+    if (result.stats.lower_bound && *result.stats.lower_bound > result.plan->cost + 1e-9 * (1 + result.plan->cost))
+      throw std::logic_error("solver " + info.name + " proved a lower bound above its own plan's cost");
+  } else if (result.stats.proven_optimal) {
+    result.stats.lower_bound.reset();  // no plan exists: nothing to bound
   }
   return result;
 }

@@ -376,7 +376,8 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   nlohmann::json scene_nodes = nlohmann::json::array({part_nodes});
   nlohmann::json labels = nlohmann::json::array();  // per part: its step (0: stays) and whether it is fixed
   for (size_t p = 0; p < assembly.parts.size(); ++p)
-    labels.push_back({{"part", assembly.parts[p].name}, {"step", removed_at[p]}, {"fixed", assembly.parts[p].fixed}});
+    labels.push_back({{"part", assembly.parts[p].name}, {"step", removed_at[p]},
+                      {"fixed", assembly.parts[p].fixed || std::count(plan.fixed.begin(), plan.fixed.end(), assembly.parts[p].name) > 0}});
   nlohmann::json gltf{{"asset", {{"version", "2.0"}, {"generator", "apart explode"}}},
                       {"scene", 0},
                       {"scenes", {{{"name", assembly.source}, {"nodes", scene_nodes}}}},

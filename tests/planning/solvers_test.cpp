@@ -353,3 +353,57 @@ TEST(ExactSolver, StateGuardStopsWithAReasonNotAnError) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// A budget or guard stop proves a lower bound: never above the true optimum (the unbudgeted
+// exact solver's), never above the plan returned, and the optimum itself when the search ends.
+// Costs are doubles summed in different orders, hence the relative slack of 1e-9 (in the cost,
+// not in geometry).
+TEST(Solvers, StoppedSearchesProveLowerBoundsNoGreaterThanTheOptimum) {
+  std::mt19937 rng(77);
+  const ObjectiveKind kinds[] = {ObjectiveKind::costa, ObjectiveKind::removals, ObjectiveKind::tool_changes};
+  size_t stopped = 0, positive = 0;
+  for (int i = 0; i < 120; ++i) {
+    Problem p = random_problem(rng, kinds[i % 3]);
+    SolveResult exact = solve("exact", p);
+    if (!exact.plan) continue;
+    const double optimum = exact.plan->cost;
+    for (const auto& [solver, params] : std::vector<std::pair<std::string, std::map<std::string, std::string>>>{
+             {"exact", {}}, {"bnb", {}}, {"bnb", {{"tool_bound", "1"}, {"travel_bound", "1"}, {"count_bound", "1"}}}}) {
+      for (size_t nodes : {1, 2, 5, 17, 60}) {
+        SolveOptions options;
+        options.budget.nodes = nodes;
+        SolveResult r = solve_and_validate(solver, params, p, options);
+        const std::string what = solver + " " + std::to_string(params.size()) + " nodes " + std::to_string(nodes) + " problem " + std::to_string(i);
+        ASSERT_TRUE(r.stats.lower_bound.has_value()) << what;
+        EXPECT_LE(*r.stats.lower_bound, optimum * (1 + 1e-9) + 1e-12) << what;
+        if (r.plan) EXPECT_LE(*r.stats.lower_bound, r.plan->cost * (1 + 1e-9) + 1e-12) << what;
+        if (r.stats.proven_optimal) EXPECT_EQ(*r.stats.lower_bound, r.plan->cost) << what;
+        else ++stopped, positive += *r.stats.lower_bound > 0;
+      }
+    }
+  }
+  EXPECT_GT(stopped, 300u);
+  EXPECT_GT(positive, stopped / 2);  // the bounds say something, not only 0
+}
+
+TEST(ExactSolver, StateGuardStopProvesALowerBound) {
+  Assembly a = datasets::cube_grid(2);
+  auto table = std::make_shared<const BlockingTable>(build_cone_table(a, axis_directions(3)));
+  ProblemOptions o;
+  o.objective.kind = ObjectiveKind::removals;
+  Problem problem = make_problem(a, table, o);
+  // Removals: a plan not met by the time layer d is being expanded has at least d steps.
+  SolveResult r = solve_and_validate("exact", {{"max_states", "80"}}, problem, {});
+  ASSERT_EQ(r.stats.stopped_by, StopReason::state_guard);
+  ASSERT_TRUE(r.stats.lower_bound);
+  EXPECT_GE(*r.stats.lower_bound, 2.0);  // states are (removed, last): layers of 1, 8 and 56 fit in 80
+  SolveResult full = solve("exact", problem);
+  ASSERT_TRUE(full.plan);
+  EXPECT_LE(*r.stats.lower_bound, full.plan->cost);
+}
+
+}  // namespace
+}  // namespace apart

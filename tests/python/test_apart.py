@@ -84,6 +84,10 @@ def test_every_solver_plans_and_none_beats_the_exact_optimum():
     exact = apart.solve(problem, "exact")
     assert exact.found and exact.proven_optimal and exact.cost == 2.0
     assert exact.sequence == ["screw", "top_plate"]
+    assert exact.lower_bound == 2.0  # proven: the bound is the cost
+    stopped = apart.solve(problem, "bnb", nodes=1)
+    assert not stopped.proven_optimal and stopped.stopped_by == "nodes" and 0 <= stopped.lower_bound <= 2.0
+    assert apart.solve(problem, "greedy").lower_bound is None  # a heuristic proves no bound
     for solver in apart.solvers():
         r = apart.solve(problem, solver["name"], seed=3)
         assert r.found, solver["name"]

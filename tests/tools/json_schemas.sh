@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every `inspect --json`, `ndbg --json` and `plan --json` the shipped datasets give (plans, no plans, two-step
-# moves, subassemblies, 2D, a defective assembly) validates against schemas/*.schema.json.
+# Every `inspect --json`, `ndbg --json`, `plan --json` and `precedence --json` the shipped datasets give (plans,
+# no plans, two-step moves, subassemblies, budget stops, 2D, a defective assembly, every graph), a table as
+# JSON and the run records of a small `apart run` validate against schemas/*.schema.json.
 # usage: json_schemas.sh APART SOURCE_DIR SCRATCH
 set -euo pipefail
 apart=$1 source=$2 scratch=$3
@@ -33,8 +34,43 @@ plan subassemblies "$data/giri2019-cylinder/assembly.yaml" --axes --solver ga --
 plan flat "$data/2d-peg-in-slot/assembly.yaml"
 plan precedence "$data/srinivasan2000/fig03-machine-vice.yaml" --solver mwp
 plan budget "$data/giri2019-cylinder/assembly.yaml" --solver bnb --node-limit 1
+plan budget-exact "$data/giri2019-cylinder/assembly.yaml" --solver exact --node-limit 3
+plan tool-changes "$data/box-stack/assembly.yaml" --objective tool-changes
+graphs=()
+graph() {  # NAME ARGS...
+  local name=$1; shift
+  "$apart" precedence --json -q "$@" > "$scratch/graph-$name.json"
+  graphs+=("$scratch/graph-$name.json")
+}
+cyl=$data/giri2019-cylinder/assembly.yaml
+graph contact "$cyl" --graph contact
+graph dbg "$data/box-stack/assembly.yaml" --graph dbg --direction 0,0,1
+graph ndbg "$data/interlocked-three/assembly.yaml" --graph ndbg
+graph influence "$data/srinivasan2000/fig03-machine-vice.yaml" --graph influence
+graph andor "$data/box-stack/assembly.yaml" --graph andor --scope local
+graph interference "$cyl" --graph interference
+graph subassemblies "$cyl" --graph subassemblies --axes
+graph interlocked "$data/interlocked-three/assembly.yaml" --graph subassemblies
+graph visibility "$cyl" --graph visibility
+# A small experiment: its run records, and a table of them as JSON.
+printf 'name: schemas\noutput: %s\ndatasets:\n  - {name: stack, file: %s}\n  - {name: precedence-9, generate: {family: random_precedence, parts: 9, seed: 2}}\nsolvers:\n  - {solver: exact}\n  - {solver: bnb, params: {stop_at_first: 1}}\n  - {solver: ga}\nseeds: [1, 2]\n' \
+  "$scratch/run" "$data/box-stack/assembly.yaml" > "$scratch/run.yaml"
+"$apart" run -q --fresh "$scratch/run.yaml" > /dev/null
+"$apart" table "$scratch/run/schemas/runs.jsonl" --metric cost --format json > "$scratch/table-cost.json"
+"$apart" table "$scratch/run/schemas/runs.jsonl" --metric gap --rows solver_name --cols seed --format json > "$scratch/table-gap.json"
 "$python" "$source/tests/tools/validate_json.py" "$source/schemas/inspect.schema.json" "${inspected[@]}"
 "$python" "$source/tests/tools/validate_json.py" "$source/schemas/plan.schema.json" "${planned[@]}"
 "$python" "$source/tests/tools/validate_json.py" "$source/schemas/ndbg.schema.json" "${tables[@]}"
+"$python" "$source/tests/tools/validate_json.py" "$source/schemas/precedence.schema.json" "${graphs[@]}"
+"$python" "$source/tests/tools/validate_json.py" "$source/schemas/table.schema.json" "$scratch"/table-*.json
+"$python" "$source/tests/tools/validate_json.py" "$source/schemas/run.schema.json" --lines "$scratch/run/schemas/runs.jsonl"
+# A budget stop proves a lower bound no greater than the plan's cost; a finished exact run proves the cost.
+"$python" - "$scratch/plan-budget-exact.json" "$scratch/plan-stack.json" <<'PY'
+import json, sys
+stopped, finished = (json.load(open(p)) for p in sys.argv[1:])
+assert stopped["stats"]["stopped_by"] == "nodes" and "lower_bound" in stopped["stats"], stopped["stats"]
+if stopped["plan"]: assert stopped["stats"]["lower_bound"] <= stopped["plan"]["cost"] + 1e-9
+assert finished["stats"]["lower_bound"] == finished["plan"]["cost"], finished["stats"]
+PY
 # A plan of schema 2 is read back exactly by explode.
 "$apart" explode -q "$data/giri2019-cylinder/assembly.yaml" "$scratch/plan-two-step.json" --out "$scratch/view" > /dev/null

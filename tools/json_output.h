@@ -1,0 +1,16 @@
+// JSON pieces that several commands print the same way (schemas/common.schema.json).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace apart {
+struct Assembly;
+struct Contact;
+}  // namespace apart
+
+namespace apart::cli {
+
+// A contact between two parts: their names, the kind, its measure and an exact point on it.
+nlohmann::json contact_json(const Assembly& assembly, const Contact& contact);
+
+}  // namespace apart::cli
