@@ -154,6 +154,9 @@ if (renderer) {
     for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z])
       corners.push(new THREE.Vector3(x, y, z));
     // Then closer, until the box's corners fill 85 % of the frame (the labels need the rest).
+    // Assembled, the labels stand in columns left and right of the product: it keeps to the
+    // middle of the width, leaving each column about a fifth of it.
+    const across = assembled() ? Math.min(0.85, Math.max(0.45, 1 - 2 * (widestLabel() + 40) / area().width)) : 0.85;
     for (let pass = 0; pass < 4; ++pass) {
       camera.position.copy(centre).addScaledVector(viewDirection, distance);
       camera.near = distance / 100;
@@ -161,7 +164,7 @@ if (renderer) {
       camera.updateProjectionMatrix();
       camera.lookAt(centre);
       camera.updateMatrixWorld(true);
-      const reach = Math.max(...corners.map((c) => { const p = c.clone().project(camera); return Math.max(Math.abs(p.x), Math.abs(p.y)); }));
+      const reach = Math.max(...corners.map((c) => { const p = c.clone().project(camera); return Math.max(Math.abs(p.x) * 0.85 / across, Math.abs(p.y)); }));
       if (!(reach > 0)) break;
       distance *= 0.5 + 0.5 * reach / 0.85;
     }
@@ -174,14 +177,92 @@ if (renderer) {
   };
   refit = () => { if (!userMoved) fit(); };
   window.addEventListener('resize', resize);
-  // Labels: each at its part's centre on screen, pushed outwards from the picture's centre, kept
-  // inside the free area; a leader line joins them.
+  // Nothing taken out yet: the product as it is assembled.
+  const assembled = () => time < 1e-9;
+  const widestLabel = () => Math.max(0, ...labels.map((l) => l.div.offsetWidth));
+  // A rectangle on screen (pixels) around what `objects` project to.
+  const screenBox = (objects) => {
+    const a = area();
+    const box = new THREE.Box3();
+    for (const n of objects) box.expandByObject(n);
+    if (box.isEmpty()) return null;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z]) {
+      const p = new THREE.Vector3(x, y, z).project(camera);
+      const px = a.left + (p.x + 1) / 2 * a.width, py = a.top + (1 - p.y) / 2 * a.height;
+      x0 = Math.min(x0, px); x1 = Math.max(x1, px); y0 = Math.min(y0, py); y1 = Math.max(y1, py);
+    }
+    return { x0, y0, x1, y1 };
+  };
+  const anchorOf = (l) => {
+    const a = area();
+    const node = nodes.find((n) => n.name === l.part.part);
+    if (!node) return null;
+    const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
+    return { x: a.left + (c.x + 1) / 2 * a.width, y: a.top + (1 - c.y) / 2 * a.height };
+  };
+  const drawLabel = (l, anchor, lx, ly) => {
+    const w = l.div.offsetWidth, h = l.div.offsetHeight;
+    l.div.style.left = `${lx}px`;
+    l.div.style.top = `${ly}px`;
+    const ax = anchor.x > lx + w / 2 ? lx + w : lx, ay = ly + h / 2;
+    l.line.setAttribute('x1', anchor.x); l.line.setAttribute('y1', anchor.y);
+    l.line.setAttribute('x2', ax); l.line.setAttribute('y2', ay);
+  };
+  // Assembled: callouts in two columns beside the product (the parts' centres all lie on it),
+  // each label on the side of its part, in the order of the parts from top to bottom, so that
+  // no label covers the product and leader lines do not cross within a column.
+  const placeColumns = (product) => {
+    const a = area();
+    const mid = (product.x0 + product.x1) / 2;
+    const items = labels.map((l) => ({ l, anchor: anchorOf(l) })).filter((i) => i.anchor);
+    const left = items.filter((i) => i.anchor.x < mid), right = items.filter((i) => i.anchor.x >= mid);
+    // Balanced: the labels nearest the middle change sides until neither has more than half + 1.
+    const byMiddle = (i) => Math.abs(i.anchor.x - mid);
+    while (left.length > right.length + 2) { left.sort((p, q) => byMiddle(q) - byMiddle(p)); right.push(left.pop()); }
+    while (right.length > left.length + 2) { right.sort((p, q) => byMiddle(q) - byMiddle(p)); left.push(right.pop()); }
+    for (const [column, onLeft] of [[left, true], [right, false]]) {
+      column.sort((p, q) => p.anchor.y - q.anchor.y);
+      const gap = 4, top = a.top + 4, bottom = a.top + a.height - 4;
+      const ys = [];
+      let y = top;
+      for (const i of column) {  // downwards from each part's height, never overlapping
+        const h = i.l.div.offsetHeight;
+        y = Math.max(y, i.anchor.y - h / 2);
+        ys.push(y);
+        y += h + gap;
+      }
+      let limit = bottom;
+      for (let k = column.length - 1; k >= 0; --k) {  // then up from the bottom where they ran out
+        const h = column[k].l.div.offsetHeight;
+        ys[k] = Math.max(top, Math.min(ys[k], limit - h));
+        limit = ys[k] - gap;
+      }
+      column.forEach((i, k) => {
+        const w = i.l.div.offsetWidth;
+        const lx = onLeft ? Math.max(a.left + 4, product.x0 - 24 - w) : Math.min(a.left + a.width - w - 4, product.x1 + 24);
+        drawLabel(i.l, i.anchor, lx, ys[k]);
+      });
+    }
+  };
+  // Labels: assembled, in columns beside the product; exploded, each at its part's centre on
+  // screen, pushed outwards from the picture's centre, kept inside the free area; a leader line
+  // joins label and part. The page records how many are inside the frame and how many cover the
+  // product at step 0 (for the tests and for people).
   const placeLabels = () => {
     const a = area();
     const cx = a.left + a.width / 2, cy = a.top + a.height / 2;
-    let inside = 0;
+    let inside = 0, overProduct = 0;
     const placed = [];
+    const product = assembled() ? screenBox(nodes) : null;
+    if (product) placeColumns(product);
     for (const l of labels) {
+      if (product) {
+        const r = l.div.getBoundingClientRect();
+        if (r.left >= 0 && r.top >= 0 && r.right <= window.innerWidth && r.bottom <= window.innerHeight) inside++;
+        if (r.left < product.x1 && product.x0 < r.right && r.top < product.y1 && product.y0 < r.bottom) overProduct++;
+        continue;
+      }
       const node = nodes.find((n) => n.name === l.part.part);
       if (!node) continue;
       const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
@@ -202,14 +283,11 @@ if (renderer) {
         lx = Math.max(a.left + 4, Math.min(lx, a.left + a.width - w - 4));
       }
       placed.push({ x: lx, y: ly, w, h });
-      l.div.style.left = `${lx}px`;
-      l.div.style.top = `${ly}px`;
-      const ax = dx < 0 ? lx + w : lx, ay = ly + h / 2;
-      l.line.setAttribute('x1', px); l.line.setAttribute('y1', py);
-      l.line.setAttribute('x2', ax); l.line.setAttribute('y2', ay);
+      drawLabel(l, { x: px, y: py }, lx, ly);
       if (lx >= 0 && ly >= 0 && lx + w <= window.innerWidth && ly + h <= window.innerHeight) inside++;
     }
     document.body.dataset.labelsInside = String(inside);
+    document.body.dataset.labelsOverProduct = String(overProduct);
     document.body.dataset.labels = String(labels.length);
   };
   // The share of the free area the product covers on screen (for the tests and for people).

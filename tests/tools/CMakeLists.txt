@@ -234,6 +234,10 @@ add_test(NAME cli.explode.refuses_a_part_removed_twice COMMAND bash ${EXPECT} 2 
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-part-twice.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_moving_the_fixed_base COMMAND bash ${EXPECT} 2 "step 4: 'base' is fixed"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-moves-fixed-base.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
+add_test(NAME cli.explode.refuses_moving_the_plans_own_fixed_part COMMAND bash ${EXPECT} 2 "step 2: 'middle' is one of the plan's own fixed parts"
+         ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-moves-its-own-fixed-part.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
+add_test(NAME cli.explode.refuses_an_unknown_fixed_part COMMAND bash ${EXPECT} 2 "fixed part 'plinth' is not in"
+         ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-fixed-part-unknown.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_a_move_through_a_part COMMAND bash ${EXPECT} 2 "step 1: 'middle' cannot leave along \\(0, 0, 1\\) .*\\{top\\} still in its way"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-through-a-part.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_a_plan_made_with_exclude COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-exclude'; rm -rf \"$d\"; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/screw-two-plates/assembly.yaml' --exclude screw > \"$d/plan.json\" 2>/dev/null; set +e; out=$('${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --out \"$d/view\" 2>&1); code=$?; set -e; echo \"$out\"; test $code -eq 2; grep -q \"{screw} still in its way\" <<< \"$out\"; test ! -e \"$d/view/exploded.gltf\"; '${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --exclude screw --out \"$d/view\" --quiet > /dev/null")

@@ -32,6 +32,19 @@ inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
 echo "step 0: the product spans $share of the frame; $inside of $labels labels inside"
 python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) >= 0.5 else 1)" "$share" || { echo "the product is too small in the frame"; exit 1; }
 test "$labels" -eq 4 && test "$inside" -eq "$labels" || { echo "labels missing or outside the frame"; exit 1; }
+# Assembled, labels stand beside the product, not on it: the stack and the denser 7-part cylinder.
+"$apart" plan --json "$data/giri2019-cylinder/assembly.yaml" --axes --two-step --solver exact --objective removals > "$scratch/cylinder.json" 2>/dev/null
+"$apart" explode "$data/giri2019-cylinder/assembly.yaml" "$scratch/cylinder.json" --out "$scratch/cylinder" > /dev/null
+for page in page cylinder; do
+  dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/$page/index.html?step=0&figure=1" 2>/dev/null)
+  over=$(grep -o 'data-labels-over-product="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+  inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+  labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+  share=$(grep -o 'data-product-share="[0-9.]*"' <<< "$dom" | grep -o '[0-9.]*')
+  echo "$page at step 0: $over of $labels labels over the product, $inside inside the frame, product spans $share"
+  test -n "$over" && test "$over" -eq 0 && test "$inside" -eq "$labels" || { echo "$page: labels cover the product or leave the frame"; exit 1; }
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) >= 0.5 else 1)" "$share" || { echo "$page: the product is too small in the frame"; exit 1; }
+done
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
   "file://$scratch/page/index.html?step=0&figure=1" >/dev/null 2>&1
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
