@@ -140,7 +140,7 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
 void add_inspect_command(CLI::App& app) {
   auto* command = app.add_subcommand("inspect", "load an assembly, check it exactly and say what it holds");
   struct Options {
-    explicit Options(CLI::App& command) : flags(command, {OptionGroup::input}) {}
+    explicit Options(CLI::App& command) : flags(command, {OptionGroup::input}, true, false) {}
     PipelineFlags flags;
     bool json = false, no_contacts = false;
   };

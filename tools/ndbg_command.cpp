@@ -151,7 +151,7 @@ void add_ndbg_command(CLI::App& app) {
   auto o = std::make_shared<Options>(*command);
   command->add_flag("--json", o->json, "print the result as JSON");
   command->add_option("--svg", o->svg, "draw one part's free directions on the Gaussian sphere (with --part)");
-  command->add_option("--part", o->part, "the part drawn by --svg");
+  command->add_option("--part", o->part, "the part drawn by --svg [--svg]")->needs("--svg");
   on_run(command, [o] { return run(*o); });
 }
 

@@ -6,9 +6,10 @@
 
 namespace apart::cli {
 
-PipelineFlags::PipelineFlags(CLI::App& command, const std::vector<OptionGroup>& groups, bool input_file) {
+PipelineFlags::PipelineFlags(CLI::App& command, const std::vector<OptionGroup>& groups, bool input_file, bool precedence_file) {
   if (input_file)
-    command.add_option("file", path_, "assembly file (.yaml), STEP assembly (.step, .stp) or precedence file")->required();
+    command.add_option("file", path_, std::string("assembly file (.yaml), STEP assembly (.step, .stp), folder of mesh files") +
+                                          (precedence_file ? " or precedence file" : ""))->required();
   auto wanted = [&](OptionGroup g) { return std::find(groups.begin(), groups.end(), g) != groups.end(); };
   for (const OptionSpec& spec : pipeline_option_schema()) {
     if (spec.flag.empty() || !wanted(spec.group)) continue;

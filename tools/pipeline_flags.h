@@ -22,7 +22,8 @@ namespace apart::cli {
 class PipelineFlags {
  public:
   // Binds the positional input file and the flags of the given groups on `command`.
-  PipelineFlags(CLI::App& command, const std::vector<OptionGroup>& groups, bool input_file = true);
+  // `precedence_file`: whether the command also takes a precedence file as its input (said in --help).
+  PipelineFlags(CLI::App& command, const std::vector<OptionGroup>& groups, bool input_file = true, bool precedence_file = true);
   // The options the user gave, applied in schema order over `defaults`. Throws InputError naming
   // the flag for a bad value.
   PipelineOptions options(PipelineOptions defaults = {}) const;

@@ -33,6 +33,7 @@ struct Options {
   std::string seconds = "0", nodes = "0";
   unsigned seed = 1;
   bool json = false, trace = false;
+  CLI::Option* seed_option = nullptr;
 };
 
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& list) {
@@ -61,6 +62,9 @@ int run(const Options& o) {
     options.search_tree = dot_path.empty() ? nullptr : &dot;
     options.trace = o.trace ? &std::cout : nullptr;
     check_solve_options(*info, options);
+    if (o.seed_option->count() > 0 && !info->capabilities.seeded)
+      throw CLI::ValidationError("--seed", "solver '" + o.solver + "' is deterministic: a seed does not change its plan (randomised solvers: " +
+                                               solvers_with(&SolverCapabilities::seeded) + ")");
   } catch (const std::invalid_argument& e) {
     throw_input_error(path, 0, e.what());
   }
@@ -130,11 +134,13 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--param", o->params, "solver parameter name=value (repeatable; see apart solvers)");
   command->add_option("--time-limit", o->seconds, "seconds; the best plan so far is returned, marked not proven");
   command->add_option("--node-limit", o->nodes, "nodes expanded at most");
-  command->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  // Which solvers an option applies to, from the registry; given to another solver, it is refused.
+  auto for_solvers = [](bool SolverCapabilities::*capability) { return " [" + solvers_with(capability) + "]"; };
+  o->seed_option = command->add_option("--seed", o->seed, "random seed" + for_solvers(&SolverCapabilities::seeded))->capture_default_str();
   command->add_flag("--json", o->json, "print the result as JSON");
-  command->add_flag("--trace", o->trace, "print the solver's working (solvers that have one: see apart solvers)");
-  command->add_option("--dot", o->dot, "write the search tree as Graphviz DOT (solvers that draw one: see apart solvers)");
-  command->add_option("--svg", o->svg, "render the search tree as SVG (needs Graphviz's dot)");
+  command->add_flag("--trace", o->trace, "print the solver's working" + for_solvers(&SolverCapabilities::trace));
+  command->add_option("--dot", o->dot, "write the search tree as Graphviz DOT" + for_solvers(&SolverCapabilities::search_tree));
+  command->add_option("--svg", o->svg, "render the search tree as SVG (needs Graphviz's dot)" + for_solvers(&SolverCapabilities::search_tree));
   on_run(command, [o] { return run(*o); });
 }
 

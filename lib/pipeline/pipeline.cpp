@@ -98,6 +98,9 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
 #endif
   } else if (std::filesystem::is_directory(options.path)) {
     assembly = load_mesh_folder(options.path, report);
+  } else if (is_precedence_file(options.path)) {
+    throw_input_error(options.path, 0, "a precedence file holds no geometry: this needs an assembly file, a STEP file or a folder of meshes "
+                                       "(plan, ndbg and most precedence graphs take precedence files)");
   } else {
     assembly = load_assembly(options.path, report);
   }

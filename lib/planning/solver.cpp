@@ -101,13 +101,14 @@ const char* stop_reason_name(StopReason reason) {
 }
 
 namespace {
+}  // namespace
+
 std::string solvers_with(bool SolverCapabilities::*capability) {
   std::string out;
   for (const SolverInfo& s : solver_registry())
     if (s.capabilities.*capability) out += (out.empty() ? "" : ", ") + s.name;
   return out;
 }
-}  // namespace
 
 void check_solve_options(const SolverInfo& info, const SolveOptions& options) {
   if (options.search_tree && !info.capabilities.search_tree)

@@ -86,6 +86,9 @@ std::unique_ptr<Solver> make_solver(const std::string& name, const std::map<std:
 
 // Throws std::invalid_argument when `options` asks for something the solver cannot do (a
 // search tree, a trace), naming the solver and the option.
+// The registered solvers that have a capability, comma separated ("ga, beam").
+std::string solvers_with(bool SolverCapabilities::*capability);
+
 void check_solve_options(const SolverInfo& info, const SolveOptions& options);
 
 // The one way to solve: checks the options against the solver's capabilities, solves, and

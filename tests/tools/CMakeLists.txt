@@ -234,6 +234,13 @@ add_test(NAME cli.explode.refuses_a_part_removed_twice COMMAND bash ${EXPECT} 2 
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-part-twice.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_moving_the_fixed_base COMMAND bash ${EXPECT} 2 "step 4: 'base' is fixed"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-moves-fixed-base.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
+# A budget stop prints the best plan so far with the lower bound the search proved, and exits 4 without one.
+add_test(NAME cli.plan.budget_stop_prints_its_lower_bound COMMAND bash ${EXPECT} 0 "lower bound [0-9.]+ on the optimum \\(gap at most [0-9.]+ %\\)"
+         ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver bnb --param stop_at_first=1)
+add_test(NAME cli.plan.budget_stop_without_a_plan_exits_4 COMMAND bash ${EXPECT} 4 "^lower bound [0-9.]+ on the optimum$"
+         ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver exact --node-limit 3)
+add_test(NAME cli.plan.seed_help_names_the_randomised_solvers COMMAND bash ${EXPECT} 0 "random seed \\[ga\\]"
+         ${APART_BIN} plan --help)
 add_test(NAME cli.explode.refuses_moving_the_plans_own_fixed_part COMMAND bash ${EXPECT} 2 "step 2: 'middle' is one of the plan's own fixed parts"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-moves-its-own-fixed-part.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_an_unknown_fixed_part COMMAND bash ${EXPECT} 2 "fixed part 'plinth' is not in"

@@ -29,6 +29,11 @@ row 2 "a missing argument" "$apart" plan
 row 2 "a value that is no number" "$apart" plan "$stack" --seed abc
 row 2 "an option that does not apply (graph)" "$apart" precedence "$stack" --graph ndbg --dot "$scratch/x.dot"
 row 2 "an option that does not apply (solver)" "$apart" plan "$stack" --solver exact --dot "$scratch/x.dot"
+row 2 "an option that does not apply (deterministic solver, --seed)" "$apart" plan "$stack" --solver exact --seed 3
+row 2 "an option that needs another (ndbg --part without --svg)" "$apart" ndbg "$stack" --part top
+"$apart" plan --json "$stack" > "$scratch/plan.json" 2> /dev/null
+row 2 "an option that does not apply (explode --step without a picture)" "$apart" explode "$stack" "$scratch/plan.json" --out "$scratch/view" --step 1
+row 2 "geometry asked of a precedence file" "$apart" inspect "$data/srinivasan2000/fig03-machine-vice.yaml"
 row 2 "a file that does not exist" "$apart" inspect "$scratch/missing.yaml"
 row 2 "an unknown solver" "$apart" plan "$stack" --solver frobnicate
 row 4 "no plan exists" "$apart" plan "$data/interlocked-three/assembly.yaml"
