@@ -1,5 +1,6 @@
 #include "geometry/check_assembly.h"
 
+#include "core/error.h"
 #include "geometry/internal/solid_checks.h"
 #include "model/check_topology.h"
 
@@ -101,7 +102,14 @@ class Checker {
         bool candidates = box_inside(boxes[i][s], boxes[j][t]) || box_inside(boxes[j][t], boxes[i][s]) ||
                           internal::contact_3({&ms}, {&mt}).has_value();
         if (!candidates) continue;
-        auto overlap = internal::overlap_volume(ms, mt);
+        internal::SolidOverlap overlap;
+        try {
+          overlap = internal::overlap_volume(ms, mt);
+        } catch (const std::exception& e) {  // CGAL's own failures: say which solids, and what helps
+          throw InputError(a_.source + ": cannot decide whether '" + pi.name + "' (solid " + std::to_string(s) + ") and '" + pj.name +
+                                   "' (solid " + std::to_string(t) + ") overlap: " + e.what() +
+                                   " (a --clearance separates touching solids; --exclude leaves one out)");
+        }
         if (overlap.volume != 0 && where.empty()) where = overlap.where;
         volume += overlap.volume;
         if (overlap.volume == 0) {

@@ -1,5 +1,6 @@
 // Exact interpenetration volume of two solids by corefinement (CGAL PMP over Epeck).
 // Corefinement handles coplanar and touching faces exactly, so touching solids give volume 0.
+// Where its output would not be a manifold (corefinement then refuses), Nef polyhedra decide.
 #include "geometry/internal/cgal_types.h"
 #include "geometry/internal/solid_checks.h"
 
@@ -8,15 +9,19 @@
 
 namespace apart {
 
-internal::SolidOverlap internal::overlap_volume(const TriangleMesh& a, const TriangleMesh& b) {
+std::optional<internal::SolidOverlap> internal::overlap_volume_corefined(const TriangleMesh& a, const TriangleMesh& b) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   cgal::Mesh ma = cgal::to_surface_mesh(a), mb = cgal::to_surface_mesh(b), out;
-  if (!PMP::corefine_and_compute_intersection(ma, mb, out))
-    throw std::runtime_error("corefinement could not build the intersection of two solids");
+  if (!PMP::corefine_and_compute_intersection(ma, mb, out)) return std::nullopt;
   SolidOverlap result;
   result.volume = out.number_of_faces() == 0 ? Rational(0) : cgal::to_rational(PMP::volume(out));
   if (result.volume != 0) result.where = "near " + approx(cgal::to_vec(out.point(*out.vertices().begin())));
   return result;
+}
+
+internal::SolidOverlap internal::overlap_volume(const TriangleMesh& a, const TriangleMesh& b) {
+  if (auto corefined = overlap_volume_corefined(a, b)) return *corefined;
+  return overlap_volume_nef(a, b);
 }
 
 }  // namespace apart

@@ -19,6 +19,11 @@ if(APART_WITH_STEP)
   add_test(NAME cli.inspect.step_defects COMMAND bash ${EXPECT} 1 "Pinon-1' solid 3: open boundary"
            ${APART_BIN} inspect --no-contacts ${DATA}/costa2018-starter-motor/StarterMotor.step)
   set_tests_properties(cli.inspect.step_defects PROPERTIES TIMEOUT 300)
+  # The CAx-IF as1 assembly: touching solids whose intersection is no manifold stopped inspect
+  # with an internal error (corefinement refused); now a verdict naming each pair that overlaps.
+  add_test(NAME cli.inspect.realcad_as1_gets_a_verdict COMMAND bash ${EXPECT} 1 "part 'bolt-1' solid 0: parts overlap \\(overlaps 'plate-1', volume 3.38573 mm\\^3\\)"
+           ${APART_BIN} inspect --no-contacts ${DATA}/realcad/as1-oc-214.stp)
+  set_tests_properties(cli.inspect.realcad_as1_gets_a_verdict PROPERTIES TIMEOUT 300)
 endif()
 
 # apart ndbg: golden answers a user reads.

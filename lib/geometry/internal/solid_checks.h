@@ -22,6 +22,10 @@ struct SolidOverlap {
   std::string where;
 };
 SolidOverlap overlap_volume(const TriangleMesh& a, const TriangleMesh& b);
+// By corefinement alone: none where it refuses (the intersection would not be a manifold).
+std::optional<SolidOverlap> overlap_volume_corefined(const TriangleMesh& a, const TriangleMesh& b);
+// The same by Nef polyhedra: slower, but decides the non-manifold cases corefinement refuses.
+SolidOverlap overlap_volume_nef(const TriangleMesh& a, const TriangleMesh& b);
 
 // The highest-dimensional contact between two sound, non-overlapping solid sets, if any.
 std::optional<Contact> contact_3(const std::vector<const TriangleMesh*>& a, const std::vector<const TriangleMesh*>& b);
