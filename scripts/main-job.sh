@@ -100,14 +100,14 @@ $apart plan datasets/costa2018-starter-motor/StarterMotor.step --deflection 0.1 
 $apart plan datasets/costa2018-starter-motor/StarterMotor.step --deflection 0.1 --repair all --clearance 0.2 \
   --cad-directions --exclude Shaft-1,Pinon-1,RubberStopper-1 --fixed DriveGearCasing-1 \
   --tools datasets/costa2018-starter-motor/tools.txt --solver exact --json > out/costa2018/optimum-config1.json 2>/dev/null
-$apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
-  --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 > /dev/null 2>&1
-cp out/costa2018/exploded.gltf "$papers"/costa2018/exploded-config1.gltf
 # Pictures (exploded views as pages in out/, PNGs in papers/; graphs as SVG): the starter-motor
-# optimum, Giri's examples (exact plans with two-step moves) and its cylinder's contact graph,
-# Srinivasan's removal influence graphs (the paper's RG figures).
+# optimum taken apart and assembled with its callouts, Giri's examples (exact plans with two-step
+# moves) and its cylinder's contact graph, Srinivasan's removal influence graphs (the RG figures).
 $apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
   --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --png "$papers"/costa2018/exploded-config1.png > /dev/null 2>&1
+cp out/costa2018/exploded.gltf "$papers"/costa2018/exploded-config1.gltf
+$apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
+  --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --step 0 --png "$papers"/costa2018/assembled-config1.png > /dev/null 2>&1
 for d in cylinder connecting-rod machine-screw screwed-joint; do
   $apart plan datasets/giri2019-$d/assembly.yaml --axes --two-step --solver exact --objective removals --json \
     > out/giri2019/plan-$d.json 2>/dev/null

@@ -29,6 +29,7 @@ set(APART_TEST_SOURCES
   blocking/two_step_moves_test.cpp
   datasets/families_test.cpp
   planning/solvers_test.cpp
+  planning/why_not_test.cpp
   planning/wave_propagation_test.cpp
   planning/genetic_solver_test.cpp
   planning/giri_examples_test.cpp

@@ -36,12 +36,6 @@ struct Options {
   std::string svg, part;
 };
 
-std::string direction_text(const Vec3& d, int dimension) {
-  std::string s = "(" + format_rational(d.x) + ", " + format_rational(d.y);
-  if (dimension == 3) s += ", " + format_rational(d.z);
-  return s + ")";
-}
-
 const char* cell_kind(int dimension, int assembly_dimension, bool continuous = true) {
   if (!continuous) return "direction";
   if (assembly_dimension == 2) return dimension == 0 ? "point" : "arc";

@@ -194,7 +194,7 @@ int run(Options& o) {
     size_t c = pick_cell(*table, o);
     const Vec3& d = table->cells()[c].representative;
     PartGraph g = directional_blocking_graph(*table, c, remaining, scope);
-    text << "directional blocking graph along " << to_string(d) << " (" << o.scope << "): arc p -> q when p moving hits q\n";
+    text << "directional blocking graph along " << direction_text(d, dimension) << " (" << o.scope << "): arc p -> q when p moving hits q\n";
     for (const auto& a : g.arcs) {
       text << "  " << names[a.from] << " -> " << names[a.to] << "\n";
       out["arcs"].push_back({names[a.from], names[a.to]});
@@ -213,7 +213,7 @@ int run(Options& o) {
     }
     text << "\n";
     direction_of(out, "direction", c);
-    emit(o, g, "DBG along " + to_string(d));
+    emit(o, g, "DBG along " + direction_text(d, dimension));
   } else if (o.graph == "ndbg") {
     auto entries = non_directional_blocking_graph(*table, scope);
     text << "NDBG: " << entries.size() << " distinct directional blocking graphs over " << table->cell_count() << " cells\n";
@@ -221,7 +221,7 @@ int run(Options& o) {
       size_t arcs = 0;
       for (size_t p = 0; p < names.size(); ++p) arcs += (entries[i].blockers[p] - single_part(names.size(), p)).count();
       text << "  graph " << i + 1 << ": " << arcs << " arcs, " << entries[i].cells.size() << " cells, e.g. "
-           << to_string(table->cells()[entries[i].cells.front()].representative) << "\n";
+           << direction_text(table->cells()[entries[i].cells.front()].representative, dimension) << "\n";
       nlohmann::json entry{{"arcs", arcs}, {"cells", entries[i].cells.size()}};
       direction_of(entry, "example", entries[i].cells.front());
       out["graphs"].push_back(entry);
@@ -251,7 +251,7 @@ int run(Options& o) {
       nlohmann::json list = nlohmann::json::array();
       for (const BlockerFamily& f : families[p]) {
         text << " after " << set_text(f.blockers, names) << " along " << f.cells.size() << (f.cells.size() == 1 ? " cell" : " cells")
-             << " (e.g. " << to_string(table->cells()[f.cells.front()].representative) << ");";
+             << " (e.g. " << direction_text(table->cells()[f.cells.front()].representative, dimension) << ");";
         nlohmann::json family{{"after", set_json(f.blockers, names)}, {"cells", f.cells.size()}};
         direction_of(family, "example", f.cells.front());
         list.push_back(family);
@@ -294,7 +294,7 @@ int run(Options& o) {
     for (size_t c = 0; c < table->cell_count(); ++c) {
       auto sets = separable_subassemblies(*table, c, remaining, scope);
       if (sets.empty()) continue;
-      text << "  along " << to_string(table->cells()[c].representative) << ":";
+      text << "  along " << direction_text(table->cells()[c].representative, dimension) << ":";
       nlohmann::json list = nlohmann::json::array();
       for (const PartSet& s : sets) text << " " << set_text(s, names), list.push_back(set_json(s, names));
       text << "\n";
@@ -303,7 +303,7 @@ int run(Options& o) {
       out["cells"].push_back(cell);
     }
     auto split = two_handed_split(*table, remaining, scope);
-    text << (split ? "two-handed: " + set_text(split->moving, names) + " leaves along " + to_string(table->cells()[split->cell].representative)
+    text << (split ? "two-handed: " + set_text(split->moving, names) + " leaves along " + direction_text(table->cells()[split->cell].representative, dimension)
                    : std::string("two-handed: no split by one translation (interlocked)"))
          << "\n";
     out["two_handed"] = nullptr;

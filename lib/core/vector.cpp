@@ -1,5 +1,7 @@
 #include "core/vector.h"
 
+#include <cmath>
+
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
@@ -59,6 +61,28 @@ std::string to_string(const Vec3& v) {
   return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ", " + format_rational(v.z) + ")";
 }
 std::string to_string(const Vec2& v) { return "(" + format_rational(v.x) + ", " + format_rational(v.y) + ")"; }
+
+std::string direction_text(const Vec3& direction, int dimension) {
+  const Vec3 d = primitive(direction);
+  bool small = true;
+  for (int k = 0; k < dimension; ++k) small = small && abs(d[k]) <= 9999;
+  std::string out = small ? "(" : "~(";
+  double norm = 0;
+  for (int k = 0; k < dimension; ++k) norm += to_double(d[k]) * to_double(d[k]);
+  norm = std::sqrt(norm);
+  for (int k = 0; k < dimension; ++k) {
+    if (k) out += ", ";
+    if (small || d[k] == 0) {
+      out += format_rational(d[k]);
+      continue;
+    }
+    const double u = to_double(d[k]) / norm;
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, std::abs(u) >= 5e-5 ? "%.4f" : "%.1e", u);
+    out += buffer;
+  }
+  return out + ")";
+}
 
 namespace {
 std::string short_number(const Rational& r) {

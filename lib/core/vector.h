@@ -57,6 +57,11 @@ std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
 // The inverse: "x,y,z" or "(x, y, z)" with exact rationals; std::invalid_argument otherwise.
 Vec3 parse_vector_text(const std::string& text);
 std::string to_string(const Vec2& v);
+// A direction for people: its primitive integer vector where every entry has at most four digits
+// ("(0, 0, 1)", "(1, -2, 0)"), else "~(x, y, z)", the unit vector to four decimals (CAD axes such
+// as (-193323127342, 0, -981135142799) read "~(-0.1933, 0, -0.9811)"). Exact zeros stay "0". For
+// text only: JSON carries the exact vector.
+std::string direction_text(const Vec3& direction, int dimension = 3);
 // "(x, y, z)" rounded to 10 significant digits: for locations in messages, never for decisions.
 std::string approx(const Vec3& v);
 std::string approx(const Vec2& v);

@@ -57,7 +57,7 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
       PartSet in_the_way = table.blockers(p, cell, Scope::global) & remaining;
       in_the_way.reset(p);
       if (in_the_way.any())
-        throw_input_error(plan_path, 0, "step " + std::to_string(k + 1) + ": '" + step.part + "' cannot leave along " + to_string(d) + where +
+        throw_input_error(plan_path, 0, "step " + std::to_string(k + 1) + ": '" + step.part + "' cannot leave along " + direction_text(d) + where +
                                             ": " + to_string(in_the_way, table.part_names()) +
                                             " still in its way (was the plan made with other options, --exclude say?)");
     }

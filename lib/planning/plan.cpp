@@ -37,9 +37,9 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
     if (moving & problem.fixed()) return where + problem.step_name(choice) + " holds a fixed part";
     if (s.cell >= problem.table().cell_count()) return where + "no direction cell " + std::to_string(s.cell);
     if (s.moving && !problem.set_free_in(moving, s.cell, remaining))
-      return where + problem.step_name(choice) + " cannot leave together along " + to_string(s.direction);
+      return where + problem.step_name(choice) + " cannot leave together along " + direction_text(s.direction);
     if (!s.moving && !problem.free_in(s.part, s.cell, remaining))
-      return where + names[s.part] + " is blocked along " + to_string(s.direction) + " by " +
+      return where + names[s.part] + " is blocked along " + direction_text(s.direction) + " by " +
              mask_to_string(remaining & ~(Mask(1) << s.part) & [&] {
                Mask m = 0;
                const PartSet& b = problem.table().blockers(s.part, s.cell, problem.scope());

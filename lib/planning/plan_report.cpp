@@ -1,6 +1,7 @@
 #include "planning/plan_report.h"
 
 #include "planning/json_values.h"
+#include "planning/why_not.h"
 
 #include <iomanip>
 #include <sstream>
@@ -16,7 +17,8 @@ std::string sequence_text(const Problem& problem, const Plan& plan) {
 // A step's motion: its direction, or "first move, then direction" for a two-step move.
 std::string motion_text(const Problem& problem, const PlanStep& s) {
   const DirectionCell& cell = problem.table().cells()[s.cell];
-  return cell.two_step() ? "by " + to_string(cell.first_move) + ", then " + to_string(s.direction) : to_string(s.direction);
+  // The first move is a displacement (assembly units), exact; the directions are for reading.
+  return cell.two_step() ? "by " + to_string(cell.first_move) + ", then " + direction_text(s.direction) : direction_text(s.direction);
 }
 
 nlohmann::json stats_json(const Stats& s) {
@@ -44,6 +46,7 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
     for (size_t p = 0; p < problem.part_count(); ++p)
       if (never >> p & 1) stuck.push_back(problem.part_names()[p]);
     out["never_removable"] = stuck;
+    if (never) out["why_not"] = why_not_json(problem, why_not(problem));
     return out;
   }
   const Plan& plan = *result.plan;
@@ -72,10 +75,11 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
   const Stats& st = result.stats;
   if (!result.plan) {
     Mask stuck = problem.never_removable();
-    if (stuck)
+    if (stuck) {
       out << "no plan: " << mask_to_string(stuck, problem.part_names())
           << " can never leave, even after every part that can has been removed\n";
-    else
+      for (const std::string& line : why_not_lines(problem, why_not(problem))) out << "  " << line << "\n";
+    } else
       out << (st.proven_optimal ? "no plan found\n" : std::string("no plan found within the budget (") + stop_reason_name(st.stopped_by) + ")\n");
   } else {
     const Plan& plan = *result.plan;
@@ -106,7 +110,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
   out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found
       << " solutions, " << st.feasibility_tests << " feasibility tests; " << std::setprecision(3) << st.seconds << " s"
       << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
-      << (st.proven_optimal ? (result.plan ? "; proven optimal" : "; proven: no plan exists")
+      << (st.proven_optimal ? (result.plan ? "; proven optimal" : "; proven infeasible: no plan exists")
                             : "; not proven optimal" + (st.stopped_by == StopReason::finished ? std::string() : std::string(" (stopped by ") + stop_reason_name(st.stopped_by) + ")"))
       << "\n";
   if (!st.proven_optimal && st.lower_bound) {  // what the search proved before it stopped

@@ -144,15 +144,17 @@ const std::string& Problem::step_tool(const StepChoice& c) const { return c.movi
 
 std::string Problem::step_name(const StepChoice& c) const { return c.moving ? mask_to_string(c.moving, names_) : names_[c.part]; }
 
-Mask Problem::never_removable() const {
+Mask Problem::stuck_residue() const {
   Mask remaining = all_;
   for (bool progress = true; progress;) {
     progress = false;
     for (size_t p = 0; p < names_.size(); ++p)
       if ((remaining >> p & 1) && !(fixed_ >> p & 1) && first_free_cell(p, remaining)) remaining &= ~(Mask(1) << p), progress = true;
   }
-  return remaining & targets_;
+  return remaining;
 }
+
+Mask Problem::never_removable() const { return stuck_residue() & targets_; }
 
 const std::string& Problem::tool_before(const std::optional<StepChoice>& previous) const {
   return previous ? step_tool(*previous) : objective_.start_tool;

@@ -102,6 +102,10 @@ class Problem {
   // Removal only frees parts, so the parts that can ever leave are found by removing anything
   // removable until nothing is: the targets left then can never be removed (none: a plan exists).
   Mask never_removable() const;
+  // What is left after that removal: the stuck targets and the parts (fixed ones too) they meet.
+  Mask stuck_residue() const;
+  // The parts that block `part` along `cell` (its own bit clear), for explanations.
+  Mask blockers_of(size_t part, size_t cell) const { return blockers_[cell * names_.size() + part] & ~(Mask(1) << part); }
   bool direction_matters() const { return objective_.kind == ObjectiveKind::direction_changes; }
 
   // Cost of taking `next` after `previous` (none: the first step, from the start point and tool).

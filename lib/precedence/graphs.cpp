@@ -135,7 +135,7 @@ std::string direction_label(const Vec3& d) {
     for (int j = 0; j < 3; ++j) alone = alone && (j == k || d[j] == 0);
     if (alone && d[k] != 0) return std::string(axis[k]) + (d[k] > 0 ? "+" : "-");
   }
-  return to_string(d);
+  return direction_text(d);
 }
 
 InterferenceMatrix interference_matrix(const BlockingTable& table, Scope scope) {

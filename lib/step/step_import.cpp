@@ -31,6 +31,7 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -146,7 +147,7 @@ class Importer {
     TDF_LabelSequence roots;
     shapes_->GetFreeShapes(roots);
     start = std::chrono::steady_clock::now();
-    for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location());
+    for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location(), "");
     finish_directions();
     report.tessellate_seconds = seconds_since(start);
     if (assembly_.parts.empty()) throw_input_error(path_, 0, "STEP file holds no solids");
@@ -161,7 +162,9 @@ class Importer {
   }
 
  private:
-  void visit(const TDF_Label& label, const TopLoc_Location& location) {
+  // `named`: the nearest enclosing assembly's product name that says something, for leaves
+  // whose own name does not (KiCad names every leaf SOLID or COMPOUND, the footprint is the parent).
+  void visit(const TDF_Label& label, const TopLoc_Location& location, const std::string& named) {
     TDF_Label referred = label;
     TopLoc_Location here = location;
     if (XCAFDoc_ShapeTool::IsReference(label)) {
@@ -169,12 +172,21 @@ class Importer {
       here = location * XCAFDoc_ShapeTool::GetLocation(label);
     }
     if (XCAFDoc_ShapeTool::IsAssembly(referred)) {
+      const std::string own = label_name(referred);
       TDF_LabelSequence components;
       XCAFDoc_ShapeTool::GetComponents(referred, components);
-      for (int i = 1; i <= components.Length(); ++i) visit(components.Value(i), here);
+      for (int i = 1; i <= components.Length(); ++i) visit(components.Value(i), here, generic_name(own) ? named : own);
       return;
     }
-    add_instance(referred, here);
+    add_instance(referred, here, named);
+  }
+
+  // Names exporters give products that carry no meaning of their own.
+  static bool generic_name(const std::string& name) {
+    std::string lower;
+    for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return lower.empty() || lower == "solid" || lower == "compound" || lower == "shell" || lower == "body" || lower == "part" ||
+           lower.rfind("open cascade step translator", 0) == 0;
   }
 
   // Solids of a product in its own frame, tessellated once per product.
@@ -269,10 +281,11 @@ class Importer {
       if (seen_directions_.insert(to_string(p)).second) assembly_.candidate_directions.push_back(p);
   }
 
-  void add_instance(const TDF_Label& product, const TopLoc_Location& location) {
+  void add_instance(const TDF_Label& product, const TopLoc_Location& location, const std::string& named) {
     const auto& solids = product_solids(product);
     if (solids.empty()) return;
     std::string product_name = label_name(product);
+    if (generic_name(product_name) && !named.empty()) product_name = named;
     if (product_name.empty()) product_name = "Part";
     Part part;
     part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);

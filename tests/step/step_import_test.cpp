@@ -121,6 +121,21 @@ TEST_F(StarterMotor, CandidateDirectionsIncludeTheAxesAndAreExactDirections) {
   for (const Vec3& d : motor_->candidate_directions) EXPECT_EQ(primitive(d), d);
 }
 
+// KiCad names every leaf product SOLID or COMPOUND; the footprint is the enclosing assembly's
+// name. Parts take the nearest meaningful name, numbered per name (26 leaves, 11 footprints).
+TEST(StepImport, GenericLeafNamesTakeTheEnclosingAssemblysName) {
+  Assembly a = import_step(test::dataset("realcad/Hall_Effect_XY_Endstop.step"), StepImportOptions{});
+  std::map<std::string, int> by_stem;
+  for (const Part& p : a.parts) {
+    EXPECT_NE(p.name.rfind("SOLID", 0), 0u) << p.name;
+    by_stem[p.name.substr(0, p.name.rfind('-'))]++;
+  }
+  EXPECT_EQ(a.parts.size(), 26u);
+  EXPECT_EQ(by_stem["R_0805_2012Metric"], 7);
+  EXPECT_EQ(by_stem["SOT-23"], 2);
+  EXPECT_EQ(by_stem["PinHeader_1x04_P2.54mm_Vertical"], 1);
+}
+
 TEST(StepImport, MissingAndBrokenFilesAreErrors) {
   EXPECT_NE(test::input_error_of([] { import_step("/nonexistent/x.step", {}); }).find("STEP file not found"),
             std::string::npos);
