@@ -35,8 +35,8 @@ void add_import_step_command(CLI::App& app) {
     size_t triangles = 0;
     for (const Part& p : assembly.parts) triangles += p.triangle_count();
     std::ostringstream line;
-    line << assembly.parts.size() << " parts, " << triangles << " triangles at deflection " << input.deflection << " mm / "
-         << input.angular << " rad -> " << o->output;
+    line << assembly.parts.size() << " parts, " << triangles << " triangles at deflection " << input.deflection.value_or(InputOptions::kDefaultDeflection) << " mm / "
+         << input.angular.value_or(InputOptions::kDefaultAngular) << " rad -> " << o->output;
     terminal_reporter().message("import-step", line.str());
     return 0;
   });

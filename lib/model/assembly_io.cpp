@@ -255,6 +255,79 @@ class Reader {
       if (d != 2 && d != 3) fail(root["dimension"], "dimension must be 2 or 3");
       a.dimension = static_cast<int>(d.get_num().get_si());
     }
+    shared_keys(root, a);
+    if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
+      fail(root, "the assembly needs a non-empty list 'parts'");
+    std::set<std::string> names;
+    a.parts.reserve(root["parts"].size());  // a Part is copied, not moved, when the vector grows
+    for (const auto& p : root["parts"]) {
+      a.parts.push_back(part(p, a.dimension));
+      if (!names.insert(a.parts.back().name).second) fail(p["name"], "duplicate part name '" + a.parts.back().name + "'");
+    }
+    annotations(root, a, names);
+    return a;
+  }
+
+  // An assembly file over a STEP file's geometry: its keys applied to the imported parts.
+  void annotate_step(const YAML::Node& root, Assembly& a) const {
+    allow_keys(root, {"step", "deflection", "angular", "exclude", "parts", "annotations", "clearance", "repair", "directions", "description"},
+               "assembly over a STEP file");
+    shared_keys(root, a);
+    std::set<std::string> names;
+    for (const Part& p : a.parts) names.insert(p.name);
+    auto unknown = [&](const YAML::Node& at, const std::string& name) {
+      std::string some;
+      size_t listed = 0;
+      for (const Part& p : a.parts)
+        if (listed++ < 6) some += (some.empty() ? "" : ", ") + p.name;
+      fail(at, "no part '" + name + "' in " + a.source + " (its " + std::to_string(a.parts.size()) + " parts: " + some +
+                   (a.parts.size() > 6 ? ", ...; apart inspect lists them all" : "") + "; is the file for another STEP?)");
+    };
+    if (YAML::Node extra = root["parts"]) {
+      if (!extra.IsMap()) fail(extra, "parts over a STEP file map its part names to part keys (tool, fixed, fastener)");
+      std::set<std::string> seen;
+      for (const auto& kv : extra) {
+        const std::string name = text(kv.first);
+        if (!seen.insert(name).second) fail(kv.first, "duplicate key '" + name + "' in parts");
+        auto it = std::find_if(a.parts.begin(), a.parts.end(), [&](const Part& p) { return p.name == name; });
+        if (it == a.parts.end()) unknown(kv.first, name);
+        if (!kv.second.IsMap()) fail(kv.second, "part '" + name + "' needs a mapping (tool, fixed, fastener)");
+        allow_keys(kv.second, {"tool", "fixed", "fastener"}, "part over a STEP file");
+        if (kv.second["tool"]) it->tool = text(kv.second["tool"]);
+        if (kv.second["fixed"]) it->fixed = boolean(kv.second["fixed"]);
+        if (kv.second["fastener"]) it->fastener = text(kv.second["fastener"]);
+      }
+    }
+    if (YAML::Node exclude = root["exclude"]) {
+      if (!exclude.IsSequence()) fail(exclude, "exclude is a list of part names");
+      for (const auto& n : exclude)
+        if (!names.count(text(n))) unknown(n, text(n));
+    }
+    annotations(root, a, names);
+  }
+
+  StepGeometry step_geometry(const YAML::Node& root) const {
+    StepGeometry g;
+    g.file = (dir_ / text(root["step"])).lexically_normal().string();
+    if (!fs::exists(g.file)) fail(root["step"], "STEP file not found: " + g.file);
+    auto tolerance = [&](const char* key) -> std::optional<double> {
+      if (!root[key]) return std::nullopt;
+      const double v = to_double(number(root[key]));
+      if (!(v > 0)) fail(root[key], std::string(key) + " must be positive");
+      return v;
+    };
+    g.deflection = tolerance("deflection");
+    g.angular = tolerance("angular");
+    if (root["exclude"]) {
+      if (!root["exclude"].IsSequence()) fail(root["exclude"], "exclude is a list of part names");
+      for (const auto& n : root["exclude"]) g.exclude.push_back(text(n));
+    }
+    return g;
+  }
+
+ private:
+  // Keys an assembly file and one over a STEP file share.
+  void shared_keys(const YAML::Node& root, Assembly& a) const {
     if (root["clearance"]) a.clearance = format_rational(number(root["clearance"]));
     if (root["repair"]) {
       if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, holes, all)");
@@ -274,14 +347,9 @@ class Reader {
         a.candidate_directions.push_back(direction);
       }
     }
-    if (!root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0)
-      fail(root, "the assembly needs a non-empty list 'parts'");
-    std::set<std::string> names;
-    a.parts.reserve(root["parts"].size());  // a Part is copied, not moved, when the vector grows
-    for (const auto& p : root["parts"]) {
-      a.parts.push_back(part(p, a.dimension));
-      if (!names.insert(a.parts.back().name).second) fail(p["name"], "duplicate part name '" + a.parts.back().name + "'");
-    }
+  }
+
+  void annotations(const YAML::Node& root, Assembly& a, const std::set<std::string>& names) const {
     if (root["annotations"]) {
       if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
       for (const auto& n : root["annotations"]) {
@@ -295,10 +363,8 @@ class Reader {
         a.annotations.push_back(an);
       }
     }
-    return a;
   }
 
- private:
   std::string path_;
   fs::path dir_;
   const Reporter& report_;
@@ -413,6 +479,32 @@ Assembly load_mesh_folder(const std::string& dir, const Reporter& report) {
     Assembly a = reader.assembly(assembly);
     place_geometry(a);
     return a;
+  });
+}
+
+namespace {
+YAML::Node load_yaml_map(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(read_input_file(path, "assembly file"));
+  } catch (const YAML::Exception& e) {
+    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  return root;
+}
+}  // namespace
+
+std::optional<StepGeometry> step_geometry(const std::string& path) {
+  YAML::Node root = load_yaml_map(path);
+  if (!root.IsMap() || !root["step"]) return std::nullopt;
+  return with_yaml_errors(path, [&] { return Reader(path, Reporter{}).step_geometry(root); });
+}
+
+void annotate_step_assembly(Assembly& assembly, const std::string& path, const Reporter& report) {
+  YAML::Node root = load_yaml_map(path);
+  with_yaml_errors(path, [&] {
+    Reader(path, report).annotate_step(root, assembly);
+    return 0;
   });
 }
 

@@ -5,7 +5,9 @@
 #include "core/report.h"
 #include "model/assembly.h"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace apart {
 
@@ -24,6 +26,22 @@ Assembly parse_assembly(const std::string& text, const std::string& path, const 
 // `parts:`, per-part keys by name (tool, fixed, fastener, placement).
 inline constexpr const char* kMeshFolderSidecar = "apart.yaml";
 Assembly load_mesh_folder(const std::string& dir, const Reporter& report = {});
+
+// An assembly file may take its geometry from a STEP file: `step: FILE` (relative to the file),
+// optional `deflection` and `angular` (its tessellation, overridden by the flags) and `exclude`
+// (parts left out), and the keys of an assembly file but `units` and `dimension` (a STEP
+// assembly is 3D, in mm) and `parts`, which maps the STEP's part names to part keys (tool, fixed,
+// fastener). The pipeline imports the STEP file and applies the rest (lib/pipeline).
+struct StepGeometry {
+  std::string file;
+  std::optional<double> deflection, angular;
+  std::vector<std::string> exclude;
+};
+// The STEP geometry an assembly file names, if it names one (InputError for a malformed file).
+std::optional<StepGeometry> step_geometry(const std::string& path);
+// Applies such a file's keys to the assembly imported from its STEP file: InputError with the
+// file and line for a part the STEP does not have (an annotation file for another STEP).
+void annotate_step_assembly(Assembly& assembly, const std::string& path, const Reporter& report = {});
 
 // Writes the assembly file and its meshes (OFF, exact coordinates) into `<stem>-meshes/` beside it.
 // load_assembly(path) gives back an equal assembly.

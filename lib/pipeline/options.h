@@ -22,8 +22,10 @@ struct InputOptions {
   std::optional<Rational> clearance;  // overrides the file's clearance
   std::vector<std::string> exclude;   // parts left out, with their annotations
   std::vector<std::string> repair;    // repairs added to the file's: collapsed, holes, all
-  double deflection = 0.5;            // STEP tessellation: chordal tolerance, mm
-  double angular = 0.5;               // STEP tessellation: radians
+  // STEP tessellation (chordal tolerance in mm, angle in radians); unset: the assembly file's
+  // (one over a STEP file may say), else kDefaultDeflection and kDefaultAngular.
+  std::optional<double> deflection, angular;
+  static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 
 // Which directions the blocking table covers.

@@ -80,22 +80,38 @@ bool is_precedence_input(const InputOptions& input) {
   return is_precedence_file(input.path);
 }
 
+namespace {
+Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular, const Reporter& report) {
+#ifdef APART_WITH_STEP
+  StepImportOptions step;
+  step.linear_deflection = deflection.value_or(InputOptions::kDefaultDeflection);
+  step.angular_deflection = angular.value_or(InputOptions::kDefaultAngular);
+  step.report = report;
+  StageTimer timer(report, "import");
+  return import_step(path, step);
+#else
+  throw_input_error(path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
+#endif
+}
+}  // namespace
+
 Assembly load_input(const InputOptions& options, const Reporter& report) {
   const std::string ext = lowercase_extension(options.path);
   Assembly assembly;
   if (!options.generator.family.empty()) {
     assembly = generate_assembly(options.generator, options.path);
   } else if (ext == "step" || ext == "stp") {
-#ifdef APART_WITH_STEP
-    StepImportOptions step;
-    step.linear_deflection = options.deflection;
-    step.angular_deflection = options.angular;
-    step.report = report;
-    StageTimer timer(report, "import");
-    assembly = import_step(options.path, step);
-#else
-    throw_input_error(options.path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
-#endif
+    assembly = load_step(options.path, options.deflection, options.angular, report);
+  } else if (std::optional<StepGeometry> over = (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(options.path)
+                                                     ? step_geometry(options.path)
+                                                     : std::nullopt) {
+    // An assembly file over a STEP file: its geometry imported, then its annotations applied.
+    // The flags' tessellation wins over the file's; its excluded parts join the flags'.
+    assembly = load_step(over->file, options.deflection ? options.deflection : over->deflection,
+                         options.angular ? options.angular : over->angular, report);
+    annotate_step_assembly(assembly, options.path, report);
+    assembly.source = options.path;
+    exclude_parts(assembly, over->exclude);
   } else if (std::filesystem::is_directory(options.path)) {
     assembly = load_mesh_folder(options.path, report);
   } else if (is_precedence_file(options.path)) {

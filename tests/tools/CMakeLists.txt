@@ -24,6 +24,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.inspect.realcad_as1_gets_a_verdict COMMAND bash ${EXPECT} 1 "part 'bolt-1' solid 0: parts overlap \\(overlaps 'plate-1', volume 3.38573 mm\\^3\\)"
            ${APART_BIN} inspect --no-contacts ${DATA}/realcad/as1-oc-214.stp)
   set_tests_properties(cli.inspect.realcad_as1_gets_a_verdict PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.realcad_as1_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_as1.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/realcad-as1)
+  set_tests_properties(cli.plan.realcad_as1_engineers_order PROPERTIES TIMEOUT 300)
 endif()
 
 # apart ndbg: golden answers a user reads.
