@@ -206,7 +206,7 @@ SolverInfo bnb_solver_info() {
            {T::real, "threshold", "stop at the first plan cheaper than this; 0: off", 0, 0, 1e300},
            {T::boolean, "tool_bound", "lower bound: tools still to pick up (beyond the paper)", 0, 0, 1},
            {T::boolean, "travel_bound", "lower bound: spanning tree of the remaining points (beyond the paper)", 0, 0, 1},
-           {T::boolean, "count_bound", "lower bound: one unit per remaining target, removals objective", 0, 0, 1},
+           {T::boolean, "count_bound", "lower bound: one unit per remaining target, removals objective (on by default: it proves at the first plan where all plans are equally long)", 1, 0, 1},
            {T::boolean, "dominance", "prune a (removed set, last step) state reached again at no lower cost", 0, 0, 1}},
           [](const Params& p) { return std::make_unique<BranchAndBound>(p); },
           {.proves_optimality = true, .search_tree = true}};

@@ -4,7 +4,8 @@
 // direction. Costs are non-negative, so states no cheaper than the best finished plan are
 // dropped; with unit costs (removals) the first layer that finishes is optimal (breadth-first).
 // A memory guard stops beyond `max_states` stored states (stop reason "states", the best plan so
-// far if any, not proven).
+// far if any, not proven). Where every complete plan costs the same (removals of every part, one
+// per step) the first plan found is the optimum: no layers are built.
 #include "planning/search_clock.h"
 #include "planning/solvers.h"
 
@@ -40,6 +41,7 @@ class ExactSolver : public Solver {
     SearchClock clock(options, "exact");
     SolveResult result;
     Stats& st = result.stats;
+    if (every_plan_costs_the_same(problem)) return any_plan(problem, result, clock);
     const bool by_direction = problem.direction_matters();
 
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
@@ -96,6 +98,37 @@ class ExactSolver : public Solver {
   }
 
  private:
+  // Removals, every part to go, one part per step: every complete plan has one step per
+  // non-fixed part, so the first one found is optimal, and the breadth-first layers (all subsets
+  // of the parts) would be work for nothing.
+  static bool every_plan_costs_the_same(const Problem& problem) {
+    return problem.objective().kind == ObjectiveKind::removals && !problem.selective() && !problem.subassemblies();
+  }
+
+  // Removal only frees parts, so taking any removable part until none is left finds a complete
+  // plan exactly when one exists (Problem::never_removable decides the same): proven either way.
+  SolveResult& any_plan(const Problem& problem, SolveResult& result, SearchClock& clock) {
+    Stats& st = result.stats;
+    std::vector<StepChoice> choices;
+    Mask remaining = problem.all();
+    while (!problem.done(remaining)) {
+      ++st.nodes_expanded, ++st.feasibility_tests;
+      const std::vector<StepChoice> options = problem.choices(remaining);
+      if (options.empty()) break;
+      choices.push_back(options.front());
+      remaining &= ~moving_mask(options.front());
+    }
+    if (problem.done(remaining)) {
+      result.plan = make_plan(problem, choices);
+      st.solutions_found = 1;
+      st.seconds_to_first = st.seconds_to_best = clock.seconds();
+    }
+    st.proven_optimal = true;
+    st.counters["every_plan_costs_the_same"] = 1;
+    result.stats.seconds = clock.seconds();
+    return result;
+  }
+
   // Stopped while expanding layer `depth`: a plan not found yet has at least `depth` steps
   // (shorter ones have all been met) and so passes through a state of that layer, whose cost it
   // cannot undercut (costs are non-negative). So the optimum is at least the least of those

@@ -390,19 +390,53 @@ TEST(Solvers, StoppedSearchesProveLowerBoundsNoGreaterThanTheOptimum) {
 }
 
 TEST(ExactSolver, StateGuardStopProvesALowerBound) {
-  Assembly a = datasets::cube_grid(2);
+  Assembly a = datasets::cube_grid(3);
   auto table = std::make_shared<const BlockingTable>(build_cone_table(a, axis_directions(3)));
   ProblemOptions o;
   o.objective.kind = ObjectiveKind::removals;
+  o.targets = {a.parts[13].name};  // the centre cube: plans differ in length, the layers run
   Problem problem = make_problem(a, table, o);
   // Removals: a plan not met by the time layer d is being expanded has at least d steps.
   SolveResult r = solve_and_validate("exact", {{"max_states", "80"}}, problem, {});
   ASSERT_EQ(r.stats.stopped_by, StopReason::state_guard);
   ASSERT_TRUE(r.stats.lower_bound);
-  EXPECT_GE(*r.stats.lower_bound, 2.0);  // states are (removed, last): layers of 1, 8 and 56 fit in 80
+  EXPECT_GE(*r.stats.lower_bound, 1.0);  // the first layers (1 + 8 corner cubes) fit in 80 states
   SolveResult full = solve("exact", problem);
   ASSERT_TRUE(full.plan);
   EXPECT_LE(*r.stats.lower_bound, full.plan->cost);
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// Removals of every part, one per step: all complete plans are equally long, so the first one is
+// optimal. The exact solver stops there instead of building 2^27 layers of subsets (which ran into
+// its 20,000,000-state guard on 26- to 50-part CAD), and bnb's count bound proves it just as fast.
+TEST(ExactSolver, EqualCostPlansAreProvenAtTheFirstPlan) {
+  Assembly a = datasets::cube_grid(3);
+  auto table = std::make_shared<const BlockingTable>(build_cone_table(a, axis_directions(3)));
+  ProblemOptions o;
+  o.objective.kind = ObjectiveKind::removals;
+  Problem problem = make_problem(a, table, o);
+  SolveResult exact = solve_and_validate("exact", {}, problem, {});
+  ASSERT_TRUE(exact.plan);
+  EXPECT_TRUE(exact.stats.proven_optimal);
+  EXPECT_EQ(exact.plan->cost, static_cast<double>(std::popcount(problem.targets())));
+  EXPECT_LE(exact.stats.nodes_expanded, problem.part_count());
+  SolveResult bnb = solve_and_validate("bnb", {}, problem, {});
+  EXPECT_TRUE(bnb.stats.proven_optimal);
+  EXPECT_EQ(bnb.plan->cost, exact.plan->cost);
+  EXPECT_LE(bnb.stats.nodes_expanded, 2 * problem.part_count());
+  // Selective, the lengths differ: the layers run (and agree with bnb, as everywhere else).
+  ProblemOptions selective = o;
+  selective.targets = {a.parts[13].name};  // the centre cube
+  Problem centre = make_problem(a, table, selective);
+  SolveResult layered = solve_and_validate("exact", {}, centre, {});
+  EXPECT_EQ(layered.stats.counters.count("every_plan_costs_the_same"), 0u);
+  EXPECT_EQ(layered.plan->cost, solve_and_validate("bnb", {}, centre, {}).plan->cost);
 }
 
 }  // namespace
