@@ -7,6 +7,7 @@
 #include "pipeline/pipeline.h"
 
 #include "geometry/check_assembly.h"
+#include "geometry/joints.h"
 
 #include <CLI/CLI.hpp>
 #include "planning/json_values.h"
@@ -76,6 +77,11 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   }
   out["contacts"] = nlohmann::json::array();
   for (const Contact& c : check.contacts) out["contacts"].push_back(contact_json(a, c));
+  const JointInference joints = infer_joints(a, check);
+  out["inferred_joints"] = nlohmann::json::array();
+  for (const InferredJoint& j : joints.joints)
+    out["inferred_joints"].push_back({{"kind", j.kind}, {"parts", {a.parts[j.fastener].name, a.parts[j.held].name}}, {"evidence", j.evidence}});
+  out["unpaired_fasteners"] = joints.unpaired;
   out["defects"] = nlohmann::json::array();
   for (const Finding& f : check.findings)
     out["defects"].push_back(
@@ -122,6 +128,14 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   }
   for (const Annotation& an : a.annotations)
     std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second << "\n";
+  const JointInference joints = infer_joints(a, check);
+  if (!joints.joints.empty() || !joints.unpaired.empty()) {
+    std::cout << "\njoints inferred from names and overlaps (" << joints.joints.size()
+              << "; state them under 'annotations' or give --joints inferred):\n";
+    for (const InferredJoint& j : joints.joints)
+      std::cout << "  threaded: [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]  # " << j.evidence << "\n";
+    for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
+  }
   if (check.valid()) {
     std::cout << "\nvalid: closed, manifold, outward, no degenerate faces, no self-intersections, no overlaps ("
               << fixed_text(seconds) << " s)\n";

@@ -22,6 +22,7 @@ struct InputOptions {
   std::optional<Rational> clearance;  // overrides the file's clearance
   std::vector<std::string> exclude;   // parts left out, with their annotations
   std::vector<std::string> repair;    // repairs added to the file's: collapsed, holes, all
+  bool infer_joints = false;          // add the threaded joints inferred from names and overlaps (geometry/joints.h)
   // STEP tessellation (chordal tolerance in mm, angle in radians); unset: the assembly file's
   // (one over a STEP file may say), else kDefaultDeflection and kDefaultAngular.
   std::optional<double> deflection, angular;

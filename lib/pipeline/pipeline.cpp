@@ -5,7 +5,9 @@
 #include "blocking/two_step_moves.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "geometry/check_assembly.h"
 #include "geometry/clearance.h"
+#include "geometry/joints.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
 #include "planning/assembly_problem.h"
@@ -15,6 +17,7 @@
 #include "step/step_import.h"
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <cstdio>
@@ -81,6 +84,28 @@ bool is_precedence_input(const InputOptions& input) {
 }
 
 namespace {
+bool step_geometry_named(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  return (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(path) && step_geometry(path).has_value();
+}
+
+// Before any clearance: the overlaps of tessellated threads are the evidence. Each inferred
+// joint becomes a threaded annotation unless one between the same parts is stated already.
+void add_inferred_joints(Assembly& assembly, const Reporter& report) {
+  StageTimer timer(report, "joints");
+  CheckOptions check_options;
+  check_options.contacts = false;
+  check_options.report = report;
+  const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
+  for (const InferredJoint& j : inferred.joints) {
+    Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0};
+    if (std::find(assembly.annotations.begin(), assembly.annotations.end(), a) != assembly.annotations.end()) continue;
+    assembly.annotations.push_back(a);
+    report.message("joints", "threaded [" + a.first + ", " + a.second + "]: " + j.evidence);
+  }
+  for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
+}
+
 Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular, const Reporter& report) {
 #ifdef APART_WITH_STEP
   StepImportOptions step;
@@ -134,6 +159,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     for (const std::string& line : repair_assembly(assembly, repair).lines) report.message("repair", line);
     assembly.repairs = repairs;
   }
+  if (options.infer_joints) add_inferred_joints(assembly, report);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && !assembly.clearance.empty()) {
     try {
@@ -167,8 +193,15 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
       if (o.given.empty()) throw_input_error(where, 0, "an empty direction set");
       return o.given;
     case DirectionSet::cad:
-      if (assembly.candidate_directions.empty())
-        throw_input_error(where, 0, "no candidate directions: give a STEP file or an assembly file with 'directions'");
+      if (assembly.candidate_directions.empty()) {
+        const std::string ext = lowercase_extension(where);
+        if (ext == "step" || ext == "stp" || step_geometry_named(where))  // a STEP model whose faces are all free-form
+          throw_input_error(where, 0, "no candidate directions: this STEP model has no planar faces shared by two parts and no "
+                                      "cylinder or cone axes (free-form B-spline faces say none); give --axes, --cube, "
+                                      "--directions FILE, or continuous cells (the default)");
+        throw_input_error(where, 0, "no candidate directions: an assembly file has them only under 'directions' (a STEP "
+                                    "file has its axes and shared plane normals); give --axes, --cube or --directions FILE");
+      }
       return assembly.candidate_directions;
   }
   return {};

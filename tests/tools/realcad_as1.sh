@@ -2,14 +2,27 @@
 # The engineer's order on the CAx-IF as1 assembly, planned from datasets/realcad/as1.yaml (the
 # STEP file with its nut/bolt threads and the fixed plate): every nut comes off before the bolt it
 # is screwed on, both rod nuts before the rod, the plate stays, and the plan is complete and
-# proven optimal. Then the user mistakes an annotation file over a STEP can hold.
+# proven optimal; the same with the joints inferred from the bare STEP (--joints inferred). Then
+# the user mistakes an annotation file over a STEP can hold.
 # usage: realcad_as1.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 scratch=$3
 rm -rf "$scratch" && mkdir -p "$scratch"
-"$apart" plan -q --json "$data/realcad/as1.yaml" --axes --solver bnb --param tool_bound=1 --param travel_bound=1 \
-  --param dominance=1 > "$scratch/plan.json"
-/usr/bin/python3 - "$scratch/plan.json" <<'PY'
+bnb=(--axes --solver bnb --param tool_bound=1 --param travel_bound=1 --param dominance=1)
+"$apart" plan -q --json "$data/realcad/as1.yaml" "${bnb[@]}" > "$scratch/plan.json"
+# The same from the bare STEP file, with the joints apart infers (before the clearance) in place of
+# the hand-written ones: inspect's list equals the annotations of as1.yaml, one for one.
+"$apart" inspect -q --json --no-contacts "$data/realcad/as1-oc-214.stp" > "$scratch/inspect.json" || [ $? -eq 1 ]
+/usr/bin/python3 - "$scratch/inspect.json" "$data/realcad/as1.yaml" <<'PY'
+import json, re, sys
+inferred = sorted(tuple(j["parts"]) for j in json.load(open(sys.argv[1]))["inferred_joints"])
+written = sorted(tuple(m) for m in re.findall(r"threaded: \[([\w-]+), ([\w-]+)\]", open(sys.argv[2]).read()))
+assert inferred == written and len(written) == 8, (inferred, written)
+print("as1: the 8 inferred joints are the hand-written ones")
+PY
+"$apart" plan -q --json "$data/realcad/as1-oc-214.stp" --joints inferred --repair all --clearance 0.05 --fixed plate-1 "${bnb[@]}" \
+  > "$scratch/plan-inferred.json"
+for p in plan plan-inferred; do /usr/bin/python3 - "$scratch/$p.json" <<'PY'
 import json, sys
 plan = json.load(open(sys.argv[1]))
 order = [s["part"] for s in plan["plan"]["steps"]]
@@ -23,6 +36,7 @@ assert "plate-1" not in at and plan["fixed"] == ["plate-1"], plan["fixed"]
 assert len(order) == 17 and plan["stats"]["proven_optimal"], (len(order), plan["stats"])
 print("as1: every nut before its bolt and the rod, the plate stays:", ", ".join(order))
 PY
+done
 # An annotation file written for another STEP: its part names are not in this one.
 sed 's/plate-1: {fixed: true}/base-plate: {fixed: true}/' "$data/realcad/as1.yaml" > "$scratch/other.yaml"
 cp "$data/realcad/as1-oc-214.stp" "$scratch/"
