@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <regex>
 
 namespace apart {
@@ -40,7 +41,14 @@ FastenerRole fastener_role(const std::string& name) {
       {"4032", FastenerRole::nut},   {"4035", FastenerRole::nut},   {"934", FastenerRole::nut},    {"985", FastenerRole::nut},
       {"439", FastenerRole::nut},    {"4762", FastenerRole::screw}, {"4017", FastenerRole::screw}, {"4014", FastenerRole::screw},
       {"7380", FastenerRole::screw}, {"10642", FastenerRole::screw}, {"912", FastenerRole::screw}, {"933", FastenerRole::screw},
-      {"931", FastenerRole::screw},  {"7991", FastenerRole::screw}, {"7985", FastenerRole::screw}};
+      {"931", FastenerRole::screw},  {"7991", FastenerRole::screw}, {"7985", FastenerRole::screw}, {"471", FastenerRole::retainer},
+      {"472", FastenerRole::retainer}, {"6799", FastenerRole::retainer}};
+  // Retaining rings: the words run together in CAD names ("Φ10Circlip"), so as parts of words.
+  static const char* rings[] = {"circlip", "sicherungsring", "seeger", "retainingring", "retaining ring", "snap ring", "snapring",
+                                "e-clip", "eclip", "circlips"};
+  const std::string lowered = lower(name);
+  for (const char* r : rings)
+    if (lowered.find(r) != std::string::npos) return FastenerRole::retainer;
   const std::vector<std::string> w = words(name);
   for (const std::string& x : w) {
     for (const char* n : nuts)
@@ -102,6 +110,29 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
                           "'" + assembly.parts[p].name + "' is named a screw or bolt, has no nut, and overlaps '" +
                               assembly.parts[partner->second].name + "' by " + volume_text(partner->first) +
                               ", its largest overlap: held while it is in (screwed into it or clamped by it)"});
+  }
+  for (size_t p = 0; p < n; ++p) {
+    if (role[p] != FastenerRole::retainer) continue;
+    std::optional<std::pair<size_t, std::string>> partner;
+    if (!overlaps[p].empty()) {
+      partner = {overlaps[p].front().second, "overlaps '" + assembly.parts[overlaps[p].front().second].name + "' by " +
+                                                 volume_text(overlaps[p].front().first) + ", its largest overlap"};
+    } else {
+      const Contact* best = nullptr;  // the largest contact: face before edge before point, then by measure
+      for (const Contact& c : check.contacts)
+        if ((c.first == p || c.second == p) &&
+            (!best || c.kind > best->kind || (c.kind == best->kind && c.measure > best->measure))) best = &c;
+      if (best) {
+        const size_t other = best->first == p ? best->second : best->first;
+        partner = {other, "touches '" + assembly.parts[other].name + "' (" + to_string(best->kind) + " contact), its largest contact"};
+      }
+    }
+    if (!partner) {
+      out.unpaired.push_back(assembly.parts[p].name + ": named a retaining ring, but it touches no part");
+      continue;
+    }
+    out.joints.push_back({"threaded", p, partner->first,
+                          "'" + assembly.parts[p].name + "' is named a retaining ring and " + partner->second + ": holds it in place"});
   }
   return out;
 }

@@ -93,8 +93,7 @@ bool step_geometry_named(const std::string& path) {
 // joint becomes a threaded annotation unless one between the same parts is stated already.
 void add_inferred_joints(Assembly& assembly, const Reporter& report) {
   StageTimer timer(report, "joints");
-  CheckOptions check_options;
-  check_options.contacts = false;
+  CheckOptions check_options;  // with contacts: a retaining ring may only touch its shaft
   check_options.report = report;
   const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
   for (const InferredJoint& j : inferred.joints) {

@@ -16,13 +16,15 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
   for (const char* screw : {"bolt-1", "M3x8 BHCS-1", "M2.5x6", "ISO 4762 M3", "DIN 912", "Zylinderschraube", "vis CHC", "tornillo",
                             "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1"})
     EXPECT_EQ(fastener_role(screw), FastenerRole::screw) << screw;
+  for (const char* ring : {"\xc2\xa6\xc2\xb5" "10Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
+    EXPECT_EQ(fastener_role(ring), FastenerRole::retainer) << ring;
   // Words, not substrings: none of these is a fastener.
   for (const char* other : {"Housing", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip"})
     EXPECT_EQ(fastener_role(other), FastenerRole::none) << other;
 }
 
 // bolt through plate, nut on the bolt (overlapping it by 5/8 and the plate by 3/8: the bolt is its
-// largest overlap); a screw in a block without a nut; a screw touching nothing.
+// largest overlap); a screw in a block without a nut; a screw touching nothing; a ring on a shaft.
 TEST(Joints, NutOnItsLargestOverlapScrewIntoItsPartUnpairedReported) {
   Assembly a = load_assembly(test::write_file("joints.yaml", R"(units: mm
 parts:
@@ -32,16 +34,22 @@ parts:
   - {name: block, box: [[20, 0, 0], [30, 10, 10]]}
   - {name: screw M3x8, box: [[24, 4, 8], [25, 5, 12]]}
   - {name: lonely screw, box: [[50, 0, 0], [51, 1, 5]]}
+  - {name: shaft, box: [[60, 0, 0], [62, 2, 20]]}
+  - {name: circlip, box: [[62, 0, 5], [63, 2, 6]]}
 )"));
   AssemblyCheck check = check_assembly(a);
   ASSERT_GE(check.overlaps.size(), 4u);
   JointInference j = infer_joints(a, check);
-  ASSERT_EQ(j.joints.size(), 2u);
+  ASSERT_EQ(j.joints.size(), 3u);
   EXPECT_EQ(a.parts[j.joints[0].fastener].name, "nut");
   EXPECT_EQ(a.parts[j.joints[0].held].name, "bolt");  // 1/2 x 1 x 5/4 with the bolt, 3/2 x 1 x 1/4 with the plate
   EXPECT_EQ(a.parts[j.joints[1].fastener].name, "screw M3x8");
   EXPECT_EQ(a.parts[j.joints[1].held].name, "block");
   EXPECT_NE(j.joints[0].evidence.find("overlaps 'bolt' by 0.625 mm^3"), std::string::npos) << j.joints[0].evidence;
+  // The circlip overlaps nothing: its largest contact (a face on the shaft's side) pairs it.
+  EXPECT_EQ(a.parts[j.joints[2].fastener].name, "circlip");
+  EXPECT_EQ(a.parts[j.joints[2].held].name, "shaft");
+  EXPECT_NE(j.joints[2].evidence.find("touches 'shaft' (face contact)"), std::string::npos) << j.joints[2].evidence;
   ASSERT_EQ(j.unpaired.size(), 1u);  // the bolt has its nut; the lonely screw has nobody
   EXPECT_EQ(j.unpaired[0].rfind("lonely screw: ", 0), 0u) << j.unpaired[0];
 }
