@@ -90,6 +90,12 @@ std::vector<OptionSpec> make_schema() {
        [](PipelineOptions& o, V v, W) { o.problem.targets.insert(o.problem.targets.end(), v.begin(), v.end()); }},
       {"fixed", "--fixed", "PART,...", "parts that stay (besides those marked fixed)", G::planning, A::list,
        [](PipelineOptions& o, V v, W) { o.problem.fixed.insert(o.problem.fixed.end(), v.begin(), v.end()); }},
+      {"base", "--base", "WHICH", "auto: where no part is fixed, keep the largest as the base; none (default): take every part off",
+       G::planning, A::value, [](PipelineOptions& o, V v, W where) {
+         const std::string which = one(v, "base", where);
+         if (which != "auto" && which != "none") fail(where, "base is 'auto' or 'none', not '" + which + "' (--fixed NAME names one)");
+         o.problem.auto_base = which == "auto";
+       }},
       {"fasteners", "--fasteners", "PART,...", "fasteners: mwp and pie plan without them, then insert them", G::planning, A::list,
        [](PipelineOptions& o, V v, W) { o.problem.fasteners.insert(o.problem.fasteners.end(), v.begin(), v.end()); }},
       {"tools", "--tools", "FILE", "tools file: 'Name -> Tool' lines (Costa's PartsTools format)", G::planning, A::value,

@@ -224,6 +224,35 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 
+namespace {
+// The base: where no part is fixed, the part of the largest volume (ties: the first by name), kept
+// in place with auto_base and named either way, so a plan never leaves the user guessing which
+// part stands at the end. Selective plans need none (their targets are what goes).
+void choose_base(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
+  if (!options.fixed.empty() || !options.targets.empty() || assembly.parts.size() < 2) return;
+  for (const Part& p : assembly.parts)
+    if (p.fixed) return;
+  const Part* largest = nullptr;
+  Rational most = -1;
+  for (const Part& p : assembly.parts) {
+    Rational six_volume = 0;
+    for (const TriangleMesh& solid : p.placed_solids) six_volume += six_signed_volume(solid);
+    for (const Polygon2& polygon : p.placed_polygons) six_volume += 3 * twice_signed_area(polygon);  // six times the area
+    if (six_volume > most || (six_volume == most && largest && p.name < largest->name)) most = six_volume, largest = &p;
+  }
+  char volume[48];
+  std::snprintf(volume, sizeof volume, "%.6g", to_double(most / 6));
+  const std::string why = "'" + largest->name + "', the largest part (" + volume + " " + assembly.units +
+                          (assembly.dimension == 3 ? "^3" : "^2") + ")";
+  if (options.auto_base) {
+    options.fixed.push_back(largest->name);
+    report.message("base", why + ", stays in place as the base (--base none takes every part off)");
+  } else {
+    report.message("base", "no part is fixed: every part is taken off; --base auto would keep " + why + ", or --fixed NAME");
+  }
+}
+}  // namespace
+
 LoadedProblem load_problem(const PipelineOptions& options, const std::string& where, const Reporter& report) {
   const InputOptions& input = options.input;
   const std::string& named = where.empty() ? input.path : where;
@@ -247,11 +276,13 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
       if (!assembly.find(n)) throw_input_error(named, 0, "threaded names unknown part '" + n + "'");
     assembly.annotations.push_back({"threaded", screw, part, 0});
   }
+  ProblemOptions problem_options = options.problem;
+  choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();
   out.table = std::make_shared<const BlockingTable>(build_table(assembly, options.table, input.path, report));
   out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
-    out.problem.emplace(make_problem(assembly, out.table, options.problem));
+    out.problem.emplace(make_problem(assembly, out.table, problem_options));
   } catch (const InputError& e) {
     // Fixed, target and tool names come from the caller's options: name where they were given.
     if (where.empty()) throw;

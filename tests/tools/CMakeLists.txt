@@ -242,6 +242,12 @@ add_test(NAME cli.explode.refuses_a_part_removed_twice COMMAND bash ${EXPECT} 2 
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-part-twice.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_moving_the_fixed_base COMMAND bash ${EXPECT} 2 "step 4: 'base' is fixed"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-moves-fixed-base.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
+# The base: named when no part is fixed, kept with --base auto (the cylinder's body p1, its largest part), refused otherwise.
+add_test(NAME cli.plan.base_auto_keeps_the_largest_part COMMAND bash -c "set -e; out=$('${APART_BIN}' plan --json --axes ${DATA}/giri2019-cylinder/assembly.yaml --base auto 2>&1); grep -q \"base: 'p1', the largest part (160000 mm^3), stays in place\" <<< \"$out\"; test $(grep -c '\"part\": \"p1\"' <<< \"$out\") -eq 0; test $(grep -c '\"part\": \"p2\"' <<< \"$out\") -eq 1")
+add_test(NAME cli.plan.base_named_when_none_is_fixed COMMAND bash ${EXPECT} 0 "base: no part is fixed: every part is taken off; --base auto would keep 'p1'"
+         ${APART_BIN} plan --axes ${DATA}/giri2019-cylinder/assembly.yaml)
+add_test(NAME cli.plan.base_unknown_value COMMAND bash ${EXPECT} 2 "base is 'auto' or 'none', not 'plate'"
+         ${APART_BIN} plan ${DATA}/peg-blind-hole/assembly.yaml --base plate)
 # A budget stop prints the best plan so far with the lower bound the search proved, and exits 4 without one.
 add_test(NAME cli.plan.budget_stop_prints_its_lower_bound COMMAND bash ${EXPECT} 0 "lower bound [0-9.]+ on the optimum \\(gap at most [0-9.]+ %\\)"
          ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver bnb --param stop_at_first=1)
