@@ -15,13 +15,17 @@ std::string lower(const std::string& s) {
   return out;
 }
 
-// Words of a name: runs of letters or digits ("M3x8" stays one word, "nut-3" gives "nut", "3").
+// Words of a name: runs of letters or digits, split where a lower-case letter meets an upper-case
+// one as CAD names run words together ("MountingScrew-1" gives "mounting", "screw", "1"; "M3x8"
+// stays one word).
 std::vector<std::string> words(const std::string& name) {
   std::vector<std::string> out;
   std::string word;
-  for (unsigned char c : lower(name)) {
-    if (std::isalnum(c) || c >= 0x80) word += static_cast<char>(c);
-    else if (!word.empty()) out.push_back(word), word.clear();
+  for (size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    const bool camel = i > 0 && std::islower(static_cast<unsigned char>(name[i - 1])) && std::isupper(c);
+    if ((!(std::isalnum(c) || c >= 0x80) || camel) && !word.empty()) out.push_back(word), word.clear();
+    if (std::isalnum(c) || c >= 0x80) word += static_cast<char>(std::tolower(c));
   }
   if (!word.empty()) out.push_back(word);
   return out;

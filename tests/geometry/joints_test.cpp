@@ -14,12 +14,12 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
   for (const char* nut : {"nut-3", "Hex Nut M5", "Sechskantmutter", "ISO 4032 M6", "DIN 934 - M8", "écrou H M4", "tuerca", "locknut"})
     EXPECT_EQ(fastener_role(nut), FastenerRole::nut) << nut;
   for (const char* screw : {"bolt-1", "M3x8 BHCS-1", "M2.5x6", "ISO 4762 M3", "DIN 912", "Zylinderschraube", "vis CHC", "tornillo",
-                            "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1"})
+                            "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1", "MountingScrew-1"})
     EXPECT_EQ(fastener_role(screw), FastenerRole::screw) << screw;
   for (const char* ring : {"\xc2\xa6\xc2\xb5" "10Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
     EXPECT_EQ(fastener_role(ring), FastenerRole::retainer) << ring;
   // Words, not substrings: none of these is a fastener.
-  for (const char* other : {"Housing", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip"})
+  for (const char* other : {"Housing", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1"})
     EXPECT_EQ(fastener_role(other), FastenerRole::none) << other;
 }
 
