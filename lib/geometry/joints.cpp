@@ -35,7 +35,7 @@ std::vector<std::string> words(const std::string& name) {
 
 FastenerRole fastener_role(const std::string& name) {
   // Words (English, German, French, Spanish, Italian, Portuguese) and standard numbers of nuts.
-  static const char* nuts[] = {"nut", "nuts", "locknut", "hexnut", "mutter", "sechskantmutter", "ecrou", "\xc3\xa9" "crou",
+  static const char* nuts[] = {"nut", "nuts", "locknut", "hexnut", "mutter", "sechskantmutter", "ecrou", "\303\251crou",
                                "tuerca", "dado", "porca"};
   static const char* screws[] = {"screw", "screws", "bolt", "bolts", "capscrew", "schraube", "zylinderschraube", "vis",
                                  "tornillo", "perno", "vite", "bullone", "parafuso"};

@@ -16,7 +16,7 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
   for (const char* screw : {"bolt-1", "M3x8 BHCS-1", "M2.5x6", "ISO 4762 M3", "DIN 912", "Zylinderschraube", "vis CHC", "tornillo",
                             "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1", "MountingScrew-1"})
     EXPECT_EQ(fastener_role(screw), FastenerRole::screw) << screw;
-  for (const char* ring : {"\xc2\xa6\xc2\xb5" "10Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
+  for (const char* ring : {"\302\246\302\26510Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
     EXPECT_EQ(fastener_role(ring), FastenerRole::retainer) << ring;
   // Words, not substrings: none of these is a fastener.
   for (const char* other : {"Housing", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1"})
