@@ -23,7 +23,7 @@ export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The Chromium page test and the heavy integration tests are left to the ordinary run.
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 900 \
-      -E '^(StarterMotor|Step|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step)'
+      -E '^(StarterMotor|Step|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.inspect\.realcad_|cli\.plan\.realcad_|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step)'
 echo "sanitize: tests passed at $(( $(date +%s) - start )) s" >&2
 # Fuzzing: each target from the datasets and test inputs of its kind, for $seconds seconds.
 mkdir -p "$build/findings"
