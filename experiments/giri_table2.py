@@ -60,7 +60,7 @@ def main():
     found_by = [0] * len(wanted)
     distinct = set()
     for seed in range(1, seeds + 1):
-        run = subprocess.run([apart, "plan", dataset, "--axes", "--two-step", "--subassemblies", "--solver", "ga", "--trace",
+        run = subprocess.run([apart, "plan", dataset, "--axes", "--two-step", "--subassemblies", "--solver", "ga", "--param", "repair=0", "--trace",
                               "--seed", str(seed)], capture_output=True, text=True)
         found = set()
         for line in run.stdout.splitlines():

@@ -400,8 +400,8 @@ PYBIND11_MODULE(apart, m) {
       size_t part = part_index(p.problem->part_names(), name);
       auto cell = p.problem->first_free_cell(part, remaining);
       if (!cell) return "step " + std::to_string(choices.size() + 1) + ": " + name + " cannot leave";
-      choices.push_back({part, *cell, 0});
-      remaining &= ~part_bit(part);
+      choices.push_back({part, *cell, {}});
+      remaining -= part_bit(part);
     }
     return validate_plan(*p.problem, make_plan(*p.problem, choices));
   }, py::arg("problem"), py::arg("sequence"), "'' when removing the parts in this order is a valid plan, else the first problem");

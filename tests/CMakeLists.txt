@@ -29,6 +29,8 @@ set(APART_TEST_SOURCES
   blocking/mesh_table_test.cpp
   blocking/two_step_moves_test.cpp
   datasets/families_test.cpp
+  planning/mask_test.cpp
+  planning/large_problems_test.cpp
   planning/solvers_test.cpp
   planning/why_not_test.cpp
   planning/wave_propagation_test.cpp

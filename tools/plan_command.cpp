@@ -73,6 +73,13 @@ int run(const Options& o) {
   const Problem& problem = *loaded.problem;
   const auto& table = loaded.table;
 
+  // Srinivasan & Gadh's wave propagation reaches targets; without any it is outside its method.
+  std::string selective_note;
+  if (info->capabilities.selective && !problem.selective())
+    selective_note = o.solver + " plans selective disassembly (Srinivasan & Gadh 2000): name the parts to reach with --targets; "
+                     "without targets every part that is not fixed is one, and it may find no plan where one exists "
+                     "(complete disassembly: " + solvers_with(&SolverCapabilities::proves_optimality) + ", greedy, beam)";
+  if (!selective_note.empty()) report.message("plan", selective_note);
   options.seed = o.seed;
   options.report = report;
   if (!dot_path.empty()) {
@@ -106,12 +113,14 @@ int run(const Options& o) {
     out["input"] = input;
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
+    if (!selective_note.empty()) out["note"] = selective_note;
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << "plan for " << loaded.source << ": solver " << o.solver << ", objective "
               << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "
               << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
     print_plan(std::cout, problem, result);
+    if (!result.plan && !selective_note.empty()) std::cout << "  " << selective_note << "\n";
   }
   if (!dot_path.empty()) {
     if (!o.svg.empty() && !render_svg(dot_path, o.svg))

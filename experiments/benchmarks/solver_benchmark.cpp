@@ -74,7 +74,7 @@ Problem random_problem(size_t n, unsigned seed) {
     tools.push_back("t" + std::to_string(percent(rng) % 3));
     points.push_back({percent(rng) / 100.0, percent(rng) / 100.0, percent(rng) / 100.0});
   }
-  return Problem(table, Scope::global, 0, 0, Objective{}, tools, points);
+  return Problem(table, Scope::global, Mask(), Mask(), Objective{}, tools, points);
 }
 
 // Selective disassembly on one-dependent random precedence (Srinivasan & Gadh 2000's class): n

@@ -93,7 +93,7 @@ std::string generator_name(const GeneratorConfig& g) {
 
 Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
   Values v(g, where);
-  if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 6)));
+  if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 10)));
   if (g.family == "plate_stack") return datasets::plate_stack(static_cast<int>(v.integer("n", 1, 12)));
   if (g.family == "woodpile") return datasets::woodpile(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 1, 40)));
   if (g.family == "log_cabin") return datasets::log_cabin(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 7, 40)));
@@ -110,13 +110,13 @@ Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
 PrecedenceModel generate_precedence(const GeneratorConfig& g, const std::string& where) {
   Values v(g, where);
   datasets::RandomPrecedenceOptions o;
-  o.parts = static_cast<size_t>(v.integer("parts", 1, 64));
+  o.parts = static_cast<size_t>(v.integer("parts", 1, 5000));
   o.directions = static_cast<size_t>(v.integer("directions", 1, 26));
   o.density = v.real("density", 0, 1);
   o.tools = static_cast<size_t>(v.integer("tools", 1, 64));
   o.seed = static_cast<unsigned>(v.integer("seed", 0, 1L << 31));
   o.one_dependent = v.boolean("one_dependent");
-  o.targets = static_cast<size_t>(v.integer("targets", 0, 64));
+  o.targets = static_cast<size_t>(v.integer("targets", 0, 5000));
   if (o.targets > o.parts) throw_input_error(where, 0, "random_precedence: targets exceeds parts");
   return datasets::random_precedence(o);
 }

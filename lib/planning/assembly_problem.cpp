@@ -29,11 +29,11 @@ std::string product_of(const std::string& part) {
 
 Mask names_to_mask(const std::vector<std::string>& parts, const std::vector<std::string>& names, const std::string& what,
                    const std::string& source) {
-  Mask m = 0;
+  Mask m;
   for (const std::string& n : names) {
     auto it = std::find(parts.begin(), parts.end(), n);
     if (it == parts.end()) throw_input_error(source, 0, "unknown " + what + " part '" + n + "'");
-    m |= Mask(1) << static_cast<size_t>(it - parts.begin());
+    m.insert(static_cast<size_t>(it - parts.begin()));
   }
   return m;
 }
@@ -134,8 +134,6 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     else if (!names.count(name) && !products.count(name))
       throw_input_error(options.tools_file, 0, "'" + name + "' names no part or product of " + assembly.source);
   }
-  if (assembly.parts.size() > kMaxPlanningParts)
-    throw_input_error(assembly.source, 0, "planning supports at most 64 parts; this assembly has " + std::to_string(assembly.parts.size()));
   std::vector<std::string> tools, own_tools;
   std::vector<std::array<double, 3>> points;
   std::vector<std::string> part_names;
@@ -150,13 +148,13 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     own_tools.push_back(tool.value_or(""));
     tools.push_back(tool.value_or(options.objective.start_tool));
     points.push_back(reference_point(assembly, p, options.objective.reference));
-    if (p.fixed) fixed |= Mask(1) << i;
+    if (p.fixed) fixed.insert(i);
   }
   Mask targets = names_to_mask(part_names, options.targets, "target", assembly.source);
-  if (targets & fixed) throw_input_error(assembly.source, 0, "a target part is fixed");
+  if (targets.intersects(fixed)) throw_input_error(assembly.source, 0, "a target part is fixed");
   std::vector<std::string> movable_tools;  // a fixed part's tool is never picked up
   for (size_t i = 0; i < own_tools.size(); ++i)
-    if (!(fixed >> i & 1)) movable_tools.push_back(own_tools[i]);
+    if (!fixed.has(i)) movable_tools.push_back(own_tools[i]);
   check_start_tool(movable_tools, options.objective, assembly.source);
   Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
   problem.allow_subassemblies(options.subassemblies);

@@ -26,9 +26,17 @@ class BeamSolver : public Solver {
     std::vector<Partial> beam{{problem.all(), 0, {}}};
     std::optional<Partial> best;
     while (!beam.empty()) {
-      std::vector<Partial> next;
+      // Children as (parent, step) until they are kept: their steps are copied only then.
+      struct Child {
+        Mask remaining;
+        double cost;
+        size_t parent;
+        StepChoice step;
+      };
+      std::vector<Child> next;
       std::map<std::pair<Mask, std::pair<Mask, size_t>>, size_t> index;  // state -> position in next
-      for (const Partial& b : beam) {
+      for (size_t bi = 0; bi < beam.size(); ++bi) {
+        const Partial& b = beam[bi];
         if (problem.done(b.remaining)) {
           if (!best || b.cost < best->cost) {
             best = b;
@@ -42,20 +50,24 @@ class BeamSolver : public Solver {
         ++result.stats.feasibility_tests;
         std::optional<StepChoice> previous = b.steps.empty() ? std::nullopt : std::optional<StepChoice>(b.steps.back());
         for (const StepChoice& c : problem.choices(b.remaining)) {
-          Partial child{b.remaining & ~moving_mask(c), b.cost + problem.step_cost(previous, c), b.steps};
-          child.steps.push_back(c);
+          Child child{b.remaining - moving_mask(c), b.cost + problem.step_cost(previous, c), bi, c};
           auto key = std::make_pair(child.remaining, std::make_pair(moving_mask(c), problem.direction_matters() ? c.cell : 0));
           auto [it, inserted] = index.try_emplace(key, next.size());
           if (inserted) next.push_back(std::move(child));
           else if (child.cost < next[it->second].cost) next[it->second] = std::move(child);
         }
       }
-      std::stable_sort(next.begin(), next.end(), [](const Partial& a, const Partial& b) { return a.cost < b.cost; });
+      std::stable_sort(next.begin(), next.end(), [](const Child& a, const Child& b) { return a.cost < b.cost; });
       if (next.size() > width_) {
         result.stats.branches_pruned += next.size() - width_;
         next.resize(width_);
       }
-      beam = std::move(next);
+      std::vector<Partial> kept;
+      for (Child& c : next) {
+        kept.push_back({std::move(c.remaining), c.cost, beam[c.parent].steps});
+        kept.back().steps.push_back(c.step);
+      }
+      beam = std::move(kept);
       if (StopReason why = clock.over_budget(result.stats.nodes_expanded); why != StopReason::finished) {
         result.stats.stopped_by = why;
         break;

@@ -91,9 +91,9 @@ class BranchAndBound : public Solver {
     }
 
     bool dominated() {
-      std::pair<Mask, size_t> last_key = applied.empty() ? std::pair<Mask, size_t>{0, 0}
+      std::pair<Mask, size_t> last_key = applied.empty() ? std::pair<Mask, size_t>{Mask(), 0}
                                                          : std::pair<Mask, size_t>{moving_mask(applied.back()), applied.back().cell};
-      auto& list = seen[problem.all() & ~remaining];
+      auto& list = seen[problem.all() - remaining];
       for (auto& [key, cost] : list)
         if (key == last_key) {
           if (so_far >= cost) return true;
@@ -134,11 +134,11 @@ class BranchAndBound : public Solver {
         const Step& s = steps[i];
         if (stop) {  // the steps not taken stay open
           for (size_t j = i; j < steps.size(); ++j)
-            open_bound = std::min(open_bound, so_far + steps[j].cost + bound_below(remaining & ~moving_mask(steps[j].choice), steps[j].choice));
+            open_bound = std::min(open_bound, so_far + steps[j].cost + bound_below(remaining - moving_mask(steps[j].choice), steps[j].choice));
           return;
         }
         double f = so_far + s.cost;
-        remaining &= ~moving_mask(s.choice);
+        remaining -= moving_mask(s.choice);
         applied.push_back(s.choice);
         double bound = bound_below(remaining, s.choice);
         bool prune = !(f + bound < best);  // prune branches
@@ -155,7 +155,7 @@ class BranchAndBound : public Solver {
           so_far = f;
           std::vector<StepChoice> below;
           for (const StepChoice& c : for_children)
-            if (!c.moving && !(moving_mask(s.choice) >> c.part & 1)) below.push_back(c);
+            if (!c.moving && !(moving_mask(s.choice).has(c.part))) below.push_back(c);
           recurse(below, child);
           so_far -= s.cost;  // backtracking
         }
@@ -172,7 +172,7 @@ class BranchAndBound : public Solver {
         choices = problem.choices(remaining);
       } else {
         for (size_t p = 0; p < problem.part_count(); ++p) {
-          if (!(remaining >> p & 1) || (problem.fixed() >> p & 1)) continue;
+          if (!remaining.has(p) || (problem.fixed().has(p))) continue;
           auto hit = std::find_if(cached.begin(), cached.end(), [&](const StepChoice& c) { return c.part == p; });
           if (hit != cached.end()) {
             choices.push_back(*hit);

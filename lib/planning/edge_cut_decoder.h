@@ -45,17 +45,25 @@ struct DecodedChromosome {
   size_t violations = 0;
 };
 
+// With `repaired`, a cut that cannot be made yet (it would split illegally, or move a subassembly
+// out of the main assembly where the problem allows none) waits until one can, and `repaired`
+// receives the order the cuts were made in (ours: the paper decodes as given).
 DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<ContactEdge>& edges,
-                                    const std::vector<size_t>& chromosome, const GiriWeights& weights);
+                                    const std::vector<size_t>& chromosome, const GiriWeights& weights,
+                                    std::vector<size_t>* repaired = nullptr);
 
 // The removals of the main assembly (the parts that have not left it) in order, as plan steps,
 // until the problem's targets are gone; parts no edge reaches are taken last. None when an
 // operation on the main assembly before that is illegal, or a subassembly would leave where the
 // problem allows none.
-std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& problem, const DecodedChromosome& decoded);
+// With `complete` (ours, the GA's repair), the plan follows the operations up to the first that
+// is illegal or moves a subassembly where none is allowed, and then takes the first removable
+// part until the targets are gone: a plan whenever one exists.
+std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& problem, const DecodedChromosome& decoded,
+                                                           bool complete = false);
 
 // A cell along which `moving` leaves the parts `among` (it among them), if any.
-std::optional<size_t> separating_cell(const Problem& problem, Mask moving, Mask among);
+std::optional<size_t> separating_cell(const Problem& problem, const Mask& moving, const Mask& among);
 
 // The operations in Table 2's form: "p2" (a part leaves), "p3,p4" (a two-part subassembly
 // divided), "Sa{p1,p2} & Sa{p3,p4}" (a split into two subassemblies, the first the one that moved).

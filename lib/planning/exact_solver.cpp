@@ -18,13 +18,17 @@ namespace {
 
 struct Key {
   Mask removed;
-  Mask last;           // what the last step moved; 0: nothing removed yet
+  Mask last;           // what the last step moved; empty: nothing removed yet
   uint32_t last_cell;  // its cell, where the objective depends on the direction
   friend bool operator==(const Key&, const Key&) = default;
 };
 struct KeyHash {
   size_t operator()(const Key& k) const {
-    return std::hash<Mask>()(k.removed * 0x9E3779B97F4A7C15ULL ^ (k.last * 0xC2B2AE3D27D4EB4FULL) ^ k.last_cell);
+    // Over the first words as it was over machine-word masks (same table order, same ties).
+    uint64_t h = k.removed.word(0) * 0x9E3779B97F4A7C15ULL ^ (k.last.word(0) * 0xC2B2AE3D27D4EB4FULL) ^ k.last_cell;
+    for (size_t i = 1; i < std::max(k.removed.word_count(), k.last.word_count()); ++i)
+      h = (h ^ (k.removed.word(i) * 0x9E3779B97F4A7C15ULL) ^ (k.last.word(i) * 0xC2B2AE3D27D4EB4FULL)) * 0xFF51AFD7ED558CCDULL;
+    return std::hash<uint64_t>()(h);
   }
 };
 struct Entry {
@@ -45,7 +49,7 @@ class ExactSolver : public Solver {
     const bool by_direction = problem.direction_matters();
 
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
-    layers[0][Key{0, 0, 0}] = Entry{0, Key{0, 0, 0}, {0, 0}};
+    layers[0][Key{{}, {}, 0}] = Entry{0, Key{{}, {}, 0}, {0, 0}};
     size_t stored = 1;
     double best = std::numeric_limits<double>::infinity();
     std::optional<std::pair<size_t, Key>> best_at;
@@ -55,7 +59,7 @@ class ExactSolver : public Solver {
       auto& next = layers[depth + 1];
       for (const auto& [key, entry] : layers[depth]) {
         if (entry.cost >= best) continue;
-        Mask remaining = problem.all() & ~key.removed;
+        Mask remaining = problem.all() - key.removed;
         if (problem.done(remaining)) {
           best = entry.cost, best_at = {depth, key};
           if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
@@ -116,7 +120,7 @@ class ExactSolver : public Solver {
       const std::vector<StepChoice> options = problem.choices(remaining);
       if (options.empty()) break;
       choices.push_back(options.front());
-      remaining &= ~moving_mask(options.front());
+      remaining -= moving_mask(options.front());
     }
     if (problem.done(remaining)) {
       result.plan = make_plan(problem, choices);

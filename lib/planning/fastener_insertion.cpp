@@ -11,9 +11,9 @@ bool remove_fasteners(const Problem& problem, Mask set, Mask& remaining, std::ve
     bool progress = false;
     for (size_t f : parts_of(set)) {
       if (auto cell = problem.first_free_cell(f, remaining)) {
-        if (steps) steps->push_back({f, *cell, 0});
-        remaining &= ~part_bit(f);
-        set &= ~part_bit(f);
+        if (steps) steps->push_back({f, *cell, {}});
+        remaining -= part_bit(f);
+        set -= part_bit(f);
         progress = true;
       }
     }
@@ -39,10 +39,10 @@ std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, 
       // The fewest fasteners first: subsets by size, then in numeric order of their index sets.
       std::optional<Mask> pick;
       for (int size = 1; size <= static_cast<int>(present.size()) && !pick; ++size)
-        for (Mask sub = 1; sub < (Mask(1) << present.size()) && !pick; ++sub) {
+        for (uint64_t sub = 1; sub < (uint64_t(1) << present.size()) && !pick; ++sub) {  // at most 20 fasteners
           if (std::popcount(sub) != size) continue;
-          Mask set = 0;
-          for (size_t q : parts_of(sub)) set |= part_bit(present[q]);
+          Mask set;
+          for (size_t q : parts_of(Mask::from_word(sub))) set |= part_bit(present[q]);
           Mask after = remaining;
           if (remove_fasteners(problem, set, after, nullptr) && problem.first_free_cell(part, after)) pick = set;
         }
@@ -52,8 +52,8 @@ std::optional<std::vector<StepChoice>> insert_fasteners(const Problem& problem, 
       }
       remove_fasteners(problem, *pick, remaining, &steps);
     }
-    steps.push_back({part, *problem.first_free_cell(part, remaining), 0});
-    remaining &= ~part_bit(part);
+    steps.push_back({part, *problem.first_free_cell(part, remaining), {}});
+    remaining -= part_bit(part);
   }
   return steps;
 }

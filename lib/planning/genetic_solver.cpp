@@ -7,7 +7,14 @@
 //   mutation: a gene swaps places with another chosen at random;
 //   selection weights: a negative fitness counts as 0 (all zero: uniform);
 //   no elitism; the best chromosome ever seen is kept aside;
-//   population 40 and 100 generations (the paper gives neither).
+//   population 40 and 100 generations (the paper gives neither);
+//   repair (on unless `repair: 0`): a cut that cannot be made yet waits for one that can
+//     (decode_chromosome), the chromosome becomes the order the cuts were made in, and its plan
+//     follows its legal removals and is completed by the first removable parts
+//     (main_assembly_steps). Without it, random permutations of a contact graph with more than
+//     a few parts almost never decode without an illegal cut (no feasible plan on random
+//     problems of 9 parts and up), and a part between two others in the contact graph can never
+//     leave alone. `repair: 0` is the paper's GA, which the Giri 2019 tables use.
 // Every chromosome with no illegal cut reaches fitness TC1, so the fitness cannot rank feasible
 // sequences; beyond the paper, the solver returns the feasible plan cheapest under the problem's
 // objective (ties: the first found) and counts the distinct feasible sequences (Table 2's list).
@@ -48,6 +55,8 @@ class GeneticSolver : public Solver {
     const long generations = params_.integer("generations");
     const double pcross = params_.real("pcross"), pmut = params_.real("pmut");
     const GiriWeights weights{params_.real("a1"), params_.real("a2")};
+    const bool repair = params_.boolean("repair");
+    Chromosome repaired;
     std::mt19937 rng(options.seed);
     std::uniform_real_distribution<double> unit(0, 1);
 
@@ -55,15 +64,16 @@ class GeneticSolver : public Solver {
     std::optional<Plan> best;
     double best_fitness = -1e300;
     size_t evaluations = 0, fewest_operations = 0;  // 0: no feasible sequence yet
-    auto evaluate = [&](const Chromosome& c) {
+    auto evaluate = [&](Chromosome& c) {
       ++evaluations;
-      DecodedChromosome d = decode_chromosome(problem, edges, c, weights);
+      DecodedChromosome d = decode_chromosome(problem, edges, c, weights, repair ? &repaired : nullptr);
+      if (repair) c.swap(repaired);
       if (d.violations == 0 && feasible.insert(operations_text(problem, d)).second && options.trace && feasible.size() <= 100000)
         *options.trace << "ga: feasible " << feasible.size() << " (fitness " << d.fitness() << "): " << operations_text(problem, d) << "\n";
       best_fitness = std::max(best_fitness, d.fitness());
       if (d.violations == 0 && (fewest_operations == 0 || d.operations.size() < fewest_operations))
         fewest_operations = d.operations.size();
-      if (auto steps = main_assembly_steps(problem, d)) {
+      if (auto steps = main_assembly_steps(problem, d, repair)) {
         Plan plan = make_plan(problem, *steps);
         if (!best || plan.cost < best->cost) {
           best = plan;
@@ -138,7 +148,8 @@ SolverInfo genetic_solver_info() {
            {T::real, "pcross", "crossover probability", 0.9, 0, 1},
            {T::real, "pmut", "mutation probability per gene", 0.01, 0, 1},
            {T::real, "a1", "edge value constant (TC1 = n a1)", 20, 0, 1e9},
-           {T::real, "a2", "edge cut constant (k1 = (n - s1) a2)", 2, 0, 1e9}},
+           {T::real, "a2", "edge cut constant (k1 = (n - s1) a2)", 2, 0, 1e9},
+           {T::boolean, "repair", "cuts that cannot be made yet wait for one that can (0: the paper's decoding)", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<GeneticSolver>(p); },
           {.trace = true, .seeded = true}};
 }

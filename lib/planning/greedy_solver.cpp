@@ -25,7 +25,7 @@ class GreedySolver : public Solver {
       }
       if (!pick) break;  // stuck: no plan along this path
       taken.push_back(*pick);
-      remaining &= ~moving_mask(*pick);
+      remaining -= moving_mask(*pick);
     }
     if (problem.done(remaining)) {
       result.plan = make_plan(problem, taken);

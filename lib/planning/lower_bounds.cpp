@@ -33,25 +33,25 @@ double spanning_tree(const std::vector<std::array<double, 3>>& points) {
 
 }  // namespace
 
-double remaining_lower_bound(const Problem& problem, Mask remaining, const std::optional<StepChoice>& last,
+double remaining_lower_bound(const Problem& problem, const Mask& remaining, const std::optional<StepChoice>& last,
                              const BoundOptions& options) {
   const Mask left = remaining & problem.targets();
   // One subassembly step can take several targets at once, with the start tool, to a mean point:
   // none of the bounds below holds then.
   if (!left || problem.subassemblies()) return 0;
   const ObjectiveKind kind = problem.objective().kind;
-  if (kind == ObjectiveKind::removals) return options.removals ? static_cast<double>(std::popcount(left)) : 0.0;
+  if (kind == ObjectiveKind::removals) return options.removals ? static_cast<double>(left.count()) : 0.0;
   double bound = 0;
   if (options.tools && (kind == ObjectiveKind::costa || kind == ObjectiveKind::tool_changes)) {
     std::set<std::string> needed;
     for (size_t p = 0; p < problem.part_count(); ++p)
-      if (left >> p & 1 && problem.tools()[p] != problem.tool_before(last)) needed.insert(problem.tools()[p]);
+      if (left.has(p) && problem.tools()[p] != problem.tool_before(last)) needed.insert(problem.tools()[p]);
     bound += static_cast<double>(needed.size()) * (kind == ObjectiveKind::costa ? problem.objective().tool_change_penalty : 1.0);
   }
   if (options.travel && kind == ObjectiveKind::costa) {
     std::vector<std::array<double, 3>> points{last ? problem.step_point(*last) : problem.objective().start};
     for (size_t p = 0; p < problem.part_count(); ++p)
-      if (left >> p & 1) points.push_back(problem.points()[p]);
+      if (left.has(p)) points.push_back(problem.points()[p]);
     bound += spanning_tree(points);
   }
   return bound;

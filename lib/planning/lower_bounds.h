@@ -18,7 +18,7 @@ struct BoundOptions {
   bool any() const { return tools || travel || removals; }
 };
 
-double remaining_lower_bound(const Problem& problem, Mask remaining, const std::optional<StepChoice>& last,
+double remaining_lower_bound(const Problem& problem, const Mask& remaining, const std::optional<StepChoice>& last,
                              const BoundOptions& options);
 
 }  // namespace apart

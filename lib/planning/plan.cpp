@@ -31,27 +31,22 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
     if (s.part >= problem.part_count()) return where + "no part " + std::to_string(s.part);
     const StepChoice choice = s.choice();
     const Mask moving = moving_mask(choice);
-    if (s.moving && (!problem.subassemblies() || std::popcount(s.moving) < 2 || !(s.moving >> s.part & 1)))
+    if (s.moving && (!problem.subassemblies() || s.moving.count() < 2 || !(s.moving.has(s.part))))
       return where + "a subassembly step where none is allowed or malformed";
-    if ((moving & remaining) != moving) return where + problem.step_name(choice) + " was already removed";
+    if (!moving.subset_of(remaining)) return where + problem.step_name(choice) + " was already removed";
     if (moving & problem.fixed()) return where + problem.step_name(choice) + " holds a fixed part";
     if (s.cell >= problem.table().cell_count()) return where + "no direction cell " + std::to_string(s.cell);
     if (s.moving && !problem.set_free_in(moving, s.cell, remaining))
       return where + problem.step_name(choice) + " cannot leave together along " + direction_text(s.direction);
     if (!s.moving && !problem.free_in(s.part, s.cell, remaining))
       return where + names[s.part] + " is blocked along " + direction_text(s.direction) + " by " +
-             mask_to_string(remaining & ~(Mask(1) << s.part) & [&] {
-               Mask m = 0;
-               const PartSet& b = problem.table().blockers(s.part, s.cell, problem.scope());
-               for (size_t p = b.find_first(); p != PartSet::npos; p = b.find_next(p)) m |= Mask(1) << p;
-               return m;
-             }(), names);
+             mask_to_string(remaining & problem.blockers_of(s.part, s.cell), names);
     if (!(s.direction == problem.table().cells()[s.cell].representative)) return where + "direction is not its cell's";
     double cost = problem.step_cost(previous, choice);
     // Costs are sums of the same doubles in the same order: equal, not approximately equal.
     if (cost != s.cost) return where + "cost " + std::to_string(s.cost) + " recorded, the objective gives " + std::to_string(cost);
     total += cost;
-    remaining &= ~moving;
+    remaining -= moving;
     previous = choice;
   }
   if (!problem.done(remaining)) return "targets left at the end: " + mask_to_string(remaining & problem.targets(), names);

@@ -13,7 +13,7 @@ namespace apart {
 
 struct PlanStep {
   size_t part;        // the part, or a subassembly's first part
-  Mask moving = 0;    // 0: the part alone; else the subassembly's parts
+  Mask moving;        // empty: the part alone; else the subassembly's parts
   size_t cell;        // the direction's cell in the table
   Vec3 direction;     // exact primitive direction (the cell's representative)
   double cost = 0;    // the objective's cost of this step

@@ -37,14 +37,14 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
   out["stats"] = stats_json(result.stats);
   nlohmann::json fixed = nlohmann::json::array();  // the parts the plan holds (the base): they never move
   for (size_t p = 0; p < problem.part_count(); ++p)
-    if (problem.fixed() >> p & 1) fixed.push_back(problem.part_names()[p]);
+    if (problem.fixed().has(p)) fixed.push_back(problem.part_names()[p]);
   out["fixed"] = fixed;
   if (!result.plan) {
     out["plan"] = nullptr;
     nlohmann::json stuck = nlohmann::json::array();
     Mask never = problem.never_removable();
     for (size_t p = 0; p < problem.part_count(); ++p)
-      if (never >> p & 1) stuck.push_back(problem.part_names()[p]);
+      if (never.has(p)) stuck.push_back(problem.part_names()[p]);
     out["never_removable"] = stuck;
     if (never) out["why_not"] = why_not_json(problem, why_not(problem));
     return out;
@@ -55,9 +55,9 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
     nlohmann::json step{{"part", problem.step_name(s.choice())}, {"tool", problem.step_tool(s.choice())},
                         {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel}, {"tool_change", s.tool_change}};
     nlohmann::json moving = nlohmann::json::array();  // the parts that move: the part, or a subassembly's parts
-    if (s.moving == 0) moving.push_back(problem.part_names()[s.part]);
+    if (s.moving.empty()) moving.push_back(problem.part_names()[s.part]);
     for (size_t p = 0; p < problem.part_count(); ++p)
-      if (s.moving >> p & 1) moving.push_back(problem.part_names()[p]);
+      if (s.moving.has(p)) moving.push_back(problem.part_names()[p]);
     step["moving"] = moving;
     put_vector(step, "direction", s.direction);
     const DirectionCell& cell = problem.table().cells()[s.cell];

@@ -7,8 +7,6 @@ namespace apart {
 
 Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options) {
   const auto& names = model.table->part_names();
-  if (names.size() > kMaxPlanningParts)
-    throw_input_error(model.source, 0, "planning supports at most 64 parts; this file has " + std::to_string(names.size()));
   Mask fixed = names_to_mask(names, model.fixed, "fixed", model.source) | names_to_mask(names, options.fixed, "fixed", model.source);
   Mask targets = names_to_mask(names, options.targets.empty() ? model.targets : options.targets, "target", model.source);
   std::vector<std::string> tools = model.tools;
@@ -19,11 +17,11 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   }
   std::vector<std::string> movable_tools;  // a fixed part's tool is never picked up
   for (size_t p = 0; p < tools.size(); ++p)
-    if (!(fixed >> p & 1)) movable_tools.push_back(tools[p]);
+    if (!fixed.has(p)) movable_tools.push_back(tools[p]);
   check_start_tool(movable_tools, options.objective, model.source);
   for (std::string& t : tools)
     if (t.empty()) t = options.objective.start_tool;
-  if (targets & fixed) throw_input_error(model.source, 0, "a target part is fixed");
+  if (targets.intersects(fixed)) throw_input_error(model.source, 0, "a target part is fixed");
   Problem problem(model.table, options.scope, fixed, targets, options.objective, tools, model.points);
   problem.allow_subassemblies(options.subassemblies);
   problem.set_fasteners(names_to_mask(names, model.fasteners, "fastener", model.source) |

@@ -39,15 +39,12 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
     : table_(std::move(table)), names_(table_->part_names()), scope_(scope), objective_(std::move(objective)),
       tools_(std::move(tools)), points_(std::move(points)) {
   const size_t n = names_.size();
-  if (n > kMaxPlanningParts)
-    throw std::invalid_argument("planning supports at most " + std::to_string(kMaxPlanningParts) + " parts; this assembly has " +
-                                std::to_string(n));
   if (tools_.size() != n || points_.size() != n) throw std::invalid_argument("Problem: tools and points need one entry per part");
-  all_ = n == 64 ? ~Mask(0) : (Mask(1) << n) - 1;
+  all_ = Mask::first_n(n);
   fixed_ = fixed & all_;
-  selective_ = (targets & all_) != 0;
-  targets_ = selective_ ? targets & all_ : all_ & ~fixed_;
-  if (targets_ & fixed_) throw std::invalid_argument("a target part is fixed: " + mask_to_string(targets_ & fixed_, names_));
+  selective_ = targets.intersects(all_);
+  targets_ = selective_ ? targets & all_ : all_ - fixed_;
+  if (targets_.intersects(fixed_)) throw std::invalid_argument("a target part is fixed: " + mask_to_string(targets_ & fixed_, names_));
   // Simplest directions first (smallest |x| + |y| + |z| of the primitive representative, then
   // table order): a part free along an axis leaves along it, not along a skew vertex cell.
   cell_order_.resize(table_->cell_count());
@@ -58,63 +55,62 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
     cell_order_[c] = c;
   }
   std::stable_sort(cell_order_.begin(), cell_order_.end(), [&](size_t a, size_t b) { return size[a] < size[b]; });
-  blockers_.assign(table_->cell_count() * n, 0);
+  blockers_.assign(table_->cell_count() * n, Mask());
   for (size_t c = 0; c < table_->cell_count(); ++c)
     for (size_t p = 0; p < n; ++p) {
-      Mask m = 0;
-      for (size_t b = 0; b < n; ++b)
-        if (table_->blocks(b, p, c, scope_)) m |= Mask(1) << b;
-      blockers_[c * n + p] = m;
+      const PartSet set = table_->blockers(p, c, scope_);
+      Mask& m = blockers_[c * n + p];
+      for (size_t b = set.find_first(); b != PartSet::npos; b = set.find_next(b))
+        if (b != p) m.insert(b);
     }
 }
 
-std::optional<size_t> Problem::first_free_cell(size_t part, Mask remaining) const {
+std::optional<size_t> Problem::first_free_cell(size_t part, const Mask& remaining) const {
   for (size_t c : cell_order_)
     if (free_in(part, c, remaining)) return c;
   return std::nullopt;
 }
 
-bool Problem::set_free_in(Mask moving, size_t cell, Mask remaining) const {
-  const Mask rest = remaining & ~moving;
-  for (size_t p = 0; p < names_.size(); ++p)
-    if ((moving >> p & 1) && (blockers_[cell * names_.size() + p] & rest)) return false;
+bool Problem::set_free_in(const Mask& moving, size_t cell, const Mask& remaining) const {
+  const Mask rest = remaining - moving;
+  for (size_t p = moving.first(); p != Mask::npos; p = moving.next(p))
+    if (blockers_[cell * names_.size() + p].intersects(rest)) return false;
   return true;
 }
 
-std::vector<StepChoice> Problem::subassembly_choices(Mask remaining) const {
+std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) const {
   std::vector<StepChoice> out;
   std::vector<Mask> seen;
   for (size_t c : cell_order_)
     for (size_t p = 0; p < names_.size(); ++p) {
-      if (!(remaining >> p & 1) || (fixed_ >> p & 1)) continue;
-      Mask reach = Mask(1) << p, frontier = reach;
+      if (!remaining.has(p) || fixed_.has(p)) continue;
+      Mask reach = Mask::single(p), frontier = reach;
       while (frontier) {
-        Mask next = 0;
-        for (size_t q = 0; q < names_.size(); ++q)
-          if (frontier >> q & 1) next |= blockers_[c * names_.size() + q] & remaining;
-        frontier = next & ~reach;
+        Mask next;
+        for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[c * names_.size() + q] & remaining;
+        frontier = next - reach;
         reach |= next;
       }
-      if (std::popcount(reach) < 2 || reach == remaining || (reach & fixed_)) continue;
+      if (reach.count() < 2 || reach == remaining || reach.intersects(fixed_)) continue;
       if (std::find(seen.begin(), seen.end(), reach) != seen.end()) continue;
       seen.push_back(reach);
-      out.push_back({static_cast<size_t>(std::countr_zero(reach)), c, reach});
+      out.push_back({reach.first(), c, reach});
     }
   // Minimal ones only: a set containing another one is that one's step followed by the rest.
   std::vector<StepChoice> minimal;
   for (const StepChoice& a : out) {
     bool has_smaller = false;
-    for (const StepChoice& b : out) has_smaller = has_smaller || (b.moving != a.moving && (b.moving & ~a.moving) == 0);
+    for (const StepChoice& b : out) has_smaller = has_smaller || (b.moving != a.moving && b.moving.subset_of(a.moving));
     if (!has_smaller) minimal.push_back(a);
   }
   std::stable_sort(minimal.begin(), minimal.end(), [](const StepChoice& a, const StepChoice& b) { return a.moving < b.moving; });
   return minimal;
 }
 
-std::vector<StepChoice> Problem::choices(Mask remaining) const {
+std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
   std::vector<StepChoice> out;
   for (size_t p = 0; p < names_.size(); ++p) {
-    if (!(remaining >> p & 1) || (fixed_ >> p & 1)) continue;
+    if (!remaining.has(p) || fixed_.has(p)) continue;
     if (direction_matters()) {
       for (size_t c : cell_order_)
         if (free_in(p, c, remaining)) out.push_back({p, c});
@@ -131,11 +127,10 @@ std::array<double, 3> Problem::step_point(const StepChoice& c) const {
   if (!c.moving) return points_[c.part];
   std::array<double, 3> sum{0, 0, 0};
   int count = 0;
-  for (size_t p = 0; p < names_.size(); ++p)
-    if (c.moving >> p & 1) {
-      for (int k = 0; k < 3; ++k) sum[static_cast<size_t>(k)] += points_[p][static_cast<size_t>(k)];
-      ++count;
-    }
+  for (size_t p : parts_of(c.moving)) {
+    for (int k = 0; k < 3; ++k) sum[static_cast<size_t>(k)] += points_[p][static_cast<size_t>(k)];
+    ++count;
+  }
   for (double& v : sum) v /= count;
   return sum;
 }
@@ -149,7 +144,7 @@ Mask Problem::stuck_residue() const {
   for (bool progress = true; progress;) {
     progress = false;
     for (size_t p = 0; p < names_.size(); ++p)
-      if ((remaining >> p & 1) && !(fixed_ >> p & 1) && first_free_cell(p, remaining)) remaining &= ~(Mask(1) << p), progress = true;
+      if (remaining.has(p) && !fixed_.has(p) && first_free_cell(p, remaining)) remaining.erase(p), progress = true;
   }
   return remaining;
 }
@@ -183,16 +178,16 @@ double Problem::step_cost(const std::optional<StepChoice>& previous, const StepC
   return 0;
 }
 
-std::vector<size_t> parts_of(Mask mask) {
+std::vector<size_t> parts_of(const Mask& mask) {
   std::vector<size_t> out;
-  for (; mask; mask &= mask - 1) out.push_back(first_part(mask));
+  for (size_t p = mask.first(); p != Mask::npos; p = mask.next(p)) out.push_back(p);
   return out;
 }
 
-std::string mask_to_string(Mask mask, const std::vector<std::string>& names) {
+std::string mask_to_string(const Mask& mask, const std::vector<std::string>& names) {
   std::string out = "{";
-  for (size_t p = 0; p < names.size(); ++p)
-    if (mask >> p & 1) out += (out.size() > 1 ? ", " : "") + names[p];
+  for (size_t p : parts_of(mask))
+    if (p < names.size()) out += (out.size() > 1 ? ", " : "") + names[p];
   return out + "}";
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "blocking/blocking_table.h"
+#include "planning/mask.h"
 
 #include <array>
 #include <bit>
@@ -14,11 +15,6 @@
 #include <vector>
 
 namespace apart {
-
-// Planning works on sets of up to 64 parts as machine words (the DP and the searches hash and
-// compare them by the billion); larger assemblies get a clear error at problem construction.
-using Mask = uint64_t;
-constexpr size_t kMaxPlanningParts = 64;
 
 enum class ObjectiveKind {
   costa,              // Costa 2018: travel between consecutive parts + penalty per tool change
@@ -42,14 +38,14 @@ struct Objective {
 };
 
 // One removal option: a part (or, where allowed, a subassembly) leaving along one cell
-// (direction) of the table. `moving` is 0 for the part alone, else the subassembly's parts;
+// (direction) of the table. `moving` is empty for the part alone, else the subassembly's parts;
 // `part` is then its first part.
 struct StepChoice {
   size_t part;
   size_t cell;
-  Mask moving = 0;
+  Mask moving = {};
 };
-inline Mask moving_mask(const StepChoice& c) { return c.moving ? c.moving : Mask(1) << c.part; }
+inline Mask moving_mask(const StepChoice& c) { return c.moving.empty() ? Mask::single(c.part) : c.moving; }
 
 class Problem {
  public:
@@ -62,36 +58,36 @@ class Problem {
   const std::vector<std::string>& part_names() const { return names_; }
   Scope scope() const { return scope_; }
   const Objective& objective() const { return objective_; }
-  Mask all() const { return all_; }
-  Mask fixed() const { return fixed_; }
+  const Mask& all() const { return all_; }
+  const Mask& fixed() const { return fixed_; }
   // Complete disassembly: every part that is not fixed. Selective: the targets.
-  Mask targets() const { return targets_; }
+  const Mask& targets() const { return targets_; }
   bool selective() const { return selective_; }
   const std::vector<std::string>& tools() const { return tools_; }
   const std::vector<std::array<double, 3>>& points() const { return points_; }
 
   // Done when every target has been removed.
-  bool done(Mask remaining) const { return (remaining & targets_) == 0; }
+  bool done(const Mask& remaining) const { return !remaining.intersects(targets_); }
   // The first cell in which `part` leaves `remaining`, simplest direction first, if any.
-  std::optional<size_t> first_free_cell(size_t part, Mask remaining) const;
-  bool free_in(size_t part, size_t cell, Mask remaining) const {
-    return (blockers_[cell * names_.size() + part] & remaining & ~(Mask(1) << part)) == 0;
+  std::optional<size_t> first_free_cell(size_t part, const Mask& remaining) const;
+  bool free_in(size_t part, size_t cell, const Mask& remaining) const {
+    return !blockers_[cell * names_.size() + part].intersects(remaining);
   }
   // Removal options from `remaining`: every non-fixed part with a free cell, in part order; one
   // option per part (its first free cell) unless the objective depends on the direction. With
   // subassemblies allowed, also every minimal set of two or more parts (no fixed one) that can
   // translate away together along a cell while the others stay (Wilson: the reach set of a part
   // in the cell's blocking graph), once each, along its simplest cell.
-  std::vector<StepChoice> choices(Mask remaining) const;
-  std::vector<StepChoice> subassembly_choices(Mask remaining) const;
+  std::vector<StepChoice> choices(const Mask& remaining) const;
+  std::vector<StepChoice> subassembly_choices(const Mask& remaining) const;
   void allow_subassemblies(bool allow) { subassemblies_ = allow; }
   bool subassemblies() const { return subassemblies_; }
   // Fasteners (screws, bolts, pins): parts an algorithm may first plan without, then insert where
   // they must go (Srinivasan & Gadh 2000, section 4). Other solvers treat them as parts.
   void set_fasteners(Mask fasteners) { fasteners_ = fasteners; }
-  Mask fasteners() const { return fasteners_; }
+  const Mask& fasteners() const { return fasteners_; }
   // Whether the parts `moving` can leave `remaining` together along the cell.
-  bool set_free_in(Mask moving, size_t cell, Mask remaining) const;
+  bool set_free_in(const Mask& moving, size_t cell, const Mask& remaining) const;
 
   // What a step moves and how it is handled: a part's own reference point and tool; a
   // subassembly's point is the mean of its parts' points, and it is taken with the start tool
@@ -105,7 +101,7 @@ class Problem {
   // What is left after that removal: the stuck targets and the parts (fixed ones too) they meet.
   Mask stuck_residue() const;
   // The parts that block `part` along `cell` (its own bit clear), for explanations.
-  Mask blockers_of(size_t part, size_t cell) const { return blockers_[cell * names_.size() + part] & ~(Mask(1) << part); }
+  const Mask& blockers_of(size_t part, size_t cell) const { return blockers_[cell * names_.size() + part]; }
   bool direction_matters() const { return objective_.kind == ObjectiveKind::direction_changes; }
 
   // Cost of taking `next` after `previous` (none: the first step, from the start point and tool).
@@ -123,16 +119,16 @@ class Problem {
   Objective objective_;
   std::vector<std::string> tools_;
   std::vector<std::array<double, 3>> points_;
-  std::vector<Mask> blockers_;  // [cell * parts + part], for the scope
+  std::vector<Mask> blockers_;  // [cell * parts + part], for the scope; never the part itself
   std::vector<size_t> cell_order_;
   bool subassemblies_ = false;
-  Mask fasteners_ = 0;
+  Mask fasteners_;
 };
 
-std::string mask_to_string(Mask mask, const std::vector<std::string>& names);  // "{a, b}"
+std::string mask_to_string(const Mask& mask, const std::vector<std::string>& names);  // "{a, b}"
 
-inline Mask part_bit(size_t part) { return Mask(1) << part; }
-inline size_t first_part(Mask mask) { return static_cast<size_t>(std::countr_zero(mask)); }  // mask != 0
-std::vector<size_t> parts_of(Mask mask);  // in part order
+inline Mask part_bit(size_t part) { return Mask::single(part); }
+inline size_t first_part(const Mask& mask) { return mask.first(); }  // mask not empty
+std::vector<size_t> parts_of(const Mask& mask);  // in part order
 
 }  // namespace apart

@@ -65,6 +65,9 @@ struct SolverCapabilities {
   bool trace = false;              // writes its working for people (SolveOptions::trace, --trace)
   bool seeded = false;             // randomised: the result depends on SolveOptions::seed
   bool subassemblies = true;       // takes subassembly steps when the problem allows them
+  // Plans selective disassembly (reaching targets). Given complete disassembly it makes every
+  // part that is not fixed a target, and may then find no plan where one exists.
+  bool selective = false;
   // The objectives it minimises; on others it plans by its own rule and the plan is costed by
   // the problem's objective. Empty: every objective.
   std::vector<ObjectiveKind> minimises;

@@ -66,12 +66,12 @@ InfluenceGraph influence_graph(const Problem& problem, Mask components) {
   // Section 2.2's attributes from the precedence stage, with every component a candidate for
   // RI, not only the mating adjacents: with global blocking a part can be held by one it does not
   // touch (the paper's section 4.2 extension to collision checking). Fixed parts never leave.
-  const Mask movable = components & ~problem.fixed();
+  const Mask movable = components - problem.fixed();
   SrinivasanAttributes a = srinivasan_attributes(problem.table(), to_set(components), problem.scope(),
                                                  std::vector<PartSet>(n, to_set(movable)));
   InfluenceGraph g;
   g.components = components;
-  g.influence.assign(n, 0);
+  g.influence.assign(n, Mask());
   for (size_t i : parts_of(movable)) {
     if (a.disassemblable[i]) {
       g.boundary |= part_bit(i);
@@ -94,7 +94,7 @@ Waves propagate_waves(const InfluenceGraph& g, const std::vector<size_t>& target
   Mask front = g.boundary;
   for (size_t i : parts_of(front)) w.beta[i] = 1;
   for (int a = 2; front; ++a) {
-    Mask next = 0;
+    Mask next;
     for (size_t i : parts_of(g.components))
       if (w.beta[i] == 0 && (g.influence[i] & front)) next |= part_bit(i);
     for (size_t i : parts_of(next)) w.beta[i] = a;
@@ -124,7 +124,7 @@ Waves propagate_waves(const InfluenceGraph& g, const std::vector<size_t>& target
 std::vector<size_t> event_sequence(const InfluenceGraph& g, const Waves& w, size_t meeting, const std::vector<size_t>& targets) {
   std::vector<size_t> seq = beta_path(g, w, meeting);
   if (seq.empty()) return seq;
-  Mask in = 0;
+  Mask in;
   for (size_t p : seq) in |= part_bit(p);
   for (size_t k : targets)
     for (size_t p : tau_path(g, w, k, meeting))
@@ -161,8 +161,7 @@ class Combiner {
 
   std::vector<size_t> best() {
     memo_.clear();
-    Mask all = targets_ == 64 ? ~Mask(0) : part_bit(targets_) - 1;
-    auto r = targets_ <= 12 ? cover(all) : greedy(all);
+    auto r = targets_ <= 12 ? cover((uint64_t(1) << targets_) - 1) : greedy(Mask::first_n(targets_));
     return r ? r->second : std::vector<size_t>{};
   }
 
@@ -170,21 +169,22 @@ class Combiner {
   using Cover = std::optional<std::pair<Mask, std::vector<size_t>>>;  // parts used, sequence
 
   static Cover join(const std::vector<size_t>& first, const Cover& rest) {
-    std::pair<Mask, std::vector<size_t>> out{0, first};
+    std::pair<Mask, std::vector<size_t>> out{Mask(), first};
     for (size_t p : first) out.first |= part_bit(p);
     for (size_t p : rest->second)
       if (!(out.first & part_bit(p))) out.first |= part_bit(p), out.second.push_back(p);
     return out;
   }
 
-  Cover cover(Mask u) {
-    if (!u) return std::pair<Mask, std::vector<size_t>>{0, {}};
+  // Over at most 12 targets, so their subsets fit a machine word and enumerate as numbers.
+  Cover cover(uint64_t u) {
+    if (!u) return std::pair<Mask, std::vector<size_t>>{Mask(), {}};
     if (auto it = memo_.find(u); it != memo_.end()) return it->second;
-    Mask low = u & (~u + 1);
+    uint64_t low = u & (~u + 1);
     Cover best;
-    for (Mask e = u; e; e = (e - 1) & u) {
+    for (uint64_t e = u; e; e = (e - 1) & u) {
       if (!(e & low)) continue;
-      auto ev = best_.find(e);
+      auto ev = best_.find(Mask::from_word(e));
       if (ev == best_.end()) continue;
       Cover rest = cover(u & ~e);
       if (!rest) continue;
@@ -196,27 +196,27 @@ class Combiner {
   }
 
   Cover greedy(Mask u) {
-    std::pair<Mask, std::vector<size_t>> out{0, {}};
+    std::pair<Mask, std::vector<size_t>> out{Mask(), {}};
     while (u) {
       const std::pair<const Mask, std::vector<size_t>>* pick = nullptr;
       double pick_ratio = 0;
       for (const auto& entry : best_) {
-        if ((entry.first & ~u) != 0) continue;
+        if (!entry.first.subset_of(u)) continue;
         size_t fresh = 0;
         for (size_t p : entry.second) fresh += !(out.first & part_bit(p));
-        double ratio = double(fresh) / std::popcount(entry.first);
+        double ratio = double(fresh) / entry.first.count();
         if (!pick || ratio < pick_ratio) pick = &entry, pick_ratio = ratio;
       }
       if (!pick) return std::nullopt;
-      out = *join(out.second, std::pair<Mask, std::vector<size_t>>{0, pick->second});
-      u &= ~pick->first;
+      out = *join(out.second, std::pair<Mask, std::vector<size_t>>{Mask(), pick->second});
+      u -= pick->first;
     }
     return out;
   }
 
   size_t targets_;
   std::map<Mask, std::vector<size_t>> best_;
-  std::map<Mask, Cover> memo_;
+  std::map<uint64_t, Cover> memo_;
 };
 
 }  // namespace
@@ -229,7 +229,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
   Combiner combiner(s);
 
   if (trace) {
-    *trace << "waves over " << std::popcount(g.components) << " components, targets " << names_text(w.targets, names) << "\n";
+    *trace << "waves over " << g.components.count() << " components, targets " << names_text(w.targets, names) << "\n";
     int top = *std::max_element(w.beta.begin(), w.beta.end());
     *trace << "beta:";
     for (int a = 1; a <= top; ++a) {
@@ -253,7 +253,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
 
   auto evaluate = [&](int time, WaveEvent::Kind kind, size_t meeting, const std::vector<size_t>& ks) {
     WaveEvent e{time, kind, meeting, {}, event_sequence(g, w, meeting, ks)};
-    Mask subset = 0;
+    Mask subset;
     for (size_t k : ks) e.targets.push_back(w.targets[k]), subset |= part_bit(k);
     combiner.add(subset, e.sequence);
     if (trace)
@@ -286,7 +286,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
   // for the wheel support (13 and 7) come out: its waves keep growing after T = 1, where S = 4
   // already meets the bound; run to the end, the counts are 19 and 15.
   bool target_free = false;
-  for (size_t x : w.targets) target_free |= (g.boundary & part_bit(x)) != 0;
+  for (size_t x : w.targets) target_free |= g.boundary.has(x);
   const size_t bound = s + (target_free ? 0 : 1);
 
   std::set<std::tuple<size_t, int, Mask>> pie_seen;  // (C_w, kind, C'): each phi event once
@@ -332,11 +332,11 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
           result.stopped_by = "event limit";
           break;
         }
-        for (Mask sub = 1; sub < part_bit(m) && !out_of_events(); ++sub) {
+        for (uint64_t sub = 1; sub < uint64_t(1) << m && !out_of_events(); ++sub) {  // m <= 24
           if (std::popcount(sub) < 2) continue;
           std::vector<size_t> ks;
           bool fresh = false;
-          for (size_t q : parts_of(sub)) ks.push_back(psi[q]), fresh |= w.tau[psi[q]][c] == T;
+          for (size_t q : parts_of(Mask::from_word(sub))) ks.push_back(psi[q]), fresh |= w.tau[psi[q]][c] == T;
           if (fresh) evaluate(T, WaveEvent::Kind::common, c, ks);
         }
         continue;
@@ -345,7 +345,7 @@ WaveResult wave_search(const InfluenceGraph& g, const Waves& w, const std::vecto
       for (size_t k : psi)
         if (prime[k]) psi_prime.push_back(k);
       auto subset_of = [](const std::vector<size_t>& ks) {
-        Mask m = 0;
+        Mask m;
         for (size_t k : ks) m |= part_bit(k);
         return m;
       };

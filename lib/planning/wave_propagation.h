@@ -19,8 +19,8 @@ namespace apart {
 // Delta_i (i can leave now: a boundary component C_b) and RI_i^j (Delta_i is false and i can
 // leave once j alone is gone). Fixed parts are components that never leave.
 struct InfluenceGraph {
-  Mask components = 0;
-  Mask boundary = 0;
+  Mask components;
+  Mask boundary;
   std::vector<Mask> influence;  // [i]: the j with RI_i^j
 };
 InfluenceGraph influence_graph(const Problem& problem, Mask components);

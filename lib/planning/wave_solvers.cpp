@@ -22,7 +22,7 @@ class WaveSolver : public Solver {
     SolveResult result;
     // The waves run over the components without the fasteners (section 4); complete disassembly
     // makes every part that is not fixed a target.
-    const Mask components = problem.all() & ~problem.fasteners();
+    const Mask components = problem.all() - problem.fasteners();
     const std::vector<size_t> targets = parts_of(problem.targets() & components);
     InfluenceGraph graph = influence_graph(problem, components);
     Waves waves = propagate_waves(graph, targets);
@@ -82,7 +82,7 @@ ParamSpec stop_at_bound_param() {
 
 // Single-part removals (fasteners inserted after), fewest removals by the paper's rules.
 static SolverCapabilities wave_capabilities() {
-  return {.trace = true, .subassemblies = false, .minimises = {ObjectiveKind::removals}};
+  return {.trace = true, .subassemblies = false, .selective = true, .minimises = {ObjectiveKind::removals}};
 }
 
 SolverInfo mwp_solver_info() {

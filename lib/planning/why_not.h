@@ -18,12 +18,12 @@ struct StuckPart {
   size_t part = 0;
   std::vector<std::pair<size_t, size_t>> blockers;  // (part, cells in which it blocks), most cells first
   size_t fewest_cell = 0;                           // a cell where the fewest parts are in the way
-  Mask fewest = 0;                                  // those parts
+  Mask fewest;                                      // those parts
 };
 
 struct WhyNot {
   std::vector<StuckPart> stuck;  // the targets that can never leave, in part order
-  Mask residue = 0;              // what is left once everything removable is gone
+  Mask residue;                  // what is left once everything removable is gone
   // Some of the residue's parts (two or more, none fixed) that can leave together while the
   // others stay, if there are any: subassembly steps would take them.
   std::optional<StepChoice> together;

@@ -48,4 +48,4 @@ datasets:
      subassemblies: true, objective: removals}
 solvers:
   - {solver: exact}
-  - {solver: ga}
+  - {solver: ga, params: {repair: 0}}  # the paper's decoding

@@ -105,6 +105,59 @@ TEST(GeneticSolver, NeverBetterThanExactValidAndDeterministic) {
   EXPECT_GT(found, problems / 2);
 }
 
+// The repair: a cut that cannot be made yet waits. Here the contact graph is a path base - lid -
+// part (lid lies on part, base touches lid from below), so every first cut either moves the
+// subassembly {lid, part} or isolates part under lid: both wait, then are cut as given; the
+// paper's reading finds no plan, the completed one takes lid, then part.
+TEST(GiriDecoder, RepairDefersCutsAndCompletesThePlan) {
+  std::string file = test::write_file("lid-repair.yaml", R"(precedence: 1
+parts: [base, part, lid]
+fixed: [base]
+directions: {up: [0, 0, 1], down: [0, 0, -1]}
+removal:
+  part: [{after: [lid], along: [up, down]}]
+  lid: [{after: [], along: [up]}, {after: [base], along: [down]}]
+)");
+  Problem p = make_problem(load_precedence(file), ProblemOptions{});
+  std::vector<ContactEdge> edges = contact_edges(p);
+  ASSERT_EQ(edges, (std::vector<ContactEdge>{{0, 2}, {1, 2}}));  // base-lid, part-lid
+  std::vector<size_t> repaired;
+  DecodedChromosome d = decode_chromosome(p, edges, {0, 1}, GiriWeights{}, &repaired);
+  EXPECT_EQ(repaired, (std::vector<size_t>{0, 1}));
+  EXPECT_FALSE(main_assembly_steps(p, d));
+  auto steps = main_assembly_steps(p, d, true);
+  ASSERT_TRUE(steps);
+  Plan plan = make_plan(p, *steps);
+  EXPECT_EQ(validate_plan(p, plan), "");
+  EXPECT_EQ(sequence_text(p, plan), "lid, part");
+}
+
+// Issue 16's target: with the repair the GA plans >= 95 % of 20-part random problems (every one
+// has a plan by construction); the paper's decoding hardly any. The gap to the optimum is in
+// papers/giri2019/ga-vs-exact.md (random 20, random 30).
+TEST(GeneticSolver, RepairFindsPlansOnTwentyPartProblems) {
+  size_t problems = 0, found = 0, found_paper = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    datasets::RandomPrecedenceOptions ro;
+    ro.parts = 20;
+    ro.seed = seed;
+    ro.density = 0.15;
+    Problem p = make_problem(datasets::random_precedence(ro), ProblemOptions{});
+    ++problems;
+    SolveOptions so;
+    so.seed = seed;
+    SolveResult ga = make_solver("ga", {})->solve(p, so);
+    SolveResult paper = make_solver("ga", {{"repair", "0"}})->solve(p, so);
+    found_paper += paper.plan.has_value();
+    if (!ga.plan) continue;
+    ++found;
+    EXPECT_EQ(validate_plan(p, *ga.plan), "") << seed;
+  }
+  std::cout << "[ ga       ] 20-part problems: repair found " << found << " of " << problems << ", the paper's decoding "
+            << found_paper << "\n";
+  EXPECT_GE(found * 100, problems * 95);
+}
+
 TEST(GeneticSolver, ParametersAreCheckedAndTheSeedMatters) {
   EXPECT_THROW(make_solver("ga", {{"pcross", "1.5"}}), std::invalid_argument);
   EXPECT_THROW(make_solver("ga", {{"population", "1"}}), std::invalid_argument);

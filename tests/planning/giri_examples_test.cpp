@@ -27,11 +27,11 @@ Problem cylinder(bool subassemblies = true) {
 
 Mask parts(const Problem& p, const std::string& list) {  // "p1 p2"
   std::istringstream in(list);
-  Mask m = 0;
+  Mask m;
   for (std::string name; in >> name;) {
     auto it = std::find(p.part_names().begin(), p.part_names().end(), name);
     EXPECT_NE(it, p.part_names().end()) << name;
-    m |= Mask(1) << (it - p.part_names().begin());
+    m.insert(static_cast<size_t>(it - p.part_names().begin()));
   }
   return m;
 }
@@ -93,9 +93,9 @@ TEST(GiriExamples, Table2SequencesAreFeasibleChromosomes) {
     std::vector<size_t> chromosome;
     std::vector<bool> used(edges.size(), false);
     for (const Split& op : kTable2[s]) {
-      Mask moving = parts(p, op.moving), rest = parts(p, op.from) & ~moving;
+      Mask moving = parts(p, op.moving), rest = parts(p, op.from) - moving;
       for (size_t e = 0; e < edges.size(); ++e) {
-        Mask a = Mask(1) << edges[e].first, b = Mask(1) << edges[e].second;
+        Mask a = part_bit(edges[e].first), b = part_bit(edges[e].second);
         if (!used[e] && (((a & moving) && (b & rest)) || ((b & moving) && (a & rest)))) chromosome.push_back(e), used[e] = true;
       }
     }
@@ -108,7 +108,7 @@ TEST(GiriExamples, Table2SequencesAreFeasibleChromosomes) {
       const CutOperation& op = d.operations[k];
       Mask moving = parts(p, kTable2[s][k].moving), from = parts(p, kTable2[s][k].from);
       EXPECT_EQ(op.from, from) << "sequence " << s + 1 << " operation " << k + 1;
-      EXPECT_TRUE(op.moving == moving || op.moving == (from & ~moving)) << "sequence " << s + 1 << " operation " << k + 1;
+      EXPECT_TRUE(op.moving == moving || op.moving == (from - moving)) << "sequence " << s + 1 << " operation " << k + 1;
     }
   }
 }

@@ -36,7 +36,7 @@ Problem line_problem(double penalty) {
   Objective o;
   o.tool_change_penalty = penalty;
   o.start_tool = "g";
-  return Problem(table, Scope::global, 0, 0, o, {"g", "s", "g"}, {{{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}});
+  return Problem(table, Scope::global, Mask(), Mask(), o, {"g", "s", "g"}, {{{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}});
 }
 
 std::string order(const Problem& problem, const SolveResult& r) { return r.plan ? sequence_text(problem, *r.plan) : "none"; }
@@ -61,7 +61,7 @@ TEST(Solvers, HandCheckedOptimaOnALine) {
                                                std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
   Objective o;
   o.start_tool = "g";
-  Problem spread(table, Scope::global, 0, 0, o, {"g", "g", "g"}, {{{1, 0, 0}, {-1.5, 0, 0}, {3, 0, 0}}});
+  Problem spread(table, Scope::global, Mask(), Mask(), o, {"g", "g", "g"}, {{{1, 0, 0}, {-1.5, 0, 0}, {3, 0, 0}}});
   EXPECT_EQ(order(spread, solve("greedy", spread)), "p0, p2, p1");
   EXPECT_DOUBLE_EQ(solve("greedy", spread).plan->cost, 7.5);
   EXPECT_EQ(order(spread, solve("exact", spread)), "p1, p0, p2");
@@ -108,12 +108,12 @@ Problem random_problem(std::mt19937& rng, ObjectiveKind kind) {
     tools.push_back("t" + std::to_string(coin(rng) % 3));
     points.push_back({coin(rng) / 100.0, coin(rng) / 100.0, coin(rng) / 100.0});
   }
-  Mask fixed = coin(rng) < 30 ? Mask(1) << (n - 1) : 0;
-  Mask targets = 0;
+  Mask fixed = coin(rng) < 30 ? part_bit(n - 1) : Mask();
+  Mask targets;
   if (kind == ObjectiveKind::removals || coin(rng) < 25)
     for (size_t p = 0; p + 1 < n; ++p)
-      if (coin(rng) < 30) targets |= Mask(1) << p;
-  return Problem(table, coin(rng) < 80 ? Scope::global : Scope::local, fixed, targets & ~fixed, o, tools, points);
+      if (coin(rng) < 30) targets |= part_bit(p);
+  return Problem(table, coin(rng) < 80 ? Scope::global : Scope::local, fixed, targets - fixed, o, tools, points);
 }
 
 struct Tally {
@@ -177,7 +177,7 @@ TEST(Solvers, SubassemblyStepsWhereSinglePartsAreStuck) {
   }
   Objective o;
   o.start_tool = "g";
-  Problem single(table, Scope::global, Mask(1) << 2, 0, o, {"g", "g", "g"}, {{{0, 0, 1}, {0, 0, 2}, {0, 0, 0}}});
+  Problem single(table, Scope::global, part_bit(2), Mask(), o, {"g", "g", "g"}, {{{0, 0, 1}, {0, 0, 2}, {0, 0, 0}}});
   EXPECT_FALSE(solve("exact", single).plan);
   Problem pairs = single;
   pairs.allow_subassemblies(true);
@@ -189,7 +189,7 @@ TEST(Solvers, SubassemblyStepsWhereSinglePartsAreStuck) {
     EXPECT_DOUBLE_EQ(r.plan->cost, 1.5);  // travel to the mean point (0, 0, 1.5), no tool change
   }
   // A subassembly step is refused where none is allowed.
-  Plan p = make_plan(pairs, {{0, 0, 3}});
+  Plan p = make_plan(pairs, {{0, 0, Mask::from_word(0b011)}});
   EXPECT_EQ(validate_plan(pairs, p), "");
   EXPECT_NE(validate_plan(single, p), "");
 }
@@ -304,7 +304,7 @@ TEST(Validator, RejectsBlockedStepsWrongCostsAndUnfinishedPlans) {
   auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"a", "b"}, std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
   table->add_blocker(0, 0, Scope::global, 1);  // a is blocked by b
   Objective o;
-  Problem p(table, Scope::global, 0, 0, o, {"g", "g"}, {{{0, 0, 0}, {0, 0, 0}}});
+  Problem p(table, Scope::global, Mask(), Mask(), o, {"g", "g"}, {{{0, 0, 0}, {0, 0, 0}}});
   EXPECT_NE(validate_plan(p, make_plan(p, {{0, 0}, {1, 0}})).find("blocked"), std::string::npos);
   EXPECT_EQ(validate_plan(p, make_plan(p, {{1, 0}, {0, 0}})), "");
   EXPECT_NE(validate_plan(p, make_plan(p, {{1, 0}})).find("targets left"), std::string::npos);
@@ -424,7 +424,7 @@ TEST(ExactSolver, EqualCostPlansAreProvenAtTheFirstPlan) {
   SolveResult exact = solve_and_validate("exact", {}, problem, {});
   ASSERT_TRUE(exact.plan);
   EXPECT_TRUE(exact.stats.proven_optimal);
-  EXPECT_EQ(exact.plan->cost, static_cast<double>(std::popcount(problem.targets())));
+  EXPECT_EQ(exact.plan->cost, static_cast<double>(problem.targets().count()));
   EXPECT_LE(exact.stats.nodes_expanded, problem.part_count());
   SolveResult bnb = solve_and_validate("bnb", {}, problem, {});
   EXPECT_TRUE(bnb.stats.proven_optimal);

@@ -60,7 +60,7 @@ struct WaveRun {
   WaveResult result;
 };
 WaveRun run(const Example& e, WaveAlgorithm algorithm, bool stop_at_bound = true) {
-  Mask components = e.problem.all() & ~e.problem.fasteners();
+  Mask components = e.problem.all() - e.problem.fasteners();
   WaveRun r{influence_graph(e.problem, components), {}, {}};
   r.waves = propagate_waves(r.graph, e.targets);
   WaveOptions o;
@@ -127,8 +127,8 @@ TEST(WavePropagation, Fig1CompleteSequenceIsAPlan) {
     size_t q = index_of(e.model, name);
     auto cell = e.problem.first_free_cell(q, remaining);
     ASSERT_TRUE(cell) << name;
-    steps.push_back({q, *cell, 0});
-    remaining &= ~(Mask(1) << q);
+    steps.push_back({q, *cell, {}});
+    remaining -= part_bit(q);
   }
   EXPECT_EQ(validate_plan(e.problem, make_plan(e.problem, steps)), "");
 }
@@ -137,9 +137,9 @@ TEST(WavePropagation, Figs3To6MachineViceAttributesAndCommonSequence) {
   Example e = example("fig03-machine-vice", {"C4", "C5"});
   WaveRun r = run(e, WaveAlgorithm::mwp);
   auto at = [&](const char* n) { return index_of(e.model, n); };
-  auto ri = [&](const char* i, const char* j) { return (r.graph.influence[at(i)] >> at(j) & 1) != 0; };
-  EXPECT_TRUE(r.graph.boundary >> at("C1") & 1);   // Delta_1 = TRUE
-  EXPECT_FALSE(r.graph.boundary >> at("C2") & 1);  // Delta_2 = FALSE
+  auto ri = [&](const char* i, const char* j) { return r.graph.influence[at(i)].has(at(j)); };
+  EXPECT_TRUE(r.graph.boundary.has(at("C1")));   // Delta_1 = TRUE
+  EXPECT_FALSE(r.graph.boundary.has(at("C2")));  // Delta_2 = FALSE
   EXPECT_TRUE(ri("C4", "C2"));                     // RI_4^2: C2 is threaded into C4
   EXPECT_FALSE(ri("C4", "C3"));
   EXPECT_TRUE(ri("C2", "C1"));

@@ -28,16 +28,16 @@ TEST(WhyNot, HookedPairIsStuckAndWouldLeaveAsASubassembly) {
     table->add_blocker(1, cell, Scope::global, 0);
   }
   table->add_blocker(0, 1, Scope::global, 2);  // c is also in a's way along x, until it is gone
-  Problem p(table, Scope::global, Mask(1) << 3, 0b0111, Objective{}, {"", "", "", ""}, std::vector<std::array<double, 3>>(4, {0, 0, 0}));
+  Problem p(table, Scope::global, part_bit(3), Mask::from_word(0b0111), Objective{}, {"", "", "", ""}, std::vector<std::array<double, 3>>(4, {0, 0, 0}));
   WhyNot why = why_not(p);
-  EXPECT_EQ(why.residue, Mask(0b1011));  // a, b, base: c was removable
+  EXPECT_EQ(why.residue, Mask::from_word(0b1011));  // a, b, base: c was removable
   ASSERT_EQ(why.stuck.size(), 2u);
   EXPECT_EQ(why.stuck[0].part, 0u);
   ASSERT_EQ(why.stuck[0].blockers.size(), 1u);  // c is gone: only b holds a, in both cells
   EXPECT_EQ(why.stuck[0].blockers[0], (std::pair<size_t, size_t>{1, 2}));
-  EXPECT_EQ(why.stuck[0].fewest, Mask(0b0010));
+  EXPECT_EQ(why.stuck[0].fewest, Mask::from_word(0b0010));
   ASSERT_TRUE(why.together);
-  EXPECT_EQ(why.together->moving, Mask(0b0011));
+  EXPECT_EQ(why.together->moving, Mask::from_word(0b0011));
   auto lines = why_not_lines(p, why);
   EXPECT_TRUE(has_line(lines, "a: blocked in all 2 directions by b in 2")) << lines.front();
   EXPECT_TRUE(has_line(lines, "a would leave along (0, 0, 1) without b (leave it out: --exclude b)"));
@@ -53,7 +53,7 @@ TEST(WhyNot, HeldByAFixedPartSaysSo) {
   auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"pin", "frame"},
                                                std::vector<DirectionCell>{{0, {0, 0, 1}}}, false);
   table->add_blocker(0, 0, Scope::global, 1);
-  Problem p(table, Scope::global, Mask(1) << 1, 0b01, Objective{}, {"", ""}, std::vector<std::array<double, 3>>(2, {0, 0, 0}));
+  Problem p(table, Scope::global, part_bit(1), Mask::from_word(0b01), Objective{}, {"", ""}, std::vector<std::array<double, 3>>(2, {0, 0, 0}));
   WhyNot why = why_not(p);
   ASSERT_EQ(why.stuck.size(), 1u);
   EXPECT_FALSE(why.together);  // a fixed part never moves with others

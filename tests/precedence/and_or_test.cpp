@@ -122,7 +122,7 @@ TEST(AndOr, PrecedenceFileAnswersLikeTheGeometry) {
     Problem from_file = make_problem(m, {});
     SolveResult g = make_solver("exact", {{"max_states", "1000000"}})->solve(from_geometry, {});
     ProblemOptions options;
-    Problem with_points(m.table, Scope::global, 0, 0, options.objective, from_geometry.tools(), from_geometry.points());
+    Problem with_points(m.table, Scope::global, Mask(), Mask(), options.objective, from_geometry.tools(), from_geometry.points());
     SolveResult f = make_solver("exact", {})->solve(with_points, {});
     EXPECT_EQ(g.plan.has_value(), f.plan.has_value());
     if (g.plan && f.plan) EXPECT_NEAR(g.plan->cost, f.plan->cost, 1e-12);

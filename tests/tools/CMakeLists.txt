@@ -136,6 +136,9 @@ add_test(NAME cli.plan.mwp_time_step_limit COMMAND bash ${EXPECT} 0 "events 3, n
          ${APART_BIN} plan ${SRIN}/fig01-test-assembly.yaml --objective removals --targets C3,C5 --solver mwp --param max_time_step=1)
 add_test(NAME cli.plan.gear_reducer_fasteners COMMAND bash ${EXPECT} 0 "assembly sequence \\(the reverse\\): C20, C21, C22, C23, J4, C16, C15, J3, C12, C13, C14, J2, C4, C3, C2, C1, J1"
          ${APART_BIN} plan ${SRIN}/fig12-gear-reducer.yaml --objective removals --targets C2,C3,C4,C12,C13,C16,C20,C22 --solver pie)
+# mwp and pie reach targets: given none, they say so and name the solvers for complete disassembly.
+add_test(NAME cli.plan.wave_without_targets_says_so COMMAND bash ${EXPECT} 0 "mwp plans selective disassembly \\(Srinivasan & Gadh 2000\\): name the parts to reach with --targets.*complete disassembly: .*exact"
+         ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver mwp)
 add_test(NAME cli.plan.unknown_fastener COMMAND bash ${EXPECT} 2 "unknown fastener part 'J9'"
          ${APART_BIN} plan ${SRIN}/fig01-test-assembly.yaml --fasteners J9 --solver pie)
 add_test(NAME cli.run.generator_grid COMMAND bash -c "set -e; sed 's|OUTDIR|${CMAKE_CURRENT_BINARY_DIR}/run-gengrid|' ${CMAKE_CURRENT_SOURCE_DIR}/configs/generator-grid.yaml > ${CMAKE_CURRENT_BINARY_DIR}/gengrid.yaml; '${APART_BIN}' run --fresh ${CMAKE_CURRENT_BINARY_DIR}/gengrid.yaml >/dev/null 2>&1; s=${CMAKE_CURRENT_BINARY_DIR}/run-gengrid/gengrid/runs.jsonl; test $(wc -l < $s) -eq 12; grep -q '\"dataset\":\"random seed=3 density=0.4\"' $s; '${APART_BIN}' table $s --rows group --metric found | grep -q '| random | 100.0 % (mean of 6) | 100.0 % (mean of 6) |'; '${APART_BIN}' table $s --rows group --metric gap --aggregate max | grep -q '| random | 0.0 % (max of 6) |'")
