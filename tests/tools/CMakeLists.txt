@@ -266,6 +266,9 @@ add_test(NAME cli.explode.refuses_a_move_through_a_part COMMAND bash ${EXPECT} 2
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${BAD}/plan-through-a-part.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-bad)
 add_test(NAME cli.explode.refuses_a_plan_made_with_exclude COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-exclude'; rm -rf \"$d\"; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/screw-two-plates/assembly.yaml' --exclude screw > \"$d/plan.json\" 2>/dev/null; set +e; out=$('${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --out \"$d/view\" 2>&1); code=$?; set -e; echo \"$out\"; test $code -eq 2; grep -q \"{screw} still in its way\" <<< \"$out\"; test ! -e \"$d/view/exploded.gltf\"; '${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --exclude screw --out \"$d/view\" --quiet > /dev/null")
 # Every JSON output validates against its JSON Schema in schemas/.
+add_test(NAME cli.run.large_problems COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/large_run.sh ${APART_BIN} ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/large-run)
+set_tests_properties(cli.run.large_problems PROPERTIES TIMEOUT 300)
 add_test(NAME cli.json_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_schemas.sh ${APART_BIN} ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/json-schemas)
 set_tests_properties(cli.json_schemas PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
