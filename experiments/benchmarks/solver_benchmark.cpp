@@ -23,6 +23,8 @@ namespace {
 using SolverParams = std::map<std::string, std::string>;
 const std::map<std::string, std::pair<std::string, SolverParams>> kSolvers = {
     {"exact", {"exact", {}}},
+    {"exact_plain", {"exact", {{"bounds", "0"}, {"incumbent", "0"}}}},  // the layers alone: the baseline
+    {"ga_paper", {"ga", {{"repair", "0"}}}},
     {"bnb", {"bnb", {}}},
     {"bnb_bounds", {"bnb", {{"tool_bound", "1"}, {"travel_bound", "1"}, {"dominance", "1"}}}},
     {"greedy", {"greedy", {}}},
@@ -128,6 +130,7 @@ void BM_Random(benchmark::State& state, const std::string& solver) {
   BENCHMARK_CAPTURE(BM_PlateStack, solver, #solver)->DenseRange(1, 5)->Unit(benchmark::kMillisecond)->Iterations(1); \
   BENCHMARK_CAPTURE(BM_Random, solver, #solver)->DenseRange(8, 32, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 SOLVER_BENCHMARKS(exact)
+SOLVER_BENCHMARKS(exact_plain)
 SOLVER_BENCHMARKS(bnb)
 SOLVER_BENCHMARKS(bnb_bounds)
 SOLVER_BENCHMARKS(greedy)
@@ -138,7 +141,9 @@ SELECTIVE_BENCHMARKS(exact)
 SELECTIVE_BENCHMARKS(mwp)
 SELECTIVE_BENCHMARKS(pie)
 SELECTIVE_BENCHMARKS(ga)
-BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+SELECTIVE_BENCHMARKS(ga_paper)
+BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 64, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Random, exact_plain_large, "exact_plain")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, bnb_bounds_large, "bnb_bounds")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -6,10 +6,19 @@
 // A memory guard stops beyond `max_states` stored states (stop reason "states", the best plan so
 // far if any, not proven). Where every complete plan costs the same (removals of every part, one
 // per step) the first plan found is the optimum: no layers are built.
+// Beyond plain dynamic programming, each switchable (`bounds`, `incumbent`): the best plan starts
+// as the cheaper of greedy's and a 32-wide beam search's, and a state is dropped when its cost plus an admissible bound on what is left
+// (lower_bounds.h: tools still to pick up, the spanning tree of the remaining targets, one per
+// target) reaches the best plan's cost; a state so dropped cannot lead to a cheaper plan, so the
+// result is still the optimum. `bounds: 0, incumbent: 0` is the plain oracle the tests check the
+// bounds against.
+#include "planning/lower_bounds.h"
 #include "planning/search_clock.h"
+#include "planning/solver.h"
 #include "planning/solvers.h"
 
 #include <limits>
+#include <queue>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -37,21 +46,47 @@ struct Entry {
   StepChoice choice;
 };
 
+struct State {  // best-first: a state's cheapest arrival, and whether it has been expanded
+  Entry entry;
+  bool closed = false;
+};
+
 class ExactSolver : public Solver {
  public:
-  explicit ExactSolver(const Params& p) : max_states_(static_cast<size_t>(p.integer("max_states"))) {}
+  explicit ExactSolver(const Params& p)
+      : max_states_(static_cast<size_t>(p.integer("max_states"))), bounds_(p.boolean("bounds")), incumbent_(p.boolean("incumbent")) {}
 
   SolveResult solve(const Problem& problem, const SolveOptions& options) override {
     SearchClock clock(options, "exact");
     SolveResult result;
+    incumbent_plan_.reset();
     Stats& st = result.stats;
     if (every_plan_costs_the_same(problem)) return any_plan(problem, result, clock);
     const bool by_direction = problem.direction_matters();
 
+    double best = std::numeric_limits<double>::infinity();
+    if (incumbent_) {
+      // The cheaper of greedy's plan and a beam search's (32 wide): the closer the first best is
+      // to the optimum, the more states the bounds drop.
+      // They run within the budget: the node budget is theirs too, the time budget is shared.
+      SolveOptions quiet;
+      quiet.budget = options.budget;
+      const SolverInfo& beam = find_solver("beam");
+      std::vector<SolveResult> heuristics{find_solver("greedy").make(Params())->solve(problem, quiet)};
+      if (options.budget.seconds > 0) quiet.budget.seconds = std::max(1e-3, options.budget.seconds - clock.seconds());
+      heuristics.push_back(beam.make(Params(beam.params, {{"width", "32"}}, "beam"))->solve(problem, quiet));
+      for (const SolveResult& r : heuristics)
+        if (r.plan && r.plan->cost < best) {
+          best = r.plan->cost, incumbent_plan_ = r.plan;
+          st.solutions_found = 1;
+          st.seconds_to_first = st.seconds_to_best = clock.seconds();
+        }
+    }
+    if (bounds_) return best_first(problem, result, clock, best);
+
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
     layers[0][Key{{}, {}, 0}] = Entry{0, Key{{}, {}, 0}, {0, 0}};
     size_t stored = 1;
-    double best = std::numeric_limits<double>::infinity();
     std::optional<std::pair<size_t, Key>> best_at;
     const bool unit_costs = problem.objective().kind == ObjectiveKind::removals;
     for (size_t depth = 0; !layers[depth].empty(); ++depth) {
@@ -102,6 +137,117 @@ class ExactSolver : public Solver {
   }
 
  private:
+  // With bounds: best-first (A*) on cost so far + admissible bound. The bounds are consistent
+  // (a step's cost is at least the drop of the bound: the spanning tree from the next part plus
+  // the step's travel spans the one from here, and a tool the bound counted is paid for or still
+  // counted), so the first finished state taken from the queue is optimal and no state needs
+  // expanding twice; states are merged as in the layers. A stop's lower bound is the least
+  // cost + bound still queued.
+  SolveResult& best_first(const Problem& problem, SolveResult& result, SearchClock& clock, double best) {
+    Stats& st = result.stats;
+    BoundOptions bound_options;
+    bound_options.tools = bound_options.travel = bound_options.removals = true;
+    const bool by_direction = problem.direction_matters();
+    struct Queued {
+      double f, g;
+      uint64_t order;  // ties: first queued first, so runs repeat exactly
+      Key key;
+      bool bounded;  // f holds the state's own bound; else its parent's f, which is no more
+      bool operator>(const Queued& o) const { return f != o.f ? f > o.f : order > o.order; }
+    };
+    std::priority_queue<Queued, std::vector<Queued>, std::greater<>> open;
+    std::unordered_map<Key, State, KeyHash> states;
+    const Key root{{}, {}, 0};
+    states[root] = State{Entry{0, root, {0, 0}}};
+    open.push({remaining_lower_bound(problem, problem.all(), std::nullopt, bound_options), 0, 0, root, true});
+    uint64_t order = 1;
+    size_t taken = 0;
+    std::optional<Key> goal;
+    auto stop = [&](StopReason why) {
+      st.stopped_by = why;
+      st.lower_bound = std::min(best, open.empty() ? best : open.top().f);
+    };
+    while (!open.empty()) {
+      if (open.top().f >= best) break;  // nothing queued can beat the best plan: it is optimal
+      Queued q = open.top();
+      open.pop();
+      State& s = states.at(q.key);
+      if (s.closed || q.g > s.entry.cost) continue;  // a cheaper copy was taken already
+      // The budget counts states taken from the queue, bounded or expanded: both are the work.
+      if (StopReason why = clock.over_budget(++taken); why != StopReason::finished) {
+        open.push(q);  // still open: its bound counts
+        stop(why);
+        return finish_best_first(problem, states, goal, result, clock);
+      }
+      const Mask remaining = problem.all() - q.key.removed;
+      std::optional<StepChoice> previous;
+      if (q.key.last) previous = s.entry.choice;
+      if (!q.bounded) {
+        // Bounds are computed when a state is first taken, not for every child made (a spanning
+        // tree costs the square of the parts): consistent bounds never fall below the parent's f.
+        const double f = q.g + remaining_lower_bound(problem, remaining, previous, bound_options);
+        if (f >= best) {
+          ++st.branches_pruned;
+          continue;
+        }
+        q.f = std::max(q.f, f), q.bounded = true;
+        if (!open.empty() && q.f > open.top().f) {
+          open.push(q);
+          continue;
+        }
+      }
+      s.closed = true;
+      if (problem.done(remaining)) {
+        best = q.g, goal = q.key;
+        ++st.solutions_found;
+        if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
+        st.seconds_to_best = clock.seconds();
+        break;
+      }
+      ++st.nodes_expanded;
+      clock.report(st.nodes_expanded, best);
+      ++st.feasibility_tests;
+      for (const StepChoice& c : problem.choices(remaining)) {
+        const double g = q.g + problem.step_cost(previous, c);
+        const double f = std::max(q.f, g);
+        if (f >= best) {
+          ++st.branches_pruned;
+          continue;
+        }
+        Key child{q.key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
+        auto [it, inserted] = states.try_emplace(child, State{Entry{g, q.key, c}});
+        if (!inserted) {
+          if (it->second.closed || g >= it->second.entry.cost) continue;
+          it->second.entry = Entry{g, q.key, c};
+        } else if (states.size() > max_states_) {
+          st.counters["states"] = static_cast<double>(states.size());
+          stop(StopReason::state_guard);
+          return finish_best_first(problem, states, goal, result, clock);
+        }
+        open.push({f, g, order++, child, false});
+      }
+    }
+    st.proven_optimal = true;
+    return finish_best_first(problem, states, goal, result, clock);
+  }
+
+  SolveResult& finish_best_first(const Problem& problem, const std::unordered_map<Key, State, KeyHash>& states,
+                                 const std::optional<Key>& goal, SolveResult& result, SearchClock& clock) {
+    if (goal) {
+      std::vector<StepChoice> choices;
+      for (Key key = *goal; !key.removed.empty();) {
+        const Entry& e = states.at(key).entry;
+        choices.insert(choices.begin(), e.choice);
+        key = e.parent;
+      }
+      result.plan = make_plan(problem, choices);
+    } else if (incumbent_plan_) {
+      result.plan = incumbent_plan_;  // nothing cheaper than the first best plan
+    }
+    result.stats.seconds = clock.seconds();
+    return result;
+  }
+
   // Removals, every part to go, one part per step: every complete plan has one step per
   // non-fixed part, so the first one found is optimal, and the breadth-first layers (all subsets
   // of the parts) would be work for nothing.
@@ -154,12 +300,16 @@ class ExactSolver : public Solver {
         key = e.parent;
       }
       result.plan = make_plan(problem, choices);
+    } else if (incumbent_plan_) {
+      result.plan = incumbent_plan_;  // nothing cheaper than greedy's plan
     }
     result.stats.seconds = clock.seconds();
     return result;
   }
 
   size_t max_states_;
+  bool bounds_, incumbent_;
+  std::optional<Plan> incumbent_plan_;
 };
 
 }  // namespace
@@ -167,7 +317,9 @@ class ExactSolver : public Solver {
 SolverInfo exact_solver_info() {
   return {"exact",
           "certified optimum: dynamic programming over removed sets (breadth-first for removals)",
-          {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9}},
+          {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9},
+           {ParamSpec::Type::boolean, "bounds", "drop states whose cost plus an admissible bound reaches the best plan (tools, travel, removals)", 1, 0, 1},
+           {ParamSpec::Type::boolean, "incumbent", "start from the cheaper of greedy's and a 32-wide beam search's plan as the best so far", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<ExactSolver>(p); },
           {.proves_optimality = true}};
 }

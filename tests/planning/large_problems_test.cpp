@@ -98,7 +98,7 @@ TEST(LargeProblems, AThousandRandomPartsArePlannedOrStoppedWithinBudget) {
   }
   for (const char* solver : {"exact", "bnb"}) {
     SolveOptions options;
-    options.budget.nodes = 2000;
+    options.budget.nodes = 500;
     SolveResult r = solve_and_validate(solver, {}, p, options);
     EXPECT_EQ(r.stats.stopped_by, StopReason::node_limit) << solver;
     ASSERT_TRUE(r.stats.lower_bound) << solver;

@@ -344,11 +344,41 @@ TEST(ExactSolver, StateGuardStopsWithAReasonNotAnError) {
   Assembly a = datasets::cube_grid(2);
   auto table = std::make_shared<const BlockingTable>(build_cone_table(a, axis_directions(3)));
   Problem problem = make_problem(a, table, ProblemOptions{});
-  SolveResult r;
-  EXPECT_NO_THROW(r = solve_and_validate("exact", {{"max_states", "3"}}, problem, {}));
-  EXPECT_EQ(r.stats.stopped_by, StopReason::state_guard);
-  EXPECT_FALSE(r.stats.proven_optimal);
-  EXPECT_STREQ(stop_reason_name(r.stats.stopped_by), "states");
+  // Both searches: the plain layers and best-first with bounds (no incumbent, which proves this
+  // one at once).
+  for (const char* bounds : {"0", "1"}) {
+    SolveResult r;
+    EXPECT_NO_THROW(r = solve_and_validate("exact", {{"max_states", "3"}, {"bounds", bounds}, {"incumbent", "0"}}, problem, {}));
+    EXPECT_EQ(r.stats.stopped_by, StopReason::state_guard) << bounds;
+    EXPECT_FALSE(r.stats.proven_optimal);
+    EXPECT_STREQ(stop_reason_name(r.stats.stopped_by), "states");
+  }
+}
+
+// The bounds and the first best plan only drop states that cannot lead to a cheaper plan: on
+// random problems of every objective, best-first with both gives the plain layers' optimum, and
+// either alone does too.
+TEST(ExactSolver, BoundsAndIncumbentKeepThePlainOptimum) {
+  std::mt19937 rng(91);
+  const ObjectiveKind kinds[] = {ObjectiveKind::costa, ObjectiveKind::removals, ObjectiveKind::tool_changes,
+                                 ObjectiveKind::direction_changes};
+  size_t compared = 0, fewer = 0;
+  for (int i = 0; i < 160; ++i) {
+    Problem p = random_problem(rng, kinds[i % 4]);
+    SolveResult plain = solve("exact", p, {{"bounds", "0"}, {"incumbent", "0"}});
+    for (const auto& params : std::vector<std::map<std::string, std::string>>{
+             {}, {{"incumbent", "0"}}, {{"bounds", "0"}}}) {
+      SolveResult r = solve("exact", p, params);
+      ASSERT_EQ(r.plan.has_value(), plain.plan.has_value()) << i;
+      EXPECT_TRUE(r.stats.proven_optimal) << i;
+      if (!plain.plan) continue;
+      EXPECT_NEAR(r.plan->cost, plain.plan->cost, 1e-9 * std::max(1.0, plain.plan->cost)) << i << " " << params.size();
+      ++compared;
+      fewer += r.stats.nodes_expanded < plain.stats.nodes_expanded;
+    }
+  }
+  EXPECT_GT(compared, 300u);
+  EXPECT_GT(fewer, compared / 2);  // the bounds do work
 }
 
 }  // namespace

@@ -255,7 +255,7 @@ add_test(NAME cli.plan.base_unknown_value COMMAND bash ${EXPECT} 2 "base is 'aut
 add_test(NAME cli.plan.budget_stop_prints_its_lower_bound COMMAND bash ${EXPECT} 0 "lower bound [0-9.]+ on the optimum \\(gap at most [0-9.]+ %\\)"
          ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver bnb --param stop_at_first=1)
 add_test(NAME cli.plan.budget_stop_without_a_plan_exits_4 COMMAND bash ${EXPECT} 4 "^lower bound [0-9.]+ on the optimum$"
-         ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver exact --node-limit 3)
+         ${APART_BIN} plan ${DATA}/giri2019-cylinder/assembly.yaml --axes --solver exact --param incumbent=0 --node-limit 3)
 add_test(NAME cli.plan.seed_help_names_the_randomised_solvers COMMAND bash ${EXPECT} 0 "random seed \\[ga\\]"
          ${APART_BIN} plan --help)
 add_test(NAME cli.explode.refuses_moving_the_plans_own_fixed_part COMMAND bash ${EXPECT} 2 "step 2: 'middle' is one of the plan's own fixed parts"
