@@ -68,7 +68,7 @@ class BeamSolver : public Solver {
         kept.back().steps.push_back(c.step);
       }
       beam = std::move(kept);
-      if (StopReason why = clock.over_budget(result.stats.nodes_expanded); why != StopReason::finished) {
+      if (StopReason why = clock.over_budget(result.stats.nodes_expanded, 1); why != StopReason::finished) {  // once a depth
         result.stats.stopped_by = why;
         break;
       }

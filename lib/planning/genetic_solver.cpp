@@ -95,7 +95,7 @@ class GeneticSolver : public Solver {
     }
     long g = 0;
     for (; g < generations && n > 1; ++g) {
-      if (StopReason why = clock.over_budget(evaluations); why != StopReason::finished) {
+      if (StopReason why = clock.over_budget(evaluations, 1); why != StopReason::finished) {  // a generation: costly
         st.stopped_by = why;
         break;
       }

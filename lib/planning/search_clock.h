@@ -15,10 +15,15 @@ class SearchClock {
 
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
-  // Checked every so many nodes: time_limit or node_limit when a budget is spent, else finished.
-  StopReason over_budget(size_t nodes) {
+  // time_limit or node_limit when a budget is spent, else finished. The clock is read once per
+  // `stride` nodes counted (searches whose counts jump, as a beam's or a GA's generations, are
+  // read as soon as they pass the next mark): a solver whose nodes are costly passes 1.
+  StopReason over_budget(size_t nodes, size_t stride = 1024) {
     if (options_.budget.nodes && nodes >= options_.budget.nodes) return StopReason::node_limit;
-    if ((nodes & 1023) == 0 && options_.budget.seconds > 0 && seconds() >= options_.budget.seconds) return StopReason::time_limit;
+    if (options_.budget.seconds > 0 && nodes >= next_time_check_) {
+      next_time_check_ = nodes + stride;
+      if (seconds() >= options_.budget.seconds) return StopReason::time_limit;
+    }
     return StopReason::finished;
   }
 
@@ -37,6 +42,7 @@ class SearchClock {
   const SolveOptions& options_;
   std::string solver_;
   std::chrono::steady_clock::time_point start_, last_report_;
+  size_t next_time_check_ = 0;
 };
 
 }  // namespace apart

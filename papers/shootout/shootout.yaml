@@ -27,6 +27,12 @@ datasets:
   - {name: random-18-s1, generate: {family: random_precedence, parts: 18, seed: 1}}
   - {name: random-18-s2, generate: {family: random_precedence, parts: 18, seed: 2}}
   - {name: random-18-s3, generate: {family: random_precedence, parts: 18, seed: 3}}
+  # Larger: 27 cubes and 24 sticks (many equal plans), 40 parts with four tools (engine class), 100 and 300 parts.
+  - {name: cube-grid-3, generate: {family: cube_grid, k: 3}, directions: axes}
+  - {name: woodpile-24, generate: {family: woodpile, n: 24, length: 6}, directions: axes}
+  - {name: random-40-4tools, generate: {family: random_precedence, parts: 40, tools: 4, seed: 1}}
+  - {name: random-100, generate: {family: random_precedence, parts: 100, density: 0.05, seed: 1}}
+  - {name: random-300, generate: {family: random_precedence, parts: 300, density: 0.01, seed: 1}}
 solvers:
   - {solver: exact}
   - {name: bnb, solver: bnb}
