@@ -4,6 +4,8 @@
 #include "blocking/mesh_table.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
+#include "datasets/random_precedence.h"
+#include "planning/precedence_problem.h"
 #include "model/assembly_io.h"
 #include "planning/assembly_problem.h"
 #include "planning/plan_report.h"
@@ -353,6 +355,24 @@ TEST(ExactSolver, StateGuardStopsWithAReasonNotAnError) {
     EXPECT_FALSE(r.stats.proven_optimal);
     EXPECT_STREQ(stop_reason_name(r.stats.stopped_by), "states");
   }
+}
+
+// Memory-bounded: a guard stop returns the best plan so far (at least the first best one) with a
+// lower bound below it, never an error; the gap closes when the guard allows the search to end.
+TEST(ExactSolver, StateGuardReturnsTheBestPlanSoFarAndItsGap) {
+  datasets::RandomPrecedenceOptions ro;
+  ro.parts = 24;
+  ro.seed = 5;
+  const Problem p = make_problem(datasets::random_precedence(ro), ProblemOptions{});
+  SolveResult guarded = solve_and_validate("exact", {{"max_states", "50"}}, p, {});
+  ASSERT_EQ(guarded.stats.stopped_by, StopReason::state_guard);
+  ASSERT_TRUE(guarded.plan);
+  ASSERT_TRUE(guarded.stats.lower_bound);
+  SolveResult full = solve_and_validate("exact", {}, p, {});
+  ASSERT_TRUE(full.stats.proven_optimal);
+  EXPECT_LE(*guarded.stats.lower_bound, full.plan->cost * (1 + 1e-9));
+  EXPECT_GE(guarded.plan->cost, full.plan->cost * (1 - 1e-9));
+  EXPECT_GT(*guarded.stats.lower_bound, 0);
 }
 
 // The bounds and the first best plan only drop states that cannot lead to a cheaper plan: on
