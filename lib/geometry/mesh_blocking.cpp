@@ -37,9 +37,20 @@ struct ProjectedFace {
   double bottom, top;  // bounds of its heights
 };
 
-// The filter's arithmetic on intervals: an uncertain sign throws
-// CGAL::Uncertain_conversion_exception and the caller decides exactly instead.
-int sign_of(const Interval& i) { return static_cast<int>(CGAL::make_certain(CGAL::sign(i))); }
+// The filter's signs on intervals, three-valued: an interval that straddles zero makes the sign
+// uncertain, the filter's answer void, and the caller decides exactly. (CGAL's make_certain
+// throws instead; on box assemblies most face pairs took that path, and unwinding was a quarter
+// of the time.)
+struct FilterSigns {
+  bool uncertain = false;
+  int operator()(const Interval& i) {
+    if (i.inf() > 0) return 1;
+    if (i.sup() < 0) return -1;
+    if (i.inf() == 0 && i.sup() == 0) return 0;
+    uncertain = true;
+    return 0;
+  }
+};
 template <class N>
 N cross2(const Point2<N>& a, const Point2<N>& b) { return a.x * b.y - a.y * b.x; }
 template <class N>
@@ -73,7 +84,7 @@ struct SmallPolygon {
 };
 
 template <class N>
-SmallPolygon<N> clip(const SmallPolygon<N>& poly, const Point2<N>& p, const Point2<N>& q) {
+SmallPolygon<N> clip(const SmallPolygon<N>& poly, const Point2<N>& p, const Point2<N>& q, FilterSigns& sign_of) {
   SmallPolygon<N> out;
   for (size_t i = 0; i < poly.size(); ++i) {
     const Vertex<N> &s = poly[i], &t = poly[(i + 1) % poly.size()];
@@ -99,7 +110,7 @@ N height_at(const std::array<Point2<N>, 3>& c, const std::array<N, 3>& h, const 
 enum class Witness { none, global, local };
 
 template <class N>
-Witness classify(const N& fmax, const N& fmin) {
+Witness classify(const N& fmax, const N& fmin, FilterSigns& sign_of) {
   int smax = sign_of(fmax), smin = sign_of(fmin);
   if (smax == 0 && smin == 0) return Witness::local;  // coplanar faces in contact
   if (smax > 0) return smin <= 0 ? Witness::local : Witness::global;
@@ -114,25 +125,25 @@ Interval smaller(const Interval& a, const Interval& b) { return Interval(std::mi
 // Entry face a of the obstacle against exit face b of the moving part.
 template <class N>
 Witness witness_3(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha, const std::array<Point2<N>, 3>& cb,
-                  const std::array<N, 3>& hb) {
+                  const std::array<N, 3>& hb, FilterSigns& sign_of) {
   // Overlap of the two triangles, carrying f = h_a - h_b, starting from b's corners.
   SmallPolygon<N> poly;
   for (size_t k = 0; k < 3; ++k) poly.push_back({cb[k], N(height_at(ca, ha, cb[k]) - hb[k])});
-  for (size_t k = 0; k < 3 && poly.size() >= 3; ++k) poly = clip(poly, ca[k], ca[(k + 1) % 3]);
-  if (poly.size() < 3) return Witness::none;
+  for (size_t k = 0; k < 3 && poly.size() >= 3 && !sign_of.uncertain; ++k) poly = clip(poly, ca[k], ca[(k + 1) % 3], sign_of);
+  if (sign_of.uncertain || poly.size() < 3) return Witness::none;
   N area = 0;
   for (size_t i = 0; i < poly.size(); ++i) area += cross2(poly[i].at, poly[(i + 1) % poly.size()].at);
   if (sign_of(area) <= 0) return Witness::none;  // interiors do not overlap
   N fmax = poly[0].f, fmin = poly[0].f;
   for (const Vertex<N>& v : poly) fmax = larger(fmax, v.f), fmin = smaller(fmin, v.f);
-  return classify(fmax, fmin);
+  return classify(fmax, fmin, sign_of);
 }
 
 // 2D: segments on the projection line (x only).
 template <class N>
 Witness witness_2(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha, const std::array<Point2<N>, 3>& cb,
-                  const std::array<N, 3>& hb) {
-  auto ordered = [](const std::array<Point2<N>, 3>& c) { return sign_of(N(c[1].x - c[0].x)) > 0 ? std::pair{0, 1} : std::pair{1, 0}; };
+                  const std::array<N, 3>& hb, FilterSigns& sign_of) {
+  auto ordered = [&sign_of](const std::array<Point2<N>, 3>& c) { return sign_of(N(c[1].x - c[0].x)) > 0 ? std::pair{0, 1} : std::pair{1, 0}; };
   auto [a0, a1] = ordered(ca);
   auto [b0, b1] = ordered(cb);
   N lo = larger(ca[a0].x, cb[b0].x), hi = smaller(ca[a1].x, cb[b1].x);
@@ -141,7 +152,7 @@ Witness witness_2(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha
     return h[0] + (x - c[0].x) / (c[1].x - c[0].x) * (h[1] - h[0]);
   };
   N f_lo = height(ca, ha, lo) - height(cb, hb, lo), f_hi = height(ca, ha, hi) - height(cb, hb, hi);
-  return classify(larger(f_lo, f_hi), smaller(f_lo, f_hi));
+  return classify(larger(f_lo, f_hi), smaller(f_lo, f_hi), sign_of);
 }
 
 // The exact decision on integer coordinates (scaled by the common denominator), without
@@ -359,12 +370,14 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
   // integers when an interval sign is uncertain.
   auto witness = [&](const ProjectedFace& a, const ProjectedFace& bf) {
     ++tests_;
-    try {
+    FilterSigns signs;
+    Witness filtered;
+    {
       CGAL::Protect_FPU_rounding<true> rounding;
-      return dimension == 3 ? witness_3(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf))
-                            : witness_2(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf));
-    } catch (const CGAL::Uncertain_conversion_exception&) {
+      filtered = dimension == 3 ? witness_3(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf), signs)
+                                : witness_2(corners_i(a), heights_i(a), corners_i(bf), heights_i(bf), signs);
     }
+    if (!signs.uncertain) return filtered;
     ++exact_;
     return dimension == 3 ? exact_witness_3(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf))
                           : exact_witness_2(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf));
