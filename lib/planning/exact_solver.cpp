@@ -6,12 +6,11 @@
 // A memory guard stops beyond `max_states` stored states (stop reason "states", the best plan so
 // far if any, not proven). Where every complete plan costs the same (removals of every part, one
 // per step) the first plan found is the optimum: no layers are built.
-// Beyond plain dynamic programming, each switchable (`bounds`, `incumbent`): the best plan starts
-// as the cheaper of greedy's and a 32-wide beam search's, and a state is dropped when its cost plus an admissible bound on what is left
-// (lower_bounds.h: tools still to pick up, the spanning tree of the remaining targets, one per
-// target) reaches the best plan's cost; a state so dropped cannot lead to a cheaper plan, so the
-// result is still the optimum. `bounds: 0, incumbent: 0` is the plain oracle the tests check the
-// bounds against.
+// Beyond plain dynamic programming, each switchable: `incumbent` starts the best plan as the
+// cheaper of greedy's and a 32-wide beam search's (states no cheaper are dropped); `bounds` makes
+// the search best-first on cost + an admissible bound on what is left (lower_bounds.h), see
+// best_first. Neither can drop a state that leads to a cheaper plan, so the result is still the
+// optimum; `bounds: 0, incumbent: 0` is the plain layers, the oracle the tests check them against.
 #include "planning/lower_bounds.h"
 #include "planning/search_clock.h"
 #include "planning/solver.h"
