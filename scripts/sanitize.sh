@@ -6,7 +6,7 @@
 # OpenCASCADE, pybind11, CMake and Chromium more than apart, and would double the time), then
 # each fuzzer for FUZZ_SECONDS (default 60) from a seed corpus of the shipped datasets and test
 # inputs. A crash stops the script (non-zero) with its input saved in build-sanitize/findings/;
-# keep it in tests/fuzz/regressions/<target>/ once fixed. Takes about 25 minutes here.
+# keep it in tests/fuzz/regressions/<target>/ once fixed. Takes about 27 minutes here.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
