@@ -13,6 +13,12 @@ Assembly cube_grid(int k);
 // its head on the top plate (2n + 1 parts).
 Assembly plate_stack(int n);
 
+// A fixed base with `plates` plates in a row on it, each held down by `bolts` identical bolts in
+// two rows (a 2 x 2 shank through the plate into a blind hole in the base, a 4 x 4 head on the
+// plate; tool "hex key", plates "gripper"): plates * (bolts + 1) + 1 parts, many interchangeable.
+// A bolt leaves only upward; a plate upward once its own bolts are out.
+Assembly bolted_plates(int plates, int bolts);
+
 // A woodpile of n sticks: layers of three parallel sticks, alternating along x and y, each stick
 // a row of `length` unit boxes (n * length convex pieces in all).
 Assembly woodpile(int n, int length = 6);

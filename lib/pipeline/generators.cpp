@@ -18,6 +18,7 @@ const std::map<std::string, std::map<std::string, std::string>>& families() {
   static const std::map<std::string, std::map<std::string, std::string>> all = {
       {"cube_grid", {{"k", "3"}}},
       {"plate_stack", {{"n", "2"}}},
+      {"bolted_plates", {{"plates", "3"}, {"bolts", "8"}}},
       {"woodpile", {{"n", "6"}, {"length", "6"}}},
       {"log_cabin", {{"n", "6"}, {"length", "7"}}},
       {"random_cells", {{"cells", "5"}, {"parts", "4"}, {"axis_aligned", "false"}, {"rotate", "false"}, {"seed", "1"}}},
@@ -95,6 +96,8 @@ Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
   Values v(g, where);
   if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 10)));
   if (g.family == "plate_stack") return datasets::plate_stack(static_cast<int>(v.integer("n", 1, 12)));
+  if (g.family == "bolted_plates")
+    return datasets::bolted_plates(static_cast<int>(v.integer("plates", 1, 200)), static_cast<int>(v.integer("bolts", 1, 32)));
   if (g.family == "woodpile") return datasets::woodpile(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 1, 40)));
   if (g.family == "log_cabin") return datasets::log_cabin(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 7, 40)));
   if (g.family == "random_cells") {

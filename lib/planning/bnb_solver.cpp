@@ -10,10 +10,14 @@
 // cost so far before comparing with the best (lower_bounds.h), and dominance: a state (removed
 // set, last step) reached again at no lower cost is pruned.
 //
+// And `symmetry`: of interchangeable parts (interchangeable.h) only the lowest-numbered one
+// still there is branched on; the others' subtrees are the same up to a swap (on by default).
+//
 // Ambiguity in the paper: it prunes with f < C where f = H + cost(n); we count each step cut by
 // that test as one pruned branch, and each node whose steps were computed as one expansion (the
 // paper's 12 nodes for the 12-step first solution of configuration 1 fit this count). With the
 // direction-changes objective the options are (part, direction) pairs and the cache is off.
+#include "planning/interchangeable.h"
 #include "planning/lower_bounds.h"
 #include "planning/search_clock.h"
 #include "planning/solvers.h"
@@ -27,7 +31,7 @@ namespace apart {
 namespace {
 
 struct Settings {
-  bool cache, stop_at_first, dominance;
+  bool cache, stop_at_first, dominance, symmetry;
   double threshold;  // stop when a plan costs less; 0: off
   BoundOptions bounds;
 };
@@ -35,7 +39,7 @@ struct Settings {
 class BranchAndBound : public Solver {
  public:
   explicit BranchAndBound(const Params& p)
-      : settings_{p.boolean("cache"), p.boolean("stop_at_first"), p.boolean("dominance"), p.real("threshold"),
+      : settings_{p.boolean("cache"), p.boolean("stop_at_first"), p.boolean("dominance"), p.boolean("symmetry"), p.real("threshold"),
                   BoundOptions{p.boolean("tool_bound"), p.boolean("travel_bound"), p.boolean("count_bound")}} {}
 
   SolveResult solve(const Problem& problem, const SolveOptions& options) override {
@@ -64,11 +68,17 @@ class BranchAndBound : public Solver {
     bool stop = false;
     std::unordered_map<Mask, std::vector<std::pair<std::pair<Mask, size_t>, double>>> seen;  // dominance: removed -> (last step, H)
     SearchTree tree;
+    InterchangeableParts kinds;
 
     Search(const Problem& p, const SolveOptions& o, const Settings& s)
         : problem(p), options(o), settings(s), clock(o, "bnb"), remaining(p.all()), tree(o.search_tree_limit) {}
 
     SolveResult run() {
+      if (settings.symmetry) kinds = InterchangeableParts(problem);
+      if (kinds.any()) {
+        result.stats.counters["interchangeable_classes"] = static_cast<double>(kinds.classes().size());
+        result.stats.counters["interchangeable_parts"] = static_cast<double>(kinds.parts_in_classes());
+      }
       recurse({}, tree.root());
       Stats& st = result.stats;
       if (best < std::numeric_limits<double>::infinity()) result.plan = make_plan(problem, best_plan);
@@ -130,6 +140,8 @@ class BranchAndBound : public Solver {
       std::vector<StepChoice> for_children;              // z = S + u
       if (settings.cache && !problem.direction_matters())
         for (const Step& s : steps) for_children.push_back(s.choice);
+      // Symmetry after the cache took them all: a part of a kind waits for the lower ones.
+      std::erase_if(steps, [&](const Step& s) { return kinds.redundant(s.choice, remaining); });
       for (size_t i = 0; i < steps.size(); ++i) {
         const Step& s = steps[i];
         if (stop) {  // the steps not taken stay open
@@ -207,7 +219,8 @@ SolverInfo bnb_solver_info() {
            {T::boolean, "tool_bound", "lower bound: tools still to pick up (beyond the paper)", 0, 0, 1},
            {T::boolean, "travel_bound", "lower bound: spanning tree of the remaining points (beyond the paper)", 0, 0, 1},
            {T::boolean, "count_bound", "lower bound: one unit per remaining target, removals objective (on by default: it proves at the first plan where all plans are equally long)", 1, 0, 1},
-           {T::boolean, "dominance", "prune a (removed set, last step) state reached again at no lower cost", 0, 0, 1}},
+           {T::boolean, "dominance", "prune a (removed set, last step) state reached again at no lower cost", 0, 0, 1},
+           {T::boolean, "symmetry", "of interchangeable parts (same tool, role and blocking) branch only on the lowest-numbered one left", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<BranchAndBound>(p); },
           {.proves_optimality = true, .search_tree = true}};
 }

@@ -11,6 +11,9 @@
 // the search best-first on cost + an admissible bound on what is left (lower_bounds.h), see
 // best_first. Neither can drop a state that leads to a cheaper plan, so the result is still the
 // optimum; `bounds: 0, incumbent: 0` is the plain layers, the oracle the tests check them against.
+// `symmetry` takes, of interchangeable parts (interchangeable.h), only the lowest-numbered one
+// still there: one state per count of each kind instead of one per subset (issue 16).
+#include "planning/interchangeable.h"
 #include "planning/lower_bounds.h"
 #include "planning/search_clock.h"
 #include "planning/solver.h"
@@ -53,7 +56,10 @@ struct State {  // best-first: a state's cheapest arrival, and whether it has be
 class ExactSolver : public Solver {
  public:
   explicit ExactSolver(const Params& p)
-      : max_states_(static_cast<size_t>(p.integer("max_states"))), bounds_(p.boolean("bounds")), incumbent_(p.boolean("incumbent")) {}
+      : max_states_(static_cast<size_t>(p.integer("max_states"))),
+        bounds_(p.boolean("bounds")),
+        incumbent_(p.boolean("incumbent")),
+        symmetry_(p.boolean("symmetry")) {}
 
   SolveResult solve(const Problem& problem, const SolveOptions& options) override {
     SearchClock clock(options, "exact");
@@ -61,6 +67,11 @@ class ExactSolver : public Solver {
     incumbent_plan_.reset();
     Stats& st = result.stats;
     if (every_plan_costs_the_same(problem)) return any_plan(problem, result, clock);
+    kinds_ = symmetry_ ? InterchangeableParts(problem) : InterchangeableParts();
+    if (kinds_.any()) {
+      st.counters["interchangeable_classes"] = static_cast<double>(kinds_.classes().size());
+      st.counters["interchangeable_parts"] = static_cast<double>(kinds_.parts_in_classes());
+    }
     const bool by_direction = problem.direction_matters();
 
     double best = std::numeric_limits<double>::infinity();
@@ -111,7 +122,7 @@ class ExactSolver : public Solver {
         std::optional<StepChoice> previous;
         if (key.last) previous = entry.choice;
         ++st.feasibility_tests;
-        for (const StepChoice& c : problem.choices(remaining)) {
+        for (const StepChoice& c : choices(problem, remaining)) {
           double cost = entry.cost + problem.step_cost(previous, c);
           if (cost >= best) {
             ++st.branches_pruned;
@@ -136,6 +147,12 @@ class ExactSolver : public Solver {
   }
 
  private:
+  std::vector<StepChoice> choices(const Problem& problem, const Mask& remaining) const {
+    std::vector<StepChoice> out = problem.choices(remaining);
+    kinds_.keep_one_per_class(out, remaining);
+    return out;
+  }
+
   // With bounds: best-first (A*) on cost so far + admissible bound. The bounds are consistent
   // (a step's cost is at least the drop of the bound: the spanning tree from the next part plus
   // the step's travel spans the one from here, and a tool the bound counted is paid for or still
@@ -206,7 +223,7 @@ class ExactSolver : public Solver {
       ++st.nodes_expanded;
       clock.report(st.nodes_expanded, best);
       ++st.feasibility_tests;
-      for (const StepChoice& c : problem.choices(remaining)) {
+      for (const StepChoice& c : choices(problem, remaining)) {
         const double g = q.g + problem.step_cost(previous, c);
         const double f = std::max(q.f, g);
         if (f >= best) {
@@ -307,7 +324,8 @@ class ExactSolver : public Solver {
   }
 
   size_t max_states_;
-  bool bounds_, incumbent_;
+  bool bounds_, incumbent_, symmetry_;
+  InterchangeableParts kinds_;
   std::optional<Plan> incumbent_plan_;
 };
 
@@ -318,7 +336,8 @@ SolverInfo exact_solver_info() {
           "certified optimum: dynamic programming over removed sets (breadth-first for removals)",
           {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9},
            {ParamSpec::Type::boolean, "bounds", "drop states whose cost plus an admissible bound reaches the best plan (tools, travel, removals)", 1, 0, 1},
-           {ParamSpec::Type::boolean, "incumbent", "start from the cheaper of greedy's and a 32-wide beam search's plan as the best so far", 1, 0, 1}},
+           {ParamSpec::Type::boolean, "incumbent", "start from the cheaper of greedy's and a 32-wide beam search's plan as the best so far", 1, 0, 1},
+           {ParamSpec::Type::boolean, "symmetry", "of interchangeable parts (same tool, role and blocking) take only the lowest-numbered one left", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<ExactSolver>(p); },
           {.proves_optimality = true}};
 }

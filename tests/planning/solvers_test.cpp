@@ -447,7 +447,8 @@ TEST(ExactSolver, StateGuardStopProvesALowerBound) {
   o.targets = {a.parts[13].name};  // the centre cube: plans differ in length, the layers run
   Problem problem = make_problem(a, table, o);
   // Removals: a plan not met by the time layer d is being expanded has at least d steps.
-  SolveResult r = solve_and_validate("exact", {{"max_states", "80"}}, problem, {});
+  // (Without the interchangeable-parts reduction, which fits this search into 80 states.)
+  SolveResult r = solve_and_validate("exact", {{"max_states", "80"}, {"symmetry", "0"}}, problem, {});
   ASSERT_EQ(r.stats.stopped_by, StopReason::state_guard);
   ASSERT_TRUE(r.stats.lower_bound);
   EXPECT_GE(*r.stats.lower_bound, 1.0);  // the first layers (1 + 8 corner cubes) fit in 80 states
