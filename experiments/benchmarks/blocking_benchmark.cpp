@@ -36,12 +36,16 @@ void cone_table(benchmark::State& state, const Assembly& a) {
   state.counters["parts"] = static_cast<double>(a.parts.size());
 }
 
-void mesh_table(benchmark::State& state, const Assembly& a, const std::vector<Vec3>& directions) {
+// `small_integers` off: the interval filter and GMP on every pair (the engine before the 128-bit
+// path), beside the default in the same run.
+void mesh_table(benchmark::State& state, const Assembly& a, const std::vector<Vec3>& directions, bool small_integers = true) {
   size_t triangles = 0;
   for (const Part& p : a.parts) triangles += p.triangle_count();
+  MeshTableOptions options;
+  options.small_integers = small_integers;
   for (auto _ : state) {
     MeshTableStats stats;
-    benchmark::DoNotOptimize(build_mesh_table(a, directions, {}, &stats));
+    benchmark::DoNotOptimize(build_mesh_table(a, directions, options, &stats));
     state.counters["face_pairs"] = static_cast<double>(stats.face_pairs);
     state.SetComplexityN(static_cast<int64_t>(stats.face_pairs));
   }
@@ -67,6 +71,22 @@ void BM_Meshes26_LogCabin(benchmark::State& s) {
 void BM_Meshes26_Woodpile(benchmark::State& s) {
   mesh_table(s, datasets::woodpile(static_cast<int>(s.range(0))), cube_directions(3));
 }
+// 11 plates of 8 bolts on a base: 100 parts (the symmetry benchmark's assembly).
+void BM_Meshes26_BoltedPlates(benchmark::State& s) {
+  mesh_table(s, datasets::bolted_plates(static_cast<int>(s.range(0)), 8), cube_directions(3));
+}
+void BM_Meshes26Filter_CubeGrid(benchmark::State& s) {
+  mesh_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), cube_directions(3), false);
+}
+void BM_Meshes26Filter_LogCabin(benchmark::State& s) {
+  mesh_table(s, datasets::log_cabin(static_cast<int>(s.range(0))), cube_directions(3), false);
+}
+void BM_Meshes26Filter_Woodpile(benchmark::State& s) {
+  mesh_table(s, datasets::woodpile(static_cast<int>(s.range(0))), cube_directions(3), false);
+}
+void BM_Meshes26Filter_BoltedPlates(benchmark::State& s) {
+  mesh_table(s, datasets::bolted_plates(static_cast<int>(s.range(0)), 8), cube_directions(3), false);
+}
 
 // The continuous cells grow with the planes of the global cones of pieces far apart.
 BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
@@ -74,9 +94,15 @@ BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)-
 BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
-BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+// The mesh engine up to 1,000 parts (cube grid 10), each beside the filter-and-GMP path.
+BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26Filter_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Meshes26_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26Filter_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Meshes26_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26Filter_Woodpile)->DenseRange(6, 18, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Meshes26_BoltedPlates)->Arg(11)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Meshes26Filter_BoltedPlates)->Arg(11)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace apart

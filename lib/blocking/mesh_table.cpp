@@ -33,7 +33,7 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   parallel_for(
       cells.size(),
       [&](size_t c) {
-        projections[c].emplace(boundary, cells[c].representative);
+        projections[c].emplace(boundary, cells[c].representative, options.small_integers);
         size_t finished = ++done;
         if (options.report.wants_progress()) {
           std::lock_guard lock(progress);
@@ -43,11 +43,13 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
       threads);
   MeshTableStats local;
   MeshTableStats& st = stats ? *stats : local;
-  for (const auto& p : projections) st.face_pairs += p->witness_tests(), st.exact += p->exact_tests();
+  for (const auto& p : projections)
+    st.face_pairs += p->witness_tests(), st.small_integers += p->small_integer_tests(), st.exact += p->exact_tests();
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   {
     std::ostringstream summary;
-    summary << st.face_pairs << " face pairs tested, " << st.exact << " decided exactly (filter failed), " << std::fixed
+    summary << st.face_pairs << " face pairs tested (" << st.small_integers << " on 128-bit integers), " << st.exact
+            << " decided on big integers (filter failed), " << std::fixed
             << std::setprecision(2) << st.seconds << " s on " << threads << " threads";
     options.report.message("mesh engine", summary.str());
   }

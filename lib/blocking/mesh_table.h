@@ -9,11 +9,15 @@ namespace apart {
 struct MeshTableOptions {
   Reporter report;      // stage "mesh engine": directions done, then a summary
   size_t threads = 0;     // 0: one per core; the table is the same for any number
+  // Decide on 128-bit integers where every projected coordinate is below 2^16 (off: the interval
+  // filter and GMP everywhere, the engine as it was; the same table, for tests and benchmarks).
+  bool small_integers = true;
 };
 
 struct MeshTableStats {
   size_t face_pairs = 0;  // entry/exit face pairs whose projections' boxes overlap: the work
-  size_t exact = 0;       // of which the interval filter could not decide
+  size_t small_integers = 0;  // of which decided on 128-bit integers (coordinates below 2^16)
+  size_t exact = 0;       // of which the interval filter could not decide (GMP integers then)
   double seconds = 0;
 };
 

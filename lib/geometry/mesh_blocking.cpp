@@ -28,6 +28,8 @@ struct ProjectedVertex {
   Z height;
   Point2<Interval> at_i;
   Interval height_i;
+  Point2<__int128> at_s{};  // the same on machine integers, where all coordinates are small
+  __int128 height_s = 0;
 };
 
 // One boundary face (a triangle in 3D, an edge in 2D) by its projected vertices, counter-clockwise.
@@ -56,9 +58,11 @@ N cross2(const Point2<N>& a, const Point2<N>& b) { return a.x * b.y - a.y * b.x;
 template <class N>
 Point2<N> minus(const Point2<N>& a, const Point2<N>& b) { return {a.x - b.x, a.y - b.y}; }
 
-// An interval holding an integer: mpz_get_d truncates, the true value is within one ulp.
+// An interval holding an integer: the integer itself where a double holds it (then coplanar
+// contacts give exact zeros), else mpz_get_d truncates and the true value is within one ulp.
 Interval around(const Z& z) {
   double d = z.get_d();
+  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) return Interval(d);
   return Interval(std::nextafter(d, -std::numeric_limits<double>::infinity()),
                   std::nextafter(d, std::numeric_limits<double>::infinity()));
 }
@@ -156,52 +160,64 @@ Witness witness_2(const std::array<Point2<N>, 3>& ca, const std::array<N, 3>& ha
 }
 
 // The exact decision on integer coordinates (scaled by the common denominator), without
-// divisions. Interiors overlap unless an edge line of one triangle has the other on its outer
-// closed side (separating axis). The height difference f = h_a - h_b is affine, so its extremes
-// over the overlap are at the overlap's vertices: corners of one triangle inside the other, and
-// proper edge crossings. F = f * DA * DB (DA, DB twice the projected areas, positive) has f's
-// sign and is an integer at integer points; at a crossing its sign follows by interpolation.
-using PZ = Point2<Z>;
-using Corners = std::array<PZ, 3>;
-using Heights = std::array<Z, 3>;
+// divisions, on any integer type I that holds the products: GMP integers in general, 128-bit
+// machine integers where every coordinate is below 2^16 (the products below have degree at most
+// 7 in the coordinates and constant factors under 2^15, so they stay under 2^127). Interiors
+// overlap unless an edge line of one triangle has the other on its outer closed side
+// (separating axis). The height difference f = h_a - h_b is affine, so its extremes over the
+// overlap are at the overlap's vertices: corners of one triangle inside the other, and proper
+// edge crossings. F = f * DA * DB (DA, DB twice the projected areas, positive) has f's sign and
+// is an integer at integer points; at a crossing its sign follows by interpolation.
+using Small = __int128;
+int sgn(Small v) { return (v > 0) - (v < 0); }
+constexpr size_t small_bits = 16;  // coordinates below 2^16 in magnitude take the 128-bit path
 
-int orient(const PZ& p, const PZ& q, const PZ& r) { return sgn(Z((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x))); }
-Z cross_z(const PZ& p, const PZ& q, const PZ& r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); }
+template <class I>
+using Corners = std::array<Point2<I>, 3>;
+template <class I>
+using Heights = std::array<I, 3>;
+
+template <class I>
+I cross_z(const Point2<I>& p, const Point2<I>& q, const Point2<I>& r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); }
+template <class I>
+int orient(const Point2<I>& p, const Point2<I>& q, const Point2<I>& r) { return sgn(cross_z(p, q, r)); }
 
 // Height of a triangle's plane at p, times twice its projected area.
-Z scaled_height(const Corners& c, const Heights& h, const Z& area2, const PZ& p) {
+template <class I>
+I scaled_height(const Corners<I>& c, const Heights<I>& h, const I& area2, const Point2<I>& p) {
   return h[0] * area2 + cross_z(c[0], p, c[2]) * (h[1] - h[0]) + cross_z(c[0], c[1], p) * (h[2] - h[0]);
 }
 
-Witness exact_witness_3(const Corners& ca, const Heights& ha, const Corners& cb, const Heights& hb) {
+template <class I>
+Witness exact_witness_3(const Corners<I>& ca, const Heights<I>& ha, const Corners<I>& cb, const Heights<I>& hb) {
   for (int pass = 0; pass < 2; ++pass) {
     const auto &edges = pass == 0 ? ca : cb, &other = pass == 0 ? cb : ca;
     for (size_t k = 0; k < 3; ++k) {
       bool separates = true;
-      for (const PZ& v : other) separates = separates && orient(edges[k], edges[(k + 1) % 3], v) <= 0;
+      for (const Point2<I>& v : other) separates = separates && orient(edges[k], edges[(k + 1) % 3], v) <= 0;
       if (separates) return Witness::none;
     }
   }
-  Z da = cross_z(ca[0], ca[1], ca[2]), db = cross_z(cb[0], cb[1], cb[2]);
-  auto F = [&](const PZ& p) -> Z { return db * scaled_height(ca, ha, da, p) - da * scaled_height(cb, hb, db, p); };
+  const I da = cross_z(ca[0], ca[1], ca[2]), db = cross_z(cb[0], cb[1], cb[2]);
+  auto F = [&](const Point2<I>& p) -> I { return db * scaled_height(ca, ha, da, p) - da * scaled_height(cb, hb, db, p); };
   int smax = -2, smin = 2;
   auto take = [&](int s) { smax = std::max(smax, s), smin = std::min(smin, s); };
-  auto inside = [](const Corners& t, const PZ& p) {
+  auto inside = [](const Corners<I>& t, const Point2<I>& p) {
     for (size_t k = 0; k < 3; ++k)
       if (orient(t[k], t[(k + 1) % 3], p) < 0) return false;
     return true;
   };
-  for (const PZ& v : cb) if (inside(ca, v)) take(sgn(F(v)));
-  for (const PZ& v : ca) if (inside(cb, v)) take(sgn(F(v)));
+  for (const Point2<I>& v : cb) if (inside(ca, v)) take(sgn(F(v)));
+  for (const Point2<I>& v : ca) if (inside(cb, v)) take(sgn(F(v)));
   for (size_t i = 0; i < 3; ++i)
     for (size_t j = 0; j < 3; ++j) {
-      const PZ &s = ca[i], &t = ca[(i + 1) % 3], &p = cb[j], &q = cb[(j + 1) % 3];
-      Z ss = cross_z(p, q, s), st = cross_z(p, q, t);
+      const Point2<I> &s = ca[i], &t = ca[(i + 1) % 3], &p = cb[j], &q = cb[(j + 1) % 3];
+      const I ss = cross_z(p, q, s), st = cross_z(p, q, t);
       if (sgn(ss) * sgn(st) >= 0) continue;
       if (orient(s, t, p) * orient(s, t, q) >= 0) continue;
       // X = s + w (t - s) with w = ss / (ss - st): sign F(X) = sign(F(s)(ss - st) + ss(F(t) - F(s))) * sign(ss - st).
-      Z fs = F(s), ft = F(t);
-      take(sgn(Z(fs * (ss - st) + ss * (ft - fs))) * sgn(Z(ss - st)));
+      const I fs = F(s), ft = F(t);
+      take(sgn(I(fs * (ss - st) + ss * (ft - fs))) * sgn(I(ss - st)));
     }
   if (smax == -2) return Witness::none;  // cannot happen for overlapping interiors
   if (smax == 0 && smin == 0) return Witness::local;
@@ -209,22 +225,23 @@ Witness exact_witness_3(const Corners& ca, const Heights& ha, const Corners& cb,
   return Witness::none;
 }
 
-Witness exact_witness_2(const Corners& ca, const Heights& ha, const Corners& cb, const Heights& hb) {
-  auto ordered = [](const Corners& c) { return c[0].x < c[1].x ? std::pair{0, 1} : std::pair{1, 0}; };
+template <class I>
+Witness exact_witness_2(const Corners<I>& ca, const Heights<I>& ha, const Corners<I>& cb, const Heights<I>& hb) {
+  auto ordered = [](const Corners<I>& c) { return c[0].x < c[1].x ? std::pair{0, 1} : std::pair{1, 0}; };
   // Plain variables, not structured bindings: clang 14 (the sanitizer build) cannot capture those.
   const std::pair<int, int> a = ordered(ca), b = ordered(cb);
   const int a0 = a.first, a1 = a.second, b0 = b.first, b1 = b.second;
-  const Z &xa0 = ca[a0].x, &xa1 = ca[a1].x, &xb0 = cb[b0].x, &xb1 = cb[b1].x;
-  Z lo = std::max(xa0, xb0), hi = std::min(xa1, xb1);
+  const I &xa0 = ca[a0].x, &xa1 = ca[a1].x, &xb0 = cb[b0].x, &xb1 = cb[b1].x;
+  const I lo = std::max(xa0, xb0), hi = std::min(xa1, xb1);
   if (!(lo < hi)) return Witness::none;
-  Z da = xa1 - xa0, db = xb1 - xb0;
-  auto F = [&](const Z& x) -> Z {
-    Z h_a = ha[a0] * da + (x - xa0) * (ha[a1] - ha[a0]);
-    Z h_b = hb[b0] * db + (x - xb0) * (hb[b1] - hb[b0]);
+  const I da = xa1 - xa0, db = xb1 - xb0;
+  auto F = [&](const I& x) -> I {
+    const I h_a = ha[a0] * da + (x - xa0) * (ha[a1] - ha[a0]);
+    const I h_b = hb[b0] * db + (x - xb0) * (hb[b1] - hb[b0]);
     return db * h_a - da * h_b;
   };
-  int s_lo = sgn(F(lo)), s_hi = sgn(F(hi));
-  int smax = std::max(s_lo, s_hi), smin = std::min(s_lo, s_hi);
+  const int s_lo = sgn(F(lo)), s_hi = sgn(F(hi));
+  const int smax = std::max(s_lo, s_hi), smin = std::min(s_lo, s_hi);
   if (smax == 0 && smin == 0) return Witness::local;
   if (smax > 0) return smin <= 0 ? Witness::local : Witness::global;
   return Witness::none;
@@ -288,7 +305,7 @@ std::array<Z, 3> cross_z3(const std::array<Z, 3>& a, const std::array<Z, 3>& b) 
 DirectionProjection::DirectionProjection(const Assembly& assembly, const Vec3& direction)
     : DirectionProjection(ExactBoundary(assembly), direction) {}
 
-DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Vec3& direction) {
+DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Vec3& direction, bool small_integers) {
   const ExactBoundary::Impl& b = boundary.impl();
   const int dimension = b.dimension;
   parts_ = b.parts.size();
@@ -314,6 +331,14 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
       vertices.push_back(std::move(pv));
     }
   }
+  // Small coordinates (generated assemblies, most CAD on a fine grid): every pair is decided on
+  // 128-bit integers at once, no filter and no GMP temporaries.
+  const bool small = small_integers && std::all_of(vertices.begin(), vertices.end(), [](const ProjectedVertex& pv) {
+    auto fits = [](const Z& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) <= small_bits; };
+    return fits(pv.at.x) && fits(pv.at.y) && fits(pv.height);
+  });
+  if (small)
+    for (ProjectedVertex& pv : vertices) pv.at_s = {pv.at.x.get_si(), pv.at.y.get_si()}, pv.height_s = pv.height.get_si();
   std::vector<ProjectedFace> faces;
   std::vector<Box> entries, exits;
   for (size_t part = 0; part < parts_; ++part) {
@@ -357,19 +382,30 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
     return h;
   };
   auto corners_z = [&](const ProjectedFace& f) {
-    Corners c;
+    Corners<Z> c;
     for (int k = 0; k < 3; ++k) c[k] = vertices[f.corner[k]].at;
     return c;
   };
   auto heights_z = [&](const ProjectedFace& f) {
-    Heights h;
+    Heights<Z> h;
     for (int k = 0; k < 3; ++k) h[k] = vertices[f.corner[k]].height;
     return h;
   };
-  // Entry face a of the obstacle against exit face b of the moving part; intervals first, exact
-  // integers when an interval sign is uncertain.
+  auto corners_s = [&](const ProjectedFace& f) {
+    return Corners<Small>{vertices[f.corner[0]].at_s, vertices[f.corner[1]].at_s, vertices[f.corner[2]].at_s};
+  };
+  auto heights_s = [&](const ProjectedFace& f) {
+    return Heights<Small>{vertices[f.corner[0]].height_s, vertices[f.corner[1]].height_s, vertices[f.corner[2]].height_s};
+  };
+  // Entry face a of the obstacle against exit face b of the moving part: on machine integers
+  // where they suffice, else intervals first and GMP integers when an interval sign is uncertain.
   auto witness = [&](const ProjectedFace& a, const ProjectedFace& bf) {
     ++tests_;
+    if (small) {
+      ++small_;
+      return dimension == 3 ? exact_witness_3(corners_s(a), heights_s(a), corners_s(bf), heights_s(bf))
+                            : exact_witness_2(corners_s(a), heights_s(a), corners_s(bf), heights_s(bf));
+    }
     FilterSigns signs;
     Witness filtered;
     {

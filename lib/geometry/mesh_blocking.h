@@ -16,6 +16,7 @@
 
 #include "model/assembly.h"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -40,10 +41,11 @@ class ExactBoundary {
 // face pairs that overlap in projection, not the product of face counts.
 class DirectionProjection {
  public:
-  DirectionProjection(const ExactBoundary& boundary, const Vec3& direction);
+  // `small_integers`: decide on 128-bit integers where all projected coordinates are below 2^16.
+  DirectionProjection(const ExactBoundary& boundary, const Vec3& direction, bool small_integers = true);
   DirectionProjection(const Assembly& assembly, const Vec3& direction);
 
-  enum class Relation { free, global, local };  // local implies global
+  enum class Relation : uint8_t { free, global, local };  // local implies global
   // How `obstacle` blocks `moving` translating along the direction.
   Relation relation(size_t obstacle, size_t moving) const;
 
@@ -53,14 +55,16 @@ class DirectionProjection {
   // some point of the overlap, i.e. the parts touch there.
   bool blocks_locally(size_t obstacle, size_t moving) const;
 
-  // Face pairs examined and how many needed the exact (integer) decision: the filter's record.
+  // Face pairs examined, how many were decided on 128-bit integers (all, where every projected
+  // coordinate is below 2^16), and how many on GMP integers after the interval filter failed.
   size_t witness_tests() const { return tests_; }
+  size_t small_integer_tests() const { return small_; }
   size_t exact_tests() const { return exact_; }
 
  private:
   size_t parts_;
   std::vector<Relation> relations_;  // obstacle * parts_ + moving
-  size_t tests_ = 0, exact_ = 0;
+  size_t tests_ = 0, small_ = 0, exact_ = 0;
 };
 
 }  // namespace apart

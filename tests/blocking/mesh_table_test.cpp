@@ -23,5 +23,55 @@ TEST(MeshTable, SameTableOnOneThreadAndOnTwo) {
   EXPECT_GT(blockers, 0u);
 }
 
+// Small coordinates are decided on 128-bit integers, larger ones by the interval filter, and
+// where doubles cannot hold the coordinates (the filter cannot sign a coplanar contact's zero)
+// on GMP integers: a woodpile, scaled by 2^20 + 3 and by 2^62 + 1 and moved by a third, gives
+// one table on all three paths.
+Assembly scaled(Assembly a, const Rational& factor) {
+  const Rational shift(1, 3);
+  for (Part& part : a.parts)
+    for (TriangleMesh& mesh : part.solids)
+      for (Vec3& v : mesh.vertices) v = {v.x * factor + shift, v.y * factor - shift, v.z * factor + shift};
+  place_geometry(a);
+  return a;
+}
+
+TEST(MeshTable, SmallLargeAndHugeCoordinatesGiveOneTable) {
+  const Assembly small = datasets::woodpile(9);
+  MeshTableStats small_stats, large_stats, huge_stats;
+  const BlockingTable t1 = build_mesh_table(small, cube_directions(3), {}, &small_stats);
+  const BlockingTable t2 = build_mesh_table(scaled(small, Rational(1048579)), cube_directions(3), {}, &large_stats);
+  const BlockingTable t3 = build_mesh_table(scaled(small, Rational(mpz_class("4611686018427387905"))), cube_directions(3), {}, &huge_stats);
+  EXPECT_EQ(t1, t2);
+  EXPECT_EQ(t1, t3);
+  EXPECT_GT(small_stats.face_pairs, 0u);
+  EXPECT_EQ(small_stats.small_integers, small_stats.face_pairs);
+  EXPECT_EQ(small_stats.exact, 0u);
+  // (Candidate counts differ a little: the boxes of huge coordinates are rounded outwards.)
+  for (const MeshTableStats* s : {&large_stats, &huge_stats}) {
+    EXPECT_GE(s->face_pairs, small_stats.face_pairs);
+    EXPECT_EQ(s->small_integers, 0u);
+  }
+  EXPECT_GT(huge_stats.exact, 0u);
+}
+
+// The 128-bit path against the filter and GMP on the same coordinates, where the filter has to
+// give up at times (log cabin: half-height notches; plate holes; not on the cube grid).
+TEST(MeshTable, SmallIntegersAgreeWithTheFilterAndGmp) {
+  size_t gmp = 0;
+  for (const Assembly& a : {datasets::log_cabin(12), datasets::bolted_plates(2, 3), datasets::cube_grid(3)}) {
+    MeshTableOptions plain;
+    plain.small_integers = false;
+    MeshTableStats fast_stats, plain_stats;
+    const BlockingTable fast = build_mesh_table(a, cube_directions(3), {}, &fast_stats);
+    const BlockingTable slow = build_mesh_table(a, cube_directions(3), plain, &plain_stats);
+    EXPECT_EQ(fast, slow) << a.source;
+    EXPECT_EQ(fast_stats.small_integers, fast_stats.face_pairs) << a.source;
+    EXPECT_EQ(plain_stats.small_integers, 0u) << a.source;
+    gmp += plain_stats.exact;
+  }
+  EXPECT_GT(gmp, 0u);  // the GMP path ran too
+}
+
 }  // namespace
 }  // namespace apart
