@@ -25,6 +25,8 @@ const std::map<std::string, std::pair<std::string, SolverParams>> kSolvers = {
     {"exact", {"exact", {}}},
     {"exact_plain", {"exact", {{"bounds", "0"}, {"incumbent", "0"}}}},  // the layers alone: the baseline
     {"ga_paper", {"ga", {{"repair", "0"}}}},
+    {"exact_nosym", {"exact", {{"symmetry", "0"}}}},  // without the interchangeable-parts reduction
+    {"bnb_nosym", {"bnb", {{"symmetry", "0"}}}},
     {"bnb", {"bnb", {}}},
     {"bnb_bounds", {"bnb", {{"tool_bound", "1"}, {"travel_bound", "1"}, {"dominance", "1"}}}},
     {"greedy", {"greedy", {}}},
@@ -111,6 +113,23 @@ void BM_PlateStack(benchmark::State& state, const std::string& solver) {
   state.counters["parts"] = static_cast<double>(problem.part_count());
 }
 
+// n plates of 8 bolts each on a base (8n + n + 1 parts), the middle plate to reach with the
+// fewest removals: the bolts of a plate are interchangeable (interchangeable.h).
+void BM_BoltedPlates(benchmark::State& state, const std::string& solver) {
+  const int plates = static_cast<int>(state.range(0));
+  Assembly a = datasets::bolted_plates(plates, 8);
+  auto table = std::make_shared<const BlockingTable>(build_mesh_table(a, cube_directions(3)));
+  ProblemOptions o;
+  o.objective.kind = ObjectiveKind::removals;
+  o.targets = {"plate" + std::to_string(plates / 2)};
+  Problem problem = make_problem(a, table, o);
+  const auto& [name, params] = kSolvers.at(solver);
+  SolveOptions options;
+  options.budget.seconds = 60;
+  for (auto _ : state) record(state, make_solver(name, params)->solve(problem, options));
+  state.counters["parts"] = static_cast<double>(problem.part_count());
+}
+
 void BM_Random(benchmark::State& state, const std::string& solver) {
   Problem problem = random_problem(static_cast<size_t>(state.range(0)), 1);
   const auto& [name, params] = kSolvers.at(solver);
@@ -142,6 +161,12 @@ SELECTIVE_BENCHMARKS(mwp)
 SELECTIVE_BENCHMARKS(pie)
 SELECTIVE_BENCHMARKS(ga)
 SELECTIVE_BENCHMARKS(ga_paper)
+#define BOLTED_BENCHMARKS(solver) \
+  BENCHMARK_CAPTURE(BM_BoltedPlates, solver, #solver)->Arg(3)->Arg(7)->Arg(11)->Unit(benchmark::kMillisecond)->Iterations(1);
+BOLTED_BENCHMARKS(exact)
+BOLTED_BENCHMARKS(exact_nosym)
+BOLTED_BENCHMARKS(bnb)
+BOLTED_BENCHMARKS(bnb_nosym)
 BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 64, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, exact_plain_large, "exact_plain")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, bnb_bounds_large, "bnb_bounds")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -164,18 +164,19 @@ class ExactSolver : public Solver {
     BoundOptions bound_options;
     bound_options.tools = bound_options.travel = bound_options.removals = true;
     const bool by_direction = problem.direction_matters();
+    using Node = std::pair<const Key, State>;  // a state in the map: nodes never move
     struct Queued {
       double f, g;
       uint64_t order;  // ties: first queued first, so runs repeat exactly
-      Key key;
-      bool bounded;  // f holds the state's own bound; else its parent's f, which is no more
+      Node* node;      // not a copy of the key: the queue holds several entries per state
+      bool bounded;    // f holds the state's own bound; else its parent's f, which is no more
       bool operator>(const Queued& o) const { return f != o.f ? f > o.f : order > o.order; }
     };
     std::priority_queue<Queued, std::vector<Queued>, std::greater<>> open;
     std::unordered_map<Key, State, KeyHash> states;
     const Key root{{}, {}, 0};
-    states[root] = State{Entry{0, root, {0, 0}}};
-    open.push({remaining_lower_bound(problem, problem.all(), std::nullopt, bound_options), 0, 0, root, true});
+    Node* root_node = &*states.try_emplace(root, State{Entry{0, root, {0, 0}}}).first;
+    open.push({remaining_lower_bound(problem, problem.all(), std::nullopt, bound_options), 0, 0, root_node, true});
     uint64_t order = 1;
     size_t taken = 0;
     std::optional<Key> goal;
@@ -187,7 +188,8 @@ class ExactSolver : public Solver {
       if (open.top().f >= best) break;  // nothing queued can beat the best plan: it is optimal
       Queued q = open.top();
       open.pop();
-      State& s = states.at(q.key);
+      State& s = q.node->second;
+      const Key& key = q.node->first;
       if (s.closed || q.g > s.entry.cost) continue;  // a cheaper copy was taken already
       // The budget counts states taken from the queue, bounded or expanded: both are the work.
       if (StopReason why = clock.over_budget(++taken); why != StopReason::finished) {
@@ -195,9 +197,9 @@ class ExactSolver : public Solver {
         stop(why);
         return finish_best_first(problem, states, goal, result, clock);
       }
-      const Mask remaining = problem.all() - q.key.removed;
+      const Mask remaining = problem.all() - key.removed;
       std::optional<StepChoice> previous;
-      if (q.key.last) previous = s.entry.choice;
+      if (key.last) previous = s.entry.choice;
       if (!q.bounded) {
         // Bounds are computed when a state is first taken, not for every child made (a spanning
         // tree costs the square of the parts): consistent bounds never fall below the parent's f.
@@ -214,7 +216,7 @@ class ExactSolver : public Solver {
       }
       s.closed = true;
       if (problem.done(remaining)) {
-        best = q.g, goal = q.key;
+        best = q.g, goal = key;
         ++st.solutions_found;
         if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
         st.seconds_to_best = clock.seconds();
@@ -230,17 +232,17 @@ class ExactSolver : public Solver {
           ++st.branches_pruned;
           continue;
         }
-        Key child{q.key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
-        auto [it, inserted] = states.try_emplace(child, State{Entry{g, q.key, c}});
+        Key child{key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
+        auto [it, inserted] = states.try_emplace(std::move(child), State{Entry{g, key, c}});
         if (!inserted) {
           if (it->second.closed || g >= it->second.entry.cost) continue;
-          it->second.entry = Entry{g, q.key, c};
+          it->second.entry = Entry{g, key, c};
         } else if (states.size() > max_states_) {
           st.counters["states"] = static_cast<double>(states.size());
           stop(StopReason::state_guard);
           return finish_best_first(problem, states, goal, result, clock);
         }
-        open.push({f, g, order++, child, false});
+        open.push({f, g, order++, &*it, false});
       }
     }
     st.proven_optimal = true;

@@ -27,14 +27,17 @@ datasets:
   - {name: random-18-s1, generate: {family: random_precedence, parts: 18, seed: 1}}
   - {name: random-18-s2, generate: {family: random_precedence, parts: 18, seed: 2}}
   - {name: random-18-s3, generate: {family: random_precedence, parts: 18, seed: 3}}
-  # Larger: 27 cubes and 24 sticks (many equal plans), 40 parts with four tools (engine class), 100 and 300 parts.
+  # Larger: 27 cubes and 24 sticks (many equal plans), 40 parts with four tools (engine class), 100 and 300 parts,
+  # and 11 plates of 8 identical bolts (100 parts) with the middle plate to reach (interchangeable bolts).
   - {name: cube-grid-3, generate: {family: cube_grid, k: 3}, directions: axes}
   - {name: woodpile-24, generate: {family: woodpile, n: 24, length: 6}, directions: axes}
   - {name: random-40-4tools, generate: {family: random_precedence, parts: 40, tools: 4, seed: 1}}
   - {name: random-100, generate: {family: random_precedence, parts: 100, density: 0.05, seed: 1}}
   - {name: random-300, generate: {family: random_precedence, parts: 300, density: 0.01, seed: 1}}
+  - {name: bolted-plates-100, generate: {family: bolted_plates, plates: 11, bolts: 8}, directions: cube, objective: removals, targets: [plate5]}
 solvers:
   - {solver: exact}
+  - {name: exact (no symmetry), solver: exact, params: {symmetry: false}}
   - {name: bnb, solver: bnb}
   - {name: bnb+bounds, solver: bnb, params: {tool_bound: true, travel_bound: true, dominance: true}}
   - {solver: greedy}
