@@ -350,6 +350,7 @@ PYBIND11_MODULE(apart, m) {
       for (ObjectiveKind k : c.minimises) minimises.push_back(objective_name(k));
       py::dict caps(py::arg("proves_optimality") = c.proves_optimality, py::arg("search_tree") = c.search_tree,
                     py::arg("trace") = c.trace, py::arg("seeded") = c.seeded, py::arg("subassemblies") = c.subassemblies,
+                    py::arg("connected") = c.connected, py::arg("selective") = c.selective,
                     py::arg("minimises") = minimises);
       out.append(py::dict(py::arg("name") = s.name, py::arg("summary") = s.summary, py::arg("params") = params,
                           py::arg("capabilities") = caps));

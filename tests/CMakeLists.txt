@@ -31,6 +31,7 @@ set(APART_TEST_SOURCES
   datasets/families_test.cpp
   planning/mask_test.cpp
   planning/interchangeable_test.cpp
+  planning/connected_states_test.cpp
   planning/large_problems_test.cpp
   planning/solvers_test.cpp
   planning/why_not_test.cpp

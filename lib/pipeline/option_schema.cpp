@@ -132,6 +132,11 @@ std::vector<OptionSpec> make_schema() {
        [](PipelineOptions& o, V v, W where) {
          o.problem.subassemblies = parse_switch(one(v, "subassemblies", where), "subassemblies", where);
        }},
+      {"connected", "--connected", "",
+       "keep every state connected: no step leaves parts floating apart from the base (the fixed parts) or, with none, "
+       "from the rest; parts that touch (before any clearance) or are threaded together connect",
+       G::planning, A::flag,
+       [](PipelineOptions& o, V v, W where) { o.problem.connected = parse_switch(one(v, "connected", where), "connected", where); }},
   };
 }
 

@@ -23,6 +23,9 @@ struct InputOptions {
   std::vector<std::string> exclude;   // parts left out, with their annotations
   std::vector<std::string> repair;    // repairs added to the file's: collapsed, holes, all
   bool infer_joints = false;          // add the threaded joints inferred from names and overlaps (geometry/joints.h)
+  // Where a clearance is applied, record which parts touched before it (connected states need
+  // them: the clearance takes the contacts away). Set by load_problem when they are asked for.
+  bool contacts_before_clearance = false;
   // STEP tessellation (chordal tolerance in mm, angle in radians); unset: the assembly file's
   // (one over a STEP file may say), else kDefaultDeflection and kDefaultAngular.
   std::optional<double> deflection, angular;

@@ -169,6 +169,14 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     if (*clearance < 0) throw_input_error(options.path, 0, "clearance must not be negative");
   }
   assembly.clearance.clear();
+  if (clearance && options.contacts_before_clearance) {
+    StageTimer timer(report, "contacts");
+    const BlockingTable touching_table = build_mesh_table(assembly, cube_directions(assembly.dimension));
+    const std::vector<Mask> near = touching_parts(touching_table);
+    for (size_t p = 0; p < near.size(); ++p)
+      for (size_t q : parts_of(near[p]))
+        if (p < q) assembly.touching_before_clearance.emplace_back(assembly.parts[p].name, assembly.parts[q].name);
+  }
   if (clearance) {
     StageTimer timer(report, "clearance");
     ClearanceReport applied;
@@ -270,7 +278,9 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
     }
     return out;
   }
-  Assembly assembly = load_input(input, report);
+  InputOptions input_with_contacts = input;
+  input_with_contacts.contacts_before_clearance = options.problem.connected;
+  Assembly assembly = load_input(input_with_contacts, report);
   for (const auto& [screw, part] : options.threaded) {
     for (const std::string& n : {screw, part})
       if (!assembly.find(n)) throw_input_error(named, 0, "threaded names unknown part '" + n + "'");

@@ -159,6 +159,14 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
   Problem problem(std::move(table), options.scope, fixed, targets, options.objective, std::move(tools), std::move(points));
   problem.allow_subassemblies(options.subassemblies);
   problem.set_fasteners(names_to_mask(part_names, options.fasteners, "fastener", assembly.source));
+  if (options.connected) {
+    std::vector<Mask> near = touching_parts(problem.table());
+    for (const auto& [a, b] : assembly.touching_before_clearance) {
+      const Mask pa = names_to_mask(part_names, {a}, "touching", assembly.source), pb = names_to_mask(part_names, {b}, "touching", assembly.source);
+      near[pa.first()] |= pb, near[pb.first()] |= pa;
+    }
+    problem.require_connected(std::move(near));
+  }
   return problem;
 }
 

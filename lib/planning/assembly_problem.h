@@ -18,6 +18,7 @@ struct ProblemOptions {
   Objective objective;
   std::string tools_file;            // "Name -> Tool" lines (Costa's PartsTools format); see read_tools_file
   bool subassemblies = false;        // steps may remove a subassembly (two-handed), not just one part
+  bool connected = false;            // every state stays connected (Problem::require_connected)
   std::vector<std::string> fasteners;  // parts planned around first, then inserted (mwp, pie)
   // Where no part is fixed, keep the largest one in place as the base (lib/pipeline decides and
   // says which); off, every part is taken off and the pipeline says which it would keep.

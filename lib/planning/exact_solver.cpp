@@ -270,7 +270,8 @@ class ExactSolver : public Solver {
   // non-fixed part, so the first one found is optimal, and the breadth-first layers (all subsets
   // of the parts) would be work for nothing.
   static bool every_plan_costs_the_same(const Problem& problem) {
-    return problem.objective().kind == ObjectiveKind::removals && !problem.selective() && !problem.subassemblies();
+    return problem.objective().kind == ObjectiveKind::removals && !problem.selective() && !problem.subassemblies() &&
+           !problem.connected_required();  // connected states: a greedy order can end where no step is allowed
   }
 
   // Removal only frees parts, so taking any removable part until none is left finds a complete

@@ -151,7 +151,7 @@ SolverInfo genetic_solver_info() {
            {T::real, "a2", "edge cut constant (k1 = (n - s1) a2)", 2, 0, 1e9},
            {T::boolean, "repair", "cuts that cannot be made yet wait for one that can (0: the paper's decoding)", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<GeneticSolver>(p); },
-          {.trace = true, .seeded = true}};
+          {.trace = true, .seeded = true, .connected = false}};
 }
 
 }  // namespace apart

@@ -75,6 +75,12 @@ InterchangeableParts::InterchangeableParts(const Problem& problem) {
     auto& classes = buckets[key];
     auto swappable = [&](size_t q) {
       if (!swap_maps(family[p], family[q], p, q, per_cell)) return false;
+      if (problem.connected_required()) {  // connected states: the swap must keep who touches whom
+        const auto& near = problem.neighbours();
+        if (swapped(near[p], p, q) != near[q]) return false;
+        for (size_t r : parts_of(near[p] | near[q]))
+          if (r != p && r != q && swapped(near[r], p, q) != near[r]) return false;
+      }
       for (const std::vector<size_t>* list : {&mentions[p], &mentions[q]})
         for (size_t r : *list)
           if (r != p && r != q && !swap_maps(family[r], family[r], p, q, per_cell)) return false;

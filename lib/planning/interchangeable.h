@@ -9,7 +9,8 @@
 //   minimal blocker sets over all cells (a cell whose blockers include another cell's blockers is
 //   never the only way out). Swapping p and q must map p's minimal sets onto q's and every other
 //   part's onto its own;
-// - direction changes see the cell, so there the swap must map the blockers cell by cell.
+// - direction changes see the cell, so there the swap must map the blockers cell by cell;
+// - where states must stay connected, the swap must also map who touches whom.
 // Where subassemblies may move, nothing is reduced (their reach sets are not covered here).
 //
 // Why this keeps the optimum: such a swap maps states to states of equal cost to go, so from any

@@ -42,6 +42,8 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
       return where + names[s.part] + " is blocked along " + direction_text(s.direction) + " by " +
              mask_to_string(remaining & problem.blockers_of(s.part, s.cell), names);
     if (!(s.direction == problem.table().cells()[s.cell].representative)) return where + "direction is not its cell's";
+    if (!problem.keeps_connected(remaining, moving))
+      return where + "taking " + problem.step_name(choice) + " leaves parts floating (connected states are required)";
     double cost = problem.step_cost(previous, choice);
     // Costs are sums of the same doubles in the same order: equal, not approximately equal.
     if (cost != s.cost) return where + "cost " + std::to_string(s.cost) + " recorded, the objective gives " + std::to_string(cost);

@@ -79,6 +79,8 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       out << "no plan: " << mask_to_string(stuck, problem.part_names())
           << " can never leave, even after every part that can has been removed\n";
       for (const std::string& line : why_not_lines(problem, why_not(problem))) out << "  " << line << "\n";
+    } else if (problem.connected_required() && st.proven_optimal) {
+      out << "no plan keeps every state connected (each part could leave, but some step always leaves parts floating)\n";
     } else
       out << (st.proven_optimal ? "no plan found\n" : std::string("no plan found within the budget (") + stop_reason_name(st.stopped_by) + ")\n");
   } else {

@@ -26,6 +26,7 @@ Problem make_problem(const PrecedenceModel& model, const ProblemOptions& options
   problem.allow_subassemblies(options.subassemblies);
   problem.set_fasteners(names_to_mask(names, model.fasteners, "fastener", model.source) |
                         names_to_mask(names, options.fasteners, "fastener", model.source));
+  if (options.connected) problem.require_connected(touching_parts(*model.table));  // the file's local relations
   return problem;
 }
 

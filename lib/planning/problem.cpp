@@ -107,6 +107,33 @@ std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) cons
   return minimal;
 }
 
+void Problem::require_connected(std::vector<Mask> neighbours) {
+  if (neighbours.size() != names_.size()) throw std::invalid_argument("Problem: neighbours need one entry per part");
+  for (size_t p = 0; p < neighbours.size(); ++p)
+    for (size_t q : parts_of(neighbours[p]))
+      if (q >= names_.size() || q == p || !neighbours[q].has(p))
+        throw std::invalid_argument("Problem: neighbours must be symmetric, without self-loops");
+  neighbours_ = std::move(neighbours);
+  // An isolated part would make every plan "floating" at once; it is its own group all along.
+}
+
+size_t Problem::floating_groups(const Mask& remaining) const {
+  size_t floating = 0;
+  Mask unseen = remaining;
+  while (unseen) {
+    Mask group = Mask::single(unseen.first()), frontier = group;
+    while (frontier) {
+      Mask next;
+      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= neighbours_[q] & unseen;
+      frontier = next - group;
+      group |= next;
+    }
+    unseen -= group;
+    floating += !group.intersects(fixed_);
+  }
+  return floating;
+}
+
 std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
   std::vector<StepChoice> out;
   for (size_t p = 0; p < names_.size(); ++p) {
@@ -120,6 +147,10 @@ std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
   }
   if (subassemblies_)
     for (const StepChoice& s : subassembly_choices(remaining)) out.push_back(s);
+  if (connected_required()) {
+    const size_t before = floating_groups(remaining);
+    std::erase_if(out, [&](const StepChoice& c) { return floating_groups(remaining - moving_mask(c)) > before; });
+  }
   return out;
 }
 
@@ -176,6 +207,18 @@ double Problem::step_cost(const std::optional<StepChoice>& previous, const StepC
       return previous && !(table_->cells()[previous->cell].representative == table_->cells()[next.cell].representative) ? 1 : 0;
   }
   return 0;
+}
+
+std::vector<Mask> touching_parts(const BlockingTable& table) {
+  const size_t n = table.part_count();
+  std::vector<Mask> near(n);
+  for (size_t c = 0; c < table.cell_count(); ++c)
+    for (size_t p = 0; p < n; ++p) {
+      const PartSet set = table.blockers(p, c, Scope::local);
+      for (size_t q = set.find_first(); q != PartSet::npos; q = set.find_next(q))
+        if (q != p) near[p].insert(q), near[q].insert(p);
+    }
+  return near;
 }
 
 std::vector<size_t> parts_of(const Mask& mask) {

@@ -89,6 +89,20 @@ class Problem {
   // Whether the parts `moving` can leave `remaining` together along the cell.
   bool set_free_in(const Mask& moving, size_t cell, const Mask& remaining) const;
 
+  // Connected states (optional; issue 14): `neighbours[p]` are the parts p touches or is joined
+  // to. A step may not leave parts floating: the parts still there fall into groups connected
+  // through neighbours, and a group without a fixed part (the base) floats; a step may not
+  // increase the number of floating groups. So a bolt cannot stay behind in the air when its
+  // plate goes, and without a base the product stays in one piece (groups already apart in the
+  // assembly are not joined, only never split). choices() keeps to it; validate_plan checks it.
+  void require_connected(std::vector<Mask> neighbours);
+  bool connected_required() const { return !neighbours_.empty(); }
+  const std::vector<Mask>& neighbours() const { return neighbours_; }
+  size_t floating_groups(const Mask& remaining) const;
+  bool keeps_connected(const Mask& remaining, const Mask& moving) const {
+    return !connected_required() || floating_groups(remaining - moving) <= floating_groups(remaining);
+  }
+
   // What a step moves and how it is handled: a part's own reference point and tool; a
   // subassembly's point is the mean of its parts' points, and it is taken with the start tool
   // (our choice: Costa 2018 removes single parts only).
@@ -123,9 +137,16 @@ class Problem {
   std::vector<size_t> cell_order_;
   bool subassemblies_ = false;
   Mask fasteners_;
+  std::vector<Mask> neighbours_;  // empty: states need not stay connected
 };
 
 std::string mask_to_string(const Mask& mask, const std::vector<std::string>& names);  // "{a, b}"
+
+// Who touches whom, from the table: p and q touch where one blocks the other locally along some
+// cell (an infinitesimal motion collides only at a contact), and a threaded joint blocks in
+// every cell. Symmetric, no self-loops. Where the cells do not surround every contact normal (a
+// user list of a few directions), some contacts can be missed.
+std::vector<Mask> touching_parts(const BlockingTable& table);
 
 inline Mask part_bit(size_t part) { return Mask::single(part); }
 inline size_t first_part(const Mask& mask) { return mask.first(); }  // mask not empty

@@ -121,6 +121,9 @@ void check_solve_options(const SolverInfo& info, const SolveOptions& options) {
 
 SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem, const SolveOptions& options) {
   check_solve_options(info, options);
+  if (problem.connected_required() && !info.capabilities.connected)
+    throw std::invalid_argument("solver '" + info.name + "' plans by its own rules and cannot keep states connected (solvers that do: " +
+                                solvers_with(&SolverCapabilities::connected) + ")");
   SolveResult result = info.make(params)->solve(problem, options);
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);

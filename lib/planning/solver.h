@@ -65,6 +65,7 @@ struct SolverCapabilities {
   bool trace = false;              // writes its working for people (SolveOptions::trace, --trace)
   bool seeded = false;             // randomised: the result depends on SolveOptions::seed
   bool subassemblies = true;       // takes subassembly steps when the problem allows them
+  bool connected = true;           // keeps every state connected when the problem asks (Problem::require_connected)
   // Plans selective disassembly (reaching targets). Given complete disassembly it makes every
   // part that is not fixed a target, and may then find no plan where one exists.
   bool selective = false;

@@ -82,7 +82,7 @@ ParamSpec stop_at_bound_param() {
 
 // Single-part removals (fasteners inserted after), fewest removals by the paper's rules.
 static SolverCapabilities wave_capabilities() {
-  return {.trace = true, .subassemblies = false, .selective = true, .minimises = {ObjectiveKind::removals}};
+  return {.trace = true, .subassemblies = false, .connected = false, .selective = true, .minimises = {ObjectiveKind::removals}};
 }
 
 SolverInfo mwp_solver_info() {

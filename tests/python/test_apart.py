@@ -104,6 +104,7 @@ def test_solver_registry_declares_parameters_and_capabilities():
     assert solvers["exact"]["capabilities"]["proves_optimality"]
     assert solvers["bnb"]["capabilities"]["search_tree"]
     assert solvers["mwp"]["capabilities"]["minimises"] == ["removals"]
+    assert solvers["exact"]["capabilities"]["connected"] and not solvers["mwp"]["capabilities"]["connected"]
     assert {p["name"] for p in solvers["beam"]["params"]} == {"width"}
 
 

@@ -72,10 +72,12 @@ add_test(NAME cli.run.unknown_key COMMAND bash ${EXPECT} 2 "bad-key.yaml:5: unkn
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-key.yaml)
 add_test(NAME cli.run.unknown_solver COMMAND bash ${EXPECT} 2 "bad-solver.yaml:6: unknown solver 'tabu'"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-solver.yaml)
+add_test(NAME cli.run.connected_with_a_wave_solver COMMAND bash ${EXPECT} 2 "bad-connected.yaml:4: dataset 'stack' asks for connected states, which solver entry 'mwp' cannot keep"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-connected.yaml)
 add_test(NAME cli.run.missing_file COMMAND bash ${EXPECT} 2 "dataset file 'no/such.yaml' not found"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/missing-file.yaml)
 # Paths in configs are relative to the working directory: the repository, as for a user.
-set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.connected_with_a_wave_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # apart precedence: each graph from the command line; a precedence file through apart plan.
 add_test(NAME cli.precedence.contact COMMAND bash ${EXPECT} 0 "middle -- top: face 100 mm\\^2"

@@ -30,6 +30,7 @@ row 2 "a value that is no number" "$apart" plan "$stack" --seed abc
 row 2 "an option that does not apply (graph)" "$apart" precedence "$stack" --graph ndbg --dot "$scratch/x.dot"
 row 2 "an option that does not apply (solver)" "$apart" plan "$stack" --solver exact --dot "$scratch/x.dot"
 row 2 "an option that does not apply (deterministic solver, --seed)" "$apart" plan "$stack" --solver exact --seed 3
+row 2 "an option the solver cannot keep (mwp, --connected)" "$apart" plan "$stack" --solver mwp --connected
 row 2 "an option that needs another (ndbg --part without --svg)" "$apart" ndbg "$stack" --part top
 "$apart" plan --json "$stack" > "$scratch/plan.json" 2> /dev/null
 row 2 "an option that does not apply (explode --step without a picture)" "$apart" explode "$stack" "$scratch/plan.json" --out "$scratch/view" --step 1
