@@ -131,7 +131,8 @@ class BranchAndBound : public Solver {
       }
       if (StopReason why = clock.over_budget(st.nodes_expanded + 1); why != StopReason::finished) {
         stop = true, st.stopped_by = why;
-        open_bound = std::min(open_bound, so_far + bound_below(remaining, last()));
+        // (so_far is a sum of costs added and taken off again: rounding can take it below 0.)
+        open_bound = std::min(open_bound, std::max(0.0, so_far + bound_below(remaining, last())));
         return;
       }
       ++st.nodes_expanded;
@@ -144,9 +145,12 @@ class BranchAndBound : public Solver {
       std::erase_if(steps, [&](const Step& s) { return kinds.redundant(s.choice, remaining); });
       for (size_t i = 0; i < steps.size(); ++i) {
         const Step& s = steps[i];
-        if (stop) {  // the steps not taken stay open
-          for (size_t j = i; j < steps.size(); ++j)
-            open_bound = std::min(open_bound, so_far + steps[j].cost + bound_below(remaining - moving_mask(steps[j].choice), steps[j].choice));
+        if (stop) {
+          // The steps not taken stay open. A plan below one of them costs at least the cheapest
+          // such step more than this node, and at least this node's admissible bound. (A bound
+          // per step can be tighter, but 300 spanning trees at each of 300 depths made a stop on
+          // 300 parts take 5 s; steps are sorted, so the cheapest is the first not taken.)
+          open_bound = std::min(open_bound, std::max(0.0, so_far + std::max(steps[i].cost, bound_below(remaining, last()))));
           return;
         }
         double f = so_far + s.cost;
