@@ -201,10 +201,7 @@ class BranchAndBound : public Solver {
         if (problem.subassemblies())
           for (const StepChoice& s : problem.subassembly_choices(remaining)) choices.push_back(s);
         // Connected states change with every removal too: checked at each node, after the cache.
-        if (problem.connected_required()) {
-          const size_t before = problem.floating_groups(remaining);
-          std::erase_if(choices, [&](const StepChoice& c) { return problem.floating_groups(remaining - moving_mask(c)) > before; });
-        }
+        problem.drop_floating(choices, remaining);
       }
       std::vector<Step> steps;
       for (const StepChoice& c : choices) steps.push_back({c, problem.step_cost(last(), c)});

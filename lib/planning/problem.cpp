@@ -147,11 +147,14 @@ std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
   }
   if (subassemblies_)
     for (const StepChoice& s : subassembly_choices(remaining)) out.push_back(s);
-  if (connected_required()) {
-    const size_t before = floating_groups(remaining);
-    std::erase_if(out, [&](const StepChoice& c) { return floating_groups(remaining - moving_mask(c)) > before; });
-  }
+  drop_floating(out, remaining);
   return out;
+}
+
+void Problem::drop_floating(std::vector<StepChoice>& choices, const Mask& remaining) const {
+  if (!connected_required()) return;
+  const size_t before = floating_groups(remaining);
+  std::erase_if(choices, [&](const StepChoice& c) { return floating_groups(remaining - moving_mask(c)) > before; });
 }
 
 std::array<double, 3> Problem::step_point(const StepChoice& c) const {

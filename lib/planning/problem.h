@@ -102,6 +102,8 @@ class Problem {
   bool keeps_connected(const Mask& remaining, const Mask& moving) const {
     return !connected_required() || floating_groups(remaining - moving) <= floating_groups(remaining);
   }
+  // Drops the choices that would leave parts floating (none where connected states are not asked).
+  void drop_floating(std::vector<StepChoice>& choices, const Mask& remaining) const;
 
   // What a step moves and how it is handled: a part's own reference point and tool; a
   // subassembly's point is the mean of its parts' points, and it is taken with the start tool
