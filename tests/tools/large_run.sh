@@ -24,7 +24,8 @@ for solver in ("mwp", "pie"):
     r = runs[("random-300-targets", solver)]
     assert r["cost"] is not None and len(r["sequence"]) < 300, (solver, r.get("cost"))
 exact = runs[("random-300", "exact")]
-assert exact["stats"]["stopped_by"] == "nodes" and "lower_bound" in exact["stats"], exact["stats"]
+# The node budget stops it (the time budget first in the slow sanitized build: both are budgets).
+assert exact["stats"]["stopped_by"] in ("nodes", "time") and "lower_bound" in exact["stats"], exact["stats"]
 print("300-part records:", len(runs))
 PY
 "$apart" table "$store" --metric found | grep -q "| random-300 |"
