@@ -65,9 +65,7 @@ int run(const Options& o) {
     if (o.seed_option->count() > 0 && !info->capabilities.seeded)
       throw CLI::ValidationError("--seed", "solver '" + o.solver + "' is deterministic: a seed does not change its plan (randomised solvers: " +
                                                solvers_with(&SolverCapabilities::seeded) + ")");
-    if (pipeline.problem.connected && !info->capabilities.connected)
-      throw CLI::ValidationError("--connected", "solver '" + o.solver + "' plans by its own rules and cannot keep states connected (solvers that do: " +
-                                                    solvers_with(&SolverCapabilities::connected) + ")");
+    check_connected(*info, pipeline.problem.connected);
   } catch (const std::invalid_argument& e) {
     throw_input_error(path, 0, e.what());
   }

@@ -61,10 +61,10 @@ struct Assembly {
   // unless given as `directions:`.
   std::vector<Vec3> candidate_directions;
   std::vector<std::string> excluded;  // parts left out by exclude_parts, by name
-  std::string clearance;
+  std::string clearance;              // clearance to apply (from the file), then the one applied; "" for none
   // Parts that touched or overlapped before the clearance separated them, by name (recorded only
   // when asked: connected states count them as in contact).
-  std::vector<std::pair<std::string, std::string>> touching_before_clearance;              // clearance to apply (from the file), then the one applied; "" for none
+  std::vector<std::pair<std::string, std::string>> touching_before_clearance;
 
   std::optional<size_t> find(const std::string& part_name) const;
 };

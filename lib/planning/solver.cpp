@@ -119,11 +119,15 @@ void check_solve_options(const SolverInfo& info, const SolveOptions& options) {
                                 solvers_with(&SolverCapabilities::trace) + ")");
 }
 
-SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem, const SolveOptions& options) {
-  check_solve_options(info, options);
-  if (problem.connected_required() && !info.capabilities.connected)
+void check_connected(const SolverInfo& info, bool connected) {
+  if (connected && !info.capabilities.connected)
     throw std::invalid_argument("solver '" + info.name + "' plans by its own rules and cannot keep states connected (solvers that do: " +
                                 solvers_with(&SolverCapabilities::connected) + ")");
+}
+
+SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem, const SolveOptions& options) {
+  check_solve_options(info, options);
+  check_connected(info, problem.connected_required());
   SolveResult result = info.make(params)->solve(problem, options);
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);
