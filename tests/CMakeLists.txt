@@ -24,6 +24,7 @@ set(APART_TEST_SOURCES
   geometry/mesh_blocking_test.cpp
   geometry/visibility_test.cpp
   blocking/direction_cells_test.cpp
+  blocking/boundary_cells_test.cpp
   blocking/cone_table_test.cpp
   blocking/engines_agree_test.cpp
   blocking/mesh_table_test.cpp

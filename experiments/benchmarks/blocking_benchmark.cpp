@@ -23,12 +23,16 @@ void report(benchmark::State& state, const ConeTableStats& s, const BlockingTabl
   state.counters["cones_s"] = s.cones_seconds;
   state.counters["cells_s"] = s.cells_seconds;
   state.counters["table_s"] = s.table_seconds;
+  if (s.cone_arcs) state.counters["cone_arcs"] = static_cast<double>(s.cone_arcs);
+  if (s.boundary_arcs) state.counters["boundary_arcs"] = static_cast<double>(s.boundary_arcs);
 }
 
-void cone_table(benchmark::State& state, const Assembly& a) {
+// `region_boundaries` off: the cells of every cone circle (the engine before issue 15), beside the
+// default in the same run.
+void cone_table(benchmark::State& state, const Assembly& a, bool region_boundaries = true) {
   for (auto _ : state) {
     ConeTableStats stats;
-    BlockingTable t = build_cone_table(a, {}, &stats);
+    BlockingTable t = build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries});
     benchmark::DoNotOptimize(t);
     report(state, stats, t);
     state.SetComplexityN(static_cast<int64_t>(stats.piece_pairs));
@@ -58,6 +62,10 @@ void BM_Cones_CubeGrid(benchmark::State& s) { cone_table(s, datasets::cube_grid(
 void BM_Cones_PlateStack(benchmark::State& s) { cone_table(s, datasets::plate_stack(static_cast<int>(s.range(0)))); }
 void BM_Cones_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0)))); }
 void BM_Cones_LogCabin(benchmark::State& s) { cone_table(s, datasets::log_cabin(static_cast<int>(s.range(0)))); }
+void BM_ConesAllCircles_CubeGrid(benchmark::State& s) { cone_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), false); }
+void BM_ConesAllCircles_PlateStack(benchmark::State& s) { cone_table(s, datasets::plate_stack(static_cast<int>(s.range(0))), false); }
+void BM_ConesAllCircles_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0))), false); }
+void BM_ConesAllCircles_LogCabin(benchmark::State& s) { cone_table(s, datasets::log_cabin(static_cast<int>(s.range(0))), false); }
 void BM_Cones_RandomCells(benchmark::State& s) {
   std::mt19937 rng(1);
   cone_table(s, datasets::random_assembly(rng, {static_cast<int>(s.range(0)), static_cast<int>(s.range(0)), false, false}));
@@ -93,6 +101,10 @@ BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->I
 BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesAllCircles_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesAllCircles_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesAllCircles_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesAllCircles_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 // The mesh engine up to 1,000 parts (cube grid 10), each beside the filter-and-GMP path.
 BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);

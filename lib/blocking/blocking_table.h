@@ -34,6 +34,10 @@ class BlockingTable {
   const std::vector<std::string>& part_names() const { return names_; }
   const std::vector<DirectionCell>& cells() const { return cells_; }
   bool continuous() const { return continuous_; }  // cells of the whole sphere, or a finite set
+  // Which continuous cell bounds which (empty for a finite direction set, or where unknown):
+  // what NDBG regions are made of (precedence/ndbg_regions.h).
+  const std::vector<CellIncidence>& incidences() const { return incidences_; }
+  void set_incidences(std::vector<CellIncidence> incidences) { incidences_ = std::move(incidences); }
 
   // Parts that block `part` moving along the cell's directions.
   PartSet blockers(size_t part, size_t cell, Scope scope) const;
@@ -53,6 +57,7 @@ class BlockingTable {
   std::vector<std::string> names_;
   std::vector<DirectionCell> cells_;
   bool continuous_;
+  std::vector<CellIncidence> incidences_;
   // One flat bit matrix per scope: words_ 64-bit words per (cell, part), row cell * parts + part.
   // (A PartSet per entry meant millions of small allocations for fine cell arrangements.)
   size_t words_ = 1;

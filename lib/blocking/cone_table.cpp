@@ -1,5 +1,6 @@
 #include "blocking/cone_table.h"
 
+#include "blocking/boundary_cells.h"
 #include "core/error.h"
 #include "core/integer_vector.h"
 #include "core/parallel.h"
@@ -52,9 +53,20 @@ struct PartPairCones {
   std::vector<IndexedCone> cones;
 };
 
+// The points of the circle and the arcs between them alternate: each point bounds its two arcs.
+std::vector<CellIncidence> circle_incidences(size_t cells) {
+  std::vector<CellIncidence> out;
+  for (size_t c = 0; c + 1 < cells; c += 2) {
+    out.push_back({static_cast<uint32_t>(c), static_cast<uint32_t>(c + 1)});
+    out.push_back({static_cast<uint32_t>(c), static_cast<uint32_t>((c + cells - 1) % cells)});
+  }
+  return out;
+}
+
 }  // namespace
 
-BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats) {
+BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats,
+                               const ConeTableOptions& options) {
   require_sound_solids(assembly, assembly.source);
   ConeTableStats local_stats;
   ConeTableStats& st = stats ? *stats : local_stats;
@@ -84,6 +96,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   st.piece_pairs = piece_pairs.size();
 
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
+  std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
   for (size_t k = 0; k < piece_pairs.size(); ++k) {
@@ -92,6 +105,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     if (pairs.empty() || pairs[pairs.size() - 2].obstacle != i || pairs.back().obstacle != j) {
       pairs.push_back({i, j, {}});
       pairs.push_back({j, i, {}});
+      pair_cones.emplace_back();
     }
     if (cone.relation == PieceRelation::overlapping)
       throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
@@ -104,14 +118,21 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
     pairs[pairs.size() - 2].cones.push_back(std::move(indexed));
     pairs.back().cones.push_back(std::move(reverse));
+    pair_cones.back().push_back(cone);
   }
   st.cones_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
   std::vector<DirectionCell> cells;
+  std::vector<CellIncidence> incidences;
   bool continuous = directions.empty();
-  if (continuous) {
+  if (continuous && assembly.dimension == 3 && options.region_boundaries) {
+    BoundaryCells boundary = boundary_cells(pair_cones);
+    cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
+    st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
+  } else if (continuous) {
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);
+    if (assembly.dimension == 2) incidences = circle_incidences(cells.size());
   } else {
     for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   }
@@ -122,6 +143,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
   BlockingTable table(names, cells, continuous);
+  table.set_incidences(std::move(incidences));
   // Per plane the cells on its negative and its positive side; a cone (open half-spaces
   // sense * plane . d < 0) holds the intersection of its faces' sides, a part pair blocks on the
   // union of its cones: word-parallel bitset operations instead of a test per cell and cone.

@@ -7,14 +7,21 @@
 
 namespace apart {
 
+struct ConeTableOptions {
+  // Continuous cells from the boundaries of the blocked regions (blocking/boundary_cells.h); off:
+  // the arrangement of every cone's bounding great circles (blocking/direction_cells.h), the
+  // engine before issue 15, kept to check the new one against and to measure it beside.
+  bool region_boundaries = true;
+};
+
 struct ConeTableStats {
   size_t pieces = 0, piece_pairs = 0, contacts = 0, planes = 0;
+  size_t cone_arcs = 0, boundary_arcs = 0;  // region boundaries: all face arcs, the ones kept
   double pieces_seconds = 0, cones_seconds = 0, cells_seconds = 0, table_seconds = 0;
 };
 
-// Continuous cells (the arrangement of all cone boundaries) when `directions` is empty, else the
-// given finite direction set. Annotations applied. Throws InputError for overlapping pieces.
+// Continuous cells when `directions` is empty, else the given finite direction set. Annotations applied. Throws InputError for overlapping pieces.
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions = {},
-                               ConeTableStats* stats = nullptr);
+                               ConeTableStats* stats = nullptr, const ConeTableOptions& options = {});
 
 }  // namespace apart

@@ -14,6 +14,7 @@
 
 #include "core/vector.h"
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct DirectionCell {
                        // leaving along the representative; zero for a single translation
   bool two_step() const { return !(first_move == Vec3{}); }
   friend bool operator==(const DirectionCell&, const DirectionCell&) = default;
+};
+
+// Cell `lower` lies on the boundary of cell `higher` (a vertex on an arc or a face's rim, an arc
+// on a face's rim): what connects cells into regions.
+struct CellIncidence {
+  uint32_t lower, higher;
+  friend bool operator==(const CellIncidence&, const CellIncidence&) = default;
 };
 
 // The plane through the origin with normal n, named once: the primitive normal whose first

@@ -1,0 +1,44 @@
+// Direction cells from the boundaries of the blocked regions only (issue 15), not from every
+// bounding great circle of every cone.
+//
+// For a part pair (obstacle, moving) the directions in which the obstacle blocks are the union of
+// its piece-pair cones, open and convex each; where it blocks locally, the union of the touching
+// ones. The directional blocking graph changes only where one of these regions begins or ends.
+// So per part pair: the arrangement of its own cones' face arcs, a status (blocks globally,
+// locally) for every cell of it, and only the arcs where the status changes are kept: an edge
+// whose status differs from a face beside it, and, around a vertex whose status differs from a
+// cell it bounds (a point left free between cones that meet there), every edge at that vertex.
+// Arcs inside the union cut nothing. The cells are those of the overlay of what was kept, for
+// both senses of each pair (the reverse pair's region is the antipodal one), and the blocking
+// graph is constant on each: every boundary that changes a pair's status is in the overlay.
+// A pair with a single cone keeps all of its arcs (its region is the cone).
+//
+// Cells of all dimensions come with exact representatives, as from sphere_cells, and with their
+// incidences (a vertex on an edge, an edge or vertex on the rim of a face): what the NDBG regions
+// (maximal connected sets of cells with one blocking graph) are made of.
+#pragma once
+
+#include "blocking/direction_cells.h"
+#include "geometry/blocking_cone.h"
+#include "geometry/sphere_arrangement.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace apart {
+
+struct BoundaryCells {
+  std::vector<DirectionCell> cells;
+  std::vector<CellIncidence> incidences;
+  size_t input_arcs = 0, kept_arcs = 0;  // face arcs of all cones; arcs on the regions' boundaries
+};
+
+// One entry per unordered part pair: the cones of the first part (obstacle) against the second
+// (moving); the reverse sense is implied. Cones without normals block nothing and are skipped.
+BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones);
+
+// The arcs of the boundary of one open convex cone {d : n.d < 0 for all normals n}: per face the
+// arc of its circle where the other faces hold (n.d <= 0), a whole circle for a half-space.
+std::vector<GreatArc> cone_boundary_arcs(const std::vector<Vec3>& normals);
+
+}  // namespace apart

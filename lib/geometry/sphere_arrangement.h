@@ -1,0 +1,55 @@
+// The cells that great-circle arcs cut on the sphere of directions: vertices, edges and faces
+// with an exact representative each and who bounds whom. CGAL's Arrangement_on_surface_2 with
+// geodesic arcs computes the map (exact, one aggregated sweep); this header is CGAL-free.
+//
+// Only the arcs given cut the sphere (an arc ending on a circle does not extend it), so a cell
+// may be bounded by parts of many circles and a face may have holes. CGAL splits arcs into
+// x-monotone pieces at the identification meridian and the poles: such a split point, where one
+// great circle simply continues, is no vertex here, and the pieces on either side are one edge.
+#pragma once
+
+#include "core/vector.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace apart {
+
+// The arc of the great circle {d : normal . d = 0} from `source` counter-clockwise about
+// `normal` (seen from its tip) to `target`; `full`: the whole circle, source and target unused.
+// Integer coordinates are cheapest; any rational ones work.
+struct GreatArc {
+  Vec3 source, target, normal;
+  bool full = false;
+};
+
+struct SphereArrangement {
+  static constexpr size_t none = static_cast<size_t>(-1);
+  struct Vertex {
+    Vec3 point;                 // primitive integer direction
+    std::vector<size_t> edges;  // incident edges (an edge whose both ends are here appears twice)
+  };
+  struct Edge {
+    Vec3 interior;           // primitive integer direction strictly inside the edge
+    Vec3 normal;             // its circle, oriented so that `left` lies on the side normal . d > 0
+    size_t left = 0, right = 0;  // faces on either side (the same face for an edge inside a face)
+    size_t ends[2] = {none, none};  // first and last vertex along the normal's sense; none: a whole circle
+    std::vector<GreatArc> pieces;   // the edge as arcs (x-monotone pieces), in order
+  };
+  struct Face {
+    Vec3 interior;  // primitive integer direction strictly inside the face
+  };
+  std::vector<Vertex> vertices;
+  std::vector<Edge> edges;
+  std::vector<Face> faces;
+};
+
+// A direction strictly inside the arc from s counter-clockwise about n to t (s == t: the whole
+// circle but s), weighted k : 1 where that is possible: other weights give other points.
+Vec3 point_inside_arc(const Vec3& s, const Vec3& t, const Vec3& n, int k = 1);
+
+// The arrangement of the given arcs (none: one face, the whole sphere). Deterministic: the same
+// arcs in the same order give the same cells in the same order.
+SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs);
+
+}  // namespace apart
