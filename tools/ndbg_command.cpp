@@ -9,6 +9,7 @@
 
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
+#include "blocking/ndbg_regions.h"
 #include "blocking/separation.h"
 #include "blocking/sphere_picture.h"
 #include "core/error.h"
@@ -71,6 +72,27 @@ int run(const Options& o) {
   out["continuous"] = table.continuous();
   for (auto [d, n] : by_dimension) out["cells"][cell_kind(d, dim)] = n;
   out["distinct_blocking_graphs"] = graphs.size();
+  // Regions: connected cells with one blocking graph, what the cells' cutting does not change.
+  std::vector<NdbgRegion> regions = ndbg_regions(table);
+  std::map<int, size_t> regions_by_dimension;
+  for (const NdbgRegion& r : regions) regions_by_dimension[r.dimension]++;
+  if (!regions.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const NdbgRegion& r : regions) {
+      nlohmann::json region{{"dimension", r.dimension}, {"cells", r.cells.size()}};
+      put_vector(region, "direction", table.cells()[r.representative].representative, dim);
+      nlohmann::json arcs = nlohmann::json::array();  // [blocker, moving]: the blocker is in the way of the moving part
+      for (size_t p = 0; p < table.part_count(); ++p) {
+        PartSet b = table.blockers(p, r.representative, Scope::global);
+        for (size_t q = b.find_first(); q != PartSet::npos; q = b.find_next(q)) arcs.push_back({table.part_names()[q], table.part_names()[p]});
+      }
+      region["blocking_graph"] = arcs;
+      list.push_back(region);
+    }
+    out["regions"]["count"] = regions.size();
+    for (auto [d, n] : regions_by_dimension) out["regions"][cell_kind(d, dim)] = n;
+    out["regions"]["list"] = list;
+  }
   if (!o.json) {
     std::cout << "assembly " << assembly.source << ": " << table.part_count() << " parts, engine " << engine << ", ";
     if (table.continuous()) {
@@ -82,7 +104,15 @@ int run(const Options& o) {
     } else {
       std::cout << table.cell_count() << " directions";
     }
-    std::cout << "; " << graphs.size() << " distinct directional blocking graphs\n\n";
+    std::cout << "; " << graphs.size() << " distinct directional blocking graphs";
+    if (!regions.empty()) {
+      std::cout << "; " << regions.size() << " NDBG regions (";
+      const char* sep = "";
+      for (auto it = regions_by_dimension.rbegin(); it != regions_by_dimension.rend(); ++it, sep = ", ")
+        std::cout << sep << it->second << " of dimension " << it->first;
+      std::cout << ")";
+    }
+    std::cout << "\n\n";
   }
   for (size_t p = 0; p < table.part_count(); ++p) {
     std::vector<size_t> free = table.removable(p, everything);

@@ -4,6 +4,7 @@
 // must carry exactly the blocking graphs the old ones carry.
 #include "blocking/boundary_cells.h"
 #include "blocking/cone_table.h"
+#include "blocking/ndbg_regions.h"
 
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
@@ -138,6 +139,105 @@ TEST(BoundaryCells, SameBlockingGraphsAsEveryCircleOnStickAssemblies) {
   EXPECT_LT(new_cells, old_cells);
   std::cout << "[ cells    ] woodpile 4, log cabin 4, plate stack 2: " << old_cells << " cells from every circle, "
             << new_cells << " from the region boundaries\n";
+}
+
+Part boxes(const std::string& name, const std::vector<std::pair<Vec3, Vec3>>& list, bool fixed = false) {
+  Part part;
+  part.name = name;
+  part.convex_pieces = true;
+  part.fixed = fixed;
+  for (const auto& [lo, hi] : list) part.solids.push_back(box_mesh(lo, hi));
+  return part;
+}
+
+Assembly assembled(std::vector<Part> parts) {
+  Assembly a;
+  a.source = "test";
+  a.parts = std::move(parts);
+  place_geometry(a);
+  return a;
+}
+
+// One assembly, three ways to be free: a square peg in a square hole leaves only straight up (an
+// isolated vertex of the sphere), a block in a channel on the floor slides along the channel or
+// lifts (the closed half circle x = 0, z >= 0: an arc), a block on the open floor leaves upward
+// (a face of directions, less those towards the channel's wall).
+TEST(BoundaryCells, FreeDirectionsThatAreAVertexAnArcAndAFace) {
+  Assembly a = assembled({boxes("floor", {{{0, 0, -1}, {12, 4, 0}}}, true),
+                          boxes("holder", {{{0, 0, 0}, {1, 3, 2}}, {{2, 0, 0}, {3, 3, 2}}, {{1, 0, 0}, {2, 1, 2}}, {{1, 2, 0}, {2, 3, 2}}}),
+                          boxes("peg", {{{1, 1, 0}, {2, 2, 3}}}),
+                          boxes("channel", {{{5, 0, 0}, {6, 4, 2}}, {{7, 0, 0}, {8, 4, 2}}}),
+                          boxes("slider", {{{6, 1, 0}, {7, 3, 1}}}),
+                          boxes("block", {{{9, 1, 0}, {11, 3, 1}}})});
+  BlockingTable table = build_cone_table(a);
+  PartSet all = all_parts(a.parts.size());
+  auto free_of = [&](size_t part) { return table.removable(part, all); };
+  std::vector<size_t> peg = free_of(2), slider = free_of(4), block = free_of(5);
+  ASSERT_EQ(peg.size(), 1u);
+  EXPECT_EQ(table.cells()[peg[0]].dimension, 0);
+  EXPECT_EQ(table.cells()[peg[0]].representative, (Vec3{0, 0, 1}));
+  int slider_top = -1, block_top = -1;
+  bool straight_up_slides = false;
+  for (size_t c : slider) {
+    const DirectionCell& cell = table.cells()[c];
+    slider_top = std::max(slider_top, cell.dimension);
+    EXPECT_EQ(cell.representative.x, 0) << to_string(cell.representative);
+    EXPECT_GE(cell.representative.z, 0) << to_string(cell.representative);
+  }
+  for (const Vec3& d : {Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{0, 0, 1}})
+    straight_up_slides |= std::any_of(slider.begin(), slider.end(), [&](size_t c) { return table.cells()[c].representative == d; });
+  EXPECT_EQ(slider_top, 1);
+  EXPECT_TRUE(straight_up_slides);  // the half circle's ends (along the channel) are vertices
+  for (size_t c : block) {
+    block_top = std::max(block_top, table.cells()[c].dimension);
+    EXPECT_GE(table.cells()[c].representative.z, 0);
+  }
+  EXPECT_EQ(block_top, 2);
+  // The same on the old cells, with the peg's vertex among many more cells.
+  BlockingTable old = build_cone_table(a, {}, nullptr, {.region_boundaries = false});
+  std::vector<size_t> old_peg = old.removable(2, all);
+  ASSERT_EQ(old_peg.size(), 1u);
+  EXPECT_EQ(old.cells()[old_peg[0]].representative, (Vec3{0, 0, 1}));
+  EXPECT_LT(table.cell_count(), old.cell_count());
+}
+
+TEST(NdbgRegions, TwoStackedBoxesHaveAnUpperALowerAndAnEquatorRegion) {
+  Assembly a = assembled({boxes("top", {{{0, 0, 0}, {1, 1, 1}}}), boxes("bottom", {{{0, 0, -1}, {1, 1, 0}}})});
+  BlockingTable table = build_cone_table(a);
+  std::vector<NdbgRegion> regions = ndbg_regions(table);
+  std::map<int, size_t> by_dimension;
+  for (const NdbgRegion& r : regions) ++by_dimension[r.dimension];
+  EXPECT_EQ(by_dimension, (std::map<int, size_t>{{1, 1}, {2, 2}}));
+  for (const NdbgRegion& r : regions)
+    for (size_t c : r.cells)
+      EXPECT_EQ(table.blockers(0, c, Scope::global), table.blockers(0, r.representative, Scope::global));
+}
+
+TEST(NdbgRegions, EachRegionHasOneGraphAndNeighbouringRegionsDiffer) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 30; ++k) {
+    Assembly a = datasets::random_assembly(rng, {3 + k % 4, 2 + k % 3, k % 2 == 0, false});
+    BlockingTable t = build_cone_table(a);
+    std::vector<NdbgRegion> regions = ndbg_regions(t);
+    std::vector<size_t> region_of(t.cell_count());
+    size_t cells = 0;
+    for (size_t r = 0; r < regions.size(); ++r) {
+      cells += regions[r].cells.size();
+      for (size_t c : regions[r].cells) {
+        region_of[c] = r;
+        for (size_t p = 0; p < t.part_count(); ++p)
+          EXPECT_EQ(t.blockers(p, c, Scope::global), t.blockers(p, regions[r].representative, Scope::global));
+      }
+    }
+    EXPECT_EQ(cells, t.cell_count());
+    // Maximal: two incident cells in different regions have different graphs.
+    for (const CellIncidence& i : t.incidences()) {
+      if (region_of[i.lower] == region_of[i.higher]) continue;
+      bool differ = false;
+      for (size_t p = 0; p < t.part_count(); ++p) differ |= t.blockers(p, i.lower, Scope::global) != t.blockers(p, i.higher, Scope::global);
+      EXPECT_TRUE(differ) << "assembly " << k;
+    }
+  }
 }
 
 }  // namespace
