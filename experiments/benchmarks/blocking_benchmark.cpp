@@ -25,6 +25,7 @@ void report(benchmark::State& state, const ConeTableStats& s, const BlockingTabl
   state.counters["table_s"] = s.table_seconds;
   if (s.cone_arcs) state.counters["cone_arcs"] = static_cast<double>(s.cone_arcs);
   if (s.boundary_arcs) state.counters["boundary_arcs"] = static_cast<double>(s.boundary_arcs);
+  if (s.cone_arcs) state.counters["pairs_s"] = s.pairs_seconds, state.counters["overlay_s"] = s.overlay_seconds;
 }
 
 // `region_boundaries` off: the cells of every cone circle (the engine before issue 15), beside the

@@ -4,6 +4,9 @@
 #include "core/parallel.h"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
+#include <type_traits>
 #include <map>
 #include <tuple>
 
@@ -11,26 +14,6 @@ namespace apart {
 namespace {
 
 Vec3 negated(const Vec3& v) { return Rational(-1) * v; }
-
-Vec3 some_perpendicular(const Vec3& n) {
-  Vec3 axis = n.x == 0 ? Vec3{1, 0, 0} : Vec3{0, 0, 1};
-  if (is_zero(cross(n, axis))) axis = Vec3{0, 1, 0};
-  return cross(n, axis);
-}
-
-// Counter-clockwise order about n, starting at u.
-struct AngleLess {
-  Vec3 n, u, v;
-  explicit AngleLess(const Vec3& normal) : n(normal), u(some_perpendicular(normal)), v(cross(normal, u)) {}
-  int half(const Vec3& d) const {
-    int y = sgn(dot(d, v)), x = sgn(dot(d, u));
-    return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
-  }
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    int ha = half(a), hb = half(b);
-    return ha != hb ? ha < hb : sgn(dot(cross(a, b), n)) > 0;
-  }
-};
 
 // What a part pair does along a direction: bit 0 blocks globally, bit 1 locally.
 struct PairRegion {
@@ -62,74 +45,163 @@ std::vector<GreatArc> region_boundary(const std::vector<BlockingCone>& cones, si
   }
   input = arcs.size();
   if (region.cones.size() <= 1) return arcs;  // one convex cone: all of its rim changes the status
-  SphereArrangement arrangement = arrange_great_arcs(arcs);
-  std::vector<uint8_t> face(arrangement.faces.size()), edge(arrangement.edges.size());
-  for (size_t f = 0; f < face.size(); ++f) face[f] = region.status(arrangement.faces[f].interior);
-  for (size_t e = 0; e < edge.size(); ++e) edge[e] = region.status(arrangement.edges[e].interior);
-  auto changes = [&](const SphereArrangement::Edge& e, uint8_t s) { return s != face[e.left] || s != face[e.right]; };
-  std::vector<bool> keep(edge.size(), false);
-  for (size_t e = 0; e < edge.size(); ++e) keep[e] = changes(arrangement.edges[e], edge[e]);
-  for (const SphereArrangement::Vertex& v : arrangement.vertices) {
-    uint8_t s = region.status(v.point);
-    bool lone = std::any_of(v.edges.begin(), v.edges.end(),
-                            [&](size_t e) { return s != edge[e] || changes(arrangement.edges[e], s); });
-    if (lone)
-      for (size_t e : v.edges) keep[e] = true;
-  }
+  auto keep = [&](const SphereArrangement& arrangement) {
+    std::vector<uint8_t> face(arrangement.faces.size()), edge(arrangement.edges.size());
+    for (size_t f = 0; f < face.size(); ++f) face[f] = region.status(arrangement.faces[f].interior);
+    for (size_t e = 0; e < edge.size(); ++e) edge[e] = region.status(arrangement.edges[e].interior);
+    auto changes = [&](const SphereArrangement::Edge& e, uint8_t s) { return s != face[e.left] || s != face[e.right]; };
+    std::vector<bool> kept(edge.size(), false);
+    for (size_t e = 0; e < edge.size(); ++e) kept[e] = changes(arrangement.edges[e], edge[e]);
+    for (const SphereArrangement::Vertex& v : arrangement.vertices) {
+      uint8_t s = region.status(v.point);
+      bool lone = std::any_of(v.edges.begin(), v.edges.end(),
+                              [&](size_t e) { return s != edge[e] || changes(arrangement.edges[e], s); });
+      if (lone)
+        for (size_t e : v.edges) kept[e] = true;
+    }
+    return kept;
+  };
+  SphereArrangement arrangement = arrange_great_arcs(arcs, keep);
   std::vector<GreatArc> kept;
-  for (size_t e = 0; e < edge.size(); ++e)
-    if (keep[e]) kept.insert(kept.end(), arrangement.edges[e].pieces.begin(), arrangement.edges[e].pieces.end());
+  for (const SphereArrangement::Edge& e : arrangement.edges) kept.insert(kept.end(), e.pieces.begin(), e.pieces.end());
   return kept;
 }
 
-using ArcKey = std::tuple<std::string, std::string, std::string, bool>;
+// An arc by its primitive end directions and normal (whole circles: the normal alone).
+using ArcKey = std::array<mpz_class, 10>;
 ArcKey key_of(const GreatArc& a) {
-  if (a.full) return {"", "", to_string(primitive(a.normal)), true};
-  return {to_string(primitive(a.source)), to_string(primitive(a.target)), to_string(primitive(a.normal)), false};
+  ArcKey key;
+  auto put = [&](size_t at, const Vec3& v) {
+    Vec3 p = primitive(v);
+    for (int c = 0; c < 3; ++c) key[at + static_cast<size_t>(c)] = p[c].get_num();
+  };
+  put(0, a.normal);
+  key[3] = a.full ? 1 : 0;
+  if (!a.full) put(4, a.source), put(7, a.target);
+  return key;
 }
 
 }  // namespace
 
+namespace {
+
+// The rims of one cone in integer arithmetic: I = __int128 where every normal's coordinates are
+// below 2^15 in magnitude (rays, cross products of two normals, stay below 2^31, the sign tests'
+// products below 2^80), GMP integers otherwise. No division anywhere: rays are cross products,
+// points inside arcs integer combinations of their ends.
+template <class I>
+struct ConeRims {
+  using V = std::array<I, 3>;
+  static V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+  static I dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  static int sign(const I& x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
+  static bool zero(const V& a) { return a[0] == 0 && a[1] == 0 && a[2] == 0; }
+  static V negated(const V& a) { return {-a[0], -a[1], -a[2]}; }
+  static V combine(const I& p, const V& a, const I& q, const V& b) { return {p * a[0] + q * b[0], p * a[1] + q * b[1], p * a[2] + q * b[2]}; }
+  static I gcd(I a, I b) {
+    if (a < 0) a = -a;
+    if (b < 0) b = -b;
+    while (b != 0) {
+      I r = a % b;
+      a = b, b = r;
+    }
+    return a;
+  }
+  static V primitive(V v) {
+    I g = gcd(gcd(v[0], v[1]), v[2]);
+    if (g > 1)
+      for (I& c : v) c /= g;
+    return v;
+  }
+  static Rational rational(const I& x) {
+    if constexpr (std::is_same_v<I, mpz_class>) return Rational(x);
+    else return Rational(static_cast<long>(x));
+  }
+  static Vec3 vec(const V& v) { return {rational(v[0]), rational(v[1]), rational(v[2])}; }
+  static V perpendicular(const V& n) {
+    V axis = n[0] == 0 ? V{1, 0, 0} : V{0, 0, 1};
+    if (zero(cross(n, axis))) axis = V{0, 1, 0};
+    return cross(n, axis);
+  }
+  // inside the arc from s counter-clockwise about n to t (point_inside_arc with k = 1)
+  static V inside(const V& s, const V& t, const V& n) {
+    int turn = sign(dot(cross(s, t), n));
+    if (turn > 0) return combine(1, s, 1, t);
+    if (turn < 0) return combine(-1, s, -1, t);
+    if (dot(s, t) < 0) return cross(n, s);
+    return negated(s);
+  }
+
+  static std::vector<GreatArc> arcs(const std::vector<V>& given) {
+    std::vector<V> normals;
+    for (const V& n : given) {
+      V p = primitive(n);
+      if (std::find(normals.begin(), normals.end(), negated(p)) != normals.end()) return {};  // n.d < 0 and -n.d < 0
+      if (std::find(normals.begin(), normals.end(), p) == normals.end()) normals.push_back(p);
+    }
+    std::vector<GreatArc> out;
+    for (size_t a = 0; a < normals.size(); ++a) {
+      auto holds = [&](const V& d) {
+        for (size_t k = 0; k < normals.size(); ++k)
+          if (k != a && dot(normals[k], d) > 0) return false;
+        return true;
+      };
+      // The circle's points where a second face's plane meets it inside the closed cone.
+      std::vector<V> rays;
+      for (size_t k = 0; k < normals.size(); ++k) {
+        if (k == a) continue;
+        V c = primitive(cross(normals[a], normals[k]));
+        for (const V& r : {c, negated(c)})
+          if (holds(r) && std::find(rays.begin(), rays.end(), r) == rays.end()) rays.push_back(r);
+      }
+      const V& n = normals[a];
+      if (rays.empty()) {
+        if (holds(perpendicular(n))) out.push_back({{}, {}, vec(n), true});
+        continue;
+      }
+      // counter-clockwise about n from u
+      const V u = perpendicular(n), w = cross(n, u);
+      auto half = [&](const V& d) {
+        int y = sign(dot(d, w)), x = sign(dot(d, u));
+        return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
+      };
+      std::sort(rays.begin(), rays.end(), [&](const V& p, const V& q) {
+        int hp = half(p), hq = half(q);
+        return hp != hq ? hp < hq : sign(dot(cross(p, q), n)) > 0;
+      });
+      for (size_t i = 0; i < rays.size(); ++i) {
+        const V &s = rays[i], &t = rays[(i + 1) % rays.size()];
+        if (holds(inside(s, t, n))) out.push_back({vec(s), vec(t), vec(n), false});
+      }
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
 std::vector<GreatArc> cone_boundary_arcs(const std::vector<Vec3>& given) {
-  std::vector<Vec3> normals;
+  bool small = true;
+  std::vector<ConeRims<mpz_class>::V> big;
   for (const Vec3& n : given) {
     Vec3 p = primitive(n);
-    if (std::find(normals.begin(), normals.end(), negated(p)) != normals.end()) return {};  // n.d < 0 and -n.d < 0
-    if (std::find(normals.begin(), normals.end(), p) == normals.end()) normals.push_back(p);
+    big.push_back({p.x.get_num(), p.y.get_num(), p.z.get_num()});
+    for (const mpz_class& c : big.back()) small = small && abs(c) < (1 << 15);
   }
-  std::vector<GreatArc> arcs;
-  for (size_t a = 0; a < normals.size(); ++a) {
-    auto holds = [&](const Vec3& d) {
-      for (size_t k = 0; k < normals.size(); ++k)
-        if (k != a && dot(normals[k], d) > 0) return false;
-      return true;
-    };
-    // The circle's points where a second face's plane meets it inside the closed cone.
-    std::vector<Vec3> rays;
-    for (size_t k = 0; k < normals.size(); ++k) {
-      if (k == a) continue;
-      Vec3 c = primitive(cross(normals[a], normals[k]));
-      for (const Vec3& r : {c, negated(c)})
-        if (holds(r) && std::find(rays.begin(), rays.end(), r) == rays.end()) rays.push_back(r);
-    }
-    if (rays.empty()) {
-      if (holds(some_perpendicular(normals[a]))) arcs.push_back({{}, {}, normals[a], true});
-      continue;
-    }
-    std::sort(rays.begin(), rays.end(), AngleLess(normals[a]));
-    for (size_t i = 0; i < rays.size(); ++i) {
-      const Vec3 &s = rays[i], &t = rays[(i + 1) % rays.size()];
-      if (holds(point_inside_arc(s, t, normals[a]))) arcs.push_back({s, t, normals[a], false});
-    }
-  }
-  return arcs;
+  if (!small) return ConeRims<mpz_class>::arcs(big);
+  std::vector<ConeRims<__int128>::V> normals;
+  for (const auto& v : big) normals.push_back({v[0].get_si(), v[1].get_si(), v[2].get_si()});
+  return ConeRims<__int128>::arcs(normals);
 }
 
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones) {
   BoundaryCells out;
   std::vector<std::vector<GreatArc>> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
+  auto start = std::chrono::steady_clock::now();
   parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p]); });
+  out.pairs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  start = std::chrono::steady_clock::now();
   // Both senses of every pair, each arc once: the reverse pair blocks on the antipodal region,
   // and the arc from -s to -t about the same normal is the antipodal arc.
   std::map<ArcKey, size_t> seen;
@@ -161,6 +233,7 @@ BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_
   std::sort(out.incidences.begin(), out.incidences.end(),
             [](const CellIncidence& a, const CellIncidence& b) { return std::tie(a.lower, a.higher) < std::tie(b.lower, b.higher); });
   out.incidences.erase(std::unique(out.incidences.begin(), out.incidences.end()), out.incidences.end());
+  out.overlay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

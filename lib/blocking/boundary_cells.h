@@ -31,6 +31,7 @@ struct BoundaryCells {
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
   size_t input_arcs = 0, kept_arcs = 0;  // face arcs of all cones; arcs on the regions' boundaries
+  double pairs_seconds = 0, overlay_seconds = 0;  // the per-pair arrangements; the overlay
 };
 
 // One entry per unordered part pair: the cones of the first part (obstacle) against the second

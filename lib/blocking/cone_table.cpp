@@ -130,6 +130,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     BoundaryCells boundary = boundary_cells(pair_cones);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
+    st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
   } else if (continuous) {
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);
     if (assembly.dimension == 2) incidences = circle_incidences(cells.size());

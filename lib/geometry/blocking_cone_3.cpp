@@ -8,6 +8,9 @@
 #include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <map>
 #include <tuple>
 
@@ -38,9 +41,78 @@ BlockingCone cone_from_hull(const Hull& hull, bool origin_in_differences, bool o
 
 bool is_double(const Rational& r) { return Rational(r.get_d()) == r; }
 
+// Small coordinates: every vertex coordinate of both pieces times their common denominator is an
+// integer below 2^26 in magnitude (the cone does not change when both pieces are scaled alike).
+// Then differences are integers below 2^27, exact as doubles for the hull's predicates, and a
+// facet normal (a cross product of two differences of them, below 2^57) and its side of the
+// origin (below 2^86) are exact in 128 bits: no rational arithmetic at all. The common case for
+// modelled parts (integer or simple fractional coordinates).
+std::optional<BlockingCone> small_integer_cone(const ConvexPiece& obstacle, const ConvexPiece& moving) {
+  mpz_class denominator = 1;
+  for (const ConvexPiece* piece : {&obstacle, &moving})
+    for (const Vec3& v : piece->vertices)
+      for (int c = 0; c < 3; ++c) mpz_lcm(denominator.get_mpz_t(), denominator.get_mpz_t(), v[c].get_den_mpz_t());
+  const long limit = 1L << 26;
+  using P = std::array<int64_t, 3>;
+  auto scaled = [&](const ConvexPiece& piece, std::vector<P>& out) {
+    for (const Vec3& v : piece.vertices) {
+      P p;
+      for (int c = 0; c < 3; ++c) {
+        mpz_class x = v[c].get_num() * (denominator / v[c].get_den());
+        if (abs(x) >= limit) return false;
+        p[static_cast<size_t>(c)] = x.get_si();
+      }
+      out.push_back(p);
+    }
+    return true;
+  };
+  std::vector<P> a, b;
+  if (!scaled(obstacle, a) || !scaled(moving, b)) return std::nullopt;
+  using IK = CGAL::Epick;
+  std::vector<IK::Point_3> points{IK::Point_3(0, 0, 0)};
+  bool origin_in_differences = false;
+  for (const P& p : a)
+    for (const P& q : b) {
+      P d{p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+      origin_in_differences = origin_in_differences || (d[0] == 0 && d[1] == 0 && d[2] == 0);
+      points.emplace_back(static_cast<double>(d[0]), static_cast<double>(d[1]), static_cast<double>(d[2]));
+    }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  CGAL::Surface_mesh<IK::Point_3> hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  BlockingCone cone;
+  bool inside = true, origin_is_vertex = false;
+  for (auto v : hull.vertices()) origin_is_vertex = origin_is_vertex || hull.point(v) == IK::Point_3(0, 0, 0);
+  using I = __int128;
+  auto exact = [](const IK::Point_3& p) { return std::array<I, 3>{static_cast<I>(p.x()), static_cast<I>(p.y()), static_cast<I>(p.z())}; };
+  for (auto f : hull.faces()) {
+    auto h = hull.halfedge(f);
+    auto p = exact(hull.point(hull.source(h))), q = exact(hull.point(hull.target(h))), r = exact(hull.point(hull.target(hull.next(h))));
+    std::array<I, 3> u{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    std::array<I, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};  // outward
+    I side = -(n[0] * p[0] + n[1] * p[1] + n[2] * p[2]);
+    if (side >= 0) inside = false;
+    if (side != 0) continue;
+    I g = 0;
+    for (I c : n) {
+      for (I x = c < 0 ? -c : c; x != 0;) {
+        I t = g % x;
+        g = x, x = t;
+      }
+    }
+    Vec3 unique{Rational(static_cast<long>(n[0] / g)), Rational(static_cast<long>(n[1] / g)), Rational(static_cast<long>(n[2] / g))};
+    if (std::find(cone.normals.begin(), cone.normals.end(), unique) == cone.normals.end()) cone.normals.push_back(unique);
+  }
+  if (inside) cone.relation = PieceRelation::overlapping;
+  else if (origin_in_differences || !origin_is_vertex) cone.relation = PieceRelation::touching;
+  return cone;
+}
+
 }  // namespace
 
 BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& moving) {
+  if (auto cone = small_integer_cone(obstacle, moving)) return *cone;
   std::vector<Vec3> differences{{0, 0, 0}};
   bool origin_in_differences = false, doubles = true;
   for (const Vec3& a : obstacle.vertices)

@@ -11,6 +11,7 @@
 #include "core/vector.h"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace apart {
@@ -34,7 +35,7 @@ struct SphereArrangement {
     Vec3 normal;             // its circle, oriented so that `left` lies on the side normal . d > 0
     size_t left = 0, right = 0;  // faces on either side (the same face for an edge inside a face)
     size_t ends[2] = {none, none};  // first and last vertex along the normal's sense; none: a whole circle
-    std::vector<GreatArc> pieces;   // the edge as arcs (x-monotone pieces), in order
+    std::vector<GreatArc> pieces;   // the edge as arcs (x-monotone pieces), in order; only where asked for
   };
   struct Face {
     Vec3 interior;  // primitive integer direction strictly inside the face
@@ -48,8 +49,11 @@ struct SphereArrangement {
 // circle but s), weighted k : 1 where that is possible: other weights give other points.
 Vec3 point_inside_arc(const Vec3& s, const Vec3& t, const Vec3& n, int k = 1);
 
+// Given the cells, which edges to return as arcs (their `pieces`), for building on them.
+using KeepEdges = std::function<std::vector<bool>(const SphereArrangement&)>;
+
 // The arrangement of the given arcs (none: one face, the whole sphere). Deterministic: the same
 // arcs in the same order give the same cells in the same order.
-SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs);
+SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep = {});
 
 }  // namespace apart
