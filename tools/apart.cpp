@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const apart::InputError& e) {
     std::cerr << "apart: error: " << e.what() << "\n";
     return 2;
+  } catch (const apart::LimitError& e) {
+    std::cerr << "apart: stopped: " << e.what() << "\n";
+    return 5;
   } catch (const std::exception& e) {
     std::cerr << "apart: internal error: " << e.what() << "\n";
     return 3;

@@ -1,6 +1,12 @@
 #include "blocking/blocking_table.h"
 
+#include "core/error.h"
+
+#include <unistd.h>
+
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 namespace apart {
 
@@ -57,6 +63,30 @@ std::vector<size_t> BlockingTable::separable(const PartSet& subset, const PartSe
     if (!blocked) free.push_back(c);
   }
   return free;
+}
+
+double BlockingTable::bytes_for(size_t parts, size_t cells) {
+  const double words = static_cast<double>(std::max<size_t>(1, (parts + 63) / 64));
+  return 2.0 * 8.0 * words * static_cast<double>(parts) * static_cast<double>(cells);
+}
+
+void require_table_fits(size_t parts, size_t cells, double limit_bytes, const std::string& where) {
+  const double need = BlockingTable::bytes_for(parts, cells);
+  if (limit_bytes <= 0 || need <= limit_bytes) return;
+  auto mib = [](double bytes) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(bytes < 1024.0 * 1024 ? 4 : 0) << bytes / (1024.0 * 1024) << " MiB";
+    return out.str();
+  };
+  throw LimitError(where + ": the blocking table would need about " + mib(need) + " (" + std::to_string(cells) + " cells x " +
+                   std::to_string(parts) + " parts), over the memory limit of " + mib(limit_bytes) +
+                   ": raise --memory-limit (MiB) or use a finite direction set (--axes, --cube, --directions)");
+}
+
+double default_memory_limit_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return 16.0 * 1024 * 1024 * 1024;
+  return 0.75 * static_cast<double>(pages) * static_cast<double>(page);
 }
 
 void apply_annotations(BlockingTable& table, const Assembly& assembly) {

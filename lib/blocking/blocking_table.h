@@ -28,6 +28,8 @@ enum class Scope { global = 0, local = 1 };
 class BlockingTable {
  public:
   BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous);
+  // The bytes a table of that size holds (two bit matrices, cells x parts x parts).
+  static double bytes_for(size_t parts, size_t cells);
 
   size_t part_count() const { return names_.size(); }
   size_t cell_count() const { return cells_.size(); }
@@ -66,6 +68,12 @@ class BlockingTable {
     return bits_[static_cast<int>(scope)].data() + (cell * names_.size() + part) * words_;
   }
 };
+
+// Throws LimitError, with the estimate, when a table of that size would pass `limit_bytes`
+// (0: no limit). Called by the engines before they allocate.
+void require_table_fits(size_t parts, size_t cells, double limit_bytes, const std::string& where);
+// The default memory limit: three quarters of the machine's physical memory.
+double default_memory_limit_bytes();
 
 // Threaded annotations as blockers in every cell.
 void apply_annotations(BlockingTable& table, const Assembly& assembly);

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <map>
+#include <set>
 
 namespace apart {
 namespace {
@@ -132,6 +133,14 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
   } else if (continuous) {
+    if (assembly.dimension == 3) {
+      // Every pair of circles crosses twice: at most 2 C(P, 2) vertices, twice as many edges and
+      // about as many faces as vertices.
+      std::set<std::string> planes;
+      for (const Vec3& n : normals) planes.insert(to_string(canonical_plane(n).first));
+      const size_t p = planes.size(), bound = 4 * p * (p > 0 ? p - 1 : 0) + 2;
+      require_table_fits(assembly.parts.size(), bound, options.memory_limit_bytes, assembly.source);
+    }
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);
     if (assembly.dimension == 2) incidences = circle_incidences(cells.size());
   } else {
@@ -143,6 +152,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   start = std::chrono::steady_clock::now();
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
+  require_table_fits(names.size(), cells.size(), options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, continuous);
   table.set_incidences(std::move(incidences));
   // Per plane the cells on its negative and its positive side; a cone (open half-spaces

@@ -12,6 +12,9 @@ struct ConeTableOptions {
   // the arrangement of every cone's bounding great circles (blocking/direction_cells.h), the
   // engine before issue 15, kept to check the new one against and to measure it beside.
   bool region_boundaries = true;
+  // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
+  // arrangement of every circle is refused before it is built when its bound passes the limit.
+  double memory_limit_bytes = 0;
 };
 
 struct ConeTableStats {

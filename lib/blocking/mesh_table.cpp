@@ -22,6 +22,7 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
+  require_table_fits(names.size(), cells.size(), options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, false);
   const auto start = std::chrono::steady_clock::now();
   const ExactBoundary boundary(assembly);

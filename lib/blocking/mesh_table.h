@@ -12,6 +12,7 @@ struct MeshTableOptions {
   // Decide on 128-bit integers where every projected coordinate is below 2^16 (off: the interval
   // filter and GMP everywhere, the engine as it was; the same table, for tests and benchmarks).
   bool small_integers = true;
+  double memory_limit_bytes = 0;  // refuse (LimitError) a larger table before allocating it; 0: none
 };
 
 struct MeshTableStats {

@@ -77,6 +77,11 @@ std::vector<OptionSpec> make_schema() {
        "also two-step moves: a finite move along one direction, then away along another (Giri 2019 rules 1 and 4; needs "
        "a direction set)",
        G::table, A::flag, [](PipelineOptions& o, V v, W where) { o.table.two_step = parse_switch(one(v, "two_step", where), "two_step", where); }},
+      {"memory_limit", "--memory-limit", "MIB",
+       "refuse a blocking table larger than this many MiB, with its estimate, before building it (default: 3/4 of the "
+       "machine's memory)",
+       G::table, A::value,
+       [](PipelineOptions& o, V v, W where) { o.table.memory_limit_mib = positive(one(v, "memory_limit", where), "memory_limit", where); }},
       // The planning problem.
       {"objective", "--objective", "NAME", std::string("what to minimise: ") + objective_names() + " (default costa)",
        G::planning, A::value,

@@ -56,6 +56,7 @@ struct TableOptions {
   std::vector<Vec3> given;      // for DirectionSet::given
   Engine engine = Engine::automatic;
   bool two_step = false;        // add two-step moves (Giri 2019 rules 1 and 4; a 3D direction set)
+  double memory_limit_mib = 0;  // refuse a blocking table larger than this (0: 3/4 of the machine's memory)
 };
 
 // Everything from an input to a Problem.

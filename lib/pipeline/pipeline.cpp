@@ -226,9 +226,14 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   if (engine_used) *engine_used = engine;
   if (o.two_step && (directions.empty() || assembly.dimension != 3))
     throw_input_error(where, 0, "two-step moves need a 3D assembly and a direction set (--axes, --cube, --directions, --cad-directions)");
+  const double limit = o.memory_limit_mib > 0 ? o.memory_limit_mib * 1024 * 1024 : default_memory_limit_bytes();
   MeshTableOptions mesh;
   mesh.report = report;
-  BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions) : build_mesh_table(assembly, directions, mesh);
+  mesh.memory_limit_bytes = limit;
+  ConeTableOptions cones;
+  cones.memory_limit_bytes = limit;
+  BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
+                                                : build_mesh_table(assembly, directions, mesh);
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 

@@ -6,6 +6,7 @@
 #include "blocking/cone_table.h"
 #include "blocking/ndbg_regions.h"
 
+#include "core/error.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "geometry/check_assembly.h"
@@ -199,6 +200,16 @@ TEST(BoundaryCells, FreeDirectionsThatAreAVertexAnArcAndAFace) {
   ASSERT_EQ(old_peg.size(), 1u);
   EXPECT_EQ(old.cells()[old_peg[0]].representative, (Vec3{0, 0, 1}));
   EXPECT_LT(table.cell_count(), old.cell_count());
+}
+
+TEST(BoundaryCells, TheMemoryLimitRefusesATableBeforeItIsBuilt) {
+  Assembly a = datasets::log_cabin(4);
+  BlockingTable t = build_cone_table(a);
+  const double need = BlockingTable::bytes_for(a.parts.size(), t.cell_count());
+  EXPECT_THROW(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need / 2}), LimitError);
+  EXPECT_EQ(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need}), t);
+  // The arrangement of every circle is refused on its bound, before the arrangement is computed.
+  EXPECT_THROW(build_cone_table(a, {}, nullptr, {.region_boundaries = false, .memory_limit_bytes = need}), LimitError);
 }
 
 TEST(NdbgRegions, TwoStackedBoxesHaveAnUpperALowerAndAnEquatorRegion) {

@@ -40,5 +40,6 @@ row 2 "an unknown solver" "$apart" plan "$stack" --solver frobnicate
 row 4 "no plan exists" "$apart" plan "$data/interlocked-three/assembly.yaml"
 row 4 "the node budget stops the search" "$apart" plan "$data/giri2019-cylinder/assembly.yaml" --solver bnb --node-limit 1
 row 4 "the node budget stops the exact solver (before any plan: no first best plan)" "$apart" plan "$data/giri2019-cylinder/assembly.yaml" --solver exact --param incumbent=0 --node-limit 1
+row 5 "the memory limit refuses the blocking table" "$apart" ndbg "$stack" --memory-limit 0.0001
 [ -e "$scratch/x.dot" ] && { echo "FAIL: a refused option wrote its file"; failures=$((failures + 1)); }
 exit $((failures > 0))
