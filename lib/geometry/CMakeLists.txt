@@ -6,3 +6,9 @@ add_library(apart_geometry STATIC
   self_intersections.cpp overlap_3.cpp overlap_nef_3.cpp contacts_3.cpp blocking_cone_3.cpp convex_decomposition_3.cpp
   visibility_3.cpp half_spaces.cpp joints.cpp sphere_arrangement.cpp)
 target_link_libraries(apart_geometry PUBLIC apart_model PRIVATE CGAL::CGAL)
+# UBSan's vptr check flags CGAL's own arrangement iterators (I_Filtered_iterator downcasts an
+# In_place_list iterator to the derived face type, Arrangement_2_iterators.h:293): CGAL's code,
+# not apart's. The sanitized build checks everything else in this file.
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set_source_files_properties(sphere_arrangement.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()

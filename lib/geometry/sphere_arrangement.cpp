@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -155,11 +156,77 @@ struct Sphere {
 
   static bool same_circle(Halfedge a, Halfedge b) { return zero(cross(of(a->curve().normal()), of(b->curve().normal()))); }
 
+  struct Arc {
+    V source, target, normal;
+    bool full;
+  };
+
+  // The same point set with no two arcs overlapping: per great circle the union of its arcs as
+  // disjoint arcs (or the whole circle). CGAL 5.5's sweep asserts (Surface_sweep_2_impl.h:634,
+  // with assertions on; without them it went on) on overlapping arcs of one circle, which the
+  // cones of a part pair give all the time. The cells depend only on the union of the arcs, so
+  // nothing changes: an end inside a merged arc was a split point.
+  static std::vector<Arc> without_overlaps(const std::vector<Arc>& arcs) {
+    std::map<V, std::vector<Arc>> by_circle;
+    for (Arc a : arcs) {
+      V n = primitive(a.normal);
+      int first = sign(n[0] != 0 ? n[0] : n[1] != 0 ? n[1] : n[2]);
+      if (first < 0) {  // the arc from s counter-clockwise about -n to t runs from t about n to s
+        n = negated(n);
+        std::swap(a.source, a.target);
+      }
+      a.normal = n;
+      by_circle[n].push_back(a);
+    }
+    std::vector<Arc> out;
+    for (const auto& circle : by_circle) {
+      const V& n = circle.first;  // (a named copy: clang 14 lambdas cannot capture structured bindings)
+      const std::vector<Arc>& on = circle.second;
+      const V u = zero(cross(n, V{1, 0, 0})) ? cross(n, V{0, 1, 0}) : cross(n, V{1, 0, 0}), w = cross(n, u);
+      auto half = [&](const V& d) {
+        int y = sign(dot(d, w)), x = sign(dot(d, u));
+        return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
+      };
+      struct End {
+        V d;
+        bool turn;  // the end of the first turn (u seen again after a whole turn)
+      };
+      auto less = [&](const End& a, const End& b) {
+        if (a.turn != b.turn) return !a.turn;
+        int ha = half(a.d), hb = half(b.d);
+        return ha != hb ? ha < hb : sign(dot(cross(a.d, b.d), n)) > 0;
+      };
+      bool full = false;
+      std::vector<std::pair<End, End>> spans;
+      for (const Arc& a : on) {
+        End start{a.source, false}, end{a.target, false};
+        if (a.full || (!less(start, end) && !less(end, start))) full = true;  // a whole circle, or s round to s
+        else if (less(start, end)) spans.push_back({start, end});
+        else {  // past u: split there
+          spans.push_back({start, End{u, true}});
+          if (less(End{u, false}, end)) spans.push_back({End{u, false}, end});
+        }
+      }
+      if (!full) {
+        std::sort(spans.begin(), spans.end(), [&](const auto& a, const auto& b) { return less(a.first, b.first); });
+        std::vector<std::pair<End, End>> merged;
+        for (const auto& span : spans) {
+          if (!merged.empty() && !less(merged.back().second, span.first)) {
+            if (less(merged.back().second, span.second)) merged.back().second = span.second;
+          } else {
+            merged.push_back(span);
+          }
+        }
+        full = merged.size() == 1 && !less(End{u, false}, merged[0].first) && merged[0].second.turn;
+        if (!full)
+          for (const auto& [a, b] : merged) out.push_back({a.d, b.d, n, false});
+      }
+      if (full) out.push_back({{}, {}, n, true});
+    }
+    return out;
+  }
+
   static SphereArrangement arrange(const std::vector<GreatArc>& given, const KeepEdges& keep) {
-    struct Arc {
-      V source, target, normal;
-      bool full;
-    };
     std::vector<Arc> arcs;
     std::vector<V> normals;
     for (const GreatArc& a : given) {
@@ -167,6 +234,8 @@ struct Sphere {
       normals.push_back(arcs.back().normal);
     }
     const Shear shear = shear_avoiding_poles(normals);
+    for (Arc& a : arcs) a = {shear.direction_in(a.source), shear.direction_in(a.target), shear.normal_in(a.normal), a.full};
+    arcs = without_overlaps(arcs);
     Traits traits;
     Arrangement arr(&traits);
     std::vector<typename Traits::Curve_2> curves;
@@ -177,13 +246,13 @@ struct Sphere {
     // A whole circle goes in as two half circles: CGAL 5.5's sweep crashed on whole circles
     // that overlap (the same circle twice, from two cones).
     for (const Arc& a : arcs) {
-      V n = shear.normal_in(a.normal);
+      const V& n = a.normal;
       if (a.full) {
         V u = cross(n, zero(cross(n, V{1, 0, 0})) ? V{0, 1, 0} : V{1, 0, 0});
         curves.push_back(curve(point(direction(u)), point(direction(negated(u))), direction(n)));
         curves.push_back(curve(point(direction(negated(u))), point(direction(u)), direction(n)));
       } else {
-        curves.push_back(curve(point(direction(shear.direction_in(a.source))), point(direction(shear.direction_in(a.target))), direction(n)));
+        curves.push_back(curve(point(direction(a.source)), point(direction(a.target)), direction(n)));
       }
     }
     CGAL::insert(arr, curves.begin(), curves.end());

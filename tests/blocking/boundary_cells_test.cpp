@@ -76,6 +76,24 @@ TEST(SphereArrangement, ArcsCutOnlyWhereTheyRun) {
   EXPECT_EQ(arrange_great_arcs({}).faces.size(), 1u);
 }
 
+TEST(SphereArrangement, OverlappingArcsOfOneCircleCutLikeTheirUnion) {
+  // Three arcs of the equator that overlap (one given about -z, so the other way round) are one
+  // half circle from (1, 0, 0) to (-1, 0, 0): two vertices, one edge, one face. CGAL 5.5's sweep
+  // asserts on overlapping input, so without apart's merge this fails in the sanitized build
+  // (assertions on); the counts hold either way.
+  SphereArrangement arr = arrange_great_arcs({{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, false},
+                                              {{-1, 0, 0}, {1, 1, 0}, {0, 0, -1}, false},
+                                              {{1, 2, 0}, {0, 1, 0}, {0, 0, 1}, false}});
+  EXPECT_EQ(arr.vertices.size(), 2u);
+  EXPECT_EQ(arr.edges.size(), 1u);
+  EXPECT_EQ(arr.faces.size(), 1u);
+  // Overlapping arcs that go all the way round are the whole circle: no vertex, two faces.
+  SphereArrangement round = arrange_great_arcs({{{1, 0, 0}, {-1, -1, 0}, {0, 0, 1}, false}, {{-1, 0, 0}, {1, 1, 0}, {0, 0, 1}, false}});
+  EXPECT_EQ(round.vertices.size(), 0u);
+  EXPECT_EQ(round.edges.size(), 1u);
+  EXPECT_EQ(round.faces.size(), 2u);
+}
+
 TEST(BoundaryCells, RimsOfOneCone) {
   // The cone of directions with x > 0, y > 0, z > 0 (normals -x, -y, -z): three quarter arcs.
   EXPECT_EQ(cone_boundary_arcs({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}}).size(), 3u);
