@@ -123,7 +123,7 @@ struct ConeRims {
     if (zero(cross(n, axis))) axis = V{0, 1, 0};
     return cross(n, axis);
   }
-  // inside the arc from s counter-clockwise about n to t (point_inside_arc with k = 1)
+  // inside the arc from s counter-clockwise about n to t (the sphere arrangement's rule with k = 1)
   static V inside(const V& s, const V& t, const V& n) {
     int turn = sign(dot(cross(s, t), n));
     if (turn > 0) return combine(1, s, 1, t);

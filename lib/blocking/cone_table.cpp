@@ -11,7 +11,6 @@
 
 #include <chrono>
 #include <map>
-#include <set>
 
 namespace apart {
 namespace {
@@ -136,9 +135,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     if (assembly.dimension == 3) {
       // Every pair of circles crosses twice: at most 2 C(P, 2) vertices, twice as many edges and
       // about as many faces as vertices.
-      std::set<std::string> planes;
-      for (const Vec3& n : normals) planes.insert(to_string(canonical_plane(n).first));
-      const size_t p = planes.size(), bound = 4 * p * (p > 0 ? p - 1 : 0) + 2;
+      const size_t p = plane_index.planes.size(), bound = 4 * p * (p > 0 ? p - 1 : 0) + 2;
       require_table_fits(assembly.parts.size(), bound, options.memory_limit_bytes, assembly.source);
     }
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);

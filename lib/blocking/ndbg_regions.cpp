@@ -1,23 +1,11 @@
 #include "blocking/ndbg_regions.h"
 
+#include "core/union_find.h"
+
 #include <map>
-#include <numeric>
 
 namespace apart {
 namespace {
-
-struct UnionFind {
-  std::vector<size_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  size_t find(size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(size_t a, size_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 bool same_graph(const BlockingTable& t, size_t a, size_t b) {
   for (size_t p = 0; p < t.part_count(); ++p)

@@ -100,8 +100,9 @@ struct Sphere {
         }
   }
 
-  // A direction strictly inside the arc from s counter-clockwise about n to t, weighted k : 1
-  // (see point_inside_arc).
+  // A direction strictly inside the arc from s counter-clockwise about n to t (s == t: the whole
+  // circle but s), weighted k : 1 where that is possible: other weights give other points. Inside
+  // a half turn a s + b (n x s) with b > 0 is, inside a whole turn any (a, b) not along s.
   static V inside_arc(const V& s, const V& t, const V& n, int k) {
     int turn = sign(dot(cross(s, t), n));
     if (turn > 0) return combine(k, s, 1, t);
@@ -325,18 +326,6 @@ struct Sphere {
 };  // struct Sphere
 
 }  // namespace
-
-Vec3 point_inside_arc(const Vec3& s, const Vec3& t, const Vec3& n, int k) {
-  int turn = sgn(dot(cross(s, t), n));
-  Vec3 weighted = Rational(k) * s + t;
-  if (turn > 0) return weighted;
-  if (turn < 0) return Rational(-1) * weighted;
-  // a s + b (n x s) with b > 0 lies inside the half turn from s; with (a, b) not along s, inside
-  // the whole turn from s back to s
-  Vec3 quarter = cross(n, s);
-  if (dot(s, t) < 0) return Rational(k - 1) * s + quarter;
-  return Rational(-1) * s + Rational(k - 1) * quarter;
-}
 
 SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep) {
   try {

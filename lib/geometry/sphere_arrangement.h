@@ -45,10 +45,6 @@ struct SphereArrangement {
   std::vector<Face> faces;
 };
 
-// A direction strictly inside the arc from s counter-clockwise about n to t (s == t: the whole
-// circle but s), weighted k : 1 where that is possible: other weights give other points.
-Vec3 point_inside_arc(const Vec3& s, const Vec3& t, const Vec3& n, int k = 1);
-
 // Given the cells, which edges to return as arcs (their `pieces`), for building on them.
 using KeepEdges = std::function<std::vector<bool>(const SphereArrangement&)>;
 

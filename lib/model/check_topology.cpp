@@ -1,6 +1,7 @@
 #include "model/check_topology.h"
 
 #include "core/error.h"
+#include "core/union_find.h"
 #include "model/integer_coordinates.h"
 
 #include <algorithm>
@@ -10,16 +11,6 @@
 
 namespace apart {
 namespace {
-
-struct UnionFind {
-  std::vector<size_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  size_t find(size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(size_t a, size_t b) { parent[find(a)] = find(b); }
-};
 
 std::string edge_text(const TriangleMesh& m, uint32_t a, uint32_t b) {
   return "edge " + approx(m.vertices[a]) + "-" + approx(m.vertices[b]);
