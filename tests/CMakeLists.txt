@@ -18,6 +18,7 @@ set(APART_TEST_SOURCES
   geometry/check_assembly_test.cpp
   geometry/overlap_test.cpp
   geometry/joints_test.cpp
+  geometry/coaxial_fits_test.cpp
   geometry/clearance_test.cpp
   geometry/repair_test.cpp
   geometry/blocking_cone_test.cpp

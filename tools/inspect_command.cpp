@@ -7,6 +7,7 @@
 #include "pipeline/pipeline.h"
 
 #include "geometry/check_assembly.h"
+#include "geometry/coaxial_fits.h"
 #include "geometry/joints.h"
 
 #include <CLI/CLI.hpp>
@@ -77,6 +78,15 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   }
   out["contacts"] = nlohmann::json::array();
   for (const Contact& c : check.contacts) out["contacts"].push_back(contact_json(a, c));
+  out["fits"] = nlohmann::json::array();
+  for (const CoaxialFit& f : coaxial_fits(a))
+    out["fits"].push_back({{"kind", to_string(f.kind)},
+                           {"shaft", a.parts[f.shaft].name},
+                           {"bore", a.parts[f.bore].name},
+                           {"shaft_radius", f.shaft_radius},
+                           {"bore_radius", f.bore_radius},
+                           {"length", f.length},
+                           {"axis", f.axis}});
   const JointInference joints = infer_joints(a, check);
   out["inferred_joints"] = nlohmann::json::array();
   for (const InferredJoint& j : joints.joints)
@@ -128,12 +138,17 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   }
   for (const Annotation& an : a.annotations)
     std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second << "\n";
+  const std::vector<CoaxialFit> fits = coaxial_fits(a);
+  if (!fits.empty()) {
+    std::cout << "\nfits of coaxial cylinders in the B-rep (" << fits.size() << "):\n";
+    for (const CoaxialFit& f : fits) std::cout << "  " << describe(f, a) << "\n";
+  }
   const JointInference joints = infer_joints(a, check);
   if (!joints.joints.empty() || !joints.unpaired.empty()) {
-    std::cout << "\njoints inferred from names and overlaps (" << joints.joints.size()
+    std::cout << "\njoints inferred from names, fits and overlaps (" << joints.joints.size()
               << "; state them under 'annotations' or give --joints inferred):\n";
     for (const InferredJoint& j : joints.joints)
-      std::cout << "  threaded: [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]  # " << j.evidence << "\n";
+      std::cout << "  " << j.kind << ": [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]  # " << j.evidence << "\n";
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
   }
   if (check.valid()) {

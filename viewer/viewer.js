@@ -120,6 +120,9 @@ if (renderer) {
   let userMoved = false;
   controls.addEventListener('start', () => { userMoved = true; });
   let nodes = [];
+  // three.js's glTF loader sanitises node names (spaces become _, ':' and '.' go: "M2x10 screw:11-1"
+  // is "M2x10_screw11-1"); the name as written, the part's, is in userData.name.
+  const partName = (n) => n.userData.name ?? n.name;
   // The free area: right of the panel when it shows.
   const area = () => {
     const w = window.innerWidth, h = window.innerHeight;
@@ -196,7 +199,7 @@ if (renderer) {
   };
   const anchorOf = (l) => {
     const a = area();
-    const node = nodes.find((n) => n.name === l.part.part);
+    const node = nodes.find((n) => partName(n) === l.part.part);
     if (!node) return null;
     const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
     return { x: a.left + (c.x + 1) / 2 * a.width, y: a.top + (1 - c.y) / 2 * a.height };
@@ -263,7 +266,7 @@ if (renderer) {
         if (r.left < product.x1 && product.x0 < r.right && r.top < product.y1 && product.y0 < r.bottom) overProduct++;
         continue;
       }
-      const node = nodes.find((n) => n.name === l.part.part);
+      const node = nodes.find((n) => partName(n) === l.part.part);
       if (!node) continue;
       const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
       const px = a.left + (c.x + 1) / 2 * a.width, py = a.top + (1 - c.y) / 2 * a.height;
@@ -302,9 +305,11 @@ if (renderer) {
   };
   new GLTFLoader().parse(JSON.stringify(data.gltf), '', (gltf) => {
     scene.add(gltf.scene);
-    nodes = parts.map((p) => gltf.scene.getObjectByName(p.part)).filter(Boolean);
+    const byName = new Map();  // first in traversal order, as getObjectByName
+    gltf.scene.traverse((o) => { if (!byName.has(partName(o))) byName.set(partName(o), o); });
+    nodes = parts.map((p) => byName.get(p.part)).filter(Boolean);
     for (const n of nodes) {
-      const p = parts.find((q) => q.part === n.name);
+      const p = parts.find((q) => q.part === partName(n));
       if (p && !p.step) n.traverse((o) => { if (o.material) { o.material = o.material.clone(); o.material.color.set(0xb8b8b8); } });
     }
     if (gltf.animations.length) {

@@ -38,6 +38,10 @@ void BlockingTable::add_blocker(size_t part, size_t cell, Scope scope, size_t bl
   bits_[static_cast<int>(scope)][(cell * names_.size() + part) * words_ + blocker / 64] |= uint64_t(1) << (blocker % 64);
 }
 
+void BlockingTable::remove_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
+  bits_[static_cast<int>(scope)][(cell * names_.size() + part) * words_ + blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
+}
+
 bool BlockingTable::blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const {
   const uint64_t* r = row(part, cell, scope);
   for (size_t w = 0; w < words_; ++w)
@@ -89,14 +93,33 @@ double default_memory_limit_bytes() {
   return 0.75 * static_cast<double>(pages) * static_cast<double>(page);
 }
 
+namespace {
+// The cell's direction is the axis's (same sense), exactly: a single translation along it.
+bool along(const DirectionCell& cell, const Vec3& axis) {
+  return !cell.two_step() && cross(cell.representative, axis) == Vec3{} && dot(cell.representative, axis) > 0;
+}
+}  // namespace
+
 void apply_annotations(BlockingTable& table, const Assembly& assembly) {
   for (const Annotation& a : assembly.annotations) {
     if (a.kind != "threaded") continue;
     auto screw = assembly.find(a.first), held = assembly.find(a.second);
     if (!screw || !held) continue;
     for (size_t c = 0; c < table.cell_count(); ++c)
-      for (Scope s : {Scope::global, Scope::local}) table.add_blocker(*held, c, s, *screw);
+      for (Scope s : {Scope::global, Scope::local}) {
+        table.add_blocker(*held, c, s, *screw);
+        if (a.axis && along(table.cells()[c], *a.axis)) table.remove_blocker(*screw, c, s, *held);  // unscrewed
+      }
   }
+}
+
+std::vector<const Annotation*> axes_without_cells(const BlockingTable& table, const Assembly& assembly) {
+  std::vector<const Annotation*> out;
+  for (const Annotation& a : assembly.annotations)
+    if (a.kind == "threaded" && a.axis &&
+        std::none_of(table.cells().begin(), table.cells().end(), [&](const DirectionCell& c) { return along(c, *a.axis); }))
+      out.push_back(&a);
+  return out;
 }
 
 }  // namespace apart

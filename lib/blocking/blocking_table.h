@@ -45,6 +45,7 @@ class BlockingTable {
   PartSet blockers(size_t part, size_t cell, Scope scope) const;
   bool blocks(size_t blocker, size_t part, size_t cell, Scope scope) const;
   void add_blocker(size_t part, size_t cell, Scope scope, size_t blocker);
+  void remove_blocker(size_t part, size_t cell, Scope scope, size_t blocker);  // an annotation's release
   // Whether some part of `set` blocks `part` along the cell: no copy.
   bool blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const;
 
@@ -75,7 +76,13 @@ void require_table_fits(size_t parts, size_t cells, double limit_bytes, const st
 // The default memory limit: three quarters of the machine's physical memory.
 double default_memory_limit_bytes();
 
-// Threaded annotations as blockers in every cell.
+// Threaded annotations as blockers in every cell: the screw holds its part. With an axis, the
+// screw unscrews along it: in the cells of exactly that direction (single translations) its part
+// no longer blocks it, so a thread the tessellation or an interference fit models as material
+// does not keep it in; every other part still blocks it as the geometry says.
 void apply_annotations(BlockingTable& table, const Assembly& assembly);
+// Threaded annotations whose axis is no cell's direction (continuous cells rarely have it; a
+// finite set has it when it holds the CAD axes): their screws are not released.
+std::vector<const Annotation*> axes_without_cells(const BlockingTable& table, const Assembly& assembly);
 
 }  // namespace apart

@@ -73,9 +73,11 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {
+    options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
     pieces.push_back(convex_pieces(part, assembly.dimension, assembly.source));
     st.pieces += pieces.back().size();
   }
+  options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
@@ -89,6 +91,8 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       for (size_t a = 0; a < pieces[i].size(); ++a)
         for (size_t b = 0; b < pieces[j].size(); ++b) piece_pairs.push_back({i, j, a, b});
   std::vector<BlockingCone> cones(piece_pairs.size());
+  options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(piece_pairs.size()) +
+                                            " piece pairs to cone");
   parallel_for(piece_pairs.size(), [&](size_t k) {
     const ConvexPiece &a = pieces[piece_pairs[k].i][piece_pairs[k].a], &b = pieces[piece_pairs[k].j][piece_pairs[k].b];
     cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "blocking/blocking_table.h"
+#include "core/report.h"
 
 #include <optional>
 
@@ -15,6 +16,9 @@ struct ConeTableOptions {
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.
   double memory_limit_bytes = 0;
+  // Progress of the stages a tessellated CAD part makes long: its convex decomposition (exact
+  // Nef polyhedra), the piece-pair cones, the cells.
+  Reporter report;
 };
 
 struct ConeTableStats {

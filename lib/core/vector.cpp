@@ -43,6 +43,16 @@ Rational determinant(const Mat3& a) {
 
 bool is_rotation(const Mat3& a) { return transpose(a) * a == Mat3::identity() && determinant(a) == 1; }
 
+Vec3 direction_from_cad(double x, double y, double z) {
+  auto snapped = [](double c) -> Rational {
+    if (std::abs(c) < 1e-12) return 0;
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.12g", c);
+    return parse_rational(buffer);
+  };
+  return primitive({snapped(x), snapped(y), snapped(z)});
+}
+
 Vec3 primitive(const Vec3& v) {
   mpz_class lcm = 1, gcd = 0;
   for (int k = 0; k < 3; ++k) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), v[k].get_den().get_mpz_t());

@@ -53,6 +53,11 @@ bool is_rotation(const Mat3& a);
 // The same direction scaled to coprime integers (a primitive vector): one name per direction.
 Vec3 primitive(const Vec3& v);
 
+// A direction read from floating-point CAD data, exact: each component rounded to 12 significant
+// digits (0 below 1e-12, the noise of composed placements), then made primitive, so that one CAD
+// axis gives one exact direction wherever it is read.
+Vec3 direction_from_cad(double x, double y, double z);
+
 std::string to_string(const Vec3& v);  // "(x, y, z)" with exact rationals
 // The inverse: "x,y,z" or "(x, y, z)" with exact rationals; std::invalid_argument otherwise.
 Vec3 parse_vector_text(const std::string& text);

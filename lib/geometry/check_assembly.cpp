@@ -52,6 +52,7 @@ class Checker {
     if (a_.dimension == 3) run_3();
     else run_2();
     result_.unchecked_solids.assign(unsound_.begin(), unsound_.end());
+    result_.pairs_checked = true;
     return std::move(result_);
   }
 

@@ -37,6 +37,7 @@ struct AssemblyCheck {
   // Solids (part index, solid index) with defects of their own: they were not checked for
   // overlaps or contacts with other parts, since the exact tests need sound solids.
   std::vector<std::pair<size_t, size_t>> unchecked_solids;
+  bool pairs_checked = false;    // set by check_assembly: `overlaps` is every overlap of sound solids
   bool valid() const { return findings.empty(); }
 };
 

@@ -20,7 +20,7 @@ std::vector<ConvexPiece> decompose_solid(const TriangleMesh& mesh) {
   if (Findings defects = check_mesh_topology(mesh); !defects.empty())
     throw std::invalid_argument(std::string("the solid is not sound: ") + to_string(defects.front().defect));
   if (internal::self_intersections(mesh).pairs > 0) throw std::invalid_argument("the solid intersects itself");
-  cgal::Mesh sm = cgal::to_surface_mesh(mesh);
+  cgal::Mesh sm = cgal::to_solid_surface_mesh(mesh);
   Nef nef(sm);
   CGAL::convex_decomposition_3(nef);
   std::vector<ConvexPiece> pieces;

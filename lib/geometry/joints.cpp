@@ -1,10 +1,14 @@
 #include "geometry/joints.h"
 
+#include "geometry/coaxial_fits.h"
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <map>
 #include <optional>
 #include <regex>
+#include <set>
 
 namespace apart {
 namespace {
@@ -69,11 +73,70 @@ FastenerRole fastener_role(const std::string& name) {
   return FastenerRole::none;
 }
 
+namespace {
+
+// The fits of a part as a shaft or as a bore, tightest first (geometry/coaxial_fits.h).
+std::vector<const CoaxialFit*> fits_of(const std::vector<CoaxialFit>& fits, size_t part, bool as_shaft) {
+  std::vector<const CoaxialFit*> out;
+  for (const CoaxialFit& f : fits)
+    if ((as_shaft ? f.shaft : f.bore) == part) out.push_back(&f);
+  std::stable_sort(out.begin(), out.end(), [](const CoaxialFit* a, const CoaxialFit* b) {
+    const double da = a->shaft_radius - a->bore_radius, db = b->shaft_radius - b->bore_radius;
+    return a->kind != b->kind ? a->kind < b->kind : da > db;
+  });
+  return out;
+}
+
+bool binding(const CoaxialFit& f) { return f.kind != FitKind::clearance; }  // a thread or a press fit
+
+std::array<double, 3> centroid(const Part& part) {  // of the vertices: a side, not a mass centre
+  std::array<double, 3> sum{};
+  size_t count = 0;
+  for (const TriangleMesh& mesh : part.placed_solids)
+    for (const Vec3& p : mesh.vertices) {
+      for (int k = 0; k < 3; ++k) sum[k] += to_double(p[k]);
+      ++count;
+    }
+  for (double& x : sum) x /= static_cast<double>(std::max<size_t>(count, 1));
+  return sum;
+}
+
+// The fit's axis, exact, in the sense from `held` towards `fastener`.
+std::optional<Vec3> unscrew_axis(const Assembly& assembly, const CoaxialFit& fit, size_t fastener, size_t held) {
+  const std::array<double, 3> from = centroid(assembly.parts[held]), to = centroid(assembly.parts[fastener]);
+  double along = 0;
+  for (int k = 0; k < 3; ++k) along += (to[k] - from[k]) * fit.axis[k];
+  if (along == 0) return std::nullopt;  // no side to tell: no axis rather than a guess
+  const double s = along > 0 ? 1 : -1;
+  return direction_from_cad(s * fit.axis[0], s * fit.axis[1], s * fit.axis[2]);
+}
+
+Rational part_volume(const Part& part) {
+  Rational v = 0;
+  for (const TriangleMesh& mesh : part.placed_solids) v += six_signed_volume(mesh);
+  return v;
+}
+
+}  // namespace
+
 JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check) {
   JointInference out;
   const size_t n = assembly.parts.size();
+  // An interference fit is material of both parts in one place: where the exact check decided the
+  // pair and found no overlap, the cylinders face each other across other material (a housing's
+  // outside and a casing's bore inside it), not a fit, and are dropped.
+  std::vector<bool> checked(n, true);
+  for (const auto& [part, solid] : check.unchecked_solids) checked[part] = false;
+  std::set<std::pair<size_t, size_t>> overlapping;
+  for (const Overlap& o : check.overlaps) overlapping.insert({std::min(o.first, o.second), std::max(o.first, o.second)});
+  std::vector<CoaxialFit> fits = coaxial_fits(assembly);
+  std::erase_if(fits, [&](const CoaxialFit& f) {
+    return f.kind == FitKind::interference && check.pairs_checked && checked[f.shaft] && checked[f.bore] &&
+           !overlapping.count({std::min(f.shaft, f.bore), std::max(f.shaft, f.bore)});
+  });
   std::vector<FastenerRole> role(n);
   for (size_t p = 0; p < n; ++p) role[p] = fastener_role(assembly.parts[p].name);
+  auto name = [&](size_t p) { return "'" + assembly.parts[p].name + "'"; };
   // Each part's overlaps, largest first (exact volumes; ties by name for a fixed order).
   std::vector<std::vector<std::pair<Rational, size_t>>> overlaps(n);
   for (const Overlap& o : check.overlaps) {
@@ -89,37 +152,101 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
     std::snprintf(buffer, sizeof buffer, "%.4g", to_double(v));
     return std::string(buffer) + " " + assembly.units + "^3";
   };
+  auto overlap_with = [&](size_t p, size_t q) -> std::string {
+    for (const auto& [volume, other] : overlaps[p])
+      if (other == q) return "; it overlaps " + name(q) + " by " + volume_text(volume);
+    return "";
+  };
+  // Nuts: the B-rep's thread fit (the nut's bore on a shaft), else the largest overlap.
   std::vector<bool> has_nut(n, false);
   for (size_t p = 0; p < n; ++p) {
     if (role[p] != FastenerRole::nut) continue;
-    auto partner = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& o) { return role[o.second] != FastenerRole::nut; });
-    if (partner == overlaps[p].end()) {
-      out.unpaired.push_back(assembly.parts[p].name + ": named a nut, but it overlaps no other part (no thread to read)");
+    std::optional<std::pair<size_t, std::string>> partner;
+    const CoaxialFit* fit = nullptr;
+    for (const CoaxialFit* f : fits_of(fits, p, false))
+      if (binding(*f) && role[f->shaft] != FastenerRole::nut) {
+        partner = {f->shaft, name(p) + " is named a nut and the B-rep puts it on " + name(f->shaft) + ": " + describe(*f, assembly) +
+                                 overlap_with(p, f->shaft) + ": screwed on it"};
+        fit = f;
+        break;
+      }
+    if (!partner) {
+      auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return role[x.second] != FastenerRole::nut; });
+      if (o != overlaps[p].end())
+        partner = {o->second, name(p) + " is named a nut and overlaps " + name(o->second) + " by " + volume_text(o->first) +
+                                  ", its largest overlap: screwed on it"};
+    }
+    if (!partner) {
+      out.unpaired.push_back(assembly.parts[p].name + ": named a nut, but neither the B-rep nor an overlap puts it on a part");
       continue;
     }
-    has_nut[partner->second] = true;
-    out.joints.push_back({"threaded", p, partner->second,
-                          "'" + assembly.parts[p].name + "' is named a nut and overlaps '" + assembly.parts[partner->second].name +
-                              "' by " + volume_text(partner->first) + ", its largest overlap: screwed on it"});
+    has_nut[partner->first] = true;
+    out.joints.push_back({"threaded", p, partner->first, partner->second, fit ? unscrew_axis(assembly, *fit, p, partner->first) : std::nullopt});
   }
+  // Screws and bolts without a nut: a thread fit in a part's bore (screwed into it), else the
+  // largest overlap, else a clearance hole or counterbore it sits in (its shank goes through that
+  // part into the next: it clamps it).
   for (size_t p = 0; p < n; ++p) {
     if (role[p] != FastenerRole::screw || has_nut[p]) continue;  // a bolt with a nut: the nut holds it
-    auto partner = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& o) { return role[o.second] == FastenerRole::none; });
-    if (partner == overlaps[p].end()) {
-      out.unpaired.push_back(assembly.parts[p].name + ": named a screw or bolt, but it overlaps no part it could be screwed into "
-                                                      "(a modelled clearance, or its partner was not checked)");
+    const std::vector<const CoaxialFit*> mine = fits_of(fits, p, true);
+    std::optional<std::pair<size_t, std::string>> partner;
+    const CoaxialFit* fit = nullptr;
+    for (const CoaxialFit* f : mine)
+      if (binding(*f) && role[f->bore] == FastenerRole::none) {
+        fit = f;
+        std::string through;
+        for (const CoaxialFit* g : mine)
+          if (g->kind == FitKind::clearance && g->bore != f->bore) through += (through.empty() ? "" : ", ") + name(g->bore);
+        partner = {f->bore, name(p) + " is named a screw or bolt, has no nut, and the B-rep puts its thread in " + name(f->bore) + ": " +
+                                describe(*f, assembly) + overlap_with(p, f->bore) + ": screwed into it" +
+                                (through.empty() ? "" : " (through a clearance hole of " + through + ", which it clamps)")};
+        break;
+      }
+    if (!partner) {
+      auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return role[x.second] == FastenerRole::none; });
+      if (o != overlaps[p].end())
+        partner = {o->second, name(p) + " is named a screw or bolt, has no nut, and overlaps " + name(o->second) + " by " +
+                                  volume_text(o->first) + ", its largest overlap: held while it is in (screwed into it or clamped by it)"};
+    }
+    if (!partner)
+      for (const CoaxialFit* f : mine)
+        if (role[f->bore] == FastenerRole::none) {
+          fit = f;
+          partner = {f->bore, name(p) + " is named a screw or bolt, has no nut and no thread fit, and the B-rep puts it in a hole of " +
+                                  name(f->bore) + ": " + describe(*f, assembly) + ": its shank goes through, it clamps it"};
+          break;
+        }
+    if (!partner) {
+      out.unpaired.push_back(assembly.parts[p].name + ": named a screw or bolt, but neither the B-rep's cylinders nor an overlap puts it "
+                                                      "in a part (a modelled clearance, or its partner was not checked)");
       continue;
     }
-    out.joints.push_back({"threaded", p, partner->second,
-                          "'" + assembly.parts[p].name + "' is named a screw or bolt, has no nut, and overlaps '" +
-                              assembly.parts[partner->second].name + "' by " + volume_text(partner->first) +
-                              ", its largest overlap: held while it is in (screwed into it or clamped by it)"});
+    // The axis from a fit with the held part, whichever evidence chose it (the tightest first).
+    if (!fit || fit->bore != partner->first) {
+      fit = nullptr;
+      for (const CoaxialFit* f : mine)
+        if (f->bore == partner->first) {
+          fit = f;
+          break;
+        }
+    }
+    out.joints.push_back({"threaded", p, partner->first, partner->second, fit ? unscrew_axis(assembly, *fit, p, partner->first) : std::nullopt});
   }
+  // Retaining rings: the coaxial part whose cylinder is nearest the ring's (its groove), else the
+  // largest overlap, else the largest contact.
   for (size_t p = 0; p < n; ++p) {
     if (role[p] != FastenerRole::retainer) continue;
     std::optional<std::pair<size_t, std::string>> partner;
-    if (!overlaps[p].empty()) {
-      partner = {overlaps[p].front().second, "overlaps '" + assembly.parts[overlaps[p].front().second].name + "' by " +
+    const CoaxialFit* groove = nullptr;
+    for (const CoaxialFit& f : fits)
+      if ((f.shaft == p) != (f.bore == p) &&
+          (!groove || std::abs(f.shaft_radius - f.bore_radius) < std::abs(groove->shaft_radius - groove->bore_radius)))
+        groove = &f;
+    if (groove) {
+      const size_t other = groove->shaft == p ? groove->bore : groove->shaft;
+      partner = {other, "sits in a groove of " + name(other) + " by the B-rep: " + describe(*groove, assembly)};
+    } else if (!overlaps[p].empty()) {
+      partner = {overlaps[p].front().second, "overlaps " + name(overlaps[p].front().second) + " by " +
                                                  volume_text(overlaps[p].front().first) + ", its largest overlap"};
     } else {
       const Contact* best = nullptr;  // the largest contact: face before edge before point, then by measure
@@ -128,15 +255,28 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
             (!best || c.kind > best->kind || (c.kind == best->kind && c.measure > best->measure))) best = &c;
       if (best) {
         const size_t other = best->first == p ? best->second : best->first;
-        partner = {other, "touches '" + assembly.parts[other].name + "' (" + to_string(best->kind) + " contact), its largest contact"};
+        partner = {other, "touches " + name(other) + " (" + to_string(best->kind) + " contact), its largest contact"};
       }
     }
     if (!partner) {
       out.unpaired.push_back(assembly.parts[p].name + ": named a retaining ring, but it touches no part");
       continue;
     }
-    out.joints.push_back({"threaded", p, partner->first,
-                          "'" + assembly.parts[p].name + "' is named a retaining ring and " + partner->second + ": holds it in place"});
+    out.joints.push_back({"threaded", p, partner->first, name(p) + " is named a retaining ring and " + partner->second + ": holds it in place"});
+  }
+  // Press fits: an interference fit between two parts neither named a fastener (a bearing on its
+  // shaft or in its bore, a bushing, a dowel pin). The smaller part (exact volume) is the one
+  // pressed out, with a press.
+  for (const CoaxialFit& f : fits) {
+    if (f.kind != FitKind::interference || role[f.shaft] != FastenerRole::none || role[f.bore] != FastenerRole::none) continue;
+    const bool shaft_smaller = part_volume(assembly.parts[f.shaft]) <= part_volume(assembly.parts[f.bore]);
+    const size_t pressed = shaft_smaller ? f.shaft : f.bore, seat = shaft_smaller ? f.bore : f.shaft;
+    std::string unconfirmed;
+    for (size_t p : {f.shaft, f.bore})
+      if (!check.pairs_checked || !checked[p]) unconfirmed = " (not confirmed by an overlap: " + name(p) + " was not checked)";
+    out.joints.push_back({"press_fit", pressed, seat,
+                          "the B-rep has " + describe(f, assembly) + overlap_with(f.shaft, f.bore) + unconfirmed + ": " + name(pressed) +
+                              ", the smaller, is pressed out along the axis with a press"});
   }
   return out;
 }

@@ -1,17 +1,26 @@
-// Joints apart cannot see as free translations, inferred from names and from what the exact
-// check found. A threaded fastener is recognised by its name (nut, screw, bolt in several
-// languages, or a standard designation: M3x8, ISO 4762, DIN 912, ...) and paired with the part
-// its tessellated thread interferes with: a nut with the part it overlaps most (the bolt or rod
-// it is screwed on), a screw or bolt without a nut with the non-fastener part it overlaps most
-// (the part it is screwed into), a retaining ring with the part it overlaps most or else touches
-// with the largest contact (its shaft or bore). Each becomes a `threaded` annotation [fastener, held]: the held
-// part does not move while the fastener is in. The evidence is kept for people; nothing is applied
+// Joints apart cannot see as free translations, inferred from part names, from the fits of the
+// B-rep's coaxial cylinders (geometry/coaxial_fits.h) and from what the exact check found.
+// A threaded fastener is recognised by its name (nut, screw, bolt in several languages, or a
+// standard designation: M3x8, ISO 4762, DIN 912, ...) and paired:
+// - a nut with the shaft its bore fits (a thread fit: interference or nominal), else with the
+//   part it overlaps most (a tessellated thread interferes with its bolt);
+// - a screw or bolt without a nut with the non-fastener part its shank fits (its tapped or
+//   tapping hole), else the one it overlaps most, else the one whose clearance hole or
+//   counterbore it sits in (it clamps that part);
+// - a retaining ring with the coaxial part nearest its radius (its groove), else the one it
+//   overlaps most, else touches with the largest contact.
+// Each becomes a `threaded` annotation [fastener, held]: the held part does not move while the
+// fastener is in; where a fit gave the axis, the fastener unscrews along it (the held part does
+// not block it in that direction, model/assembly.h). An interference fit between two parts neither named a fastener is a press fit
+// (a bearing, a bushing, a dowel): kind "press_fit" [pressed, seat], the smaller part pressed out
+// along the axis with a press (its tool). The evidence is kept for people; nothing is applied
 // unless asked (`--joints inferred`), and fasteners without a partner are reported, not guessed.
 // Beyond the seeds: none of the three papers infers joints.
 #pragma once
 
 #include "geometry/check_assembly.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +33,13 @@ enum class FastenerRole { none, nut, screw, retainer };
 FastenerRole fastener_role(const std::string& name);
 
 struct InferredJoint {
-  std::string kind = "threaded";
-  size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in
+  std::string kind = "threaded";  // or "press_fit"
+  size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)
   std::string evidence;
+  // Threaded, from a B-rep fit: the exact direction in which the fastener unscrews out, the fit's
+  // axis in the sense from the held part's centroid towards the fastener's (a screw's head side,
+  // a nut's end of its bolt).
+  std::optional<Vec3> axis;
 };
 
 struct JointInference {
@@ -35,7 +48,7 @@ struct JointInference {
 };
 
 // `check` is check_assembly(assembly) before any clearance: the overlaps of tessellated threads
-// and fits are the evidence (and the contacts, for retaining rings).
+// and fits are evidence (and the contacts, for retaining rings), with the parts' B-rep cylinders.
 JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check);
 
 }  // namespace apart

@@ -11,7 +11,7 @@ namespace apart {
 
 std::optional<internal::SolidOverlap> internal::overlap_volume_corefined(const TriangleMesh& a, const TriangleMesh& b) {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  cgal::Mesh ma = cgal::to_surface_mesh(a), mb = cgal::to_surface_mesh(b), out;
+  cgal::Mesh ma = cgal::to_solid_surface_mesh(a), mb = cgal::to_solid_surface_mesh(b), out;
   if (!PMP::corefine_and_compute_intersection(ma, mb, out)) return std::nullopt;
   SolidOverlap result;
   result.volume = out.number_of_faces() == 0 ? Rational(0) : cgal::to_rational(PMP::volume(out));

@@ -14,7 +14,7 @@ namespace apart {
 
 internal::SolidOverlap internal::overlap_volume_nef(const TriangleMesh& a, const TriangleMesh& b) {
   using Nef = CGAL::Nef_polyhedron_3<cgal::Kernel>;
-  cgal::Mesh ma = cgal::to_surface_mesh(a), mb = cgal::to_surface_mesh(b);
+  cgal::Mesh ma = cgal::to_solid_surface_mesh(a), mb = cgal::to_solid_surface_mesh(b);
   Nef na(ma), nb(mb);
   // The closure of the interior: faces, edges and points the solids merely share drop out.
   Nef inside = (na * nb).regularization();

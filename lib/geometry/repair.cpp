@@ -3,6 +3,7 @@
 #include "geometry/internal/solid_checks.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -15,8 +16,9 @@ RepairOptions parse_repairs(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     if (name == "collapsed") options.collapsed = true;
     else if (name == "holes") options.holes = true;
-    else if (name == "all") options.collapsed = options.holes = true;
-    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, holes or all)");
+    else if (name == "fins") options.fins = true;
+    else if (name == "all") options.collapsed = options.fins = options.holes = true;
+    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, fins, holes or all)");
   }
   return options;
 }
@@ -25,6 +27,30 @@ size_t drop_collapsed_triangles(TriangleMesh& mesh) {
   size_t before = mesh.triangles.size();
   std::erase_if(mesh.triangles, [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
   return before - mesh.triangles.size();
+}
+
+size_t drop_fins(TriangleMesh& mesh) {
+  // Key: the corners sorted; value: the triangles on them with their orientation (the cyclic
+  // order of the corners, even or odd against the sorted one).
+  std::map<std::array<uint32_t, 3>, std::vector<std::pair<size_t, bool>>> on_corners;
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    std::array<uint32_t, 3> sorted = t;
+    std::sort(sorted.begin(), sorted.end());
+    const size_t first = static_cast<size_t>(std::find(t.begin(), t.end(), sorted[0]) - t.begin());
+    const bool even = t[(first + 1) % 3] == sorted[1];
+    on_corners[sorted].push_back({i, even});
+  }
+  std::vector<bool> drop(mesh.triangles.size(), false);
+  size_t pairs = 0;
+  for (const auto& [corners, list] : on_corners) {
+    std::vector<size_t> even, odd;
+    for (const auto& [i, e] : list) (e ? even : odd).push_back(i);
+    for (size_t k = 0; k < std::min(even.size(), odd.size()); ++k) drop[even[k]] = drop[odd[k]] = true, ++pairs;
+  }
+  size_t i = 0;
+  std::erase_if(mesh.triangles, [&](const auto&) { return drop[i++]; });
+  return pairs;
 }
 
 namespace {
@@ -121,6 +147,8 @@ RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
       std::string what;
       if (options.collapsed)
         if (size_t n = drop_collapsed_triangles(mesh)) what += std::to_string(n) + " collapsed triangles dropped";
+      if (options.fins)
+        if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
       if (options.holes)
         if (size_t n = fill_small_holes(mesh, options.max_hole_edges))
           what += (what.empty() ? "" : ", ") + std::to_string(n) + " holes filled";

@@ -3,6 +3,9 @@
 //
 //   collapsed  drop triangles whose corners coincide after equal points are merged (OpenCASCADE
 //              emits them where an edge has zero length). Zero area: the surface is unchanged.
+//   fins       drop each pair of triangles on the same three corners in opposite orders (a
+//              zero-thickness fin OpenCASCADE emits where a thread ends on a face: the edge it
+//              hangs on is non-manifold). The two bound no volume: the solid is unchanged.
 //   holes      close each boundary loop of at most `max_hole_edges` edges with a fan of triangles
 //              (Pinon's 80 nm sliver hole has 4 edges): the best-shaped fan that adds no
 //              self-intersection, decided exactly. The added triangles are the only change.
@@ -17,11 +20,12 @@ namespace apart {
 
 struct RepairOptions {
   bool collapsed = false;
+  bool fins = false;
   bool holes = false;
   size_t max_hole_edges = 16;
 };
 
-// Parses "collapsed,holes" (or "all"); throws std::invalid_argument for an unknown name.
+// Parses "collapsed,fins,holes" (or "all"); throws std::invalid_argument for an unknown name.
 RepairOptions parse_repairs(const std::vector<std::string>& names);
 
 struct RepairLog {
@@ -29,6 +33,7 @@ struct RepairLog {
 };
 
 size_t drop_collapsed_triangles(TriangleMesh& mesh);           // returns triangles dropped
+size_t drop_fins(TriangleMesh& mesh);                          // returns fins (triangle pairs) dropped
 size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
 
 // Repairs every solid of every part, then places the geometry again.

@@ -52,6 +52,17 @@ cgal::Mesh cgal::to_surface_mesh(const TriangleMesh& mesh) {
   return surface_mesh<Point>(mesh, [&](size_t i) { return to_point(mesh.vertices[i]); });
 }
 
+cgal::Mesh cgal::to_solid_surface_mesh(const TriangleMesh& mesh) {
+  std::vector<uint32_t> index(mesh.vertices.size(), UINT32_MAX);
+  cgal::Mesh out;
+  out.reserve(mesh.vertices.size(), 3 * mesh.triangles.size() / 2, mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (uint32_t v : t)
+      if (index[v] == UINT32_MAX) index[v] = static_cast<uint32_t>(out.add_vertex(to_point(mesh.vertices[v])));
+  for (const auto& t : mesh.triangles) out.add_face(Mesh::Vertex_index(index[t[0]]), Mesh::Vertex_index(index[t[1]]), Mesh::Vertex_index(index[t[2]]));
+  return out;
+}
+
 internal::SelfIntersections internal::self_intersections(const TriangleMesh& mesh) {
   FacePairs faces;
   if (std::optional<IntegerCoordinates> integers = integer_coordinates(mesh.vertices, 53)) {

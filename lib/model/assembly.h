@@ -8,6 +8,7 @@
 
 #include "model/mesh.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,11 +25,28 @@ struct Placement {
 // A contact annotation between two named parts. kind "threaded": `first` is the screw (or bolt)
 // and `second` the part it is threaded into: geometry may let the screw slide out along its
 // axis, the annotation says it must be unscrewed first (Srinivasan & Gadh 2000, Costa 2018).
+// With an `axis` (the sense in which the fastener unscrews out), unscrewing is a move too: along
+// that direction `second` no longer blocks `first` (its thread, tessellated or modelled as an
+// interference, would); other parts still do (blocking/blocking_table.h, apply_annotations).
 struct Annotation {
   std::string kind;
   std::string first, second;
   int line = 0;
+  std::optional<Vec3> axis;
   friend bool operator==(const Annotation&, const Annotation&) = default;
+};
+
+// A cylindrical face group of a part's B-rep, as a STEP file states it (floating point, placed in
+// assembly coordinates): the faces of one part on one cylinder (same axis line, radius and side),
+// with their axial extent and the angle they cover. Evidence for joint inference only
+// (geometry/coaxial_fits.h); the exact checks and blocking never read it.
+struct CadCylinder {
+  std::array<double, 3> origin{};  // a point of the axis
+  std::array<double, 3> axis{};    // unit direction of the axis
+  double radius = 0;
+  double from = 0, to = 0;         // axial extent: origin + t * axis for t in [from, to]
+  double span = 0;                 // angle covered, radians (2 pi for a whole cylinder)
+  bool outer = true;               // material inside (a shaft, a screw) or outside (a bore, a hole)
 };
 
 struct Part {
@@ -40,6 +58,7 @@ struct Part {
   std::string tool;                   // tool that removes it (tool-change cost); empty: none given
   bool fixed = false;                 // never removed (a base or fixture)
   std::string fastener;               // fastener kind (screw, bolt, nut, pin, circlip, ...); empty: none
+  std::vector<CadCylinder> cylinders; // from a STEP B-rep; empty for meshes and hand-written parts
   int line = 0;                       // where the part is defined in the assembly file
 
   // Geometry in assembly coordinates, filled by place_geometry().

@@ -270,7 +270,8 @@ class Reader {
 
   // An assembly file over a STEP file's geometry: its keys applied to the imported parts.
   void annotate_step(const YAML::Node& root, Assembly& a) const {
-    allow_keys(root, {"step", "deflection", "angular", "exclude", "parts", "annotations", "clearance", "repair", "directions", "description"},
+    allow_keys(root,
+               {"step", "deflection", "angular", "exclude", "joints", "parts", "annotations", "clearance", "repair", "directions", "description"},
                "assembly over a STEP file");
     shared_keys(root, a);
     std::set<std::string> names;
@@ -318,6 +319,11 @@ class Reader {
     };
     g.deflection = tolerance("deflection");
     g.angular = tolerance("angular");
+    if (root["joints"]) {
+      const std::string which = text(root["joints"]);
+      if (which != "inferred" && which != "none") fail(root["joints"], "joints is inferred or none, not '" + which + "'");
+      g.infer_joints = which == "inferred";
+    }
     if (root["exclude"]) {
       if (!root["exclude"].IsSequence()) fail(root["exclude"], "exclude is a list of part names");
       for (const auto& n : root["exclude"]) g.exclude.push_back(text(n));
@@ -330,11 +336,11 @@ class Reader {
   void shared_keys(const YAML::Node& root, Assembly& a) const {
     if (root["clearance"]) a.clearance = format_rational(number(root["clearance"]));
     if (root["repair"]) {
-      if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, holes, all)");
+      if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, fins, holes, all)");
       for (const auto& r : root["repair"]) {
         std::string name = text(r);
-        if (name != "collapsed" && name != "holes" && name != "all")
-          fail(r, "unknown repair '" + name + "' (expected collapsed, holes or all)");
+        if (name != "collapsed" && name != "fins" && name != "holes" && name != "all")
+          fail(r, "unknown repair '" + name + "' (expected collapsed, fins, holes or all)");
         a.repairs.push_back(name);
       }
     }
@@ -353,10 +359,15 @@ class Reader {
     if (root["annotations"]) {
       if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
       for (const auto& n : root["annotations"]) {
-        allow_keys(n, {"threaded"}, "annotation");
+        allow_keys(n, {"threaded", "axis"}, "annotation");
         const YAML::Node& pair = n["threaded"];
         if (!pair || !pair.IsSequence() || pair.size() != 2) fail(n, "threaded annotation is [screw, threaded part]");
         Annotation an{"threaded", text(pair[0]), text(pair[1]), n.Mark().line + 1};
+        if (n["axis"]) {
+          if (a.dimension != 3) fail(n["axis"], "a threaded annotation's axis needs a 3D assembly");
+          an.axis = point3(n["axis"]);
+          if (*an.axis == Vec3{}) fail(n["axis"], "a threaded annotation's axis must not be zero");
+        }
         for (const auto& name : {an.first, an.second})
           if (!names.count(name)) fail(n, "annotation names unknown part '" + name + "'");
         if (an.first == an.second) fail(n, "a part cannot be threaded into itself");
@@ -560,9 +571,15 @@ void save_assembly(const Assembly& a, const std::string& path) {
   out << YAML::EndSeq;
   if (!a.annotations.empty()) {
     out << YAML::Key << "annotations" << YAML::Value << YAML::BeginSeq;
-    for (const Annotation& an : a.annotations)
-      out << YAML::Flow << YAML::BeginMap << YAML::Key << an.kind << YAML::Value << YAML::Flow << YAML::BeginSeq
-          << an.first << an.second << YAML::EndSeq << YAML::EndMap;
+    for (const Annotation& an : a.annotations) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << an.kind << YAML::Value << YAML::Flow << YAML::BeginSeq << an.first
+          << an.second << YAML::EndSeq;
+      if (an.axis) {
+        out << YAML::Key << "axis" << YAML::Value;
+        emit_point(out, *an.axis, 3);
+      }
+      out << YAML::EndMap;
+    }
     out << YAML::EndSeq;
   }
   out << YAML::EndMap;

@@ -38,13 +38,13 @@ std::vector<OptionSpec> make_schema() {
       // Loading.
       {"exclude", "--exclude", "PART,...", "leave these parts out (comma separated)", G::input, A::list,
        [](PipelineOptions& o, V v, W) { o.input.exclude.insert(o.input.exclude.end(), v.begin(), v.end()); }},
-      {"joints", "--joints", "WHICH", "inferred: add the threaded joints apart inspect infers from names and overlaps; none (default)",
+      {"joints", "--joints", "WHICH", "inferred: add the joints apart inspect infers from names, B-rep fits and overlaps; none (default)",
        G::input, A::value, [](PipelineOptions& o, V v, W where) {
          const std::string which = one(v, "joints", where);
          if (which != "inferred" && which != "none") fail(where, "joints is 'inferred' or 'none', not '" + which + "'");
          o.input.infer_joints = which == "inferred";
        }},
-      {"repair", "--repair", "NAME,...", "repairs to apply: collapsed, holes, all (comma separated)", G::input, A::list,
+      {"repair", "--repair", "NAME,...", "repairs to apply: collapsed, fins, holes, all (comma separated)", G::input, A::list,
        [](PipelineOptions& o, V v, W where) {
          try {
            parse_repairs(v);

@@ -89,18 +89,34 @@ bool step_geometry_named(const std::string& path) {
   return (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(path) && step_geometry(path).has_value();
 }
 
-// Before any clearance: the overlaps of tessellated threads are the evidence. Each inferred
-// joint becomes a threaded annotation unless one between the same parts is stated already.
+// Before any clearance: the overlaps of tessellated threads and the B-rep's fits are the evidence.
+// Each inferred threaded joint becomes a threaded annotation unless one between the same parts is
+// stated already; a press fit gives the pressed part the tool "press" unless it has a tool.
 void add_inferred_joints(Assembly& assembly, const Reporter& report) {
   StageTimer timer(report, "joints");
-  CheckOptions check_options;  // with contacts: a retaining ring may only touch its shaft
+  CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
   check_options.report = report;
+  check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
+                                       [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
   const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
   for (const InferredJoint& j : inferred.joints) {
-    Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0};
-    if (std::find(assembly.annotations.begin(), assembly.annotations.end(), a) != assembly.annotations.end()) continue;
+    if (j.kind == "press_fit") {  // pressed out along its axis (the geometry says so) with a press: its tool
+      Part& pressed = assembly.parts[j.fastener];
+      if (!pressed.tool.empty()) {
+        report.message("joints", "press fit of '" + pressed.name + "': it keeps its tool '" + pressed.tool + "': " + j.evidence);
+        continue;
+      }
+      pressed.tool = "press";
+      report.message("joints", "press fit: '" + pressed.name + "' gets the tool 'press': " + j.evidence);
+      continue;
+    }
+    Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0, j.axis};
+    if (std::any_of(assembly.annotations.begin(), assembly.annotations.end(),
+                    [&](const Annotation& s) { return s.kind == a.kind && s.first == a.first && s.second == a.second; }))
+      continue;  // stated already: the statement wins
     assembly.annotations.push_back(a);
-    report.message("joints", "threaded [" + a.first + ", " + a.second + "]: " + j.evidence);
+    report.message("joints", "threaded [" + a.first + ", " + a.second + "]" +
+                                 (a.axis ? ", unscrews along " + direction_text(*a.axis) : "") + ": " + j.evidence);
   }
   for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
 }
@@ -122,6 +138,7 @@ Assembly load_step(const std::string& path, std::optional<double> deflection, st
 Assembly load_input(const InputOptions& options, const Reporter& report) {
   const std::string ext = lowercase_extension(options.path);
   Assembly assembly;
+  bool infer = options.infer_joints;
   if (!options.generator.family.empty()) {
     assembly = generate_assembly(options.generator, options.path);
   } else if (ext == "step" || ext == "stp") {
@@ -136,6 +153,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     annotate_step_assembly(assembly, options.path, report);
     assembly.source = options.path;
     exclude_parts(assembly, over->exclude);
+    infer = infer || over->infer_joints;
   } else if (std::filesystem::is_directory(options.path)) {
     assembly = load_mesh_folder(options.path, report);
   } else if (is_precedence_file(options.path)) {
@@ -158,7 +176,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     for (const std::string& line : repair_assembly(assembly, repair).lines) report.message("repair", line);
     assembly.repairs = repairs;
   }
-  if (options.infer_joints) add_inferred_joints(assembly, report);
+  if (infer) add_inferred_joints(assembly, report);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && !assembly.clearance.empty()) {
     try {
@@ -232,8 +250,13 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   mesh.memory_limit_bytes = limit;
   ConeTableOptions cones;
   cones.memory_limit_bytes = limit;
+  cones.report = report;
   BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
                                                 : build_mesh_table(assembly, directions, mesh);
+  for (const Annotation* a : axes_without_cells(table, assembly))
+    report.message("joints", "threaded [" + a->first + ", " + a->second + "] unscrews along " + direction_text(*a->axis) +
+                                 ", which is no direction here: '" + a->first + "' stays blocked by its thread partner there "
+                                 "(--cad-directions has the CAD axes; --directions can add it)");
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 

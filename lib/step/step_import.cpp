@@ -32,12 +32,14 @@
 #include <XCAFDoc_ShapeTool.hxx>
 
 #include <cctype>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 namespace apart {
@@ -247,13 +249,115 @@ class Importer {
     return directions_.emplace(product_key(product), std::move(out)).first->second;
   }
 
-  // A direction component from floating-point CAD data: 12 significant digits, and 0 below
-  // 1e-12, so that the noise of composed placements (2e-16 for 0) does not make new directions.
-  static Rational snapped(double x) {
-    if (std::abs(x) < 1e-12) return 0;
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.12g", x);
-    return parse_rational(buffer);
+  // The cylinder a face lies on, in the product's frame, where the B-rep states one. Exporters
+  // that write cylinders as B-splines (OpenCASCADE 7.1 wrote every cylinder of as1 so, cubic in
+  // one direction) give none: OpenCASCADE 7.6's ShapeCustom_Surface::ConvertToAnalytical did not
+  // recognise them even at 0.1 mm, so such files get no fits.
+  static std::optional<gp_Cylinder> face_cylinder(const TopoDS_Face& face) {
+    BRepAdaptor_Surface surface(face);
+    if (surface.GetType() == GeomAbs_Cylinder) return surface.Cylinder();
+    return std::nullopt;
+  }
+
+  // The cylinders of a product in its own frame: its cylindrical faces grouped by axis line,
+  // radius and side (a hole is often two half faces split at a seam). The side, axial extent and
+  // angle covered come from the face's triangulation (its boundary nodes lie on the face's edges),
+  // which serves analytic and recognised B-spline faces alike. Groups covering less than half a
+  // turn (fillets, rounded edges) say nothing about fits and are dropped.
+  const std::vector<CadCylinder>& product_cylinders(const TDF_Label& product) {
+    auto found = cylinders_.find(product_key(product));
+    if (found != cylinders_.end()) return found->second;
+    std::vector<CadCylinder> groups;
+    // Faces of one cylinder share their axis and radius to the digits CAD writes; 1e-6 mm
+    // tells apart what a designer would (a fit's tolerance is microns, 1e-3 mm).
+    constexpr double same = 1e-6;
+    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
+    for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
+      const TopoDS_Face& face = TopoDS::Face(f.Current());
+      const std::optional<gp_Cylinder> cylinder = face_cylinder(face);
+      if (!cylinder) continue;
+      TopLoc_Location face_location;
+      Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, face_location);
+      if (mesh.IsNull() || mesh->NbTriangles() == 0) continue;
+      const gp_Trsf to_product = face_location.Transformation();
+      const gp_Pnt location = cylinder->Location();
+      const gp_Dir d = cylinder->Axis().Direction();
+      const gp_Dir x = cylinder->XAxis().Direction(), y = d.Crossed(x);
+      std::vector<double> angles;
+      double lo = INFINITY, hi = -INFINITY;
+      for (int i = 1; i <= mesh->NbNodes(); ++i) {
+        const gp_Vec v(location, mesh->Node(i).Transformed(to_product));
+        lo = std::min(lo, v.Dot(gp_Vec(d))), hi = std::max(hi, v.Dot(gp_Vec(d)));
+        angles.push_back(std::atan2(v.Dot(gp_Vec(y)), v.Dot(gp_Vec(x))));
+      }
+      std::sort(angles.begin(), angles.end());
+      double gap = angles.front() + 2 * M_PI - angles.back();
+      for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+      // The side: triangle normals (outward for the solid, with the face's orientation) against
+      // the radial direction at their centroids.
+      double outward = 0;
+      const bool reversed = face.Orientation() == TopAbs_REVERSED;
+      for (int t = 1; t <= mesh->NbTriangles(); ++t) {
+        int a, b, c;
+        mesh->Triangle(t).Get(a, b, c);
+        if (reversed) std::swap(b, c);
+        const gp_Pnt pa = mesh->Node(a).Transformed(to_product), pb = mesh->Node(b).Transformed(to_product),
+                     pc = mesh->Node(c).Transformed(to_product);
+        const gp_Vec normal = gp_Vec(pa, pb).Crossed(gp_Vec(pa, pc));
+        const gp_Vec centre((pa.XYZ() + pb.XYZ() + pc.XYZ()) / 3 - location.XYZ());
+        outward += normal.Dot(centre - gp_Vec(d) * centre.Dot(gp_Vec(d)));
+      }
+      CadCylinder c;
+      c.outer = outward > 0;
+      c.radius = cylinder->Radius();
+      c.span = 2 * M_PI - gap;
+      // Axis direction made canonical (first non-zero component positive) and the origin the
+      // axis point nearest the product's origin, so that faces of one cylinder compare equal.
+      double sense = 1;
+      for (double k : {d.X(), d.Y(), d.Z()})
+        if (std::abs(k) > 1e-12) {
+          sense = k > 0 ? 1 : -1;
+          break;
+        }
+      const double shift = gp_Vec(location.XYZ()).Dot(gp_Vec(d));
+      const gp_XYZ origin = location.XYZ() - d.XYZ() * shift;
+      c.axis = {sense * d.X(), sense * d.Y(), sense * d.Z()};
+      c.origin = {origin.X(), origin.Y(), origin.Z()};
+      c.from = sense > 0 ? lo + shift : -(hi + shift);
+      c.to = sense > 0 ? hi + shift : -(lo + shift);
+      auto close = [&](const std::array<double, 3>& a, const std::array<double, 3>& b, double tolerance) {
+        return std::abs(a[0] - b[0]) <= tolerance && std::abs(a[1] - b[1]) <= tolerance && std::abs(a[2] - b[2]) <= tolerance;
+      };
+      auto group = std::find_if(groups.begin(), groups.end(), [&](const CadCylinder& g) {
+        return g.outer == c.outer && std::abs(g.radius - c.radius) <= same && close(g.axis, c.axis, 1e-9) && close(g.origin, c.origin, same);
+      });
+      if (group == groups.end()) {
+        groups.push_back(c);
+      } else {
+        group->from = std::min(group->from, c.from);
+        group->to = std::max(group->to, c.to);
+        group->span = std::min(group->span + c.span, 2 * M_PI);
+      }
+    }
+    std::erase_if(groups, [](const CadCylinder& g) { return g.span < M_PI * (1 - 1e-6); });
+    return cylinders_.emplace(product_key(product), std::move(groups)).first->second;
+  }
+
+  // A product's cylinders placed by an instance's (rigid, possibly scaled) transformation.
+  static std::vector<CadCylinder> placed_cylinders(const std::vector<CadCylinder>& cylinders, const gp_Trsf& transform) {
+    std::vector<CadCylinder> out;
+    const double scale = std::abs(transform.ScaleFactor());
+    for (CadCylinder c : cylinders) {
+      gp_Pnt origin(c.origin[0], c.origin[1], c.origin[2]);
+      gp_Dir axis(c.axis[0], c.axis[1], c.axis[2]);
+      origin.Transform(transform);
+      axis.Transform(transform);
+      c.origin = {origin.X(), origin.Y(), origin.Z()};
+      c.axis = {axis.X(), axis.Y(), axis.Z()};
+      c.radius *= scale, c.from *= scale, c.to *= scale;
+      out.push_back(c);
+    }
+    return out;
   }
 
   // Axes count at once; a plane normal counts when planar faces of two instances share it (the
@@ -263,9 +367,8 @@ class Importer {
     for (FaceDirection face : product_directions(product)) {
       gp_Dir d = face.direction;
       d.Transform(transform);
-      Vec3 v{snapped(d.X()), snapped(d.Y()), snapped(d.Z())};
-      for (const Vec3& sense : {v, Rational(-1) * v}) {
-        Vec3 p = primitive(sense);
+      const Vec3 v = direction_from_cad(d.X(), d.Y(), d.Z());
+      for (const Vec3& p : {v, Rational(-1) * v}) {
         std::string key = to_string(p);
         if (!face.plane) {
           if (seen_directions_.insert(key).second) assembly_.candidate_directions.push_back(p);
@@ -291,6 +394,7 @@ class Importer {
     part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);
     const gp_Trsf transform = location.Transformation();
     add_directions(product, transform);
+    part.cylinders = placed_cylinders(product_cylinders(product), transform);
     for (const auto& triangles : solids) {
       TriangleMesh mesh;
       for (const auto& t : triangles) {
@@ -315,6 +419,7 @@ class Importer {
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
   std::map<std::string, int> occurrences_;
   std::map<std::string, std::vector<FaceDirection>> directions_;
+  std::map<std::string, std::vector<CadCylinder>> cylinders_;
   std::set<std::string> seen_directions_;
   std::map<std::string, int> plane_instances_;
   std::vector<Vec3> plane_normals_;

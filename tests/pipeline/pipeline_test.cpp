@@ -4,6 +4,8 @@
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "geometry/convex_pieces.h"
+#include "geometry/internal/solid_checks.h"
+#include "model/check_topology.h"
 #include "model/assembly_io.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
@@ -79,6 +81,37 @@ TEST(Pipeline, PrecedenceFilesGoStraightToAProblem) {
   EXPECT_GT(loaded.problem->part_count(), 0u);
   o.threaded = {{"C1", "C2"}};
   EXPECT_NE(input_error_of([&] { load_problem(o); }).find("threaded annotations need geometry"), std::string::npos);
+}
+
+// A vertex no triangle uses (left by the fins repair on the DIN mount's screws, or listed in a
+// mesh file) crashed CGAL's Nef construction in the convex decomposition, after every check had
+// passed: the Boolean operations now leave such vertices out. Same pieces, same overlap volume.
+TEST(Pipeline, AVertexNoTriangleUsesIsLeftOutOfTheBooleanOperations) {
+  // An L prism as one solid: its outline extruded, from the overlap tests' shape.
+  Assembly a = load_assembly(test::write_file("isolated.yaml", R"(units: mm
+parts:
+  - name: ell
+    mesh: {vertices: [[0,0,0],[2,0,0],[2,1,0],[1,1,0],[1,2,0],[0,2,0],[0,0,1],[2,0,1],[2,1,1],[1,1,1],[1,2,1],[0,2,1]],
+           faces: [[0,5,4,3,2,1],[6,7,8,9,10,11],[0,1,7,6],[1,2,8,7],[2,3,9,8],[3,4,10,9],[4,5,11,10],[5,0,6,11]]}
+)"));
+  const std::vector<ConvexPiece> before = decompose_solid(a.parts[0].placed_solids[0]);
+  TriangleMesh with_isolated = a.parts[0].placed_solids[0];
+  with_isolated.vertices.push_back({7, 7, 7});
+  ASSERT_TRUE(check_mesh_topology(with_isolated).empty());
+  const std::vector<ConvexPiece> after = decompose_solid(with_isolated);
+  // As sets: the order of CGAL's Nef output may differ from run to run.
+  auto vertex_sets = [](const std::vector<ConvexPiece>& pieces) {
+    std::set<std::set<std::string>> out;
+    for (const ConvexPiece& p : pieces) {
+      std::set<std::string> vertices;
+      for (const Vec3& v : p.vertices) vertices.insert(to_string(v));
+      out.insert(vertices);
+    }
+    return out;
+  };
+  EXPECT_EQ(after.size(), before.size());
+  EXPECT_EQ(vertex_sets(after), vertex_sets(before));
+  EXPECT_EQ(internal::overlap_volume(with_isolated, a.parts[0].placed_solids[0]).volume, six_signed_volume(with_isolated) / 6);
 }
 
 TEST(Pipeline, UnsoundSolidsAreRefusedBeforeCgalSeesThem) {

@@ -4,6 +4,8 @@
 #include "blocking/mesh_table.h"
 #include "geometry/check_assembly.h"
 #include "geometry/clearance.h"
+#include "geometry/coaxial_fits.h"
+#include "geometry/joints.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
 #include "support/test_support.h"
@@ -12,6 +14,7 @@
 
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace apart {
 namespace {
@@ -141,6 +144,59 @@ TEST(StepImport, MissingAndBrokenFilesAreErrors) {
             std::string::npos);
   std::string junk = test::write_file("junk.step", "ISO-10303-21;\nthis is not STEP\n");
   EXPECT_NE(test::input_error_of([&] { import_step(junk, {}); }).find("junk.step"), std::string::npos);
+}
+
+using JointList = std::set<std::tuple<std::string, std::string, std::string>>;
+JointList joints_from_brep(const Assembly& a) {
+  JointList out;
+  for (const InferredJoint& j : infer_joints(a, AssemblyCheck{}).joints) out.insert({j.kind, a.parts[j.fastener].name, a.parts[j.held].name});
+  return out;
+}
+
+// The Voron DIN-rail mount, read from its B-rep alone: the four M3x8 button-head screws go into
+// holes of radius 1.45 in the printed bracket (an M3 thread cut into plastic: interference 0.05),
+// the two M2 self-tapping screws pass a radius 1.2 clearance hole of the bracket and tap a radius
+// 0.95 hole of the DIN clip, so they hold the clip to the bracket. Their meshes are defective
+// (non-manifold thread ends): the B-rep says what the meshes cannot.
+TEST(StepImport, TheDinMountsScrewsFromItsCylinders) {
+  Assembly a = import_step(test::dataset("realcad/SKR_E3_V3_Din_Mount.step"), StepImportOptions{});
+  const std::string tapping = "M2x10 self tapping screw for plastic:";
+  const JointList expected = {{"threaded", "M3x8 BHCS-1", "SKR_E3_Bracket-1"}, {"threaded", "M3x8 BHCS-2", "SKR_E3_Bracket-1"},
+                              {"threaded", "M3x8 BHCS-3", "SKR_E3_Bracket-1"}, {"threaded", "M3x8 BHCS-4", "SKR_E3_Bracket-1"},
+                              {"threaded", tapping + "11-1", "PCB DIN Clip-1"},  {"threaded", tapping + "13-1", "PCB DIN Clip-1"}};
+  EXPECT_EQ(joints_from_brep(a), expected);
+  for (const CoaxialFit& f : coaxial_fits(a))
+    if (a.parts[f.shaft].name.rfind("M3x8", 0) == 0) {
+      EXPECT_EQ(f.kind, FitKind::interference);
+      EXPECT_NEAR(f.shaft_radius, 1.5, 1e-9);  // M3: a 3 mm thread
+    }
+}
+
+// The MG17 gearbox: the eight screws are modelled as heads only (radius 2.65, an M3 socket head
+// of 5.3 mm) in counterbores of radius 3: four in the input flange, four in the housing, which
+// they clamp. The circlip (inner radius 4.8) sits on the radius 4.7 groove of the output shaft,
+// which is part of the housing solid "MG17 output". The 6801 bearing (12 x 21 x 5 mm) sits in a
+// radius 10.5 bore of the flange over its 5 mm width, a nominal fit: no press fit is claimed.
+TEST(StepImport, TheGearboxsScrewsAndCirclipFromItsCylinders) {
+  Assembly a = import_step(test::dataset("realcad/MG17-G10.step"), StepImportOptions{});
+  JointList expected;
+  for (int i = 1; i <= 8; ++i)
+    expected.insert({"threaded", "M3 hexagon socket screw head-" + std::to_string(i), i >= 2 && i <= 5 ? "42GN Input flange-1" : "MG17 output-1"});
+  std::string circlip;
+  for (const Part& p : a.parts)
+    if (fastener_role(p.name) == FastenerRole::retainer) circlip = p.name;
+  ASSERT_FALSE(circlip.empty());
+  expected.insert({"threaded", circlip, "MG17 output-1"});
+  EXPECT_EQ(joints_from_brep(a), expected);
+  bool bearing = false;
+  for (const CoaxialFit& f : coaxial_fits(a))
+    if (a.parts[f.shaft].name == "6801-1" && a.parts[f.bore].name == "42GN Input flange-1") {
+      bearing = true;
+      EXPECT_EQ(f.kind, FitKind::nominal);
+      EXPECT_NEAR(f.shaft_radius, 10.5, 1e-9);
+      EXPECT_NEAR(f.length, 5, 1e-6);
+    }
+  EXPECT_TRUE(bearing);
 }
 
 }  // namespace

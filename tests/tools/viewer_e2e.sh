@@ -45,6 +45,20 @@ for page in page cylinder; do
   test -n "$over" && test "$over" -eq 0 && test "$inside" -eq "$labels" || { echo "$page: labels cover the product or leave the frame"; exit 1; }
   python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) >= 0.5 else 1)" "$share" || { echo "$page: the product is too small in the frame"; exit 1; }
 done
+# Part names as CAD writes them ("M2x10 self tapping screw for plastic:11-1"): three.js's glTF
+# loader renames such nodes (spaces to _, no ':' or '.'), and their labels piled up in a corner.
+sed 's/name: bottom/name: "bottom plate: M3.5 x 2"/; s/name: top/name: "top cap v1.2"/' "$data/box-stack/assembly.yaml" > "$scratch/cad-names.yaml"
+"$apart" plan --json "$scratch/cad-names.yaml" > "$scratch/cad-names.json" 2>/dev/null
+"$apart" explode "$scratch/cad-names.yaml" "$scratch/cad-names.json" --out "$scratch/cad-names" > /dev/null
+for step in 0 3; do
+  dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/cad-names/index.html?step=$step&figure=1" 2>/dev/null)
+  inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+  labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+  # Every label placed (an unplaced one has no position and sits in the top-left corner).
+  corner=$(( $(grep -o '<div class="tag[^"]*"' <<< "$dom" | wc -l) - $(grep -o '<div class="tag[^"]*" style="left:' <<< "$dom" | wc -l) ))
+  echo "CAD names at step $step: $inside of $labels labels inside, $corner unplaced"
+  test "$labels" -eq 4 && test "$inside" -eq 4 && test "$corner" -eq 0 || { echo "CAD names: labels not placed"; exit 1; }
+done
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
   "file://$scratch/page/index.html?step=0&figure=1" >/dev/null 2>&1
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \

@@ -1,0 +1,118 @@
+// Fits of coaxial B-rep cylinders, and the joints they give, on hand-made parts whose cylinders
+// are set directly (as the STEP importer would record them): every kind, the tolerances, the
+// sense of the axes, and the exact check's veto on an interference without an overlap.
+#include "geometry/coaxial_fits.h"
+#include "geometry/joints.h"
+
+#include "model/assembly_io.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace apart {
+namespace {
+
+CadCylinder cylinder(double x, double y, double radius, double from, double to, bool outer, double sense = 1) {
+  CadCylinder c;
+  c.origin = {x, y, 0};
+  c.axis = {0, 0, sense};
+  c.radius = radius;
+  c.from = sense > 0 ? from : -to;
+  c.to = sense > 0 ? to : -from;
+  c.span = 2 * M_PI;
+  c.outer = outer;
+  return c;
+}
+
+// Boxes far apart (the exact check finds nothing between them); the cylinders are what a B-rep says.
+Assembly boxes(const std::vector<std::string>& names) {
+  std::string yaml = "units: mm\nparts:\n";
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string x = std::to_string(20 * i), size = std::to_string(2 + i);
+    yaml += "  - {name: " + names[i] + ", box: [[" + x + ", 0, 0], [" + std::to_string(20 * i + 2 + i) + ", " + size + ", " + size + "]]}\n";
+  }
+  return load_assembly(test::write_file("fits.yaml", yaml));
+}
+
+const CoaxialFit* find_fit(const std::vector<CoaxialFit>& fits, size_t shaft, size_t bore) {
+  for (const CoaxialFit& f : fits)
+    if (f.shaft == shaft && f.bore == bore) return &f;
+  return nullptr;
+}
+
+TEST(CoaxialFits, KindLengthAndTheTolerances) {
+  Assembly a = boxes({"shaft", "tight", "loose", "equal", "beside", "further", "wide"});
+  a.parts[0].cylinders = {cylinder(0, 0, 1.5, 0, 8, true)};
+  a.parts[1].cylinders = {cylinder(0, 0, 1.45, 0, 5, false)};              // interference 0.05 over 5
+  a.parts[2].cylinders = {cylinder(0, 0, 1.7, 5, 9, false, -1)};           // clearance 0.2 over 3, axis reversed
+  a.parts[3].cylinders = {cylinder(0, 0, 1.5 + 5e-4, 2, 3, false)};        // within a micron: nominal
+  a.parts[4].cylinders = {cylinder(2e-3, 0, 1.5, 0, 8, false)};            // 2 microns off the axis: not coaxial
+  a.parts[5].cylinders = {cylinder(0, 0, 1.5, 8, 12, false)};              // touches the shaft's end only: no length
+  a.parts[6].cylinders = {cylinder(0, 0, 2.5, 0, 8, false)};               // gap 1 > half the radius: not a fit
+  const std::vector<CoaxialFit> fits = coaxial_fits(a);
+  ASSERT_EQ(fits.size(), 3u);
+  const CoaxialFit* tight = find_fit(fits, 0, 1);
+  const CoaxialFit* loose = find_fit(fits, 0, 2);
+  const CoaxialFit* equal = find_fit(fits, 0, 3);
+  ASSERT_TRUE(tight && loose && equal);
+  EXPECT_EQ(tight->kind, FitKind::interference);
+  EXPECT_DOUBLE_EQ(tight->length, 5);
+  EXPECT_EQ(loose->kind, FitKind::clearance);
+  EXPECT_DOUBLE_EQ(loose->length, 3);
+  EXPECT_EQ(equal->kind, FitKind::nominal);
+  EXPECT_DOUBLE_EQ(equal->length, 1);
+  EXPECT_EQ(describe(*tight, a), "'shaft' (radius 1.5 mm) in a radius 1.45 mm bore of 'tight' over 5 mm: interference fit by 0.05 mm");
+}
+
+TEST(CoaxialFits, TheTightestFitOfAPairIsKept) {
+  Assembly a = boxes({"stepped shaft", "housing"});
+  a.parts[0].cylinders = {cylinder(0, 0, 3, 0, 4, true), cylinder(0, 0, 2, 4, 10, true)};
+  a.parts[1].cylinders = {cylinder(0, 0, 3.2, 0, 4, false), cylinder(0, 0, 1.98, 4, 10, false)};
+  const std::vector<CoaxialFit> fits = coaxial_fits(a);
+  ASSERT_EQ(fits.size(), 1u);
+  EXPECT_EQ(fits[0].kind, FitKind::interference);
+  EXPECT_DOUBLE_EQ(fits[0].shaft_radius, 2);
+}
+
+TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
+  Assembly a = boxes({"nut M3", "rod", "screw M3x8", "clip", "bracket", "head screw", "flange", "circlip", "shaft", "bearing", "housing"});
+  a.parts[0].cylinders = {cylinder(0, 0, 1.5, 0, 2, false)};                               // the nut's thread on the rod
+  a.parts[1].cylinders = {cylinder(0, 0, 1.5, -10, 10, true)};
+  a.parts[2].cylinders = {cylinder(50, 0, 1.1, 0, 10, true)};                              // through the bracket into the clip
+  a.parts[3].cylinders = {cylinder(50, 0, 0.95, 5, 10, false)};
+  a.parts[4].cylinders = {cylinder(50, 0, 1.2, 0, 5, false)};
+  a.parts[5].cylinders = {cylinder(100, 0, 2.65, 0, 3, true)};                             // a head in a counterbore
+  a.parts[6].cylinders = {cylinder(100, 0, 3, 0, 3, false)};
+  a.parts[7].cylinders = {cylinder(150, 0, 4.8, 0, 1, false)};                             // the ring in the shaft's groove
+  a.parts[8].cylinders = {cylinder(150, 0, 4.7, 0, 1, true), cylinder(150, 0, 6, 1, 20, true)};
+  a.parts[9].cylinders = {cylinder(200, 0, 10.52, 0, 5, true)};                            // a bearing pressed in a bore
+  a.parts[10].cylinders = {cylinder(200, 0, 10.5, 0, 5, false)};
+  const JointInference j = infer_joints(a, AssemblyCheck{});  // no check: the B-rep alone
+  std::vector<std::tuple<std::string, std::string, std::string>> got;
+  for (const InferredJoint& x : j.joints) got.emplace_back(x.kind, a.parts[x.fastener].name, a.parts[x.held].name);
+  const std::vector<std::tuple<std::string, std::string, std::string>> expected = {
+      {"threaded", "nut M3", "rod"},  {"threaded", "screw M3x8", "clip"}, {"threaded", "head screw", "flange"},
+      {"threaded", "circlip", "shaft"}, {"press_fit", "bearing", "housing"}};
+  EXPECT_EQ(got, expected);
+  ASSERT_EQ(j.joints.size(), 5u);
+  EXPECT_NE(j.joints[1].evidence.find("through a clearance hole of 'bracket', which it clamps"), std::string::npos) << j.joints[1].evidence;
+  EXPECT_NE(j.joints[2].evidence.find("its shank goes through, it clamps it"), std::string::npos) << j.joints[2].evidence;
+  EXPECT_NE(j.joints[4].evidence.find("not confirmed by an overlap"), std::string::npos) << j.joints[4].evidence;
+  EXPECT_TRUE(j.unpaired.empty());
+}
+
+// The exact check decided the bearing and the housing and found no overlap: their cylinders face
+// each other across other material, so there is no press fit.
+TEST(JointsFromFits, AnInterferenceTheExactCheckDoesNotSeeIsNoFit) {
+  Assembly a = boxes({"bearing", "housing"});
+  a.parts[0].cylinders = {cylinder(0, 0, 10.52, 0, 5, true)};
+  a.parts[1].cylinders = {cylinder(0, 0, 10.5, 0, 5, false)};
+  const AssemblyCheck check = check_assembly(a);
+  ASSERT_TRUE(check.pairs_checked);
+  ASSERT_TRUE(check.overlaps.empty());
+  EXPECT_TRUE(infer_joints(a, check).joints.empty());
+  EXPECT_EQ(infer_joints(a, AssemblyCheck{}).joints.size(), 1u);
+}
+
+}  // namespace
+}  // namespace apart
