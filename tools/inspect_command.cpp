@@ -47,6 +47,11 @@ PartSummary summarize(const Assembly& a, const Part& part) {
   return s;
 }
 
+// "[0, 1, 0]": an axis as an annotation file writes it (exact).
+std::string axis_text(const Vec3& v) {
+  return "[" + format_rational(v.x) + ", " + format_rational(v.y) + ", " + format_rational(v.z) + "]";
+}
+
 std::string fixed_text(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
@@ -89,8 +94,14 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
                            {"axis", f.axis}});
   const JointInference joints = infer_joints(a, check);
   out["inferred_joints"] = nlohmann::json::array();
-  for (const InferredJoint& j : joints.joints)
-    out["inferred_joints"].push_back({{"kind", j.kind}, {"parts", {a.parts[j.fastener].name, a.parts[j.held].name}}, {"evidence", j.evidence}});
+  for (const InferredJoint& j : joints.joints) {
+    nlohmann::json entry{{"kind", j.kind},
+                         {"parts", {a.parts[j.fastener].name, a.parts[j.held].name}},
+                         {"evidence", j.evidence},
+                         {"applicable", j.confirmed}};
+    if (j.axis) entry["axis_exact"] = {format_rational(j.axis->x), format_rational(j.axis->y), format_rational(j.axis->z)};
+    out["inferred_joints"].push_back(entry);
+  }
   out["unpaired_fasteners"] = joints.unpaired;
   out["defects"] = nlohmann::json::array();
   for (const Finding& f : check.findings)
@@ -148,7 +159,9 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
     std::cout << "\njoints inferred from names, fits and overlaps (" << joints.joints.size()
               << "; state them under 'annotations' or give --joints inferred):\n";
     for (const InferredJoint& j : joints.joints)
-      std::cout << "  " << j.kind << ": [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]  # " << j.evidence << "\n";
+      std::cout << "  " << (j.axis ? "{" : "") << j.kind << ": [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]"
+                << (j.axis ? ", axis: " + axis_text(*j.axis) + "}" : "") << "  # " << (j.confirmed ? "" : "(not applied) ") << j.evidence
+                << "\n";
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
   }
   if (check.valid()) {

@@ -65,7 +65,8 @@ std::vector<CoaxialFit> coaxial_fits(const Assembly& assembly) {
           const double lo = at + std::min(sense * bore.from, sense * bore.to), hi = at + std::max(sense * bore.from, sense * bore.to);
           const double length = std::min(shaft.to, hi) - std::max(shaft.from, lo);
           if (length <= kFitTolerance) continue;
-          CoaxialFit fit{s, b, shaft.radius, bore.radius, length, shaft.axis, kind};
+          CoaxialFit fit{s, b, shaft.radius, bore.radius, length, shaft.origin, shaft.axis,
+                         std::max(shaft.from, lo), std::min(shaft.to, hi), kind};
           auto [it, inserted] = best.emplace(std::make_pair(s, b), fit);
           if (!inserted && tighter(fit, it->second)) it->second = fit;
         }

@@ -28,7 +28,8 @@ struct CoaxialFit {
   size_t shaft = 0, bore = 0;        // part indices: `shaft`'s outer cylinder sits in `bore`'s hole
   double shaft_radius = 0, bore_radius = 0;
   double length = 0;                 // axial length over which they face each other
-  std::array<double, 3> axis{};      // the shaft cylinder's axis (unit)
+  std::array<double, 3> origin{}, axis{};  // the shaft cylinder's axis: a point and the unit direction
+  double from = 0, to = 0;           // where they face each other: origin + t * axis, t in [from, to]
   FitKind kind = FitKind::nominal;
 };
 

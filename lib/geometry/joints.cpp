@@ -3,6 +3,7 @@
 #include "geometry/coaxial_fits.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cctype>
 #include <map>
@@ -89,25 +90,53 @@ std::vector<const CoaxialFit*> fits_of(const std::vector<CoaxialFit>& fits, size
 
 bool binding(const CoaxialFit& f) { return f.kind != FitKind::clearance; }  // a thread or a press fit
 
-std::array<double, 3> centroid(const Part& part) {  // of the vertices: a side, not a mass centre
-  std::array<double, 3> sum{};
-  size_t count = 0;
-  for (const TriangleMesh& mesh : part.placed_solids)
-    for (const Vec3& p : mesh.vertices) {
-      for (int k = 0; k < 3; ++k) sum[k] += to_double(p[k]);
-      ++count;
+// The sense in which a fastener comes out along its fit's axis (+1 along fit.axis, -1 against,
+// 0 where nothing tells). A head says it: the fastener's widest cylinder on that axis (a screw's
+// head lies on its way out, through a tapped or a clearance hole alike), or for a nut the bolt's
+// (the nut comes off away from it). Without a head (a part modelled as its head only, in a
+// counterbore), the held part's material near the axis: it comes out where the held part ends
+// sooner (the open side of the counterbore, not the body beneath it).
+int unscrew_sense(const Assembly& assembly, const CoaxialFit& fit, size_t fastener, size_t held) {
+  const auto& o = fit.origin;
+  const auto& a = fit.axis;
+  auto along = [&](const std::array<double, 3>& p) { return (p[0] - o[0]) * a[0] + (p[1] - o[1]) * a[1] + (p[2] - o[2]) * a[2]; };
+  auto off_axis = [&](const std::array<double, 3>& p) {
+    const double t = along(p);
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) d2 += (p[k] - o[k] - t * a[k]) * (p[k] - o[k] - t * a[k]);
+    return std::sqrt(d2);
+  };
+  const double middle = (fit.from + fit.to) / 2;
+  const bool screw = fit.shaft == fastener;
+  const Part& with_head = assembly.parts[screw ? fastener : held];
+  const CadCylinder* head = nullptr;
+  for (const CadCylinder& c : with_head.cylinders) {
+    if (!c.outer || c.radius <= fit.shaft_radius + kFitTolerance) continue;
+    const double cross_norm = std::hypot(c.axis[1] * a[2] - c.axis[2] * a[1], c.axis[2] * a[0] - c.axis[0] * a[2], c.axis[0] * a[1] - c.axis[1] * a[0]);
+    if (cross_norm > 1e-6 || off_axis(c.origin) > kFitTolerance) continue;
+    if (!head || c.radius > head->radius) head = &c;
+  }
+  if (head) {
+    const double sense = head->axis[0] * a[0] + head->axis[1] * a[1] + head->axis[2] * a[2] > 0 ? 1 : -1;
+    const double t = along(head->origin) + sense * (head->from + head->to) / 2;
+    if (std::abs(t - middle) > kFitTolerance) return (t > middle) == screw ? 1 : -1;
+  }
+  double beyond_plus = 0, beyond_minus = 0;  // how far the held part's material near the axis reaches past the fit
+  for (const TriangleMesh& mesh : assembly.parts[held].placed_solids)
+    for (const Vec3& v : mesh.vertices) {
+      const std::array<double, 3> p{to_double(v.x), to_double(v.y), to_double(v.z)};
+      if (off_axis(p) > 2 * fit.bore_radius) continue;
+      const double t = along(p);
+      beyond_plus = std::max(beyond_plus, t - fit.to), beyond_minus = std::max(beyond_minus, fit.from - t);
     }
-  for (double& x : sum) x /= static_cast<double>(std::max<size_t>(count, 1));
-  return sum;
+  if (std::abs(beyond_plus - beyond_minus) <= kFitTolerance) return 0;
+  return beyond_plus < beyond_minus ? 1 : -1;
 }
 
-// The fit's axis, exact, in the sense from `held` towards `fastener`.
+// The fit's axis, exact, in the sense the fastener comes out; none where nothing tells.
 std::optional<Vec3> unscrew_axis(const Assembly& assembly, const CoaxialFit& fit, size_t fastener, size_t held) {
-  const std::array<double, 3> from = centroid(assembly.parts[held]), to = centroid(assembly.parts[fastener]);
-  double along = 0;
-  for (int k = 0; k < 3; ++k) along += (to[k] - from[k]) * fit.axis[k];
-  if (along == 0) return std::nullopt;  // no side to tell: no axis rather than a guess
-  const double s = along > 0 ? 1 : -1;
+  const int s = unscrew_sense(assembly, fit, fastener, held);
+  if (s == 0) return std::nullopt;
   return direction_from_cad(s * fit.axis[0], s * fit.axis[1], s * fit.axis[2]);
 }
 
@@ -184,8 +213,8 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
     out.joints.push_back({"threaded", p, partner->first, partner->second, fit ? unscrew_axis(assembly, *fit, p, partner->first) : std::nullopt});
   }
   // Screws and bolts without a nut: a thread fit in a part's bore (screwed into it), else the
-  // largest overlap, else a clearance hole or counterbore it sits in (its shank goes through that
-  // part into the next: it clamps it).
+  // longest clearance hole it passes (its thread not modelled: the part it runs furthest through,
+  // screwed into it or clamping it; a head in a counterbore), else the largest overlap.
   for (size_t p = 0; p < n; ++p) {
     if (role[p] != FastenerRole::screw || has_nut[p]) continue;  // a bolt with a nut: the nut holds it
     const std::vector<const CoaxialFit*> mine = fits_of(fits, p, true);
@@ -203,19 +232,19 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
         break;
       }
     if (!partner) {
+      for (const CoaxialFit* f : mine)
+        if (role[f->bore] == FastenerRole::none && (!fit || f->length > fit->length)) fit = f;
+      if (fit)
+        partner = {fit->bore, name(p) + " is named a screw or bolt, has no nut and no thread fit, and the B-rep runs it furthest through a "
+                                        "hole of " + name(fit->bore) + ": " + describe(*fit, assembly) + overlap_with(p, fit->bore) +
+                                  ": held while it is in (screwed into it or clamped by it)"};
+    }
+    if (!partner) {
       auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return role[x.second] == FastenerRole::none; });
       if (o != overlaps[p].end())
         partner = {o->second, name(p) + " is named a screw or bolt, has no nut, and overlaps " + name(o->second) + " by " +
                                   volume_text(o->first) + ", its largest overlap: held while it is in (screwed into it or clamped by it)"};
     }
-    if (!partner)
-      for (const CoaxialFit* f : mine)
-        if (role[f->bore] == FastenerRole::none) {
-          fit = f;
-          partner = {f->bore, name(p) + " is named a screw or bolt, has no nut and no thread fit, and the B-rep puts it in a hole of " +
-                                  name(f->bore) + ": " + describe(*f, assembly) + ": its shank goes through, it clamps it"};
-          break;
-        }
     if (!partner) {
       out.unpaired.push_back(assembly.parts[p].name + ": named a screw or bolt, but neither the B-rep's cylinders nor an overlap puts it "
                                                       "in a part (a modelled clearance, or its partner was not checked)");
@@ -276,7 +305,8 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
       if (!check.pairs_checked || !checked[p]) unconfirmed = " (not confirmed by an overlap: " + name(p) + " was not checked)";
     out.joints.push_back({"press_fit", pressed, seat,
                           "the B-rep has " + describe(f, assembly) + overlap_with(f.shaft, f.bore) + unconfirmed + ": " + name(pressed) +
-                              ", the smaller, is pressed out along the axis with a press"});
+                              ", the smaller, is pressed out along the axis with a press",
+                          std::nullopt, unconfirmed.empty()});
   }
   return out;
 }

@@ -5,8 +5,8 @@
 // - a nut with the shaft its bore fits (a thread fit: interference or nominal), else with the
 //   part it overlaps most (a tessellated thread interferes with its bolt);
 // - a screw or bolt without a nut with the non-fastener part its shank fits (its tapped or
-//   tapping hole), else the one it overlaps most, else the one whose clearance hole or
-//   counterbore it sits in (it clamps that part);
+//   tapping hole), else the one whose clearance hole it runs furthest through (its thread not
+//   modelled; a head in a counterbore), else the one it overlaps most;
 // - a retaining ring with the coaxial part nearest its radius (its groove), else the one it
 //   overlaps most, else touches with the largest contact.
 // Each becomes a `threaded` annotation [fastener, held]: the held part does not move while the
@@ -37,9 +37,12 @@ struct InferredJoint {
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)
   std::string evidence;
   // Threaded, from a B-rep fit: the exact direction in which the fastener unscrews out, the fit's
-  // axis in the sense from the held part's centroid towards the fastener's (a screw's head side,
-  // a nut's end of its bolt).
+  // axis towards a screw's head, away from a nut's bolt head, or (no head modelled) towards where
+  // the held part ends sooner; none where nothing tells.
   std::optional<Vec3> axis;
+  // A press fit whose interference no exact overlap confirmed (a part was not checked): listed,
+  // not applied by --joints inferred.
+  bool confirmed = true;
 };
 
 struct JointInference {

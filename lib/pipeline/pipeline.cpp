@@ -102,6 +102,10 @@ void add_inferred_joints(Assembly& assembly, const Reporter& report) {
   for (const InferredJoint& j : inferred.joints) {
     if (j.kind == "press_fit") {  // pressed out along its axis (the geometry says so) with a press: its tool
       Part& pressed = assembly.parts[j.fastener];
+      if (!j.confirmed) {
+        report.message("joints", "not applied: press fit of '" + pressed.name + "': " + j.evidence);
+        continue;
+      }
       if (!pressed.tool.empty()) {
         report.message("joints", "press fit of '" + pressed.name + "': it keeps its tool '" + pressed.tool + "': " + j.evidence);
         continue;

@@ -77,8 +77,8 @@ TEST(CoaxialFits, TheTightestFitOfAPairIsKept) {
 TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
   Assembly a = boxes({"nut M3", "rod", "screw M3x8", "clip", "bracket", "head screw", "flange", "circlip", "shaft", "bearing", "housing"});
   a.parts[0].cylinders = {cylinder(0, 0, 1.5, 0, 2, false)};                               // the nut's thread on the rod
-  a.parts[1].cylinders = {cylinder(0, 0, 1.5, -10, 10, true)};
-  a.parts[2].cylinders = {cylinder(50, 0, 1.1, 0, 10, true)};                              // through the bracket into the clip
+  a.parts[1].cylinders = {cylinder(0, 0, 1.5, -10, 10, true), cylinder(0, 0, 3, -12, -10, true)};  // the rod's head below
+  a.parts[2].cylinders = {cylinder(50, 0, 1.1, 0, 10, true), cylinder(50, 0, 2, -2, 0, true, -1)};  // through the bracket into the clip, head below
   a.parts[3].cylinders = {cylinder(50, 0, 0.95, 5, 10, false)};
   a.parts[4].cylinders = {cylinder(50, 0, 1.2, 0, 5, false)};
   a.parts[5].cylinders = {cylinder(100, 0, 2.65, 0, 3, true)};                             // a head in a counterbore
@@ -96,9 +96,17 @@ TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
   EXPECT_EQ(got, expected);
   ASSERT_EQ(j.joints.size(), 5u);
   EXPECT_NE(j.joints[1].evidence.find("through a clearance hole of 'bracket', which it clamps"), std::string::npos) << j.joints[1].evidence;
-  EXPECT_NE(j.joints[2].evidence.find("its shank goes through, it clamps it"), std::string::npos) << j.joints[2].evidence;
+  EXPECT_NE(j.joints[2].evidence.find("runs it furthest through a hole of 'flange'"), std::string::npos) << j.joints[2].evidence;
   EXPECT_NE(j.joints[4].evidence.find("not confirmed by an overlap"), std::string::npos) << j.joints[4].evidence;
   EXPECT_TRUE(j.unpaired.empty());
+  // Out along the axis: the nut away from the rod's head (+z), the screw towards its own (-z, its
+  // head cylinder given with the axis reversed); the head-only screw and the ring: nothing tells.
+  ASSERT_TRUE(j.joints[0].axis && j.joints[1].axis);
+  EXPECT_EQ(*j.joints[0].axis, (Vec3{0, 0, 1}));
+  EXPECT_EQ(*j.joints[1].axis, (Vec3{0, 0, -1}));
+  EXPECT_FALSE(j.joints[2].axis);
+  EXPECT_FALSE(j.joints[3].axis);
+  EXPECT_FALSE(j.joints[4].confirmed);  // the press fit: no check confirmed it
 }
 
 // The exact check decided the bearing and the housing and found no overlap: their cylinders face

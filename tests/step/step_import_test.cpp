@@ -165,11 +165,45 @@ TEST(StepImport, TheDinMountsScrewsFromItsCylinders) {
                               {"threaded", "M3x8 BHCS-3", "SKR_E3_Bracket-1"}, {"threaded", "M3x8 BHCS-4", "SKR_E3_Bracket-1"},
                               {"threaded", tapping + "11-1", "PCB DIN Clip-1"},  {"threaded", tapping + "13-1", "PCB DIN Clip-1"}};
   EXPECT_EQ(joints_from_brep(a), expected);
+  // Every screw comes out along (0, 1, 0): towards its head, out of the bracket's face.
+  for (const InferredJoint& j : infer_joints(a, AssemblyCheck{}).joints) {
+    ASSERT_TRUE(j.axis) << a.parts[j.fastener].name;
+    EXPECT_EQ(*j.axis, (Vec3{0, 1, 0})) << a.parts[j.fastener].name;
+  }
   for (const CoaxialFit& f : coaxial_fits(a))
     if (a.parts[f.shaft].name.rfind("M3x8", 0) == 0) {
       EXPECT_EQ(f.kind, FitKind::interference);
       EXPECT_NEAR(f.shaft_radius, 1.5, 1e-9);  // M3: a 3 mm thread
     }
+}
+
+// The starter motor from its B-rep alone, beside the hand-written threaded configuration of the
+// Costa reproduction (papers/costa2018/costa2018.yaml): the three mounting screws tap radius 2.2
+// holes of the solenoid (nominal fits) and come out along (0, 1, 0); the two bolts pass radius 2.5
+// clearance holes of the drive-gear casing over 19.8 mm (through-bolts: the casing, as written by
+// hand) and the two screws radius 2.1 holes of the commutator end cover (as written by hand), all
+// four coming out along (0, -1, 0), the directions the optimal plan takes them.
+// With the exact check's overlaps as well (the bolts' heads touch the end cover across their
+// tessellations, 1e-16 mm^3): the same, since a clearance hole the B-rep shows outranks an overlap.
+TEST_F(StarterMotor, FastenersFromItsCylindersAreTheHandWrittenOnes) {
+  CheckOptions no_contacts;
+  no_contacts.contacts = false;
+  const AssemblyCheck check = check_assembly(*motor_, no_contacts);
+  for (const AssemblyCheck* with : {static_cast<const AssemblyCheck*>(nullptr), &check}) {
+    std::map<std::string, std::pair<std::string, Vec3>> got;
+    for (const InferredJoint& j : infer_joints(*motor_, with ? *with : AssemblyCheck{}).joints) {
+      if (j.kind != "threaded") continue;
+      ASSERT_TRUE(j.axis) << motor_->parts[j.fastener].name;
+      got[motor_->parts[j.fastener].name] = {motor_->parts[j.held].name, *j.axis};
+    }
+    const Vec3 up{0, 1, 0}, down{0, -1, 0};
+    const std::map<std::string, std::pair<std::string, Vec3>> expected = {
+        {"Bolt-1", {"DriveGearCasing-1", down}},     {"Bolt-2", {"DriveGearCasing-1", down}},
+        {"Screw-1", {"CommutatorEndCover-1", down}}, {"Screw-2", {"CommutatorEndCover-1", down}},
+        {"MountingScrew-1", {"Solenoid-1", up}},     {"MountingScrew-2", {"Solenoid-1", up}},
+        {"MountingScrew-3", {"Solenoid-1", up}}};
+    EXPECT_EQ(got, expected) << (with ? "with the check" : "B-rep alone");
+  }
 }
 
 // The MG17 gearbox: the eight screws are modelled as heads only (radius 2.65, an M3 socket head
