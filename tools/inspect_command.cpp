@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -114,7 +115,8 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
                                {"measure", to_double(o.measure)},
-                               {"measure_exact", format_rational(o.measure)}});
+                               {"measure_exact", format_rational(o.measure)},
+                               {"intended", o.intended}});
   out["annotations"] = nlohmann::json::array();
   for (const Annotation& an : a.annotations) out["annotations"].push_back({{"kind", an.kind}, {"parts", {an.first, an.second}}});
   return out;
@@ -148,7 +150,12 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
               << " contact" << measure << " at " << c.where << "\n";
   }
   for (const Annotation& an : a.annotations)
-    std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second << "\n";
+    std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second
+              << (an.axis ? ", unscrews along " + direction_text(*an.axis) : "") << "\n";
+  for (const Overlap& o : check.overlaps)
+    if (o.intended)
+      std::cout << "  intended interference (threaded): " << a.parts[o.first].name << " - " << a.parts[o.second].name << ", volume "
+                << fixed_text(to_double(o.measure)) << " " << a.units << "^3\n";
   const std::vector<CoaxialFit> fits = coaxial_fits(a);
   if (!fits.empty()) {
     std::cout << "\nfits of coaxial cylinders in the B-rep (" << fits.size() << "):\n";
@@ -165,8 +172,9 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
   }
   if (check.valid()) {
-    std::cout << "\nvalid: closed, manifold, outward, no degenerate faces, no self-intersections, no overlaps ("
-              << fixed_text(seconds) << " s)\n";
+    const bool intended = std::any_of(check.overlaps.begin(), check.overlaps.end(), [](const Overlap& o) { return o.intended; });
+    std::cout << "\nvalid: closed, manifold, outward, no degenerate faces, no self-intersections, no overlaps"
+              << (intended ? " but the threads' intended ones" : "") << " (" << fixed_text(seconds) << " s)\n";
     return;
   }
   std::cout << "\nINVALID: " << check.findings.size() << " defects\n";

@@ -145,7 +145,12 @@ class Checker {
   }
 
   void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {
-    result_.overlaps.push_back({i, j, measure, where});
+    const bool intended = std::any_of(a_.annotations.begin(), a_.annotations.end(), [&](const Annotation& an) {
+      return an.kind == "threaded" && ((an.first == a_.parts[i].name && an.second == a_.parts[j].name) ||
+                                       (an.first == a_.parts[j].name && an.second == a_.parts[i].name));
+    });
+    result_.overlaps.push_back({i, j, measure, where, intended});
+    if (intended) return;
     result_.findings.push_back({Defect::overlap, a_.parts[i].name, 0, where,
                                 "overlaps '" + a_.parts[j].name + "', " + what + " " + approximate(measure) + " " +
                                     a_.units + (a_.dimension == 3 ? "^3" : "^2")});

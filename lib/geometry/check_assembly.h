@@ -28,10 +28,13 @@ struct Overlap {
   size_t first = 0, second = 0;
   Rational measure;              // exact volume (3D) or area (2D) of the intersection, assembly units
   std::string where;
+  // Between the two parts of a threaded annotation: the thread, modelled or tessellated as
+  // material of both, is meant to be there. Listed, not a defect (no finding).
+  bool intended = false;
 };
 
 struct AssemblyCheck {
-  Findings findings;             // every defect, overlaps included
+  Findings findings;             // every defect, overlaps included (but intended ones)
   std::vector<Contact> contacts; // touching part pairs (only between solids without defects)
   std::vector<Overlap> overlaps;
   // Solids (part index, solid index) with defects of their own: they were not checked for

@@ -135,5 +135,25 @@ TEST(CheckAssembly, TwoDimensionalOverlapAndPointContact) {
   EXPECT_EQ(clockwise.findings[0].defect, Defect::clockwise_polygon);
 }
 
+// The two parts of a threaded annotation may interfere (the thread): listed as intended, no defect.
+TEST(CheckAssembly, AThreadedPairsInterferenceIsIntended) {
+  const std::string parts = R"(units: mm
+parts:
+  - {name: block, box: [[0, 0, 0], [10, 10, 10]]}
+  - {name: screw, box: [[4, 4, 8], [6, 6, 14]]}
+)";
+  Assembly plain = load_assembly(test::write_file("thread-plain.yaml", parts));
+  AssemblyCheck defect = check_assembly(plain);
+  ASSERT_EQ(defect.overlaps.size(), 1u);
+  EXPECT_FALSE(defect.overlaps[0].intended);
+  EXPECT_FALSE(defect.valid());
+  Assembly threaded = load_assembly(test::write_file("thread-annotated.yaml", parts + "annotations:\n  - threaded: [screw, block]\n"));
+  AssemblyCheck meant = check_assembly(threaded);
+  ASSERT_EQ(meant.overlaps.size(), 1u);
+  EXPECT_TRUE(meant.overlaps[0].intended);
+  EXPECT_EQ(meant.overlaps[0].measure, Rational(8));
+  EXPECT_TRUE(meant.valid());
+}
+
 }  // namespace
 }  // namespace apart
