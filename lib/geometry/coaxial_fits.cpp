@@ -29,7 +29,17 @@ bool tighter(const CoaxialFit& a, const CoaxialFit& b) {
   return a.length > b.length;
 }
 
+// The cylinder lies on the line origin + t * axis: parallel to within the tolerance over `length`,
+// its axis point within the tolerance of the line.
+bool coaxial(const V& origin, const V& axis, double length, const CadCylinder& c) {
+  return norm(cross(axis, c.axis)) <= kFitTolerance / std::max(1.0, length) && norm(cross(minus(c.origin, origin), axis)) <= kFitTolerance;
+}
+
 }  // namespace
+
+double along_axis(const CoaxialFit& fit, const std::array<double, 3>& p) { return dot(minus(p, fit.origin), fit.axis); }
+double from_axis(const CoaxialFit& fit, const std::array<double, 3>& p) { return norm(cross(minus(p, fit.origin), fit.axis)); }
+bool on_axis(const CoaxialFit& fit, const CadCylinder& c) { return coaxial(fit.origin, fit.axis, fit.to - fit.from, c); }
 
 const char* to_string(FitKind kind) {
   switch (kind) {
@@ -50,10 +60,8 @@ std::vector<CoaxialFit> coaxial_fits(const Assembly& assembly) {
         if (b == s) continue;
         for (const CadCylinder& bore : assembly.parts[b].cylinders) {
           if (bore.outer) continue;
-          // Coaxial: parallel axes, and the bore's axis point within the tolerance of the shaft's line.
-          if (norm(cross(shaft.axis, bore.axis)) > kFitTolerance / std::max(1.0, shaft.to - shaft.from)) continue;
+          if (!coaxial(shaft.origin, shaft.axis, shaft.to - shaft.from, bore)) continue;
           const V offset = minus(bore.origin, shaft.origin);
-          if (norm(cross(offset, shaft.axis)) > kFitTolerance) continue;
           const double difference = shaft.radius - bore.radius;
           FitKind kind = std::abs(difference) <= kFitTolerance ? FitKind::nominal
                          : difference > 0                       ? FitKind::interference

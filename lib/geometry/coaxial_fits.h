@@ -39,6 +39,13 @@ struct CoaxialFit {
 // not fit each other). Ordered by (shaft, bore).
 std::vector<CoaxialFit> coaxial_fits(const Assembly& assembly);
 
+// Where a point is along the fit's axis (the t of origin + t * axis), how far it is from that
+// axis, and whether a cylinder lies on it (parallel, its axis point within kFitTolerance of the
+// line: the test coaxial_fits pairs cylinders by).
+double along_axis(const CoaxialFit& fit, const std::array<double, 3>& p);
+double from_axis(const CoaxialFit& fit, const std::array<double, 3>& p);
+bool on_axis(const CoaxialFit& fit, const CadCylinder& cylinder);
+
 // "'screw-1' (radius 1.5) in a radius 1.25 bore of 'plate' over 4 mm: interference 0.25 mm"
 std::string describe(const CoaxialFit& fit, const Assembly& assembly);
 

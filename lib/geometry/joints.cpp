@@ -97,36 +97,27 @@ bool binding(const CoaxialFit& f) { return f.kind != FitKind::clearance; }  // a
 // counterbore), the held part's material near the axis: it comes out where the held part ends
 // sooner (the open side of the counterbore, not the body beneath it).
 int unscrew_sense(const Assembly& assembly, const CoaxialFit& fit, size_t fastener, size_t held) {
-  const auto& o = fit.origin;
   const auto& a = fit.axis;
-  auto along = [&](const std::array<double, 3>& p) { return (p[0] - o[0]) * a[0] + (p[1] - o[1]) * a[1] + (p[2] - o[2]) * a[2]; };
-  auto off_axis = [&](const std::array<double, 3>& p) {
-    const double t = along(p);
-    double d2 = 0;
-    for (int k = 0; k < 3; ++k) d2 += (p[k] - o[k] - t * a[k]) * (p[k] - o[k] - t * a[k]);
-    return std::sqrt(d2);
-  };
   const double middle = (fit.from + fit.to) / 2;
   const bool screw = fit.shaft == fastener;
   const Part& with_head = assembly.parts[screw ? fastener : held];
   const CadCylinder* head = nullptr;
   for (const CadCylinder& c : with_head.cylinders) {
     if (!c.outer || c.radius <= fit.shaft_radius + kFitTolerance) continue;
-    const double cross_norm = std::hypot(c.axis[1] * a[2] - c.axis[2] * a[1], c.axis[2] * a[0] - c.axis[0] * a[2], c.axis[0] * a[1] - c.axis[1] * a[0]);
-    if (cross_norm > 1e-6 || off_axis(c.origin) > kFitTolerance) continue;
+    if (!on_axis(fit, c)) continue;
     if (!head || c.radius > head->radius) head = &c;
   }
   if (head) {
     const double sense = head->axis[0] * a[0] + head->axis[1] * a[1] + head->axis[2] * a[2] > 0 ? 1 : -1;
-    const double t = along(head->origin) + sense * (head->from + head->to) / 2;
+    const double t = along_axis(fit, head->origin) + sense * (head->from + head->to) / 2;
     if (std::abs(t - middle) > kFitTolerance) return (t > middle) == screw ? 1 : -1;
   }
   double beyond_plus = 0, beyond_minus = 0;  // how far the held part's material near the axis reaches past the fit
   for (const TriangleMesh& mesh : assembly.parts[held].placed_solids)
     for (const Vec3& v : mesh.vertices) {
       const std::array<double, 3> p{to_double(v.x), to_double(v.y), to_double(v.z)};
-      if (off_axis(p) > 2 * fit.bore_radius) continue;
-      const double t = along(p);
+      if (from_axis(fit, p) > 2 * fit.bore_radius) continue;
+      const double t = along_axis(fit, p);
       beyond_plus = std::max(beyond_plus, t - fit.to), beyond_minus = std::max(beyond_minus, fit.from - t);
     }
   if (std::abs(beyond_plus - beyond_minus) <= kFitTolerance) return 0;
