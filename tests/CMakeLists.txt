@@ -31,6 +31,7 @@ set(APART_TEST_SOURCES
   blocking/mesh_table_test.cpp
   blocking/two_step_moves_test.cpp
   datasets/families_test.cpp
+  datasets/stick_maze_test.cpp
   planning/mask_test.cpp
   planning/interchangeable_test.cpp
   planning/connected_states_test.cpp

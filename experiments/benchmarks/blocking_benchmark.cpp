@@ -5,12 +5,18 @@
 //   build/experiments/benchmarks/blocking_benchmark --benchmark_out=blocking.json
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
+#include "blocking/ndbg_regions.h"
+#include "blocking/separation.h"
+#include "core/error.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
+
+#include <sys/resource.h>
 
 namespace apart {
 namespace {
@@ -71,6 +77,35 @@ void BM_Cones_RandomCells(benchmark::State& s) {
   std::mt19937 rng(1);
   cone_table(s, datasets::random_assembly(rng, {static_cast<int>(s.range(0)), static_cast<int>(s.range(0)), false, false}));
 }
+// The stick maze (issue 15's puzzle class; SGAL's 18-stick run: 259 s, 4,352 faces of its motion
+// space): continuous cells, NDBG regions and the verdict (does some cell let a subassembly move).
+// Arguments: peg sides, interlocked (1) or separable (0). max_rss_mib is the process's peak so
+// far: run one case per process (--benchmark_filter) to read it for that case.
+void stick_maze(benchmark::State& state, bool region_boundaries) {
+  const Assembly a = datasets::stick_maze(static_cast<int>(state.range(0)), state.range(1) != 0);
+  for (auto _ : state) {
+    ConeTableStats stats;
+    std::optional<BlockingTable> built;
+    try {
+      built.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries, .memory_limit_bytes = default_memory_limit_bytes()}));
+    } catch (const LimitError& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+    const BlockingTable& t = *built;
+    size_t moving = 0;
+    const PartSet all = all_parts(t.part_count());
+    for (size_t c = 0; c < t.cell_count(); ++c) moving += separating_subassembly(t, c, all).has_value();
+    report(state, stats, t);
+    state.counters["regions"] = static_cast<double>(ndbg_regions(t).size());
+    state.counters["separable_cells"] = static_cast<double>(moving);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["max_rss_mib"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+void BM_Cones_StickMaze(benchmark::State& s) { stick_maze(s, true); }
+void BM_ConesAllCircles_StickMaze(benchmark::State& s) { stick_maze(s, false); }
 void BM_Meshes26_CubeGrid(benchmark::State& s) {
   mesh_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), cube_directions(3));
 }
@@ -107,6 +142,10 @@ BENCHMARK(BM_ConesAllCircles_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMil
 BENCHMARK(BM_ConesAllCircles_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_StickMaze)->ArgsProduct({{4, 8, 16, 32}, {1, 0}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+// The engine before issue 15 on the square-peg maze (issue 15 saw it pass 7.8 GB in 300 s; the
+// memory limit now refuses it: the counters then stay empty and the error is printed).
+BENCHMARK(BM_ConesAllCircles_StickMaze)->Args({4, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 // The mesh engine up to 1,000 parts (cube grid 10), each beside the filter-and-GMP path.
 BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Meshes26Filter_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);

@@ -16,10 +16,72 @@ std::string to_string(const PartSet& set, const std::vector<std::string>& names)
   return out + "}";
 }
 
+namespace {
+
+uint64_t hash_words(const uint64_t* words, size_t n) {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (size_t i = 0; i < n; ++i) {
+    uint64_t x = words[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    h ^= x ^ (x >> 31);
+  }
+  return h;
+}
+
+}  // namespace
+
 BlockingTable::BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous)
     : names_(std::move(part_names)), cells_(std::move(cells)), continuous_(continuous) {
   words_ = std::max<size_t>(1, (names_.size() + 63) / 64);
-  for (auto& table : bits_) table.assign(cells_.size() * names_.size() * words_, 0);
+  graph_words_ = 2 * names_.size() * words_;
+  cell_graph_.assign(cells_.size(), 0);
+  graphs_.assign(graph_words_, 0);
+  users_ = {static_cast<uint32_t>(cells_.size())};
+  by_hash_.emplace(hash_words(graphs_.data(), graph_words_), 0);
+}
+
+uint32_t BlockingTable::new_graph() {
+  if (!free_.empty()) {
+    const uint32_t g = free_.back();
+    free_.pop_back();
+    return g;
+  }
+  graphs_.resize(graphs_.size() + graph_words_, 0);
+  users_.push_back(0);
+  return static_cast<uint32_t>(users_.size() - 1);
+}
+
+uint64_t* BlockingTable::writable(size_t cell) {
+  const uint32_t g = cell_graph_[cell];
+  if (users_[g] == 1) return graphs_.data() + g * graph_words_;
+  const uint32_t copy = new_graph();
+  std::copy_n(graphs_.data() + g * graph_words_, graph_words_, graphs_.data() + copy * graph_words_);
+  --users_[g], users_[copy] = 1, cell_graph_[cell] = copy;
+  return graphs_.data() + copy * graph_words_;
+}
+
+void BlockingTable::set_cell(size_t cell, const uint64_t* rows) {
+  const uint64_t h = hash_words(rows, graph_words_);
+  uint32_t target = UINT32_MAX;
+  for (auto [it, end] = by_hash_.equal_range(h); it != end && target == UINT32_MAX; ++it)
+    if (users_[it->second] > 0 && std::equal(rows, rows + graph_words_, graphs_.data() + it->second * graph_words_)) target = it->second;
+  const uint32_t old = cell_graph_[cell];
+  if (target == old) return;
+  if (target == UINT32_MAX) {
+    target = new_graph();
+    std::copy_n(rows, graph_words_, graphs_.data() + target * graph_words_);
+    by_hash_.emplace(h, target);
+  }
+  if (--users_[old] == 0) free_.push_back(old);
+  ++users_[target], cell_graph_[cell] = target;
+}
+
+bool operator==(const BlockingTable& a, const BlockingTable& b) {
+  if (a.names_ != b.names_ || a.cells_ != b.cells_ || a.continuous_ != b.continuous_ || a.incidences_ != b.incidences_) return false;
+  for (size_t c = 0; c < a.cells_.size(); ++c)
+    if (!std::equal(a.graph(c), a.graph(c) + a.graph_words_, b.graph(c))) return false;
+  return true;
 }
 
 PartSet BlockingTable::blockers(size_t part, size_t cell, Scope scope) const {
@@ -35,11 +97,19 @@ bool BlockingTable::blocks(size_t blocker, size_t part, size_t cell, Scope scope
 }
 
 void BlockingTable::add_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
-  bits_[static_cast<int>(scope)][(cell * names_.size() + part) * words_ + blocker / 64] |= uint64_t(1) << (blocker % 64);
+  if (blocks(blocker, part, cell, scope)) return;  // no copy of a shared graph for nothing
+  writable(cell)[(static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64] |= uint64_t(1) << (blocker % 64);
 }
 
 void BlockingTable::remove_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
-  bits_[static_cast<int>(scope)][(cell * names_.size() + part) * words_ + blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
+  if (!blocks(blocker, part, cell, scope)) return;
+  writable(cell)[(static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
+}
+
+void BlockingTable::add_blocker_everywhere(size_t part, Scope scope, size_t blocker) {
+  const size_t offset = (static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64;
+  for (size_t g = 0; g < users_.size(); ++g)
+    if (users_[g] > 0) graphs_[g * graph_words_ + offset] |= uint64_t(1) << (blocker % 64);
 }
 
 bool BlockingTable::blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const {
@@ -69,21 +139,22 @@ std::vector<size_t> BlockingTable::separable(const PartSet& subset, const PartSe
   return free;
 }
 
-double BlockingTable::bytes_for(size_t parts, size_t cells) {
+double BlockingTable::bytes_for(size_t parts, size_t cells, size_t graphs) {
   const double words = static_cast<double>(std::max<size_t>(1, (parts + 63) / 64));
-  return 2.0 * 8.0 * words * static_cast<double>(parts) * static_cast<double>(cells);
+  return static_cast<double>(cells) * static_cast<double>(sizeof(DirectionCell) + sizeof(uint32_t)) +
+         2.0 * 8.0 * words * static_cast<double>(parts) * static_cast<double>(graphs);
 }
 
-void require_table_fits(size_t parts, size_t cells, double limit_bytes, const std::string& where) {
-  const double need = BlockingTable::bytes_for(parts, cells);
+void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where) {
+  const double need = BlockingTable::bytes_for(parts, cells, graphs);
   if (limit_bytes <= 0 || need <= limit_bytes) return;
   auto mib = [](double bytes) {
     std::ostringstream out;
     out << std::fixed << std::setprecision(bytes < 1024.0 * 1024 ? 4 : 0) << bytes / (1024.0 * 1024) << " MiB";
     return out.str();
   };
-  throw LimitError(where + ": the blocking table would need about " + mib(need) + " (" + std::to_string(cells) + " cells x " +
-                   std::to_string(parts) + " parts), over the memory limit of " + mib(limit_bytes) +
+  throw LimitError(where + ": the blocking table would need about " + mib(need) + " (" + std::to_string(cells) + " cells, " +
+                   std::to_string(graphs) + " distinct blocking graphs of " + std::to_string(parts) + " parts), over the memory limit of " + mib(limit_bytes) +
                    ": raise --memory-limit (MiB) or use a finite direction set (--axes, --cube, --directions)");
 }
 
@@ -105,11 +176,11 @@ void apply_annotations(BlockingTable& table, const Assembly& assembly) {
     if (a.kind != "threaded") continue;
     auto screw = assembly.find(a.first), held = assembly.find(a.second);
     if (!screw || !held) continue;
-    for (size_t c = 0; c < table.cell_count(); ++c)
-      for (Scope s : {Scope::global, Scope::local}) {
-        table.add_blocker(*held, c, s, *screw);
-        if (a.axis && along(table.cells()[c], *a.axis)) table.remove_blocker(*screw, c, s, *held);  // unscrewed
-      }
+    for (Scope s : {Scope::global, Scope::local}) table.add_blocker_everywhere(*held, s, *screw);
+    if (a.axis)
+      for (size_t c = 0; c < table.cell_count(); ++c)
+        if (along(table.cells()[c], *a.axis))
+          for (Scope s : {Scope::global, Scope::local}) table.remove_blocker(*screw, c, s, *held);  // unscrewed
   }
 }
 

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace apart {
@@ -28,8 +29,10 @@ enum class Scope { global = 0, local = 1 };
 class BlockingTable {
  public:
   BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous);
-  // The bytes a table of that size holds (two bit matrices, cells x parts x parts).
-  static double bytes_for(size_t parts, size_t cells);
+  // The bytes a table of that size holds: its cells (direction, index of their graph) and
+  // `graphs` distinct blocking graphs (two bit matrices, parts x parts, one per scope).
+  static double bytes_for(size_t parts, size_t cells, size_t graphs);
+  double bytes() const { return bytes_for(names_.size(), cells_.size(), graph_count()); }
 
   size_t part_count() const { return names_.size(); }
   size_t cell_count() const { return cells_.size(); }
@@ -46,33 +49,54 @@ class BlockingTable {
   bool blocks(size_t blocker, size_t part, size_t cell, Scope scope) const;
   void add_blocker(size_t part, size_t cell, Scope scope, size_t blocker);
   void remove_blocker(size_t part, size_t cell, Scope scope, size_t blocker);  // an annotation's release
+  // In every cell at once (an annotation that holds everywhere): each stored graph changes once.
+  void add_blocker_everywhere(size_t part, Scope scope, size_t blocker);
   // Whether some part of `set` blocks `part` along the cell: no copy.
   bool blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const;
+
+  // A cell's whole blocking graph at once, as the engines build it: `rows` holds the global row
+  // of every part, then the local ones, row_words() 64-bit words a row (bit b of a part's row:
+  // b blocks it). A graph another cell already has is shared, not stored again.
+  void set_cell(size_t cell, const uint64_t* rows);
+  size_t row_words() const { return words_; }
+  // Distinct blocking graphs stored (cells with one graph share it; add_blocker on a shared
+  // graph copies it first).
+  size_t graph_count() const { return users_.size() - free_.size(); }
 
   // Cells in which `part` can leave the parts in `remaining` (which need not contain it).
   std::vector<size_t> removable(size_t part, const PartSet& remaining, Scope scope = Scope::global) const;
   // Cells in which the parts `subset` can leave the rest of `remaining` together.
   std::vector<size_t> separable(const PartSet& subset, const PartSet& remaining, Scope scope = Scope::global) const;
 
-  friend bool operator==(const BlockingTable&, const BlockingTable&) = default;
+  // Same parts, cells, incidences and blockers (however the graphs are shared).
+  friend bool operator==(const BlockingTable& a, const BlockingTable& b);
 
  private:
   std::vector<std::string> names_;
   std::vector<DirectionCell> cells_;
   bool continuous_;
   std::vector<CellIncidence> incidences_;
-  // One flat bit matrix per scope: words_ 64-bit words per (cell, part), row cell * parts + part.
-  // (A PartSet per entry meant millions of small allocations for fine cell arrangements.)
-  size_t words_ = 1;
-  std::vector<uint64_t> bits_[2];
+  // Sparse in cells: each cell points to one stored graph (graph_words_ words: the global rows of
+  // all parts, then the local ones), shared by every cell with that graph, so memory follows the
+  // distinct blocking situations, not the cells (issue 15). Graph 0 starts empty, shared by all.
+  size_t words_ = 1, graph_words_ = 1;
+  std::vector<uint32_t> cell_graph_;
+  std::vector<uint32_t> users_;            // cells per stored graph (0: a free slot)
+  std::vector<uint32_t> free_;             // free slots
+  uint32_t new_graph();
+  std::vector<uint64_t> graphs_;
+  std::unordered_multimap<uint64_t, uint32_t> by_hash_;  // set_cell's look-up; may hold stale entries
+  uint64_t* writable(size_t cell);  // the cell's graph, copied first where shared
+  const uint64_t* graph(size_t cell) const { return graphs_.data() + cell_graph_[cell] * graph_words_; }
   const uint64_t* row(size_t part, size_t cell, Scope scope) const {
-    return bits_[static_cast<int>(scope)].data() + (cell * names_.size() + part) * words_;
+    return graph(cell) + (static_cast<size_t>(scope) * names_.size() + part) * words_;
   }
 };
 
 // Throws LimitError, with the estimate, when a table of that size would pass `limit_bytes`
-// (0: no limit). Called by the engines before they allocate.
-void require_table_fits(size_t parts, size_t cells, double limit_bytes, const std::string& where);
+// (0: no limit). Called by the engines before they allocate (with the graphs they know of: at
+// least one) and as they add graphs.
+void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where);
 // The default memory limit: three quarters of the machine's physical memory.
 double default_memory_limit_bytes();
 

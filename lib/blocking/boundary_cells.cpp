@@ -3,11 +3,16 @@
 #include "core/integer_vector.h"
 #include "core/parallel.h"
 
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <type_traits>
+#include <limits>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 
 namespace apart {
@@ -29,22 +34,162 @@ struct PairRegion {
   }
 };
 
+// A cap around a cone, in floating point: only to skip exact tests that cannot succeed (a cone
+// inside another, an arc inside a cone), never to decide one, so rounding can at worst keep an
+// arc or a cone that could have gone. A cone not within a half-space gets the whole sphere.
+struct Cap {
+  std::array<double, 3> centre{0, 0, 1};
+  double radius = 4;  // an angle; past pi: everything
+  bool may_hold(const std::array<double, 3>& u) const {
+    if (radius > 3.2) return true;
+    const double c = std::clamp(centre[0] * u[0] + centre[1] * u[1] + centre[2] * u[2], -1.0, 1.0);
+    return std::acos(c) <= radius + 1e-6;
+  }
+};
+
+std::array<double, 3> unit(const Vec3& v) {
+  std::array<double, 3> u{v.x.get_d(), v.y.get_d(), v.z.get_d()};
+  const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& c : u) c /= length;
+  return u;
+}
+
+// A pointed cone is the hull of its corner rays: a convex cap about their mean that holds them
+// holds the cone.
+Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
+  Cap cap;
+  std::array<double, 3> sum{0, 0, 0};
+  for (const auto& c : corners)
+    for (int i = 0; i < 3; ++i) sum[i] += c[i];
+  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  if (!(length > 1e-9)) return cap;
+  for (int i = 0; i < 3; ++i) cap.centre[i] = sum[i] / length;
+  cap.radius = 0;
+  for (const auto& c : corners)
+    cap.radius = std::max(cap.radius, std::acos(std::clamp(cap.centre[0] * c[0] + cap.centre[1] * c[1] + cap.centre[2] * c[2], -1.0, 1.0)));
+  // A cap wider than a hemisphere is not convex: it need not hold the hull of the corners.
+  if (cap.radius > 1.5) cap.radius = 4;
+  return cap;
+}
+
+// A point strictly inside the arc from s counter-clockwise about n to t: the sub-arcs from s to
+// it and from it to t are each shorter than half a circle (the sphere arrangement's rule).
+Vec3 inside_arc(const Vec3& s, const Vec3& t, const Vec3& n) {
+  const Rational turn = dot(cross(s, t), n);
+  if (turn > 0) return s + t;
+  if (turn < 0) return negated(s + t);
+  if (dot(s, t) < 0) return cross(n, s);
+  return negated(s);
+}
+
+struct RegionBoundary {
+  std::vector<GreatArc> arcs;
+  std::vector<Vec3> points;    // directions whose status differs from an arc through them
+  std::vector<bool> redundant; // per cone: inside another that masks it (or empty)
+};
+
 // The kept arcs of one part pair (obstacle against moving), `input` set to all of its arcs.
-std::vector<GreatArc> region_boundary(const std::vector<BlockingCone>& cones, size_t& input) {
+//
+// First, cones that add nothing go: a cone inside another cone of the pair that masks it (that
+// touches, or the first does not) changes no status anywhere. A pointed cone is the positive hull
+// of its corner rays, so it lies in an open convex cone B exactly when every corner ray is in B's
+// closure (then the open cone is in B's interior). Of equal cones the first is kept; every cone
+// dropped has a kept one masking it (follow the chain). The table skips them too.
+// Then, before the arrangement, an arc that lies in the open interior of another kept cone is
+// dropped where that cone masks it: the other cone blocks on both sides of the arc, locally too
+// if it touches or if the arc's own cone does not, so the arc's cone changes no status bit there
+// (another cone's coincident rim is tested on its own). The arc lies in a convex open cone when
+// its ends and a point inside it do: each half of it is a positive combination of its ends.
+// Far piece pairs of two parts give many nested cones, so most arcs go before CGAL sees them.
+RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input) {
+  RegionBoundary out;
+  out.redundant.assign(cones.size(), true);
+  struct Candidate {
+    size_t index;
+    std::vector<GreatArc> arcs;
+    std::vector<IntegerVector> normals, rays;
+    bool touching, pointed;
+    Cap cap;
+  };
+  std::vector<Candidate> all;
+  input = 0;
+  for (size_t c = 0; c < cones.size(); ++c) {
+    if (cones[c].normals.empty()) continue;
+    Candidate k{c, cone_boundary_arcs(cones[c].normals), {}, {}, cones[c].relation == PieceRelation::touching, true, Cap{}};
+    if (k.arcs.empty()) continue;  // an empty cone
+    input += k.arcs.size();
+    for (const Vec3& n : cones[c].normals) k.normals.emplace_back(n);
+    std::vector<std::array<double, 3>> corners;
+    for (const GreatArc& arc : k.arcs) {
+      if (arc.full || arc.source == negated(arc.target)) k.pointed = false;
+      if (!arc.full) k.rays.emplace_back(arc.source), corners.push_back(unit(arc.source));
+    }
+    k.cap = k.pointed ? cap_around(corners) : Cap{};
+    all.push_back(std::move(k));
+  }
+  // Candidates for masking, widest first: the wide cones of near pieces mask most others.
+  std::vector<size_t> by_width(all.size());
+  for (size_t k = 0; k < by_width.size(); ++k) by_width[k] = k;
+  std::stable_sort(by_width.begin(), by_width.end(), [&](size_t a, size_t b) { return all[a].cap.radius > all[b].cap.radius; });
+  auto in_closure = [](const std::vector<IntegerVector>& rays, const Candidate& b) {
+    for (const IntegerVector& r : rays)
+      for (const IntegerVector& n : b.normals)
+        if (sign_of_dot(n, r) > 0) return false;
+    return true;
+  };
+  auto masks = [](const Candidate& b, const Candidate& a) { return b.touching || !a.touching; };
+  std::vector<bool> dropped(all.size(), false);
+  for (size_t a = 0; a < all.size(); ++a) {
+    if (!all[a].pointed) continue;
+    for (size_t b : by_width) {
+      if (dropped[a]) break;
+      if (b == a || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) || !in_closure(all[a].rays, all[b])) continue;
+      const bool same = all[b].pointed && masks(all[a], all[b]) && in_closure(all[b].rays, all[a]);
+      if (!same || b < a) dropped[a] = true;
+    }
+  }
   PairRegion region;
   std::vector<GreatArc> arcs;
-  for (const BlockingCone& cone : cones) {
-    if (cone.normals.empty()) continue;
-    std::vector<GreatArc> own = cone_boundary_arcs(cone.normals);
-    if (own.empty()) continue;  // an empty cone
-    arcs.insert(arcs.end(), own.begin(), own.end());
-    std::vector<IntegerVector> normals;
-    for (const Vec3& n : cone.normals) normals.emplace_back(n);
-    region.cones.push_back(std::move(normals));
-    region.touching.push_back(cone.relation == PieceRelation::touching);
+  std::vector<size_t> owner;  // the kept cone of each arc
+  std::vector<Cap> caps;      // of the kept cones
+  for (size_t a : by_width) {
+    if (dropped[a]) continue;
+    out.redundant[all[a].index] = false;
+    arcs.insert(arcs.end(), all[a].arcs.begin(), all[a].arcs.end());
+    owner.insert(owner.end(), all[a].arcs.size(), region.cones.size());
+    region.cones.push_back(std::move(all[a].normals));
+    region.touching.push_back(all[a].touching);
+    caps.push_back(all[a].cap);
   }
-  input = arcs.size();
-  if (region.cones.size() <= 1) return arcs;  // one convex cone: all of its rim changes the status
+  if (region.cones.size() <= 1) {  // one convex cone: all of its rim changes the status
+    out.arcs = std::move(arcs);
+    return out;
+  }
+  // The kept cones are in order of width: near pieces' wide cones first.
+  auto strictly_in = [&](size_t k, const IntegerVector& d) {
+    return std::all_of(region.cones[k].begin(), region.cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) < 0; });
+  };
+  std::vector<GreatArc> unmasked;
+  for (size_t a = 0; a < arcs.size(); ++a) {
+    const GreatArc& arc = arcs[a];
+    bool masked = false;
+    if (!arc.full) {
+      const IntegerVector s(arc.source), t(arc.target), m(primitive(inside_arc(arc.source, arc.target, arc.normal)));
+      const std::array<double, 3> us = unit(arc.source), ut = unit(arc.target);
+      for (size_t k = 0; k < region.cones.size(); ++k) {
+        if (k == owner[a] || (!region.touching[k] && region.touching[owner[a]])) continue;
+        if (!caps[k].may_hold(us) || !caps[k].may_hold(ut)) continue;
+        if (strictly_in(k, s) && strictly_in(k, t) && strictly_in(k, m)) {
+          masked = true;
+          break;
+        }
+      }
+    }
+    if (!masked) unmasked.push_back(arc);
+  }
+  arcs = std::move(unmasked);
+  if (arcs.empty()) return out;
+  std::vector<Vec3> points;
   auto keep = [&](const SphereArrangement& arrangement) {
     std::vector<uint8_t> face(arrangement.faces.size()), edge(arrangement.edges.size());
     for (size_t f = 0; f < face.size(); ++f) face[f] = region.status(arrangement.faces[f].interior);
@@ -52,19 +197,19 @@ std::vector<GreatArc> region_boundary(const std::vector<BlockingCone>& cones, si
     auto changes = [&](const SphereArrangement::Edge& e, uint8_t s) { return s != face[e.left] || s != face[e.right]; };
     std::vector<bool> kept(edge.size(), false);
     for (size_t e = 0; e < edge.size(); ++e) kept[e] = changes(arrangement.edges[e], edge[e]);
+    // A vertex whose status differs from an arc through it (the isolated free direction of a
+    // square peg, a corner where two cones touch) must stay a cell of its own: a point of the
+    // overlay (never merged into the arcs through it).
     for (const SphereArrangement::Vertex& v : arrangement.vertices) {
       uint8_t s = region.status(v.point);
-      bool lone = std::any_of(v.edges.begin(), v.edges.end(),
-                              [&](size_t e) { return s != edge[e] || changes(arrangement.edges[e], s); });
-      if (lone)
-        for (size_t e : v.edges) kept[e] = true;
+      if (std::any_of(v.edges.begin(), v.edges.end(), [&](size_t e) { return s != edge[e]; })) points.push_back(v.point);
     }
     return kept;
   };
   SphereArrangement arrangement = arrange_great_arcs(arcs, keep);
-  std::vector<GreatArc> kept;
-  for (const SphereArrangement::Edge& e : arrangement.edges) kept.insert(kept.end(), e.pieces.begin(), e.pieces.end());
-  return kept;
+  for (const SphereArrangement::Edge& e : arrangement.edges) out.arcs.insert(out.arcs.end(), e.pieces.begin(), e.pieces.end());
+  out.points = std::move(points);
+  return out;
 }
 
 // An arc by its primitive end directions and normal (whole circles: the normal alone).
@@ -89,6 +234,9 @@ namespace {
 // below 2^15 in magnitude (rays, cross products of two normals, stay below 2^31, the sign tests'
 // products below 2^80), GMP integers otherwise. No division anywhere: rays are cross products,
 // points inside arcs integer combinations of their ends.
+using Int256 = boost::multiprecision::number<
+    boost::multiprecision::cpp_int_backend<256, 256, boost::multiprecision::signed_magnitude, boost::multiprecision::checked, void>>;
+
 template <class I>
 struct ConeRims {
   using V = std::array<I, 3>;
@@ -115,7 +263,9 @@ struct ConeRims {
   }
   static Rational rational(const I& x) {
     if constexpr (std::is_same_v<I, mpz_class>) return Rational(x);
-    else return Rational(static_cast<long>(x));
+    else if constexpr (std::is_same_v<I, __int128>) return Rational(static_cast<long>(x));
+    else return x >= std::numeric_limits<long>::min() && x <= std::numeric_limits<long>::max() ? Rational(x.template convert_to<long>())
+                                                                                               : Rational(mpz_class(x.str()));
   }
   static Vec3 vec(const V& v) { return {rational(v[0]), rational(v[1]), rational(v[2])}; }
   static V perpendicular(const V& n) {
@@ -132,6 +282,12 @@ struct ConeRims {
     return negated(s);
   }
 
+  // On the circle of face n, the closed cone is the intersection of the half-circles where each
+  // other face's n_k . d <= 0: an arc of at most half the circle, or empty, or (no other circle)
+  // the whole circle. Clipped one half-circle at a time: O(faces^2) a cone.
+  static bool within(const V& p, const V& s, const V& t, const V& n) {  // closed arc s..t, at most half
+    return sign(dot(cross(s, p), n)) >= 0 && sign(dot(cross(p, t), n)) >= 0;
+  }
   static std::vector<GreatArc> arcs(const std::vector<V>& given) {
     std::vector<V> normals;
     for (const V& n : given) {
@@ -141,38 +297,41 @@ struct ConeRims {
     }
     std::vector<GreatArc> out;
     for (size_t a = 0; a < normals.size(); ++a) {
-      auto holds = [&](const V& d) {
-        for (size_t k = 0; k < normals.size(); ++k)
-          if (k != a && dot(normals[k], d) > 0) return false;
-        return true;
-      };
-      // The circle's points where a second face's plane meets it inside the closed cone.
-      std::vector<V> rays;
-      for (size_t k = 0; k < normals.size(); ++k) {
-        if (k == a) continue;
-        V c = primitive(cross(normals[a], normals[k]));
-        for (const V& r : {c, negated(c)})
-          if (holds(r) && std::find(rays.begin(), rays.end(), r) == rays.end()) rays.push_back(r);
-      }
       const V& n = normals[a];
-      if (rays.empty()) {
-        if (holds(perpendicular(n))) out.push_back({{}, {}, vec(n), true});
-        continue;
+      bool clipped = false, empty = false;
+      V s{}, t{};
+      for (size_t k = 0; k < normals.size() && !empty; ++k) {
+        if (k == a) continue;
+        const V c = cross(n, normals[k]);  // not made primitive: a gcd costs more than the bits
+        // The half-circle from c counter-clockwise about n to -c has n x c at its middle.
+        const bool forward = sign(dot(normals[k], cross(n, c))) < 0;
+        const V u = forward ? c : negated(c), v = forward ? negated(c) : c;
+        if (!clipped) {
+          s = u, t = v, clipped = true;
+          continue;
+        }
+        const bool s_in = within(s, u, v, n), t_in = within(t, u, v, n);
+        const bool u_in = within(u, s, t, n), v_in = within(v, s, t, n);
+        if (!(s_in || u_in) || !(t_in || v_in)) {
+          empty = true;
+          break;
+        }
+        const V start = u_in ? u : s, end = v_in ? v : t;
+        // Both ends in both arcs; the arc from start to end must be the common part, not its
+        // complement (which happens only when the two arcs meet in their ends alone).
+        if (zero(cross(start, end)) && sign(dot(start, end)) > 0) {
+          empty = true;
+          break;
+        }
+        if (!within(inside(start, end, n), s, t, n) || !within(inside(start, end, n), u, v, n)) {
+          empty = true;
+          break;
+        }
+        s = start, t = end;
       }
-      // counter-clockwise about n from u
-      const V u = perpendicular(n), w = cross(n, u);
-      auto half = [&](const V& d) {
-        int y = sign(dot(d, w)), x = sign(dot(d, u));
-        return (y > 0 || (y == 0 && x > 0)) ? 0 : 1;
-      };
-      std::sort(rays.begin(), rays.end(), [&](const V& p, const V& q) {
-        int hp = half(p), hq = half(q);
-        return hp != hq ? hp < hq : sign(dot(cross(p, q), n)) > 0;
-      });
-      for (size_t i = 0; i < rays.size(); ++i) {
-        const V &s = rays[i], &t = rays[(i + 1) % rays.size()];
-        if (holds(inside(s, t, n))) out.push_back({vec(s), vec(t), vec(n), false});
-      }
+      if (empty) continue;
+      if (!clipped) out.push_back({{}, {}, vec(n), true});
+      else out.push_back({vec(primitive(s)), vec(primitive(t)), vec(n), false});
     }
     return out;
   }
@@ -181,22 +340,34 @@ struct ConeRims {
 }  // namespace
 
 std::vector<GreatArc> cone_boundary_arcs(const std::vector<Vec3>& given) {
-  bool small = true;
+  // __int128 below 2^15 (as argued above); checked 256-bit integers below 2^40 (rays below 2^81,
+  // the within tests' products below 2^204), which throw on overflow all the same; GMP past.
+  mpz_class largest = 0;
   std::vector<ConeRims<mpz_class>::V> big;
   for (const Vec3& n : given) {
     Vec3 p = primitive(n);
     big.push_back({p.x.get_num(), p.y.get_num(), p.z.get_num()});
-    for (const mpz_class& c : big.back()) small = small && abs(c) < (1 << 15);
+    for (const mpz_class& c : big.back()) largest = std::max<mpz_class>(largest, abs(c));
   }
-  if (!small) return ConeRims<mpz_class>::arcs(big);
-  std::vector<ConeRims<__int128>::V> normals;
-  for (const auto& v : big) normals.push_back({v[0].get_si(), v[1].get_si(), v[2].get_si()});
-  return ConeRims<__int128>::arcs(normals);
+  if (largest < (1 << 15)) {
+    std::vector<ConeRims<__int128>::V> normals;
+    for (const auto& v : big) normals.push_back({v[0].get_si(), v[1].get_si(), v[2].get_si()});
+    return ConeRims<__int128>::arcs(normals);
+  }
+  if (largest < mpz_class(1) << 40) {
+    std::vector<ConeRims<Int256>::V> normals;
+    for (const auto& v : big) normals.push_back({Int256(v[0].get_si()), Int256(v[1].get_si()), Int256(v[2].get_si())});
+    try {
+      return ConeRims<Int256>::arcs(normals);
+    } catch (const std::overflow_error&) {
+    }
+  }
+  return ConeRims<mpz_class>::arcs(big);
 }
 
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones) {
   BoundaryCells out;
-  std::vector<std::vector<GreatArc>> kept(pair_cones.size());
+  std::vector<RegionBoundary> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
   auto start = std::chrono::steady_clock::now();
   parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p]); });
@@ -206,19 +377,25 @@ BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_
   // and the arc from -s to -t about the same normal is the antipodal arc.
   std::map<ArcKey, size_t> seen;
   std::vector<GreatArc> arcs;
+  std::vector<Vec3> points;
   for (size_t p = 0; p < kept.size(); ++p) {
     out.input_arcs += 2 * input[p];
-    for (const GreatArc& a : kept[p])
+    for (const GreatArc& a : kept[p].arcs)
       for (const GreatArc& b : {a, GreatArc{negated(a.source), negated(a.target), a.normal, a.full}})
         if (seen.emplace(key_of(b), arcs.size()).second) arcs.push_back(b);
+    for (const Vec3& v : kept[p].points) points.push_back(v), points.push_back(negated(v));
   }
   out.kept_arcs = arcs.size();
-  SphereArrangement arrangement = arrange_great_arcs(arcs);
+  for (RegionBoundary& k : kept) out.redundant_cones.push_back(std::move(k.redundant));
+  SphereArrangement arrangement = arrange_great_arcs(arcs, {}, points);
   const uint32_t vertices = static_cast<uint32_t>(arrangement.vertices.size());
   const uint32_t edges = static_cast<uint32_t>(arrangement.edges.size());
   for (const auto& v : arrangement.vertices) out.cells.push_back({0, v.point});
   for (const auto& e : arrangement.edges) out.cells.push_back({1, e.interior});
   for (const auto& f : arrangement.faces) out.cells.push_back({2, f.interior});
+  for (uint32_t v = 0; v < vertices; ++v)
+    if (arrangement.vertices[v].face != SphereArrangement::none)
+      out.incidences.push_back({v, vertices + edges + static_cast<uint32_t>(arrangement.vertices[v].face)});
   for (uint32_t e = 0; e < edges; ++e) {
     const auto& edge = arrangement.edges[e];
     for (size_t face : {edge.left, edge.right}) {

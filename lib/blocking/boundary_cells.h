@@ -4,11 +4,12 @@
 // For a part pair (obstacle, moving) the directions in which the obstacle blocks are the union of
 // its piece-pair cones, open and convex each; where it blocks locally, the union of the touching
 // ones. The directional blocking graph changes only where one of these regions begins or ends.
-// So per part pair: the arrangement of its own cones' face arcs, a status (blocks globally,
-// locally) for every cell of it, and only the arcs where the status changes are kept: an edge
-// whose status differs from a face beside it, and, around a vertex whose status differs from a
-// cell it bounds (a point left free between cones that meet there), every edge at that vertex.
-// Arcs inside the union cut nothing. The cells are those of the overlay of what was kept, for
+// So per part pair: cones inside another cone of the pair are dropped, and arcs inside another
+// cone (nested far-piece cones, mostly); then the arrangement of the remaining face arcs, a status
+// (blocks globally, locally) for every cell of it, and only the arcs where the status changes
+// are kept: an edge whose status differs from a face beside it; a vertex whose status differs
+// from an edge through it (a point left free between cones that meet there) is kept as a point
+// of the overlay. Arcs inside the union cut nothing. The cells are those of the overlay of what was kept, for
 // both senses of each pair (the reverse pair's region is the antipodal one), and the blocking
 // graph is constant on each: every boundary that changes a pair's status is in the overlay.
 // A pair with a single cone keeps all of its arcs (its region is the cone).
@@ -31,6 +32,9 @@ struct BoundaryCells {
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
   size_t input_arcs = 0, kept_arcs = 0;  // face arcs of all cones; arcs on the regions' boundaries
+  // Per pair and cone: inside another cone of the pair that masks it (blocks there, locally too
+  // where it does), or empty: it changes no blocking anywhere and the table may skip it.
+  std::vector<std::vector<bool>> redundant_cones;
   double pairs_seconds = 0, overlay_seconds = 0;  // the per-pair arrangements; the overlay
 };
 

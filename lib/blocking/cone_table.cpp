@@ -7,10 +7,11 @@
 #include "geometry/blocking_cone.h"
 #include "model/check_topology.h"
 
-#include <boost/dynamic_bitset.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <unordered_map>
 
 namespace apart {
 namespace {
@@ -28,24 +29,37 @@ struct IndexedCone {
 };
 
 struct PlaneIndex {
-  std::map<std::string, uint32_t> index;
+  // Keyed by the 64-bit coordinates where they fit (almost always), else by the exact text.
+  struct SmallHash {
+    size_t operator()(const std::array<int64_t, 3>& v) const {
+      uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int64_t c : v) h = (h ^ static_cast<uint64_t>(c)) * 0x100000001b3ull, h ^= h >> 29;
+      return static_cast<size_t>(h);
+    }
+  };
+  std::unordered_map<std::array<int64_t, 3>, uint32_t, SmallHash> small;
+  std::map<std::string, uint32_t> big;
   std::vector<IntegerVector> planes;  // primitive integer normals, first non-zero positive
 
+  // `normal` a primitive integer vector (a cone's normal).
   std::pair<uint32_t, int8_t> add(const Vec3& normal) {
-    auto [p, sense] = canonical_plane(normal);
-    auto [it, inserted] = index.emplace(to_string(p), static_cast<uint32_t>(planes.size()));
-    if (inserted) planes.emplace_back(p);
-    return {it->second, static_cast<int8_t>(sense)};
+    IntegerVector p(normal);
+    const int first = sgn(p[0]) != 0 ? sgn(p[0]) : sgn(p[1]) != 0 ? sgn(p[1]) : sgn(p[2]);
+    if (first < 0) p = IntegerVector(-p[0], -p[1], -p[2]);
+    const auto next = static_cast<uint32_t>(planes.size());
+    uint32_t index = 0;
+    bool inserted = false;
+    if (p.fits_small()) {
+      auto [it, added] = small.emplace(std::array<int64_t, 3>{p.small(0), p.small(1), p.small(2)}, next);
+      index = it->second, inserted = added;
+    } else {
+      auto [it, added] = big.emplace(to_string(p.to_vec()), next);
+      index = it->second, inserted = added;
+    }
+    if (inserted) planes.push_back(std::move(p));
+    return {index, static_cast<int8_t>(first)};
   }
 };
-
-// Signs of plane . d for every plane, d a primitive integer direction: integer arithmetic.
-std::vector<int8_t> signs_of(const PlaneIndex& planes, const Vec3& d) {
-  IntegerVector direction(d);
-  std::vector<int8_t> out(planes.planes.size());
-  for (size_t k = 0; k < planes.planes.size(); ++k) out[k] = static_cast<int8_t>(sign_of_dot(planes.planes[k], direction));
-  return out;
-}
 
 // Cones of one obstacle part against one moving part: one per piece pair.
 struct PartPairCones {
@@ -99,6 +113,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   });
   st.piece_pairs = piece_pairs.size();
 
+  const bool continuous = directions.empty();
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<Vec3> normals;
@@ -115,73 +130,126 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
                                                 "' overlap (a convex piece of each interpenetrates the other)");
     if (cone.relation == PieceRelation::touching) ++st.contacts;
-    normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
-    IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
-    for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
-    IndexedCone reverse = indexed;
-    for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
-    pairs[pairs.size() - 2].cones.push_back(std::move(indexed));
-    pairs.back().cones.push_back(std::move(reverse));
-    pair_cones.back().push_back(cone);
+    st.planes += cone.normals.size();
+    if (!(continuous && assembly.dimension == 3 && options.region_boundaries))  // the old cells take every normal
+      normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
+    pair_cones.back().push_back(std::move(cones[k]));
   }
   st.cones_seconds = since(start);
+  // The cones the table reads, by their planes: all, or those the region boundaries did not find
+  // inside another cone of their pair (known after the cells).
+  auto index_cones = [&](const std::vector<std::vector<bool>>* redundant) {
+    for (size_t u = 0; u < pair_cones.size(); ++u)
+      for (size_t k = 0; k < pair_cones[u].size(); ++k) {
+        if (redundant && (*redundant)[u][k]) continue;
+        const BlockingCone& cone = pair_cones[u][k];
+        IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
+        for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
+        IndexedCone reverse = indexed;
+        for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
+        pairs[2 * u].cones.push_back(std::move(indexed));
+        pairs[2 * u + 1].cones.push_back(std::move(reverse));
+      }
+  };
 
   start = std::chrono::steady_clock::now();
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
-  bool continuous = directions.empty();
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     BoundaryCells boundary = boundary_cells(pair_cones);
+    index_cones(&boundary.redundant_cones);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
   } else if (continuous) {
+    index_cones(nullptr);
     if (assembly.dimension == 3) {
       // Every pair of circles crosses twice: at most 2 C(P, 2) vertices, twice as many edges and
       // about as many faces as vertices.
       const size_t p = plane_index.planes.size(), bound = 4 * p * (p > 0 ? p - 1 : 0) + 2;
-      require_table_fits(assembly.parts.size(), bound, options.memory_limit_bytes, assembly.source);
+      require_table_fits(assembly.parts.size(), bound, 1, options.memory_limit_bytes, assembly.source);
     }
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);
     if (assembly.dimension == 2) incidences = circle_incidences(cells.size());
   } else {
+    index_cones(nullptr);
     for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   }
-  st.planes = normals.size();
   st.cells_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
-  require_table_fits(names.size(), cells.size(), options.memory_limit_bytes, assembly.source);
+  require_table_fits(names.size(), cells.size(), 1, options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, continuous);
   table.set_incidences(std::move(incidences));
-  // Per plane the cells on its negative and its positive side; a cone (open half-spaces
-  // sense * plane . d < 0) holds the intersection of its faces' sides, a part pair blocks on the
-  // union of its cones: word-parallel bitset operations instead of a test per cell and cone.
-  using CellSet = boost::dynamic_bitset<>;
-  std::vector<CellSet> negative(plane_index.planes.size(), CellSet(cells.size())), positive = negative;
-  for (size_t c = 0; c < cells.size(); ++c) {
-    std::vector<int8_t> signs = signs_of(plane_index, cells[c].representative);
-    for (size_t k = 0; k < signs.size(); ++k) {
-      if (signs[k] < 0) negative[k].set(c);
-      if (signs[k] > 0) positive[k].set(c);
-    }
+  // Per plane the cells on its negative and its positive side (bit sets in 64-bit words); a cone
+  // (open half-spaces sense * plane . d < 0) holds the intersection of its faces' sides, a part
+  // pair blocks on the union of its cones: word-parallel operations instead of a test per cell
+  // and cone. Cells are filled a chunk at a time, whole graphs, so that the table stores each
+  // distinct graph once and never holds the dense cells x parts x parts matrix.
+  const size_t cell_words = (cells.size() + 63) / 64;
+  std::vector<std::vector<uint64_t>> negative(plane_index.planes.size(), std::vector<uint64_t>(cell_words, 0)), positive = negative;
+  {
+    // Plane by plane (each writes its own bit sets, in order), in parallel; 64-bit copies of the
+    // representatives for the inline 128-bit sign where all fit.
+    std::vector<IntegerVector> representatives;
+    representatives.reserve(cells.size());
+    for (const DirectionCell& c : cells) representatives.emplace_back(c.representative);
+    const bool small = std::all_of(representatives.begin(), representatives.end(), [](const IntegerVector& v) { return v.fits_small(); });
+    std::vector<std::array<int64_t, 3>> words(small ? cells.size() : 0);
+    for (size_t c = 0; c < words.size(); ++c) words[c] = {representatives[c].small(0), representatives[c].small(1), representatives[c].small(2)};
+    parallel_for(plane_index.planes.size(), [&](size_t k) {
+      const IntegerVector& plane = plane_index.planes[k];
+      std::vector<uint64_t> &neg = negative[k], &pos = positive[k];
+      if (small && plane.fits_small()) {
+        const __int128 a = plane.small(0), b = plane.small(1), c = plane.small(2);
+        for (size_t d = 0; d < words.size(); ++d) {
+          const __int128 dot = a * words[d][0] + b * words[d][1] + c * words[d][2];
+          neg[d / 64] |= uint64_t(dot < 0) << (d % 64);
+          pos[d / 64] |= uint64_t(dot > 0) << (d % 64);
+        }
+        return;
+      }
+      for (size_t d = 0; d < representatives.size(); ++d) {
+        const int sign = sign_of_dot(plane, representatives[d]);
+        neg[d / 64] |= uint64_t(sign < 0) << (d % 64);
+        pos[d / 64] |= uint64_t(sign > 0) << (d % 64);
+      }
+    });
   }
-  CellSet global(cells.size()), local(cells.size()), inside(cells.size());
-  for (const PartPairCones& pair : pairs) {
-    global.reset(), local.reset();
-    for (const IndexedCone& cone : pair.cones) {
-      if (cone.faces.empty()) continue;
-      inside.set();
-      for (const auto& [plane, sense] : cone.faces) inside &= sense > 0 ? negative[plane] : positive[plane];
-      global |= inside;
-      if (cone.touching) local |= inside;
+  const size_t parts = names.size(), row_words = table.row_words(), graph_words = 2 * parts * row_words;
+  // 64 x 16 cells a chunk: the chunk's graphs stay below a few MiB for hundreds of parts.
+  const size_t chunk_words = std::max<size_t>(1, std::min<size_t>(16, (size_t(1) << 22) / std::max<size_t>(1, 64 * graph_words)));
+  std::vector<uint64_t> chunk(chunk_words * 64 * graph_words), global(chunk_words), local(chunk_words), inside(chunk_words);
+  for (size_t w0 = 0; w0 < cell_words; w0 += chunk_words) {
+    const size_t w1 = std::min(cell_words, w0 + chunk_words), first = w0 * 64, last = std::min(cells.size(), w1 * 64);
+    std::fill(chunk.begin(), chunk.end(), 0);
+    for (const PartPairCones& pair : pairs) {
+      std::fill(global.begin(), global.end(), 0), std::fill(local.begin(), local.end(), 0);
+      for (const IndexedCone& cone : pair.cones) {
+        if (cone.faces.empty()) continue;
+        std::fill(inside.begin(), inside.end(), ~uint64_t(0));
+        for (const auto& [plane, sense] : cone.faces) {
+          const std::vector<uint64_t>& side = sense > 0 ? negative[plane] : positive[plane];
+          for (size_t w = w0; w < w1; ++w) inside[w - w0] &= side[w];
+        }
+        for (size_t w = 0; w < w1 - w0; ++w) global[w] |= inside[w];
+        if (cone.touching)
+          for (size_t w = 0; w < w1 - w0; ++w) local[w] |= inside[w];
+      }
+      const size_t offset = pair.moving * row_words + pair.obstacle / 64;
+      const uint64_t bit = uint64_t(1) << (pair.obstacle % 64);
+      for (size_t w = 0; w < w1 - w0; ++w) {
+        for (uint64_t bits = global[w]; bits; bits &= bits - 1)
+          chunk[(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))) * graph_words + offset] |= bit;
+        for (uint64_t bits = local[w]; bits; bits &= bits - 1)
+          chunk[(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))) * graph_words + parts * row_words + offset] |= bit;
+      }
     }
-    for (size_t c = global.find_first(); c != CellSet::npos; c = global.find_next(c))
-      table.add_blocker(pair.moving, c, Scope::global, pair.obstacle);
-    for (size_t c = local.find_first(); c != CellSet::npos; c = local.find_next(c))
-      table.add_blocker(pair.moving, c, Scope::local, pair.obstacle);
+    for (size_t c = first; c < last; ++c) table.set_cell(c, chunk.data() + (c - first) * graph_words);
+    require_table_fits(parts, cells.size(), table.graph_count(), options.memory_limit_bytes, assembly.source);
+    options.report.progress("cone engine: blocking graphs", last, cells.size());
   }
   apply_annotations(table, assembly);
   st.table_seconds = since(start);

@@ -22,7 +22,7 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
-  require_table_fits(names.size(), cells.size(), options.memory_limit_bytes, assembly.source);
+  require_table_fits(names.size(), cells.size(), cells.size(), options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, false);
   const auto start = std::chrono::steady_clock::now();
   const ExactBoundary boundary(assembly);
@@ -54,15 +54,21 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
             << std::setprecision(2) << st.seconds << " s on " << threads << " threads";
     options.report.message("mesh engine", summary.str());
   }
-  for (size_t c = 0; c < cells.size(); ++c)
+  const size_t words = table.row_words();
+  std::vector<uint64_t> graph(2 * names.size() * words);  // one cell's rows: global, then local
+  for (size_t c = 0; c < cells.size(); ++c) {
+    std::fill(graph.begin(), graph.end(), 0);
     for (size_t moving = 0; moving < names.size(); ++moving)
       for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {
         if (obstacle == moving) continue;
         auto relation = projections[c]->relation(obstacle, moving);
         if (relation == DirectionProjection::Relation::free) continue;
-        table.add_blocker(moving, c, Scope::global, obstacle);
-        if (relation == DirectionProjection::Relation::local) table.add_blocker(moving, c, Scope::local, obstacle);
+        const uint64_t bit = uint64_t(1) << (obstacle % 64);
+        graph[moving * words + obstacle / 64] |= bit;
+        if (relation == DirectionProjection::Relation::local) graph[(names.size() + moving) * words + obstacle / 64] |= bit;
       }
+    table.set_cell(c, graph.data());
+  }
   apply_annotations(table, assembly);
   return table;
 }

@@ -32,4 +32,17 @@ Assembly woodpile(int n, int length = 6);
 // derives which directions).
 Assembly log_cabin(int n, int length = 7);
 
+// A stick maze of 18 sticks (the class of interlocking puzzles Fogel & Halperin's SGAL benchmarks):
+// six along each axis in a touching lattice (x sticks at even y and odd z, y sticks at even z and
+// odd x, z sticks at even x and odd y, each 7 cells long, cells 3000 units), held by tight pegs,
+// regular `peg_sides`-gons (3..32) of circumradius 1000 rounded to integers, 1000 long, in blind
+// holes of the stick they touch (the holed cell as convex sectors around the hole).
+// The pegs are placed so that, for each axis, the pegs across it join all sticks but the loose
+// one, x_y2_z1; interlocked, the loose stick has one peg, up into the y stick above it, and no
+// subassembly can move in any direction; separable, that peg and its hole are left out and the
+// loose stick slides out along x (the tests argue both).
+Assembly stick_maze(int peg_sides, bool interlocked);
+// The index of the loose stick, x_y2_z1.
+size_t stick_maze_loose_stick();
+
 }  // namespace apart::datasets

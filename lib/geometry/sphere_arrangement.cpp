@@ -20,7 +20,9 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <list>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -136,8 +138,10 @@ struct Sphere {
   // A point strictly inside the face on the left of h: from a point m inside h, a step along the
   // left normal T shorter than the way to any circle of the face's boundary (a step that crosses
   // none of them stays in the face). m avoids every other boundary circle, so that the step
-  // cannot run along one of them. The step is num / (2 den) of T: the point 2 den m + num T.
-  static V inside_face(Halfedge h, const std::vector<V>& planes) {
+  // cannot run along one of them. The step is num / (2 den) of T: the point 2 den m + num T, or
+  // shorter (2 j den m + num T) where that is one of the face's isolated vertices `avoid`: each
+  // can be hit by one step only.
+  static V inside_face(Halfedge h, const std::vector<V>& planes, const std::vector<V>& avoid) {
     const V s = of(h->source()->point()), t = of(h->target()->point()), T = left_normal(h);
     V m;
     for (int k = 1;; ++k) {
@@ -152,7 +156,10 @@ struct Sphere {
       NT pm = magnitude(dot(p, m)), pt = magnitude(dot(p, T));
       if (pm != 0 && pt != 0 && pm * den < num * pt) num = pm, den = pt;
     }
-    return combine(2 * den, m, num, T);
+    for (NT j = 1;; j += 1) {
+      V r = combine(2 * j * den, m, num, T);
+      if (std::none_of(avoid.begin(), avoid.end(), [&](const V& a) { return zero(cross(a, r)) && dot(a, r) > 0; })) return r;
+    }
   }
 
   static bool same_circle(Halfedge a, Halfedge b) { return zero(cross(of(a->curve().normal()), of(b->curve().normal()))); }
@@ -227,7 +234,7 @@ struct Sphere {
     return out;
   }
 
-  static SphereArrangement arrange(const std::vector<GreatArc>& given, const KeepEdges& keep) {
+  static SphereArrangement arrange(const std::vector<GreatArc>& given, const KeepEdges& keep, const std::vector<Vec3>& given_points) {
     std::vector<Arc> arcs;
     std::vector<V> normals;
     for (const GreatArc& a : given) {
@@ -256,7 +263,17 @@ struct Sphere {
         curves.push_back(curve(point(direction(a.source)), point(direction(a.target)), direction(n)));
       }
     }
-    CGAL::insert(arr, curves.begin(), curves.end());
+    // The curves' x-monotone pieces and the points in one sweep (what CGAL::insert does for
+    // curves alone, with the points added to the isolated ones).
+    std::list<typename Traits::X_monotone_curve_2> xcurves;
+    std::list<typename Traits::Point_2> points;
+    CGAL::Ss2::make_x_monotone(curves.begin(), curves.end(), std::back_inserter(xcurves), std::back_inserter(points), &traits);
+    std::set<V> wanted;  // the given points, sheared, primitive
+    for (const Vec3& p : given_points) {
+      const V d = primitive(shear.direction_in(from_vec(p)));
+      if (wanted.insert(d).second) points.push_back(point(direction(d)));
+    }
+    CGAL::insert_empty(arr, xcurves.begin(), xcurves.end(), points.begin(), points.end());
 
     auto direction_out = [&](const V& d) { return to_vec(primitive(shear.direction_out(d))); };
     SphereArrangement out;
@@ -264,13 +281,23 @@ struct Sphere {
     for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
       face_index[&*f] = out.faces.size();
       Vec3 interior{0, 0, 1};
-      if (f->number_of_outer_ccbs() > 0) interior = direction_out(inside_face(*f->outer_ccbs_begin(), boundary_planes(f)));
-      else if (f->number_of_inner_ccbs() > 0) interior = direction_out(inside_face(*f->inner_ccbs_begin(), boundary_planes(f)));
+      std::vector<V> isolated;
+      for (auto v = f->isolated_vertices_begin(); v != f->isolated_vertices_end(); ++v) isolated.push_back(of(v->point()));
+      if (f->number_of_outer_ccbs() > 0) interior = direction_out(inside_face(*f->outer_ccbs_begin(), boundary_planes(f), isolated));
+      else if (f->number_of_inner_ccbs() > 0) interior = direction_out(inside_face(*f->inner_ccbs_begin(), boundary_planes(f), isolated));
+      else if (!isolated.empty()) {
+        // The whole sphere but points: a direction none of them is.
+        V d{0, 0, 1};
+        for (NT k = 1; std::any_of(isolated.begin(), isolated.end(), [&](const V& a) { return zero(cross(a, d)) && dot(a, d) > 0; }); k += 1)
+          d = V{k, k * k, 1};
+        interior = direction_out(d);
+      }
       out.faces.push_back({interior});
     }
-    // A vertex where exactly one circle passes on (degree 2, both edges on it) is a split point.
-    auto is_split = [](typename Arrangement::Vertex_const_handle v) {
-      if (v->degree() != 2) return false;
+    // A vertex where exactly one circle passes on (degree 2, both edges on it) is a split point,
+    // unless it is a given point.
+    auto is_split = [&](typename Arrangement::Vertex_const_handle v) {
+      if (v->degree() != 2 || wanted.count(primitive(of(v->point())))) return false;
       auto around = v->incident_halfedges();
       Halfedge a = around;
       Halfedge b = ++around;
@@ -279,7 +306,7 @@ struct Sphere {
     for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
       if (!is_split(v)) {
         vertex_index[&*v] = out.vertices.size();
-        out.vertices.push_back({direction_out(of(v->point())), {}});
+        out.vertices.push_back({direction_out(of(v->point())), {}, v->is_isolated() ? face_index.at(&*v->face()) : SphereArrangement::none});
       }
     // Edges: from a real vertex (or anywhere on a circle without one) along h, h->next(), ...
     // over split points, which keep the face on the left.
@@ -327,11 +354,11 @@ struct Sphere {
 
 }  // namespace
 
-SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep) {
+SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep, const std::vector<Vec3>& points) {
   try {
-    return Sphere<Int256>::arrange(arcs, keep);
+    return Sphere<Int256>::arrange(arcs, keep, points);
   } catch (const std::overflow_error&) {
-    return Sphere<mpz_class>::arrange(arcs, keep);
+    return Sphere<mpz_class>::arrange(arcs, keep, points);
   }
 }
 

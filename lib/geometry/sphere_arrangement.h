@@ -29,6 +29,7 @@ struct SphereArrangement {
   struct Vertex {
     Vec3 point;                 // primitive integer direction
     std::vector<size_t> edges;  // incident edges (an edge whose both ends are here appears twice)
+    size_t face = none;         // an isolated vertex (no edges): the face it lies in
   };
   struct Edge {
     Vec3 interior;           // primitive integer direction strictly inside the edge
@@ -48,8 +49,11 @@ struct SphereArrangement {
 // Given the cells, which edges to return as arcs (their `pieces`), for building on them.
 using KeepEdges = std::function<std::vector<bool>(const SphereArrangement&)>;
 
-// The arrangement of the given arcs (none: one face, the whole sphere). Deterministic: the same
-// arcs in the same order give the same cells in the same order.
-SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep = {});
+// The arrangement of the given arcs (none: one face, the whole sphere) and points (primitive
+// integer directions), each point a vertex of its own: isolated inside a face, or splitting the
+// arc it lies on (never taken for a split point). Deterministic: the same arcs and points in the
+// same order give the same cells in the same order.
+SphereArrangement arrange_great_arcs(const std::vector<GreatArc>& arcs, const KeepEdges& keep = {},
+                                     const std::vector<Vec3>& points = {});
 
 }  // namespace apart

@@ -21,6 +21,7 @@ const std::map<std::string, std::map<std::string, std::string>>& families() {
       {"bolted_plates", {{"plates", "3"}, {"bolts", "8"}}},
       {"woodpile", {{"n", "6"}, {"length", "6"}}},
       {"log_cabin", {{"n", "6"}, {"length", "7"}}},
+      {"stick_maze", {{"peg_sides", "4"}, {"interlocked", "true"}}},
       {"random_cells", {{"cells", "5"}, {"parts", "4"}, {"axis_aligned", "false"}, {"rotate", "false"}, {"seed", "1"}}},
       {"random_precedence", {{"parts", "10"}, {"directions", "6"}, {"density", "0.2"}, {"tools", "3"}, {"seed", "1"}, {"one_dependent", "false"}, {"targets", "0"}}},
   };
@@ -100,6 +101,11 @@ Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
     return datasets::bolted_plates(static_cast<int>(v.integer("plates", 1, 200)), static_cast<int>(v.integer("bolts", 1, 32)));
   if (g.family == "woodpile") return datasets::woodpile(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 1, 40)));
   if (g.family == "log_cabin") return datasets::log_cabin(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 7, 40)));
+  if (g.family == "stick_maze") {
+    Assembly a = datasets::stick_maze(static_cast<int>(v.integer("peg_sides", 3, 32)), v.boolean("interlocked"));
+    a.source = generator_name(g);
+    return a;
+  }
   if (g.family == "random_cells") {
     std::mt19937 rng(static_cast<unsigned>(v.integer("seed", 0, 1L << 31)));
     Assembly a = datasets::random_assembly(rng, {static_cast<int>(v.integer("cells", 1, 40)), static_cast<int>(v.integer("parts", 1, 40)),

@@ -1,6 +1,7 @@
 // Generated datasets for experiment configs: `generate: {family: cube_grid, k: 3}` in place of a
 // file. Families: cube_grid (k), plate_stack (n), bolted_plates (plates, bolts), woodpile (n,
-// length), log_cabin (n, length), random_cells (cells, parts, axis_aligned, rotate, seed) give assemblies; random_precedence
+// length), log_cabin (n, length), stick_maze (peg_sides,
+// interlocked), random_cells (cells, parts, axis_aligned, rotate, seed) give assemblies; random_precedence
 // (parts, directions, density, tools, seed) gives a precedence model.
 #pragma once
 

@@ -223,7 +223,8 @@ TEST(BoundaryCells, FreeDirectionsThatAreAVertexAnArcAndAFace) {
 TEST(BoundaryCells, TheMemoryLimitRefusesATableBeforeItIsBuilt) {
   Assembly a = datasets::log_cabin(4);
   BlockingTable t = build_cone_table(a);
-  const double need = BlockingTable::bytes_for(a.parts.size(), t.cell_count());
+  const double need = t.bytes();  // its cells and its distinct graphs
+  EXPECT_LT(t.graph_count(), t.cell_count());
   EXPECT_THROW(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need / 2}), LimitError);
   EXPECT_EQ(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need}), t);
   // The arrangement of every circle is refused on its bound, before the arrangement is computed.
