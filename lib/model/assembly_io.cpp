@@ -307,6 +307,19 @@ class Reader {
     annotations(root, a, names);
   }
 
+  GeneratedGeometry generated(const YAML::Node& root) const {
+    allow_keys(root, {"generate"}, "a generated assembly file");
+    const YAML::Node& g = root["generate"];
+    if (!g.IsMap() || !g["family"]) fail(g, "generate needs a 'family' and its parameters");
+    GeneratedGeometry out;
+    for (const auto& kv : g) {
+      const std::string key = text(kv.first);
+      if (key == "family") out.family = text(kv.second);
+      else out.params[key] = text(kv.second);
+    }
+    return out;
+  }
+
   StepGeometry step_geometry(const YAML::Node& root) const {
     StepGeometry g;
     g.file = (dir_ / text(root["step"])).lexically_normal().string();
@@ -509,6 +522,12 @@ std::optional<StepGeometry> step_geometry(const std::string& path) {
   YAML::Node root = load_yaml_map(path);
   if (!root.IsMap() || !root["step"]) return std::nullopt;
   return with_yaml_errors(path, [&] { return Reader(path, Reporter{}).step_geometry(root); });
+}
+
+std::optional<GeneratedGeometry> generated_geometry(const std::string& path) {
+  YAML::Node root = load_yaml_map(path);
+  if (!root.IsMap() || !root["generate"]) return std::nullopt;
+  return with_yaml_errors(path, [&] { return Reader(path, Reporter{}).generated(root); });
 }
 
 void annotate_step_assembly(Assembly& assembly, const std::string& path, const Reporter& report) {

@@ -5,6 +5,7 @@
 #include "core/report.h"
 #include "model/assembly.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,16 @@ std::optional<StepGeometry> step_geometry(const std::string& path);
 // Applies such a file's keys to the assembly imported from its STEP file: InputError with the
 // file and line for a part the STEP does not have (an annotation file for another STEP).
 void annotate_step_assembly(Assembly& assembly, const std::string& path, const Reporter& report = {});
+
+// An assembly file may stand for a generated family instead (the datasets of experiment configs):
+// `generate: {family: stick_maze, peg_sides: 8}` and no other key. The pipeline generates it
+// (lib/pipeline/generators.h), which checks the family and its parameters.
+struct GeneratedGeometry {
+  std::string family;
+  std::map<std::string, std::string> params;
+};
+// The family an assembly file names, if it names one (InputError with the line for other keys).
+std::optional<GeneratedGeometry> generated_geometry(const std::string& path);
 
 // Writes the assembly file and its meshes (OFF, exact coordinates) into `<stem>-meshes/` beside it.
 // load_assembly(path) gives back an equal assembly.

@@ -143,8 +143,13 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   const std::string ext = lowercase_extension(options.path);
   Assembly assembly;
   bool infer = options.infer_joints;
+  std::optional<GeneratedGeometry> generated;
   if (!options.generator.family.empty()) {
     assembly = generate_assembly(options.generator, options.path);
+  } else if ((ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(options.path) &&
+             (generated = generated_geometry(options.path))) {
+    assembly = generate_assembly({generated->family, generated->params}, options.path);
+    assembly.source = options.path;
   } else if (ext == "step" || ext == "stp") {
     assembly = load_step(options.path, options.deflection, options.angular, report);
   } else if (std::optional<StepGeometry> over = (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(options.path)

@@ -34,6 +34,9 @@ endif()
 
 # apart ndbg: golden answers a user reads.
 add_test(NAME cli.ndbg.peg_blind_hole COMMAND bash ${EXPECT} 0 "^  vertex \\(0, 0, 1\\)$" ${APART_BIN} ndbg ${DATA}/peg-blind-hole/assembly.yaml)
+# The generated stick maze (datasets/stick-maze): only the loose stick moves, along x and -x.
+add_test(NAME cli.ndbg.stick_maze_separable COMMAND bash ${EXPECT} 0 "x_y2_z1: free in 2 of [0-9]+ cells"
+         ${APART_BIN} ndbg ${DATA}/stick-maze/separable.yaml)
 add_test(NAME cli.ndbg.interlocked COMMAND bash ${EXPECT} 0 "not separable" ${APART_BIN} ndbg ${DATA}/interlocked-three/assembly.yaml)
 add_test(NAME cli.ndbg.meshes_axes COMMAND bash ${EXPECT} 0 "peg: free in 1 of 6 directions"
          ${APART_BIN} ndbg --engine meshes --axes ${DATA}/peg-blind-hole/assembly.yaml)
@@ -208,6 +211,12 @@ add_test(NAME cli.bad.duplicate_yaml_key COMMAND bash ${EXPECT} 2 "duplicate-key
 add_test(NAME cli.bad.huge_exponent COMMAND bash ${EXPECT} 2 "number out of range: '1e999999'" ${APART_BIN} inspect ${BAD}/huge-exponent.yaml)
 add_test(NAME cli.bad.clearance_too_big COMMAND bash ${EXPECT} 2 "clearance 1000 is more than every solid can take" ${APART_BIN} inspect ${BAD}/clearance-too-big.yaml)
 set_tests_properties(cli.bad.huge_exponent PROPERTIES TIMEOUT 20)
+add_test(NAME cli.bad.generated_unknown_family COMMAND bash ${EXPECT} 2 "generated-unknown-family.yaml: unknown generator family 'stick_mace'"
+         ${APART_BIN} ndbg ${BAD}/generated-unknown-family.yaml)
+add_test(NAME cli.bad.generated_with_parts COMMAND bash ${EXPECT} 2 "generated-with-parts.yaml:3: unknown key 'parts' in a generated assembly file"
+         ${APART_BIN} inspect ${BAD}/generated-with-parts.yaml)
+add_test(NAME cli.bad.generated_bad_peg_sides COMMAND bash ${EXPECT} 2 "generator parameter 'peg_sides' needs an integer in \\[3, 32\\], got '64'"
+         ${APART_BIN} ndbg ${BAD}/generated-bad-peg-sides.yaml)
 add_test(NAME cli.bad.precedence_version COMMAND bash ${EXPECT} 2 "precedence-version-2.yaml:2: unknown precedence file version '2'" ${APART_BIN} plan ${BAD}/precedence-version-2.yaml)
 add_test(NAME cli.bad.precedence_nan_point COMMAND bash ${EXPECT} 2 "precedence-nan-point.yaml:5: a point's coordinate \\(metres\\) must be a finite number" ${APART_BIN} plan ${BAD}/precedence-nan-point.yaml)
 add_test(NAME cli.bad.assembly_is_a_folder COMMAND bash ${EXPECT} 2 "box-stack: no mesh files .* in this folder; an assembly file is given by its path: .*box-stack/assembly.yaml" ${APART_BIN} inspect ${DATA}/box-stack)
