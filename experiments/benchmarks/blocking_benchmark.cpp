@@ -24,6 +24,7 @@ namespace {
 void report(benchmark::State& state, const ConeTableStats& s, const BlockingTable& t) {
   state.counters["pieces"] = static_cast<double>(s.pieces);
   state.counters["piece_pairs"] = static_cast<double>(s.piece_pairs);
+  state.counters["kept_cones"] = static_cast<double>(s.kept_cones);
   state.counters["cells"] = static_cast<double>(t.cell_count());
   state.counters["pieces_s"] = s.pieces_seconds;
   state.counters["cones_s"] = s.cones_seconds;

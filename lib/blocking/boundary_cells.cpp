@@ -85,87 +85,94 @@ Vec3 inside_arc(const Vec3& s, const Vec3& t, const Vec3& n) {
 struct RegionBoundary {
   std::vector<GreatArc> arcs;
   std::vector<Vec3> points;    // directions whose status differs from an arc through them
-  std::vector<bool> redundant; // per cone: inside another that masks it (or empty)
 };
 
-// The kept arcs of one part pair (obstacle against moving), `input` set to all of its arcs.
-//
-// First, cones that add nothing go: a cone inside another cone of the pair that masks it (that
-// touches, or the first does not) changes no status anywhere. A pointed cone is the positive hull
-// of its corner rays, so it lies in an open convex cone B exactly when every corner ray is in B's
-// closure (then the open cone is in B's interior). Of equal cones the first is kept; every cone
-// dropped has a kept one masking it (follow the chain). The table skips them too.
-// Then, before the arrangement, an arc that lies in the open interior of another kept cone is
-// dropped where that cone masks it: the other cone blocks on both sides of the arc, locally too
-// if it touches or if the arc's own cone does not, so the arc's cone changes no status bit there
-// (another cone's coincident rim is tested on its own). The arc lies in a convex open cone when
-// its ends and a point inside it do: each half of it is a positive combination of its ends.
-// Far piece pairs of two parts give many nested cones, so most arcs go before CGAL sees them.
-RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input) {
-  RegionBoundary out;
-  out.redundant.assign(cones.size(), true);
+}  // namespace
+
+std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
   struct Candidate {
-    size_t index;
-    std::vector<GreatArc> arcs;
     std::vector<IntegerVector> normals, rays;
-    bool touching, pointed;
+    bool touching;
     Cap cap;
   };
-  std::vector<Candidate> all;
-  input = 0;
+  std::vector<Candidate> all(cones.size());
+  std::vector<bool> dropped(cones.size(), false);
   for (size_t c = 0; c < cones.size(); ++c) {
-    if (cones[c].normals.empty()) continue;
-    Candidate k{c, cone_boundary_arcs(cones[c].normals), {}, {}, cones[c].relation == PieceRelation::touching, true, Cap{}};
-    if (k.arcs.empty()) continue;  // an empty cone
-    input += k.arcs.size();
+    Candidate& k = all[c];
+    k.touching = cones[c].relation == PieceRelation::touching;
+    if (cones[c].normals.empty()) dropped[c] = true;  // blocks nothing
     for (const Vec3& n : cones[c].normals) k.normals.emplace_back(n);
     std::vector<std::array<double, 3>> corners;
-    for (const GreatArc& arc : k.arcs) {
-      if (arc.full || arc.source == negated(arc.target)) k.pointed = false;
-      if (!arc.full) k.rays.emplace_back(arc.source), corners.push_back(unit(arc.source));
-    }
-    k.cap = k.pointed ? cap_around(corners) : Cap{};
-    all.push_back(std::move(k));
+    for (const Vec3& r : cones[c].rays) k.rays.emplace_back(r), corners.push_back(unit(r));
+    k.cap = corners.empty() ? Cap{} : cap_around(corners);
   }
-  // Candidates for masking, widest first: the wide cones of near pieces mask most others.
-  std::vector<size_t> by_width(all.size());
-  for (size_t k = 0; k < by_width.size(); ++k) by_width[k] = k;
-  std::stable_sort(by_width.begin(), by_width.end(), [&](size_t a, size_t b) { return all[a].cap.radius > all[b].cap.radius; });
-  auto in_closure = [](const std::vector<IntegerVector>& rays, const Candidate& b) {
-    for (const IntegerVector& r : rays)
+  auto in_closure = [](const Candidate& a, const Candidate& b) {
+    for (const IntegerVector& r : a.rays)
       for (const IntegerVector& n : b.normals)
         if (sign_of_dot(n, r) > 0) return false;
     return true;
   };
   auto masks = [](const Candidate& b, const Candidate& a) { return b.touching || !a.touching; };
-  std::vector<bool> dropped(all.size(), false);
+  // Widest first: the wide cones of near pieces mask most others.
+  std::vector<size_t> by_width(all.size());
+  for (size_t k = 0; k < by_width.size(); ++k) by_width[k] = k;
+  std::stable_sort(by_width.begin(), by_width.end(), [&](size_t a, size_t b) { return all[a].cap.radius > all[b].cap.radius; });
   for (size_t a = 0; a < all.size(); ++a) {
-    if (!all[a].pointed) continue;
+    if (all[a].rays.empty() || dropped[a]) continue;
     for (size_t b : by_width) {
-      if (dropped[a]) break;
-      if (b == a || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) || !in_closure(all[a].rays, all[b])) continue;
-      const bool same = all[b].pointed && masks(all[a], all[b]) && in_closure(all[b].rays, all[a]);
-      if (!same || b < a) dropped[a] = true;
+      if (b == a || cones[b].normals.empty() || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) ||
+          !in_closure(all[a], all[b]))
+        continue;
+      const bool same = !all[b].rays.empty() && masks(all[a], all[b]) && in_closure(all[b], all[a]);
+      if (!same || b < a) {
+        dropped[a] = true;
+        break;
+      }
     }
   }
+  return dropped;
+}
+
+namespace {
+
+// The kept arcs of one part pair (obstacle against moving), `input` set to all of its arcs.
+//
+// Before the arrangement, an arc that lies in the open interior of another cone is dropped where
+// that cone masks it: the other cone blocks on both sides of the arc, locally too if it touches
+// or if the arc's own cone does not, so the arc's cone changes no status bit there (another
+// cone's coincident rim is tested on its own). The arc lies in a convex open cone when its ends
+// and a point inside it do: each half of it is a positive combination of its ends. (Cones inside
+// another of the pair the cone engine drops before: masked_cones.)
+RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input) {
+  RegionBoundary out;
   PairRegion region;
   std::vector<GreatArc> arcs;
-  std::vector<size_t> owner;  // the kept cone of each arc
-  std::vector<Cap> caps;      // of the kept cones
-  for (size_t a : by_width) {
-    if (dropped[a]) continue;
-    out.redundant[all[a].index] = false;
-    arcs.insert(arcs.end(), all[a].arcs.begin(), all[a].arcs.end());
-    owner.insert(owner.end(), all[a].arcs.size(), region.cones.size());
-    region.cones.push_back(std::move(all[a].normals));
-    region.touching.push_back(all[a].touching);
-    caps.push_back(all[a].cap);
+  std::vector<size_t> owner;  // the cone of each arc
+  std::vector<Cap> caps;
+  input = 0;
+  for (const BlockingCone& cone : cones) {
+    if (cone.normals.empty()) continue;
+    std::vector<GreatArc> own = cone_boundary_arcs(cone.normals);
+    if (own.empty()) continue;  // an empty cone
+    input += own.size();
+    std::vector<std::array<double, 3>> corners;
+    bool pointed = true;
+    for (const GreatArc& arc : own) {
+      if (arc.full || arc.source == negated(arc.target)) pointed = false;
+      if (!arc.full) corners.push_back(unit(arc.source));
+    }
+    caps.push_back(pointed ? cap_around(corners) : Cap{});
+    arcs.insert(arcs.end(), own.begin(), own.end());
+    owner.insert(owner.end(), own.size(), region.cones.size());
+    std::vector<IntegerVector> normals;
+    for (const Vec3& n : cone.normals) normals.emplace_back(n);
+    region.cones.push_back(std::move(normals));
+    region.touching.push_back(cone.relation == PieceRelation::touching);
   }
   if (region.cones.size() <= 1) {  // one convex cone: all of its rim changes the status
     out.arcs = std::move(arcs);
     return out;
   }
-  // The kept cones are in order of width: near pieces' wide cones first.
   auto strictly_in = [&](size_t k, const IntegerVector& d) {
     return std::all_of(region.cones[k].begin(), region.cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) < 0; });
   };
@@ -386,7 +393,6 @@ BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_
     for (const Vec3& v : kept[p].points) points.push_back(v), points.push_back(negated(v));
   }
   out.kept_arcs = arcs.size();
-  for (RegionBoundary& k : kept) out.redundant_cones.push_back(std::move(k.redundant));
   SphereArrangement arrangement = arrange_great_arcs(arcs, {}, points);
   const uint32_t vertices = static_cast<uint32_t>(arrangement.vertices.size());
   const uint32_t edges = static_cast<uint32_t>(arrangement.edges.size());

@@ -4,8 +4,8 @@
 // For a part pair (obstacle, moving) the directions in which the obstacle blocks are the union of
 // its piece-pair cones, open and convex each; where it blocks locally, the union of the touching
 // ones. The directional blocking graph changes only where one of these regions begins or ends.
-// So per part pair: cones inside another cone of the pair are dropped, and arcs inside another
-// cone (nested far-piece cones, mostly); then the arrangement of the remaining face arcs, a status
+// So per part pair: cones inside another cone of the pair are dropped (masked_cones, by the cone
+// engine), and arcs inside another cone; then the arrangement of the remaining face arcs, a status
 // (blocks globally, locally) for every cell of it, and only the arcs where the status changes
 // are kept: an edge whose status differs from a face beside it; a vertex whose status differs
 // from an edge through it (a point left free between cones that meet there) is kept as a point
@@ -32,11 +32,16 @@ struct BoundaryCells {
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
   size_t input_arcs = 0, kept_arcs = 0;  // face arcs of all cones; arcs on the regions' boundaries
-  // Per pair and cone: inside another cone of the pair that masks it (blocks there, locally too
-  // where it does), or empty: it changes no blocking anywhere and the table may skip it.
-  std::vector<std::vector<bool>> redundant_cones;
   double pairs_seconds = 0, overlay_seconds = 0;  // the per-pair arrangements; the overlay
 };
+
+// The cones of one part pair (obstacle against moving) that change no blocking anywhere: empty
+// ones, and those inside another cone of the pair that masks them (that touches, or the first
+// does not). A pointed cone lies in an open convex cone B exactly when its rays (the positive hull
+// of which is its closure) are in B's closure; of equal cones the first is kept, and every cone
+// dropped has a kept one masking it (follow the chain). Floating-point caps only choose which
+// exact tests to try. Far piece pairs of two parts give many nested cones: most go here.
+std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones);
 
 // One entry per unordered part pair: the cones of the first part (obstacle) against the second
 // (moving); the reverse sense is implied. Cones without normals block nothing and are skipped.

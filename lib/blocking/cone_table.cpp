@@ -95,53 +95,58 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
-  // Every piece pair's cone, computed in parallel (independent exact hulls), then indexed in order.
-  struct PiecePair {
-    size_t i, j, a, b;
-  };
-  std::vector<PiecePair> piece_pairs;
-  for (size_t i = 0; i < pieces.size(); ++i)
-    for (size_t j = i + 1; j < pieces.size(); ++j)
-      for (size_t a = 0; a < pieces[i].size(); ++a)
-        for (size_t b = 0; b < pieces[j].size(); ++b) piece_pairs.push_back({i, j, a, b});
-  std::vector<BlockingCone> cones(piece_pairs.size());
-  options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(piece_pairs.size()) +
-                                            " piece pairs to cone");
-  parallel_for(piece_pairs.size(), [&](size_t k) {
-    const ConvexPiece &a = pieces[piece_pairs[k].i][piece_pairs[k].a], &b = pieces[piece_pairs[k].j][piece_pairs[k].b];
-    cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
-  });
-  st.piece_pairs = piece_pairs.size();
-
+  // Part pair by part pair, every piece pair's cone, computed in parallel (independent exact
+  // hulls). With region boundaries, the cones another cone of the pair masks go at once
+  // (masked_cones: they change no blocking), so far-apart parts' many nested cones never pile up.
   const bool continuous = directions.empty();
+  const bool drop_masked = continuous && assembly.dimension == 3 && options.region_boundaries;
+  size_t total_pairs = 0;
+  for (size_t i = 0; i < pieces.size(); ++i)
+    for (size_t j = i + 1; j < pieces.size(); ++j) total_pairs += pieces[i].size() * pieces[j].size();
+  options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
+                                            " piece pairs to cone");
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
-  for (size_t k = 0; k < piece_pairs.size(); ++k) {
-    const auto [i, j, a, b] = piece_pairs[k];
-    const BlockingCone& cone = cones[k];
-    if (pairs.empty() || pairs[pairs.size() - 2].obstacle != i || pairs.back().obstacle != j) {
+  size_t done = 0;
+  for (size_t i = 0; i < pieces.size(); ++i)
+    for (size_t j = i + 1; j < pieces.size(); ++j) {
+      const size_t nb = pieces[j].size(), count = pieces[i].size() * nb;
+      std::vector<BlockingCone> cones(count);
+      parallel_for(count, [&](size_t k) {
+        const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
+        cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
+      });
+      done += count;
+      options.report.progress("cone engine: piece pairs", done, total_pairs);
       pairs.push_back({i, j, {}});
       pairs.push_back({j, i, {}});
       pair_cones.emplace_back();
+      for (const BlockingCone& cone : cones) {
+        if (cone.relation == PieceRelation::overlapping)
+          throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
+                                                    "' overlap (a convex piece of each interpenetrates the other)");
+        if (cone.relation == PieceRelation::touching) ++st.contacts;
+        st.planes += cone.normals.size();
+      }
+      std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(count, false);
+      for (size_t k = 0; k < count; ++k) {
+        if (masked[k]) continue;
+        if (!drop_masked) normals.insert(normals.end(), cones[k].normals.begin(), cones[k].normals.end());  // the old cells take every normal
+        cones[k].rays = {};
+        pair_cones.back().push_back(std::move(cones[k]));
+        ++st.kept_cones;
+      }
     }
-    if (cone.relation == PieceRelation::overlapping)
-      throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
-                                                "' overlap (a convex piece of each interpenetrates the other)");
-    if (cone.relation == PieceRelation::touching) ++st.contacts;
-    st.planes += cone.normals.size();
-    if (!(continuous && assembly.dimension == 3 && options.region_boundaries))  // the old cells take every normal
-      normals.insert(normals.end(), cone.normals.begin(), cone.normals.end());
-    pair_cones.back().push_back(std::move(cones[k]));
-  }
+  st.piece_pairs = total_pairs;
   st.cones_seconds = since(start);
   // The cones the table reads, by their planes: all, or those the region boundaries did not find
   // inside another cone of their pair (known after the cells).
-  auto index_cones = [&](const std::vector<std::vector<bool>>* redundant) {
+  auto index_cones = [&](const std::vector<std::vector<bool>>* skipped) {
     for (size_t u = 0; u < pair_cones.size(); ++u)
       for (size_t k = 0; k < pair_cones[u].size(); ++k) {
-        if (redundant && (*redundant)[u][k]) continue;
+        if (skipped && (*skipped)[u][k]) continue;
         const BlockingCone& cone = pair_cones[u][k];
         IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
         for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
@@ -157,7 +162,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<CellIncidence> incidences;
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     BoundaryCells boundary = boundary_cells(pair_cones);
-    index_cones(&boundary.redundant_cones);
+    index_cones(nullptr);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;

@@ -23,6 +23,7 @@ struct ConeTableOptions {
 
 struct ConeTableStats {
   size_t pieces = 0, piece_pairs = 0, contacts = 0, planes = 0;
+  size_t kept_cones = 0;  // region boundaries: the cones left after masked_cones (all otherwise)
   size_t cone_arcs = 0, boundary_arcs = 0;  // region boundaries: all face arcs, the ones kept
   double pairs_seconds = 0, overlay_seconds = 0;  // region boundaries: per part pair, their overlay
   double pieces_seconds = 0, cones_seconds = 0, cells_seconds = 0, table_seconds = 0;

@@ -20,6 +20,10 @@ enum class PieceRelation { separate, touching, overlapping };
 struct BlockingCone {
   PieceRelation relation = PieceRelation::separate;
   std::vector<Vec3> normals;  // primitive integer vectors; the cone is {d : n.d < 0 for all n}
+  // 3D, where the origin is a vertex of conv(M + {0}) (then the cone is pointed): the hull's
+  // vertices next to the origin, primitive, whose positive hull is the cone's closure (its
+  // tangent cone there). Empty otherwise (a contact along an edge or a face, a 2D cone).
+  std::vector<Vec3> rays;
   bool contains(const Vec3& d) const;
 };
 

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <map>
+#include <numeric>
 #include <tuple>
 
 namespace apart {
@@ -20,6 +21,15 @@ namespace {
 
 // The cone from the hull's facets given by their corners (exact): facets through the origin
 // give the normals; the origin strictly inside every facet's plane means overlap.
+// The hull's vertices next to the origin vertex, as primitive directions (`exact` gives a
+// vertex's exact coordinates).
+template <class Hull, class Exact>
+std::vector<Vec3> rays_at_origin(const Hull& hull, typename Hull::Vertex_index origin, Exact exact) {
+  std::vector<Vec3> rays;
+  for (auto v : CGAL::vertices_around_target(hull.halfedge(origin), hull)) rays.push_back(primitive(exact(hull.point(v))));
+  return rays;
+}
+
 template <class Hull, class CornersOf>
 BlockingCone cone_from_hull(const Hull& hull, bool origin_in_differences, bool origin_is_vertex, CornersOf corners_of) {
   BlockingCone cone;
@@ -83,7 +93,16 @@ std::optional<BlockingCone> small_integer_cone(const ConvexPiece& obstacle, cons
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   BlockingCone cone;
   bool inside = true, origin_is_vertex = false;
-  for (auto v : hull.vertices()) origin_is_vertex = origin_is_vertex || hull.point(v) == IK::Point_3(0, 0, 0);
+  for (auto v : hull.vertices())
+    if (hull.point(v) == IK::Point_3(0, 0, 0)) {
+      origin_is_vertex = true;
+      for (auto w : CGAL::vertices_around_target(hull.halfedge(v), hull)) {
+        const IK::Point_3& p = hull.point(w);
+        int64_t r[3] = {static_cast<int64_t>(p.x()), static_cast<int64_t>(p.y()), static_cast<int64_t>(p.z())}, g = 0;
+        for (int64_t c : r) g = std::gcd(g, c < 0 ? -c : c);
+        cone.rays.push_back({Rational(static_cast<long>(r[0] / g)), Rational(static_cast<long>(r[1] / g)), Rational(static_cast<long>(r[2] / g))});
+      }
+    }
   using I = __int128;
   auto exact = [](const IK::Point_3& p) { return std::array<I, 3>{static_cast<I>(p.x()), static_cast<I>(p.y()), static_cast<I>(p.z())}; };
   for (auto f : hull.faces()) {
@@ -106,6 +125,7 @@ std::optional<BlockingCone> small_integer_cone(const ConvexPiece& obstacle, cons
   }
   if (inside) cone.relation = PieceRelation::overlapping;
   else if (origin_in_differences || !origin_is_vertex) cone.relation = PieceRelation::touching;
+  if (inside) cone.rays.clear();
   return cone;
 }
 
@@ -137,12 +157,16 @@ BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& mov
     CGAL::convex_hull_3(points.begin(), points.end(), hull);
     auto exact = [&](const IK::Point_3& p) -> const Vec3& { return differences[index.at({p.x(), p.y(), p.z()})]; };
     bool origin_is_vertex = false;
-    for (auto v : hull.vertices()) origin_is_vertex = origin_is_vertex || hull.point(v) == IK::Point_3(0, 0, 0);
-    return cone_from_hull(hull, origin_in_differences, origin_is_vertex, [&](auto f) {
+    std::vector<Vec3> rays;
+    for (auto v : hull.vertices())
+      if (hull.point(v) == IK::Point_3(0, 0, 0)) origin_is_vertex = true, rays = rays_at_origin(hull, v, exact);
+    BlockingCone cone = cone_from_hull(hull, origin_in_differences, origin_is_vertex, [&](auto f) {
       auto h = hull.halfedge(f);
       return std::tuple<const Vec3&, const Vec3&, const Vec3&>(exact(hull.point(hull.source(h))), exact(hull.point(hull.target(h))),
                                                                exact(hull.point(hull.target(hull.next(h)))));
     });
+    if (cone.relation != PieceRelation::overlapping) cone.rays = std::move(rays);
+    return cone;
   }
   std::vector<cgal::Point> points;
   for (const Vec3& d : differences) points.push_back(cgal::to_point(d));
@@ -150,12 +174,16 @@ BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& mov
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   const cgal::Point origin(CGAL::ORIGIN);
   bool origin_is_vertex = false;
-  for (auto v : hull.vertices()) origin_is_vertex = origin_is_vertex || hull.point(v) == origin;
-  return cone_from_hull(hull, origin_in_differences, origin_is_vertex, [&](auto f) {
+  std::vector<Vec3> rays;
+  for (auto v : hull.vertices())
+    if (hull.point(v) == origin) origin_is_vertex = true, rays = rays_at_origin(hull, v, [](const cgal::Point& p) { return cgal::to_vec(p); });
+  BlockingCone cone = cone_from_hull(hull, origin_in_differences, origin_is_vertex, [&](auto f) {
     auto h = hull.halfedge(f);
     return std::tuple<Vec3, Vec3, Vec3>(cgal::to_vec(hull.point(hull.source(h))), cgal::to_vec(hull.point(hull.target(h))),
                                         cgal::to_vec(hull.point(hull.target(hull.next(h)))));
   });
+  if (cone.relation != PieceRelation::overlapping) cone.rays = std::move(rays);
+  return cone;
 }
 
 TriangleMesh convex_hull_mesh(const std::vector<Vec3>& points) {

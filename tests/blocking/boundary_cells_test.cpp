@@ -10,6 +10,7 @@
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "geometry/check_assembly.h"
+#include "geometry/convex_pieces.h"
 
 #include <gtest/gtest.h>
 
@@ -148,6 +149,53 @@ TEST(BoundaryCells, SameBlockingGraphsAsEveryCircleOnRandomAssemblies) {
   }
   std::cout << "[ cells    ] 60 random assemblies: " << old_cells << " cells from every circle, " << new_cells
             << " from the region boundaries\n";
+}
+
+// What a pair does along d (bit 0 global, bit 1 local), from the given cones: the definition.
+int pair_status(const std::vector<BlockingCone>& cones, const std::vector<bool>& skip, const Vec3& d) {
+  int s = 0;
+  for (size_t k = 0; k < cones.size(); ++k)
+    if (!skip[k] && !cones[k].normals.empty() && cones[k].contains(d)) s |= cones[k].relation == PieceRelation::touching ? 3 : 1;
+  return s;
+}
+
+// Dropping the cones masked_cones names changes no pair's blocking, at random directions and at
+// the special ones where a mistake would show: every cone's rays and the sums of two of them
+// (on its rims), and the normals' crossings. Some cones must go (the test could not fail else).
+TEST(BoundaryCells, MaskedConesChangeNoBlocking) {
+  std::mt19937 rng(5);
+  size_t cones_seen = 0, dropped = 0;
+  for (int k = 0; k < 40; ++k) {
+    // Random assemblies; every tenth a plate stack (far pieces behind near ones: nested cones).
+    Assembly a = k % 10 == 9 ? datasets::plate_stack(1 + k / 20) : datasets::random_assembly(rng, {3 + k % 4, 2 + k % 3, k % 2 == 0, k % 5 == 1});
+    std::vector<std::vector<ConvexPiece>> pieces;
+    for (const Part& p : a.parts) pieces.push_back(convex_pieces(p, 3, a.source));
+    for (size_t i = 0; i < pieces.size(); ++i)
+      for (size_t j = i + 1; j < pieces.size(); ++j) {
+        std::vector<BlockingCone> cones;
+        for (const ConvexPiece& p : pieces[i])
+          for (const ConvexPiece& q : pieces[j]) cones.push_back(blocking_cone_3(p, q));
+        const std::vector<bool> masked = masked_cones(cones), none(cones.size(), false);
+        cones_seen += cones.size();
+        dropped += static_cast<size_t>(std::count(masked.begin(), masked.end(), true));
+        std::vector<Vec3> probes;
+        for (int r = 0; r < 30; ++r) probes.push_back(primitive(datasets::random_direction(rng, 3)));
+        for (const BlockingCone& c : cones) {
+          for (size_t x = 0; x < c.rays.size(); ++x) {
+            probes.push_back(c.rays[x]);
+            probes.push_back(primitive(c.rays[x] + c.rays[(x + 1) % c.rays.size()]));
+          }
+          for (size_t x = 0; x + 1 < c.normals.size(); ++x) {
+            const Vec3 line = cross(c.normals[x], c.normals[x + 1]);
+            if (!is_zero(line)) probes.push_back(primitive(line)), probes.push_back(primitive(Rational(-1) * line));
+          }
+        }
+        for (const Vec3& d : probes)
+          ASSERT_EQ(pair_status(cones, masked, d), pair_status(cones, none, d)) << a.source << " parts " << i << ", " << j << " along " << d;
+      }
+  }
+  EXPECT_GT(dropped, cones_seen / 10) << dropped << " of " << cones_seen;
+  std::cout << "[ cones    ] " << dropped << " of " << cones_seen << " piece-pair cones masked\n";
 }
 
 TEST(BoundaryCells, SameBlockingGraphsAsEveryCircleOnStickAssemblies) {
