@@ -22,13 +22,13 @@ echo "sanitize: built in $(( $(date +%s) - start )) s" >&2
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The Chromium page test and the heavy integration tests are left to the ordinary run (the
-# octagonal stick maze too: its square-peg cases run here). So is
+# heavier stick-maze cases too: the interlocked square-peg one runs here). So is
 # Overlap.NonManifoldIntersectionIsDecidedByNefPolyhedra: on its input (an intersection that is no
 # manifold) CGAL 5.5's corefinement returns false at once in the release build, but in this clang
 # -O1 sanitized build it did not return within 900 s (in append_patches_to_triangle_mesh): a
 # difference to look into (issue 14), not hidden: the release test runs it.
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 900 \
-      -E '^(StarterMotor|Step|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.inspect\.realcad_|cli\.plan\.realcad_|Overlap\.NonManifoldIntersectionIsDecidedByNefPolyhedra|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step|StickMaze\.OctagonalPegsGiveTheSameVerdicts|cli\.ndbg\.stick_maze_separable)'
+      -E '^(StarterMotor|Step|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.inspect\.realcad_|cli\.plan\.realcad_|Overlap\.NonManifoldIntersectionIsDecidedByNefPolyhedra|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step|StickMaze\.(Octagonal|EighteenSticks|Separable).*|cli\.ndbg\.stick_maze_separable)'
 echo "sanitize: tests passed at $(( $(date +%s) - start )) s" >&2
 # Fuzzing: each target from the datasets and test inputs of its kind, for $seconds seconds.
 mkdir -p "$build/findings"

@@ -141,33 +141,26 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     }
   st.piece_pairs = total_pairs;
   st.cones_seconds = since(start);
-  // The cones the table reads, by their planes: all, or those the region boundaries did not find
-  // inside another cone of their pair (known after the cells).
-  auto index_cones = [&](const std::vector<std::vector<bool>>* skipped) {
-    for (size_t u = 0; u < pair_cones.size(); ++u)
-      for (size_t k = 0; k < pair_cones[u].size(); ++k) {
-        if (skipped && (*skipped)[u][k]) continue;
-        const BlockingCone& cone = pair_cones[u][k];
-        IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
-        for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
-        IndexedCone reverse = indexed;
-        for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
-        pairs[2 * u].cones.push_back(std::move(indexed));
-        pairs[2 * u + 1].cones.push_back(std::move(reverse));
-      }
-  };
+  // The cones the table reads (those kept), by their planes; the reverse pair's negated.
+  for (size_t u = 0; u < pair_cones.size(); ++u)
+    for (const BlockingCone& cone : pair_cones[u]) {
+      IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
+      for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
+      IndexedCone reverse = indexed;
+      for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
+      pairs[2 * u].cones.push_back(std::move(indexed));
+      pairs[2 * u + 1].cones.push_back(std::move(reverse));
+    }
 
   start = std::chrono::steady_clock::now();
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     BoundaryCells boundary = boundary_cells(pair_cones);
-    index_cones(nullptr);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
   } else if (continuous) {
-    index_cones(nullptr);
     if (assembly.dimension == 3) {
       // Every pair of circles crosses twice: at most 2 C(P, 2) vertices, twice as many edges and
       // about as many faces as vertices.
@@ -177,7 +170,6 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     cells = assembly.dimension == 3 ? sphere_cells(normals) : circle_cells(normals);
     if (assembly.dimension == 2) incidences = circle_incidences(cells.size());
   } else {
-    index_cones(nullptr);
     for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   }
   st.cells_seconds = since(start);
