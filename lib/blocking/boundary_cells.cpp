@@ -275,11 +275,6 @@ struct ConeRims {
                                                                                                : Rational(mpz_class(x.str()));
   }
   static Vec3 vec(const V& v) { return {rational(v[0]), rational(v[1]), rational(v[2])}; }
-  static V perpendicular(const V& n) {
-    V axis = n[0] == 0 ? V{1, 0, 0} : V{0, 0, 1};
-    if (zero(cross(n, axis))) axis = V{0, 1, 0};
-    return cross(n, axis);
-  }
   // inside the arc from s counter-clockwise about n to t (the sphere arrangement's rule with k = 1)
   static V inside(const V& s, const V& t, const V& n) {
     int turn = sign(dot(cross(s, t), n));
