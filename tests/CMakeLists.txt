@@ -24,6 +24,7 @@ set(APART_TEST_SOURCES
   geometry/blocking_cone_test.cpp
   geometry/mesh_blocking_test.cpp
   geometry/visibility_test.cpp
+  blocking/annotations_test.cpp
   blocking/direction_cells_test.cpp
   blocking/boundary_cells_test.cpp
   blocking/cone_table_test.cpp

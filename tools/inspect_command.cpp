@@ -118,7 +118,11 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
                                {"measure_exact", format_rational(o.measure)},
                                {"intended", o.intended}});
   out["annotations"] = nlohmann::json::array();
-  for (const Annotation& an : a.annotations) out["annotations"].push_back({{"kind", an.kind}, {"parts", {an.first, an.second}}});
+  for (const Annotation& an : a.annotations) {
+    nlohmann::json entry = {{"kind", an.kind}, {"parts", {an.first, an.second}}};
+    if (an.axis) entry["axis_exact"] = {format_rational(an.axis->x), format_rational(an.axis->y), format_rational(an.axis->z)};
+    out["annotations"].push_back(entry);
+  }
   return out;
 }
 
@@ -151,10 +155,10 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   }
   for (const Annotation& an : a.annotations)
     std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second
-              << (an.axis ? ", unscrews along " + direction_text(*an.axis) : "") << "\n";
+              << (an.axis ? (an.kind == "fit" ? ", slides out along " : ", unscrews along ") + direction_text(*an.axis) : "") << "\n";
   for (const Overlap& o : check.overlaps)
     if (o.intended)
-      std::cout << "  intended interference (threaded): " << a.parts[o.first].name << " - " << a.parts[o.second].name << ", volume "
+      std::cout << "  intended interference (a threaded or fit annotation): " << a.parts[o.first].name << " - " << a.parts[o.second].name << ", volume "
                 << fixed_text(to_double(o.measure)) << " " << a.units << "^3\n";
   const std::vector<CoaxialFit> fits = coaxial_fits(a);
   if (!fits.empty()) {
@@ -174,7 +178,7 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   if (check.valid()) {
     const bool intended = std::any_of(check.overlaps.begin(), check.overlaps.end(), [](const Overlap& o) { return o.intended; });
     std::cout << "\nvalid: closed, manifold, outward, no degenerate faces, no self-intersections, no overlaps"
-              << (intended ? " but the threads' intended ones" : "") << " (" << fixed_text(seconds) << " s)\n";
+              << (intended ? " but the intended ones of threads and fits" : "") << " (" << fixed_text(seconds) << " s)\n";
     return;
   }
   std::cout << "\nINVALID: " << check.findings.size() << " defects\n";

@@ -173,21 +173,28 @@ bool along(const DirectionCell& cell, const Vec3& axis) {
 
 void apply_annotations(BlockingTable& table, const Assembly& assembly) {
   for (const Annotation& a : assembly.annotations) {
-    if (a.kind != "threaded") continue;
-    auto screw = assembly.find(a.first), held = assembly.find(a.second);
-    if (!screw || !held) continue;
-    for (Scope s : {Scope::global, Scope::local}) table.add_blocker_everywhere(*held, s, *screw);
-    if (a.axis)
-      for (size_t c = 0; c < table.cell_count(); ++c)
-        if (along(table.cells()[c], *a.axis))
-          for (Scope s : {Scope::global, Scope::local}) table.remove_blocker(*screw, c, s, *held);  // unscrewed
+    if (a.kind != "threaded" && a.kind != "fit") continue;
+    auto first = assembly.find(a.first), second = assembly.find(a.second);
+    if (!first || !second) continue;
+    const bool fit = a.kind == "fit";
+    for (Scope s : {Scope::global, Scope::local}) {
+      table.add_blocker_everywhere(*second, s, *first);
+      if (fit) table.add_blocker_everywhere(*first, s, *second);
+    }
+    if (!a.axis) continue;
+    for (size_t c = 0; c < table.cell_count(); ++c) {
+      if (along(table.cells()[c], *a.axis))  // unscrewed, or slid out of its seat
+        for (Scope s : {Scope::global, Scope::local}) table.remove_blocker(*first, c, s, *second);
+      if (fit && along(table.cells()[c], Vec3{} - *a.axis))  // the seat slides off the part the same way
+        for (Scope s : {Scope::global, Scope::local}) table.remove_blocker(*second, c, s, *first);
+    }
   }
 }
 
 std::vector<const Annotation*> axes_without_cells(const BlockingTable& table, const Assembly& assembly) {
   std::vector<const Annotation*> out;
   for (const Annotation& a : assembly.annotations)
-    if (a.kind == "threaded" && a.axis &&
+    if ((a.kind == "threaded" || a.kind == "fit") && a.axis &&
         std::none_of(table.cells().begin(), table.cells().end(), [&](const DirectionCell& c) { return along(c, *a.axis); }))
       out.push_back(&a);
   return out;

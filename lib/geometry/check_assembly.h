@@ -28,8 +28,8 @@ struct Overlap {
   size_t first = 0, second = 0;
   Rational measure;              // exact volume (3D) or area (2D) of the intersection, assembly units
   std::string where;
-  // Between the two parts of a threaded annotation: the thread, modelled or tessellated as
-  // material of both, is meant to be there. Listed, not a defect (no finding).
+  // Between the two parts of a threaded or fit annotation: the thread (modelled or tessellated
+  // as material of both) or the fit is meant to be there. Listed, not a defect (no finding).
   bool intended = false;
 };
 

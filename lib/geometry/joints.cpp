@@ -282,7 +282,11 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
       out.unpaired.push_back(assembly.parts[p].name + ": named a retaining ring, but it touches no part");
       continue;
     }
-    out.joints.push_back({"threaded", p, partner->first, name(p) + " is named a retaining ring and " + partner->second + ": holds it in place"});
+    // Spread with pliers, a ring in its groove slides off the shaft's free end: away from the
+    // shaft's widest coaxial cylinder (its shoulder or body), as a nut leaves its bolt's head.
+    std::optional<Vec3> axis;
+    if (groove) axis = unscrew_axis(assembly, *groove, p, partner->first);
+    out.joints.push_back({"threaded", p, partner->first, name(p) + " is named a retaining ring and " + partner->second + ": holds it in place", axis});
   }
   // Press fits: an interference fit between two parts neither named a fastener (a bearing on its
   // shaft or in its bore, a bushing, a dowel pin). The smaller part (exact volume) is the one

@@ -37,8 +37,9 @@ struct InferredJoint {
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)
   std::string evidence;
   // Threaded, from a B-rep fit: the exact direction in which the fastener unscrews out, the fit's
-  // axis towards a screw's head, away from a nut's bolt head, or (no head modelled) towards where
-  // the held part ends sooner; none where nothing tells.
+  // axis towards a screw's head, away from a nut's bolt head (a retaining ring: away from its
+  // shaft's widest coaxial cylinder), or (no head modelled) towards where the held part ends
+  // sooner; none where nothing tells.
   std::optional<Vec3> axis;
   // A press fit whose interference no exact overlap confirmed (a part was not checked): listed,
   // not applied by --joints inferred.

@@ -28,6 +28,10 @@ struct Placement {
 // With an `axis` (the sense in which the fastener unscrews out), unscrewing is a move too: along
 // that direction `second` no longer blocks `first` (its thread, tessellated or modelled as an
 // interference, would); other parts still do (blocking/blocking_table.h, apply_annotations).
+// Kind "fit": `first` sits in `second` (a press fit, a spigot in its recess, or the seat a
+// simplified CAD model leaves solid) and leaves it only along `axis`, which it must have: in
+// every other direction `second` blocks `first`, and `first` blocks `second` but along -axis.
+// Their overlap is meant to be there (beyond the seeds, which have no fits).
 struct Annotation {
   std::string kind;
   std::string first, second;

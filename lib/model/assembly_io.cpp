@@ -372,18 +372,23 @@ class Reader {
     if (root["annotations"]) {
       if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
       for (const auto& n : root["annotations"]) {
-        allow_keys(n, {"threaded", "axis"}, "annotation");
-        const YAML::Node& pair = n["threaded"];
-        if (!pair || !pair.IsSequence() || pair.size() != 2) fail(n, "threaded annotation is [screw, threaded part]");
-        Annotation an{"threaded", text(pair[0]), text(pair[1]), n.Mark().line + 1};
+        allow_keys(n, {"threaded", "fit", "axis"}, "annotation");
+        if (n.IsMap() && n["threaded"] && n["fit"]) fail(n, "an annotation is threaded or fit, not both");
+        const std::string kind = n.IsMap() && n["fit"] ? "fit" : "threaded";
+        const YAML::Node& pair = n[kind];
+        if (!pair || !pair.IsSequence() || pair.size() != 2)
+          fail(n, kind == "fit" ? "fit annotation is [part, seat] with an axis" : "threaded annotation is [screw, threaded part]");
+        Annotation an{kind, text(pair[0]), text(pair[1]), n.Mark().line + 1};
         if (n["axis"]) {
-          if (a.dimension != 3) fail(n["axis"], "a threaded annotation's axis needs a 3D assembly");
+          if (a.dimension != 3) fail(n["axis"], "a " + kind + " annotation's axis needs a 3D assembly");
           an.axis = point3(n["axis"]);
-          if (*an.axis == Vec3{}) fail(n["axis"], "a threaded annotation's axis must not be zero");
+          if (*an.axis == Vec3{}) fail(n["axis"], "a " + kind + " annotation's axis must not be zero");
+        } else if (kind == "fit") {
+          fail(n, "a fit annotation needs the axis its part slides out along (axis: [x, y, z])");
         }
         for (const auto& name : {an.first, an.second})
           if (!names.count(name)) fail(n, "annotation names unknown part '" + name + "'");
-        if (an.first == an.second) fail(n, "a part cannot be threaded into itself");
+        if (an.first == an.second) fail(n, kind == "fit" ? "a part cannot be fitted into itself" : "a part cannot be threaded into itself");
         a.annotations.push_back(an);
       }
     }

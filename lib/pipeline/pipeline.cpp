@@ -263,9 +263,10 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
                                                 : build_mesh_table(assembly, directions, mesh);
   for (const Annotation* a : axes_without_cells(table, assembly))
-    report.message("joints", "threaded [" + a->first + ", " + a->second + "] unscrews along " + direction_text(*a->axis) +
-                                 ", which is no direction here: '" + a->first + "' stays blocked by its thread partner there "
-                                 "(--cad-directions has the CAD axes; --directions can add it)");
+    report.message("joints", a->kind + " [" + a->first + ", " + a->second + "] " +
+                                 (a->kind == "fit" ? "slides out along " : "unscrews along ") + direction_text(*a->axis) +
+                                 ", which is no direction here: '" + a->first + "' stays blocked by '" + a->second +
+                                 "' (--cad-directions has the CAD axes; --directions can add it)");
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 

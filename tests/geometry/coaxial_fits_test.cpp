@@ -100,12 +100,13 @@ TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
   EXPECT_NE(j.joints[4].evidence.find("not confirmed by an overlap"), std::string::npos) << j.joints[4].evidence;
   EXPECT_TRUE(j.unpaired.empty());
   // Out along the axis: the nut away from the rod's head (+z), the screw towards its own (-z, its
-  // head cylinder given with the axis reversed); the head-only screw and the ring: nothing tells.
-  ASSERT_TRUE(j.joints[0].axis && j.joints[1].axis);
+  // head cylinder given with the axis reversed), the ring off the shaft's end away from its
+  // radius 6 body (-z); the head-only screw: nothing tells.
+  ASSERT_TRUE(j.joints[0].axis && j.joints[1].axis && j.joints[3].axis);
   EXPECT_EQ(*j.joints[0].axis, (Vec3{0, 0, 1}));
   EXPECT_EQ(*j.joints[1].axis, (Vec3{0, 0, -1}));
   EXPECT_FALSE(j.joints[2].axis);
-  EXPECT_FALSE(j.joints[3].axis);
+  EXPECT_EQ(*j.joints[3].axis, (Vec3{0, 0, -1}));
   EXPECT_FALSE(j.joints[4].confirmed);  // the press fit: no check confirmed it
 }
 
