@@ -47,10 +47,19 @@ Reporter terminal_reporter() {
       if (last) std::cerr << "\n";
     };
   } else {
+    // A log gets a stage's line when it ends, and a line every 10 s while a long one runs.
+    terminal->last = std::chrono::steady_clock::now();
     r.on_progress = [terminal](const std::string& stage, size_t done, size_t total) {
-      if (total == 0 || done < total) return;
       std::lock_guard lock(terminal->mutex);
+      const auto now = std::chrono::steady_clock::now();
+      if (total == 0 || done < total) {
+        if (now - terminal->last < std::chrono::seconds(10)) return;
+        terminal->last = now;
+        std::cerr << stage << ": " << done << (total ? "/" + std::to_string(total) : std::string()) << "\n";
+        return;
+      }
       if (!terminal->finished.insert(stage).second) return;
+      terminal->last = now;
       std::cerr << stage << ": " << done << "/" << total << " done\n";
     };
   }

@@ -114,12 +114,17 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     for (size_t j = i + 1; j < pieces.size(); ++j) {
       const size_t nb = pieces[j].size(), count = pieces[i].size() * nb;
       std::vector<BlockingCone> cones(count);
-      parallel_for(count, [&](size_t k) {
-        const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
-        cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
-      });
-      done += count;
-      options.report.progress("cone engine: piece pairs", done, total_pairs);
+      constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
+      for (size_t from = 0; from < count; from += kChunk) {
+        const size_t to = std::min(count, from + kChunk);
+        parallel_for(to - from, [&](size_t r) {
+          const size_t k = from + r;
+          const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
+          cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
+        });
+        done += to - from;
+        options.report.progress("cone engine: piece pairs", done, total_pairs);
+      }
       pairs.push_back({i, j, {}});
       pairs.push_back({j, i, {}});
       pair_cones.emplace_back();

@@ -273,6 +273,7 @@ class Reader {
     allow_keys(root,
                {"step", "deflection", "angular", "exclude", "joints", "parts", "annotations", "clearance", "repair", "directions", "description"},
                "assembly over a STEP file");
+    if (root["directions"]) a.candidate_directions.clear();  // the file's set replaces the STEP's axes and normals
     shared_keys(root, a);
     std::set<std::string> names;
     for (const Part& p : a.parts) names.insert(p.name);

@@ -33,6 +33,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_mg17_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_mg17.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-mg17)
   set_tests_properties(cli.plan.realcad_mg17_engineers_order PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.realcad_hall_endstop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_hall_endstop.sh ${APART_BIN}
+           ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-hall-endstop)
+  set_tests_properties(cli.plan.realcad_hall_endstop PROPERTIES TIMEOUT 300)
 endif()
 
 # apart ndbg: golden answers a user reads.
