@@ -1,5 +1,7 @@
 #include "geometry/check_assembly.h"
 
+#include "core/parallel.h"
+
 #include "core/error.h"
 #include "geometry/internal/solid_checks.h"
 #include "model/check_topology.h"
@@ -61,14 +63,24 @@ class Checker {
 
   void run_3() {
     size_t triangles = 0, checked = 0;  // progress in triangles: one big part is most of the work
-    for (const Part& part : a_.parts)
-      for (const TriangleMesh& mesh : part.placed_solids) triangles += mesh.triangles.size();
+    std::vector<std::pair<size_t, size_t>> solids;  // (part, solid), sound ones, on both cores a few at a time
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (size_t s = 0; s < a_.parts[i].placed_solids.size(); ++s) {
-        o_.report.progress("check: self-intersections (triangles)", checked, triangles);
+        triangles += a_.parts[i].placed_solids[s].triangles.size();
+        if (sound(i, s)) solids.emplace_back(i, s);
+      }
+    constexpr size_t kSolidChunk = 8;
+    for (size_t from = 0; from < solids.size(); from += kSolidChunk) {
+      o_.report.progress("check: self-intersections (triangles)", checked, triangles);
+      const size_t to = std::min(solids.size(), from + kSolidChunk);
+      std::vector<internal::SelfIntersections> found(to - from);
+      parallel_for(to - from, [&](size_t k) {
+        found[k] = internal::self_intersections(a_.parts[solids[from + k].first].placed_solids[solids[from + k].second]);
+      });
+      for (size_t k = 0; k < found.size(); ++k) {
+        const auto [i, s] = solids[from + k];
+        const auto& self = found[k];
         checked += a_.parts[i].placed_solids[s].triangles.size();
-        if (!sound(i, s)) continue;
-        auto self = internal::self_intersections(a_.parts[i].placed_solids[s]);
         if (self.pairs == 0) continue;
         result_.findings.push_back({Defect::self_intersection, a_.parts[i].name, static_cast<int>(s), self.where,
                                     std::to_string(self.pairs) + " intersecting face pairs" +
@@ -77,31 +89,50 @@ class Checker {
                                                          : "")});
         unsound_.insert({i, s});
       }
+    }
     o_.report.progress("check: self-intersections (triangles)", triangles, triangles);
     std::vector<std::vector<Box3>> boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));
-    size_t total_pairs = a_.parts.size() * (a_.parts.size() - 1) / 2, done = 0;
+    // Part pairs on every core, a chunk at a time (progress from this thread between chunks);
+    // each pair's outcome lands in its own slot and is recorded in pair order, so the result
+    // does not depend on the threads.
+    std::vector<std::pair<size_t, size_t>> pairs;
     for (size_t i = 0; i < a_.parts.size(); ++i)
-      for (size_t j = i + 1; j < a_.parts.size(); ++j, ++done) {
-        o_.report.progress("check: part pairs", done, total_pairs);
-        check_pair_3(i, j, boxes);
+      for (size_t j = i + 1; j < a_.parts.size(); ++j) pairs.emplace_back(i, j);
+    constexpr size_t kChunk = 16;
+    for (size_t from = 0; from < pairs.size(); from += kChunk) {
+      o_.report.progress("check: part pairs", from, pairs.size());
+      const size_t to = std::min(pairs.size(), from + kChunk);
+      std::vector<PairOutcome> outcomes(to - from);
+      parallel_for(to - from, [&](size_t k) { outcomes[k] = pair_3(pairs[from + k].first, pairs[from + k].second, boxes); });
+      for (size_t k = 0; k < outcomes.size(); ++k) {
+        const auto [i, j] = pairs[from + k];
+        if (outcomes[k].volume != 0) report_overlap(i, j, outcomes[k].volume, outcomes[k].where, "volume");
+        else add_contact(i, j, outcomes[k].contact);
       }
-    o_.report.progress("check: part pairs", total_pairs, total_pairs);
+    }
+    o_.report.progress("check: part pairs", pairs.size(), pairs.size());
   }
 
-  void check_pair_3(size_t i, size_t j, const std::vector<std::vector<Box3>>& boxes) {
-    const Part &pi = a_.parts[i], &pj = a_.parts[j];
-    std::vector<const TriangleMesh*> si, sj;
+  struct PairOutcome {
     Rational volume = 0;
     std::string where;
+    std::optional<Contact> contact;
+  };
+
+  // Reads only: run on several threads at once.
+  PairOutcome pair_3(size_t i, size_t j, const std::vector<std::vector<Box3>>& boxes) const {
+    const Part &pi = a_.parts[i], &pj = a_.parts[j];
+    std::vector<const TriangleMesh*> si, sj;
+    PairOutcome out;
     for (size_t s = 0; s < pi.placed_solids.size(); ++s)
       for (size_t t = 0; t < pj.placed_solids.size(); ++t) {
         if (!sound(i, s) || !sound(j, t) || !boxes_meet(boxes[i][s], boxes[j][t])) continue;
         const TriangleMesh &ms = pi.placed_solids[s], &mt = pj.placed_solids[t];
         // Corefinement only where boundaries meet or one box holds the other (nesting).
         bool candidates = box_inside(boxes[i][s], boxes[j][t]) || box_inside(boxes[j][t], boxes[i][s]) ||
-                          internal::contact_3({&ms}, {&mt}).has_value();
+                          internal::boundaries_meet(ms, mt);
         if (!candidates) continue;
         internal::SolidOverlap overlap;
         try {
@@ -111,19 +142,16 @@ class Checker {
                                    "' (solid " + std::to_string(t) + ") overlap: " + e.what() +
                                    " (a --clearance separates touching solids; --exclude leaves one out)");
         }
-        if (overlap.volume != 0 && where.empty()) where = overlap.where;
-        volume += overlap.volume;
+        if (overlap.volume != 0 && out.where.empty()) out.where = overlap.where;
+        out.volume += overlap.volume;
         if (overlap.volume == 0) {
           // Each solid once, however many solid pairs it touches.
           if (std::find(si.begin(), si.end(), &ms) == si.end()) si.push_back(&ms);
           if (std::find(sj.begin(), sj.end(), &mt) == sj.end()) sj.push_back(&mt);
         }
       }
-    if (volume != 0) {
-      report_overlap(i, j, volume, where, "volume");
-      return;
-    }
-    if (o_.contacts && !si.empty()) add_contact(i, j, internal::contact_3(si, sj));
+    if (out.volume == 0 && o_.contacts && !si.empty()) out.contact = internal::contact_3(si, sj);
+    return out;
   }
 
   void run_2() {

@@ -125,4 +125,32 @@ std::optional<Contact> internal::contact_3(const std::vector<const TriangleMesh*
   return best;
 }
 
+bool internal::boundaries_meet(const TriangleMesh& a, const TriangleMesh& b) {
+  // The lazy kernel's filtered predicate: exact, and decided on intervals where they suffice
+  // (only constructions misbehave on it, above; do_intersect constructs nothing).
+  using LK = cgal::Kernel;
+  auto triangles = [](const TriangleMesh& mesh, std::vector<LK::Triangle_3>& out, std::vector<Box>& boxes) {
+    std::vector<LK::Point_3> points;
+    points.reserve(mesh.vertices.size());
+    for (const Vec3& p : mesh.vertices) points.push_back(cgal::to_point(p));
+    for (const auto& t : mesh.triangles) {
+      out.emplace_back(points[t[0]], points[t[1]], points[t[2]]);
+      boxes.emplace_back(out.back().bbox(), out.size() - 1);
+    }
+  };
+  std::vector<LK::Triangle_3> ta, tb;
+  std::vector<Box> ba, bb;
+  triangles(a, ta, ba);
+  triangles(b, tb, bb);
+  struct Met {};  // stops the box sweep at the first meeting pair
+  try {
+    CGAL::box_intersection_d(ba.begin(), ba.end(), bb.begin(), bb.end(), [&](const Box& x, const Box& y) {
+      if (CGAL::do_intersect(ta[x.info()], tb[y.info()])) throw Met{};
+    });
+  } catch (const Met&) {
+    return true;
+  }
+  return false;
+}
+
 }  // namespace apart

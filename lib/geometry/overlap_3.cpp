@@ -7,6 +7,8 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <mutex>
+
 namespace apart {
 
 std::optional<internal::SolidOverlap> internal::overlap_volume_corefined(const TriangleMesh& a, const TriangleMesh& b) {
@@ -21,6 +23,10 @@ std::optional<internal::SolidOverlap> internal::overlap_volume_corefined(const T
 
 internal::SolidOverlap internal::overlap_volume(const TriangleMesh& a, const TriangleMesh& b) {
   if (auto corefined = overlap_volume_corefined(a, b)) return *corefined;
+  // The check runs part pairs on several threads; Nef polyhedra, rare here, one at a time
+  // (CGAL does not promise that Nef_3's construction is safe to run concurrently).
+  static std::mutex nef_one_at_a_time;
+  std::lock_guard lock(nef_one_at_a_time);
   return overlap_volume_nef(a, b);
 }
 

@@ -27,6 +27,8 @@ std::optional<SolidOverlap> overlap_volume_corefined(const TriangleMesh& a, cons
 // The same by Nef polyhedra: slower, but decides the non-manifold cases corefinement refuses.
 SolidOverlap overlap_volume_nef(const TriangleMesh& a, const TriangleMesh& b);
 
+// Whether the boundaries of two solids share a point (a touch or a crossing), exactly.
+bool boundaries_meet(const TriangleMesh& a, const TriangleMesh& b);
 // The highest-dimensional contact between two sound, non-overlapping solid sets, if any.
 std::optional<Contact> contact_3(const std::vector<const TriangleMesh*>& a, const std::vector<const TriangleMesh*>& b);
 

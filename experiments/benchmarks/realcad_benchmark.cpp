@@ -1,0 +1,68 @@
+// From a real STEP file to a checked plan, the whole pipeline as `apart plan` runs it (import,
+// repairs, joints, clearance, blocking table, search, the plan re-checked), with the README's
+// commands for each shipped real assembly. The target: each under 10 s.
+//
+//   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]
+#include "pipeline/option_schema.h"
+#include "pipeline/pipeline.h"
+#include "planning/solver.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace apart {
+namespace {
+
+struct Case {
+  std::string file;                                            // under datasets/
+  std::vector<std::pair<std::string, std::string>> options;    // config keys and values, as a config gives them
+  std::map<std::string, std::string> params;                   // the solver's
+};
+
+void step_to_plan(benchmark::State& state, const Case& c) {
+  for (auto _ : state) {
+    PipelineOptions o;
+    o.input.path = APART_SOURCE_DIR "/datasets/" + c.file;
+    for (const auto& [key, value] : c.options) {
+      std::vector<std::string> values;
+      for (size_t from = 0; from <= value.size();) {  // a list is comma separated, as on the command line
+        const size_t comma = std::min(value.find(',', from), value.size());
+        values.push_back(value.substr(from, comma - from));
+        from = comma + 1;
+      }
+      find_option_by_key(key)->apply(o, values, "realcad_benchmark");
+    }
+    const LoadedProblem loaded = load_problem(o);
+    const SolveResult r = solve_and_validate("bnb", c.params, *loaded.problem, {});
+    state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
+    state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
+    state.counters["proven_optimal"] = r.stats.proven_optimal ? 1 : 0;
+    state.counters["table_s"] = loaded.table_seconds;
+  }
+}
+
+const std::string kTools = APART_SOURCE_DIR "/datasets/costa2018-starter-motor/tools.txt";
+
+BENCHMARK_CAPTURE(step_to_plan, As1, Case{"realcad/as1.yaml", {{"directions", "axes"}}, {{"tool_bound", "1"}, {"travel_bound", "1"}, {"dominance", "1"}}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(step_to_plan, DinMount, Case{"realcad/din-mount.yaml", {{"directions", "cad"}}, {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(step_to_plan, MG17, Case{"realcad/mg17.yaml", {{"directions", "cad"}}, {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(step_to_plan, HallEndstop, Case{"realcad/hall-endstop.yaml", {{"directions", "cad"}, {"objective", "removals"}}, {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(step_to_plan, StarterMotorInferredJoints,
+                  Case{"costa2018-starter-motor/StarterMotor.step",
+                       {{"deflection", "0.1"}, {"repair", "all"}, {"clearance", "0.2"}, {"directions", "cad"},
+                        {"exclude", "Shaft-1,Pinon-1,RubberStopper-1"}, {"fixed", "DriveGearCasing-1"}, {"tools", kTools}, {"joints", "inferred"}},
+                       {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace apart
+
+BENCHMARK_MAIN();
