@@ -17,6 +17,7 @@ set(APART_TEST_SOURCES
   model/check_topology_test.cpp
   geometry/check_assembly_test.cpp
   geometry/overlap_test.cpp
+  geometry/proximity_test.cpp
   geometry/joints_test.cpp
   geometry/coaxial_fits_test.cpp
   geometry/clearance_test.cpp

@@ -142,6 +142,21 @@ std::vector<OptionSpec> make_schema() {
        "from the rest; parts that touch (before any clearance) or are threaded together connect",
        G::planning, A::flag,
        [](PipelineOptions& o, V v, W where) { o.problem.connected = parse_switch(one(v, "connected", where), "connected", where); }},
+      {"contact_gap", "--contact-gap", "MM",
+       "with --connected: parts within this exact distance of each other count as in contact (where a clearance or the "
+       "model leaves a gap between parts that rest on each other)",
+       G::planning, A::value,
+       [](PipelineOptions& o, V v, W where) {
+         const std::string& text = one(v, "contact_gap", where);
+         Rational gap;
+         try {
+           gap = parse_rational(text);
+         } catch (const std::invalid_argument& e) {
+           fail(where, "bad contact gap '" + text + "': " + e.what());
+         }
+         if (gap < 0) fail(where, "contact gap must not be negative, got " + text);
+         o.input.contact_gap = gap;
+       }},
   };
 }
 

@@ -26,6 +26,9 @@ struct InputOptions {
   // Where a clearance is applied, record which parts touched before it (connected states need
   // them: the clearance takes the contacts away). Set by load_problem when they are asked for.
   bool contacts_before_clearance = false;
+  // Connected states: parts within this exact distance of each other (after any clearance) count
+  // as in contact too (geometry/proximity.h). Only with ProblemOptions::connected.
+  std::optional<Rational> contact_gap;
   // STEP tessellation (chordal tolerance in mm, angle in radians); unset: the assembly file's
   // (one over a STEP file may say), else kDefaultDeflection and kDefaultAngular.
   std::optional<double> deflection, angular;

@@ -8,6 +8,7 @@
 #include "geometry/check_assembly.h"
 #include "geometry/clearance.h"
 #include "geometry/joints.h"
+#include "geometry/proximity.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
 #include "planning/assembly_problem.h"
@@ -214,6 +215,23 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     }
     for (const std::string& line : applied.reduced) report.message("clearance", line);
   }
+  if (options.contact_gap) {  // after the clearance: the gap is measured on the solids planned with
+    if (assembly.dimension != 3) throw_input_error(options.path, 0, "a contact gap is measured between 3D solids; this assembly is 2D");
+    StageTimer timer(report, "contacts");
+    size_t added = 0;
+    const auto within = parts_within(assembly, *options.contact_gap);
+    for (const auto& [p, q] : within) {
+      const std::pair<std::string, std::string> names{assembly.parts[p].name, assembly.parts[q].name};
+      if (std::find(assembly.touching_before_clearance.begin(), assembly.touching_before_clearance.end(), names) !=
+          assembly.touching_before_clearance.end())
+        continue;
+      assembly.touching_before_clearance.push_back(names);
+      ++added;
+    }
+    report.message("contacts", std::to_string(within.size()) + " part pairs within the contact gap " +
+                                   format_rational(*options.contact_gap) + " count as in contact" +
+                                   (clearance ? " (" + std::to_string(added) + " beyond those that touched before the clearance)" : ""));
+  }
   return assembly;
 }
 
@@ -306,6 +324,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   out.source = input.path;
   if (is_precedence_input(input)) {
     if (!options.threaded.empty()) throw_input_error(named, 0, "threaded annotations need geometry, not a precedence file");
+    if (input.contact_gap) throw_input_error(named, 0, "a contact gap needs geometry, not a precedence file");
     PrecedenceModel model = input.generator.family.empty() ? load_precedence(input.path) : generate_precedence(input.generator, named);
     out.table = model.table;
     try {
@@ -318,6 +337,8 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   }
   InputOptions input_with_contacts = input;
   input_with_contacts.contacts_before_clearance = options.problem.connected;
+  if (input.contact_gap && !options.problem.connected)
+    throw_input_error(named, 0, "a contact gap applies to connected states: give --connected (config: connected: true) as well");
   Assembly assembly = load_input(input_with_contacts, report);
   for (const auto& [screw, part] : options.threaded) {
     for (const std::string& n : {screw, part})

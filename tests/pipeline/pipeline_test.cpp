@@ -207,3 +207,56 @@ TEST(OptionSchema, ParsesDirectionsAsWrittenOrAsPrinted) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// Connected states with a contact gap: block `a` rests 1/20 above the fixed base (drawn with a
+// gap, so they do not touch) and carries `b`. Selectively removing `a`: without the gap {a, b}
+// floats from the start, so taking `a` sideways leaves one floating group as before (one step);
+// with a gap of 1/10, a and the base are in contact, so `b` would float once `a` is gone: `b`
+// goes first (two steps). Within the gap: a-base (1/20 apart) and a-b (touching).
+TEST(ContactGap, PartsWithinTheGapConnect) {
+  const std::string file = test::write_file("gap-tower.yaml",
+                                            "units: mm\nparts:\n"
+                                            "  - {name: base, box: [[0, 0, 0], [10, 10, 1]], fixed: true}\n"
+                                            "  - {name: a, box: [[2, 2, \"21/20\"], [8, 8, 2]]}\n"
+                                            "  - {name: b, box: [[3, 3, 2], [7, 7, 3]]}\n");
+  auto plan = [&](std::optional<Rational> gap, std::vector<std::string>* messages) {
+    PipelineOptions o;
+    o.input.path = file;
+    o.input.contact_gap = gap;
+    o.table.directions = DirectionSet::axes;
+    o.problem.connected = true;
+    o.problem.targets = {"a"};
+    o.problem.objective.kind = ObjectiveKind::removals;
+    Reporter report;
+    report.on_message = [&](const std::string& stage, const std::string& text) { messages->push_back(stage + ": " + text); };
+    const LoadedProblem loaded = load_problem(o, "", report);
+    const SolveResult r = solve_and_validate("exact", {}, *loaded.problem, {});
+    std::vector<std::string> order;
+    for (const PlanStep& s : r.plan.value().steps) order.push_back(loaded.problem->part_names().at(s.part));
+    return order;
+  };
+  std::vector<std::string> without, with;
+  EXPECT_EQ(plan(std::nullopt, &without), (std::vector<std::string>{"a"}));
+  EXPECT_EQ(plan(Rational(1, 10), &with), (std::vector<std::string>{"b", "a"}));
+  EXPECT_NE(std::find(with.begin(), with.end(), "contacts: 2 part pairs within the contact gap 0.1 count as in contact"), with.end())
+      << ::testing::PrintToString(with);
+  // Just under the gap drawn: no contact, as without.
+  std::vector<std::string> under;
+  EXPECT_EQ(plan(Rational(1, 21), &under), (std::vector<std::string>{"a"}));
+}
+
+TEST(ContactGap, OnlyWithConnectedStates) {
+  PipelineOptions o;
+  o.input.path = dataset("box-stack/assembly.yaml");
+  o.input.contact_gap = Rational(1, 10);
+  o.table.directions = DirectionSet::axes;
+  EXPECT_NE(input_error_of([&] { load_problem(o); }).find("a contact gap applies to connected states"), std::string::npos);
+  o.problem.connected = true;
+  EXPECT_EQ(input_error_of([&] { load_problem(o); }), "");
+}
+
+}  // namespace
+}  // namespace apart

@@ -1,0 +1,78 @@
+// parts_within (geometry/proximity.h): boxes widened by the gap (rounded outwards) choose the
+// triangle pairs; CGAL's exact squared distance of two triangles decides each.
+#include "geometry/proximity.h"
+
+#include "core/parallel.h"
+#include "geometry/internal/cgal_types.h"
+
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/squared_distance_3.h>
+
+#include <cmath>
+#include <limits>
+
+namespace apart {
+namespace {
+
+using K = cgal::Kernel;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+
+struct PartTriangles {
+  std::vector<K::Triangle_3> triangles;
+  std::vector<Box> boxes;  // each triangle's, widened by the gap
+  CGAL::Bbox_3 all;        // the part's, widened
+};
+
+PartTriangles collect(const Part& part, double widen) {
+  PartTriangles out;
+  for (const TriangleMesh& mesh : part.placed_solids) {
+    std::vector<K::Point_3> points;
+    points.reserve(mesh.vertices.size());
+    for (const Vec3& p : mesh.vertices) points.push_back(cgal::to_point(p));
+    for (const auto& t : mesh.triangles) {
+      out.triangles.emplace_back(points[t[0]], points[t[1]], points[t[2]]);
+      const CGAL::Bbox_3 b = out.triangles.back().bbox();  // the interval bounds hold the exact triangle
+      const CGAL::Bbox_3 wide(b.xmin() - widen, b.ymin() - widen, b.zmin() - widen, b.xmax() + widen, b.ymax() + widen,
+                              b.zmax() + widen);
+      out.boxes.emplace_back(wide, out.triangles.size() - 1);
+      out.all += wide;
+    }
+  }
+  return out;
+}
+
+bool within(const PartTriangles& a, const PartTriangles& b, const K::FT& gap_squared) {
+  if (!CGAL::do_overlap(a.all, b.all)) return false;
+  std::vector<Box> ba = a.boxes, bb = b.boxes;  // the sweep sorts them; the parts' are shared between threads
+  struct Met {};  // stops the sweep at the first pair within the gap
+  try {
+    CGAL::box_intersection_d(ba.begin(), ba.end(), bb.begin(), bb.end(), [&](const Box& x, const Box& y) {
+      if (CGAL::squared_distance(a.triangles[x.info()], b.triangles[y.info()]) <= gap_squared) throw Met{};
+    });
+  } catch (const Met&) {
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::pair<size_t, size_t>> parts_within(const Assembly& assembly, const Rational& gap) {
+  // Each box widened by half the gap (rounded up, plus a margin for the boxes' own rounding):
+  // two widened boxes meet wherever the triangles may be within the gap.
+  const double widen = std::nextafter(to_double(gap) / 2, std::numeric_limits<double>::infinity()) * (1 + 1e-12) + 1e-300;
+  std::vector<PartTriangles> parts(assembly.parts.size());
+  parallel_for(parts.size(), [&](size_t i) { parts[i] = collect(assembly.parts[i], widen); });
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = 0; i < parts.size(); ++i)
+    for (size_t j = i + 1; j < parts.size(); ++j) pairs.emplace_back(i, j);
+  const K::FT gap_squared = cgal::to_ft(gap) * cgal::to_ft(gap);
+  std::vector<char> near(pairs.size(), 0);
+  parallel_for(pairs.size(), [&](size_t k) { near[k] = within(parts[pairs[k].first], parts[pairs[k].second], gap_squared); });
+  std::vector<std::pair<size_t, size_t>> out;
+  for (size_t k = 0; k < pairs.size(); ++k)
+    if (near[k]) out.push_back(pairs[k]);
+  return out;
+}
+
+}  // namespace apart
