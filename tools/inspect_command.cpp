@@ -117,6 +117,10 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
                                {"measure", to_double(o.measure)},
                                {"measure_exact", format_rational(o.measure)},
                                {"intended", o.intended}});
+  if (!a.step_subassemblies.empty()) {
+    out["subassemblies"] = nlohmann::json::array();
+    for (const Assembly::Subassembly& sub : a.step_subassemblies) out["subassemblies"].push_back({{"name", sub.name}, {"parts", sub.parts}});
+  }
   out["annotations"] = nlohmann::json::array();
   for (const Annotation& an : a.annotations) {
     nlohmann::json entry = {{"kind", an.kind}, {"parts", {an.first, an.second}}};
@@ -144,6 +148,14 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
     if (!part.fastener.empty()) extra += " fastener=" + part.fastener;
     std::printf("%-24s %6zu %9zu %14s  %s%s\n", p.name.c_str(), p.solids, p.triangles, fixed_text(to_double(p.size)).c_str(),
                 box.c_str(), extra.c_str());
+  }
+  if (!a.step_subassemblies.empty()) {
+    std::cout << "\nsubassemblies of the STEP file (" << a.step_subassemblies.size() << "; --keep-together NAME imports one as a part):\n";
+    for (const Assembly::Subassembly& sub : a.step_subassemblies) {
+      std::string parts;
+      for (const std::string& p : sub.parts) parts += (parts.empty() ? "" : ", ") + p;
+      std::cout << "  " << sub.name << ": " << parts << "\n";
+    }
   }
   std::cout << "\ncontacts (" << check.contacts.size() << "):\n";
   for (const Contact& c : check.contacts) {

@@ -88,6 +88,14 @@ struct Assembly {
   // Parts that touched or overlapped before the clearance separated them, by name (recorded only
   // when asked: connected states count them as in contact).
   std::vector<std::pair<std::string, std::string>> touching_before_clearance;
+  // STEP input: each subassembly instance of the product tree ("Product-N") and the parts it
+  // holds, for people (apart inspect) and for keeping one together (step/step_import.h).
+  struct Subassembly {
+    std::string name;
+    std::vector<std::string> parts;
+    friend bool operator==(const Subassembly&, const Subassembly&) = default;
+  };
+  std::vector<Subassembly> step_subassemblies;
 
   std::optional<size_t> find(const std::string& part_name) const;
 };

@@ -271,7 +271,8 @@ class Reader {
   // An assembly file over a STEP file's geometry: its keys applied to the imported parts.
   void annotate_step(const YAML::Node& root, Assembly& a) const {
     allow_keys(root,
-               {"step", "deflection", "angular", "exclude", "joints", "parts", "annotations", "clearance", "repair", "directions", "description"},
+               {"step", "deflection", "angular", "exclude", "joints", "keep_together", "parts", "annotations", "clearance", "repair",
+                "directions", "description"},
                "assembly over a STEP file");
     if (root["directions"]) a.candidate_directions.clear();  // the file's set replaces the STEP's axes and normals
     shared_keys(root, a);
@@ -341,6 +342,10 @@ class Reader {
     if (root["exclude"]) {
       if (!root["exclude"].IsSequence()) fail(root["exclude"], "exclude is a list of part names");
       for (const auto& n : root["exclude"]) g.exclude.push_back(text(n));
+    }
+    if (root["keep_together"]) {
+      if (!root["keep_together"].IsSequence()) fail(root["keep_together"], "keep_together is a list of subassembly names of the STEP file");
+      for (const auto& n : root["keep_together"]) g.keep_together.push_back(text(n));
     }
     return g;
   }

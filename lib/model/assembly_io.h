@@ -38,6 +38,7 @@ struct StepGeometry {
   std::optional<double> deflection, angular;
   std::vector<std::string> exclude;
   bool infer_joints = false;  // `joints: inferred`: add the joints apart infers (geometry/joints.h), as --joints inferred
+  std::vector<std::string> keep_together;  // subassemblies of the STEP imported as one part each, as --keep-together
 };
 // The STEP geometry an assembly file names, if it names one (InputError for a malformed file).
 std::optional<StepGeometry> step_geometry(const std::string& path);

@@ -36,6 +36,9 @@ std::vector<OptionSpec> make_schema() {
   using W = const std::string&;
   return {
       // Loading.
+      {"keep_together", "--keep-together", "SUBASSEMBLY,...",
+       "STEP: import these subassemblies (a product name: every instance; Name-N: one) as one rigid part each",
+       G::input, A::list, [](PipelineOptions& o, V v, W) { o.input.keep_together = v; }},
       {"exclude", "--exclude", "PART,...", "leave these parts out (comma separated)", G::input, A::list,
        [](PipelineOptions& o, V v, W) { o.input.exclude.insert(o.input.exclude.end(), v.begin(), v.end()); }},
       {"joints", "--joints", "WHICH", "inferred: add the joints apart inspect infers from names, B-rep fits and overlaps; none (default)",

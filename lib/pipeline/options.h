@@ -23,6 +23,7 @@ struct InputOptions {
   std::vector<std::string> exclude;   // parts left out, with their annotations
   std::vector<std::string> repair;    // repairs added to the file's: collapsed, fins, holes, all
   bool infer_joints = false;          // add the joints inferred from names, B-rep fits and overlaps (geometry/joints.h)
+  std::vector<std::string> keep_together;  // STEP subassemblies imported as one rigid part each (step/step_import.h)
   // Where a clearance is applied, record which parts touched before it (connected states need
   // them: the clearance takes the contacts away). Set by load_problem when they are asked for.
   bool contacts_before_clearance = false;

@@ -126,9 +126,11 @@ void add_inferred_joints(Assembly& assembly, const Reporter& report) {
   for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
 }
 
-Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular, const Reporter& report) {
+Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular,
+                   const std::vector<std::string>& keep_together, const Reporter& report) {
 #ifdef APART_WITH_STEP
   StepImportOptions step;
+  step.keep_together = keep_together;
   step.linear_deflection = deflection.value_or(InputOptions::kDefaultDeflection);
   step.angular_deflection = angular.value_or(InputOptions::kDefaultAngular);
   step.report = report;
@@ -152,18 +154,23 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     assembly = generate_assembly({generated->family, generated->params}, options.path);
     assembly.source = options.path;
   } else if (ext == "step" || ext == "stp") {
-    assembly = load_step(options.path, options.deflection, options.angular, report);
+    assembly = load_step(options.path, options.deflection, options.angular, options.keep_together, report);
   } else if (std::optional<StepGeometry> over = (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(options.path)
                                                      ? step_geometry(options.path)
                                                      : std::nullopt) {
     // An assembly file over a STEP file: its geometry imported, then its annotations applied.
     // The flags' tessellation wins over the file's; its excluded parts join the flags'.
+    std::vector<std::string> keep = over->keep_together;  // the file's and the flags'
+    keep.insert(keep.end(), options.keep_together.begin(), options.keep_together.end());
     assembly = load_step(over->file, options.deflection ? options.deflection : over->deflection,
-                         options.angular ? options.angular : over->angular, report);
+                         options.angular ? options.angular : over->angular, keep, report);
     annotate_step_assembly(assembly, options.path, report);
     assembly.source = options.path;
     exclude_parts(assembly, over->exclude);
     infer = infer || over->infer_joints;
+  } else if (!options.keep_together.empty()) {
+    throw_input_error(options.path, 0, "keep_together names subassemblies of a STEP file; this input is no STEP file (nor an "
+                                       "assembly file over one)");
   } else if (std::filesystem::is_directory(options.path)) {
     assembly = load_mesh_folder(options.path, report);
   } else if (is_precedence_file(options.path)) {

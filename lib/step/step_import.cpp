@@ -149,8 +149,16 @@ class Importer {
     TDF_LabelSequence roots;
     shapes_->GetFreeShapes(roots);
     start = std::chrono::steady_clock::now();
-    for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location(), "");
+    for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location(), "", nullptr);
     finish_directions();
+    for (const std::string& wanted : options_.keep_together)
+      if (!kept_.count(wanted)) {
+        std::string known;
+        for (const auto& [product, count] : sub_occurrences_) known += (known.empty() ? "" : ", ") + product;
+        throw_input_error(path_, 0, "keep_together: no subassembly '" + wanted + "' in this STEP file (" +
+                                        (known.empty() ? std::string("it has none") : "its subassemblies: " + known) +
+                                        "; a product name keeps every instance, Name-N one)");
+      }
     report.tessellate_seconds = seconds_since(start);
     if (assembly_.parts.empty()) throw_input_error(path_, 0, "STEP file holds no solids");
     report.products = meshed_.size();
@@ -166,7 +174,10 @@ class Importer {
  private:
   // `named`: the nearest enclosing assembly's product name that says something, for leaves
   // whose own name does not (KiCad names every leaf SOLID or COMPOUND, the footprint is the parent).
-  void visit(const TDF_Label& label, const TopLoc_Location& location, const std::string& named) {
+  // `unit`: the part a kept-together subassembly above collects its leaves into (else none).
+  // A subassembly instance is named "Product-N" (N counting that product's instances); the root
+  // (no enclosing assembly) is none.
+  void visit(const TDF_Label& label, const TopLoc_Location& location, const std::string& named, Part* unit, bool root = true) {
     TDF_Label referred = label;
     TopLoc_Location here = location;
     if (XCAFDoc_ShapeTool::IsReference(label)) {
@@ -175,12 +186,30 @@ class Importer {
     }
     if (XCAFDoc_ShapeTool::IsAssembly(referred)) {
       const std::string own = label_name(referred);
+      std::string instance;
+      if (!root && !generic_name(own)) instance = own + "-" + std::to_string(++sub_occurrences_[own]);
+      std::optional<Part> kept;  // this subassembly as one rigid part
+      if (!unit && !instance.empty()) {
+        for (const std::string& name : {own, instance})
+          if (std::find(options_.keep_together.begin(), options_.keep_together.end(), name) != options_.keep_together.end()) {
+            kept_.insert(name);
+            if (!kept) kept.emplace().name = instance;
+          }
+      }
+      const size_t first_part = assembly_.parts.size();
       TDF_LabelSequence components;
       XCAFDoc_ShapeTool::GetComponents(referred, components);
-      for (int i = 1; i <= components.Length(); ++i) visit(components.Value(i), here, generic_name(own) ? named : own);
+      for (int i = 1; i <= components.Length(); ++i)
+        visit(components.Value(i), here, generic_name(own) ? named : own, kept ? &*kept : unit, false);
+      if (kept && !kept->solids.empty()) assembly_.parts.push_back(std::move(*kept));
+      if (!instance.empty() && !unit) {
+        std::vector<std::string> parts;
+        for (size_t p = first_part; p < assembly_.parts.size(); ++p) parts.push_back(assembly_.parts[p].name);
+        if (!parts.empty()) assembly_.step_subassemblies.push_back({instance, std::move(parts)});
+      }
       return;
     }
-    add_instance(referred, here, named);
+    add_instance(referred, here, named, unit);
   }
 
   // Names exporters give products that carry no meaning of their own.
@@ -384,17 +413,18 @@ class Importer {
       if (seen_directions_.insert(to_string(p)).second) assembly_.candidate_directions.push_back(p);
   }
 
-  void add_instance(const TDF_Label& product, const TopLoc_Location& location, const std::string& named) {
+  void add_instance(const TDF_Label& product, const TopLoc_Location& location, const std::string& named, Part* unit) {
     const auto& solids = product_solids(product);
     if (solids.empty()) return;
     std::string product_name = label_name(product);
     if (generic_name(product_name) && !named.empty()) product_name = named;
     if (product_name.empty()) product_name = "Part";
-    Part part;
-    part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);
+    Part own;
+    Part& part = unit ? *unit : own;  // a kept-together subassembly's leaves are solids of one part
+    if (!unit) part.name = product_name + "-" + std::to_string(++occurrences_[product_name]);
     const gp_Trsf transform = location.Transformation();
     add_directions(product, transform);
-    part.cylinders = placed_cylinders(product_cylinders(product), transform);
+    for (const CadCylinder& c : placed_cylinders(product_cylinders(product), transform)) part.cylinders.push_back(c);
     for (const auto& triangles : solids) {
       TriangleMesh mesh;
       for (const auto& t : triangles) {
@@ -410,7 +440,7 @@ class Importer {
       weld_equal_vertices(mesh);
       part.solids.push_back(std::move(mesh));
     }
-    assembly_.parts.push_back(std::move(part));
+    if (!unit) assembly_.parts.push_back(std::move(part));
   }
 
   std::string path_;
@@ -418,6 +448,8 @@ class Importer {
   Handle(XCAFDoc_ShapeTool) shapes_;
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
   std::map<std::string, int> occurrences_;
+  std::map<std::string, int> sub_occurrences_;  // subassembly instances per product
+  std::set<std::string> kept_;                  // keep_together names that matched
   std::map<std::string, std::vector<FaceDirection>> directions_;
   std::map<std::string, std::vector<CadCylinder>> cylinders_;
   std::set<std::string> seen_directions_;

@@ -18,6 +18,7 @@
 #include "model/assembly.h"
 
 #include <string>
+#include <vector>
 
 namespace apart {
 
@@ -25,6 +26,10 @@ struct StepImportOptions {
   double linear_deflection = 0.5;   // chordal tolerance, mm
   double angular_deflection = 0.5;  // radians
   Reporter report;                  // stage "step": read and tessellation times
+  // Subassemblies imported as one rigid part each (named as the instance, "Product-N", its
+  // leaves' solids together): a product name keeps every instance, "Product-N" one. A name the
+  // file does not have is an InputError listing its subassemblies.
+  std::vector<std::string> keep_together;
 };
 
 struct StepImportReport {

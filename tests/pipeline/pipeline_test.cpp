@@ -248,6 +248,13 @@ TEST(ContactGap, PartsWithinTheGapConnect) {
   EXPECT_EQ(plan(Rational(1, 21), &under), (std::vector<std::string>{"a"}));
 }
 
+TEST(KeepTogether, OnlyForStepInput) {
+  InputOptions o;
+  o.path = dataset("box-stack/assembly.yaml");
+  o.keep_together = {"stack"};
+  EXPECT_NE(input_error_of([&] { load_input(o); }).find("keep_together names subassemblies of a STEP file"), std::string::npos);
+}
+
 TEST(ContactGap, OnlyWithConnectedStates) {
   PipelineOptions o;
   o.input.path = dataset("box-stack/assembly.yaml");

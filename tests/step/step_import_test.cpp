@@ -139,6 +139,40 @@ TEST(StepImport, GenericLeafNamesTakeTheEnclosingAssemblysName) {
   EXPECT_EQ(by_stem["PinHeader_1x04_P2.54mm_Vertical"], 1);
 }
 
+// as1's product tree: the rod with its two nuts, and six bolts with a nut each, under two
+// L-brackets. Kept together, a subassembly is one part of all its leaves' solids, named as the
+// instance; a product name keeps every instance, Name-N one; the other parts are as before.
+TEST(StepImport, SubassembliesKeptTogetherAreOnePart) {
+  const std::string as1 = test::dataset("realcad/as1-oc-214.stp");
+  const Assembly plain = import_step(as1, StepImportOptions{});
+  ASSERT_EQ(plain.parts.size(), 18u);
+  std::map<std::string, std::vector<std::string>> tree;
+  for (const Assembly::Subassembly& sub : plain.step_subassemblies) tree[sub.name] = sub.parts;
+  EXPECT_EQ(tree.size(), 9u);
+  EXPECT_EQ(tree["rod-assembly-1"], (std::vector<std::string>{"nut-1", "nut-2", "rod-1"}));
+  EXPECT_EQ(tree["nut-bolt-assembly-1"], (std::vector<std::string>{"bolt-1", "nut-3"}));
+  EXPECT_EQ(tree["l-bracket-assembly-1"].size(), 7u);
+
+  StepImportOptions keep;
+  keep.keep_together = {"rod-assembly", "nut-bolt-assembly-2"};
+  const Assembly kept = import_step(as1, keep);
+  EXPECT_EQ(kept.parts.size(), 18u - 2 - 1);
+  auto find = [&](const std::string& name) { return kept.find(name); };
+  ASSERT_TRUE(find("rod-assembly-1") && find("nut-bolt-assembly-2"));
+  EXPECT_EQ(kept.parts[*find("rod-assembly-1")].solids.size(), 3u);
+  EXPECT_EQ(kept.parts[*find("nut-bolt-assembly-2")].solids.size(), 2u);
+  EXPECT_FALSE(find("rod-1"));
+  size_t plain_triangles = 0, kept_triangles = 0;
+  for (const Part& p : plain.parts) plain_triangles += p.triangle_count();
+  for (const Part& p : kept.parts) kept_triangles += p.triangle_count();
+  EXPECT_EQ(kept_triangles, plain_triangles);  // the same solids, grouped
+
+  keep.keep_together = {"rod"};
+  const std::string error = test::input_error_of([&] { import_step(as1, keep); });
+  EXPECT_NE(error.find("no subassembly 'rod'"), std::string::npos) << error;
+  EXPECT_NE(error.find("its subassemblies: l-bracket-assembly, nut-bolt-assembly, rod-assembly"), std::string::npos) << error;
+}
+
 TEST(StepImport, MissingAndBrokenFilesAreErrors) {
   EXPECT_NE(test::input_error_of([] { import_step("/nonexistent/x.step", {}); }).find("STEP file not found"),
             std::string::npos);

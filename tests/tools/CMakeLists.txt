@@ -33,6 +33,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_mg17_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_mg17.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-mg17)
   set_tests_properties(cli.plan.realcad_mg17_engineers_order PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.keep_together COMMAND bash ${EXPECT} 4 "rod-assembly-1: blocked in all 6 directions by l-bracket-1 in 6, l-bracket-2 in 6"
+           ${APART_BIN} plan ${CMAKE_CURRENT_SOURCE_DIR}/as1-rod-kept.yaml --axes)
+  set_tests_properties(cli.plan.keep_together PROPERTIES TIMEOUT 300)
   add_test(NAME cli.plan.realcad_hall_endstop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_hall_endstop.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-hall-endstop)
   set_tests_properties(cli.plan.realcad_hall_endstop PROPERTIES TIMEOUT 300)
