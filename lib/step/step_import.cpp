@@ -18,7 +18,9 @@
 #include <Message_Printer.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <Poly_Triangulation.hxx>
+#include <STEPCAFControl_ExternFile.hxx>
 #include <STEPCAFControl_Reader.hxx>
+#include <StepBasic_DocumentFile.hxx>
 #include <TDF_ChildIterator.hxx>
 #include <TDF_LabelSequence.hxx>
 #include <TDF_Tool.hxx>
@@ -103,6 +105,15 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Whether the file names other files its parts are in (STEP's DOCUMENT_FILE references).
+bool references_part_files(STEPCAFControl_Reader& reader) {
+  Handle(Interface_InterfaceModel) model = reader.ChangeReader().WS()->Model();
+  if (model.IsNull()) return false;
+  for (Standard_Integer i = 1; i <= model->NbEntities(); ++i)
+    if (model->Value(i)->IsKind(STANDARD_TYPE(StepBasic_DocumentFile))) return true;
+  return false;
+}
+
 class Importer {
  public:
   Importer(const std::string& path, const StepImportOptions& options) : path_(path), options_(options) {}
@@ -141,7 +152,28 @@ class Importer {
       throw_input_error(path_, 0, "the STEP file is corrupt: " + syntax + (entities.empty() ? "" : "; at " + entities));
     }
     if (read != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
-    if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+    if (references_part_files(reader)) {
+      // Parts in files of their own (DOCUMENT_FILE references): Perform looks for them beside
+      // this file (ReadFile and Transfer would look in the working directory).
+      STEPCAFControl_Reader whole;
+      whole.SetNameMode(true);
+      const bool transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc);  // a relative one misleads it
+      std::vector<std::string> missing;
+      for (auto it = whole.ExternFiles().cbegin(); it != whole.ExternFiles().cend(); ++it)
+        if (it->IsNull() || (*it)->GetLoadStatus() != IFSelect_RetDone)
+          missing.push_back(it->IsNull() || (*it)->GetName().IsNull() ? "?" : (*it)->GetName()->ToCString());
+      std::sort(missing.begin(), missing.end());
+      if (!missing.empty()) {
+        std::string names;
+        for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+        throw_input_error(path_, 0, "its parts are in files of their own, and " + std::to_string(missing.size()) +
+                                        " could not be read beside it: " + names + " (copy them into " +
+                                        std::filesystem::path(path_).parent_path().string() + "/)");
+      }
+      if (!transferred) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+    } else if (!reader.Transfer(doc)) {
+      throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+    }
     report.read_seconds = seconds_since(start);
     options_.report.message("step", "read " + seconds_text(report.read_seconds));
 

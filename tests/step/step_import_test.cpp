@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 #include <tuple>
@@ -171,6 +172,21 @@ TEST(StepImport, SubassembliesKeptTogetherAreOnePart) {
   const std::string error = test::input_error_of([&] { import_step(as1, keep); });
   EXPECT_NE(error.find("no subassembly 'rod'"), std::string::npos) << error;
   EXPECT_NE(error.find("its subassemblies: l-bracket-assembly, nut-bolt-assembly, rod-assembly"), std::string::npos) << error;
+}
+
+// datasets/step-multi-file: the main file names two part files. They are read from beside it
+// (the tests run elsewhere); without one, the error names it.
+TEST(StepImport, PartFilesAreReadFromBesideTheMainFile) {
+  const Assembly a = import_step(test::dataset("step-multi-file/assembly.step"), StepImportOptions{});
+  ASSERT_EQ(a.parts.size(), 2u);
+  EXPECT_EQ(a.parts[0].name, "block-1");
+  EXPECT_EQ(a.parts[1].name, "pin-1");
+  EXPECT_EQ(bounding_box(a.parts[1].placed_solids.at(0)).min, (Vec3{8, 8, 5}));  // placed by the main file
+  const std::string dir = test::scratch_dir();
+  for (const char* f : {"assembly.step", "part-block.stp"})
+    std::filesystem::copy_file(test::dataset(std::string("step-multi-file/") + f), dir + "/" + f);
+  const std::string error = test::input_error_of([&] { import_step(dir + "/assembly.step", {}); });
+  EXPECT_NE(error.find("1 could not be read beside it: part-pin.stp"), std::string::npos) << error;
 }
 
 TEST(StepImport, MissingAndBrokenFilesAreErrors) {
