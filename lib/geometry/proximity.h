@@ -16,5 +16,7 @@ namespace apart {
 // Pairs (i < j, in that order) of parts of a 3D assembly whose placed solids come within `gap`
 // (>= 0) of each other. Part pairs run on every core.
 std::vector<std::pair<size_t, size_t>> parts_within(const Assembly& assembly, const Rational& gap);
+// The same for one pair of parts.
+bool parts_within(const Assembly& assembly, size_t first, size_t second, const Rational& gap);
 
 }  // namespace apart

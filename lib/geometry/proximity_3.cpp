@@ -55,12 +55,21 @@ bool within(const PartTriangles& a, const PartTriangles& b, const K::FT& gap_squ
   return false;
 }
 
+// Each box widened by half the gap (rounded up, plus a margin for the boxes' own rounding):
+// two widened boxes meet wherever the triangles may be within the gap.
+double widening(const Rational& gap) {
+  return std::nextafter(to_double(gap) / 2, std::numeric_limits<double>::infinity()) * (1 + 1e-12) + 1e-300;
+}
+
 }  // namespace
 
+bool parts_within(const Assembly& assembly, size_t first, size_t second, const Rational& gap) {
+  const double widen = widening(gap);
+  return within(collect(assembly.parts.at(first), widen), collect(assembly.parts.at(second), widen), cgal::to_ft(gap) * cgal::to_ft(gap));
+}
+
 std::vector<std::pair<size_t, size_t>> parts_within(const Assembly& assembly, const Rational& gap) {
-  // Each box widened by half the gap (rounded up, plus a margin for the boxes' own rounding):
-  // two widened boxes meet wherever the triangles may be within the gap.
-  const double widen = std::nextafter(to_double(gap) / 2, std::numeric_limits<double>::infinity()) * (1 + 1e-12) + 1e-300;
+  const double widen = widening(gap);
   std::vector<PartTriangles> parts(assembly.parts.size());
   parallel_for(parts.size(), [&](size_t i) { parts[i] = collect(assembly.parts[i], widen); });
   std::vector<std::pair<size_t, size_t>> pairs;

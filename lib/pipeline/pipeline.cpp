@@ -126,6 +126,34 @@ void add_inferred_joints(Assembly& assembly, const Reporter& report) {
   for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
 }
 
+// A joint holds parts that touch, interpenetrate or nearly so (a screw in a clearance hole whose
+// thread is not modelled): one between parts further apart than the smaller one's own size (the
+// longest side of its bounding box) is a mistake in the annotations, a name mixed up or a file
+// for another model. `spread`: how far a clearance already applied may have moved them apart.
+// Only `from` on (annotations added earlier were checked then).
+void require_joined_annotations(const Assembly& assembly, const std::string& path, size_t from = 0, const Rational& spread = 0) {
+  if (assembly.dimension != 3) return;
+  for (size_t k = from; k < assembly.annotations.size(); ++k) {
+    const Annotation& a = assembly.annotations[k];
+    const auto first = assembly.find(a.first), second = assembly.find(a.second);
+    if (!first || !second) continue;
+    Rational size = -1;
+    for (size_t p : {*first, *second}) {
+      Rational longest = 0;
+      for (const TriangleMesh& mesh : assembly.parts[p].placed_solids) {
+        const Box3 b = bounding_box(mesh);
+        for (const Rational& side : {Rational(b.max.x - b.min.x), Rational(b.max.y - b.min.y), Rational(b.max.z - b.min.z)})
+          if (side > longest) longest = side;
+      }
+      if (size < 0 || longest < size) size = longest;
+    }
+    if (parts_within(assembly, *first, *second, size + spread)) continue;
+    throw_input_error(path, a.line, a.kind + " [" + a.first + ", " + a.second + "]: the two parts are further apart than the smaller " +
+                                        "one's size (" + format_rational(size) + " " + assembly.units + "), so no " +
+                                        (a.kind == "fit" ? "fit" : "thread") + " joins them: a name mixed up? (apart inspect lists the parts and contacts)");
+  }
+}
+
 Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular,
                    const std::vector<std::string>& keep_together, const Reporter& report) {
 #ifdef APART_WITH_STEP
@@ -194,6 +222,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     assembly.repairs = repairs;
   }
   if (infer) add_inferred_joints(assembly, report);
+  require_joined_annotations(assembly, options.path);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && !assembly.clearance.empty()) {
     try {
@@ -347,11 +376,14 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   if (input.contact_gap && !options.problem.connected)
     throw_input_error(named, 0, "a contact gap applies to connected states: give --connected (config: connected: true) as well");
   Assembly assembly = load_input(input_with_contacts, report);
+  const size_t stated = assembly.annotations.size();
   for (const auto& [screw, part] : options.threaded) {
     for (const std::string& n : {screw, part})
       if (!assembly.find(n)) throw_input_error(named, 0, "threaded names unknown part '" + n + "'");
     assembly.annotations.push_back({"threaded", screw, part, 0});
   }
+  // After the clearance, which moved each solid's faces in by up to its value.
+  require_joined_annotations(assembly, named, stated, assembly.clearance.empty() ? Rational(0) : 2 * parse_rational(assembly.clearance));
   ProblemOptions problem_options = options.problem;
   choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();

@@ -220,6 +220,13 @@ add_test(NAME cli.bad.duplicate_yaml_key COMMAND bash ${EXPECT} 2 "duplicate-key
 add_test(NAME cli.bad.huge_exponent COMMAND bash ${EXPECT} 2 "number out of range: '1e999999'" ${APART_BIN} inspect ${BAD}/huge-exponent.yaml)
 add_test(NAME cli.bad.clearance_too_big COMMAND bash ${EXPECT} 2 "clearance 1000 is more than every solid can take" ${APART_BIN} inspect ${BAD}/clearance-too-big.yaml)
 set_tests_properties(cli.bad.huge_exponent PROPERTIES TIMEOUT 20)
+add_test(NAME cli.bad.joint_far_apart COMMAND bash ${EXPECT} 2
+         "joint-far-apart.yaml:9: threaded \\[screw, lid\\]: the two parts are further apart than the smaller one's size \\(3 mm\\)"
+         ${APART_BIN} plan ${BAD}/joint-far-apart.yaml --axes)
+add_test(NAME cli.bad.threaded_flag_far_apart COMMAND bash ${EXPECT} 2 "threaded \\[screw, lid\\]: the two parts are further apart"
+         ${APART_BIN} plan ${BAD}/screw-and-far-lid.yaml --axes --threaded screw,lid)
+add_test(NAME cli.bad.fit_unknown_part COMMAND bash ${EXPECT} 2 "fit-unknown-part.yaml:7: annotation names unknown part 'plat'"
+         ${APART_BIN} inspect ${BAD}/fit-unknown-part.yaml)
 add_test(NAME cli.bad.generated_unknown_family COMMAND bash ${EXPECT} 2 "generated-unknown-family.yaml: unknown generator family 'stick_mace'"
          ${APART_BIN} ndbg ${BAD}/generated-unknown-family.yaml)
 add_test(NAME cli.bad.generated_with_parts COMMAND bash ${EXPECT} 2 "generated-with-parts.yaml:3: unknown key 'parts' in a generated assembly file"
