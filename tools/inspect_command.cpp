@@ -197,7 +197,8 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   for (const Finding& f : check.findings) std::cout << "  " << a.source << ": " << f.describe() << "\n";
   for (const auto& [part, solid] : check.unchecked_solids)
     std::cout << "not checked for overlaps and contacts (defective): part '" << a.parts[part].name << "' solid " << solid << "\n";
-  std::cout << "repair: fix the model, set a clearance (--clearance C) for tessellation overlaps, "
+  std::cout << "repair: fix the model, set a clearance (--clearance C) for tessellation overlaps, state an intended "
+               "overlap in an assembly file ({threaded: [screw, part]} or {fit: [part, seat], axis: [x, y, z]}), "
                "or leave a part out (--exclude NAME)\n";
 }
 

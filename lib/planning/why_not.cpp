@@ -63,7 +63,8 @@ std::vector<std::string> why_not_lines(const Problem& problem, const WhyNot& why
                    (problem.subassemblies() ? "" : ": allow subassembly steps (--subassemblies)"));
   if (!problem.table().continuous()) help.push_back("a finite direction set was used: continuous cells (the default) try every direction");
   help.push_back("intended interference (a press fit, a thread cut into plastic) reads as blocking: a clearance (--clearance C) "
-                 "or a joint annotation states it; apart inspect lists the overlaps and contacts between these parts");
+                 "or a joint annotation ({threaded: ...} with its axis, {fit: [part, seat], axis: ...}) states it; apart inspect lists "
+                 "the overlaps and contacts between these parts");
   for (const std::string& h : help) lines.push_back("would help: " + h);
   return lines;
 }
