@@ -18,6 +18,8 @@
 #include <Message_Printer.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <Poly_Triangulation.hxx>
+#include <gp_Ax3.hxx>
+#include <gp_Cylinder.hxx>
 #include <STEPCAFControl_ExternFile.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <StepBasic_DocumentFile.hxx>
@@ -317,7 +319,75 @@ class Importer {
   static std::optional<gp_Cylinder> face_cylinder(const TopoDS_Face& face) {
     BRepAdaptor_Surface surface(face);
     if (surface.GetType() == GeomAbs_Cylinder) return surface.Cylinder();
+    if (surface.GetType() == GeomAbs_BSplineSurface || surface.GetType() == GeomAbs_BezierSurface) return spline_cylinder(surface);
     return std::nullopt;
+  }
+
+  // A free-form face that is a cylinder all the same (some exporters write every cylinder as a
+  // B-spline: as1's do, to 1e-11 mm): sampled on a 7 x 7 grid of its parameters, every normal
+  // perpendicular to one axis and every point at one distance from one axis line, to 1e-6 mm
+  // (the tolerance that groups faces of one cylinder below). Evidence for fits only, like the
+  // analytic cylinders; OpenCASCADE 7.6's own conversion did not recognise these.
+  static std::optional<gp_Cylinder> spline_cylinder(const BRepAdaptor_Surface& surface) {
+    constexpr int n = 7;
+    constexpr double tolerance = 1e-6;
+    std::vector<gp_Pnt> points;
+    std::vector<gp_Vec> normals;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double u = surface.FirstUParameter() + (surface.LastUParameter() - surface.FirstUParameter()) * i / (n - 1);
+        const double v = surface.FirstVParameter() + (surface.LastVParameter() - surface.FirstVParameter()) * j / (n - 1);
+        gp_Pnt p;
+        gp_Vec du, dv;
+        surface.D1(u, v, p, du, dv);
+        const gp_Vec normal = du.Crossed(dv);
+        if (normal.Magnitude() < 1e-12) continue;  // a degenerate corner of the patch
+        points.push_back(p);
+        normals.push_back(normal.Normalized());
+      }
+    if (points.size() < 8) return std::nullopt;
+    gp_Vec widest;  // the axis: across the two normals furthest apart
+    for (const gp_Vec& m : normals)
+      if (normals[0].Crossed(m).Magnitude() > widest.Magnitude()) widest = normals[0].Crossed(m);
+    if (widest.Magnitude() < 1e-3) return std::nullopt;  // (nearly) flat
+    const gp_Vec a = widest.Normalized();
+    for (const gp_Vec& m : normals)
+      if (std::abs(m.Dot(a)) > 1e-9) return std::nullopt;
+    const gp_Vec x = (std::abs(a.X()) < 0.9 ? gp_Vec(1, 0, 0) : gp_Vec(0, 1, 0)).Crossed(a).Normalized(), y = a.Crossed(x);
+    // Least squares in the plane across the axis: point = centre + r * normal.
+    double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, rhs[3] = {0, 0, 0};
+    std::vector<std::array<double, 4>> planar;  // qx, qy, mx, my
+    for (size_t k = 0; k < points.size(); ++k) {
+      const gp_Vec p(points[k].XYZ());
+      double mx = normals[k].Dot(x), my = normals[k].Dot(y);
+      const double length = std::hypot(mx, my);
+      mx /= length, my /= length;
+      planar.push_back({p.Dot(x), p.Dot(y), mx, my});
+      const double r1[3] = {1, 0, mx}, r2[3] = {0, 1, my};
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m[r][c] += r1[r] * r1[c] + r2[r] * r2[c];
+        rhs[r] += r1[r] * planar.back()[0] + r2[r] * planar.back()[1];
+      }
+    }
+    auto det = [](const double (&d)[3][3]) {
+      return d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+             d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+    };
+    const double whole = det(m);
+    if (std::abs(whole) < 1e-12) return std::nullopt;
+    double solution[3];
+    for (int k = 0; k < 3; ++k) {
+      double d[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) d[r][c] = c == k ? rhs[r] : m[r][c];
+      solution[k] = det(d) / whole;
+    }
+    const double radius = std::abs(solution[2]);
+    if (radius < tolerance) return std::nullopt;
+    for (const auto& q : planar)
+      if (std::abs(std::hypot(q[0] - solution[0], q[1] - solution[1]) - radius) > tolerance) return std::nullopt;
+    const gp_Pnt centre((x * solution[0] + y * solution[1]).XYZ());
+    return gp_Cylinder(gp_Ax3(centre, gp_Dir(a), gp_Dir(x)), radius);
   }
 
   // The cylinders of a product in its own frame: its cylindrical faces grouped by axis line,

@@ -189,6 +189,34 @@ TEST(StepImport, PartFilesAreReadFromBesideTheMainFile) {
   EXPECT_NE(error.find("1 could not be read beside it: part-pin.stp"), std::string::npos) << error;
 }
 
+// as1's exporter wrote every cylinder as a B-spline (28 faces, cylinders to 1e-11 mm): they are
+// recognised, so its fits come from the B-rep like an analytic model's. The rod and the six
+// bolts (radius 5) sit in nominal bores of their nuts, brackets and the plate: 22 fits, and the
+// nuts' joints carry the axes they unscrew along (the rod's nuts off its two ends, the bolts'
+// nuts away from the heads, downwards).
+TEST(StepImport, As1sSplineCylindersGiveItsFits) {
+  const Assembly a = import_step(test::dataset("realcad/as1-oc-214.stp"), StepImportOptions{});
+  std::map<std::string, int> fits_of;
+  for (const CoaxialFit& f : coaxial_fits(a)) {
+    EXPECT_EQ(f.kind, FitKind::nominal);
+    EXPECT_NEAR(f.shaft_radius, 5, 1e-6);
+    fits_of[a.parts[f.shaft].name]++;
+  }
+  EXPECT_EQ(fits_of.size(), 7u);
+  EXPECT_EQ(fits_of["rod-1"], 4);  // two nuts, two brackets
+  EXPECT_EQ(fits_of["bolt-1"], 3);  // its nut, its bracket, the plate
+  const JointInference joints = infer_joints(a, AssemblyCheck{});
+  ASSERT_EQ(joints.joints.size(), 8u);
+  std::map<std::string, Vec3> axis_of;
+  for (const InferredJoint& j : joints.joints) {
+    ASSERT_TRUE(j.axis) << j.evidence;
+    axis_of[a.parts[j.fastener].name + " on " + a.parts[j.held].name] = *j.axis;
+  }
+  EXPECT_EQ(axis_of["nut-1 on rod-1"], (Vec3{1, 0, 0}));
+  EXPECT_EQ(axis_of["nut-2 on rod-1"], (Vec3{-1, 0, 0}));
+  EXPECT_EQ(axis_of["nut-3 on bolt-1"], (Vec3{0, 0, -1}));
+}
+
 TEST(StepImport, MissingAndBrokenFilesAreErrors) {
   EXPECT_NE(test::input_error_of([] { import_step("/nonexistent/x.step", {}); }).find("STEP file not found"),
             std::string::npos);
