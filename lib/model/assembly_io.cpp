@@ -243,7 +243,7 @@ class Reader {
   }
 
   Assembly assembly(const YAML::Node& root) const {
-    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "repair", "directions", "description"},
+    allow_keys(root, {"units", "dimension", "parts", "annotations", "clearance", "repair", "directions", "targets", "description"},
                "assembly");
     Assembly a;
     a.source = path_;
@@ -272,7 +272,7 @@ class Reader {
   void annotate_step(const YAML::Node& root, Assembly& a) const {
     allow_keys(root,
                {"step", "deflection", "angular", "exclude", "joints", "keep_together", "parts", "annotations", "clearance", "repair",
-                "directions", "description"},
+                "directions", "targets", "description"},
                "assembly over a STEP file");
     if (root["directions"]) a.candidate_directions.clear();  // the file's set replaces the STEP's axes and normals
     shared_keys(root, a);
@@ -375,6 +375,13 @@ class Reader {
   }
 
   void annotations(const YAML::Node& root, Assembly& a, const std::set<std::string>& names) const {
+    if (root["targets"]) {  // beside the annotations: both name parts the file (or its STEP) has
+      if (!root["targets"].IsSequence() || root["targets"].size() == 0) fail(root["targets"], "targets is a non-empty list of part names");
+      for (const auto& t : root["targets"]) {
+        if (!names.count(text(t))) fail(t, "unknown target part '" + text(t) + "'");
+        a.targets.push_back(text(t));
+      }
+    }
     if (root["annotations"]) {
       if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
       for (const auto& n : root["annotations"]) {
@@ -599,6 +606,7 @@ void save_assembly(const Assembly& a, const std::string& path) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (!a.targets.empty()) out << YAML::Key << "targets" << YAML::Value << YAML::Flow << a.targets;
   if (!a.annotations.empty()) {
     out << YAML::Key << "annotations" << YAML::Value << YAML::BeginSeq;
     for (const Annotation& an : a.annotations) {

@@ -329,7 +329,7 @@ namespace {
 // in place with auto_base and named either way, so a plan never leaves the user guessing which
 // part stands at the end. Selective plans need none (their targets are what goes).
 void choose_base(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
-  if (!options.fixed.empty() || !options.targets.empty() || assembly.parts.size() < 2) return;
+  if (!options.fixed.empty() || !options.targets.empty() || !assembly.targets.empty() || assembly.parts.size() < 2) return;
   for (const Part& p : assembly.parts)
     if (p.fixed) return;
   const Part* largest = nullptr;

@@ -150,7 +150,8 @@ Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTab
     points.push_back(reference_point(assembly, p, options.objective.reference));
     if (p.fixed) fixed.insert(i);
   }
-  Mask targets = names_to_mask(part_names, options.targets, "target", assembly.source);
+  // The options' targets, else the assembly file's (selective disassembly either way).
+  Mask targets = names_to_mask(part_names, options.targets.empty() ? assembly.targets : options.targets, "target", assembly.source);
   if (targets.intersects(fixed)) throw_input_error(assembly.source, 0, "a target part is fixed");
   std::vector<std::string> movable_tools;  // a fixed part's tool is never picked up
   for (size_t i = 0; i < own_tools.size(); ++i)

@@ -267,3 +267,38 @@ TEST(ContactGap, OnlyWithConnectedStates) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// An assembly file may name its targets (selective disassembly, as a precedence file may):
+// `targets: [b]` plans b's removal only, --targets wins, and a target is never left out.
+TEST(AssemblyTargets, TheFilesTargetsAreRemovedAndTheFlagWins) {
+  const std::string file = test::write_file("targets.yaml",
+                                            "units: mm\nparts:\n"
+                                            "  - {name: base, box: [[0, 0, 0], [10, 10, 1]], fixed: true}\n"
+                                            "  - {name: a, box: [[2, 2, 1], [8, 8, 2]]}\n"
+                                            "  - {name: b, box: [[3, 3, 2], [7, 7, 3]]}\n"
+                                            "targets: [a]\n");
+  auto steps = [&](std::vector<std::string> targets, std::vector<std::string> exclude) {
+    PipelineOptions o;
+    o.input.path = file;
+    o.input.exclude = std::move(exclude);
+    o.table.directions = DirectionSet::axes;
+    o.problem.targets = std::move(targets);
+    o.problem.objective.kind = ObjectiveKind::removals;
+    const LoadedProblem loaded = load_problem(o);
+    const SolveResult r = solve_and_validate("exact", {}, *loaded.problem, {});
+    std::vector<std::string> order;
+    for (const PlanStep& s : r.plan.value().steps) order.push_back(loaded.problem->part_names().at(s.part));
+    return order;
+  };
+  EXPECT_EQ(steps({}, {}), (std::vector<std::string>{"a"}));  // slid out from under b: a alone, not all of them
+  EXPECT_EQ(steps({"b"}, {}), (std::vector<std::string>{"b"}));
+  EXPECT_NE(input_error_of([&] { steps({}, {"a"}); }).find("cannot exclude 'a': it is a target of the assembly file"), std::string::npos);
+  const std::string bad = test::write_file("bad-target.yaml", "units: mm\nparts:\n  - {name: a, box: [[0, 0, 0], [1, 1, 1]]}\ntargets: [z]\n");
+  EXPECT_NE(input_error_of([&] { load_assembly(bad); }).find("bad-target.yaml:4: unknown target part 'z'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
