@@ -53,7 +53,7 @@ gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)
 
 if(APART_WITH_STEP)
   add_executable(apart_step_tests step/step_import_test.cpp)
-  target_link_libraries(apart_step_tests PRIVATE apart_test_support apart_step apart_blocking GTest::gtest_main)
+  target_link_libraries(apart_step_tests PRIVATE apart_test_support apart_step apart_blocking apart_pipeline GTest::gtest_main)
   gtest_discover_tests(apart_step_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 

@@ -99,7 +99,8 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
     nlohmann::json entry{{"kind", j.kind},
                          {"parts", {a.parts[j.fastener].name, a.parts[j.held].name}},
                          {"evidence", j.evidence},
-                         {"applicable", j.confirmed}};
+                         {"applicable", j.confirmed},
+                         {"dropped", dropped_by(a, j) != nullptr}};
     if (j.axis) entry["axis_exact"] = {format_rational(j.axis->x), format_rational(j.axis->y), format_rational(j.axis->z)};
     out["inferred_joints"].push_back(entry);
   }
@@ -183,8 +184,11 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
               << "; state them under 'annotations' or give --joints inferred):\n";
     for (const InferredJoint& j : joints.joints)
       std::cout << "  " << (j.axis ? "{" : "") << j.kind << ": [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]"
-                << (j.axis ? ", axis: " + axis_text(*j.axis) + "}" : "") << "  # " << (j.confirmed ? "" : "(not applied) ") << j.evidence
-                << "\n";
+                << (j.axis ? ", axis: " + axis_text(*j.axis) + "}" : "") << "  # "
+                << (dropped_by(a, j) ? "(dropped: drop_joints, line " + std::to_string(dropped_by(a, j)->line) + ") "
+                    : j.confirmed    ? ""
+                                     : "(not applied) ")
+                << j.evidence << "\n";
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
   }
   if (check.valid()) {

@@ -115,6 +115,17 @@ Rational rational_from_shortest_decimal(double value) {
   return parse_rational(std::string_view(buffer, static_cast<size_t>(end - buffer)));
 }
 
+Rational rational_on_decimal_grid(double value, unsigned places) {
+  if (!std::isfinite(value)) throw std::invalid_argument("not a finite number");
+  const mpz_class scale = power_of_ten(places);
+  const Rational scaled = Rational(value) * scale;
+  mpz_class twice = scaled.get_num() * 2, den = scaled.get_den() * 2;  // round(x) = floor(x + 1/2) for x >= 0
+  mpz_class magnitude = (abs(twice) + scaled.get_den()) / den;
+  Rational out(value < 0 ? mpz_class(-magnitude) : magnitude, scale);
+  out.canonicalize();
+  return out;
+}
+
 double to_double(const Rational& value) { return value.get_d(); }
 
 }  // namespace apart

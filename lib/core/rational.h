@@ -35,6 +35,12 @@ Rational rational_from_double(double value);
 // floating point (tessellation), this is the value a person reads in the output files.
 Rational rational_from_shortest_decimal(double value);
 
+// The multiple of 10^-places nearest to `value` (halves away from zero), exactly. For points
+// computed in floating point that exact geometry decides on next (tessellations, offsets): on a
+// common decimal grid a mesh has integer coordinates over one denominator, which lets the exact
+// predicates run on machine numbers (model/integer_coordinates.h).
+Rational rational_on_decimal_grid(double value, unsigned places);
+
 double to_double(const Rational& value);
 
 }  // namespace apart

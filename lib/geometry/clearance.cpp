@@ -28,6 +28,17 @@ D3 unit(const D3& a) {
 
 constexpr double kMaxMitre = 3.0;
 
+// The offset is computed in floating point (it is an approximation by design: the exact checks
+// decide on what it gives). Its points land on a decimal grid of 10^-9 units, or finer so that a
+// grid step stays below a thousandth of the clearance: the shrunk solids keep one common
+// denominator, and the exact tests after (self-intersections here, every pair later) run on
+// machine numbers instead of rationals with a power of two and one of ten in every denominator.
+unsigned grid_places(const Rational& clearance) {
+  unsigned places = 9;
+  for (Rational step(1, 1000000000); places < 30 && step * 1000 > clearance; step /= 10) ++places;
+  return places;
+}
+
 }  // namespace
 
 namespace {
@@ -62,6 +73,7 @@ Shrunk shrink_counted(const TriangleMesh& mesh, const Rational& clearance) {
     }
   }
   double c = to_double(clearance);
+  const unsigned places = grid_places(clearance);
   Shrunk out{mesh};
   for (size_t i = 0; i < n; ++i) {
     D3 m = unit(normal[i]);
@@ -73,7 +85,7 @@ Shrunk shrink_counted(const TriangleMesh& mesh, const Rational& clearance) {
       ++out.limited;
       out.least = std::min(out.least, scale / mitre);
     }
-    for (int k = 0; k < 3; ++k) out.mesh.vertices[i][k] -= rational_from_double(scale * m[k]);
+    for (int k = 0; k < 3; ++k) out.mesh.vertices[i][k] = rational_on_decimal_grid(points[i][k] - scale * m[k], places);
   }
   return out;
 }

@@ -306,4 +306,11 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
   return out;
 }
 
+const Assembly::DroppedJoint* dropped_by(const Assembly& assembly, const InferredJoint& joint) {
+  const std::string &a = assembly.parts[joint.fastener].name, &b = assembly.parts[joint.held].name;
+  for (const Assembly::DroppedJoint& d : assembly.dropped_joints)
+    if ((d.first == a && d.second == b) || (d.first == b && d.second == a)) return &d;
+  return nullptr;
+}
+
 }  // namespace apart

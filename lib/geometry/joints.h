@@ -55,4 +55,7 @@ struct JointInference {
 // and fits are evidence (and the contacts, for retaining rings), with the parts' B-rep cylinders.
 JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check);
 
+// The entry of assembly.dropped_joints that names the joint's parts (in either order), if any.
+const Assembly::DroppedJoint* dropped_by(const Assembly& assembly, const InferredJoint& joint);
+
 }  // namespace apart

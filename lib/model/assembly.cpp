@@ -25,6 +25,7 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
     assembly.parts.erase(assembly.parts.begin() + static_cast<long>(*index));
     assembly.excluded.push_back(name);
     std::erase_if(assembly.annotations, [&](const Annotation& a) { return a.first == name || a.second == name; });
+    std::erase_if(assembly.dropped_joints, [&](const Assembly::DroppedJoint& d) { return d.first == name || d.second == name; });
     if (std::find(assembly.targets.begin(), assembly.targets.end(), name) != assembly.targets.end())
       throw_input_error(assembly.source, 0, "cannot exclude '" + name + "': it is a target of the assembly file");
   }

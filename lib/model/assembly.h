@@ -97,6 +97,14 @@ struct Assembly {
     friend bool operator==(const Subassembly&, const Subassembly&) = default;
   };
   std::vector<Subassembly> step_subassemblies;
+  // Inferred joints a file over a STEP turns down (`drop_joints: [[screw, part], ...]`, either
+  // order), with the file's line of each: the rest of the inference is kept (geometry/joints.h).
+  struct DroppedJoint {
+    std::string first, second;
+    int line = 0;
+    friend bool operator==(const DroppedJoint&, const DroppedJoint&) = default;
+  };
+  std::vector<DroppedJoint> dropped_joints;
 
   std::optional<size_t> find(const std::string& part_name) const;
 };

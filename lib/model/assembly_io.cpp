@@ -271,8 +271,8 @@ class Reader {
   // An assembly file over a STEP file's geometry: its keys applied to the imported parts.
   void annotate_step(const YAML::Node& root, Assembly& a) const {
     allow_keys(root,
-               {"step", "deflection", "angular", "exclude", "joints", "keep_together", "parts", "annotations", "clearance", "repair",
-                "directions", "targets", "description"},
+               {"step", "deflection", "angular", "exclude", "joints", "drop_joints", "keep_together", "parts", "annotations", "clearance",
+                "repair", "directions", "targets", "description"},
                "assembly over a STEP file");
     if (root["directions"]) a.candidate_directions.clear();  // the file's set replaces the STEP's axes and normals
     shared_keys(root, a);
@@ -286,6 +286,15 @@ class Reader {
       fail(at, "no part '" + name + "' in " + a.source + " (its " + std::to_string(a.parts.size()) + " parts: " + some +
                    (a.parts.size() > 6 ? ", ...; apart inspect lists them all" : "") + "; is the file for another STEP?)");
     };
+    if (YAML::Node drops = root["drop_joints"]) {
+      if (!drops.IsSequence()) fail(drops, "drop_joints is a list of part pairs, [screw, part], of inferred joints to leave out");
+      for (const auto& pair : drops) {
+        if (!pair.IsSequence() || pair.size() != 2) fail(pair, "each entry of drop_joints is a pair of part names, [screw, part]");
+        for (const auto& n : pair)
+          if (!names.count(text(n))) unknown(n, text(n));
+        a.dropped_joints.push_back({text(pair[0]), text(pair[1]), pair.Mark().line + 1});
+      }
+    }
     if (YAML::Node extra = root["parts"]) {
       if (!extra.IsMap()) fail(extra, "parts over a STEP file map its part names to part keys (tool, fixed, fastener)");
       std::set<std::string> seen;

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -93,14 +94,23 @@ bool step_geometry_named(const std::string& path) {
 // Before any clearance: the overlaps of tessellated threads and the B-rep's fits are the evidence.
 // Each inferred threaded joint becomes a threaded annotation unless one between the same parts is
 // stated already; a press fit gives the pressed part the tool "press" unless it has a tool.
-void add_inferred_joints(Assembly& assembly, const Reporter& report) {
+// Entries of the file's drop_joints turn joints down by their parts; one that names no inferred
+// joint is a mistake (the names of another pair, or a joint the geometry no longer gives).
+void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report) {
   StageTimer timer(report, "joints");
   CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
   check_options.report = report;
   check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
                                        [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
   const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
+  std::set<const Assembly::DroppedJoint*> used;
   for (const InferredJoint& j : inferred.joints) {
+    if (const Assembly::DroppedJoint* drop = dropped_by(assembly, j)) {
+      used.insert(drop);
+      report.message("joints", "dropped (" + path + " line " + std::to_string(drop->line) + "): " + j.kind + " [" +
+                                   assembly.parts[j.fastener].name + ", " + assembly.parts[j.held].name + "]: " + j.evidence);
+      continue;
+    }
     if (j.kind == "press_fit") {  // pressed out along its axis (the geometry says so) with a press: its tool
       Part& pressed = assembly.parts[j.fastener];
       if (!j.confirmed) {
@@ -124,6 +134,14 @@ void add_inferred_joints(Assembly& assembly, const Reporter& report) {
                                  (a.axis ? ", unscrews along " + direction_text(*a.axis) : "") + ": " + j.evidence);
   }
   for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
+  for (const Assembly::DroppedJoint& drop : assembly.dropped_joints) {
+    if (used.count(&drop)) continue;
+    std::string listed;
+    for (const InferredJoint& j : inferred.joints)
+      listed += (listed.empty() ? "" : ", ") + std::string("[") + assembly.parts[j.fastener].name + ", " + assembly.parts[j.held].name + "]";
+    throw_input_error(path, drop.line, "drop_joints: no joint was inferred between '" + drop.first + "' and '" + drop.second +
+                                           "' (the inferred ones: " + (listed.empty() ? "none" : listed) + ")");
+  }
 }
 
 // A joint holds parts that touch, interpenetrate or nearly so (a screw in a clearance hole whose
@@ -221,7 +239,10 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     for (const std::string& line : repair_assembly(assembly, repair).lines) report.message("repair", line);
     assembly.repairs = repairs;
   }
-  if (infer) add_inferred_joints(assembly, report);
+  if (!infer && !assembly.dropped_joints.empty())
+    throw_input_error(options.path, assembly.dropped_joints.front().line,
+                      "drop_joints leaves out inferred joints, and none are inferred: add 'joints: inferred' (or give --joints inferred)");
+  if (infer) add_inferred_joints(assembly, options.path, report);
   require_joined_annotations(assembly, options.path);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && !assembly.clearance.empty()) {

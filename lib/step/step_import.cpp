@@ -47,6 +47,14 @@
 #include <set>
 
 namespace apart {
+
+// Tessellation points land on a grid of 10^-9 model units (a picometre in millimetres), two
+// orders below OpenCASCADE's own confusion tolerance (1e-7): as shortest decimals a point's
+// coordinates had up to 17 digits each and no common denominator a machine number holds, so
+// every exact test ran on rationals; on the grid, a part up to 9 m across has integer
+// coordinates below 2^53 and the exact predicates run on doubles (the self-intersection check
+// of the starter motor: about 5x faster). The files import-step writes read as the same points.
+constexpr unsigned kGridPlaces = 9;
 namespace {
 
 // OpenCASCADE reports through its default messenger, whose printer writes to stdout (a syntax
@@ -534,8 +542,8 @@ class Importer {
         for (int k = 0; k < 3; ++k) {
           gp_Pnt p = t[k].Transformed(transform);
           face[k] = static_cast<uint32_t>(mesh.vertices.size());
-          mesh.vertices.push_back({rational_from_shortest_decimal(p.X()), rational_from_shortest_decimal(p.Y()),
-                                   rational_from_shortest_decimal(p.Z())});
+          mesh.vertices.push_back({rational_on_decimal_grid(p.X(), kGridPlaces), rational_on_decimal_grid(p.Y(), kGridPlaces),
+                                   rational_on_decimal_grid(p.Z(), kGridPlaces)});
         }
         mesh.triangles.push_back(face);
       }

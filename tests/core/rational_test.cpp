@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace apart {
 namespace {
 
@@ -43,6 +45,19 @@ TEST(Rational, DoublesConvertExactly) {
   EXPECT_EQ(rational_from_double(0.1), Rational(3602879701896397, mpz_class("36028797018963968")));
   EXPECT_EQ(rational_from_shortest_decimal(0.1), Rational(1, 10));
   EXPECT_THROW(rational_from_double(std::numeric_limits<double>::infinity()), std::invalid_argument);
+}
+
+TEST(Rational, NearestPointOfADecimalGrid) {
+  EXPECT_EQ(rational_on_decimal_grid(0.1, 9), Rational(1, 10));  // the double 0.1 is 0.1000000000000000055...
+  EXPECT_EQ(rational_on_decimal_grid(1.0 / 3, 9), Rational(333333333, 1000000000));
+  EXPECT_EQ(rational_on_decimal_grid(2.0 / 3, 9), Rational(666666667, 1000000000));
+  EXPECT_EQ(rational_on_decimal_grid(-2.0 / 3, 9), Rational(-666666667, 1000000000));
+  EXPECT_EQ(rational_on_decimal_grid(0.5, 0), Rational(1));  // halves away from zero
+  EXPECT_EQ(rational_on_decimal_grid(-0.5, 0), Rational(-1));
+  EXPECT_EQ(rational_on_decimal_grid(2.4999, 0), Rational(2));
+  EXPECT_EQ(rational_on_decimal_grid(1e-12, 9), Rational(0));
+  EXPECT_EQ(rational_on_decimal_grid(123456.7890123456, 3), Rational(123456789, 1000));
+  EXPECT_THROW(rational_on_decimal_grid(std::nan(""), 9), std::invalid_argument);
 }
 
 TEST(Vector, RotationCheckIsExact) {

@@ -3,6 +3,7 @@
 #include "geometry/check_assembly.h"
 #include "model/assembly_io.h"
 #include "model/check_topology.h"
+#include "model/integer_coordinates.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +23,22 @@ TEST(Clearance, ShrinksABoxByTheClearanceOnEverySide) {
     EXPECT_NEAR(to_double(b.max[k]), 1.9, 1e-12);
   }
   EXPECT_LT(six_signed_volume(shrunk), six_signed_volume(box));
+}
+
+TEST(Clearance, ShrunkPointsShareOneDecimalDenominator) {
+  // The offsets are computed in doubles; the points land on a 10^-9 grid (finer for a clearance
+  // under 10^-6), so the shrunk solid has integer coordinates over one small denominator.
+  TriangleMesh box = box_mesh({0, 0, 0}, {Rational(7, 3), 2, 2});
+  std::optional<IntegerCoordinates> on_grid = integer_coordinates(shrink(box, Rational(1, 10)).vertices, 53);
+  ASSERT_TRUE(on_grid.has_value());
+  EXPECT_EQ(mpz_class(1000000000) % on_grid->denominator, 0);
+  std::optional<IntegerCoordinates> finer = integer_coordinates(shrink(box, Rational(1, 10000000)).vertices, 62);
+  ASSERT_TRUE(finer.has_value());
+  EXPECT_EQ(mpz_class("10000000000") % finer->denominator, 0);
+  EXPECT_NE(mpz_class(1000000000) % finer->denominator, 0);
+  Box3 b = bounding_box(shrink(box, Rational(1, 10000000)));
+  EXPECT_EQ(b.min.x, Rational(1, 10000000));
+  EXPECT_EQ(b.max.x, Rational("23333332333/10000000000"));  // 7/3 - 10^-7 to ten places
 }
 
 TEST(Clearance, SeparatesASmallOverlapAndIsRecorded) {

@@ -8,6 +8,8 @@
 #include "geometry/joints.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
+#include "pipeline/pipeline.h"
+#include "model/integer_coordinates.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -51,6 +53,17 @@ TEST_F(StarterMotor, HasSixteenNamedInstances) {
   EXPECT_EQ(solids["Solenoid-1"], 8u);
   EXPECT_EQ(solids["BraidedCable-1"], 3u);
   EXPECT_EQ(motor_->units, "mm");
+}
+
+TEST_F(StarterMotor, TessellationPointsLieOnAPicometreGrid) {
+  // Every point on the 10^-9 mm grid: each solid has integer coordinates below 2^53 over a
+  // denominator dividing 10^9, what lets the exact predicates run on doubles.
+  for (const Part& p : motor_->parts)
+    for (const TriangleMesh& mesh : p.solids) {
+      std::optional<IntegerCoordinates> integers = integer_coordinates(mesh.vertices, 53);
+      ASSERT_TRUE(integers.has_value()) << p.name;
+      EXPECT_EQ(mpz_class(1000000000) % integers->denominator, 0) << p.name;
+    }
 }
 
 TEST_F(StarterMotor, CadDefectsAreFoundAndNamed) {
@@ -309,6 +322,61 @@ TEST(StepImport, TheGearboxsScrewsAndCirclipFromItsCylinders) {
       EXPECT_NEAR(f.length, 5, 1e-6);
     }
   EXPECT_TRUE(bearing);
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// A file over a STEP keeps the inferred joints but those it drops: the starter motor's seven
+// fasteners (StarterMotor.FastenersFromItsCylindersAreTheHandWrittenOnes) less Bolt-2's, named
+// in the other order. A drop that names no inferred joint, or comes without the inference, or
+// names a part the STEP lacks, is refused with its line.
+TEST(DropJoints, TheNamedPairIsLeftOutAndTheRestKept) {
+  auto load = [&](const std::string& name, const std::string& rest, std::vector<std::string>* messages = nullptr,
+                  const std::string& exclude = "Shaft-1, Pinon-1, RubberStopper-1") {
+    InputOptions o;
+    o.path = test::write_file(name, "step: " + kStep + "\ndeflection: 0.1\nrepair: [all]\nexclude: [" + exclude + "]\n" + rest);
+    Reporter report;
+    if (messages) report.on_message = [messages](const std::string& stage, const std::string& text) { messages->push_back(stage + ": " + text); };
+    return load_input(o, report);
+  };
+  auto threaded = [](const Assembly& a) {
+    std::set<std::pair<std::string, std::string>> out;
+    for (const Annotation& an : a.annotations)
+      if (an.kind == "threaded") out.insert({an.first, an.second});
+    return out;
+  };
+  const auto all = threaded(load("all-joints.yaml", "joints: inferred\n"));
+  ASSERT_EQ(all.size(), 7u);
+  ASSERT_TRUE(all.count({"Bolt-2", "DriveGearCasing-1"}));
+  std::vector<std::string> messages;
+  const Assembly dropped = load("drop-bolt.yaml", "joints: inferred\ndrop_joints:\n  - [DriveGearCasing-1, Bolt-2]\n", &messages);
+  auto expected = all;
+  expected.erase({"Bolt-2", "DriveGearCasing-1"});
+  EXPECT_EQ(threaded(dropped), expected);
+  EXPECT_TRUE(std::any_of(messages.begin(), messages.end(), [](const std::string& m) {
+    return m.find("joints: dropped (") == 0 && m.find("drop-bolt.yaml line 7): threaded [Bolt-2, DriveGearCasing-1]") != std::string::npos;
+  })) << ::testing::PrintToString(messages);
+
+  EXPECT_NE(test::input_error_of([&] { load("drop-none.yaml", "joints: inferred\ndrop_joints: [[Housing-1, CoverCap-1]]\n"); })
+                .find("drop-none.yaml:6: drop_joints: no joint was inferred between 'Housing-1' and 'CoverCap-1' (the inferred ones: [Bolt-1, "),
+            std::string::npos);
+  EXPECT_NE(test::input_error_of([&] { load("drop-alone.yaml", "drop_joints: [[Bolt-2, DriveGearCasing-1]]\n"); })
+                .find("drop-alone.yaml:5: drop_joints leaves out inferred joints, and none are inferred"),
+            std::string::npos);
+  EXPECT_NE(test::input_error_of([&] { load("drop-unknown.yaml", "joints: inferred\ndrop_joints: [[Bolt-9, DriveGearCasing-1]]\n"); })
+                .find("drop-unknown.yaml:6: no part 'Bolt-9' in "),
+            std::string::npos);
+  EXPECT_NE(test::input_error_of([&] { load("drop-triple.yaml", "joints: inferred\ndrop_joints: [[Bolt-1, Bolt-2, DriveGearCasing-1]]\n"); })
+                .find("drop-triple.yaml:6: each entry of drop_joints is a pair"),
+            std::string::npos);
+  // A dropped joint whose part is excluded goes with it, as annotations naming it do.
+  EXPECT_EQ(threaded(load("drop-excluded.yaml", "joints: inferred\ndrop_joints: [[Bolt-2, DriveGearCasing-1]]\n", nullptr,
+                          "Shaft-1, Pinon-1, RubberStopper-1, Bolt-2")),
+            expected);
 }
 
 }  // namespace
