@@ -181,7 +181,13 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
   const JointInference joints = infer_joints(a, check);
   if (!joints.joints.empty() || !joints.unpaired.empty()) {
     std::cout << "\njoints inferred from names, fits and overlaps (" << joints.joints.size()
-              << "; state them under 'annotations' or give --joints inferred):\n";
+              << "; state them under 'annotations' or give --joints inferred)"
+              << (a.clearance.empty() || a.clearance == "0"
+                      ? std::string()
+                      : ", here after the clearance " + a.clearance +
+                            " (--joints inferred infers before it, where the overlaps it removes are evidence too; the annotations above "
+                            "are what was applied)")
+              << ":\n";
     for (const InferredJoint& j : joints.joints)
       std::cout << "  " << (j.axis ? "{" : "") << j.kind << ": [" << a.parts[j.fastener].name << ", " << a.parts[j.held].name << "]"
                 << (j.axis ? ", axis: " + axis_text(*j.axis) + "}" : "") << "  # "

@@ -47,3 +47,9 @@ write "$scratch/by-hand.yaml" ", axis: [0, 1, 0]"
 "$apart" plan -q "$scratch/by-hand.yaml" --cad-directions --solver bnb > "$scratch/by-hand.txt"
 grep -q "proven optimal" "$scratch/by-hand.txt" || { echo "axis by hand:"; cat "$scratch/by-hand.txt"; exit 1; }
 echo "without the axes no plan; with them stated by hand the plan is back"
+# inspect on the file says its joint list comes after the clearance (the plan's were inferred
+# before it): the six applied ones are the annotations.
+"$apart" inspect "$data/realcad/din-mount.yaml" > "$scratch/inspect.txt" 2>/dev/null
+grep -q "here after the clearance 0.1 (--joints inferred infers before it" "$scratch/inspect.txt" || { cat "$scratch/inspect.txt"; exit 1; }
+test "$(grep -c '  annotation: .* threaded into ' "$scratch/inspect.txt")" -eq 6 || { cat "$scratch/inspect.txt"; exit 1; }
+echo "inspect: 6 joints applied, its own list after the clearance says so"
