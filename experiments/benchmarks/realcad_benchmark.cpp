@@ -3,6 +3,7 @@
 // commands for each shipped real assembly. The target: each under 10 s.
 //
 //   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]
+#include "geometry/check_assembly.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -23,25 +24,48 @@ struct Case {
   std::map<std::string, std::string> params;                   // the solver's
 };
 
+PipelineOptions options_of(const Case& c) {
+  PipelineOptions o;
+  o.input.path = APART_SOURCE_DIR "/datasets/" + c.file;
+  for (const auto& [key, value] : c.options) {
+    std::vector<std::string> values;
+    for (size_t from = 0; from <= value.size();) {  // a list is comma separated, as on the command line
+      const size_t comma = std::min(value.find(',', from), value.size());
+      values.push_back(value.substr(from, comma - from));
+      from = comma + 1;
+    }
+    find_option_by_key(key)->apply(o, values, "realcad_benchmark");
+  }
+  return o;
+}
+
 void step_to_plan(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
-    PipelineOptions o;
-    o.input.path = APART_SOURCE_DIR "/datasets/" + c.file;
-    for (const auto& [key, value] : c.options) {
-      std::vector<std::string> values;
-      for (size_t from = 0; from <= value.size();) {  // a list is comma separated, as on the command line
-        const size_t comma = std::min(value.find(',', from), value.size());
-        values.push_back(value.substr(from, comma - from));
-        from = comma + 1;
-      }
-      find_option_by_key(key)->apply(o, values, "realcad_benchmark");
-    }
+    const PipelineOptions o = options_of(c);
     const LoadedProblem loaded = load_problem(o);
     const SolveResult r = solve_and_validate("bnb", c.params, *loaded.problem, {});
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["proven_optimal"] = r.stats.proven_optimal ? 1 : 0;
     state.counters["table_s"] = loaded.table_seconds;
+  }
+}
+
+// What `apart inspect` does on a finely tessellated STEP: import, repairs, clearance, then the exact
+// check with contacts (the target: a 50k-triangle assembly well under a minute; the
+// starter motor at 0.03 mm has 76,188 triangles).
+void inspect_step(benchmark::State& state, const Case& c) {
+  for (auto _ : state) {
+    const PipelineOptions o = options_of(c);
+    const Assembly a = load_input(o.input);
+    const AssemblyCheck check = check_assembly(a, CheckOptions{});
+    size_t triangles = 0;
+    for (const Part& p : a.parts)
+      for (const TriangleMesh& m : p.placed_solids) triangles += m.triangles.size();
+    state.counters["parts"] = static_cast<double>(a.parts.size());
+    state.counters["triangles"] = static_cast<double>(triangles);
+    state.counters["contacts"] = static_cast<double>(check.contacts.size());
+    state.counters["defects"] = static_cast<double>(check.findings.size());
   }
 }
 
@@ -59,6 +83,12 @@ BENCHMARK_CAPTURE(step_to_plan, StarterMotorInferredJoints,
                   Case{"costa2018-starter-motor/StarterMotor.step",
                        {{"deflection", "0.1"}, {"repair", "all"}, {"clearance", "0.2"}, {"directions", "cad"},
                         {"exclude", "Shaft-1,Pinon-1,RubberStopper-1"}, {"fixed", "DriveGearCasing-1"}, {"tools", kTools}, {"joints", "inferred"}},
+                       {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+BENCHMARK_CAPTURE(inspect_step, StarterMotorAt0_03mm,
+                  Case{"costa2018-starter-motor/StarterMotor.step",
+                       {{"deflection", "0.03"}, {"repair", "all"}, {"clearance", "0.2"}, {"exclude", "Shaft-1,Pinon-1"}},
                        {}})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
