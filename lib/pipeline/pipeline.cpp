@@ -11,6 +11,7 @@
 #include "geometry/proximity.h"
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
+#include "model/check_topology.h"
 #include "planning/assembly_problem.h"
 #include "planning/precedence_problem.h"
 #include "precedence/and_or.h"
@@ -316,10 +317,33 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
   return {};
 }
 
+namespace {
+// The cone engine refuses interpenetrating pieces itself; the mesh engine compares faces that face
+// each other along a direction and would let a part slide out of another it overlaps (the two
+// boxes of tests/tools/overlapping.yaml both left along +x). So before it: the exact check, overlaps
+// only (intended ones, of threads and fits, pass; defective solids are the engine's to refuse).
+void require_no_overlaps(const Assembly& assembly, const std::string& where, const Reporter& report) {
+  require_sound_solids(assembly, assembly.source);  // the engine's own refusal first: an open solid is the first thing to mend
+  CheckOptions check;
+  check.contacts = false;
+  check.report = report;
+  std::string pairs;
+  size_t count = 0;
+  for (const Finding& f : check_assembly(assembly, check).findings)
+    if (f.defect == Defect::overlap && count++ < 4) pairs += (pairs.empty() ? "'" : "; '") + f.part + "' " + f.detail;
+  if (count == 0) return;
+  throw_input_error(where, 0, std::to_string(count) + " overlapping part pair" + (count == 1 ? "" : "s") + " (" + pairs +
+                                  (count > 4 ? "; ..." : "") +
+                                  "): between interpenetrating solids no direction is known to be free. Give a clearance for "
+                                  "tessellation overlaps (--clearance C), state an intended one ({fit: [part, seat], axis: [x, y, z]} or "
+                                  "{threaded: [screw, part]}), or leave a part out (--exclude NAME); apart inspect lists every overlap");
+}
+}  // namespace
+
 BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const std::string& where, const Reporter& report,
                           Engine* engine_used) {
-  // The engines refuse unsound solids themselves (require_sound_solids); self-intersections and
-  // overlaps are what `apart inspect` / check_assembly decide, the blocking stage does not check them again.
+  // The engines refuse unsound solids themselves (require_sound_solids); overlaps the cone engine
+  // refuses itself, the mesh engine after the exact check (require_no_overlaps).
   std::vector<Vec3> directions = table_directions(assembly, o, where);
   Engine engine = o.engine;
   if (engine == Engine::automatic) engine = directions.empty() ? Engine::cones : Engine::meshes;
@@ -335,6 +359,7 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   ConeTableOptions cones;
   cones.memory_limit_bytes = limit;
   cones.report = report;
+  if (engine == Engine::meshes) require_no_overlaps(assembly, where, report);
   BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
                                                 : build_mesh_table(assembly, directions, mesh);
   for (const Annotation* a : axes_without_cells(table, assembly))

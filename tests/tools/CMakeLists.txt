@@ -56,6 +56,9 @@ add_test(NAME cli.ndbg.no_cad_directions COMMAND bash ${EXPECT} 2 "no candidate 
          ${APART_BIN} ndbg --cad-directions ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.ndbg.overlap_is_an_error COMMAND bash ${EXPECT} 2 "overlap"
          ${APART_BIN} ndbg ${CMAKE_CURRENT_SOURCE_DIR}/overlapping.yaml)
+# The mesh engine would let each box slide out of the other: plan refuses the overlap after the exact check.
+add_test(NAME cli.plan.overlap_is_an_error COMMAND bash ${EXPECT} 2 "1 overlapping part pair .'a' overlaps 'b', volume 1 mm"
+         ${APART_BIN} plan --axes ${CMAKE_CURRENT_SOURCE_DIR}/overlapping.yaml)
 if(APART_WITH_STEP)
   add_test(NAME cli.ndbg.defective_solids_are_refused COMMAND bash ${EXPECT} 2 "Pinon-1' solid 3: open boundary"
            ${APART_BIN} ndbg --axes ${DATA}/costa2018-starter-motor/StarterMotor.step)
