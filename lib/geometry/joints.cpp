@@ -56,6 +56,13 @@ FastenerRole fastener_role(const std::string& name) {
   static const char* rings[] = {"circlip", "sicherungsring", "seeger", "retainingring", "retaining ring", "snap ring", "snapring",
                                 "e-clip", "eclip", "circlips"};
   const std::string lowered = lower(name);
+  // Inserts first: their names carry the thread size ("M3x5.7 heat set insert") and "screw insert".
+  static const char* inserts[] = {"heat set insert", "heat-set insert", "heatset", "threaded insert", "gewindeeinsatz", "helicoil",
+                                  "einschmelzmutter", "inserto roscado"};
+  for (const char* i : inserts)
+    if (lowered.find(i) != std::string::npos) return FastenerRole::insert;
+  for (const std::string& x : words(name))
+    if (x == "insert" || x == "inserts") return FastenerRole::insert;
   for (const char* r : rings)
     if (lowered.find(r) != std::string::npos) return FastenerRole::retainer;
   const std::vector<std::string> w = words(name);
@@ -89,6 +96,7 @@ std::vector<const CoaxialFit*> fits_of(const std::vector<CoaxialFit>& fits, size
 }
 
 bool binding(const CoaxialFit& f) { return f.kind != FitKind::clearance; }  // a thread or a press fit
+bool takes_screws(FastenerRole r) { return r == FastenerRole::none || r == FastenerRole::insert; }  // a tapped part, or an insert
 
 // The sense in which a fastener comes out along its fit's axis (+1 along fit.axis, -1 against,
 // 0 where nothing tells). A head says it: the fastener's widest cylinder on that axis (a screw's
@@ -212,7 +220,7 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
     std::optional<std::pair<size_t, std::string>> partner;
     const CoaxialFit* fit = nullptr;
     for (const CoaxialFit* f : mine)
-      if (binding(*f) && role[f->bore] == FastenerRole::none) {
+      if (binding(*f) && takes_screws(role[f->bore])) {
         fit = f;
         std::string through;
         for (const CoaxialFit* g : mine)
@@ -224,14 +232,14 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
       }
     if (!partner) {
       for (const CoaxialFit* f : mine)
-        if (role[f->bore] == FastenerRole::none && (!fit || f->length > fit->length)) fit = f;
+        if (takes_screws(role[f->bore]) && (!fit || f->length > fit->length)) fit = f;
       if (fit)
         partner = {fit->bore, name(p) + " is named a screw or bolt, has no nut and no thread fit, and the B-rep runs it furthest through a "
                                         "hole of " + name(fit->bore) + ": " + describe(*fit, assembly) + overlap_with(p, fit->bore) +
                                   ": held while it is in (screwed into it or clamped by it)"};
     }
     if (!partner) {
-      auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return role[x.second] == FastenerRole::none; });
+      auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return takes_screws(role[x.second]); });
       if (o != overlaps[p].end())
         partner = {o->second, name(p) + " is named a screw or bolt, has no nut, and overlaps " + name(o->second) + " by " +
                                   volume_text(o->first) + ", its largest overlap: held while it is in (screwed into it or clamped by it)"};
@@ -287,6 +295,40 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
     std::optional<Vec3> axis;
     if (groove) axis = unscrew_axis(assembly, *groove, p, partner->first);
     out.joints.push_back({"threaded", p, partner->first, name(p) + " is named a retaining ring and " + partner->second + ": holds it in place", axis});
+  }
+  // Inserts: seated in the part whose bore their outer cylinder fits (interference or nominal,
+  // the tightest), else in their largest overlap. An insert stays in its host unless heated or
+  // pressed out along its axis, from the hole's open side: a fit with that axis (where the B-rep
+  // gives one), the overlap intended, and the tool "heat".
+  for (size_t p = 0; p < n; ++p) {
+    if (role[p] != FastenerRole::insert) continue;
+    const CoaxialFit* seat = nullptr;
+    for (const CoaxialFit* f : fits_of(fits, p, true))
+      if (binding(*f) && role[f->bore] == FastenerRole::none) {
+        seat = f;
+        break;
+      }
+    std::optional<size_t> host;
+    std::string evidence;
+    if (seat) {
+      host = seat->bore;
+      evidence = name(p) + " is named an insert and the B-rep seats it in " + name(*host) + ": " + describe(*seat, assembly) +
+                 overlap_with(p, *host);
+    } else {
+      auto o = std::find_if(overlaps[p].begin(), overlaps[p].end(), [&](const auto& x) { return role[x.second] == FastenerRole::none; });
+      if (o != overlaps[p].end()) {
+        host = o->second;
+        evidence = name(p) + " is named an insert and overlaps " + name(*host) + " by " + volume_text(o->first) + ", its largest overlap";
+      }
+    }
+    if (!host) {
+      out.unpaired.push_back(assembly.parts[p].name + ": named an insert, but neither the B-rep's cylinders nor an overlap seats it in a part");
+      continue;
+    }
+    std::optional<Vec3> axis = seat ? unscrew_axis(assembly, *seat, p, *host) : std::nullopt;
+    out.joints.push_back({"fit", p, *host, evidence + ": it leaves only along its axis" + (axis ? "" : " (the B-rep does not say which way)") +
+                                               ", heated out",
+                          axis});
   }
   // Press fits: an interference fit between two parts neither named a fastener (a bearing on its
   // shaft or in its bore, a bushing, a dowel pin). The smaller part (exact volume) is the one

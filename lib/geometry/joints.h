@@ -26,14 +26,16 @@
 
 namespace apart {
 
-enum class FastenerRole { none, nut, screw, retainer };
+enum class FastenerRole { none, nut, screw, retainer, insert };
 // From a part name: "nut-3", "Mutter M5", "ISO 4032 M6" -> nut; "bolt-1", "M3x8 DIN 912",
 // "vis CHC M4", "tornillo" -> screw; "circlip", "Sicherungsring", "retaining ring", "DIN 471" ->
-// retainer (a ring in a groove: what it sits on does not move while it is there).
+// retainer (a ring in a groove: what it sits on does not move while it is there); "M3x5.7 heat
+// set insert", "Gewindeeinsatz", "threaded insert", "helicoil" -> insert (melted or pressed into
+// its host: it leaves only along its axis, out of the hole's open side; screws go into it).
 FastenerRole fastener_role(const std::string& name);
 
 struct InferredJoint {
-  std::string kind = "threaded";  // or "press_fit"
+  std::string kind = "threaded";  // or "press_fit", or "fit" (an insert in its host)
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)
   std::string evidence;
   // Threaded, from a B-rep fit: the exact direction in which the fastener unscrews out, the fit's

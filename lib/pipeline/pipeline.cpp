@@ -126,13 +126,23 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
       report.message("joints", "press fit: '" + pressed.name + "' gets the tool 'press': " + j.evidence);
       continue;
     }
+    if (j.kind == "fit") {  // an insert: out of its host only along the axis, heated
+      Part& insert = assembly.parts[j.fastener];
+      if (!j.axis) {
+        report.message("joints", "not applied: insert '" + insert.name + "' (state {fit: [" + insert.name + ", " +
+                                     assembly.parts[j.held].name + "], axis: [x, y, z]}): " + j.evidence);
+        continue;
+      }
+      if (insert.tool.empty()) insert.tool = "heat";
+    }
     Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0, j.axis};
     if (std::any_of(assembly.annotations.begin(), assembly.annotations.end(),
                     [&](const Annotation& s) { return s.kind == a.kind && s.first == a.first && s.second == a.second; }))
       continue;  // stated already: the statement wins
     assembly.annotations.push_back(a);
-    report.message("joints", "threaded [" + a.first + ", " + a.second + "]" +
-                                 (a.axis ? ", unscrews along " + direction_text(*a.axis) : "") + ": " + j.evidence);
+    report.message("joints", a.kind + " [" + a.first + ", " + a.second + "]" +
+                                 (a.axis ? (a.kind == "fit" ? ", leaves along " : ", unscrews along ") + direction_text(*a.axis) : "") + ": " +
+                                 j.evidence);
   }
   for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
   for (const Assembly::DroppedJoint& drop : assembly.dropped_joints) {

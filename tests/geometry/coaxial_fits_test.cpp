@@ -110,6 +110,34 @@ TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
   EXPECT_FALSE(j.joints[4].confirmed);  // the press fit: no check confirmed it
 }
 
+// A heat-set insert (outer radius 2 in the printed body's radius 1.95 bore over z 0..2: its knurls
+// melted in; the body's material runs on to z = 3 above, so the hole is open below) and a screw
+// in it (shank radius 1.5 in the insert's thread, head below). The insert is no screw, although
+// named "M3x5.7": it sits in the body and leaves it only along -z, out of the open side; the screw
+// is threaded into the insert, not the body, and unscrews towards its head (-z).
+TEST(JointsFromFits, AHeatSetInsertSitsInItsHostAndTakesTheScrew) {
+  Assembly a = boxes({"M3x5.7 heat set insert", "printed body", "M3x8 screw"});
+  const double x = 21.5, y = 1.5;  // the body's box is [20, 23] x [0, 3] x [0, 3]
+  a.parts[0].cylinders = {cylinder(x, y, 2.0, 0, 2, true), cylinder(x, y, 1.5, 0, 2, false)};
+  a.parts[1].cylinders = {cylinder(x, y, 1.95, 0, 2, false)};
+  a.parts[2].cylinders = {cylinder(x, y, 1.5, 0, 2, true), cylinder(x, y, 2.75, -2, 0, true)};
+  const JointInference j = infer_joints(a, AssemblyCheck{});
+  std::vector<std::tuple<std::string, std::string, std::string>> got;
+  for (const InferredJoint& x : j.joints) got.emplace_back(x.kind, a.parts[x.fastener].name, a.parts[x.held].name);
+  const std::vector<std::tuple<std::string, std::string, std::string>> expected = {
+      {"threaded", "M3x8 screw", "M3x5.7 heat set insert"}, {"fit", "M3x5.7 heat set insert", "printed body"}};
+  ASSERT_EQ(got, expected);
+  ASSERT_TRUE(j.joints[0].axis && j.joints[1].axis);
+  EXPECT_EQ(*j.joints[0].axis, (Vec3{0, 0, -1}));
+  EXPECT_EQ(*j.joints[1].axis, (Vec3{0, 0, -1}));
+  EXPECT_NE(j.joints[1].evidence.find("is named an insert and the B-rep seats it in 'printed body'"), std::string::npos) << j.joints[1].evidence;
+  // Without the body's bore it is no seat: the insert's only evidence would be an overlap, and there is none.
+  a.parts[1].cylinders.clear();
+  const JointInference alone = infer_joints(a, AssemblyCheck{});
+  ASSERT_EQ(alone.unpaired.size(), 1u);
+  EXPECT_NE(alone.unpaired[0].find("named an insert, but neither"), std::string::npos) << alone.unpaired[0];
+}
+
 // The exact check decided the bearing and the housing and found no overlap: their cylinders face
 // each other across other material, so there is no press fit.
 TEST(JointsFromFits, AnInterferenceTheExactCheckDoesNotSeeIsNoFit) {

@@ -18,8 +18,12 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
     EXPECT_EQ(fastener_role(screw), FastenerRole::screw) << screw;
   for (const char* ring : {"\302\246\302\26510Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
     EXPECT_EQ(fastener_role(ring), FastenerRole::retainer) << ring;
+  // Inserts before screws: their names carry a thread size ("M3x5.7") and may say "screw".
+  for (const char* insert : {"M3x5.7 heat set insert", "Heat-Set Insert M4", "Gewindeeinsatz M5", "threaded insert-2", "insert-1",
+                             "Helicoil M6", "screw insert M3"})
+    EXPECT_EQ(fastener_role(insert), FastenerRole::insert) << insert;
   // Words, not substrings: none of these is a fastener.
-  for (const char* other : {"Housing", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1"})
+  for (const char* other : {"Housing", "Inserter arm", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1"})
     EXPECT_EQ(fastener_role(other), FastenerRole::none) << other;
 }
 
