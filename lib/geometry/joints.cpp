@@ -340,10 +340,12 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
     std::string unconfirmed;
     for (size_t p : {f.shaft, f.bore})
       if (!check.pairs_checked || !checked[p]) unconfirmed = " (not confirmed by an overlap: " + name(p) + " was not checked)";
+    // Out of the seat as a nut leaves its bolt or a screw its hole: towards the pressed part's
+    // collar (its widest coaxial cylinder), else out of the seat's open side.
     out.joints.push_back({"press_fit", pressed, seat,
                           "the B-rep has " + describe(f, assembly) + overlap_with(f.shaft, f.bore) + unconfirmed + ": " + name(pressed) +
                               ", the smaller, is pressed out along the axis with a press",
-                          std::nullopt, unconfirmed.empty()});
+                          unscrew_axis(assembly, f, pressed, seat), unconfirmed.empty()});
   }
   return out;
 }

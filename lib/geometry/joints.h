@@ -13,7 +13,7 @@
 // fastener is in; where a fit gave the axis, the fastener unscrews along it (the held part does
 // not block it in that direction, model/assembly.h). An interference fit between two parts neither named a fastener is a press fit
 // (a bearing, a bushing, a dowel): kind "press_fit" [pressed, seat], the smaller part pressed out
-// along the axis with a press (its tool). The evidence is kept for people; nothing is applied
+// along the axis (in the sense of its collar, else the seat's open side) with a press (its tool). The evidence is kept for people; nothing is applied
 // unless asked (`--joints inferred`), and fasteners without a partner are reported, not guessed.
 // Beyond the seeds: none of the three papers infers joints.
 #pragma once

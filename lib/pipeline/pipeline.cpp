@@ -112,18 +112,28 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
                                    assembly.parts[j.fastener].name + ", " + assembly.parts[j.held].name + "]: " + j.evidence);
       continue;
     }
-    if (j.kind == "press_fit") {  // pressed out along its axis (the geometry says so) with a press: its tool
+    if (j.kind == "press_fit") {  // pressed out along its axis with a press: a fit, and its tool
       Part& pressed = assembly.parts[j.fastener];
+      const std::string& seat = assembly.parts[j.held].name;
       if (!j.confirmed) {
         report.message("joints", "not applied: press fit of '" + pressed.name + "': " + j.evidence);
         continue;
       }
-      if (!pressed.tool.empty()) {
-        report.message("joints", "press fit of '" + pressed.name + "': it keeps its tool '" + pressed.tool + "': " + j.evidence);
-        continue;
-      }
-      pressed.tool = "press";
-      report.message("joints", "press fit: '" + pressed.name + "' gets the tool 'press': " + j.evidence);
+      std::string tool = "gets the tool 'press'";
+      if (!pressed.tool.empty()) tool = "keeps its tool '" + pressed.tool + "'";
+      else pressed.tool = "press";
+      // Between the interfering solids the geometry cannot say which way is free (the plan refuses
+      // an overlap no annotation explains): the fit says it, where the B-rep gave the sense.
+      const bool stated = std::any_of(assembly.annotations.begin(), assembly.annotations.end(), [&](const Annotation& s) {
+        return s.kind == "fit" && ((s.first == pressed.name && s.second == seat) || (s.first == seat && s.second == pressed.name));
+      });
+      if (j.axis && !stated) assembly.annotations.push_back({"fit", pressed.name, seat, 0, j.axis});
+      report.message("joints", "press fit [" + pressed.name + ", " + seat + "]" +
+                                   (stated   ? ", as stated"
+                                    : j.axis ? ", leaves along " + direction_text(*j.axis)
+                                             : " (which way it leaves the B-rep does not say: state {fit: [" + pressed.name + ", " + seat +
+                                                   "], axis: [x, y, z]})") +
+                                   ", " + tool + ": " + j.evidence);
       continue;
     }
     if (j.kind == "fit") {  // an insert: out of its host only along the axis, heated

@@ -108,6 +108,10 @@ TEST(JointsFromFits, ThreadsClearanceHolesGroovesAndPressFits) {
   EXPECT_FALSE(j.joints[2].axis);
   EXPECT_EQ(*j.joints[3].axis, (Vec3{0, 0, -1}));
   EXPECT_FALSE(j.joints[4].confirmed);  // the press fit: no check confirmed it
+  // The bearing has no collar; the housing's material runs on above the bore (to z = 13): it is
+  // pressed out of the open side, along -z.
+  ASSERT_TRUE(j.joints[4].axis);
+  EXPECT_EQ(*j.joints[4].axis, (Vec3{0, 0, -1}));
 }
 
 // A heat-set insert (outer radius 2 in the printed body's radius 1.95 bore over z 0..2: its knurls
