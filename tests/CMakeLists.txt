@@ -27,6 +27,7 @@ set(APART_TEST_SOURCES
   geometry/visibility_test.cpp
   blocking/annotations_test.cpp
   blocking/direction_cells_test.cpp
+  blocking/direction_index_test.cpp
   blocking/boundary_cells_test.cpp
   blocking/cone_table_test.cpp
   blocking/engines_agree_test.cpp

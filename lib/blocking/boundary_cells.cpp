@@ -1,5 +1,7 @@
 #include "blocking/boundary_cells.h"
 
+#include "blocking/direction_cap.h"
+
 #include "core/integer_vector.h"
 #include "core/parallel.h"
 
@@ -34,44 +36,6 @@ struct PairRegion {
   }
 };
 
-// A cap around a cone, in floating point: only to skip exact tests that cannot succeed (a cone
-// inside another, an arc inside a cone), never to decide one, so rounding can at worst keep an
-// arc or a cone that could have gone. A cone not within a half-space gets the whole sphere.
-struct Cap {
-  std::array<double, 3> centre{0, 0, 1};
-  double radius = 4;  // an angle; past pi: everything
-  bool may_hold(const std::array<double, 3>& u) const {
-    if (radius > 3.2) return true;
-    const double c = std::clamp(centre[0] * u[0] + centre[1] * u[1] + centre[2] * u[2], -1.0, 1.0);
-    return std::acos(c) <= radius + 1e-6;
-  }
-};
-
-std::array<double, 3> unit(const Vec3& v) {
-  std::array<double, 3> u{v.x.get_d(), v.y.get_d(), v.z.get_d()};
-  const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  for (double& c : u) c /= length;
-  return u;
-}
-
-// A pointed cone is the hull of its corner rays: a convex cap about their mean that holds them
-// holds the cone.
-Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
-  Cap cap;
-  std::array<double, 3> sum{0, 0, 0};
-  for (const auto& c : corners)
-    for (int i = 0; i < 3; ++i) sum[i] += c[i];
-  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-  if (!(length > 1e-9)) return cap;
-  for (int i = 0; i < 3; ++i) cap.centre[i] = sum[i] / length;
-  cap.radius = 0;
-  for (const auto& c : corners)
-    cap.radius = std::max(cap.radius, std::acos(std::clamp(cap.centre[0] * c[0] + cap.centre[1] * c[1] + cap.centre[2] * c[2], -1.0, 1.0)));
-  // A cap wider than a hemisphere is not convex: it need not hold the hull of the corners.
-  if (cap.radius > 1.5) cap.radius = 4;
-  return cap;
-}
-
 // A point strictly inside the arc from s counter-clockwise about n to t: the sub-arcs from s to
 // it and from it to t are each shorter than half a circle (the sphere arrangement's rule).
 Vec3 inside_arc(const Vec3& s, const Vec3& t, const Vec3& n) {
@@ -89,9 +53,21 @@ struct RegionBoundary {
 
 }  // namespace
 
-std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
+namespace {
+
+using Small = std::array<int64_t, 3>;
+int sign_of(const Small& a, const Small& b) {  // coordinates below 2^62: exact in 128 bits
+  const __int128 d = __int128(a[0]) * b[0] + __int128(a[1]) * b[1] + __int128(a[2]) * b[2];
+  return d > 0 ? 1 : d < 0 ? -1 : 0;
+}
+int sign_of(const IntegerVector& a, const IntegerVector& b) { return sign_of_dot(a, b); }
+std::array<double, 3> unit_of(const Small& v) { return unit(Vec3{Rational(static_cast<long>(v[0])), Rational(static_cast<long>(v[1])), Rational(static_cast<long>(v[2]))}); }
+std::array<double, 3> unit_of(const IntegerVector& v) { return unit(v.to_vec()); }
+
+template <class V>
+std::vector<bool> masked_cones_as(const std::vector<BlockingCone>& cones, std::vector<std::vector<V>> normals, std::vector<std::vector<V>> rays) {
   struct Candidate {
-    std::vector<IntegerVector> normals, rays;
+    std::vector<V> normals, rays;
     bool touching;
     Cap cap;
   };
@@ -100,16 +76,16 @@ std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
   for (size_t c = 0; c < cones.size(); ++c) {
     Candidate& k = all[c];
     k.touching = cones[c].relation == PieceRelation::touching;
-    if (cones[c].normals.empty()) dropped[c] = true;  // blocks nothing
-    for (const Vec3& n : cones[c].normals) k.normals.emplace_back(n);
+    k.normals = std::move(normals[c]), k.rays = std::move(rays[c]);
+    if (k.normals.empty()) dropped[c] = true;  // blocks nothing
     std::vector<std::array<double, 3>> corners;
-    for (const Vec3& r : cones[c].rays) k.rays.emplace_back(r), corners.push_back(unit(r));
+    for (const V& r : k.rays) corners.push_back(unit_of(r));
     k.cap = corners.empty() ? Cap{} : cap_around(corners);
   }
   auto in_closure = [](const Candidate& a, const Candidate& b) {
-    for (const IntegerVector& r : a.rays)
-      for (const IntegerVector& n : b.normals)
-        if (sign_of_dot(n, r) > 0) return false;
+    for (const V& r : a.rays)
+      for (const V& n : b.normals)
+        if (sign_of(n, r) > 0) return false;
     return true;
   };
   auto masks = [](const Candidate& b, const Candidate& a) { return b.touching || !a.touching; };
@@ -120,7 +96,7 @@ std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
   for (size_t a = 0; a < all.size(); ++a) {
     if (all[a].rays.empty() || dropped[a]) continue;
     for (size_t b : by_width) {
-      if (b == a || cones[b].normals.empty() || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) ||
+      if (b == a || all[b].normals.empty() || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) ||
           !in_closure(all[a], all[b]))
         continue;
       const bool same = !all[b].rays.empty() && masks(all[a], all[b]) && in_closure(all[b], all[a]);
@@ -131,6 +107,38 @@ std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
     }
   }
   return dropped;
+}
+
+}  // namespace
+
+std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
+  // On 64-bit coordinates where every cone has them (the cone engine's compact cones: no
+  // rational or GMP value for the many cones that go), else on exact integer vectors.
+  const Rational limit = Rational(int64_t(1) << 62);
+  auto fits = [&](const Vec3& v) { return abs(v.x) < limit && abs(v.y) < limit && abs(v.z) < limit; };
+  bool small = true;
+  for (const BlockingCone& cone : cones)
+    if (!cone.compact)
+      small = small && std::all_of(cone.normals.begin(), cone.normals.end(), fits) && std::all_of(cone.rays.begin(), cone.rays.end(), fits);
+  if (small) {
+    std::vector<std::vector<Small>> normals(cones.size()), rays(cones.size());
+    auto to_small = [](const Vec3& v) { return Small{v.x.get_num().get_si(), v.y.get_num().get_si(), v.z.get_num().get_si()}; };
+    for (size_t c = 0; c < cones.size(); ++c) {
+      if (cones[c].compact) {
+        normals[c] = cones[c].small_normals, rays[c] = cones[c].small_rays;
+        continue;
+      }
+      for (const Vec3& n : cones[c].normals) normals[c].push_back(to_small(n));
+      for (const Vec3& r : cones[c].rays) rays[c].push_back(to_small(r));
+    }
+    return masked_cones_as(cones, std::move(normals), std::move(rays));
+  }
+  std::vector<std::vector<IntegerVector>> normals(cones.size()), rays(cones.size());
+  for (size_t c = 0; c < cones.size(); ++c) {
+    for (const Vec3& n : cones[c].normals) normals[c].emplace_back(n);
+    for (const Vec3& r : cones[c].rays) rays[c].emplace_back(r);
+  }
+  return masked_cones_as(cones, std::move(normals), std::move(rays));
 }
 
 namespace {

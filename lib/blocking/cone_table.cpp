@@ -1,6 +1,7 @@
 #include "blocking/cone_table.h"
 
 #include "blocking/boundary_cells.h"
+#include "blocking/direction_index.h"
 #include "core/error.h"
 #include "core/integer_vector.h"
 #include "core/parallel.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <unordered_map>
 
@@ -26,6 +28,12 @@ double since(std::chrono::steady_clock::time_point t) {
 struct IndexedCone {
   bool touching;
   std::vector<std::pair<uint32_t, int8_t>> faces;
+  // A pointed cone within a cap narrower than a hemisphere may be `narrow`: the cells strictly
+  // inside it, ascending, found through the direction index. Else read from its planes' sides.
+  Cap cap;
+  bool narrow = false;
+  std::vector<uint32_t> inside;
+  size_t cursor = 0;  // into `inside`, as the table is filled chunk after chunk
 };
 
 struct PlaneIndex {
@@ -92,6 +100,11 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     st.pieces += pieces.back().size();
   }
   options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
+  std::vector<std::vector<IntegerPiece>> integers(pieces.size());
+  if (assembly.dimension == 3)
+    parallel_for(pieces.size(), [&](size_t i) {
+      for (const ConvexPiece& piece : pieces[i]) integers[i].push_back(integer_piece(piece));
+    });
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
@@ -107,6 +120,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
                                             " piece pairs to cone");
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
+  std::vector<std::vector<Cap>> pair_caps;            // their caps (from the rays, before they go)
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
   size_t done = 0;
@@ -120,7 +134,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         parallel_for(to - from, [&](size_t r) {
           const size_t k = from + r;
           const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
-          cones[k] = assembly.dimension == 3 ? blocking_cone_3(a, b) : blocking_cone_2(a, b);
+          cones[k] = assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
         });
         done += to - from;
         options.report.progress("cone engine: piece pairs", done, total_pairs);
@@ -128,17 +142,22 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       pairs.push_back({i, j, {}});
       pairs.push_back({j, i, {}});
       pair_cones.emplace_back();
+      pair_caps.emplace_back();
       for (const BlockingCone& cone : cones) {
         if (cone.relation == PieceRelation::overlapping)
           throw_input_error(assembly.source, 0, "parts '" + assembly.parts[i].name + "' and '" + assembly.parts[j].name +
                                                     "' overlap (a convex piece of each interpenetrates the other)");
         if (cone.relation == PieceRelation::touching) ++st.contacts;
-        st.planes += cone.normals.size();
+        st.planes += cone.normal_count();
       }
       std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(count, false);
       for (size_t k = 0; k < count; ++k) {
         if (masked[k]) continue;
+        cones[k].expand();
         if (!drop_masked) normals.insert(normals.end(), cones[k].normals.begin(), cones[k].normals.end());  // the old cells take every normal
+        std::vector<std::array<double, 3>> corners;
+        for (const Vec3& r : cones[k].rays) corners.push_back(unit(r));
+        pair_caps.back().push_back(corners.empty() ? Cap{} : cap_around(corners));
         cones[k].rays = {};
         pair_cones.back().push_back(std::move(cones[k]));
         ++st.kept_cones;
@@ -148,11 +167,13 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   st.cones_seconds = since(start);
   // The cones the table reads (those kept), by their planes; the reverse pair's negated.
   for (size_t u = 0; u < pair_cones.size(); ++u)
-    for (const BlockingCone& cone : pair_cones[u]) {
-      IndexedCone indexed{cone.relation == PieceRelation::touching, {}};
+    for (size_t k = 0; k < pair_cones[u].size(); ++k) {
+      const BlockingCone& cone = pair_cones[u][k];
+      IndexedCone indexed{cone.relation == PieceRelation::touching, {}, pair_caps[u][k], false, {}, 0};
       for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
       IndexedCone reverse = indexed;
       for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
+      for (double& c : reverse.cap.centre) c = -c;
       pairs[2 * u].cones.push_back(std::move(indexed));
       pairs[2 * u + 1].cones.push_back(std::move(reverse));
     }
@@ -185,38 +206,73 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   require_table_fits(names.size(), cells.size(), 1, options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, continuous);
   table.set_incidences(std::move(incidences));
-  // Per plane the cells on its negative and its positive side (bit sets in 64-bit words); a cone
-  // (open half-spaces sense * plane . d < 0) holds the intersection of its faces' sides, a part
-  // pair blocks on the union of its cones: word-parallel operations instead of a test per cell
-  // and cone. Cells are filled a chunk at a time, whole graphs, so that the table stores each
-  // distinct graph once and never holds the dense cells x parts x parts matrix.
+  // A narrow cone (the many of far-apart pieces) is tested exactly against the cells the
+  // direction index finds near it; a wide one (contacts, near pieces) reads the cells on the
+  // sides of its planes: per plane a wide cone uses, the cells on its negative and its positive
+  // side (bit sets in 64-bit words), a cone holds the intersection of its faces' sides, a part
+  // pair blocks on the union of its cones, word-parallel. Cells are filled a chunk at a time,
+  // whole graphs, so that the table stores each distinct graph once and never holds the dense
+  // cells x parts x parts matrix. Before, every plane was signed against every cell: planes x
+  // cells, 20 s of the 32-gon stick maze's 69 s.
   const size_t cell_words = (cells.size() + 63) / 64;
-  std::vector<std::vector<uint64_t>> negative(plane_index.planes.size(), std::vector<uint64_t>(cell_words, 0)), positive = negative;
+  std::vector<std::vector<uint64_t>> negative(plane_index.planes.size()), positive(plane_index.planes.size());
   {
-    // Plane by plane (each writes its own bit sets, in order), in parallel; 64-bit copies of the
-    // representatives for the inline 128-bit sign where all fit.
+    // 64-bit copies of the representatives for the inline 128-bit sign where they fit.
     std::vector<IntegerVector> representatives;
     representatives.reserve(cells.size());
     for (const DirectionCell& c : cells) representatives.emplace_back(c.representative);
-    const bool small = std::all_of(representatives.begin(), representatives.end(), [](const IntegerVector& v) { return v.fits_small(); });
-    std::vector<std::array<int64_t, 3>> words(small ? cells.size() : 0);
-    for (size_t c = 0; c < words.size(); ++c) words[c] = {representatives[c].small(0), representatives[c].small(1), representatives[c].small(2)};
+    std::vector<std::array<int64_t, 3>> words(cells.size());
+    std::vector<uint8_t> small(cells.size());
+    for (size_t c = 0; c < cells.size(); ++c)
+      if ((small[c] = representatives[c].fits_small())) words[c] = {representatives[c].small(0), representatives[c].small(1), representatives[c].small(2)};
+    auto sign = [&](const IntegerVector& plane, size_t d) {
+      if (small[d] && plane.fits_small()) {
+        const __int128 dot = __int128(plane.small(0)) * words[d][0] + __int128(plane.small(1)) * words[d][1] + __int128(plane.small(2)) * words[d][2];
+        return dot < 0 ? -1 : dot > 0 ? 1 : 0;
+      }
+      return sign_of_dot(plane, representatives[d]);
+    };
+    // Which way is cheaper for a cone, from measured costs on the stick mazes and the families:
+    // a sign of a plane at a cell ~1.5 ns, shared by the cones on that plane; a cell near a
+    // cone, found and tested, ~4 ns. So a cone whose planes are its own goes to the index even
+    // when wide, one on planes many cones share only when it covers a small part of the sphere.
+    std::vector<uint32_t> uses(plane_index.planes.size(), 0);
+    for (const PartPairCones& pair : pairs)
+      for (const IndexedCone& cone : pair.cones)
+        for (const auto& face : cone.faces) ++uses[face.first];
+    std::vector<uint8_t> wide_plane(plane_index.planes.size(), 0);
+    std::vector<IndexedCone*> narrow;
+    for (PartPairCones& pair : pairs)
+      for (IndexedCone& cone : pair.cones) {
+        double own = 0;
+        for (const auto& face : cone.faces) own += 1.0 / uses[face.first];
+        const double covered = cone.cap.whole() ? 1 : (1 - std::cos(cone.cap.radius)) / 2;
+        cone.narrow = !cone.cap.whole() && 4 * covered < 1.5 * own;
+        if (cone.narrow) narrow.push_back(&cone);
+        else
+          for (const auto& face : cone.faces) wide_plane[face.first] = 1;
+      }
+    std::vector<std::array<double, 3>> units;
+    units.reserve(cells.size());
+    for (const DirectionCell& c : cells) units.push_back(unit(c.representative));
+    const DirectionIndex index(std::move(units));
+    parallel_for(narrow.size(), [&](size_t k) {
+      IndexedCone& cone = *narrow[k];
+      std::vector<uint32_t> near;
+      index.candidates(cone.cap, near);
+      for (uint32_t d : near)
+        if (std::all_of(cone.faces.begin(), cone.faces.end(), [&](const auto& face) { return sign(plane_index.planes[face.first], d) == -face.second; }))
+          cone.inside.push_back(d);
+    });
     parallel_for(plane_index.planes.size(), [&](size_t k) {
+      if (!wide_plane[k]) return;
       const IntegerVector& plane = plane_index.planes[k];
       std::vector<uint64_t> &neg = negative[k], &pos = positive[k];
-      if (small && plane.fits_small()) {
-        const __int128 a = plane.small(0), b = plane.small(1), c = plane.small(2);
-        for (size_t d = 0; d < words.size(); ++d) {
-          const __int128 dot = a * words[d][0] + b * words[d][1] + c * words[d][2];
-          neg[d / 64] |= uint64_t(dot < 0) << (d % 64);
-          pos[d / 64] |= uint64_t(dot > 0) << (d % 64);
-        }
-        return;
-      }
-      for (size_t d = 0; d < representatives.size(); ++d) {
-        const int sign = sign_of_dot(plane, representatives[d]);
-        neg[d / 64] |= uint64_t(sign < 0) << (d % 64);
-        pos[d / 64] |= uint64_t(sign > 0) << (d % 64);
+      neg.assign(cell_words, 0), pos.assign(cell_words, 0);
+      for (size_t d = 0; d < cells.size(); ++d) {
+        const int s = sign(plane, d);
+        neg[d / 64] |= uint64_t(s < 0) << (d % 64);
+        pos[d / 64] |= uint64_t(s > 0) << (d % 64);
       }
     });
   }
@@ -227,10 +283,18 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   for (size_t w0 = 0; w0 < cell_words; w0 += chunk_words) {
     const size_t w1 = std::min(cell_words, w0 + chunk_words), first = w0 * 64, last = std::min(cells.size(), w1 * 64);
     std::fill(chunk.begin(), chunk.end(), 0);
-    for (const PartPairCones& pair : pairs) {
+    for (PartPairCones& pair : pairs) {
       std::fill(global.begin(), global.end(), 0), std::fill(local.begin(), local.end(), 0);
-      for (const IndexedCone& cone : pair.cones) {
+      for (IndexedCone& cone : pair.cones) {
         if (cone.faces.empty()) continue;
+        if (cone.narrow) {
+          for (; cone.cursor < cone.inside.size() && cone.inside[cone.cursor] < last; ++cone.cursor) {
+            const size_t at = cone.inside[cone.cursor] - first;
+            global[at / 64] |= uint64_t(1) << (at % 64);
+            if (cone.touching) local[at / 64] |= uint64_t(1) << (at % 64);
+          }
+          continue;
+        }
         std::fill(inside.begin(), inside.end(), ~uint64_t(0));
         for (const auto& [plane, sense] : cone.faces) {
           const std::vector<uint64_t>& side = sense > 0 ? negative[plane] : positive[plane];

@@ -5,6 +5,15 @@
 
 namespace apart {
 
+void BlockingCone::expand() {
+  if (!compact) return;
+  auto rational = [](const std::array<int64_t, 3>& v) { return Vec3{Rational(static_cast<long>(v[0])), Rational(static_cast<long>(v[1])), Rational(static_cast<long>(v[2]))}; };
+  for (const auto& n : small_normals) normals.push_back(rational(n));
+  for (const auto& r : small_rays) rays.push_back(rational(r));
+  small_normals = {}, small_rays = {};
+  compact = false;
+}
+
 bool BlockingCone::contains(const Vec3& d) const {
   if (relation == PieceRelation::overlapping) return true;
   for (const Vec3& n : normals)

@@ -11,6 +11,8 @@
 
 #include "geometry/convex_pieces.h"
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 namespace apart {
@@ -24,10 +26,35 @@ struct BlockingCone {
   // vertices next to the origin, primitive, whose positive hull is the cone's closure (its
   // tangent cone there). Empty otherwise (a contact along an edge or a face, a 2D cone).
   std::vector<Vec3> rays;
+  // The 64-bit paths (small integer coordinates) fill these instead of normals and rays: the
+  // engine masks most cones of a piece pair at once (masked_cones), and those never need
+  // rationals. `expand` moves them into normals and rays.
+  bool compact = false;
+  std::vector<std::array<int64_t, 3>> small_normals, small_rays;
+  void expand();
+  size_t normal_count() const { return compact ? small_normals.size() : normals.size(); }
   bool contains(const Vec3& d) const;
 };
 
 BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& moving);
+
+// A piece's vertices as 64-bit integers over one denominator, computed once per piece for the
+// many pairs it is in (denominator 0: they do not fit, the exact rational path is taken).
+struct IntegerPiece {
+  int64_t denominator = 0;
+  std::vector<std::array<int64_t, 3>> points;
+};
+IntegerPiece integer_piece(const ConvexPiece& piece);
+// The same cone as above, given both pieces' integer forms.
+BlockingCone blocking_cone_3(const ConvexPiece& obstacle, const ConvexPiece& moving, const IntegerPiece& obstacle_integers,
+                             const IntegerPiece& moving_integers);
+// The same, `compact` where the 64-bit paths computed it (the cone engine's form).
+BlockingCone blocking_cone_3_compact(const ConvexPiece& obstacle, const ConvexPiece& moving, const IntegerPiece& obstacle_integers,
+                                     const IntegerPiece& moving_integers);
+// The reference the fast paths are checked against (tests): the exact 3D hull of all vertex
+// differences and the origin, over rationals (CGAL's exact predicates on doubles where every
+// difference is one).
+BlockingCone blocking_cone_3_from_hull(const ConvexPiece& obstacle, const ConvexPiece& moving);
 BlockingCone blocking_cone_2(const ConvexPiece& obstacle, const ConvexPiece& moving);
 
 // The exact convex hull of points as a closed outward triangle mesh (a convex piece's solid).

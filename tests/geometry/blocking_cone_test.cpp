@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 namespace apart {
 namespace {
 
@@ -9,6 +12,64 @@ ConvexPiece box(const Vec3& lo, const Vec3& hi) {
   ConvexPiece p;
   for (int i = 0; i < 8; ++i) p.vertices.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
   return p;
+}
+
+// The wrapped cone of strictly separated pieces (projective Jarvis march on the differences)
+// against the exact 3D hull of all differences: the same facets and relation, its rays the
+// hull's edges at the origin that are extreme (the hull may add directions inside a facet), and
+// every hull ray in the cone's closure. Random convex pieces (random integer points: some are not
+// vertices), far apart, near, touching and interleaved (where the hull decides), and fractional
+// coordinates (a common denominator).
+TEST(BlockingCone, WrappedConeOfSeparatedPiecesIsTheHullsCone) {
+  std::mt19937 random(20261217);
+  auto piece = [&](int centre_x, int centre_y, int centre_z, int size, int denominator) {
+    std::uniform_int_distribution<int> offset(-size, size);
+    ConvexPiece p;
+    const int count = std::uniform_int_distribution<int>(4, 24)(random);
+    for (int k = 0; k < count; ++k)
+      p.vertices.push_back({Rational(centre_x + offset(random), denominator), Rational(centre_y + offset(random), denominator),
+                            Rational(centre_z + offset(random), denominator)});
+    return p;
+  };
+  size_t separated = 0, compared = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::uniform_int_distribution<int> place(-60, 60);
+    const int size = std::uniform_int_distribution<int>(3, 20)(random), denominator = trial % 5 == 0 ? 3 : 1;
+    ConvexPiece a = piece(0, 0, 0, size, denominator), b = piece(place(random), place(random), place(random), size, denominator);
+    if (trial % 4 == 3) {  // boxes side by side: face, edge and vertex contacts
+      std::uniform_int_distribution<int> shift(-size, size);
+      a = box({0, 0, 0}, {size, size, size});
+      const int y = shift(random), z = shift(random);
+      b = box({size, y, z}, {2 * size, y + size, z + size});
+    }
+    BlockingCone reference = blocking_cone_3_from_hull(a, b);
+    if (reference.relation == PieceRelation::overlapping) continue;
+    BlockingCone cone = blocking_cone_3(a, b);
+    ++compared;
+    separated += reference.relation == PieceRelation::separate;
+    ASSERT_EQ(cone.relation, reference.relation) << "trial " << trial;
+    auto sorted = [](std::vector<Vec3> v) {
+      std::sort(v.begin(), v.end(), [](const Vec3& p, const Vec3& q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); });
+      return v;
+    };
+    ASSERT_EQ(sorted(cone.normals), sorted(reference.normals)) << "trial " << trial;
+    // Rays: both in the closure; the extreme ones (on two facets) the same. The hull may list
+    // more (a triangulated facet's inner vertices), in an order of its own.
+    auto extreme = [&](const std::vector<Vec3>& rays) {
+      std::vector<Vec3> out;
+      for (const Vec3& r : rays) {
+        EXPECT_TRUE(std::all_of(cone.normals.begin(), cone.normals.end(), [&](const Vec3& n) { return dot(n, r) <= 0; }));
+        if (std::count_if(cone.normals.begin(), cone.normals.end(), [&](const Vec3& n) { return dot(n, r) == 0; }) >= 2) out.push_back(r);
+      }
+      return sorted(out);
+    };
+    if (cone.relation == PieceRelation::separate) {
+      ASSERT_EQ(extreme(cone.rays), extreme(reference.rays)) << "trial " << trial;
+      EXPECT_EQ(extreme(cone.rays).size(), cone.normals.size()) << "trial " << trial;  // a pointed cone
+    }
+  }
+  EXPECT_GT(separated, 200u);
+  EXPECT_GT(compared - separated, 5u);  // some touch or interleave: the hull's path
 }
 
 TEST(BlockingCone, FaceContactIsAnOpenHalfSpace) {
