@@ -76,22 +76,33 @@ int run(const Options& o) {
   std::vector<NdbgRegion> regions = ndbg_regions(table);
   std::map<int, size_t> regions_by_dimension;
   for (const NdbgRegion& r : regions) regions_by_dimension[r.dimension]++;
-  if (!regions.empty()) {
-    nlohmann::json list = nlohmann::json::array();
+  if (!regions.empty() && o.json) {
+    // Each distinct graph once (a cube grid's regions have thousands of arcs each: listed per
+    // region, 216 cubes gave 2 GB of JSON), per moving part the indices of its blockers.
+    nlohmann::json list = nlohmann::json::array(), graph_list = nlohmann::json::array();
+    std::map<std::vector<PartSet>, size_t> graph_index;
     for (const NdbgRegion& r : regions) {
       nlohmann::json region{{"dimension", r.dimension}, {"cells", r.cells.size()}};
       put_vector(region, "direction", table.cells()[r.representative].representative, dim);
-      nlohmann::json arcs = nlohmann::json::array();  // [blocker, moving]: the blocker is in the way of the moving part
-      for (size_t p = 0; p < table.part_count(); ++p) {
-        PartSet b = table.blockers(p, r.representative, Scope::global);
-        for (size_t q = b.find_first(); q != PartSet::npos; q = b.find_next(q)) arcs.push_back({table.part_names()[q], table.part_names()[p]});
+      std::vector<PartSet> g;
+      for (size_t p = 0; p < table.part_count(); ++p) g.push_back(table.blockers(p, r.representative, Scope::global));
+      auto [it, added] = graph_index.emplace(g, graph_list.size());
+      if (added) {
+        nlohmann::json blockers = nlohmann::json::array();
+        for (const PartSet& b : g) {
+          nlohmann::json of = nlohmann::json::array();
+          for (size_t q = b.find_first(); q != PartSet::npos; q = b.find_next(q)) of.push_back(q);
+          blockers.push_back(std::move(of));
+        }
+        graph_list.push_back(std::move(blockers));
       }
-      region["blocking_graph"] = arcs;
-      list.push_back(region);
+      region["graph"] = it->second;
+      list.push_back(std::move(region));
     }
     out["regions"]["count"] = regions.size();
     for (auto [d, n] : regions_by_dimension) out["regions"][cell_kind(d, dim)] = n;
-    out["regions"]["list"] = list;
+    out["regions"]["list"] = std::move(list);
+    out["regions"]["graphs"] = std::move(graph_list);
   }
   if (!o.json) {
     std::cout << "assembly " << assembly.source << ": " << table.part_count() << " parts, engine " << engine << ", ";

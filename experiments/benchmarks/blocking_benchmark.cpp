@@ -134,8 +134,8 @@ void BM_Meshes26Filter_BoltedPlates(benchmark::State& s) {
 }
 
 // The continuous cells grow with the planes of the global cones of pieces far apart.
-BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
-BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);

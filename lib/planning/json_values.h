@@ -14,7 +14,7 @@ namespace apart {
 
 inline constexpr const char* kPlanSchema = "apart-plan/2";
 inline constexpr const char* kInspectSchema = "apart-inspect/2";
-inline constexpr const char* kNdbgSchema = "apart-ndbg/2";
+inline constexpr const char* kNdbgSchema = "apart-ndbg/3";
 inline constexpr const char* kPrecedenceSchema = "apart-precedence/1";
 inline constexpr const char* kTableSchema = "apart-table/1";
 inline constexpr const char* kRunSchema = "apart-run/1";

@@ -49,6 +49,8 @@ add_test(NAME cli.ndbg.stick_maze_separable COMMAND bash ${EXPECT} 0 "x_y2_z1: f
 add_test(NAME cli.ndbg.interlocked COMMAND bash ${EXPECT} 0 "not separable" ${APART_BIN} ndbg ${DATA}/interlocked-three/assembly.yaml)
 add_test(NAME cli.ndbg.meshes_axes COMMAND bash ${EXPECT} 0 "peg: free in 1 of 6 directions"
          ${APART_BIN} ndbg --engine meshes --axes ${DATA}/peg-blind-hole/assembly.yaml)
+add_test(NAME cli.ndbg.region_graphs COMMAND bash -c "set -o pipefail; \"$0\" ndbg --json -q \"$1\" | python3 \"$2\""
+         ${APART_BIN} ${DATA}/peg-blind-hole/assembly.yaml ${CMAKE_CURRENT_SOURCE_DIR}/ndbg_region_graphs.py)
 add_test(NAME cli.ndbg.json COMMAND bash ${EXPECT} 0 "\"distinct_blocking_graphs\"" ${APART_BIN} ndbg --json ${DATA}/2d-peg-in-slot/assembly.yaml)
 add_test(NAME cli.ndbg.meshes_need_directions COMMAND bash ${EXPECT} 2 "needs a finite direction set"
          ${APART_BIN} ndbg --engine meshes ${DATA}/box-stack/assembly.yaml)
