@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
+#include <unordered_map>
 
 namespace apart {
 
@@ -29,16 +30,55 @@ uint64_t hash_words(const uint64_t* words, size_t n) {
   return h;
 }
 
+uint64_t hash_indices(const uint32_t* rows, size_t n) {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (size_t i = 0; i < n; ++i) h = (h ^ rows[i]) * 0x100000001b3ull, h ^= h >> 29;
+  return h;
+}
+
 }  // namespace
 
 BlockingTable::BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous)
     : names_(std::move(part_names)), cells_(std::move(cells)), continuous_(continuous) {
   words_ = std::max<size_t>(1, (names_.size() + 63) / 64);
-  graph_words_ = 2 * names_.size() * words_;
+  graph_rows_ = 2 * names_.size();
   cell_graph_.assign(cells_.size(), 0);
-  graphs_.assign(graph_words_, 0);
+  row_slots_.assign(64, UINT32_MAX);
+  const std::vector<uint64_t> empty(words_, 0);
+  store_row(empty.data());  // row 0
+  graphs_.assign(graph_rows_, 0);
   users_ = {static_cast<uint32_t>(cells_.size())};
-  by_hash_.emplace(hash_words(graphs_.data(), graph_words_), 0);
+  by_hash_.emplace(hash_indices(graphs_.data(), graph_rows_), 0);
+}
+
+uint32_t BlockingTable::store_row(const uint64_t* words) {
+  const uint64_t h = hash_words(words, words_);
+  const size_t mask = row_slots_.size() - 1;
+  for (size_t at = h & mask;; at = (at + 1) & mask) {
+    const uint32_t r = row_slots_[at];
+    if (r == UINT32_MAX) break;
+    if (row_hashes_[r] == h && std::equal(words, words + words_, rows_.data() + r * words_)) return r;
+  }
+  const auto r = static_cast<uint32_t>(row_hashes_.size());
+  rows_.insert(rows_.end(), words, words + words_);
+  row_hashes_.push_back(h);
+  if (2 * row_hashes_.size() > row_slots_.size()) {  // grow: at most half full
+    row_slots_.assign(2 * row_slots_.size(), UINT32_MAX);
+  } else {
+    for (size_t at = h & mask;; at = (at + 1) & mask)
+      if (row_slots_[at] == UINT32_MAX) {
+        row_slots_[at] = r;
+        return r;
+      }
+  }
+  const size_t grown = row_slots_.size() - 1;
+  for (uint32_t k = 0; k < row_hashes_.size(); ++k)
+    for (size_t at = row_hashes_[k] & grown;; at = (at + 1) & grown)
+      if (row_slots_[at] == UINT32_MAX) {
+        row_slots_[at] = k;
+        break;
+      }
+  return r;
 }
 
 uint32_t BlockingTable::new_graph() {
@@ -47,30 +87,32 @@ uint32_t BlockingTable::new_graph() {
     free_.pop_back();
     return g;
   }
-  graphs_.resize(graphs_.size() + graph_words_, 0);
+  graphs_.resize(graphs_.size() + graph_rows_, 0);
   users_.push_back(0);
   return static_cast<uint32_t>(users_.size() - 1);
 }
 
-uint64_t* BlockingTable::writable(size_t cell) {
+uint32_t* BlockingTable::writable(size_t cell) {
   const uint32_t g = cell_graph_[cell];
-  if (users_[g] == 1) return graphs_.data() + g * graph_words_;
+  if (users_[g] == 1) return graphs_.data() + g * graph_rows_;
   const uint32_t copy = new_graph();
-  std::copy_n(graphs_.data() + g * graph_words_, graph_words_, graphs_.data() + copy * graph_words_);
+  std::copy_n(graphs_.data() + g * graph_rows_, graph_rows_, graphs_.data() + copy * graph_rows_);
   --users_[g], users_[copy] = 1, cell_graph_[cell] = copy;
-  return graphs_.data() + copy * graph_words_;
+  return graphs_.data() + copy * graph_rows_;
 }
 
 void BlockingTable::set_cell(size_t cell, const uint64_t* rows) {
-  const uint64_t h = hash_words(rows, graph_words_);
+  std::vector<uint32_t> indices(graph_rows_);
+  for (size_t r = 0; r < graph_rows_; ++r) indices[r] = store_row(rows + r * words_);
+  const uint64_t h = hash_indices(indices.data(), graph_rows_);
   uint32_t target = UINT32_MAX;
   for (auto [it, end] = by_hash_.equal_range(h); it != end && target == UINT32_MAX; ++it)
-    if (users_[it->second] > 0 && std::equal(rows, rows + graph_words_, graphs_.data() + it->second * graph_words_)) target = it->second;
+    if (users_[it->second] > 0 && std::equal(indices.begin(), indices.end(), graphs_.data() + it->second * graph_rows_)) target = it->second;
   const uint32_t old = cell_graph_[cell];
   if (target == old) return;
   if (target == UINT32_MAX) {
     target = new_graph();
-    std::copy_n(rows, graph_words_, graphs_.data() + target * graph_words_);
+    std::copy(indices.begin(), indices.end(), graphs_.data() + target * graph_rows_);
     by_hash_.emplace(h, target);
   }
   if (--users_[old] == 0) free_.push_back(old);
@@ -80,7 +122,9 @@ void BlockingTable::set_cell(size_t cell, const uint64_t* rows) {
 bool operator==(const BlockingTable& a, const BlockingTable& b) {
   if (a.names_ != b.names_ || a.cells_ != b.cells_ || a.continuous_ != b.continuous_ || a.incidences_ != b.incidences_) return false;
   for (size_t c = 0; c < a.cells_.size(); ++c)
-    if (!std::equal(a.graph(c), a.graph(c) + a.graph_words_, b.graph(c))) return false;
+    for (size_t p = 0; p < a.names_.size(); ++p)
+      for (Scope s : {Scope::global, Scope::local})
+        if (!std::equal(a.row(p, c, s), a.row(p, c, s) + a.words_, b.row(p, c, s))) return false;
   return true;
 }
 
@@ -96,20 +140,38 @@ bool BlockingTable::blocks(size_t blocker, size_t part, size_t cell, Scope scope
   return row(part, cell, scope)[blocker / 64] >> (blocker % 64) & 1;
 }
 
+void BlockingTable::change_row(size_t part, size_t cell, Scope scope, size_t blocker, bool set) {
+  std::vector<uint64_t> words(row(part, cell, scope), row(part, cell, scope) + words_);
+  if (set) words[blocker / 64] |= uint64_t(1) << (blocker % 64);
+  else words[blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
+  const uint32_t r = store_row(words.data());
+  writable(cell)[static_cast<size_t>(scope) * names_.size() + part] = r;
+}
+
 void BlockingTable::add_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
   if (blocks(blocker, part, cell, scope)) return;  // no copy of a shared graph for nothing
-  writable(cell)[(static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64] |= uint64_t(1) << (blocker % 64);
+  change_row(part, cell, scope, blocker, true);
 }
 
 void BlockingTable::remove_blocker(size_t part, size_t cell, Scope scope, size_t blocker) {
   if (!blocks(blocker, part, cell, scope)) return;
-  writable(cell)[(static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
+  change_row(part, cell, scope, blocker, false);
 }
 
 void BlockingTable::add_blocker_everywhere(size_t part, Scope scope, size_t blocker) {
-  const size_t offset = (static_cast<size_t>(scope) * names_.size() + part) * words_ + blocker / 64;
-  for (size_t g = 0; g < users_.size(); ++g)
-    if (users_[g] > 0) graphs_[g * graph_words_ + offset] |= uint64_t(1) << (blocker % 64);
+  const size_t at = static_cast<size_t>(scope) * names_.size() + part;
+  std::unordered_map<uint32_t, uint32_t> changed;  // each row changed once
+  for (size_t g = 0; g < users_.size(); ++g) {
+    if (users_[g] == 0) continue;
+    uint32_t& r = graphs_[g * graph_rows_ + at];
+    auto [it, added] = changed.emplace(r, 0);
+    if (added) {
+      std::vector<uint64_t> words(rows_.begin() + static_cast<std::ptrdiff_t>(r * words_), rows_.begin() + static_cast<std::ptrdiff_t>((r + 1) * words_));
+      words[blocker / 64] |= uint64_t(1) << (blocker % 64);
+      it->second = store_row(words.data());
+    }
+    r = it->second;
+  }
 }
 
 bool BlockingTable::blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const {
@@ -139,14 +201,16 @@ std::vector<size_t> BlockingTable::separable(const PartSet& subset, const PartSe
   return free;
 }
 
-double BlockingTable::bytes_for(size_t parts, size_t cells, size_t graphs) {
+double BlockingTable::bytes_for(size_t parts, size_t cells, size_t graphs, size_t rows) {
   const double words = static_cast<double>(std::max<size_t>(1, (parts + 63) / 64));
+  const double row_count = rows > 0 ? static_cast<double>(rows) : 2.0 * static_cast<double>(parts) * static_cast<double>(graphs);
+  // a row: its words, its hash and two slots of the look-up
   return static_cast<double>(cells) * static_cast<double>(sizeof(DirectionCell) + sizeof(uint32_t)) +
-         2.0 * 8.0 * words * static_cast<double>(parts) * static_cast<double>(graphs);
+         2.0 * 4.0 * static_cast<double>(parts) * static_cast<double>(graphs) + row_count * (8.0 * words + 8.0 + 8.0);
 }
 
-void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where) {
-  const double need = BlockingTable::bytes_for(parts, cells, graphs);
+void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where, size_t rows) {
+  const double need = BlockingTable::bytes_for(parts, cells, graphs, rows);
   if (limit_bytes <= 0 || need <= limit_bytes) return;
   auto mib = [](double bytes) {
     std::ostringstream out;
@@ -154,7 +218,8 @@ void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_
     return out.str();
   };
   throw LimitError(where + ": the blocking table would need about " + mib(need) + " (" + std::to_string(cells) + " cells, " +
-                   std::to_string(graphs) + " distinct blocking graphs of " + std::to_string(parts) + " parts), over the memory limit of " + mib(limit_bytes) +
+                   std::to_string(graphs) + " distinct blocking graphs of " + std::to_string(parts) + " parts" +
+                   (rows > 0 ? ", " + std::to_string(rows) + " distinct rows" : "") + "), over the memory limit of " + mib(limit_bytes) +
                    ": raise --memory-limit (MiB) or use a finite direction set (--axes, --cube, --directions)");
 }
 

@@ -29,10 +29,11 @@ enum class Scope { global = 0, local = 1 };
 class BlockingTable {
  public:
   BlockingTable(std::vector<std::string> part_names, std::vector<DirectionCell> cells, bool continuous);
-  // The bytes a table of that size holds: its cells (direction, index of their graph) and
-  // `graphs` distinct blocking graphs (two bit matrices, parts x parts, one per scope).
-  static double bytes_for(size_t parts, size_t cells, size_t graphs);
-  double bytes() const { return bytes_for(names_.size(), cells_.size(), graph_count()); }
+  // The bytes a table of that size holds: its cells (direction, index of their graph),
+  // `graphs` distinct blocking graphs (a row index per part and scope) and `rows` distinct rows
+  // (parts bits each; unknown: every row of every graph distinct).
+  static double bytes_for(size_t parts, size_t cells, size_t graphs, size_t rows = 0);
+  double bytes() const { return bytes_for(names_.size(), cells_.size(), graph_count(), row_count()); }
 
   size_t part_count() const { return names_.size(); }
   size_t cell_count() const { return cells_.size(); }
@@ -62,6 +63,8 @@ class BlockingTable {
   // Distinct blocking graphs stored (cells with one graph share it; add_blocker on a shared
   // graph copies it first).
   size_t graph_count() const { return users_.size() - free_.size(); }
+  // Distinct rows stored (a part's blockers in one scope; graphs share them).
+  size_t row_count() const { return row_hashes_.size(); }
 
   // Cells in which `part` can leave the parts in `remaining` (which need not contain it).
   std::vector<size_t> removable(size_t part, const PartSet& remaining, Scope scope = Scope::global) const;
@@ -76,27 +79,36 @@ class BlockingTable {
   std::vector<DirectionCell> cells_;
   bool continuous_;
   std::vector<CellIncidence> incidences_;
-  // Sparse in cells: each cell points to one stored graph (graph_words_ words: the global rows of
-  // all parts, then the local ones), shared by every cell with that graph, so memory follows the
-  // distinct blocking situations, not the cells (issue 15). Graph 0 starts empty, shared by all.
-  size_t words_ = 1, graph_words_ = 1;
+  // Sparse in cells: each cell points to one stored graph, shared by every cell with that graph,
+  // so memory follows the distinct blocking situations, not the cells (issue 15). Sparse in
+  // rows too: a graph is the indices of its rows (the global row of every part, then the local
+  // ones), and each distinct row (words_ words) is stored once, shared by every graph that has
+  // it. Neighbouring cells differ in a few rows: a cube grid of 512 parts has as many distinct
+  // graphs as cells (62,114), 64 KiB each as bits, but few distinct rows. Rows are immutable
+  // once stored (a change stores the changed row). Graph 0 and row 0 start empty.
+  size_t words_ = 1, graph_rows_ = 2;
   std::vector<uint32_t> cell_graph_;
   std::vector<uint32_t> users_;            // cells per stored graph (0: a free slot)
   std::vector<uint32_t> free_;             // free slots
   uint32_t new_graph();
-  std::vector<uint64_t> graphs_;
+  std::vector<uint32_t> graphs_;           // graph_rows_ row indices a graph
   std::unordered_multimap<uint64_t, uint32_t> by_hash_;  // set_cell's look-up; may hold stale entries
-  uint64_t* writable(size_t cell);  // the cell's graph, copied first where shared
-  const uint64_t* graph(size_t cell) const { return graphs_.data() + cell_graph_[cell] * graph_words_; }
+  std::vector<uint64_t> rows_;             // words_ words a row
+  std::vector<uint64_t> row_hashes_;       // per row
+  std::vector<uint32_t> row_slots_;        // open addressing over row_hashes_ (UINT32_MAX: empty)
+  uint32_t store_row(const uint64_t* words);  // the index of that row, stored first if new
+  uint32_t* writable(size_t cell);  // the cell's graph, copied first where shared
+  void change_row(size_t part, size_t cell, Scope scope, size_t blocker, bool set);
+  const uint32_t* graph(size_t cell) const { return graphs_.data() + cell_graph_[cell] * graph_rows_; }
   const uint64_t* row(size_t part, size_t cell, Scope scope) const {
-    return graph(cell) + (static_cast<size_t>(scope) * names_.size() + part) * words_;
+    return rows_.data() + graph(cell)[static_cast<size_t>(scope) * names_.size() + part] * words_;
   }
 };
 
 // Throws LimitError, with the estimate, when a table of that size would pass `limit_bytes`
 // (0: no limit). Called by the engines before they allocate (with the graphs they know of: at
 // least one) and as they add graphs.
-void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where);
+void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_bytes, const std::string& where, size_t rows = 0);
 // The default memory limit: three quarters of the machine's physical memory.
 double default_memory_limit_bytes();
 

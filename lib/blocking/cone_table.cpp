@@ -314,7 +314,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       }
     }
     for (size_t c = first; c < last; ++c) table.set_cell(c, chunk.data() + (c - first) * graph_words);
-    require_table_fits(parts, cells.size(), table.graph_count(), options.memory_limit_bytes, assembly.source);
+    require_table_fits(parts, cells.size(), table.graph_count(), options.memory_limit_bytes, assembly.source, table.row_count());
     options.report.progress("cone engine: blocking graphs", last, cells.size());
   }
   apply_annotations(table, assembly);
