@@ -1,0 +1,62 @@
+#include "written_step.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <STEPCAFControl_Writer.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <gp_Ax2.hxx>
+
+#include <stdexcept>
+
+namespace apart::test {
+
+namespace {
+TopoDS_Shape cylinder(double x, double y, double z_from, double z_to, double radius) {
+  return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, z_from), gp_Dir(0, 0, 1)), radius, z_to - z_from).Shape();
+}
+TopoDS_Shape cut(const TopoDS_Shape& from, const TopoDS_Shape& away) {
+  BRepAlgoAPI_Cut op(from, away);
+  if (!op.IsDone()) throw std::runtime_error("OpenCASCADE's cut failed");
+  return op.Shape();
+}
+}  // namespace
+
+void write_step(const std::string& path, const std::vector<StepSolid>& solids) {
+  Handle(TDocStd_Document) doc;
+  XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+  Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+  const TDF_Label root = shapes->NewShape();
+  TDataStd_Name::Set(root, "written");
+  for (const StepSolid& s : solids) {
+    TopoDS_Shape shape;
+    if (s.tube) {
+      shape = cut(cylinder(s.centre[0], s.centre[1], s.z_from, s.z_to, s.outer), cylinder(s.centre[0], s.centre[1], s.z_from - 1, s.z_to + 1, s.inner));
+    } else {
+      shape = BRepPrimAPI_MakeBox(gp_Pnt(s.lo[0], s.lo[1], s.lo[2]), gp_Pnt(s.hi[0], s.hi[1], s.hi[2])).Shape();
+      for (const StepSolid::Cylinder& h : s.holes) shape = cut(shape, cylinder(h.x, h.y, h.z_from, h.z_to, h.radius));
+    }
+    const TDF_Label part = shapes->AddShape(shape, false);
+    TDataStd_Name::Set(part, TCollection_ExtendedString(s.name.c_str(), true));
+    const TDF_Label instance = shapes->AddComponent(root, part, TopLoc_Location());
+    TDataStd_Name::Set(instance, TCollection_ExtendedString((s.name + "-1").c_str(), true));
+  }
+  shapes->UpdateAssemblies();
+  // The writer's statistics go to the default messenger's printers: none while it writes.
+  const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
+  const Message_SequenceOfPrinters printers = messenger->Printers();
+  messenger->ChangePrinters().Clear();
+  STEPCAFControl_Writer writer;
+  writer.SetNameMode(true);
+  const bool written = writer.Transfer(doc, STEPControl_AsIs) && writer.Write(path.c_str()) == IFSelect_RetDone;
+  for (Message_SequenceOfPrinters::Iterator it(printers); it.More(); it.Next()) messenger->AddPrinter(it.Value());
+  if (!written) throw std::runtime_error("OpenCASCADE could not write " + path);
+}
+
+}  // namespace apart::test
