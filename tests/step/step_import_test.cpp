@@ -386,81 +386,72 @@ TEST(DropJoints, TheNamedPairIsLeftOutAndTheRestKept) {
 namespace apart {
 namespace {
 
-// An insert pressed into a printed body, written as a CAD system exports it (OpenCASCADE here):
-// the body's blind hole of radius 2 from the top, the insert a tube of outer radius 2.05 in it
-// (its 0.05 mm interference is material of both in the tessellation), bore 1.5. From STEP to the
-// blocking table: the insert's name and the body's bore give the fit and its axis out of the
-// hole's open side (+z) and the tool 'heat'; along +z the insert leaves and along -z the body
-// slides off it, along every other axis each holds the other. Without the inference the overlap
-// is refused, not planned through.
-TEST(InsertsFromStep, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
-  test::StepSolid body{"printed body", {0, 0, 0}, {20, 20, 10}, {{10, 10, 4, 11, 2.0}}};
-  test::StepSolid insert;
-  insert.name = "M3 heat set insert", insert.tube = true, insert.centre[0] = 10, insert.centre[1] = 10;
-  insert.z_from = 5, insert.z_to = 10, insert.outer = 2.05, insert.inner = 1.5;
-  const std::string step = test::scratch_dir() + "/insert.step";
-  test::write_step(step, {body, insert});
-
+// A part pressed into another, written as a CAD system exports it (OpenCASCADE here): the host's
+// blind hole of radius 2 from the top (z = 4 to 10), the pressed part a tube of outer radius
+// 2.05 in it (its 0.05 mm interference is material of both in the tessellation), z = 5 to 10.
+// Loaded from the STEP file with the joints inferred, a table on the axes.
+struct PressedIn {
+  LoadedProblem loaded;
+  std::vector<std::string> messages;
+  size_t pressed = 0, host = 0;
+};
+PipelineOptions pressed_in_options(const std::string& host, const std::string& pressed, double bore) {
+  test::StepSolid body{host, {0, 0, 0}, {20, 20, 10}, {{10, 10, 4, 11, 2.0}}};
+  test::StepSolid tube;
+  tube.name = pressed, tube.tube = true, tube.centre[0] = 10, tube.centre[1] = 10;
+  tube.z_from = 5, tube.z_to = 10, tube.outer = 2.05, tube.inner = bore;
+  const std::string step = test::scratch_dir() + "/pressed-in.step";
+  test::write_step(step, {body, tube});
   PipelineOptions o;
   o.input.path = step;
   o.input.infer_joints = true;
   o.input.deflection = 0.05;
   o.table.directions = DirectionSet::axes;
-  std::vector<std::string> messages;
+  return o;
+}
+void load_pressed_in(PressedIn& out, const PipelineOptions& o, const std::string& host, const std::string& pressed) {
   Reporter report;
-  report.on_message = [&](const std::string& stage, const std::string& text) { messages.push_back(stage + ": " + text); };
-  const LoadedProblem loaded = load_problem(o, "", report);
-  const Assembly& a = *loaded.assembly;
-  const auto insert_part = a.find("M3 heat set insert-1"), body_part = a.find("printed body-1");
-  ASSERT_TRUE(insert_part && body_part) << ::testing::PrintToString(messages);
-  ASSERT_EQ(a.annotations.size(), 1u) << ::testing::PrintToString(messages);
+  report.on_message = [&](const std::string& stage, const std::string& text) { out.messages.push_back(stage + ": " + text); };
+  out.loaded = load_problem(o, "", report);
+  const Assembly& a = *out.loaded.assembly;
+  ASSERT_TRUE(a.find(pressed + "-1") && a.find(host + "-1")) << ::testing::PrintToString(out.messages);
+  out.pressed = *a.find(pressed + "-1"), out.host = *a.find(host + "-1");
+  // The fit, out of the hole's open side; along +z the pressed part leaves, along -z the host
+  // slides off it, along every other axis each holds the other.
+  ASSERT_EQ(a.annotations.size(), 1u) << ::testing::PrintToString(out.messages);
   EXPECT_EQ(a.annotations[0].kind, "fit");
-  EXPECT_EQ(a.annotations[0].first, "M3 heat set insert-1");
-  EXPECT_EQ(a.annotations[0].second, "printed body-1");
+  EXPECT_EQ(a.annotations[0].first, pressed + "-1");
+  EXPECT_EQ(a.annotations[0].second, host + "-1");
   ASSERT_TRUE(a.annotations[0].axis);
   EXPECT_EQ(*a.annotations[0].axis, (Vec3{0, 0, 1}));
-  EXPECT_EQ(a.parts[*insert_part].tool, "heat");
-  const BlockingTable& t = *loaded.table;
+  const BlockingTable& t = *out.loaded.table;
   for (size_t c = 0; c < t.cell_count(); ++c) {
     const Vec3& d = t.cells()[c].representative;
-    EXPECT_EQ(t.blocks(*body_part, *insert_part, c, Scope::global), d != (Vec3{0, 0, 1})) << to_string(d);
-    EXPECT_EQ(t.blocks(*insert_part, *body_part, c, Scope::global), d != (Vec3{0, 0, -1})) << to_string(d);
+    EXPECT_EQ(t.blocks(out.host, out.pressed, c, Scope::global), d != (Vec3{0, 0, 1})) << to_string(d);
+    EXPECT_EQ(t.blocks(out.pressed, out.host, c, Scope::global), d != (Vec3{0, 0, -1})) << to_string(d);
   }
+}
+
+// A heat-set insert: its name and the body's bore give the fit and the tool 'heat'. Without the
+// inference the overlap is refused, not planned through.
+TEST(InsertsFromStep, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
+  const PipelineOptions o = pressed_in_options("printed body", "M3 heat set insert", 1.5);
+  PressedIn p;
+  load_pressed_in(p, o, "printed body", "M3 heat set insert");
+  ASSERT_FALSE(HasFatalFailure());
+  EXPECT_EQ(p.loaded.assembly->parts[p.pressed].tool, "heat");
   PipelineOptions plain = o;
   plain.input.infer_joints = false;
   EXPECT_NE(test::input_error_of([&] { load_problem(plain); }).find("overlapping part pair"), std::string::npos);
 }
 
 // The same geometry as a bearing pressed into a housing: a press fit, confirmed by the exact
-// check's overlap, out of the bore's open side (+z) with the tool 'press'.
+// check's overlap, with the tool 'press'.
 TEST(PressFitsFromStep, ABearingPressedIntoItsHousingLeavesAlongTheBoreWithAPress) {
-  test::StepSolid housing{"housing", {0, 0, 0}, {20, 20, 10}, {{10, 10, 4, 11, 2.0}}};
-  test::StepSolid bearing;
-  bearing.name = "bearing", bearing.tube = true, bearing.centre[0] = 10, bearing.centre[1] = 10;
-  bearing.z_from = 5, bearing.z_to = 10, bearing.outer = 2.05, bearing.inner = 1.0;
-  const std::string step = test::scratch_dir() + "/bearing.step";
-  test::write_step(step, {housing, bearing});
-  PipelineOptions o;
-  o.input.path = step;
-  o.input.infer_joints = true;
-  o.input.deflection = 0.05;
-  o.table.directions = DirectionSet::axes;
-  std::vector<std::string> messages;
-  Reporter report;
-  report.on_message = [&](const std::string& stage, const std::string& text) { messages.push_back(stage + ": " + text); };
-  const LoadedProblem loaded = load_problem(o, "", report);
-  const Assembly& a = *loaded.assembly;
-  ASSERT_EQ(a.annotations.size(), 1u) << ::testing::PrintToString(messages);
-  EXPECT_EQ(a.annotations[0].kind, "fit");
-  EXPECT_EQ(a.annotations[0].first, "bearing-1");
-  EXPECT_EQ(a.annotations[0].second, "housing-1");
-  ASSERT_TRUE(a.annotations[0].axis);
-  EXPECT_EQ(*a.annotations[0].axis, (Vec3{0, 0, 1}));
-  EXPECT_EQ(a.parts[*a.find("bearing-1")].tool, "press");
-  const BlockingTable& t = *loaded.table;
-  const size_t b = *a.find("bearing-1"), h = *a.find("housing-1");
-  for (size_t c = 0; c < t.cell_count(); ++c)
-    EXPECT_EQ(t.blocks(h, b, c, Scope::global), t.cells()[c].representative != (Vec3{0, 0, 1})) << to_string(t.cells()[c].representative);
+  PressedIn p;
+  load_pressed_in(p, pressed_in_options("housing", "bearing", 1.0), "housing", "bearing");
+  ASSERT_FALSE(HasFatalFailure());
+  EXPECT_EQ(p.loaded.assembly->parts[p.pressed].tool, "press");
 }
 
 }  // namespace
