@@ -21,7 +21,9 @@ cmake --build "$build" -j"$jobs"
 echo "sanitize: built in $(( $(date +%s) - start )) s" >&2
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# The Chromium page test and the heavy integration tests are left to the ordinary run (the
+# The Chromium page test, the STEP tests (LeakSanitizer reports allocations made inside
+# OpenCASCADE, e.g. its meshing's Poly_PolygonOnTriangulation, as leaked) and the heavy
+# integration tests are left to the ordinary run (the
 # heavier stick-maze cases too: the interlocked square-peg one runs here). So is
 # Overlap.NonManifoldIntersectionIsDecidedByNefPolyhedra: on its input (an intersection that is no
 # manifold) CGAL 5.5's corefinement returns false at once in the release build, but in this clang

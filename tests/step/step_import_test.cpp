@@ -434,7 +434,7 @@ void load_pressed_in(PressedIn& out, const PipelineOptions& o, const std::string
 
 // A heat-set insert: its name and the body's bore give the fit and the tool 'heat'. Without the
 // inference the overlap is refused, not planned through.
-TEST(InsertsFromStep, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
+TEST(StepJoints, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
   const PipelineOptions o = pressed_in_options("printed body", "M3 heat set insert", 1.5);
   PressedIn p;
   load_pressed_in(p, o, "printed body", "M3 heat set insert");
@@ -447,7 +447,7 @@ TEST(InsertsFromStep, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
 
 // The same geometry as a bearing pressed into a housing: a press fit, confirmed by the exact
 // check's overlap, with the tool 'press'.
-TEST(PressFitsFromStep, ABearingPressedIntoItsHousingLeavesAlongTheBoreWithAPress) {
+TEST(StepJoints, ABearingPressedIntoItsHousingLeavesAlongTheBoreWithAPress) {
   PressedIn p;
   load_pressed_in(p, pressed_in_options("housing", "bearing", 1.0), "housing", "bearing");
   ASSERT_FALSE(HasFatalFailure());
