@@ -61,7 +61,12 @@ int sign_of(const Small& a, const Small& b) {  // coordinates below 2^62: exact 
   return d > 0 ? 1 : d < 0 ? -1 : 0;
 }
 int sign_of(const IntegerVector& a, const IntegerVector& b) { return sign_of_dot(a, b); }
-std::array<double, 3> unit_of(const Small& v) { return unit(Vec3{Rational(static_cast<long>(v[0])), Rational(static_cast<long>(v[1])), Rational(static_cast<long>(v[2]))}); }
+std::array<double, 3> unit_of(const Small& v) {
+  std::array<double, 3> u{static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])};
+  const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& c : u) c /= length;
+  return u;
+}
 std::array<double, 3> unit_of(const IntegerVector& v) { return unit(v.to_vec()); }
 
 template <class V>
