@@ -23,6 +23,7 @@ set(APART_TEST_SOURCES
   geometry/clearance_test.cpp
   geometry/repair_test.cpp
   geometry/blocking_cone_test.cpp
+  geometry/merge_convex_pieces_test.cpp
   geometry/mesh_blocking_test.cpp
   geometry/visibility_test.cpp
   blocking/annotations_test.cpp

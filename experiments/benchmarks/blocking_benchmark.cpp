@@ -23,6 +23,9 @@ namespace {
 
 void report(benchmark::State& state, const ConeTableStats& s, const BlockingTable& t) {
   state.counters["pieces"] = static_cast<double>(s.pieces);
+  state.counters["merged_pieces"] = static_cast<double>(s.merged_pieces);
+  state.counters["hull_pairs"] = static_cast<double>(s.hull_pairs);
+  state.counters["coned_pairs"] = static_cast<double>(s.coned_pairs);
   state.counters["piece_pairs"] = static_cast<double>(s.piece_pairs);
   state.counters["kept_cones"] = static_cast<double>(s.kept_cones);
   state.counters["cells"] = static_cast<double>(t.cell_count());
@@ -35,17 +38,22 @@ void report(benchmark::State& state, const ConeTableStats& s, const BlockingTabl
   if (s.cone_arcs) state.counters["pairs_s"] = s.pairs_seconds, state.counters["overlay_s"] = s.overlay_seconds;
 }
 
-// `region_boundaries` off: the cells of every cone circle (the engine before issue 15), beside the
-// default in the same run.
-void cone_table(benchmark::State& state, const Assembly& a, bool region_boundaries = true) {
+// `region_boundaries` off: the cells of every cone circle from every piece pair as given (the
+// engine before issue 15); `shortcuts` off: the region boundaries from every piece pair as given
+// (no merged pieces, no pairs decided by their hulls). Each beside the default in the same run.
+void cone_table(benchmark::State& state, const Assembly& a, bool region_boundaries = true, bool shortcuts = true) {
+  std::optional<BlockingTable> last;
   for (auto _ : state) {
     ConeTableStats stats;
-    BlockingTable t = build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries});
-    benchmark::DoNotOptimize(t);
-    report(state, stats, t);
+    last.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries,
+                                                   .merge_pieces = shortcuts && region_boundaries,
+                                                   .hull_shortcut = shortcuts && region_boundaries}));
+    benchmark::DoNotOptimize(*last);
+    report(state, stats, *last);
     state.SetComplexityN(static_cast<int64_t>(stats.piece_pairs));
   }
   state.counters["parts"] = static_cast<double>(a.parts.size());
+  if (last) state.counters["regions"] = static_cast<double>(ndbg_regions(*last).size());  // not timed
 }
 
 // `small_integers` off: the interval filter and GMP on every pair (the engine before the 128-bit
@@ -74,6 +82,8 @@ void BM_ConesAllCircles_CubeGrid(benchmark::State& s) { cone_table(s, datasets::
 void BM_ConesAllCircles_PlateStack(benchmark::State& s) { cone_table(s, datasets::plate_stack(static_cast<int>(s.range(0))), false); }
 void BM_ConesAllCircles_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0))), false); }
 void BM_ConesAllCircles_LogCabin(benchmark::State& s) { cone_table(s, datasets::log_cabin(static_cast<int>(s.range(0))), false); }
+void BM_ConesEveryPair_Woodpile(benchmark::State& s) { cone_table(s, datasets::woodpile(static_cast<int>(s.range(0))), true, false); }
+void BM_ConesEveryPair_LogCabin(benchmark::State& s) { cone_table(s, datasets::log_cabin(static_cast<int>(s.range(0))), true, false); }
 void BM_Cones_RandomCells(benchmark::State& s) {
   std::mt19937 rng(1);
   cone_table(s, datasets::random_assembly(rng, {static_cast<int>(s.range(0)), static_cast<int>(s.range(0)), false, false}));
@@ -88,7 +98,7 @@ void stick_maze(benchmark::State& state, bool region_boundaries) {
     ConeTableStats stats;
     std::optional<BlockingTable> built;
     try {
-      built.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries, .memory_limit_bytes = default_memory_limit_bytes()}));
+      built.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries, .merge_pieces = region_boundaries, .hull_shortcut = region_boundaries, .memory_limit_bytes = default_memory_limit_bytes()}));
     } catch (const LimitError& e) {
       state.SkipWithError(e.what());
       break;
@@ -135,13 +145,15 @@ void BM_Meshes26Filter_BoltedPlates(benchmark::State& s) {
 
 // The continuous cells grow with the planes of the global cones of pieces far apart.
 BENCHMARK(BM_Cones_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
-BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_Cones_PlateStack)->DenseRange(1, 4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_CubeGrid)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_PlateStack)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_ConesAllCircles_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesEveryPair_Woodpile)->DenseRange(3, 18, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
+BENCHMARK(BM_ConesEveryPair_LogCabin)->DenseRange(6, 24, 6)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_RandomCells)->RangeMultiplier(2)->Range(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Cones_StickMaze)->ArgsProduct({{4, 8, 16, 32}, {1, 0}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 // The engine before issue 15 on the square-peg maze (issue 15 saw it pass 7.8 GB in 300 s; the

@@ -380,6 +380,31 @@ std::vector<GreatArc> cone_boundary_arcs(const std::vector<Vec3>& given) {
   return ConeRims<mpz_class>::arcs(big);
 }
 
+bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& whole) {
+  auto covered = [&](const Vec3& d) { return std::any_of(parts.begin(), parts.end(), [&](const BlockingCone& c) { return c.contains(d); }); };
+  if (!whole.rays.empty()) {
+    // First a few directions inside whole (the rays' sum, and near each ray): each must be
+    // inside a part. Most covers that fail, fail here, without the arrangement.
+    Vec3 centre{0, 0, 0};
+    for (const Vec3& r : whole.rays) centre = centre + r;
+    if (!covered(centre)) return false;
+    for (const Vec3& r : whole.rays)
+      if (!covered(centre + Rational(8) * r)) return false;
+  }
+  std::vector<GreatArc> arcs = cone_boundary_arcs(whole.normals);
+  if (arcs.empty()) return true;  // an empty cone
+  for (const BlockingCone& c : parts) {
+    if (c.normals.empty()) continue;
+    std::vector<GreatArc> own = cone_boundary_arcs(c.normals);
+    arcs.insert(arcs.end(), own.begin(), own.end());
+  }
+  const SphereArrangement arrangement = arrange_great_arcs(arcs);
+  auto same = [&](const Vec3& d) { return covered(d) == whole.contains(d); };
+  return std::all_of(arrangement.faces.begin(), arrangement.faces.end(), [&](const auto& f) { return same(f.interior); }) &&
+         std::all_of(arrangement.edges.begin(), arrangement.edges.end(), [&](const auto& e) { return same(e.interior); }) &&
+         std::all_of(arrangement.vertices.begin(), arrangement.vertices.end(), [&](const auto& v) { return same(v.point); });
+}
+
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones) {
   BoundaryCells out;
   std::vector<RegionBoundary> kept(pair_cones.size());

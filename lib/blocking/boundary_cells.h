@@ -43,6 +43,13 @@ struct BoundaryCells {
 // exact tests to try. Far piece pairs of two parts give many nested cones: most go here.
 std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones);
 
+// Whether the open cones `parts`, each inside the open convex cone `whole`, cover it: then their
+// union is `whole` exactly. Decided on the arrangement of all their rims and whole's: on each of
+// its cells (faces, edges, vertices) both sides are constant, so comparing them at the cells'
+// exact representatives compares them everywhere, seams between the parts included. `whole`'s
+// rays, where given (a pointed cone), let a few directions inside it rule a cover out first.
+bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& whole);
+
 // One entry per unordered part pair: the cones of the first part (obstacle) against the second
 // (moving); the reverse sense is implied. Cones without normals block nothing and are skipped.
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones);

@@ -6,6 +6,7 @@
 #include "core/integer_vector.h"
 #include "core/parallel.h"
 #include "geometry/blocking_cone.h"
+#include "geometry/merge_convex_pieces.h"
 #include "model/check_topology.h"
 
 
@@ -13,6 +14,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <set>
 #include <unordered_map>
 
 namespace apart {
@@ -85,6 +88,64 @@ std::vector<CellIncidence> circle_incidences(size_t cells) {
   return out;
 }
 
+// A part's convex hull, and which of its pieces hold a vertex of it.
+struct PartHull {
+  ConvexPiece hull;
+  IntegerPiece integers;
+  std::vector<size_t> extreme;
+  Vec3 lo, hi;  // bounding box
+  bool apart_from(const PartHull& o) const {  // the boxes strictly apart along an axis
+    for (int c = 0; c < 3; ++c)
+      if (hi[c] < o.lo[c] || o.hi[c] < lo[c]) return true;
+    return false;
+  }
+};
+
+PartHull part_hull(const std::vector<ConvexPiece>& pieces) {
+  std::vector<Vec3> all;
+  for (const ConvexPiece& p : pieces) all.insert(all.end(), p.vertices.begin(), p.vertices.end());
+  PartHull out;
+  if (all.size() < 4) return out;
+  out.hull.vertices = convex_hull_mesh(all).vertices;
+  out.lo = out.hi = all.front();
+  for (const Vec3& v : all)
+    for (int c = 0; c < 3; ++c) out.lo[c] = std::min(out.lo[c], v[c]), out.hi[c] = std::max(out.hi[c], v[c]);
+  out.integers = integer_piece(out.hull);
+  std::set<std::string> corners;
+  for (const Vec3& v : out.hull.vertices) corners.insert(to_string(v));
+  for (size_t k = 0; k < pieces.size(); ++k)
+    if (std::any_of(pieces[k].vertices.begin(), pieces[k].vertices.end(), [&](const Vec3& v) { return corners.count(to_string(v)) > 0; }))
+      out.extreme.push_back(k);
+  return out;
+}
+
+// Two parts apart (their hulls strictly separated) whose piece pairs block on exactly the cone of
+// their hulls K: every piece-pair cone lies in K (pieces lie in the hulls), so when the cones of
+// the pieces on the hulls' corners alone cover K (cones_cover, exact), all of them together are K
+// and the pair blocks exactly on K, globally only (nothing touches). Far parts of many pieces
+// (a plate of a stack against one two plates up) then cost a few piece pairs, not all of them.
+// Empty when the hulls touch or interleave, or the corner pieces leave part of K uncovered (then
+// `failures` counts one: the cover's arrangement was paid for nothing).
+std::optional<BlockingCone> hull_shortcut(const std::vector<ConvexPiece>& obstacle, const std::vector<ConvexPiece>& moving,
+                                          const PartHull& obstacle_hull, const PartHull& moving_hull,
+                                          const std::vector<IntegerPiece>& obstacle_integers, const std::vector<IntegerPiece>& moving_integers,
+                                          size_t& failures) {
+  const size_t corner_pairs = obstacle_hull.extreme.size() * moving_hull.extreme.size();
+  if (corner_pairs == 0 || 2 * corner_pairs > obstacle.size() * moving.size()) return std::nullopt;  // no gain
+  // Hulls apart whose boxes meet are rare; the boxes rule out neighbours without a 3D hull.
+  if (!obstacle_hull.apart_from(moving_hull)) return std::nullopt;
+  BlockingCone whole = blocking_cone_3(obstacle_hull.hull, moving_hull.hull, obstacle_hull.integers, moving_hull.integers);
+  if (whole.relation != PieceRelation::separate) return std::nullopt;
+  std::vector<BlockingCone> corners;
+  for (size_t a : obstacle_hull.extreme)
+    for (size_t b : moving_hull.extreme) corners.push_back(blocking_cone_3(obstacle[a], moving[b], obstacle_integers[a], moving_integers[b]));
+  if (!cones_cover(corners, whole)) {
+    ++failures;
+    return std::nullopt;
+  }
+  return whole;
+}
+
 }  // namespace
 
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats,
@@ -96,8 +157,12 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {
     options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
-    pieces.push_back(convex_pieces(part, assembly.dimension, assembly.source));
-    st.pieces += pieces.back().size();
+    std::vector<ConvexPiece> own = convex_pieces(part, assembly.dimension, assembly.source);
+    const size_t given = own.size();
+    if (options.merge_pieces) own = merge_convex_pieces(std::move(own), assembly.dimension);
+    st.merged_pieces += given - own.size();
+    st.pieces += own.size();
+    pieces.push_back(std::move(own));
   }
   options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
   std::vector<std::vector<IntegerPiece>> integers(pieces.size());
@@ -105,14 +170,18 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     parallel_for(pieces.size(), [&](size_t i) {
       for (const ConvexPiece& piece : pieces[i]) integers[i].push_back(integer_piece(piece));
     });
+  // The whole parts' hulls too, for the pairs they decide (hull_shortcut below).
+  const bool continuous = directions.empty();
+  const bool drop_masked = continuous && assembly.dimension == 3 && options.region_boundaries;
+  const bool use_hulls = assembly.dimension == 3 && options.hull_shortcut;
+  std::vector<PartHull> hulls(pieces.size());
+  if (use_hulls) parallel_for(pieces.size(), [&](size_t i) { hulls[i] = part_hull(pieces[i]); });
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
   // Part pair by part pair, every piece pair's cone, computed in parallel (independent exact
   // hulls). With region boundaries, the cones another cone of the pair masks go at once
   // (masked_cones: they change no blocking), so far-apart parts' many nested cones never pile up.
-  const bool continuous = directions.empty();
-  const bool drop_masked = continuous && assembly.dimension == 3 && options.region_boundaries;
   size_t total_pairs = 0;
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j) total_pairs += pieces[i].size() * pieces[j].size();
@@ -123,10 +192,32 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<std::vector<Cap>> pair_caps;            // their caps (from the rays, before they go)
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
-  size_t done = 0;
+  size_t done = 0, hull_failures = 0;
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j) {
       const size_t nb = pieces[j].size(), count = pieces[i].size() * nb;
+      // Tried while it pays: where the corner pieces seldom cover (parts that interleave, as the
+      // stick maze's sticks with their pegs and holes), each failed cover costs an arrangement.
+      if (use_hulls && hull_failures <= 16 + 4 * st.hull_pairs) {
+        std::optional<BlockingCone> whole = hull_shortcut(pieces[i], pieces[j], hulls[i], hulls[j], integers[i], integers[j], hull_failures);
+        if (whole) {
+          pairs.push_back({i, j, {}});
+          pairs.push_back({j, i, {}});
+          std::vector<std::array<double, 3>> corners;
+          for (const Vec3& r : whole->rays) corners.push_back(unit(r));
+          pair_caps.push_back({corners.empty() ? Cap{} : cap_around(corners)});
+          whole->rays = {};
+          st.planes += whole->normals.size();
+          if (!drop_masked) normals.insert(normals.end(), whole->normals.begin(), whole->normals.end());
+          pair_cones.push_back({std::move(*whole)});
+          ++st.kept_cones, ++st.hull_pairs;
+          st.coned_pairs += hulls[i].extreme.size() * hulls[j].extreme.size();
+          done += count;
+          options.report.progress("cone engine: piece pairs", done, total_pairs);
+          continue;
+        }
+      }
+      st.coned_pairs += count;
       std::vector<BlockingCone> cones(count);
       constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
       for (size_t from = 0; from < count; from += kChunk) {
@@ -263,6 +354,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       for (uint32_t d : near)
         if (std::all_of(cone.faces.begin(), cone.faces.end(), [&](const auto& face) { return sign(plane_index.planes[face.first], d) == -face.second; }))
           cone.inside.push_back(d);
+      std::sort(cone.inside.begin(), cone.inside.end());  // read in cell order, chunk after chunk
     });
     parallel_for(plane_index.planes.size(), [&](size_t k) {
       if (!wide_plane[k]) return;

@@ -13,6 +13,13 @@ struct ConeTableOptions {
   // the arrangement of every cone's bounding great circles (blocking/direction_cells.h), the
   // engine before issue 15, kept to check the new one against and to measure it beside.
   bool region_boundaries = true;
+  // Merge a part's convex pieces whose union is convex (geometry/merge_convex_pieces.h) before
+  // coning: the same table from fewer piece pairs. Off: the pieces as given or decomposed.
+  bool merge_pieces = true;
+  // 3D: a part pair whose hulls are apart blocks on its hulls' cone when the cones of its corner
+  // pieces cover that cone (cone_table.cpp, hull_shortcut); its other piece pairs are not coned.
+  // Off: every piece pair coned (and, with region_boundaries off, the engine before issue 15).
+  bool hull_shortcut = true;
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.
   double memory_limit_bytes = 0;
@@ -23,6 +30,8 @@ struct ConeTableOptions {
 
 struct ConeTableStats {
   size_t pieces = 0, piece_pairs = 0, contacts = 0, planes = 0;
+  size_t merged_pieces = 0;  // pieces merged into others (merge_pieces)
+  size_t hull_pairs = 0, coned_pairs = 0;  // part pairs decided by their hulls; piece pairs coned
   size_t kept_cones = 0;  // region boundaries: the cones left after masked_cones (all otherwise)
   size_t cone_arcs = 0, boundary_arcs = 0;  // region boundaries: all face arcs, the ones kept
   double pairs_seconds = 0, overlay_seconds = 0;  // region boundaries: per part pair, their overlay

@@ -34,7 +34,6 @@ uint32_t DirectionIndex::build(uint32_t begin, uint32_t end) {
 }
 
 void DirectionIndex::candidates(const Cap& cap, std::vector<uint32_t>& out) const {
-  const size_t first = out.size();
   if (cap.whole()) {
     for (uint32_t k = 0; k < units_.size(); ++k) out.push_back(k);
     return;
@@ -60,7 +59,6 @@ void DirectionIndex::candidates(const Cap& cap, std::vector<uint32_t>& out) cons
     }
     stack.push_back(node.left), stack.push_back(node.right);
   }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
 }  // namespace apart

@@ -15,8 +15,8 @@ namespace apart {
 class DirectionIndex {
  public:
   explicit DirectionIndex(std::vector<std::array<double, 3>> units);
-  // Appends, in ascending order, every index whose unit vector may lie in `cap` (all of them
-  // for a whole-sphere cap).
+  // Appends every index whose unit vector may lie in `cap` (all of them, ascending, for a
+  // whole-sphere cap), in the tree's order: a caller sorts what it keeps of them (fewer).
   void candidates(const Cap& cap, std::vector<uint32_t>& out) const;
 
  private:

@@ -314,6 +314,33 @@ BlockingCone blocking_cone_3_from_hull(const ConvexPiece& obstacle, const Convex
 }
 
 TriangleMesh convex_hull_mesh(const std::vector<Vec3>& points) {
+  if (std::all_of(points.begin(), points.end(), [](const Vec3& p) { return is_double(p.x) && is_double(p.y) && is_double(p.z); })) {
+    // Doubles: the hull's combinatorics from Epick's exact predicates; its vertices are input
+    // points, looked up again as exact rationals.
+    using IK = CGAL::Epick;
+    std::map<std::array<double, 3>, size_t> index;
+    std::vector<IK::Point_3> input;
+    for (size_t k = 0; k < points.size(); ++k) {
+      std::array<double, 3> c{points[k].x.get_d(), points[k].y.get_d(), points[k].z.get_d()};
+      if (index.emplace(c, k).second) input.emplace_back(c[0], c[1], c[2]);
+    }
+    CGAL::Surface_mesh<IK::Point_3> hull;
+    CGAL::convex_hull_3(input.begin(), input.end(), hull);
+    TriangleMesh out;
+    std::map<CGAL::Surface_mesh<IK::Point_3>::Vertex_index, uint32_t> vertex;
+    for (auto v : hull.vertices()) {
+      vertex[v] = static_cast<uint32_t>(out.vertices.size());
+      const IK::Point_3& p = hull.point(v);
+      out.vertices.push_back(points[index.at({p.x(), p.y(), p.z()})]);
+    }
+    for (auto f : hull.faces()) {
+      std::array<uint32_t, 3> t{};
+      size_t k = 0;
+      for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) t[k++] = vertex[v];
+      out.triangles.push_back(t);
+    }
+    return out;
+  }
   std::vector<cgal::Point> input;
   for (const Vec3& p : points) input.push_back(cgal::to_point(p));
   cgal::Mesh hull;

@@ -95,6 +95,25 @@ TEST(SphereArrangement, OverlappingArcsOfOneCircleCutLikeTheirUnion) {
   EXPECT_EQ(round.faces.size(), 2u);
 }
 
+TEST(BoundaryCells, ConesCoverAConeOnlyWithTheirSeams) {
+  auto cone = [](std::vector<Vec3> normals) {
+    BlockingCone c;
+    c.normals = std::move(normals);
+    return c;
+  };
+  const BlockingCone octant = cone({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}});
+  // The octant cut along x = y: two open halves that leave the plane between them uncovered.
+  const BlockingCone below = cone({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}, {-1, 1, 0}}), above = cone({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}, {1, -1, 0}});
+  // y/2 < x < 2y: across the seam.
+  const BlockingCone across = cone({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}, {1, -2, 0}, {-2, 1, 0}});
+  EXPECT_TRUE(cones_cover({octant}, octant));
+  EXPECT_FALSE(cones_cover({below, above}, octant));
+  EXPECT_TRUE(cones_cover({below, above, across}, octant));
+  EXPECT_TRUE(cones_cover({across, above, below}, octant));
+  EXPECT_FALSE(cones_cover({below, across}, octant));
+  EXPECT_FALSE(cones_cover({}, octant));
+}
+
 TEST(BoundaryCells, RimsOfOneCone) {
   // The cone of directions with x > 0, y > 0, z > 0 (normals -x, -y, -z): three quarter arcs.
   EXPECT_EQ(cone_boundary_arcs({{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}}).size(), 3u);
@@ -131,7 +150,7 @@ Graphs graphs_of(const BlockingTable& t) {
 // The old cells refine the new ones (they cut along every circle): the set of graphs over all
 // cells and over the faces (the generic directions) must be the same, with fewer or as many cells.
 void expect_same_graphs(const Assembly& a, const std::string& name, size_t& old_cells, size_t& new_cells) {
-  BlockingTable fresh = build_cone_table(a), old = build_cone_table(a, {}, nullptr, {.region_boundaries = false});
+  BlockingTable fresh = build_cone_table(a), old = build_cone_table(a, {}, nullptr, {.region_boundaries = false, .merge_pieces = false, .hull_shortcut = false});
   Graphs g = graphs_of(fresh), h = graphs_of(old);
   EXPECT_EQ(g.all, h.all) << name;
   EXPECT_EQ(g.faces, h.faces) << name;
@@ -261,7 +280,7 @@ TEST(BoundaryCells, FreeDirectionsThatAreAVertexAnArcAndAFace) {
   }
   EXPECT_EQ(block_top, 2);
   // The same on the old cells, with the peg's vertex among many more cells.
-  BlockingTable old = build_cone_table(a, {}, nullptr, {.region_boundaries = false});
+  BlockingTable old = build_cone_table(a, {}, nullptr, {.region_boundaries = false, .merge_pieces = false, .hull_shortcut = false});
   std::vector<size_t> old_peg = old.removable(2, all);
   ASSERT_EQ(old_peg.size(), 1u);
   EXPECT_EQ(old.cells()[old_peg[0]].representative, (Vec3{0, 0, 1}));
@@ -276,7 +295,7 @@ TEST(BoundaryCells, TheMemoryLimitRefusesATableBeforeItIsBuilt) {
   EXPECT_THROW(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need / 2}), LimitError);
   EXPECT_EQ(build_cone_table(a, {}, nullptr, {.memory_limit_bytes = need}), t);
   // The arrangement of every circle is refused on its bound, before the arrangement is computed.
-  EXPECT_THROW(build_cone_table(a, {}, nullptr, {.region_boundaries = false, .memory_limit_bytes = need}), LimitError);
+  EXPECT_THROW(build_cone_table(a, {}, nullptr, {.region_boundaries = false, .merge_pieces = false, .hull_shortcut = false, .memory_limit_bytes = need}), LimitError);
 }
 
 TEST(NdbgRegions, TwoStackedBoxesHaveAnUpperALowerAndAnEquatorRegion) {

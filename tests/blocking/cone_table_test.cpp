@@ -2,10 +2,16 @@
 #include "blocking/cone_table.h"
 
 #include "blocking/separation.h"
+#include "datasets/families.h"
+#include "datasets/random_cells.h"
 #include "model/assembly_io.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <iostream>
+#include <random>
+#include <set>
 
 namespace apart {
 namespace {
@@ -117,6 +123,96 @@ TEST(ConeTable, FiniteDirectionSetsAreCellsOfTheirOwn) {
   BlockingTable t = build_cone_table(a, {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 0, 7}});
   EXPECT_FALSE(t.continuous());
   EXPECT_EQ(t.removable(1, all_parts(2)), (std::vector<size_t>{0, 3}));
+}
+
+// Two ways of building the same continuous table agree: at every cell of each (all dimensions,
+// exact representatives) its global and local blockers are those of the engine on a finite
+// direction set (every piece pair coned: the definition) at those directions, built the other
+// way; and both tables have the same set of blocking graphs over all cells and over the faces
+// (a region one of them lost, say a free opening inside a blocked cone, shows there).
+void expect_same_blocking(const Assembly& assembly, const ConeTableOptions& a, const ConeTableOptions& b, const std::string& what) {
+  auto representatives = [](const BlockingTable& t) {
+    std::vector<Vec3> out;
+    for (const DirectionCell& c : t.cells()) out.push_back(c.representative);
+    return out;
+  };
+  auto graph = [](const BlockingTable& t, size_t c) {
+    std::string key;
+    for (size_t p = 0; p < t.part_count(); ++p)
+      for (Scope s : {Scope::global, Scope::local}) key += to_string(t.blockers(p, c, s), t.part_names()) + ";";
+    return key;
+  };
+  auto graphs = [&](const BlockingTable& t, bool faces_only) {
+    std::set<std::string> out;
+    for (size_t c = 0; c < t.cell_count(); ++c)
+      if (!faces_only || t.cells()[c].dimension == 2) out.insert(graph(t, c));
+    return out;
+  };
+  auto expect_same = [&](const BlockingTable& x, const BlockingTable& y, const std::string& cells) {
+    ASSERT_EQ(x.cell_count(), y.cell_count()) << what;
+    for (size_t c = 0; c < x.cell_count(); ++c)
+      ASSERT_EQ(graph(x, c), graph(y, c)) << assembly.source << ", " << what << ", " << cells << ": along " << to_string(x.cells()[c].representative);
+  };
+  const BlockingTable with_a = build_cone_table(assembly, {}, nullptr, a), with_b = build_cone_table(assembly, {}, nullptr, b);
+  expect_same(with_a, build_cone_table(assembly, representatives(with_a), nullptr, b), "cells of the first");
+  expect_same(with_b, build_cone_table(assembly, representatives(with_b), nullptr, a), "cells of the second");
+  EXPECT_EQ(graphs(with_a, false), graphs(with_b, false)) << assembly.source << ", " << what << ": graphs of all cells";
+  EXPECT_EQ(graphs(with_a, true), graphs(with_b, true)) << assembly.source << ", " << what << ": graphs of the faces";
+}
+
+// Merging a part's convex pieces whose union is convex changes no blocking. Some pieces must merge
+// (the test could not fail else).
+TEST(ConeTable, MergedPiecesBlockAsThePiecesGiven) {
+  std::mt19937 rng(17);
+  std::vector<Assembly> cases = {datasets::woodpile(4, 3), datasets::log_cabin(4), datasets::plate_stack(2)};
+  for (int k = 0; k < 12; ++k) cases.push_back(datasets::random_assembly(rng, {5 + k % 4, 2 + k % 2, k % 2 == 0, k % 3 == 1}));
+  size_t merged = 0;
+  for (const Assembly& a : cases) {
+    ConeTableStats stats;
+    build_cone_table(a, {}, &stats);
+    merged += stats.merged_pieces;
+    expect_same_blocking(a, {}, {.merge_pieces = false}, "merged against as given");
+  }
+  EXPECT_GT(merged, 20u);
+  std::cout << "[ pieces   ] " << merged << " pieces merged\n";
+}
+
+// A part pair decided by its hulls' cone (hull_shortcut) blocks as all of its piece pairs do: plate
+// stacks (plates two apart: the corner strips cover the hulls' cone), woodpiles and log cabins
+// with layers apart, random assemblies. Some pairs must be decided so (else the test is void).
+TEST(ConeTable, PairsDecidedByTheirHullsBlockAsEveryPiecePair) {
+  std::mt19937 rng(23);
+  std::vector<Assembly> cases = {datasets::plate_stack(3), datasets::plate_stack(4), datasets::woodpile(9, 3), datasets::log_cabin(9)};
+  // A frame of eight boxes far above a small block of two: the block rises through the frame's
+  // opening, inside the hulls' cone. The frame's corner boxes alone leave the sides uncovered;
+  // so do all eight pieces (the opening): the pair must not be decided by its hulls.
+  cases.push_back(load_assembly(test::write_file("frame.yaml", R"(units: mm
+parts:
+  - name: frame
+    pieces:
+      - box: [[0, 0, 10], [1, 1, 11]]
+      - box: [[1, 0, 10], [2, 1, 11]]
+      - box: [[2, 0, 10], [3, 1, 11]]
+      - box: [[0, 1, 10], [1, 2, 11]]
+      - box: [[2, 1, 10], [3, 2, 11]]
+      - box: [[0, 2, 10], [1, 3, 11]]
+      - box: [[1, 2, 10], [2, 3, 11]]
+      - box: [[2, 2, 10], [3, 3, 11]]
+  - name: block
+    pieces:
+      - box: [[1.25, 1.25, 0], [1.5, 1.75, 0.5]]
+      - box: [[1.5, 1.25, 0], [1.75, 1.75, 0.5]]
+)")));
+  for (int k = 0; k < 10; ++k) cases.push_back(datasets::random_assembly(rng, {7 + k % 4, 3 + k % 2, k % 2 == 0, k % 3 == 1}));
+  size_t decided = 0;
+  for (const Assembly& a : cases) {
+    ConeTableStats stats;
+    build_cone_table(a, {}, &stats, {.merge_pieces = false});
+    decided += stats.hull_pairs;
+    expect_same_blocking(a, {.merge_pieces = false}, {.merge_pieces = false, .hull_shortcut = false}, "hulls against every piece pair");
+  }
+  EXPECT_GT(decided, 10u);
+  std::cout << "[ pairs    ] " << decided << " part pairs decided by their hulls\n";
 }
 
 }  // namespace

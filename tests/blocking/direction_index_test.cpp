@@ -9,7 +9,7 @@
 namespace apart {
 namespace {
 
-// The index may return more than the cap holds, never less, and in ascending order: checked
+// The index may return more than the cap holds, never less, each once: checked
 // against a scan of every direction on random directions (some repeated, some on the axes) and
 // random caps, narrow to a hemisphere, and the whole sphere.
 TEST(DirectionIndex, CandidatesHoldEveryDirectionInTheCap) {
@@ -32,7 +32,7 @@ TEST(DirectionIndex, CandidatesHoldEveryDirectionInTheCap) {
     cap.radius = trial == 0 ? 4 : radius(random);
     std::vector<uint32_t> candidates;
     index.candidates(cap, candidates);
-    ASSERT_TRUE(std::is_sorted(candidates.begin(), candidates.end()));
+    std::sort(candidates.begin(), candidates.end());  // returned in the tree's order
     ASSERT_EQ(std::adjacent_find(candidates.begin(), candidates.end()), candidates.end());
     for (uint32_t k = 0; k < units.size(); ++k) {
       const auto& u = units[k];
