@@ -1,6 +1,7 @@
 # The MG17 10:1 planetary gearbox (MG17-G10.step, MIT, see README.md) for apart inspect and plan.
 step: MG17-G10.step
 deflection: 0.03       # coarser tessellations make the housing's curved faces cut each other
+codepage: gb           # the circlip's name "Φ10Circlip" is written in GB2312, not in STEP's escapes
 joints: inferred       # the eight M3 screws and the circlip, from the B-rep's cylinders
 repair: [all]          # ten collapsed triangles of the housing
 parts:

@@ -1,5 +1,7 @@
 #include "model/assembly_io.h"
 
+#include "model/step_code_page.h"
+
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/output_file.h"
@@ -271,7 +273,7 @@ class Reader {
   // An assembly file over a STEP file's geometry: its keys applied to the imported parts.
   void annotate_step(const YAML::Node& root, Assembly& a) const {
     allow_keys(root,
-               {"step", "deflection", "angular", "exclude", "joints", "drop_joints", "keep_together", "parts", "annotations", "clearance",
+               {"step", "deflection", "angular", "codepage", "exclude", "joints", "drop_joints", "keep_together", "parts", "annotations", "clearance",
                 "repair", "directions", "targets", "description"},
                "assembly over a STEP file");
     if (root["directions"]) a.candidate_directions.clear();  // the file's set replaces the STEP's axes and normals
@@ -343,6 +345,11 @@ class Reader {
     };
     g.deflection = tolerance("deflection");
     g.angular = tolerance("angular");
+    if (root["codepage"]) {
+      g.codepage = text(root["codepage"]);
+      if (!opencascade_code_page(*g.codepage))
+        fail(root["codepage"], "unknown code page '" + *g.codepage + "' (known: " + step_code_page_names() + ")");
+    }
     if (root["joints"]) {
       const std::string which = text(root["joints"]);
       if (which != "inferred" && which != "none") fail(root["joints"], "joints is inferred or none, not '" + which + "'");

@@ -29,13 +29,15 @@ inline constexpr const char* kMeshFolderSidecar = "apart.yaml";
 Assembly load_mesh_folder(const std::string& dir, const Reporter& report = {});
 
 // An assembly file may take its geometry from a STEP file: `step: FILE` (relative to the file),
-// optional `deflection` and `angular` (its tessellation, overridden by the flags), `exclude`
+// optional `deflection` and `angular` (its tessellation, overridden by the flags), `codepage`
+// (of its names, as --codepage), `exclude`
 // (parts left out) and `joints` (inferred or none), and the keys of an assembly file but `units` and `dimension` (a STEP
 // assembly is 3D, in mm) and `parts`, which maps the STEP's part names to part keys (tool, fixed,
 // fastener). The pipeline imports the STEP file and applies the rest (lib/pipeline).
 struct StepGeometry {
   std::string file;
   std::optional<double> deflection, angular;
+  std::optional<std::string> codepage;  // of the STEP's names (model/step_code_page.h), as --codepage
   std::vector<std::string> exclude;
   bool infer_joints = false;  // `joints: inferred`: add the joints apart infers (geometry/joints.h), as --joints inferred
   std::vector<std::string> keep_together;  // subassemblies of the STEP imported as one part each, as --keep-together

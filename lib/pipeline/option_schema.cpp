@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "geometry/repair.h"
+#include "model/step_code_page.h"
 
 #include <cmath>
 #include <filesystem>
@@ -62,6 +63,13 @@ std::vector<OptionSpec> make_schema() {
        [](PipelineOptions& o, V v, W where) { o.input.deflection = positive(one(v, "deflection", where), "deflection", where); }},
       {"angular", "--angular", "RAD", "STEP: angular tessellation tolerance, radians (default 0.5)", G::input, A::value,
        [](PipelineOptions& o, V v, W where) { o.input.angular = positive(one(v, "angular", where), "angular", where); }},
+      {"codepage", "--codepage", "NAME",
+       "STEP: the code page of names written outside STEP's escapes: utf8 (default), gb, sjis, euc, cp1250-cp1258, iso8859-1-iso8859-8",
+       G::input, A::value, [](PipelineOptions& o, V v, W where) {
+         const std::string page = one(v, "codepage", where);
+         if (!opencascade_code_page(page)) fail(where, "unknown code page '" + page + "' (known: " + step_code_page_names() + ")");
+         o.input.codepage = page;
+       }},
       {"threaded", "--threaded", "SCREW,PART",
        "a threaded annotation: the screw must be unscrewed before the part moves (repeatable)", G::input, A::pairs,
        [](PipelineOptions& o, V v, W where) {

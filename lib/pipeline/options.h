@@ -33,6 +33,9 @@ struct InputOptions {
   // STEP tessellation (chordal tolerance in mm, angle in radians); unset: the assembly file's
   // (one over a STEP file may say), else kDefaultDeflection and kDefaultAngular.
   std::optional<double> deflection, angular;
+  // STEP: the code page of names written outside STEP's escapes (model/step_code_page.h); unset:
+  // the assembly file's, else utf8.
+  std::optional<std::string> codepage;
   static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 

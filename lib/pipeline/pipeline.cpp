@@ -194,9 +194,10 @@ void require_joined_annotations(const Assembly& assembly, const std::string& pat
 }
 
 Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular,
-                   const std::vector<std::string>& keep_together, const Reporter& report) {
+                   const std::optional<std::string>& codepage, const std::vector<std::string>& keep_together, const Reporter& report) {
 #ifdef APART_WITH_STEP
   StepImportOptions step;
+  if (codepage) step.code_page = *codepage;
   step.keep_together = keep_together;
   step.linear_deflection = deflection.value_or(InputOptions::kDefaultDeflection);
   step.angular_deflection = angular.value_or(InputOptions::kDefaultAngular);
@@ -221,7 +222,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     assembly = generate_assembly({generated->family, generated->params}, options.path);
     assembly.source = options.path;
   } else if (ext == "step" || ext == "stp") {
-    assembly = load_step(options.path, options.deflection, options.angular, options.keep_together, report);
+    assembly = load_step(options.path, options.deflection, options.angular, options.codepage, options.keep_together, report);
   } else if (std::optional<StepGeometry> over = (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(options.path)
                                                      ? step_geometry(options.path)
                                                      : std::nullopt) {
@@ -230,7 +231,8 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     std::vector<std::string> keep = over->keep_together;  // the file's and the flags'
     keep.insert(keep.end(), options.keep_together.begin(), options.keep_together.end());
     assembly = load_step(over->file, options.deflection ? options.deflection : over->deflection,
-                         options.angular ? options.angular : over->angular, keep, report);
+                         options.angular ? options.angular : over->angular, options.codepage ? options.codepage : over->codepage, keep,
+                         report);
     annotate_step_assembly(assembly, options.path, report);
     assembly.source = options.path;
     exclude_parts(assembly, over->exclude);

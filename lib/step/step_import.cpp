@@ -1,5 +1,7 @@
 #include "step/step_import.h"
 
+#include "model/step_code_page.h"
+
 #include "core/error.h"
 
 #include <BRepAdaptor_Surface.hxx>
@@ -21,6 +23,7 @@
 #include <gp_Ax3.hxx>
 #include <gp_Cylinder.hxx>
 #include <STEPCAFControl_ExternFile.hxx>
+#include <Interface_Static.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <StepBasic_DocumentFile.hxx>
 #include <TDF_ChildIterator.hxx>
@@ -105,6 +108,12 @@ std::string label_name(const TDF_Label& label) {
   return ascii.ToCString();
 }
 
+// UTF-8 for U+0080..U+00FF (lead byte C2 or C3): what bytes of a local code page become when
+// read as the standard's UTF-8 (MG17's GB2312 "Φ" arrives as "¦µ"); also a real "ü".
+bool latin_looking(const std::string& name) {
+  return std::any_of(name.begin(), name.end(), [](char c) { return c == '\xC2' || c == '\xC3'; });
+}
+
 std::string seconds_text(double seconds) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2f s", seconds);
@@ -128,12 +137,22 @@ class Importer {
  public:
   Importer(const std::string& path, const StepImportOptions& options) : path_(path), options_(options) {}
 
+  // OpenCASCADE keeps the code page in a process-wide setting: set for every import (after the
+  // reader's constructor has registered it), so that one import's does not reach the next.
+  void set_code_page() const {
+    const std::optional<std::string> page = opencascade_code_page(options_.code_page);
+    if (!page) throw_input_error(path_, 0, "unknown code page '" + options_.code_page + "' (known: " + step_code_page_names() + ")");
+    if (!Interface_Static::SetCVal("read.step.codepage", page->c_str()))
+      throw std::logic_error("OpenCASCADE refused the code page " + *page);
+  }
+
   Assembly run(StepImportReport& report) {
     auto start = std::chrono::steady_clock::now();
     Handle(TDocStd_Document) doc;
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
     STEPCAFControl_Reader reader;
     reader.SetNameMode(true);
+    set_code_page();  // read when the model is made, in ReadFile
     QuietOpenCascade quiet;
     const IFSelect_ReturnStatus read = reader.ReadFile(path_.c_str());
     // A syntax error in one entity line: OpenCASCADE skips the entity and reads on, so a corrupt
@@ -167,6 +186,7 @@ class Importer {
       // this file (ReadFile and Transfer would look in the working directory).
       STEPCAFControl_Reader whole;
       whole.SetNameMode(true);
+      set_code_page();
       const bool transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc);  // a relative one misleads it
       std::vector<std::string> missing;
       for (auto it = whole.ExternFiles().cbegin(); it != whole.ExternFiles().cend(); ++it)
@@ -207,6 +227,13 @@ class Importer {
     report.instances = assembly_.parts.size();
     for (const Part& p : assembly_.parts) report.triangles += p.triangle_count();
     options_.report.message("step", "tessellated " + seconds_text(report.tessellate_seconds));
+    if (options_.code_page == "utf8")
+      for (const Part& p : assembly_.parts)
+        if (latin_looking(p.name)) {
+          options_.report.message("step", "names with characters of the Latin-1 range, as in '" + p.name +
+                                              "': if they read wrong, they are in a local code page; give --codepage (gb, sjis, cp1252, ...)");
+          break;
+        }
     assembly_.source = path_;
     assembly_.units = "mm";
     place_geometry(assembly_);

@@ -30,6 +30,9 @@ struct StepImportOptions {
   // leaves' solids together): a product name keeps every instance, "Product-N" one. A name the
   // file does not have is an InputError listing its subassemblies.
   std::vector<std::string> keep_together;
+  // The code page of names written outside STEP's escapes (model/step_code_page.h): "utf8" (the
+  // standard's, default), "gb", "sjis", "cp1252", ... An unknown one is an InputError.
+  std::string code_page = "utf8";
 };
 
 struct StepImportReport {

@@ -325,6 +325,31 @@ TEST(StepImport, TheGearboxsScrewsAndCirclipFromItsCylinders) {
   EXPECT_TRUE(bearing);
 }
 
+// The gearbox's circlip is named in GB2312, outside STEP's escapes: its bytes A6 B5 are "Φ" there.
+// Read as the standard's UTF-8 they become "¦µ", and the import says that names may be in a local
+// code page; with the code page given the name is right, and the setting does not outlive the
+// import (OpenCASCADE's is process-wide).
+TEST(StepImport, NamesInALocalCodePage) {
+  auto circlip = [](const Assembly& a) {
+    for (const Part& p : a.parts)
+      if (p.name.find("Circlip") != std::string::npos) return p.name;
+    return std::string();
+  };
+  std::vector<std::string> messages;
+  StepImportOptions plain;
+  plain.report.on_message = [&](const std::string& stage, const std::string& text) { messages.push_back(stage + ": " + text); };
+  EXPECT_EQ(circlip(import_step(test::dataset("realcad/MG17-G10.step"), plain)), "\u00a6\u00b510Circlip-1");
+  ASSERT_EQ(std::count_if(messages.begin(), messages.end(), [](const std::string& m) { return m.find("--codepage") != std::string::npos; }), 1);
+  StepImportOptions gb;
+  gb.code_page = "gb";
+  EXPECT_EQ(circlip(import_step(test::dataset("realcad/MG17-G10.step"), gb)), "\u03a610Circlip-1");
+  EXPECT_EQ(circlip(import_step(test::dataset("realcad/MG17-G10.step"), StepImportOptions{})), "\u00a6\u00b510Circlip-1");
+  StepImportOptions unknown;
+  unknown.code_page = "klingon";
+  const std::string error = test::input_error_of([&] { import_step(test::dataset("realcad/MG17-G10.step"), unknown); });
+  EXPECT_NE(error.find("unknown code page 'klingon' (known: utf8, gb"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace apart
 

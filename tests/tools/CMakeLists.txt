@@ -24,6 +24,12 @@ if(APART_WITH_STEP)
   add_test(NAME cli.inspect.realcad_as1_gets_a_verdict COMMAND bash ${EXPECT} 1 "part 'bolt-1' solid 0: parts overlap \\(overlaps 'plate-1', volume 3.38573 mm\\^3\\)"
            ${APART_BIN} inspect --no-contacts ${DATA}/realcad/as1-oc-214.stp)
   set_tests_properties(cli.inspect.realcad_as1_gets_a_verdict PROPERTIES TIMEOUT 300)
+  # A code page apart does not know: refused before the file is read; in a file over a STEP, with its line.
+  add_test(NAME cli.inspect.unknown_codepage COMMAND bash ${EXPECT} 2 "--codepage: unknown code page 'klingon' \\(known: utf8, gb,"
+           ${APART_BIN} inspect --codepage klingon ${DATA}/realcad/as1-oc-214.stp)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/codepage/bad-codepage.yaml "step: ${DATA}/realcad/as1-oc-214.stp\ncodepage: utf-9\n")
+  add_test(NAME cli.inspect.unknown_codepage_in_file COMMAND bash ${EXPECT} 2 "bad-codepage.yaml:2: unknown code page 'utf-9'"
+           ${APART_BIN} inspect ${CMAKE_CURRENT_BINARY_DIR}/codepage/bad-codepage.yaml)
   add_test(NAME cli.plan.realcad_as1_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_as1.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/realcad-as1)
   set_tests_properties(cli.plan.realcad_as1_engineers_order PROPERTIES TIMEOUT 300)
