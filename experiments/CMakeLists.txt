@@ -23,3 +23,10 @@ if(APART_BUILD_BENCHMARKS)
     set_target_properties(realcad_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/experiments/benchmarks)
   endif()
 endif()
+
+# The toolhead dataset's writer (datasets/toolhead-33: its STEP file is shipped; this remakes it).
+if(APART_WITH_STEP)
+  add_executable(make_toolhead_step make_toolhead_step.cpp)
+  target_link_libraries(make_toolhead_step PRIVATE TKXDESTEP TKXCAF TKSTEP TKXSBase TKLCAF TKCAF TKBO TKPrim TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
+  target_include_directories(make_toolhead_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+endif()

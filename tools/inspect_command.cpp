@@ -228,10 +228,13 @@ void add_inspect_command(CLI::App& app) {
     const bool json = o->json;
     auto start = std::chrono::steady_clock::now();
     const Reporter report = terminal_reporter();
-    Assembly assembly = load_input(o->flags.options().input, report);
+    InputOptions input = o->flags.options().input;
+    input.overlap_memo = std::make_shared<OverlapMemo>();  // the joints' check, then this one
+    Assembly assembly = load_input(input, report);
     CheckOptions options;
     options.contacts = !o->no_contacts;
     options.report = report;
+    options.memo = input.overlap_memo.get();
     AssemblyCheck check = check_assembly(assembly, options);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<PartSummary> parts;

@@ -22,6 +22,7 @@ struct Case {
   std::string file;                                            // under datasets/
   std::vector<std::pair<std::string, std::string>> options;    // config keys and values, as a config gives them
   std::map<std::string, std::string> params;                   // the solver's
+  std::string solver = "bnb";
 };
 
 PipelineOptions options_of(const Case& c) {
@@ -43,7 +44,7 @@ void step_to_plan(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
     const PipelineOptions o = options_of(c);
     const LoadedProblem loaded = load_problem(o);
-    const SolveResult r = solve_and_validate("bnb", c.params, *loaded.problem, {});
+    const SolveResult r = solve_and_validate(c.solver, c.params, *loaded.problem, {});
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["proven_optimal"] = r.stats.proven_optimal ? 1 : 0;
@@ -86,6 +87,15 @@ BENCHMARK_CAPTURE(step_to_plan, StarterMotorInferredJoints,
                        {}})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
+// The 33-part toolhead made for apart (datasets/toolhead-33): beam search, bnb does not finish.
+BENCHMARK_CAPTURE(step_to_plan, Toolhead33, Case{"toolhead-33/toolhead.yaml", {{"directions", "cad"}}, {}, "beam"})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The 33-part, 50k-triangle case: the toolhead at 0.01 mm and 0.1 rad (50,060 triangles),
+// its joints inferred (the overlaps of its threads and screwed-in parts are then intended).
+BENCHMARK_CAPTURE(inspect_step, Toolhead33At50kTriangles,
+                  Case{"toolhead-33/toolhead.yaml", {{"deflection", "0.01"}, {"angular", "0.1"}}, {}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(inspect_step, StarterMotorAt0_03mm,
                   Case{"costa2018-starter-motor/StarterMotor.step",
                        {{"deflection", "0.03"}, {"repair", "all"}, {"clearance", "0.2"}, {"exclude", "Shaft-1,Pinon-1"}},

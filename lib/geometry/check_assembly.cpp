@@ -11,6 +11,29 @@
 #include <set>
 
 namespace apart {
+
+struct OverlapMemo::Entry {
+  TriangleMesh a, b;
+  Rational volume;
+  std::string where;
+};
+OverlapMemo::OverlapMemo() = default;
+OverlapMemo::~OverlapMemo() = default;
+
+std::optional<std::pair<Rational, std::string>> OverlapMemo::find(const TriangleMesh& a, const TriangleMesh& b) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& e : entries_)
+    if (e->a.triangles.size() == a.triangles.size() && e->b.triangles.size() == b.triangles.size() && e->a == a && e->b == b)
+      return std::make_pair(e->volume, e->where);
+  return std::nullopt;
+}
+
+void OverlapMemo::add(const TriangleMesh& a, const TriangleMesh& b, const Rational& volume, const std::string& where) {
+  auto entry = std::make_unique<Entry>(Entry{a, b, volume, where});
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_.push_back(std::move(entry));
+}
+
 namespace {
 
 bool boxes_meet(const Box3& a, const Box3& b) {
@@ -136,7 +159,12 @@ class Checker {
         if (!candidates) continue;
         internal::SolidOverlap overlap;
         try {
-          overlap = internal::overlap_volume(ms, mt);
+          if (auto known = o_.memo ? o_.memo->find(ms, mt) : std::nullopt) {
+            overlap = {known->first, known->second};
+          } else {
+            overlap = internal::overlap_volume(ms, mt);
+            if (o_.memo) o_.memo->add(ms, mt, overlap.volume, overlap.where);
+          }
         } catch (const std::exception& e) {  // CGAL's own failures: say which solids, and what helps
           throw InputError(a_.source + ": cannot decide whether '" + pi.name + "' (solid " + std::to_string(s) + ") and '" + pj.name +
                                    "' (solid " + std::to_string(t) + ") overlap: " + e.what() +

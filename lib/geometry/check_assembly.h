@@ -9,6 +9,11 @@
 #include "model/assembly.h"
 #include "model/finding.h"
 
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace apart {
@@ -44,9 +49,28 @@ struct AssemblyCheck {
   bool valid() const { return findings.empty(); }
 };
 
+// Exact overlap volumes of solid pairs already computed, for a later check of the same solids:
+// `apart inspect --joints inferred` checks once to infer the joints and once to report, `apart
+// plan` once for the joints and once before the mesh engine; on tessellated threads the exact
+// volumes are most of the time (CGAL's corefinement). Found by the two meshes' exact equality
+// (a clearance or a repair in between makes other meshes: computed anew). Thread-safe.
+class OverlapMemo {
+ public:
+  OverlapMemo();
+  ~OverlapMemo();
+  struct Entry;
+  std::optional<std::pair<Rational, std::string>> find(const TriangleMesh& a, const TriangleMesh& b) const;
+  void add(const TriangleMesh& a, const TriangleMesh& b, const Rational& volume, const std::string& where);
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
 struct CheckOptions {
   bool contacts = true;          // classify contacts (the slowest check on tessellated CAD)
   Reporter report;               // stage "check": part pairs done
+  OverlapMemo* memo = nullptr;   // reuse and record exact overlap volumes (none: compute each)
 };
 
 // Runs the topological checks (model/check_topology.h) and the geometric ones.

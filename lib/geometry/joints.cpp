@@ -96,6 +96,18 @@ std::vector<const CoaxialFit*> fits_of(const std::vector<CoaxialFit>& fits, size
 }
 
 bool binding(const CoaxialFit& f) { return f.kind != FitKind::clearance; }  // a thread or a press fit
+
+// "M6" in a name ("MK8 nozzle M6", "PC4-M6 coupler", "heat break M6/M7"), as a word of its own,
+// whose nominal radius (half the size) is `radius` to a thousandth: that size.
+std::optional<std::string> thread_size_of(const std::string& part_name, double radius) {
+  static const std::regex size("(^|[^a-z0-9.])m([0-9]+(\\.[0-9]+)?)(?=$|[^a-z0-9.x])");
+  const std::string lowered = lower(part_name);
+  for (std::sregex_iterator it(lowered.begin(), lowered.end(), size), end; it != end; ++it) {
+    const double nominal = std::stod((*it)[2].str()) / 2;
+    if (std::abs(nominal - radius) <= 1e-3 * nominal) return "M" + (*it)[2].str();
+  }
+  return std::nullopt;
+}
 bool takes_screws(FastenerRole r) { return r == FastenerRole::none || r == FastenerRole::insert; }  // a tapped part, or an insert
 
 // The sense in which a fastener comes out along its fit's axis (+1 along fit.axis, -1 against,
@@ -330,11 +342,29 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
                                                ", heated out",
                           axis});
   }
+  // Parts screwed in that are no fasteners (a nozzle into its heater block, a heat break, a
+  // pneumatic coupler): a thread size in the name, M6, whose nominal radius is the radius of a
+  // cylinder the B-rep has in a binding fit (a tap-drill bore). Either part unscrews from the
+  // other, along the axis: a fit, with a wrench.
+  std::set<const CoaxialFit*> screwed_in;
+  for (const CoaxialFit& f : fits) {
+    if (!binding(f) || role[f.shaft] != FastenerRole::none || role[f.bore] != FastenerRole::none) continue;
+    const std::optional<std::string> size = thread_size_of(assembly.parts[f.shaft].name, f.shaft_radius);
+    if (!size) continue;
+    screwed_in.insert(&f);
+    out.joints.push_back({"fit", f.shaft, f.bore,
+                          name(f.shaft) + " carries the thread " + *size + " in its name and the B-rep has its " + *size +
+                              " cylinder in " + name(f.bore) + ": " + describe(f, assembly) + overlap_with(f.shaft, f.bore) +
+                              ": screwed into it, unscrewed along the axis with a wrench",
+                          unscrew_axis(assembly, f, f.shaft, f.bore), true, "wrench"});
+  }
   // Press fits: an interference fit between two parts neither named a fastener (a bearing on its
   // shaft or in its bore, a bushing, a dowel pin). The smaller part (exact volume) is the one
   // pressed out, with a press.
   for (const CoaxialFit& f : fits) {
-    if (f.kind != FitKind::interference || role[f.shaft] != FastenerRole::none || role[f.bore] != FastenerRole::none) continue;
+    if (f.kind != FitKind::interference || role[f.shaft] != FastenerRole::none || role[f.bore] != FastenerRole::none ||
+        screwed_in.count(&f))
+      continue;
     const bool shaft_smaller = part_volume(assembly.parts[f.shaft]) <= part_volume(assembly.parts[f.bore]);
     const size_t pressed = shaft_smaller ? f.shaft : f.bore, seat = shaft_smaller ? f.bore : f.shaft;
     std::string unconfirmed;

@@ -13,7 +13,10 @@
 // fastener is in; where a fit gave the axis, the fastener unscrews along it (the held part does
 // not block it in that direction, model/assembly.h). An interference fit between two parts neither named a fastener is a press fit
 // (a bearing, a bushing, a dowel): kind "press_fit" [pressed, seat], the smaller part pressed out
-// along the axis (in the sense of its collar, else the seat's open side) with a press (its tool). The evidence is kept for people; nothing is applied
+// along the axis (in the sense of its collar, else the seat's open side) with a press (its tool).
+// A part no fastener by name but with a thread size in it ("MK8 nozzle M6") whose nominal radius
+// the B-rep has in a binding fit is screwed in: kind "fit" along the axis, with a wrench (either
+// part unscrews from the other; a heat break in its block and its heatsink). The evidence is kept for people; nothing is applied
 // unless asked (`--joints inferred`), and fasteners without a partner are reported, not guessed.
 // Beyond the seeds: none of the three papers infers joints.
 #pragma once
@@ -35,7 +38,7 @@ enum class FastenerRole { none, nut, screw, retainer, insert };
 FastenerRole fastener_role(const std::string& name);
 
 struct InferredJoint {
-  std::string kind = "threaded";  // or "press_fit", or "fit" (an insert in its host)
+  std::string kind = "threaded";  // or "press_fit", or "fit" (an insert in its host, a nozzle in its block)
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)
   std::string evidence;
   // Threaded, from a B-rep fit: the exact direction in which the fastener unscrews out, the fit's
@@ -46,6 +49,9 @@ struct InferredJoint {
   // A press fit whose interference no exact overlap confirmed (a part was not checked): listed,
   // not applied by --joints inferred.
   bool confirmed = true;
+  // The tool --joints inferred gives the fastener where it has none: "press" for a press fit,
+  // "heat" for an insert, "wrench" for a part screwed in that is no fastener (a nozzle).
+  std::string tool;
 };
 
 struct JointInference {

@@ -8,12 +8,15 @@
 #include "pipeline/generators.h"
 #include "planning/assembly_problem.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace apart {
+
+class OverlapMemo;  // geometry/check_assembly.h
 
 // Loading: an assembly file (YAML), a STEP file, a precedence file, or a generated dataset.
 struct InputOptions {
@@ -36,6 +39,9 @@ struct InputOptions {
   // STEP: the code page of names written outside STEP's escapes (model/step_code_page.h); unset:
   // the assembly file's, else utf8.
   std::optional<std::string> codepage;
+  // Exact overlap volumes shared by the checks of one run (geometry/check_assembly.h): the joint
+  // inference's, then inspect's or the one before the mesh engine. None: each check computes.
+  std::shared_ptr<OverlapMemo> overlap_memo;
   static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 

@@ -97,10 +97,11 @@ bool step_geometry_named(const std::string& path) {
 // stated already; a press fit gives the pressed part the tool "press" unless it has a tool.
 // Entries of the file's drop_joints turn joints down by their parts; one that names no inferred
 // joint is a mistake (the names of another pair, or a joint the geometry no longer gives).
-void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report) {
+void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo) {
   StageTimer timer(report, "joints");
   CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
   check_options.report = report;
+  check_options.memo = memo;
   check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
                                        [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
   const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
@@ -136,14 +137,14 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
                                    ", " + tool + ": " + j.evidence);
       continue;
     }
-    if (j.kind == "fit") {  // an insert: out of its host only along the axis, heated
-      Part& insert = assembly.parts[j.fastener];
+    if (j.kind == "fit") {  // an insert heated out of its host, a nozzle unscrewed from its block: only along the axis
+      Part& inserted = assembly.parts[j.fastener];
       if (!j.axis) {
-        report.message("joints", "not applied: insert '" + insert.name + "' (state {fit: [" + insert.name + ", " +
-                                     assembly.parts[j.held].name + "], axis: [x, y, z]}): " + j.evidence);
+        report.message("joints", "not applied: '" + inserted.name + "' in '" + assembly.parts[j.held].name + "' (state {fit: [" +
+                                     inserted.name + ", " + assembly.parts[j.held].name + "], axis: [x, y, z]}): " + j.evidence);
         continue;
       }
-      if (insert.tool.empty()) insert.tool = "heat";
+      if (inserted.tool.empty()) inserted.tool = j.tool.empty() ? "heat" : j.tool;
     }
     Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0, j.axis};
     if (std::any_of(assembly.annotations.begin(), assembly.annotations.end(),
@@ -265,7 +266,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   if (!infer && !assembly.dropped_joints.empty())
     throw_input_error(options.path, assembly.dropped_joints.front().line,
                       "drop_joints leaves out inferred joints, and none are inferred: add 'joints: inferred' (or give --joints inferred)");
-  if (infer) add_inferred_joints(assembly, options.path, report);
+  if (infer) add_inferred_joints(assembly, options.path, report, options.overlap_memo.get());
   require_joined_annotations(assembly, options.path);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && !assembly.clearance.empty()) {
@@ -344,11 +345,12 @@ namespace {
 // each other along a direction and would let a part slide out of another it overlaps (the two
 // boxes of tests/tools/overlapping.yaml both left along +x). So before it: the exact check, overlaps
 // only (intended ones, of threads and fits, pass; defective solids are the engine's to refuse).
-void require_no_overlaps(const Assembly& assembly, const std::string& where, const Reporter& report) {
+void require_no_overlaps(const Assembly& assembly, const std::string& where, const Reporter& report, OverlapMemo* memo) {
   require_sound_solids(assembly, assembly.source);  // the engine's own refusal first: an open solid is the first thing to mend
   CheckOptions check;
   check.contacts = false;
   check.report = report;
+  check.memo = memo;
   std::string pairs;
   size_t count = 0;
   for (const Finding& f : check_assembly(assembly, check).findings)
@@ -363,7 +365,7 @@ void require_no_overlaps(const Assembly& assembly, const std::string& where, con
 }  // namespace
 
 BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const std::string& where, const Reporter& report,
-                          Engine* engine_used) {
+                          Engine* engine_used, OverlapMemo* memo) {
   // The engines refuse unsound solids themselves (require_sound_solids); overlaps the cone engine
   // refuses itself, the mesh engine after the exact check (require_no_overlaps).
   std::vector<Vec3> directions = table_directions(assembly, o, where);
@@ -381,7 +383,7 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   ConeTableOptions cones;
   cones.memory_limit_bytes = limit;
   cones.report = report;
-  if (engine == Engine::meshes) require_no_overlaps(assembly, where, report);
+  if (engine == Engine::meshes) require_no_overlaps(assembly, where, report, memo);
   BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
                                                 : build_mesh_table(assembly, directions, mesh);
   for (const Annotation* a : axes_without_cells(table, assembly))
@@ -441,6 +443,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   }
   InputOptions input_with_contacts = input;
   input_with_contacts.contacts_before_clearance = options.problem.connected;
+  if (!input_with_contacts.overlap_memo) input_with_contacts.overlap_memo = std::make_shared<OverlapMemo>();
   if (input.contact_gap && !options.problem.connected)
     throw_input_error(named, 0, "a contact gap applies to connected states: give --connected (config: connected: true) as well");
   Assembly assembly = load_input(input_with_contacts, report);
@@ -455,7 +458,8 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   ProblemOptions problem_options = options.problem;
   choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();
-  out.table = std::make_shared<const BlockingTable>(build_table(assembly, options.table, input.path, report));
+  out.table = std::make_shared<const BlockingTable>(
+      build_table(assembly, options.table, input.path, report, nullptr, input_with_contacts.overlap_memo.get()));
   out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
     out.problem.emplace(make_problem(assembly, out.table, problem_options));

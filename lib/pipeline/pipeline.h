@@ -42,8 +42,9 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
 
 // The blocking table: continuous cells (cone engine) when no direction set is given, else the
 // asked (or automatic) engine; two-step moves added on request. `where` names the input in errors.
+// `memo`: the overlap volumes the input's checks found (the mesh engine's overlap check reuses them).
 BlockingTable build_table(const Assembly& assembly, const TableOptions& options, const std::string& where,
-                          const Reporter& report = {}, Engine* engine_used = nullptr);
+                          const Reporter& report = {}, Engine* engine_used = nullptr, OverlapMemo* memo = nullptr);
 
 struct LoadedProblem {
   std::string source;                         // the input's path (or generator)

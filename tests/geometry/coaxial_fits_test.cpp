@@ -142,6 +142,29 @@ TEST(JointsFromFits, AHeatSetInsertSitsInItsHostAndTakesTheScrew) {
   EXPECT_NE(alone.unpaired[0].find("named an insert, but neither"), std::string::npos) << alone.unpaired[0];
 }
 
+// A nozzle is no fastener by name, but "M6" in its name and a radius 3 cylinder (M6's nominal) in a
+// radius 2.5 bore (its tap drill) say it is screwed in: a fit along the axis, out of the block's
+// open side, with a wrench; not a press fit. A size its cylinders do not have ("M8") says nothing,
+// and the interference is a press fit again.
+TEST(JointsFromFits, APartWithAThreadSizeInItsNameIsScrewedIn) {
+  Assembly a = boxes({"MK8 nozzle M6", "heater block"});
+  const double x = 21.5, y = 1.5;  // the block's box is [20, 23] x [0, 3] x [0, 3]
+  a.parts[0].cylinders = {cylinder(x, y, 3.0, 0, 2, true), cylinder(x, y, 4.0, -3, 0, true)};
+  a.parts[1].cylinders = {cylinder(x, y, 2.5, 0, 3, false)};
+  const JointInference j = infer_joints(a, AssemblyCheck{});
+  ASSERT_EQ(j.joints.size(), 1u);
+  EXPECT_EQ(j.joints[0].kind, "fit");
+  EXPECT_EQ(a.parts[j.joints[0].fastener].name, "MK8 nozzle M6");
+  EXPECT_EQ(j.joints[0].tool, "wrench");
+  ASSERT_TRUE(j.joints[0].axis);
+  EXPECT_EQ(*j.joints[0].axis, (Vec3{0, 0, -1}));  // towards its hex
+  EXPECT_NE(j.joints[0].evidence.find("carries the thread M6 in its name"), std::string::npos) << j.joints[0].evidence;
+  a.parts[0].name = "MK8 nozzle M8";
+  const JointInference other = infer_joints(a, AssemblyCheck{});
+  ASSERT_EQ(other.joints.size(), 1u);
+  EXPECT_EQ(other.joints[0].kind, "press_fit");
+}
+
 // The exact check decided the bearing and the housing and found no overlap: their cylinders face
 // each other across other material, so there is no press fit.
 TEST(JointsFromFits, AnInterferenceTheExactCheckDoesNotSeeIsNoFit) {

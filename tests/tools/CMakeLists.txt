@@ -36,6 +36,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_din_mount_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_din_mount.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-din-mount)
   set_tests_properties(cli.plan.realcad_din_mount_engineers_order PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.toolhead_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/toolhead.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/toolhead)
+  set_tests_properties(cli.plan.toolhead_engineers_order PROPERTIES TIMEOUT 300)
   add_test(NAME cli.plan.realcad_mg17_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_mg17.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-mg17)
   set_tests_properties(cli.plan.realcad_mg17_engineers_order PROPERTIES TIMEOUT 300)
