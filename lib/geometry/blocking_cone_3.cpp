@@ -51,6 +51,24 @@ BlockingCone cone_from_hull(const Hull& hull, bool origin_in_differences, bool o
 
 bool is_double(const Rational& r) { return Rational(r.get_d()) == r; }
 
+// Points whose every coordinate is a double: the hull's combinatorics from CGAL's exact
+// predicates on doubles (Epick), much lighter than the lazy exact kernel; each hull vertex is an
+// input point, found again (the first at those coordinates) for its exact rational value.
+using IK = CGAL::Epick;
+struct DoubleHull {
+  explicit DoubleHull(const std::vector<Vec3>& points) {
+    std::vector<IK::Point_3> input;
+    for (size_t k = 0; k < points.size(); ++k) {
+      std::array<double, 3> c{points[k].x.get_d(), points[k].y.get_d(), points[k].z.get_d()};
+      if (index.emplace(c, k).second) input.emplace_back(c[0], c[1], c[2]);
+    }
+    CGAL::convex_hull_3(input.begin(), input.end(), mesh);
+  }
+  size_t input_at(const IK::Point_3& p) const { return index.at({p.x(), p.y(), p.z()}); }
+  CGAL::Surface_mesh<IK::Point_3> mesh;
+  std::map<std::array<double, 3>, size_t> index;
+};
+
 constexpr int64_t kSmallLimit = int64_t(1) << 26;
 using P = std::array<int64_t, 3>;
 using I = __int128;
@@ -270,19 +288,11 @@ BlockingCone blocking_cone_3_from_hull(const ConvexPiece& obstacle, const Convex
       differences.push_back(d);
     }
   if (doubles) {
-    // Every coordinate is a double: the hull's combinatorics from CGAL's exact predicates on
-    // doubles (Epick), much lighter than the lazy exact kernel; the corners are looked up again
-    // as exact rationals for the normals.
-    using IK = CGAL::Epick;
-    std::map<std::array<double, 3>, size_t> index;
-    std::vector<IK::Point_3> points;
-    for (size_t k = 0; k < differences.size(); ++k) {
-      std::array<double, 3> c{differences[k].x.get_d(), differences[k].y.get_d(), differences[k].z.get_d()};
-      if (index.emplace(c, k).second) points.emplace_back(c[0], c[1], c[2]);
-    }
-    CGAL::Surface_mesh<IK::Point_3> hull;
-    CGAL::convex_hull_3(points.begin(), points.end(), hull);
-    auto exact = [&](const IK::Point_3& p) -> const Vec3& { return differences[index.at({p.x(), p.y(), p.z()})]; };
+    // Every coordinate is a double (DoubleHull); the corners are looked up again as exact
+    // rationals for the normals.
+    const DoubleHull double_hull(differences);
+    const auto& hull = double_hull.mesh;
+    auto exact = [&](const IK::Point_3& p) -> const Vec3& { return differences[double_hull.input_at(p)]; };
     bool origin_is_vertex = false;
     std::vector<Vec3> rays;
     for (auto v : hull.vertices())
@@ -315,23 +325,13 @@ BlockingCone blocking_cone_3_from_hull(const ConvexPiece& obstacle, const Convex
 
 TriangleMesh convex_hull_mesh(const std::vector<Vec3>& points) {
   if (std::all_of(points.begin(), points.end(), [](const Vec3& p) { return is_double(p.x) && is_double(p.y) && is_double(p.z); })) {
-    // Doubles: the hull's combinatorics from Epick's exact predicates; its vertices are input
-    // points, looked up again as exact rationals.
-    using IK = CGAL::Epick;
-    std::map<std::array<double, 3>, size_t> index;
-    std::vector<IK::Point_3> input;
-    for (size_t k = 0; k < points.size(); ++k) {
-      std::array<double, 3> c{points[k].x.get_d(), points[k].y.get_d(), points[k].z.get_d()};
-      if (index.emplace(c, k).second) input.emplace_back(c[0], c[1], c[2]);
-    }
-    CGAL::Surface_mesh<IK::Point_3> hull;
-    CGAL::convex_hull_3(input.begin(), input.end(), hull);
+    const DoubleHull double_hull(points);
+    const auto& hull = double_hull.mesh;
     TriangleMesh out;
     std::map<CGAL::Surface_mesh<IK::Point_3>::Vertex_index, uint32_t> vertex;
     for (auto v : hull.vertices()) {
       vertex[v] = static_cast<uint32_t>(out.vertices.size());
-      const IK::Point_3& p = hull.point(v);
-      out.vertices.push_back(points[index.at({p.x(), p.y(), p.z()})]);
+      out.vertices.push_back(points[double_hull.input_at(hull.point(v))]);
     }
     for (auto f : hull.faces()) {
       std::array<uint32_t, 3> t{};
