@@ -93,10 +93,10 @@ struct PartHull {
   ConvexPiece hull;
   IntegerPiece integers;
   std::vector<size_t> extreme;
-  Vec3 lo, hi;  // bounding box
+  Box3 box;
   bool apart_from(const PartHull& o) const {  // the boxes strictly apart along an axis
     for (int c = 0; c < 3; ++c)
-      if (hi[c] < o.lo[c] || o.hi[c] < lo[c]) return true;
+      if (box.max[c] < o.box.min[c] || o.box.max[c] < box.min[c]) return true;
     return false;
   }
 };
@@ -106,10 +106,9 @@ PartHull part_hull(const std::vector<ConvexPiece>& pieces) {
   for (const ConvexPiece& p : pieces) all.insert(all.end(), p.vertices.begin(), p.vertices.end());
   PartHull out;
   if (all.size() < 4) return out;
-  out.hull.vertices = convex_hull_mesh(all).vertices;
-  out.lo = out.hi = all.front();
-  for (const Vec3& v : all)
-    for (int c = 0; c < 3; ++c) out.lo[c] = std::min(out.lo[c], v[c]), out.hi[c] = std::max(out.hi[c], v[c]);
+  const TriangleMesh hull = convex_hull_mesh(all);
+  out.hull.vertices = hull.vertices;
+  out.box = bounding_box(hull);
   out.integers = integer_piece(out.hull);
   std::set<std::string> corners;
   for (const Vec3& v : out.hull.vertices) corners.insert(to_string(v));

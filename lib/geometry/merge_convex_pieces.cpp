@@ -9,20 +9,10 @@
 namespace apart {
 namespace {
 
-struct Box {
-  Vec3 lo, hi;
-  bool meets(const Box& o) const {  // closed boxes: touching pieces meet
-    return !(hi.x < o.lo.x || o.hi.x < lo.x || hi.y < o.lo.y || o.hi.y < lo.y || hi.z < o.lo.z || o.hi.z < lo.z);
-  }
-};
-
-Box box_of(const std::vector<Vec3>& points) {
-  Box b{points.front(), points.front()};
-  for (const Vec3& p : points) {
-    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z)};
-    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z)};
-  }
-  return b;
+bool meet(const Box3& a, const Box3& b) {  // closed boxes: touching pieces meet
+  for (int c = 0; c < 3; ++c)
+    if (a.max[c] < b.min[c] || b.max[c] < a.min[c]) return false;
+  return true;
 }
 
 using Small = std::array<int64_t, 3>;
@@ -31,7 +21,7 @@ using Small = std::array<int64_t, 3>;
 struct Hulled {
   std::vector<Vec3> vertices;
   Rational volume;  // six times
-  Box box;
+  Box3 box;
   std::vector<Vec3> normals;
   std::vector<Rational> offsets;
   // The same over the piece's integer form where it has one (integer_piece): coordinates below
@@ -43,7 +33,7 @@ struct Hulled {
 
 Hulled hulled(const std::vector<Vec3>& points) {
   const TriangleMesh hull = convex_hull_mesh(points);
-  Hulled h{hull.vertices, six_signed_volume(hull), box_of(hull.vertices), {}, {}, integer_piece(ConvexPiece{hull.vertices}), {}, {}};
+  Hulled h{hull.vertices, six_signed_volume(hull), bounding_box(hull), {}, {}, integer_piece(ConvexPiece{hull.vertices}), {}, {}};
   for (const auto& t : hull.triangles) {
     const Vec3 &a = hull.vertices[t[0]], &b = hull.vertices[t[1]], &c = hull.vertices[t[2]];
     h.normals.push_back(cross(b - a, c - a));
@@ -105,7 +95,7 @@ std::vector<ConvexPiece> merge_convex_pieces(std::vector<ConvexPiece> pieces, in
     for (bool grew = true; grew;) {
       grew = false;
       for (size_t j = i + 1; j < kept.size(); ++j) {
-        if (gone[j] || !kept[i].box.meets(kept[j].box) || !may_be_convex_union(kept[i], kept[j]) ||
+        if (gone[j] || !meet(kept[i].box, kept[j].box) || !may_be_convex_union(kept[i], kept[j]) ||
             !may_be_convex_union(kept[j], kept[i]))
           continue;
         if (blocking_cone_3(ConvexPiece{kept[i].vertices}, ConvexPiece{kept[j].vertices}).relation != PieceRelation::touching) continue;
