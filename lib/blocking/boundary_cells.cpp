@@ -138,8 +138,16 @@ std::vector<bool> masked_cones(const std::vector<BlockingCone>& cones) {
     }
     return masked_cones_as(cones, std::move(normals), std::move(rays));
   }
+  // A pair may mix both forms (issue 33: box pieces on integers beside pegs on 15-digit decimals):
+  // a compact cone's faces are in small_normals, and read as empty they made it block nothing.
   std::vector<std::vector<IntegerVector>> normals(cones.size()), rays(cones.size());
+  auto big = [](const std::array<int64_t, 3>& v) { return IntegerVector(mpz_class(static_cast<long>(v[0])), mpz_class(static_cast<long>(v[1])), mpz_class(static_cast<long>(v[2]))); };
   for (size_t c = 0; c < cones.size(); ++c) {
+    if (cones[c].compact) {
+      for (const auto& n : cones[c].small_normals) normals[c].push_back(big(n));
+      for (const auto& r : cones[c].small_rays) rays[c].push_back(big(r));
+      continue;
+    }
     for (const Vec3& n : cones[c].normals) normals[c].emplace_back(n);
     for (const Vec3& r : cones[c].rays) rays[c].emplace_back(r);
   }

@@ -16,6 +16,11 @@ void BlockingCone::expand() {
 
 bool BlockingCone::contains(const Vec3& d) const {
   if (relation == PieceRelation::overlapping) return true;
+  if (compact) {  // the faces are in small_normals (never read `normals` of a compact cone)
+    for (const auto& n : small_normals)
+      if (Rational(static_cast<long>(n[0])) * d.x + Rational(static_cast<long>(n[1])) * d.y + Rational(static_cast<long>(n[2])) * d.z >= 0) return false;
+    return !small_normals.empty();
+  }
   for (const Vec3& n : normals)
     if (dot(n, d) >= 0) return false;
   return !normals.empty();

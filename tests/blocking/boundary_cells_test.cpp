@@ -10,10 +10,15 @@
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "geometry/check_assembly.h"
+#include "geometry/blocking_cone.h"
 #include "geometry/convex_pieces.h"
+#include "model/mesh.h"
+#include "core/rational.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <random>
@@ -215,6 +220,60 @@ TEST(BoundaryCells, MaskedConesChangeNoBlocking) {
   }
   EXPECT_GT(dropped, cones_seen / 10) << dropped << " of " << cones_seen;
   std::cout << "[ cones    ] " << dropped << " of " << cones_seen << " piece-pair cones masked\n";
+}
+
+// Issue 33: the cone engine keeps cones on 64-bit integers (compact) where both pieces have small
+// integer coordinates, and on rationals otherwise; one part pair may hold both (a box beside a
+// peg written in 15-digit decimals). masked_cones read a compact cone's faces as empty there,
+// dropped it as blocking nothing, and the two boxes' face contact vanished from the table: a
+// "separable" verdict on SGAL's stick mazes. Masked in the engine's own form, no blocking changes.
+// An n-gon prism along `axis` from w0 to w1 about (u, v) on the other two axes (cyclic), corners
+// written as 15-digit decimals as SGAL's files have them.
+ConvexPiece decimal_prism(int sides, int axis, double u, double v, double radius, double w0, double w1) {
+  auto decimal = [](double x) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.15g", x);
+    return parse_rational(text);
+  };
+  ConvexPiece out;
+  for (double w : {w0, w1})
+    for (int k = 0; k < sides; ++k) {
+      const double angle = 2 * M_PI * k / sides;
+      Vec3 p;
+      p[axis] = decimal(w), p[(axis + 1) % 3] = decimal(u + radius * std::cos(angle)), p[(axis + 2) % 3] = decimal(v + radius * std::sin(angle));
+      out.vertices.push_back(p);
+    }
+  return out;
+}
+
+TEST(BoundaryCells, MaskedConesOfBothFormsChangeNoBlocking) {
+  // Two sticks of SGAL's kind of maze: touching boxes, each with an octagonal peg on a face.
+  const std::vector<ConvexPiece> obstacle{{box_mesh({0, 1, 2}, {7, 2, 3}).vertices}, decimal_prism(8, 1, 2.5, 6.3, 0.3, 2, 2.4)},
+      moving{{box_mesh({3, 2, 0}, {4, 3, 7}).vertices}, decimal_prism(8, 0, 2.5, 6.3, 0.3, 2.6, 3)};
+  std::vector<BlockingCone> compact, expanded;
+  for (const ConvexPiece& a : obstacle)
+    for (const ConvexPiece& b : moving) {
+      compact.push_back(blocking_cone_3_compact(a, b, integer_piece(a), integer_piece(b)));
+      expanded.push_back(compact.back());
+      expanded.back().expand();
+    }
+  ASSERT_TRUE(compact[0].compact) << "the boxes' cone on 64-bit integers";
+  ASSERT_EQ(compact[0].relation, PieceRelation::touching);
+  const Rational limit = Rational(int64_t(1) << 62);
+  bool past_64_bits = false;
+  for (const Vec3& n : compact[3].normals) past_64_bits = past_64_bits || abs(n.x) >= limit || abs(n.y) >= limit || abs(n.z) >= limit;
+  ASSERT_TRUE(past_64_bits) << "the pegs' cone needs more than 64 bits (masked_cones' GMP path)";
+  const std::vector<bool> masked = masked_cones(compact), none(compact.size(), false);
+  EXPECT_FALSE(masked[0]) << "the face contact y = 2 blocks the moving box along -y: nothing masks it";
+  const Vec3 down{-6, -3, 2};
+  EXPECT_TRUE(compact[0].contains(down)) << "a compact cone answers from its own faces";
+  EXPECT_EQ(pair_status(expanded, masked, down), 3) << "the moving stick meets the other at once going down";
+  std::mt19937 rng(33);
+  for (int r = 0; r < 300; ++r) {
+    const Vec3 d = primitive(datasets::random_direction(rng, 4));
+    ASSERT_EQ(pair_status(expanded, masked, d), pair_status(expanded, none, d)) << d;
+    for (size_t k = 0; k < compact.size(); ++k) ASSERT_EQ(compact[k].contains(d), expanded[k].contains(d)) << k << " along " << d;
+  }
 }
 
 TEST(BoundaryCells, SameBlockingGraphsAsEveryCircleOnStickAssemblies) {
