@@ -7,6 +7,7 @@
 
 #include "pipeline/pipeline.h"
 
+#include "blocking/certify.h"
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "blocking/ndbg_regions.h"
@@ -61,9 +62,12 @@ int run(const Options& o) {
     for (size_t p = 0; p < table.part_count(); ++p) g.push_back(table.blockers(p, c, Scope::global));
     graphs.insert(g);
   }
-  std::optional<std::pair<size_t, PartSet>> separation;
-  for (size_t c = 0; c < table.cell_count() && !separation; ++c)
-    if (auto s = separating_subassembly(table, c, everything)) separation = {c, *s};
+  // Every verdict below is certified first (blocking/certify.h): the separation's cell and every
+  // free cell listed by the mesh engine at their directions; "no subassembly moves" at the
+  // probes (the cube and CAD directions). The mesh engine cannot check itself.
+  const SeparationVerdicts verdicts = certified_verdicts(assembly, table, engine_used == Engine::meshes);
+  const auto& separation = verdicts.separation;
+  const auto& certificate = verdicts.certificate;
 
   nlohmann::json out;
   out["schema"] = kNdbgSchema;
@@ -126,7 +130,7 @@ int run(const Options& o) {
     std::cout << "\n\n";
   }
   for (size_t p = 0; p < table.part_count(); ++p) {
-    std::vector<size_t> free = table.removable(p, everything);
+    const std::vector<size_t>& free = verdicts.free_cells[p];
     std::vector<size_t> free_local = table.removable(p, everything, Scope::local);
     nlohmann::json part{{"name", table.part_names()[p]}, {"free_cells", free.size()}, {"locally_free_cells", free_local.size()}};
     part["free"] = nlohmann::json::array();
@@ -164,7 +168,18 @@ int run(const Options& o) {
     if (!o.json) std::cout << "\nseparable: " << moving << " can translate away along " << along << "\n";
   } else {
     out["separable"] = nullptr;
-    if (!o.json) std::cout << "\nnot separable: no subassembly can be translated away (interlocked)\n";
+    if (!o.json)
+      std::cout << "\nnot separable: no subassembly can be translated away in any of " << table.cell_count()
+                << (table.continuous() ? " cells" : " directions") << " (interlocked)\n";
+  }
+  if (certificate) {
+    out["certificate"] = {{"engine", "meshes"}, {"cells", certificate->cells}, {"probes", certificate->probes}};
+    if (!o.json) {
+      std::cout << "certified: the mesh engine gives the same blocking graphs at the " << certificate->cells << " cell"
+                << (certificate->cells == 1 ? "" : "s") << " these answers rest on";
+      if (certificate->probes) std::cout << " and at " << certificate->probes << " cube and CAD directions, where no subassembly moves either";
+      std::cout << "\n";
+    }
   }
   if (!o.svg.empty()) {
     if (o.part.empty()) throw_input_error(options.input.path, 0, "--svg draws one part's directions: give --part NAME");

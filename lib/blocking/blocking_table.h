@@ -18,6 +18,7 @@
 #include "model/assembly.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -71,7 +72,13 @@ class BlockingTable {
   // Cells in which the parts `subset` can leave the rest of `remaining` together.
   std::vector<size_t> separable(const PartSet& subset, const PartSet& remaining, Scope scope = Scope::global) const;
 
-  // Same parts, cells, incidences and blockers (however the graphs are shared).
+  // Continuous cells: the blocking graphs at a few directions of their own (the cube's, the CAD
+  // directions), from the same cones by the same fill, one cell per direction; null otherwise.
+  // What a verdict over all cells is cross-checked on (blocking/certify.h).
+  const std::shared_ptr<const BlockingTable>& probes() const { return probes_; }
+  void set_probes(std::shared_ptr<const BlockingTable> probes) { probes_ = std::move(probes); }
+
+  // Same parts, cells, incidences and blockers (however the graphs are shared; probes aside).
   friend bool operator==(const BlockingTable& a, const BlockingTable& b);
 
  private:
@@ -79,6 +86,7 @@ class BlockingTable {
   std::vector<DirectionCell> cells_;
   bool continuous_;
   std::vector<CellIncidence> incidences_;
+  std::shared_ptr<const BlockingTable> probes_;
   // Sparse in cells: each cell points to one stored graph, shared by every cell with that graph,
   // so memory follows the distinct blocking situations, not the cells (issue 15). Sparse in
   // rows too: a graph is the indices of its rows (the global row of every part, then the local

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -296,6 +297,13 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   require_table_fits(names.size(), cells.size(), 1, options.memory_limit_bytes, assembly.source);
   BlockingTable table(names, cells, continuous);
   table.set_incidences(std::move(incidences));
+  // The probes are filled as cells after the table's own, into a table of their own.
+  const size_t own_cells = cells.size();
+  std::vector<DirectionCell> probe_cells;
+  if (continuous)
+    for (const Vec3& d : options.probes) probe_cells.push_back({0, primitive(d)});
+  BlockingTable probe_table(names, probe_cells, false);
+  cells.insert(cells.end(), probe_cells.begin(), probe_cells.end());
   // A narrow cone (the many of far-apart pieces) is tested exactly against the cells the
   // direction index finds near it; a wide one (contacts, near pieces) reads the cells on the
   // sides of its planes: per plane a wide cone uses, the cells on its negative and its positive
@@ -404,11 +412,16 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           chunk[(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))) * graph_words + parts * row_words + offset] |= bit;
       }
     }
-    for (size_t c = first; c < last; ++c) table.set_cell(c, chunk.data() + (c - first) * graph_words);
-    require_table_fits(parts, cells.size(), table.graph_count(), options.memory_limit_bytes, assembly.source, table.row_count());
-    options.report.progress("cone engine: blocking graphs", last, cells.size());
+    for (size_t c = first; c < last; ++c)
+      (c < own_cells ? table : probe_table).set_cell(c < own_cells ? c : c - own_cells, chunk.data() + (c - first) * graph_words);
+    require_table_fits(parts, own_cells, table.graph_count(), options.memory_limit_bytes, assembly.source, table.row_count());
+    options.report.progress("cone engine: blocking graphs", std::min(last, own_cells), own_cells);
   }
   apply_annotations(table, assembly);
+  if (!probe_cells.empty()) {
+    apply_annotations(probe_table, assembly);
+    table.set_probes(std::make_shared<const BlockingTable>(std::move(probe_table)));
+  }
   st.table_seconds = since(start);
   return table;
 }

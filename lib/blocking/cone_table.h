@@ -26,6 +26,10 @@ struct ConeTableOptions {
   // Progress of the stages a tessellated CAD part makes long: its convex decomposition (exact
   // Nef polyhedra), the piece-pair cones, the cells.
   Reporter report;
+  // Continuous cells: also the blocking graphs at these directions, from the same cones by the
+  // same fill, kept beside the table (BlockingTable::probes) for the certificates of its verdicts
+  // (blocking/certify.h): the cube's and the CAD directions, where the mesh engine checks them.
+  std::vector<Vec3> probes;
 };
 
 struct ConeTableStats {

@@ -41,7 +41,12 @@ Assembly log_cabin(int n, int length = 7);
 // one, x_y2_z1; interlocked, the loose stick has one peg, up into the y stick above it, and no
 // subassembly can move in any direction; separable, that peg and its hole are left out and the
 // loose stick slides out along x (the tests argue both).
-Assembly stick_maze(int peg_sides, bool interlocked);
+// `loose_decimal`: SGAL's kind of peg (issue 33): holes regular n-gons of circumradius 1000,
+// pegs regular n-gons of circumradius 950 and 950 long, corners as 14-digit decimals, so that
+// the pegs touch nothing and the pieces' planes are in general position. The verdicts are the
+// same (a peg in a blind hole still blocks every direction but out along its axis globally).
+enum class PegFit { tight_integer, loose_decimal };
+Assembly stick_maze(int peg_sides, bool interlocked, PegFit fit = PegFit::tight_integer);
 // The index of the loose stick, x_y2_z1.
 size_t stick_maze_loose_stick();
 

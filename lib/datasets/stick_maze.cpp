@@ -1,5 +1,6 @@
 // The stick maze (families.h): a touching lattice of sticks along three axes held together by
-// tight n-gon pegs. Everything is integer or rational: pegs are integer polygons, their holes cut
+// n-gon pegs. Everything is integer or rational: tight pegs are integer polygons; loose ones are
+// regular polygons written as decimals (SGAL's kind), smaller than their holes. Holes are cut
 // into convex sectors by rays from the hole's centre through the polygon's corners.
 #include "datasets/families.h"
 
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -20,6 +22,23 @@ constexpr int kPegDepth = 1000;   // peg length = hole depth
 constexpr int kFirst = -1, kLast = 5;  // a stick's cells along its axis (it sticks out of the 0..4 lattice)
 
 using Cell = std::array<int, 3>;
+
+// A peg and its hole. Tight: one integer n-gon for both. Loose: the hole a regular n-gon of
+// circumradius kPegRadius, the peg one of kLoosePeg and kLooseLength long (so it touches neither
+// the hole's walls nor its bottom), each corner's coordinates written as 15-digit decimals, as
+// SGAL's files have them: rounded where they lie, so that polygons at different places are not
+// translates of each other and their facets are nearly, not exactly, parallel.
+constexpr int kLoosePeg = 950, kLooseLength = 950;
+
+Rational fifteen_digits(double x) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.15g", x);
+  return parse_rational(text);
+}
+struct PegShape {
+  int sides;
+  bool loose;
+};
 
 Vec3 point(int axis_u, const Rational& u, const Rational& v, const Rational& w) {
   // (u, v, w) along the axes (h+1, h+2, h) of a right-handed cyclic frame, h = the normal axis.
@@ -54,12 +73,15 @@ TriangleMesh prism(const std::vector<Vec2>& polygon, int h, const Rational& w0, 
 // The peg's section: a regular n-gon of circumradius kPegRadius about `centre`, corners rounded to
 // integers, turned by pi/n so that the square is axis-aligned. Refused where rounding would leave
 // it not strictly convex.
-std::vector<Vec2> peg_polygon(int sides, const Vec2& centre) {
+// Loose: the regular n-gon of circumradius `radius`, corners on the decimal grid.
+std::vector<Vec2> peg_polygon(int sides, const Vec2& centre, bool loose = false, int radius = kPegRadius) {
   std::vector<Vec2> out;
   for (int k = 0; k < sides; ++k) {
     const double angle = std::numbers::pi * (2 * k + 1) / sides;
-    out.push_back({centre.x + Rational(std::lround(kPegRadius * std::cos(angle))),
-                   centre.y + Rational(std::lround(kPegRadius * std::sin(angle)))});
+    if (loose)
+      out.push_back({fifteen_digits(centre.x.get_d() + radius * std::cos(angle)), fifteen_digits(centre.y.get_d() + radius * std::sin(angle))});
+    else
+      out.push_back({centre.x + Rational(std::lround(radius * std::cos(angle))), centre.y + Rational(std::lround(radius * std::sin(angle)))});
   }
   for (int k = 0; k < sides; ++k)
     if (cross(out[(k + 1) % sides] - out[k], out[(k + 2) % sides] - out[(k + 1) % sides]) <= 0)
@@ -71,14 +93,14 @@ std::vector<Vec2> peg_polygon(int sides, const Vec2& centre) {
 // The square [centre - half, centre + half]^2 less the convex polygon about its centre, as convex
 // sectors: from each polygon corner a cut out to the square's boundary, roughly along the ray from
 // the centre (where that ray leaves the square, rounded to an integer point of the same side, so
-// that every coordinate stays an integer and the cone engine's hulls stay on small integers);
-// between two consecutive cuts the part of the square outside the polygon. Convex when each cut
-// runs inside the normal cone of its corner (between the outward normals of the corner's two
-// edges): checked exactly, and refused otherwise.
-std::vector<std::vector<Vec2>> annulus_sectors(const std::vector<Vec2>& polygon, const Vec2& centre, const Rational& half) {
+// that every coordinate stays an integer and the cone engine's hulls stay on small integers;
+// `exact`: where it leaves, a rational point); between two consecutive cuts the part of the
+// square outside the polygon. Convex when each cut runs inside the normal cone of its corner
+// (between the outward normals of the corner's two edges): checked exactly, and refused otherwise.
+std::vector<std::vector<Vec2>> annulus_sectors(const std::vector<Vec2>& polygon, const Vec2& centre, const Rational& half, bool exact = false) {
   const std::vector<Vec2> corners = {{centre.x + half, centre.y + half}, {centre.x - half, centre.y + half},
                                      {centre.x - half, centre.y - half}, {centre.x + half, centre.y - half}};
-  auto round = [](const Rational& x) { return Rational(static_cast<long>(std::lround(x.get_d()))); };
+  auto round = [&](const Rational& x) { return exact ? x : Rational(static_cast<long>(std::lround(x.get_d()))); };
   const size_t n = polygon.size();
   std::vector<Vec2> cuts;
   for (size_t k = 0; k < n; ++k) {
@@ -197,7 +219,7 @@ std::vector<Peg> choose_pegs(const std::vector<Contact>& contacts, size_t sticks
 
 // One stick as convex pieces: runs of plain cells as boxes; a cell with holes as the box left
 // between its holed faces and, per holed face, the sectors around the hole; its pegs.
-Part stick_part(const Stick& stick, const std::vector<Peg>& pegs, size_t index, int sides) {
+Part stick_part(const Stick& stick, const std::vector<Peg>& pegs, size_t index, const PegShape& shape) {
   struct Face {
     int normal, sense;
   };
@@ -233,13 +255,13 @@ Part stick_part(const Stick& stick, const std::vector<Peg>& pegs, size_t index, 
     auto [a, b] = box(t, t + 1);
     const int h = holes[t].front().normal, u = (h + 1) % 3, v = (h + 2) % 3;
     const Vec2 centre{a[u] + Rational(kCell / 2), a[v] + Rational(kCell / 2)};
-    const std::vector<Vec2> polygon = peg_polygon(sides, centre);
+    const std::vector<Vec2> polygon = peg_polygon(shape.sides, centre, shape.loose);
     Vec3 rest_lo = a, rest_hi = b;
     for (const Face& f : holes[t]) {
       if (f.normal != h) throw std::logic_error("stick_maze: holes on two crossing faces of one cell");
       const Rational w0 = f.sense > 0 ? b[h] - kPegDepth : a[h], w1 = w0 + kPegDepth;
       (f.sense > 0 ? rest_hi : rest_lo)[h] = f.sense > 0 ? w0 : w1;
-      for (const auto& sector : annulus_sectors(polygon, centre, Rational(kCell / 2))) part.solids.push_back(prism(sector, h, w0, w1));
+      for (const auto& sector : annulus_sectors(polygon, centre, Rational(kCell / 2), shape.loose)) part.solids.push_back(prism(sector, h, w0, w1));
     }
     part.solids.push_back(box_mesh(rest_lo, rest_hi));
   }
@@ -248,8 +270,9 @@ Part stick_part(const Stick& stick, const std::vector<Peg>& pegs, size_t index, 
       const int h = p.normal, u = (h + 1) % 3, v = (h + 2) % 3;
       const Vec2 centre{Rational(p.owner_cell[u] * kCell + kCell / 2), Rational(p.owner_cell[v] * kCell + kCell / 2)};
       const Rational face = Rational((p.owner_cell[h] + (p.sense > 0 ? 1 : 0)) * kCell);
-      const Rational w0 = p.sense > 0 ? face : face - kPegDepth;
-      part.solids.push_back(prism(peg_polygon(sides, centre), h, w0, w0 + kPegDepth));
+      const int length = shape.loose ? kLooseLength : kPegDepth;
+      const Rational w0 = p.sense > 0 ? face : face - length;
+      part.solids.push_back(prism(peg_polygon(shape.sides, centre, shape.loose, shape.loose ? kLoosePeg : kPegRadius), h, w0, w0 + length));
     }
   return part;
 }
@@ -262,7 +285,7 @@ size_t stick_maze_loose_stick() {
                              sticks.begin());
 }
 
-Assembly stick_maze(int peg_sides, bool interlocked) {
+Assembly stick_maze(int peg_sides, bool interlocked, PegFit fit) {
   if (peg_sides < 3) throw std::invalid_argument("stick_maze: a peg needs at least 3 sides");
   const std::vector<Stick> sticks = lattice_sticks();
   const std::vector<Contact> contacts = lattice_contacts(sticks);
@@ -275,8 +298,9 @@ Assembly stick_maze(int peg_sides, bool interlocked) {
     pegs.push_back({loose, static_cast<size_t>(above - sticks.begin()), cell_of(s, 1), 2, 1});
   }
   Assembly a;
-  for (size_t s = 0; s < sticks.size(); ++s) a.parts.push_back(stick_part(sticks[s], pegs, s, peg_sides));
-  a.source = "stick_maze(" + std::to_string(peg_sides) + (interlocked ? ", interlocked" : ", separable") + ")";
+  const PegShape shape{peg_sides, fit == PegFit::loose_decimal};
+  for (size_t s = 0; s < sticks.size(); ++s) a.parts.push_back(stick_part(sticks[s], pegs, s, shape));
+  a.source = "stick_maze(" + std::to_string(peg_sides) + (interlocked ? ", interlocked" : ", separable") + (shape.loose ? ", loose decimal" : "") + ")";
   place_geometry(a);
   return a;
 }

@@ -5,6 +5,7 @@
 #include "datasets/random_cells.h"
 #include "datasets/random_precedence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -21,7 +22,7 @@ const std::map<std::string, std::map<std::string, std::string>>& families() {
       {"bolted_plates", {{"plates", "3"}, {"bolts", "8"}}},
       {"woodpile", {{"n", "6"}, {"length", "6"}}},
       {"log_cabin", {{"n", "6"}, {"length", "7"}}},
-      {"stick_maze", {{"peg_sides", "4"}, {"interlocked", "true"}}},
+      {"stick_maze", {{"peg_sides", "4"}, {"interlocked", "true"}, {"pegs", "tight"}}},
       {"random_cells", {{"cells", "5"}, {"parts", "4"}, {"axis_aligned", "false"}, {"rotate", "false"}, {"seed", "1"}}},
       {"random_precedence", {{"parts", "10"}, {"directions", "6"}, {"density", "0.2"}, {"tools", "3"}, {"seed", "1"}, {"one_dependent", "false"}, {"targets", "0"}}},
   };
@@ -51,6 +52,13 @@ class Values {
     return static_cast<long>(parsed(k, static_cast<double>(min), static_cast<double>(max), true));
   }
   double real(const std::string& k, double min, double max) const { return parsed(k, min, max, false); }
+  const std::string& choice(const std::string& k, const std::vector<std::string>& valid) const {
+    const std::string& v = values_.at(k);
+    if (std::find(valid.begin(), valid.end(), v) != valid.end()) return v;
+    std::string list;
+    for (const std::string& name : valid) list += (list.empty() ? "" : ", ") + name;
+    throw_input_error(where_, 0, "generator parameter '" + k + "' needs one of " + list + ", got '" + v + "'");
+  }
   bool boolean(const std::string& k) const {
     const std::string& v = values_.at(k);
     if (v == "true") return true;
@@ -102,7 +110,9 @@ Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
   if (g.family == "woodpile") return datasets::woodpile(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 1, 40)));
   if (g.family == "log_cabin") return datasets::log_cabin(static_cast<int>(v.integer("n", 1, 60)), static_cast<int>(v.integer("length", 7, 40)));
   if (g.family == "stick_maze") {
-    Assembly a = datasets::stick_maze(static_cast<int>(v.integer("peg_sides", 3, 32)), v.boolean("interlocked"));
+    Assembly a = datasets::stick_maze(static_cast<int>(v.integer("peg_sides", 3, 32)), v.boolean("interlocked"),
+                                      v.choice("pegs", {"tight", "loose_decimal"}) == "tight" ? datasets::PegFit::tight_integer
+                                                                                             : datasets::PegFit::loose_decimal);
     a.source = generator_name(g);
     return a;
   }

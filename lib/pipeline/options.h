@@ -70,6 +70,9 @@ struct TableOptions {
   Engine engine = Engine::automatic;
   bool two_step = false;        // add two-step moves (Giri 2019 rules 1 and 4; a 3D direction set)
   double memory_limit_mib = 0;  // refuse a blocking table larger than this (0: 3/4 of the machine's memory)
+  // Continuous cells: probe them at the cube and CAD directions and certify those graphs by the
+  // mesh engine (blocking/certify.h). Always on for users; off only to measure its cost.
+  bool certify = true;
 };
 
 // Everything from an input to a Problem.

@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include "blocking/certify.h"
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "blocking/two_step_moves.h"
@@ -384,8 +385,20 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   cones.memory_limit_bytes = limit;
   cones.report = report;
   if (engine == Engine::meshes) require_no_overlaps(assembly, where, report, memo);
+  // Continuous cells are probed at the cube's and the CAD directions, and the probes' graphs
+  // certified by the mesh engine at once (blocking/certify.h): what every verdict over all cells
+  // is cross-checked on.
+  const bool probe = engine == Engine::cones && directions.empty() && o.certify;
+  if (probe) cones.probes = probe_directions(assembly);
   BlockingTable table = engine == Engine::cones ? build_cone_table(assembly, directions, nullptr, cones)
                                                 : build_mesh_table(assembly, directions, mesh);
+  if (probe && certifiable(assembly, table)) {
+    const Certificate c = certify_probes(assembly, table);
+    char took[32];
+    std::snprintf(took, sizeof took, "%.2f s", c.seconds);
+    report.message("certificate", "the continuous cells' blocking graphs at " + std::to_string(c.probes) +
+                                      " cube and CAD directions are the mesh engine's (" + took + ")");
+  }
   for (const Annotation* a : axes_without_cells(table, assembly))
     report.message("joints", a->kind + " [" + a->first + ", " + a->second + "] " +
                                  (a->kind == "fit" ? "slides out along " : "unscrews along ") + direction_text(*a->axis) +

@@ -30,10 +30,10 @@ namespace {
 
 bool along_x(const Vec3& d) { return d.y == 0 && d.z == 0; }
 
-void expect_interlocked(const BlockingTable& table, const std::string& what) {
+void expect_interlocked(const BlockingTable& table, const std::string& what, std::vector<Scope> scopes = {Scope::local, Scope::global}) {
   const PartSet all = all_parts(table.part_count());
   for (size_t c = 0; c < table.cell_count(); ++c)
-    for (Scope scope : {Scope::local, Scope::global})
+    for (Scope scope : scopes)
       EXPECT_FALSE(separating_subassembly(table, c, all, scope)) << what << ": moves along " << table.cells()[c].representative;
 }
 
@@ -98,6 +98,19 @@ TEST(StickMaze, OctagonalPegsGiveTheSameVerdicts) {
   expect_interlocked(build_cone_table(datasets::stick_maze(8, true), {}), "8-gon pegs, interlocked");
   expect_only_the_loose_stick_along_x(build_cone_table(datasets::stick_maze(8, false), {}), "8-gon pegs, separable");
   expect_interlocked(build_mesh_table(datasets::stick_maze(8, true), cube_directions(3)), "8-gon pegs, mesh engine");
+}
+
+// Issue 33: SGAL's pegs (regular n-gons as 14-digit decimals, loose in their holes) put the
+// pieces' planes in general position. A loose peg touches nothing, so locally every stick slides
+// along its own axis; globally a peg in a blind hole still blocks every direction but out of it,
+// and the argument above holds: interlocked.
+TEST(StickMaze, LooseDecimalPegsInterlockedGlobally) {
+  for (int sides : {4, 8}) {
+    Assembly a = datasets::stick_maze(sides, true, datasets::PegFit::loose_decimal);
+    const std::string what = std::to_string(sides) + "-gon loose decimal pegs";
+    expect_interlocked(build_cone_table(a, {}), what + ", cone engine", {Scope::global});
+    expect_interlocked(build_mesh_table(a, cube_directions(3)), what + ", mesh engine", {Scope::global});
+  }
 }
 
 }  // namespace
