@@ -33,6 +33,7 @@ set(APART_TEST_SOURCES
   blocking/boundary_cells_test.cpp
   blocking/cone_table_test.cpp
   blocking/certify_test.cpp
+  blocking/continuous_agrees_test.cpp
   blocking/engines_agree_test.cpp
   blocking/mesh_table_test.cpp
   blocking/two_step_moves_test.cpp

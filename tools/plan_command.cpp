@@ -89,6 +89,7 @@ int run(const Options& o) {
   }
   if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
   SolveResult result = solve_and_validate(*info, params, problem, options);
+  certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
     errno = 0;
     dot.close();

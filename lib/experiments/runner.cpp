@@ -72,6 +72,7 @@ nlohmann::json solve_one(const ExperimentConfig& c, const DatasetConfig& d, cons
   SolveResult result;
   try {
     result = solve_and_validate(info, params, problem, options);
+    certify_solution(loaded, result);
   } catch (const std::logic_error& e) {
     throw std::logic_error(std::string(e.what()) + " (dataset " + d.name + ")");
   }

@@ -13,6 +13,7 @@
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
 #include "model/check_topology.h"
+#include "pipeline/plan_check.h"
 #include "planning/assembly_problem.h"
 #include "planning/precedence_problem.h"
 #include "precedence/and_or.h"
@@ -472,7 +473,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();
   out.table = std::make_shared<const BlockingTable>(
-      build_table(assembly, options.table, input.path, report, nullptr, input_with_contacts.overlap_memo.get()));
+      build_table(assembly, options.table, input.path, report, &out.engine, input_with_contacts.overlap_memo.get()));
   out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
     out.problem.emplace(make_problem(assembly, out.table, problem_options));
@@ -483,6 +484,11 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   }
   out.assembly = std::move(assembly);
   return out;
+}
+
+void certify_solution(const LoadedProblem& loaded, const SolveResult& result) {
+  if (!result.plan || !loaded.assembly || !loaded.problem) return;
+  certify_plan(*loaded.assembly, *loaded.problem, *result.plan, loaded.engine == Engine::meshes);
 }
 
 }  // namespace apart

@@ -18,6 +18,7 @@
 #include "core/report.h"
 #include "model/assembly.h"
 #include "pipeline/options.h"
+#include "planning/plan.h"
 #include "planning/problem.h"
 
 #include <memory>
@@ -52,7 +53,12 @@ struct LoadedProblem {
   std::shared_ptr<const BlockingTable> table;
   std::optional<Problem> problem;
   double table_seconds = 0;                   // building the table
+  Engine engine = Engine::automatic;          // the engine that built it (automatic: none, a precedence input)
 };
+
+// A solver's plan on a loaded problem, certified by the mesh engine where the table is the cone
+// engine's (pipeline/plan_check.h, certify_plan); no plan, or nothing to check: nothing happens.
+void certify_solution(const LoadedProblem& loaded, const SolveResult& result);
 
 // The whole pipeline. `where` names the caller's source of the options in errors about them (a
 // config's "file:line"); empty: the input's path.

@@ -1,5 +1,6 @@
 #include "pipeline/plan_check.h"
 
+#include "blocking/mesh_table.h"
 #include "blocking/part_set.h"
 #include "core/error.h"
 #include "pipeline/pipeline.h"
@@ -63,6 +64,40 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
     }
     remaining.reset(p);
   }
+}
+
+Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine) {
+  Certificate out;
+  const BlockingTable& table = problem.table();
+  if (from_mesh_engine || plan.steps.empty() || !certifiable(assembly, table)) return out;
+  for (const PlanStep& step : plan.steps)
+    if (table.cells()[step.cell].two_step()) return out;
+  std::vector<Vec3> directions;
+  for (const PlanStep& step : plan.steps)
+    if (std::find(directions.begin(), directions.end(), step.direction) == directions.end()) directions.push_back(step.direction);
+  const BlockingTable mesh = build_mesh_table(assembly, directions);
+  PartSet remaining = all_parts(table.part_count());
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    PartSet moving(table.part_count());
+    if (step.moving.empty()) moving.set(step.part);
+    else
+      for (size_t p = 0; p < table.part_count(); ++p)
+        if (step.moving.has(p)) moving.set(p);
+    const size_t d = static_cast<size_t>(std::find(directions.begin(), directions.end(), step.direction) - directions.begin());
+    const PartSet rest = remaining - moving;
+    for (size_t p = moving.find_first(); p != PartSet::npos; p = moving.find_next(p)) {
+      const PartSet in_the_way = mesh.blockers(p, d, Scope::global) & rest;
+      if (in_the_way.any())
+        throw CertificationError("certificate failed for the plan's step " + std::to_string(k + 1) + " (" + problem.step_name(step.choice()) +
+                                 " along " + direction_text(step.direction, assembly.dimension) + ", cell " + std::to_string(step.cell) +
+                                 "): the mesh engine finds '" + table.part_names()[p] + "' blocked by " + to_string(in_the_way, table.part_names()) +
+                                 " there, the table let it go. This is a bug in apart; no plan is given.");
+    }
+    remaining -= moving;
+  }
+  out.cells = directions.size();
+  return out;
 }
 
 }  // namespace apart

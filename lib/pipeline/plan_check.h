@@ -3,8 +3,10 @@
 // a nut, say) on this assembly would otherwise be animated through the parts it never saw.
 #pragma once
 
+#include "blocking/certify.h"
 #include "core/report.h"
 #include "model/assembly.h"
+#include "planning/plan.h"
 #include "planning/plan_file.h"
 
 #include <string>
@@ -17,5 +19,14 @@ namespace apart {
 // way). A two-step move's final direction is not checked (its first move is what frees it).
 // Throws InputError naming the plan file and the step.
 void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::string& plan_path, const Reporter& report = {});
+
+// A solver's plan re-checked by the mesh engine at each step's direction (issue 33): the part or
+// subassembly that leaves meets none of the parts still present (global scope; threaded and fit
+// annotations applied as the table applies them). For plans on the cone engine's tables (the
+// continuous cells, or a direction set); the mesh engine's own tables are not checked against
+// themselves (`from_mesh_engine`), nor tables without geometry or with two-step moves (their
+// first move is no translation along the step's direction). Throws CertificationError naming
+// the step.
+Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine);
 
 }  // namespace apart

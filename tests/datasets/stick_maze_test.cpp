@@ -100,17 +100,19 @@ TEST(StickMaze, OctagonalPegsGiveTheSameVerdicts) {
   expect_interlocked(build_mesh_table(datasets::stick_maze(8, true), cube_directions(3)), "8-gon pegs, mesh engine");
 }
 
-// Issue 33: SGAL's pegs (regular n-gons as 14-digit decimals, loose in their holes) put the
+// Issue 33: SGAL's pegs (regular n-gons as 15-digit decimals, loose in their holes) put the
 // pieces' planes in general position. A loose peg touches nothing, so locally every stick slides
 // along its own axis; globally a peg in a blind hole still blocks every direction but out of it,
-// and the argument above holds: interlocked.
-TEST(StickMaze, LooseDecimalPegsInterlockedGlobally) {
-  for (int sides : {4, 8}) {
-    Assembly a = datasets::stick_maze(sides, true, datasets::PegFit::loose_decimal);
-    const std::string what = std::to_string(sides) + "-gon loose decimal pegs";
-    expect_interlocked(build_cone_table(a, {}), what + ", cone engine", {Scope::global});
-    expect_interlocked(build_mesh_table(a, cube_directions(3)), what + ", mesh engine", {Scope::global});
-  }
+// and the argument above holds: interlocked (the continuous cells' verdict, against the mesh
+// engine at sampled cells: ContinuousAgrees.StickMazeWithLooseDecimalPegs).
+TEST(StickMaze, LooseDecimalPegsTouchNothingAndTheMeshEngineFindsThemInterlocked) {
+  Assembly a = datasets::stick_maze(4, true, datasets::PegFit::loose_decimal);
+  AssemblyCheck check = check_assembly(a);
+  EXPECT_TRUE(check.valid()) << a.source;
+  // The same sticks touch as with tight pegs, by their faces only (a loose peg touches nothing).
+  AssemblyCheck tight = check_assembly(datasets::stick_maze(4, true));
+  EXPECT_EQ(check.contacts.size(), tight.contacts.size());
+  expect_interlocked(build_mesh_table(a, cube_directions(3)), "4-gon loose decimal pegs, mesh engine", {Scope::global});
 }
 
 }  // namespace
