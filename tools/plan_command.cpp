@@ -125,11 +125,10 @@ int run(const Options& o) {
     if (!result.plan && !selective_note.empty()) std::cout << "  " << selective_note << "\n";
   }
   if (!dot_path.empty()) {
-    if (!o.svg.empty() && !render_svg(dot_path, o.svg))
-      std::cerr << "cannot render " << o.svg << ": Graphviz's dot is not installed (apt-get install graphviz); the DOT is in "
-                << dot_path << "\n";
-    else if (!o.svg.empty() && o.dot.empty())
-      std::filesystem::remove(dot_path);
+    // --svg asked for a picture: not drawn is an error (exit 2) with Graphviz's reason, the DOT kept.
+    const std::string why = o.svg.empty() ? "" : render_svg(dot_path, o.svg);
+    if (!why.empty()) throw_input_error(o.svg, 0, "cannot render the search tree: " + why + "; the DOT is in " + dot_path);
+    if (!o.svg.empty() && o.dot.empty()) std::filesystem::remove(dot_path);
   }
   return result.plan ? 0 : 4;
 }

@@ -90,7 +90,8 @@ void emit(const Options& o, const PartGraph& graph, const std::string& title) {
     write_dot(out, graph, title);
     write_output_file(path, out.str(), "DOT file");
     if (!o.svg.empty()) {
-      if (!render_svg(path, o.svg)) throw_input_error(o.svg, 0, "cannot render SVG: Graphviz's dot is not installed (apt-get install graphviz)");
+      const std::string why = render_svg(path, o.svg);
+      if (!why.empty()) throw_input_error(o.svg, 0, "cannot render SVG: " + why + (o.dot.empty() ? "" : "; the DOT is in " + path));
       if (o.dot.empty()) std::filesystem::remove(path);
     }
   }

@@ -1,4 +1,4 @@
-add_library(apart_core STATIC rational.cpp vector.cpp integer_vector.cpp error.cpp input_file.cpp output_file.cpp)
+add_library(apart_core STATIC rational.cpp vector.cpp integer_vector.cpp error.cpp input_file.cpp output_file.cpp subprocess.cpp escape.cpp)
 # Inside the project headers are included as "core/rational.h"; users of the installed package
 # may also write <apart/core/rational.h> (the build tree has include/apart -> lib for the same).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)

@@ -2,7 +2,9 @@
 #include "experiments/store_tables.h"
 
 #include "core/error.h"
+#include "core/escape.h"
 #include "core/output_file.h"
+#include "core/subprocess.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -40,11 +42,9 @@ std::string words(const std::string& field) {
   return it == names.end() ? field : it->second;
 }
 
-std::string quoted(const std::string& t) {
-  std::string q;
-  for (char c : t) q += c == '"' ? std::string("\\\"") : std::string(1, c);
-  return "\"" + q + "\"";
-}
+// Every text in the script (titles, series names, file names) as a single-quoted gnuplot string:
+// no escapes, no backquote or macro substitution inside, no line break (core/escape.h).
+std::string quoted(const std::string& t) { return gnuplot_string(t); }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -57,6 +57,8 @@ double median(std::vector<double> v) {
 std::string plot_store(const StorePlotOptions& o) {
   const std::string ext = o.out.size() > 4 ? o.out.substr(o.out.size() - 4) : "";
   if (ext != ".svg" && ext != ".png") throw_input_error(o.out, 0, "the plot file must end in .svg or .png");
+  for (char c : o.out)
+    if (static_cast<unsigned char>(c) < 0x20) throw_input_error(o.out, 0, "the plot file's name holds a control character (gnuplot could not be told it)");
   if (o.kind != "points" && o.kind != "box" && o.kind != "success" && o.kind != "median")
     throw_input_error(o.out, 0, "unknown plot kind '" + o.kind + "' (points, box, success or median)");
   const std::vector<nlohmann::json> records = sorted_records(o.store);
@@ -124,11 +126,11 @@ std::string plot_store(const StorePlotOptions& o) {
   gp << "\n";
   write_output_file(stem + ".dat", dat.str(), "plot data");  // gnuplot reads both next
   write_output_file(stem + ".gp", gp.str(), "plot script");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+  if (!program_on_path("gnuplot"))
     throw_input_error(o.out, 0, "gnuplot is not installed (apt-get install gnuplot-nox); the data and script are in " + stem +
                                     ".dat and " + stem + ".gp");
-  const std::string command = "gnuplot '" + stem + ".gp' 2>'" + stem + ".log'";
-  if (std::system(command.c_str()) != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed (its messages are in " + stem + ".log)");
+  const ProgramRun run = run_program({"gnuplot", path_argument(stem + ".gp")}, "", stem + ".log");  // no shell
+  if (!run.started || run.exit_code != 0) throw_input_error(stem + ".gp", 0, "gnuplot failed (its messages are in " + stem + ".log)");
   std::remove((stem + ".log").c_str());
   return "wrote " + o.out + " (" + o.kind + ", " + std::to_string(series.size()) + " series; data " + stem + ".dat, script " + stem + ".gp)";
 }

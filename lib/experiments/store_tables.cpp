@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/output_file.h"
 #include "experiments/build_info.h"
+#include "core/escape.h"
 #include "experiments/csv_field.h"
 #include "experiments/result_store.h"
 #include "planning/json_values.h"
@@ -169,14 +170,14 @@ std::string metric_table(const StoreTableOptions& o) {
   std::ostringstream out;
   const std::string title = o.metric + " by " + o.rows + " and " + o.cols;
   if (o.format == "md") {
-    out << "| " << o.rows << " | ";
-    for (const auto& c : cols) out << c << " | ";
+    out << "| " << markdown_cell(o.rows) << " | ";
+    for (const auto& c : cols) out << markdown_cell(c) << " | ";
     out << "\n|---|";
     for (size_t i = 0; i < cols.size(); ++i) out << "---|";
     out << "\n";
     for (const auto& r : rows) {
-      out << "| " << r << " | ";
-      for (const auto& c : cols) out << cell_text(r, c) << " | ";
+      out << "| " << markdown_cell(r) << " | ";
+      for (const auto& c : cols) out << markdown_cell(cell_text(r, c)) << " | ";
       out << "\n";
     }
   } else if (o.format == "csv") {
@@ -205,20 +206,8 @@ std::string metric_table(const StoreTableOptions& o) {
                                   {"sd", st->n > 1 ? nlohmann::json(st->sd) : nlohmann::json(nullptr)}, {"min", st->min}, {"max", st->max}});
     out << doc.dump(2) << "\n";
   } else {
-    auto tex = [](const std::string& s) {  // every character LaTeX treats specially, in text mode
-      std::string t;
-      for (char ch : s) {
-        switch (ch) {
-          case '\\': t += "\\textbackslash{}"; break;
-          case '~': t += "\\textasciitilde{}"; break;
-          case '^': t += "\\textasciicircum{}"; break;
-          case '&': case '%': case '$': case '#': case '_': case '{': case '}': t += std::string("\\") + ch; break;
-          default: t += ch;
-        }
-      }
-      return t;
-    };
-    out << "% " << title << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);
+    auto tex = [](const std::string& s) { return latex_text(s); };
+    out << "% " << latex_text(title) << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);
     for (const auto& c : cols) out << " & " << tex(c);
     out << " \\\\\n\\hline\n";
     for (const auto& r : rows) {

@@ -1,39 +1,38 @@
 #include "precedence/dot.h"
 
-#include <cstdlib>
+#include "core/escape.h"
+#include "core/subprocess.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 
 namespace apart {
-namespace {
-
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '"' ? std::string("\\\"") : std::string(1, c);
-  return out;
-}
-
-// Quotes a path for the shell: single quotes, with embedded ones closed and reopened.
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 void write_dot(std::ostream& out, const PartGraph& g, const std::string& title) {
-  out << (g.directed ? "digraph" : "graph") << " parts {\n  label=\"" << escaped(title)
+  out << (g.directed ? "digraph" : "graph") << " parts {\n  label=\"" << dot_string(title)
       << "\";\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=9];\n";
-  for (size_t p = 0; p < g.names.size(); ++p) out << "  p" << p << " [label=\"" << escaped(g.names[p]) << "\"];\n";
+  for (size_t p = 0; p < g.names.size(); ++p) out << "  p" << p << " [label=\"" << dot_string(g.names[p]) << "\"];\n";
   for (const PartGraph::Arc& a : g.arcs)
     out << "  p" << a.from << (g.directed ? " -> " : " -- ") << "p" << a.to
-        << (a.label.empty() ? "" : " [label=\"" + escaped(a.label) + "\"]") << ";\n";
+        << (a.label.empty() ? "" : " [label=\"" + dot_string(a.label) + "\"]") << ";\n";
   out << "}\n";
 }
 
-bool render_svg(const std::string& dot_path, const std::string& svg_path) {
-  if (std::system("command -v dot >/dev/null 2>&1") != 0) return false;
-  std::string command = "dot -Tsvg " + shell_quoted(dot_path) + " -o " + shell_quoted(svg_path);
-  return std::system(command.c_str()) == 0;
+std::string render_svg(const std::string& dot_path, const std::string& svg_path) {
+  if (!program_on_path("dot")) return "Graphviz's dot is not installed (apt-get install graphviz)";
+  const std::string log = svg_path + ".log";
+  const ProgramRun run = run_program({"dot", "-Tsvg", path_argument(dot_path), "-o", path_argument(svg_path)}, "", log);
+  std::string first_line;
+  {
+    std::ifstream in(log);
+    std::getline(in, first_line);
+  }
+  std::remove(log.c_str());
+  if (run.started && run.exit_code == 0) return "";
+  std::remove(svg_path.c_str());
+  return "Graphviz's dot failed" + (run.started ? " (exit " + std::to_string(run.exit_code) + ")" : std::string()) +
+         (first_line.empty() ? "" : ": " + first_line.substr(0, 300));
 }
 
 }  // namespace apart

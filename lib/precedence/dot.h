@@ -9,7 +9,8 @@
 namespace apart {
 
 void write_dot(std::ostream& out, const PartGraph& graph, const std::string& title);
-// Runs `dot -Tsvg dot_path -o svg_path`; false (and nothing written) when Graphviz is missing.
-bool render_svg(const std::string& dot_path, const std::string& svg_path);
+// Runs Graphviz's `dot -Tsvg dot_path -o svg_path` (an argument vector, no shell). Empty when the
+// SVG is written, else why not (not installed; failed, with its first message), nothing written.
+std::string render_svg(const std::string& dot_path, const std::string& svg_path);
 
 }  // namespace apart

@@ -10,6 +10,8 @@
 #include "reports/exploded_view.h"
 
 #include "core/error.h"
+#include "core/escape.h"
+#include "core/subprocess.h"
 #include "core/output_file.h"
 
 #include <nlohmann/json.hpp>
@@ -19,6 +21,8 @@
 #include <map>
 #include <cmath>
 #include <optional>
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -45,18 +49,15 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-std::string html_escape(const std::string& t) {
-  std::string out;
-  for (char c : t) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
+std::string html_escape(const std::string& t) { return html_text(t); }
 
 // The page: controls, texts, the scene as data and the bundled script, all inline (a page opened
 // from disk may not fetch files or load module scripts).
 void write_page(const std::string& dir, const nlohmann::json& gltf, const std::string& title, const std::string& bundle,
                 const std::string& license) {
-  std::string data = nlohmann::json{{"title", title}, {"gltf", gltf}}.dump();
-  for (size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
+  // Names are data: inside the script as JSON with '<', '>', '&' and U+2028/9 as \u escapes, so
+  // that no "</script>" or "<!--" in a part name ends or changes the script (core/escape.h).
+  const std::string data = script_json(nlohmann::json{{"title", title}, {"gltf", gltf}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   std::ostringstream page;
   page << R"(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>apart: )" << html_escape(title) << R"(</title>
@@ -159,11 +160,12 @@ void write_exploded_svg(const std::string& path, const Assembly& assembly, const
   write_output_file(path, out.str(), "picture");
 }
 
-// A PNG of the page at a step, through headless Chromium.
+// A PNG of the page at a step, through headless Chromium: an argument vector, no shell
+// (core/subprocess.h), so no path can become a command.
 void snapshot(const std::string& page, int step, const std::string& png) {
   std::string browser;
   for (const char* name : {"chromium", "chromium-browser", "google-chrome"})
-    if (std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0) {
+    if (program_on_path(name)) {
       browser = name;
       break;
     }
@@ -171,14 +173,24 @@ void snapshot(const std::string& page, int step, const std::string& png) {
     throw_input_error(png, 0, "a PNG needs headless Chromium, which is not installed (apt-get install chromium); the page is " + page);
   std::string profile = std::filesystem::path(png).parent_path().string();
   profile = (profile.empty() ? "." : profile) + "/.chromium-profile";
-  std::string url = "file://" + std::filesystem::absolute(page).string() + "?figure=1" + (step >= 0 ? "&step=" + std::to_string(step) : "");
-  std::string command = browser + " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking"
-                        " --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions"
-                        " --hide-scrollbars --window-size=1600,1000 --virtual-time-budget=4000 --user-data-dir='" + profile +
-                        "' --screenshot='" + std::filesystem::absolute(png).string() + "' '" + url + "' >/dev/null 2>&1";
-  int status = std::system(command.c_str());
+  // The page's path as a file URL: every byte outside the unreserved set percent-encoded.
+  std::string url = "file://";
+  for (unsigned char c : std::filesystem::absolute(page).string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') url += static_cast<char>(c);
+    else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", c);
+      url += hex;
+    }
+  }
+  url += "?figure=1" + (step >= 0 ? "&step=" + std::to_string(step) : std::string());
+  const ProgramRun run = run_program({browser, "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+                                      "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
+                                      "--disable-default-apps", "--disable-extensions", "--hide-scrollbars", "--window-size=1600,1000",
+                                      "--virtual-time-budget=4000", "--user-data-dir=" + profile,
+                                      "--screenshot=" + std::filesystem::absolute(png).string(), url});
   std::filesystem::remove_all(profile);
-  if (status != 0 || !std::filesystem::exists(png) || std::filesystem::file_size(png) == 0)
+  if (!run.started || run.exit_code != 0 || !std::filesystem::exists(png) || std::filesystem::file_size(png) == 0)
     throw_input_error(png, 0, "headless Chromium did not write the picture (" + browser + ")");
 }
 

@@ -7,6 +7,8 @@
 #include "blocking/mesh_table.h"
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/plan_check.h"
+#include "planning/assembly_problem.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -111,6 +113,32 @@ TEST(Certify, ThePipelineProbesAndCertifiesContinuousCells) {
   EXPECT_TRUE(said);
   o.table.directions = DirectionSet::axes;  // a finite set: the table itself is what the mesh engine gives
   EXPECT_FALSE(load_problem(o).table->probes());
+}
+
+// A plan the corrupted table allows (the table's own validator passes it) is refused by the plan's
+// certificate: the mesh engine finds the part blocked at the step's direction.
+TEST(Certify, APlanThroughACorruptedCellIsRefused) {
+  const Assembly a = load_assembly(test::dataset("box-stack/assembly.yaml"));
+  BlockingTable t = probed_table(a);
+  const size_t bottom = *a.find("bottom"), middle = *a.find("middle"), top = *a.find("top");
+  const auto good = std::make_shared<const BlockingTable>(t);
+  const Problem fine = make_problem(a, good, {});
+  size_t up = t.cell_count();  // a cell in which the stack comes off top first
+  for (size_t c = 0; c < t.cell_count() && up == t.cell_count(); ++c)
+    if (validate_plan(fine, make_plan(fine, {{top, c}, {middle, c}, {bottom, c}})).empty() &&
+        !validate_plan(fine, make_plan(fine, {{bottom, c}, {top, c}, {middle, c}})).empty())
+      up = c;
+  ASSERT_LT(up, t.cell_count());
+  const Plan top_first = make_plan(fine, {{top, up}, {middle, up}, {bottom, up}});
+  EXPECT_EQ(certify_plan(a, fine, top_first, false).cells, 1u);
+  for (size_t q = 0; q < t.part_count(); ++q) t.remove_blocker(bottom, up, Scope::global, q), t.remove_blocker(bottom, up, Scope::local, q);
+  const Problem corrupted = make_problem(a, std::make_shared<const BlockingTable>(t), {});
+  const Plan bottom_first = make_plan(corrupted, {{bottom, up}, {top, up}, {middle, up}});
+  ASSERT_EQ(validate_plan(corrupted, bottom_first), "") << "the table allows it";
+  const std::string error = certification_error_of([&] { certify_plan(a, corrupted, bottom_first, false); });
+  EXPECT_NE(error.find("step 1 (bottom along " + direction_text(t.cells()[up].representative)), std::string::npos) << error;
+  EXPECT_NE(error.find("'bottom' blocked by {middle}"), std::string::npos) << error;
+  EXPECT_NO_THROW(certify_plan(a, corrupted, bottom_first, true)) << "the mesh engine's own tables are not checked by it";
 }
 
 }  // namespace
