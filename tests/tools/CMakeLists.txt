@@ -146,6 +146,10 @@ add_test(NAME cli.run.glob COMMAND bash -c "set -e; sed 's|OUTDIR|${CMAKE_CURREN
 add_test(NAME cli.plan.search_tree_svg COMMAND bash -c "'${APART_BIN}' plan --solver bnb --svg '${CMAKE_CURRENT_BINARY_DIR}/tree.svg' '${DATA}/box-stack/assembly.yaml' >/dev/null && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/tree.svg'")
 add_test(NAME cli.ndbg.sphere_svg COMMAND bash -c "'${APART_BIN}' ndbg --svg '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' --part peg '${DATA}/peg-blind-hole/assembly.yaml' >/dev/null && grep -q 'free in 1 of' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg'")
 add_test(NAME cli.ndbg.sphere_needs_part COMMAND bash ${EXPECT} 2 "give --part NAME" ${APART_BIN} ndbg --svg x.svg ${DATA}/peg-blind-hole/assembly.yaml)
+# Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
+add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
+         ${CMAKE_CURRENT_BINARY_DIR}/injection)
+set_tests_properties(cli.security.no_command_from_data PROPERTIES TIMEOUT 300)
 # apart explode: the exploded view of a plan as a valid glTF 2.0 scene.
 find_program(PYTHON3 python3)
 if(PYTHON3)
