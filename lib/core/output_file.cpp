@@ -60,4 +60,22 @@ void write_output_file(const std::string& path, std::string_view text, const std
   }
 }
 
+std::string unsafe_folder_name(std::string_view name) {
+  if (name.empty()) return "is empty";
+  if (name == "." || name == "..") return "is '" + std::string(name) + "'";
+  for (char c : name) {
+    if (c == '/' || c == '\\') return std::string("holds a path separator '") + c + "'";
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f') return "holds a control character";
+  }
+  return "";
+}
+
+std::string safe_file_name(std::string_view text) {
+  std::string out(text);
+  for (char& c : out)
+    if (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == '\x7f') c = '_';
+  if (!out.empty() && out[0] == '.') out[0] = '_';
+  return out.empty() ? "-" : out;
+}
+
 }  // namespace apart

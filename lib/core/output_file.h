@@ -13,6 +13,14 @@ namespace apart {
 
 void write_output_file(const std::string& path, std::string_view text, const std::string& what);
 
+// Why `name` cannot be one folder or file name inside an output folder (empty when it can): empty,
+// "." or "..", a path separator, a control character. Names from configs and files are data.
+std::string unsafe_folder_name(std::string_view name);
+
+// `text` as one file name: path separators, control characters and a leading '.' become '_'
+// ("" becomes "-"), so that a name from a file can never reach outside its folder.
+std::string safe_file_name(std::string_view text);
+
 // Makes DIR and its parents (nothing if it exists); an InputError with the system's reason if not.
 void make_output_folder(const std::string& dir, const std::string& what);
 

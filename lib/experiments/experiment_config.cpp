@@ -1,6 +1,7 @@
 #include "experiments/experiment_config.h"
 
 #include "core/error.h"
+#include "core/output_file.h"
 #include "planning/solver.h"
 
 #include "model/strict_yaml.h"
@@ -188,7 +189,14 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
   }
   if (!root["name"]) throw_input_error(path, 0, "an experiment needs a 'name'");
   c.name = r.text(root["name"], "name");
-  if (root["output"]) c.output = r.text(root["output"], "output");
+  // The name is the store's folder under the output folder: one plain folder name, never a path
+  // (issue 34: "../../../x" wrote three levels up).
+  if (const std::string why = unsafe_folder_name(c.name); !why.empty())
+    throw_input_error(path, r.line(root["name"]), "experiment name '" + c.name + "' " + why + " (it names the store's folder under 'output')");
+  if (root["output"]) {
+    c.output = r.text(root["output"], "output");
+    if (c.output.empty()) throw_input_error(path, r.line(root["output"]), "'output' is empty (leave it out for out/, or name a folder)");
+  }
   if (root["budget"]) {
     r.keys(root["budget"], {"seconds", "nodes"}, "budget");
     auto where = [&](const YAML::Node& n) { return path + ":" + std::to_string(r.line(n)); };

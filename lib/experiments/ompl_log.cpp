@@ -111,7 +111,7 @@ std::vector<std::string> write_ompl_logs(const std::string& store, const std::st
       }
       log << ".\n";
     }
-    const std::string path = dir + "/" + token(name.first) + "-" + token(name.second) + ".log";
+    const std::string path = dir + "/" + safe_file_name(token(name.first) + "-" + token(name.second)) + ".log";  // names are data
     write_output_file(path, log.str(), "OMPL log");
     written.push_back(path);
   }

@@ -588,12 +588,17 @@ void save_assembly(const Assembly& a, const std::string& path) {
     out << YAML::EndSeq;
   }
   out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
+  // Each part's mesh files under a stem of its own: names that map to one file-safe stem
+  // ("x/y-1" and "x_y-1") get "~2", "~3", ... so that no part is saved over another (issue 34).
+  std::set<std::string> stems;
   for (const Part& part : a.parts) {
+    std::string stem = file_safe(part.name);
+    for (int k = 2; !stems.insert(stem).second; ++k) stem = file_safe(part.name) + "~" + std::to_string(k);
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << part.name;
     const char* list = part.convex_pieces ? "pieces" : a.dimension == 3 ? "solids" : "polygons";
     out << YAML::Key << list << YAML::Value << YAML::BeginSeq;
     for (size_t k = 0; k < part.solids.size(); ++k) {
-      std::string file = file_safe(part.name) + "-" + std::to_string(k) + ".off";
+      std::string file = stem + "-" + std::to_string(k) + ".off";
       write_off(part.solids[k], (target.parent_path() / mesh_dir_name / file).string());
       out << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << (mesh_dir_name / file).string() << YAML::EndMap;
     }

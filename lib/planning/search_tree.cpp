@@ -1,5 +1,7 @@
 #include "planning/search_tree.h"
 
+#include "core/escape.h"
+
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -31,7 +33,7 @@ void SearchTree::write_dot(std::ostream& out) const {
     const Node& n = nodes_[i];
     std::ostringstream label;
     if (i == 0) label << "start";
-    else label << n.what << "\\n" << std::fixed << std::setprecision(3) << n.cost;
+    else label << dot_string(n.what) << "\\n" << std::fixed << std::setprecision(3) << n.cost;  // names are data
     std::string colour = best_path.count(i) ? "darkgreen" : n.solution ? "blue" : n.pruned ? "red" : "black";
     out << "  n" << i << " [label=\"" << label.str() << "\", color=" << colour
         << (best_path.count(i) || n.solution ? ", penwidth=2" : "") << "];\n";

@@ -48,6 +48,21 @@ TEST(AssemblyIo, EveryHandDatasetRoundTripsExactly) {
   }
 }
 
+// Issue 34: "x/y-1" and "x_y-1" map to one file-safe stem; each part keeps its own meshes.
+TEST(AssemblyIo, PartsWhoseNamesMapToOneFileKeepTheirOwnMeshes) {
+  std::string path = write_file("alike.yaml", R"(
+units: mm
+parts:
+  - {name: "x/y-1", box: [[0, 0, 0], [1, 1, 1]]}
+  - {name: "x_y-1", box: [[5, 0, 0], [7, 1, 1]]}
+  - {name: "x?y-1", box: [[9, 0, 0], [12, 1, 1]]}
+)");
+  Assembly original = load_assembly(path);
+  std::string copy = test::scratch_dir() + "/alike-copy.yaml";
+  save_assembly(original, copy);
+  expect_same_assembly(original, load_assembly(copy));
+}
+
 TEST(AssemblyIo, RationalPlacementsAreExact) {
   std::string path = write_file("placed.yaml", R"(
 units: mm

@@ -263,7 +263,10 @@ add_test(NAME cli.bad.nan_time_limit COMMAND bash ${EXPECT} 2 "--time-limit: the
 add_test(NAME cli.bad.config_negative_budget COMMAND bash ${EXPECT} 2 "negative-budget.yaml:3: the time budget must not be negative" ${APART_BIN} run ${BAD}/negative-budget.yaml)
 add_test(NAME cli.bad.unknown_start_tool COMMAND bash ${EXPECT} 2 "start tool 'ghost' is no part's tool \\(tools: gripper, suction\\)" ${APART_BIN} plan --start-tool ghost ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.bad.unwritable_output COMMAND bash ${EXPECT} 2 "cannot create the folder /proc/apart-cannot-write-here/unwritable: " ${APART_BIN} run ${BAD}/unwritable-output.yaml)
-set_tests_properties(cli.bad.config_negative_budget cli.bad.unwritable_output PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.bad.config_name_escapes_output COMMAND bash ${EXPECT} 2 "name-escapes-output.yaml:2: experiment name '../../../escaped-run' holds a path separator '/'" ${APART_BIN} run ${BAD}/name-escapes-output.yaml)
+add_test(NAME cli.bad.config_output_empty COMMAND bash ${EXPECT} 2 "empty-output.yaml:3: 'output' is empty" ${APART_BIN} run ${BAD}/empty-output.yaml)
+set_tests_properties(cli.bad.config_negative_budget cli.bad.unwritable_output cli.bad.config_name_escapes_output
+                     cli.bad.config_output_empty PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The README's own merge example: an output store without a folder part.
 add_test(NAME cli.bad.merge_into_a_bare_file_name COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/merge-bare'; rm -rf \"$d\"; mkdir -p \"$d\"; cd \"$d\"; sed 's|OUTDIR|out|; s|DATA|${DATA}|g' '${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml' > small.yaml; '${APART_BIN}' run small.yaml >/dev/null 2>&1; '${APART_BIN}' merge all.jsonl out/small/runs.jsonl | grep -q 'merged 6 records into all.jsonl'")
 # One writer per store: a second run on a store in use is refused, and does no work.
