@@ -10,6 +10,7 @@ set(APART_TEST_SOURCES
   core/rational_test.cpp
   core/integer_vector_test.cpp
   core/files_test.cpp
+  core/escape_test.cpp
   model/mesh_test.cpp
   model/integer_coordinates_test.cpp
   model/mesh_io_test.cpp
@@ -53,7 +54,8 @@ set(APART_TEST_SOURCES
   pipeline/pipeline_test.cpp
   experiments/runner_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
-target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main)
+target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main ${CSV_LIBRARY})
+target_include_directories(apart_tests PRIVATE ${CSV_INCLUDE_DIR})  # the CSV test reads back with libcsv
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)
 
 if(APART_WITH_STEP)
