@@ -30,7 +30,7 @@ namespace {
 
 // nlohmann::json to Python objects through the json module: one representation of records,
 // plans and statistics for the command line and Python alike.
-py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)); }
 
 // A kwargs value as the schema's text values: a str, a bool, a number, a list/tuple of those
 // (pairs for `threaded`: a list of 2-sequences).

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -35,6 +36,11 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   } catch (const apart::InputError& e) {
     std::cerr << "apart: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the system cannot follow (a symbolic-link loop, a folder without
+    // permission): their file, not a bug (issue 34).
+    std::cerr << "apart: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const apart::LimitError& e) {
     std::cerr << "apart: stopped: " << e.what() << "\n";

@@ -239,7 +239,7 @@ void add_inspect_command(CLI::App& app) {
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<PartSummary> parts;
     for (const Part& p : assembly.parts) parts.push_back(summarize(assembly, p));
-    if (json) std::cout << to_json(assembly, parts, check).dump(2) << "\n";
+    if (json) std::cout << to_json(assembly, parts, check).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else print_text(assembly, parts, check, seconds);
     if (!check.valid()) std::cerr << "apart: error: " << assembly.source << ": " << check.findings.size() << " defects\n";
     return check.valid() ? 0 : 1;

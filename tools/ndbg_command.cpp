@@ -190,7 +190,7 @@ int run(const Options& o) {
                      o.part + " in " + assembly.source);
     write_output_file(o.svg, svg.str(), "picture");
   }
-  if (o.json) std::cout << out.dump(2) << "\n";
+  if (o.json) std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 

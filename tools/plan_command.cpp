@@ -116,7 +116,7 @@ int run(const Options& o) {
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     if (!selective_note.empty()) out["note"] = selective_note;
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "plan for " << loaded.source << ": solver " << o.solver << ", objective "
               << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "

@@ -313,7 +313,7 @@ int run(Options& o) {
       direction_of(out["two_handed"], "direction", split->cell);
     }
   }
-  if (o.json) std::cout << out.dump(2) << "\n";
+  if (o.json) std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else std::cout << text.str();
   return 0;
 }

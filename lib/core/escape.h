@@ -37,4 +37,10 @@ std::string markdown_cell(std::string_view text);
 // the paragraph, inside a tabular an error).
 std::string latex_text(std::string_view text);
 
+// The offset of the first byte that is not well-formed UTF-8 (an overlong form, a surrogate or
+// past U+10FFFF counts as not), or npos. Names are refused at input where this finds one (issue
+// 34): a name is shown and compared as text everywhere, and JSON can only hold UTF-8. Paths from
+// the file system are not names: JSON output writes their stray bytes as U+FFFD.
+size_t invalid_utf8_at(std::string_view text);
+
 }  // namespace apart

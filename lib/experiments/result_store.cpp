@@ -83,7 +83,7 @@ bool ResultStore::has(const std::string& key) const {
 }
 
 void ResultStore::append(const nlohmann::json& record) {
-  std::string line = record.dump() + "\n";
+  std::string line = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   std::lock_guard lock(mutex_);
   for (size_t written = 0; written < line.size();) {
     ssize_t n = ::write(fd_, line.data() + written, line.size() - written);

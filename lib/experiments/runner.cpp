@@ -42,13 +42,13 @@ std::string sequence_of(const nlohmann::json& record) {
   if (sequence.is_string()) return sequence.get<std::string>();
   std::string out;
   if (sequence.is_array())
-    for (const auto& step : sequence) out += (out.empty() ? "" : ", ") + (step.is_string() ? step.get<std::string>() : step.dump());
+    for (const auto& step : sequence) out += (out.empty() ? "" : ", ") + (step.is_string() ? step.get<std::string>() : step.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   return out;
 }
 std::string text_of(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_string()) return v.get<std::string>();
-  return v.dump();
+  return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 // One cell of the grid: a solver entry and a seed on a dataset.

@@ -204,7 +204,7 @@ std::string metric_table(const StoreTableOptions& o) {
         if (auto st = cell_statistics(r, c))
           doc["cells"].push_back({{"row", r}, {"col", c}, {"value", st->value}, {"n", st->n}, {"mean", st->mean},
                                   {"sd", st->n > 1 ? nlohmann::json(st->sd) : nlohmann::json(nullptr)}, {"min", st->min}, {"max", st->max}});
-    out << doc.dump(2) << "\n";
+    out << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     auto tex = [](const std::string& s) { return latex_text(s); };
     out << "% " << latex_text(title) << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);

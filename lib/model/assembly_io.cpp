@@ -3,6 +3,7 @@
 #include "model/step_code_page.h"
 
 #include "core/error.h"
+#include "core/escape.h"
 #include "core/input_file.h"
 #include "core/output_file.h"
 #include "model/mesh_io.h"
@@ -59,6 +60,8 @@ class Reader {
 
   std::string text(const YAML::Node& node) const {
     if (!node.IsScalar()) fail(node, "expected a text value");
+    if (const size_t at = invalid_utf8_at(node.Scalar()); at != std::string::npos)
+      fail(node, "text is not UTF-8 (byte " + std::to_string(at + 1) + " of it)");
     return node.Scalar();
   }
 

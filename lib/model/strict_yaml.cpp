@@ -1,6 +1,7 @@
 #include "model/strict_yaml.h"
 
 #include "core/error.h"
+#include "core/escape.h"
 #include "core/input_file.h"
 
 #include <cmath>
@@ -39,6 +40,8 @@ void StrictYaml::keys(const YAML::Node& map, const std::set<std::string>& allowe
 
 std::string StrictYaml::text(const YAML::Node& n, const std::string& what) const {
   if (!n.IsScalar()) fail(n, what + " must be a value");
+  if (const size_t at = invalid_utf8_at(n.Scalar()); at != std::string::npos)
+    fail(n, what + " is not UTF-8 (byte " + std::to_string(at + 1) + " of it)");
   return n.as<std::string>();
 }
 

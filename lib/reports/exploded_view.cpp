@@ -405,7 +405,7 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   if (n) gltf["animations"] = {{{"name", "disassembly"}, {"samplers", samplers}, {"channels", channels}}};
   make_output_folder(o.out, "exploded view");
   std::string path = o.out + "/exploded.gltf";
-  write_output_file(path, gltf.dump() + "\n", "scene");
+  write_output_file(path, gltf.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "scene");
   {
     std::ostringstream line;
     line << "wrote " << path << ": " << part_nodes << " parts, " << n << " animated steps (1 s each), explosion distance "

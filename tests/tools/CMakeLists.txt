@@ -146,6 +146,12 @@ add_test(NAME cli.run.glob COMMAND bash -c "set -e; sed 's|OUTDIR|${CMAKE_CURREN
 add_test(NAME cli.plan.search_tree_svg COMMAND bash -c "'${APART_BIN}' plan --solver bnb --svg '${CMAKE_CURRENT_BINARY_DIR}/tree.svg' '${DATA}/box-stack/assembly.yaml' >/dev/null && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/tree.svg'")
 add_test(NAME cli.ndbg.sphere_svg COMMAND bash -c "'${APART_BIN}' ndbg --svg '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' --part peg '${DATA}/peg-blind-hole/assembly.yaml' >/dev/null && grep -q 'free in 1 of' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg' && grep -q '</svg>' '${CMAKE_CURRENT_BINARY_DIR}/sphere.svg'")
 add_test(NAME cli.ndbg.sphere_needs_part COMMAND bash ${EXPECT} 2 "give --part NAME" ${APART_BIN} ndbg --svg x.svg ${DATA}/peg-blind-hole/assembly.yaml)
+# Issue 34: hostile files get a clear error and exit 2, never an internal error. A name that is
+# not UTF-8 (it broke every --json with nlohmann's type_error 316) is refused at input with its byte.
+set(HOSTILE ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+file(MAKE_DIRECTORY ${HOSTILE})
+add_test(NAME cli.bad.name_not_utf8 COMMAND bash -c "printf 'units: mm\\nparts:\\n  - {name: \"b\\xff\", box: [[0,0,0],[1,1,1]]}\\n' > '${HOSTILE}/latin1.yaml'; bash '${EXPECT}' 2 'latin1.yaml:3: text is not UTF-8 \\(byte 2 of it\\)' '${APART_BIN}' inspect --json '${HOSTILE}/latin1.yaml'")
+add_test(NAME cli.bad.symlink_loop COMMAND bash -c "cd '${HOSTILE}' && ln -sfn loop-b loop-a && ln -sfn loop-a loop-b && bash '${EXPECT}' 2 'loop-a: Too many levels of symbolic links' '${APART_BIN}' inspect loop-a")
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
