@@ -11,6 +11,7 @@
 #include "model/assembly_io.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/plan_check.h"
 #include "planning/assembly_problem.h"
 #include "planning/plan_report.h"
 #include "planning/precedence_problem.h"
@@ -168,6 +169,10 @@ TriangleMesh mesh_from_arrays(const py::array_t<double, py::array::c_style | py:
 struct PyProblem {
   std::shared_ptr<const BlockingTable> table;
   std::shared_ptr<Problem> problem;
+  // The geometry the table came from, for the plans' certificates (pipeline/plan_check.h);
+  // none for precedence inputs.
+  std::shared_ptr<const Assembly> assembly;
+  bool from_mesh_engine = false;
 };
 
 struct PyResult {
@@ -310,7 +315,7 @@ PYBIND11_MODULE(apart, m) {
   m.def("problem", [](const Assembly& a, const std::shared_ptr<BlockingTable>& table, const py::kwargs& kwargs) {
     PipelineOptions o = pipeline_options(a.source, kwargs);
     auto problem = std::make_shared<Problem>(make_problem(a, table, o.problem));
-    return PyProblem{table, problem};
+    return PyProblem{table, problem, std::make_shared<const Assembly>(a), false};
   }, py::arg("assembly"), py::arg("table"), "a Problem with the planning options (objective, targets, fixed, tools, ...)");
 
   m.def("load_problem", [](const std::string& path, const py::object& on_message, const py::kwargs& kwargs) {
@@ -322,9 +327,10 @@ PYBIND11_MODULE(apart, m) {
       loaded = load_problem(o, "", report);
     }
     py::dict out;
-    out["assembly"] = loaded.assembly ? py::cast(std::make_shared<Assembly>(std::move(*loaded.assembly))) : py::none();
+    std::shared_ptr<Assembly> assembly = loaded.assembly ? std::make_shared<Assembly>(std::move(*loaded.assembly)) : nullptr;
+    out["assembly"] = assembly ? py::cast(assembly) : py::none();
     out["table"] = std::const_pointer_cast<BlockingTable>(loaded.table);
-    out["problem"] = PyProblem{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem))};
+    out["problem"] = PyProblem{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, loaded.engine == Engine::meshes};
     out["table_seconds"] = loaded.table_seconds;
     return out;
   }, py::arg("path"), py::arg("on_message") = py::none(),
@@ -385,6 +391,8 @@ PYBIND11_MODULE(apart, m) {
       Params checked(info.params, params, solver);
       py::gil_scoped_release release;
       r.result = solve_and_validate(info, checked, *p.problem, o);
+      // The plan re-checked by the mesh engine at its directions (a mismatch raises RuntimeError).
+      if (p.assembly && r.result.plan) certify_plan(*p.assembly, *p.problem, *r.result.plan, p.from_mesh_engine);
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
