@@ -133,6 +133,49 @@ bool references_part_files(STEPCAFControl_Reader& reader) {
   return false;
 }
 
+// The part files a read STEP model names: its DOCUMENT_FILE entities' ids (file names).
+std::vector<std::string> part_file_names(const Handle(Interface_InterfaceModel)& model) {
+  std::vector<std::string> out;
+  if (model.IsNull()) return out;
+  for (Standard_Integer i = 1; i <= model->NbEntities(); ++i) {
+    Handle(StepBasic_DocumentFile) file = Handle(StepBasic_DocumentFile)::DownCast(model->Value(i));
+    if (file.IsNull() || file->Id().IsNull()) continue;
+    const std::string name = file->Id()->ToCString();
+    if (!name.empty() && std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  return out;
+}
+
+// Before OpenCASCADE follows the part files (it recurses without end on two files naming each
+// other, and opens whatever a name says), apart follows them itself (issue 34): every part file
+// resolves inside the main file's folder, is a regular file (no FIFO, device or folder), and no
+// file is named on its own chain (a cycle, the main file included, is an error naming the chain).
+// Missing files are left to OpenCASCADE's report (listed with the others it could not read).
+void check_part_files(const std::filesystem::path& file, const std::vector<std::string>& names, const std::filesystem::path& root,
+                      std::vector<std::string>& chain, size_t& opened) {
+  namespace fs = std::filesystem;
+  for (const std::string& name : names) {
+    const fs::path resolved = fs::weakly_canonical(file.parent_path() / name);
+    const std::string shown = chain.back() + " -> " + name;
+    const auto [root_end, at] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+    if (root_end != root.end())
+      throw_input_error(chain.front(), 0, "a part file is outside the STEP file's folder: " + shown + " (" + resolved.string() +
+                                              "); copy it into " + root.string() + " and name it from there");
+    std::error_code error;
+    const fs::file_status status = fs::status(resolved, error);
+    if (error || !fs::exists(status)) continue;  // OpenCASCADE names what is missing
+    if (!fs::is_regular_file(status)) throw_input_error(chain.front(), 0, "a part file is not a regular file: " + shown);
+    if (std::find(chain.begin(), chain.end(), resolved.string()) != chain.end() || resolved == fs::weakly_canonical(chain.front()))
+      throw_input_error(chain.front(), 0, "its part files name each other in a cycle: " + shown);
+    if (++opened > 10000) throw_input_error(chain.front(), 0, "more than 10,000 part files");
+    STEPCAFControl_Reader reader;
+    if (reader.ReadFile(resolved.string().c_str()) != IFSelect_RetDone) continue;  // OpenCASCADE reports it
+    chain.push_back(resolved.string());
+    check_part_files(resolved, part_file_names(reader.ChangeReader().WS()->Model()), root, chain, opened);
+    chain.pop_back();
+  }
+}
+
 class Importer {
  public:
   Importer(const std::string& path, const StepImportOptions& options) : path_(path), options_(options) {}
@@ -182,6 +225,12 @@ class Importer {
     }
     if (read != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
     if (references_part_files(reader)) {
+      {
+        const std::filesystem::path main = std::filesystem::weakly_canonical(std::filesystem::absolute(path_));
+        std::vector<std::string> chain{main.string()};
+        size_t opened = 0;
+        check_part_files(main, part_file_names(reader.ChangeReader().WS()->Model()), main.parent_path(), chain, opened);
+      }
       // Parts in files of their own (DOCUMENT_FILE references): Perform looks for them beside
       // this file (ReadFile and Transfer would look in the working directory).
       STEPCAFControl_Reader whole;
@@ -198,7 +247,7 @@ class Importer {
         for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
         throw_input_error(path_, 0, "its parts are in files of their own, and " + std::to_string(missing.size()) +
                                         " could not be read beside it: " + names + " (copy them into " +
-                                        std::filesystem::path(path_).parent_path().string() + "/)");
+                                        std::filesystem::absolute(path_).parent_path().string() + "/)");
       }
       if (!transferred) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     } else if (!reader.Transfer(doc)) {

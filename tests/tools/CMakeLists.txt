@@ -152,6 +152,11 @@ set(HOSTILE ${CMAKE_CURRENT_BINARY_DIR}/hostile)
 file(MAKE_DIRECTORY ${HOSTILE})
 add_test(NAME cli.bad.name_not_utf8 COMMAND bash -c "printf 'units: mm\\nparts:\\n  - {name: \"b\\xff\", box: [[0,0,0],[1,1,1]]}\\n' > '${HOSTILE}/latin1.yaml'; bash '${EXPECT}' 2 'latin1.yaml:3: text is not UTF-8 \\(byte 2 of it\\)' '${APART_BIN}' inspect --json '${HOSTILE}/latin1.yaml'")
 add_test(NAME cli.bad.symlink_loop COMMAND bash -c "cd '${HOSTILE}' && ln -sfn loop-b loop-a && ln -sfn loop-a loop-b && bash '${EXPECT}' 2 'loop-a: Too many levels of symbolic links' '${APART_BIN}' inspect loop-a")
+if(APART_WITH_STEP)
+  add_test(NAME cli.bad.step_part_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step_part_files.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
+  set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)
+endif()
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
