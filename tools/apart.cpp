@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -28,7 +30,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     apart::cli::set_quiet(quiet);
-    return apart::cli::run_selected(app);
+    const int code = apart::cli::run_selected(app);
+    // A full disk or a closed pipe on stdout: the output is not there, so neither is success.
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "apart: error: cannot write the output: " << std::strerror(errno ? errno : EIO) << "\n";
+      return 2;
+    }
+    return code;
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every usage error exits 2, as the README's table says
     // (CLI11's own codes, 104-109, would read as something else).

@@ -29,6 +29,9 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
     if (std::find(assembly.targets.begin(), assembly.targets.end(), name) != assembly.targets.end())
       throw_input_error(assembly.source, 0, "cannot exclude '" + name + "': it is a target of the assembly file");
   }
+  // Nothing left is no assembly: an empty plan would read as "proven optimal" (issue 34).
+  if (!names.empty() && assembly.parts.empty())
+    throw_input_error(assembly.source, 0, "--exclude leaves no part (every part of the assembly is excluded)");
 }
 
 void place_geometry(Assembly& assembly) {

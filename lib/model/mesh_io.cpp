@@ -239,8 +239,11 @@ PolygonSoup read_ply(const std::string& path, const std::string& text, const Rep
       Element e;
       words >> e.name >> e.count;
       // A count the file cannot hold is a broken header (and would loop for ever below).
-      if (words.fail() || e.count > kMaxMeshElements || e.count > text.size())
+      if (words.fail() || e.count > kMaxMeshElements)
         throw_input_error(path, line_number, "bad PLY element count for '" + e.name + "' (at most " + std::to_string(kMaxMeshElements) + ")");
+      if (e.count > text.size())  // every element takes a byte at least
+        throw_input_error(path, line_number, "PLY element count " + std::to_string(e.count) + " for '" + e.name + "' is more than the file's " +
+                                                 std::to_string(text.size()) + " bytes can hold");
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw_input_error(path, line_number, "property before any element");

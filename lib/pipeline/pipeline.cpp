@@ -465,6 +465,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   for (const auto& [screw, part] : options.threaded) {
     for (const std::string& n : {screw, part})
       if (!assembly.find(n)) throw_input_error(named, 0, "threaded names unknown part '" + n + "'");
+    if (screw == part) throw_input_error(named, 0, "threaded [" + screw + ", " + part + "]: a part cannot be threaded into itself");
     assembly.annotations.push_back({"threaded", screw, part, 0});
   }
   // After the clearance, which moved each solid's faces in by up to its value.

@@ -33,6 +33,10 @@ Vec3 vector_field(const nlohmann::json& step, const char* field, const std::stri
 PlanFile parse_plan_json(const std::string& text, const std::string& path) {
   nlohmann::json file = nlohmann::json::parse(text, nullptr, false);
   if (file.is_discarded() || !file.is_object() || !file.contains("plan")) throw_input_error(path, 0, "not a plan from apart plan --json");
+  // A schema apart does not know is refused, not read as if it were one it knows (issue 34).
+  if (file.contains("schema") && !(file["schema"].is_string() && (file["schema"] == "apart-plan/1" || file["schema"] == "apart-plan/2")))
+    throw_input_error(path, 0, "plan schema " + file["schema"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                                   " is not one this apart reads (apart-plan/1, apart-plan/2)");
   const nlohmann::json& plan = file["plan"];
   if (plan.is_null()) throw_input_error(path, 0, "the plan file holds no plan (the problem had none)");
   if (!plan.is_object() || !plan.contains("steps") || !plan["steps"].is_array())

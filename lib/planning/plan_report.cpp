@@ -129,7 +129,7 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       v << name << " " << value;
       line += (line.empty() ? "" : ", ") + v.str();
     }
-    out << line << "\n";
+    out << "solver's own measures: " << line << "\n";
   }
 }
 

@@ -313,6 +313,10 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   };
   const auto& steps = plan.steps;
   const size_t n = steps.size();
+  // A step past the plan's end is an option not honoured: refused, not drawn as the last (issue 34).
+  if (o.step > static_cast<int>(n))
+    throw_input_error(o.png.empty() ? o.svg : o.png, 0, "--step " + std::to_string(o.step) + ": the plan has " + std::to_string(n) +
+                                                            " step" + (n == 1 ? "" : "s") + " (give 0 to " + std::to_string(n) + ")");
   std::vector<double> reach_of(n, 0);
   {
     std::map<std::string, double> stacked;  // per direction: how far out the stack already reaches

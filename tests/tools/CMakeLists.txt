@@ -157,6 +157,17 @@ if(APART_WITH_STEP)
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)
 endif()
+# Issue 34: wrong answers with exit 0 and options not honoured, now refused (exit 2).
+add_test(NAME cli.bad.stdout_full COMMAND bash ${EXPECT} 2 "cannot write the output: No space left on device"
+         bash -c "'${APART_BIN}' plan --json '${DATA}/box-stack/assembly.yaml' > /dev/full")
+add_test(NAME cli.bad.exclude_every_part COMMAND bash ${EXPECT} 2 "--exclude leaves no part"
+         ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --exclude base,bottom,middle,top)
+add_test(NAME cli.bad.threaded_into_itself COMMAND bash ${EXPECT} 2 "a part cannot be threaded into itself"
+         ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --threaded bottom,bottom)
+add_test(NAME cli.bad.plan_schema_unknown COMMAND bash ${EXPECT} 2 "plan schema \"apart-plan/999\" is not one this apart reads"
+         ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bad/plan-schema-999.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-999)
+add_test(NAME cli.bad.explode_step_past_the_end COMMAND bash ${EXPECT} 2 "--step 999: the plan has 1 step \\(give 0 to 1\\)"
+         ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bad/plan-one-step.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-999 --svg x.svg --step 999)
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
