@@ -146,7 +146,9 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--node-limit", o->nodes, "nodes expanded at most");
   // Which solvers an option applies to, from the registry; given to another solver, it is refused.
   auto for_solvers = [](bool SolverCapabilities::*capability) { return " [" + solvers_with(capability) + "]"; };
-  o->seed_option = command->add_option("--seed", o->seed, "random seed" + for_solvers(&SolverCapabilities::seeded))->capture_default_str();
+  o->seed_option = command->add_option("--seed", o->seed, "random seed" + for_solvers(&SolverCapabilities::seeded))
+                       ->capture_default_str()
+                       ->check(CLI::Validator([](std::string& text) { return seed_problem(text); }, "0..4294967295"));
   command->add_flag("--json", o->json, "print the result as JSON");
   command->add_flag("--trace", o->trace, "print the solver's working" + for_solvers(&SolverCapabilities::trace));
   command->add_option("--dot", o->dot, "write the search tree as Graphviz DOT" + for_solvers(&SolverCapabilities::search_tree));

@@ -128,4 +128,13 @@ Rational rational_on_decimal_grid(double value, unsigned places) {
 
 double to_double(const Rational& value) { return value.get_d(); }
 
+std::string seed_problem(std::string_view text) {
+  if (text.empty()) return "a seed must not be empty";
+  for (char c : text)
+    if (c < '0' || c > '9') return "a seed is a whole number from 0 to 4294967295, got '" + std::string(text) + "'";
+  if (text.size() > 10 || (text.size() == 10 && text > std::string_view("4294967295")))
+    return "a seed is a whole number from 0 to 4294967295, got '" + std::string(text) + "'";
+  return "";
+}
+
 }  // namespace apart

@@ -43,4 +43,9 @@ Rational rational_on_decimal_grid(double value, unsigned places);
 
 double to_double(const Rational& value);
 
+// A random seed written as text: digits only, at most 4294967295 (a seed is a 32-bit unsigned
+// number; "-5", "2^64" or "1.5" would wrap or round to another seed, silently: issue 34). Empty
+// when `text` is one, else why not.
+std::string seed_problem(std::string_view text);
+
 }  // namespace apart

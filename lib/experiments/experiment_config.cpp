@@ -207,10 +207,17 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
     c.seeds.clear();
     if (root["seeds"].IsScalar()) {  // a range "1..30"
       if (r.text(root["seeds"], "seeds").find("..") == std::string::npos) r.fail(root["seeds"], "seeds must be a list of numbers or a range a..b");
-      for (const std::string& v : r.grid_values(root["seeds"], "seeds")) c.seeds.push_back(static_cast<unsigned>(std::stoul(v)));
+      for (const std::string& v : r.grid_values(root["seeds"], "seeds")) {
+        if (const std::string why = seed_problem(v); !why.empty()) r.fail(root["seeds"], why);
+        c.seeds.push_back(static_cast<unsigned>(std::stoul(v)));
+      }
     } else {
       if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) r.fail(root["seeds"], "seeds must be a list of numbers or a range a..b");
-      for (const auto& s : root["seeds"]) c.seeds.push_back(static_cast<unsigned>(r.number(s, "seed")));
+      for (const auto& s : root["seeds"]) {
+        const std::string v = r.text(s, "seed");
+        if (const std::string why = seed_problem(v); !why.empty()) r.fail(s, why);
+        c.seeds.push_back(static_cast<unsigned>(std::stoul(v)));
+      }
     }
   }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)

@@ -168,6 +168,11 @@ add_test(NAME cli.bad.plan_schema_unknown COMMAND bash ${EXPECT} 2 "plan schema 
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bad/plan-schema-999.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-999)
 add_test(NAME cli.bad.explode_step_past_the_end COMMAND bash ${EXPECT} 2 "--step 999: the plan has 1 step \\(give 0 to 1\\)"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bad/plan-one-step.json --out ${CMAKE_CURRENT_BINARY_DIR}/explode-999 --svg x.svg --step 999)
+add_test(NAME cli.bad.seed_negative COMMAND bash ${EXPECT} 2 "a seed is a whole number from 0 to 4294967295, got '-5'"
+         ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver ga --seed -5)
+add_test(NAME cli.bad.seed_fraction COMMAND bash ${EXPECT} 2 "got '1.5'" ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver ga --seed 1.5)
+add_test(NAME cli.bad.seed_past_32_bits COMMAND bash ${EXPECT} 2 "got '18446744073709551616'"
+         ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver ga --seed 18446744073709551616)
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
