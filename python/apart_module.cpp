@@ -10,6 +10,7 @@
 #include "geometry/check_assembly.h"
 #include "model/assembly_io.h"
 #include "pipeline/option_schema.h"
+#include "core/escape.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
 #include "planning/assembly_problem.h"
@@ -23,6 +24,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <set>
 
 namespace py = pybind11;
 
@@ -225,12 +227,18 @@ PYBIND11_MODULE(apart, m) {
 
   m.def("assembly_from_meshes", [](const py::list& parts, const std::string& units) {
     auto a = std::make_shared<Assembly>();
+    // The same checks as an assembly file's (issue 34): known units, one name per part.
+    if (!metres_per_unit(units)) throw InputError("assembly_from_meshes: unknown units '" + units + "' (mm, cm, m, in, ft, um)");
     a->units = units;
     a->source = "<python>";
+    std::set<std::string> names;
     for (const py::handle& item : parts) {
       py::dict d = item.cast<py::dict>();
       Part p;
       p.name = d["name"].cast<std::string>();
+      if (p.name.empty()) throw InputError("assembly_from_meshes: a part name must not be empty");
+      if (invalid_utf8_at(p.name) != std::string::npos) throw InputError("assembly_from_meshes: part name is not UTF-8");
+      if (!names.insert(p.name).second) throw InputError("assembly_from_meshes: duplicate part name '" + p.name + "'");
       p.solids.push_back(mesh_from_arrays(d["vertices"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(),
                                           d["triangles"].cast<py::array_t<int64_t, py::array::c_style | py::array::forcecast>>(), p.name));
       if (d.contains("fixed")) p.fixed = d["fixed"].cast<bool>();
@@ -313,6 +321,12 @@ PYBIND11_MODULE(apart, m) {
       .def_property_readonly("never_removable", [](const PyProblem& p) { return mask_names(p.problem->never_removable(), p.problem->part_names()); });
 
   m.def("problem", [](const Assembly& a, const std::shared_ptr<BlockingTable>& table, const py::kwargs& kwargs) {
+    // A table of another assembly would plan one with the other's blocking (issue 34).
+    std::vector<std::string> names;
+    for (const Part& p : a.parts) names.push_back(p.name);
+    if (names != table->part_names())
+      throw InputError("problem: the table is not this assembly's (its parts are " + std::to_string(table->part_count()) +
+                       " others, or in another order): build it with blocking_table(assembly)");
     PipelineOptions o = pipeline_options(a.source, kwargs);
     auto problem = std::make_shared<Problem>(make_problem(a, table, o.problem));
     return PyProblem{table, problem, std::make_shared<const Assembly>(a), false};

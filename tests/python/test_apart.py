@@ -51,6 +51,19 @@ def test_meshes_in_and_out_as_numpy_arrays():
     assert table.blockers("cube", down, scope="local") == ["base"]
 
 
+def test_hostile_assemblies_from_meshes_are_refused():
+    # Issue 34: the checks of an assembly file hold for Python's assemblies too.
+    v, t = box((0, 0, 0), (1, 1, 1))
+    with pytest.raises(apart.InputError, match="duplicate part name 'a'"):
+        apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}, {"name": "a", "vertices": v + 2, "triangles": t}])
+    with pytest.raises(apart.InputError, match="unknown units 'parsec'"):
+        apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}], units="parsec")
+    one = apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}, {"name": "b", "vertices": v + [0, 0, 1], "triangles": t}])
+    other = apart.assembly_from_meshes([{"name": "x", "vertices": v, "triangles": t}, {"name": "y", "vertices": v + [0, 0, 1], "triangles": t}])
+    with pytest.raises(apart.InputError, match="the table is not this assembly's"):
+        apart.problem(one, apart.blocking_table(other, directions="axes"))
+
+
 def test_doubles_convert_exactly_and_overlaps_have_exact_volumes():
     v, t = box((0, 0, 0), (1, 1, 1))
     a = apart.assembly_from_meshes([
