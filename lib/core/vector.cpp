@@ -1,5 +1,6 @@
 #include "core/vector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstdio>
@@ -77,8 +78,12 @@ std::string direction_text(const Vec3& direction, int dimension) {
   bool small = true;
   for (int k = 0; k < dimension; ++k) small = small && abs(d[k]) <= 9999;
   std::string out = small ? "(" : "~(";
-  double norm = 0;
-  for (int k = 0; k < dimension; ++k) norm += to_double(d[k]) * to_double(d[k]);
+  // Scaled exactly by the largest component first, so that components past the range of a
+  // double (a direction "1e900 1 0") still give a unit vector, not inf/inf (issue 34).
+  Rational largest = 0;
+  for (int k = 0; k < dimension; ++k) largest = std::max<Rational>(largest, abs(d[k]));
+  double scaled[3] = {0, 0, 0}, norm = 0;
+  for (int k = 0; k < dimension; ++k) scaled[k] = largest == 0 ? 0 : to_double(d[k] / largest), norm += scaled[k] * scaled[k];
   norm = std::sqrt(norm);
   for (int k = 0; k < dimension; ++k) {
     if (k) out += ", ";
@@ -86,7 +91,7 @@ std::string direction_text(const Vec3& direction, int dimension) {
       out += format_rational(d[k]);
       continue;
     }
-    const double u = to_double(d[k]) / norm;
+    const double u = scaled[k] / norm;
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, std::abs(u) >= 5e-5 ? "%.4f" : "%.1e", u);
     out += buffer;

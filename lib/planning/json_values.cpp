@@ -1,12 +1,21 @@
 #include "planning/json_values.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace apart {
 
 nlohmann::json vector_numbers(const Vec3& v, int dimension) {
   nlohmann::json out = nlohmann::json::array();
-  for (int k = 0; k < dimension; ++k) out.push_back(to_double(v[k]));
+  bool finite = true;
+  for (int k = 0; k < dimension; ++k) finite = finite && std::isfinite(to_double(v[k]));
+  // Past a double's range (a direction "1e900 1 0"; JSON has no inf) the vector is scaled by its
+  // largest component, exactly, before it is rounded: the same direction (the exact values beside).
+  Rational largest = 1;
+  if (!finite)
+    for (int k = 0; k < dimension; ++k) largest = std::max<Rational>(largest, abs(v[k]));
+  for (int k = 0; k < dimension; ++k) out.push_back(to_double(v[k] / largest));
   return out;
 }
 

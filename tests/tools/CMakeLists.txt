@@ -173,6 +173,10 @@ add_test(NAME cli.bad.seed_negative COMMAND bash ${EXPECT} 2 "a seed is a whole 
 add_test(NAME cli.bad.seed_fraction COMMAND bash ${EXPECT} 2 "got '1.5'" ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver ga --seed 1.5)
 add_test(NAME cli.bad.seed_past_32_bits COMMAND bash ${EXPECT} 2 "got '18446744073709551616'"
          ${APART_BIN} plan ${DATA}/box-stack/assembly.yaml --solver ga --seed 18446744073709551616)
+# A direction past a double's range prints and writes as a direction, not NaN (issue 34).
+add_test(NAME cli.precedence.direction_past_doubles COMMAND bash ${EXPECT} 0 "along ~\\(1.0000, 0.0e\\+00, 0\\)"
+         ${APART_BIN} precedence ${DATA}/box-stack/assembly.yaml --graph dbg --direction=1e900,1,0)
+add_test(NAME cli.precedence.direction_past_doubles_json COMMAND bash -c "set -o pipefail; '${APART_BIN}' precedence '${DATA}/box-stack/assembly.yaml' --graph dbg --direction=1e900,1,0 --json 2>/dev/null | python3 -c 'import json, sys; d = json.load(sys.stdin); assert d[\"direction\"] == [1.0, 0.0, 0.0], d[\"direction\"]'")
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
