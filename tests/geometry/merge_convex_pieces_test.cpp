@@ -2,6 +2,7 @@
 // pairs merge, that the part stays the same point set, and (blocking/cone_table_test.cpp) that the
 // cone engine's graphs do not change.
 #include "geometry/merge_convex_pieces.h"
+#include "geometry/convex_pieces.h"
 
 #include "datasets/random_cells.h"
 #include "geometry/blocking_cone.h"
@@ -110,6 +111,28 @@ parts:
   EXPECT_LE(merged.size(), pieces.size());
   EXPECT_GE(merged.size(), 3u);  // a U needs three convex pieces
   std::cout << "[ pieces   ] U prism: " << pieces.size() << " from the decomposition, " << merged.size() << " merged\n";
+}
+
+// Issue 34: a hollow shell (a box with a box-shaped cavity) decomposes into pieces of the walls
+// only: their volume is the shell's (outer minus cavity), and none holds the cavity's centre, where
+// a ball can sit without overlapping it (it was refused as overlapping: the cavity was filled).
+TEST(ConvexPieces, AHollowShellsCavityIsNoMaterial) {
+  TriangleMesh outer = box_mesh({0, 0, 0}, {10, 10, 10}), cavity = box_mesh({2, 2, 2}, {8, 8, 8});
+  TriangleMesh shell = outer;
+  const auto offset = static_cast<uint32_t>(shell.vertices.size());
+  shell.vertices.insert(shell.vertices.end(), cavity.vertices.begin(), cavity.vertices.end());
+  for (const auto& t : cavity.triangles) shell.triangles.push_back({t[0] + offset, t[2] + offset, t[1] + offset});  // facing into the cavity
+  ASSERT_EQ(six_signed_volume(shell), 6 * (1000 - 216));
+  const std::vector<ConvexPiece> pieces = decompose_solid(shell);
+  EXPECT_EQ(six_volume(pieces), 6 * (1000 - 216));
+  for (const ConvexPiece& p : pieces) {
+    const TriangleMesh hull = convex_hull_mesh(p.vertices);
+    bool holds_centre = true;
+    for (const auto& t : hull.triangles)
+      if (dot(cross(hull.vertices[t[1]] - hull.vertices[t[0]], hull.vertices[t[2]] - hull.vertices[t[0]]), Vec3{5, 5, 5} - hull.vertices[t[0]]) >= 0)
+        holds_centre = false;
+    EXPECT_FALSE(holds_centre) << "a piece fills the cavity";
+  }
 }
 
 }  // namespace

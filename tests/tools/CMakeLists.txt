@@ -177,6 +177,8 @@ add_test(NAME cli.bad.seed_past_32_bits COMMAND bash ${EXPECT} 2 "got '184467440
 add_test(NAME cli.precedence.direction_past_doubles COMMAND bash ${EXPECT} 0 "along ~\\(1.0000, 0.0e\\+00, 0\\)"
          ${APART_BIN} precedence ${DATA}/box-stack/assembly.yaml --graph dbg --direction=1e900,1,0)
 add_test(NAME cli.precedence.direction_past_doubles_json COMMAND bash -c "set -o pipefail; '${APART_BIN}' precedence '${DATA}/box-stack/assembly.yaml' --graph dbg --direction=1e900,1,0 --json 2>/dev/null | python3 -c 'import json, sys; d = json.load(sys.stdin); assert d[\"direction\"] == [1.0, 0.0, 0.0], d[\"direction\"]'")
+add_test(NAME cli.plan.ball_in_a_hollow_shell COMMAND bash ${EXPECT} 4 "proven infeasible: no plan exists"
+         ${APART_BIN} plan ${CMAKE_CURRENT_SOURCE_DIR}/ball-in-shell.yaml)
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
