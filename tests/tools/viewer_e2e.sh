@@ -59,6 +59,19 @@ for step in 0 3; do
   echo "CAD names at step $step: $inside of $labels labels inside, $corner unplaced"
   test "$labels" -eq 4 && test "$inside" -eq 4 && test "$corner" -eq 0 || { echo "CAD names: labels not placed"; exit 1; }
 done
+# Hostile part names (issue 34): "<!--<script>" stopped the page's script (empty order list, step
+# 0); a quote and a backslash too. The page must load, go to its step and list every part.
+sed 's/name: bottom/name: "<!--<script>alert(1)<\/script>"/; s/name: middle/name: "mid\\" onload=\\"x \\u2028 \\\\"/' \
+  "$data/box-stack/assembly.yaml" > "$scratch/hostile.yaml"
+"$apart" plan --json "$scratch/hostile.yaml" > "$scratch/hostile.json" 2>/dev/null
+"$apart" explode "$scratch/hostile.yaml" "$scratch/hostile.json" --out "$scratch/hostile" > /dev/null
+dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$scratch/hostile/index.html?step=2" 2>/dev/null)
+grep -q 'data-loaded="yes"' <<< "$dom" || { echo "hostile names: the scene did not load"; exit 1; }
+grep -q 'data-step="2"' <<< "$dom" || { echo "hostile names: the page is not at step 2"; exit 1; }
+items=$(grep -o '<ol id="order">.*</ol>' <<< "$dom" | grep -o '<li' | wc -l)
+test "$items" -eq 3 || { echo "hostile names: the order list has $items of the plan's 3 steps"; exit 1; }
+grep -q '&lt;!--&lt;script&gt;alert(1)&lt;/script&gt;' <<< "$dom" || { echo "hostile names: the name is not shown as text"; exit 1; }
+echo "hostile names: the page loads at step 2 and lists all $items steps, names as text"
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
   "file://$scratch/page/index.html?step=0&figure=1" >/dev/null 2>&1
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
