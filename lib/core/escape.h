@@ -37,6 +37,10 @@ std::string markdown_cell(std::string_view text);
 // the paragraph, inside a tabular an error).
 std::string latex_text(std::string_view text);
 
+// A complete YAML double-quoted scalar: backslash and quote escaped, control characters and the
+// YAML line breaks (U+0085, U+2028, U+2029) as escapes; read back by a YAML parser, the text.
+std::string yaml_string(std::string_view text);
+
 // The offset of the first byte that is not well-formed UTF-8 (an overlong form, a surrogate or
 // past U+10FFFF counts as not), or npos. Names are refused at input where this finds one (issue
 // 34): a name is shown and compared as text everywhere, and JSON can only hold UTF-8. Paths from

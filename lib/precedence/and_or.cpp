@@ -1,5 +1,7 @@
 #include "precedence/and_or.h"
 
+#include "core/escape.h"
+
 #include "core/error.h"
 #include "core/output_file.h"
 
@@ -160,7 +162,7 @@ void save_precedence(const std::string& path, const BlockingTable& table, Scope 
   std::map<size_t, std::string> dname;
   for (size_t c : used) dname[c] = "d" + std::to_string(c + 1);
   std::ostringstream out;
-  auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
+  auto quoted = [](const std::string& s) { return yaml_string(s); };  // names are data (issue 34)
   out << "# apart precedence file: for each part, the sets of parts whose removal frees it (minimal\n"
       << "# blocker families) and the directions it then leaves along.\nprecedence: 1\nparts: [";
   for (size_t p = 0; p < names.size(); ++p) out << (p ? ", " : "") << quoted(names[p]);

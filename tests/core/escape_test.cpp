@@ -11,6 +11,7 @@
 #include <csv.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <random>
@@ -164,6 +165,13 @@ TEST(Escape, MarkdownCellsStayOneCellOnOneLine) {
       EXPECT_EQ(e.compare(at, 4, "<br>"), 0) << "markup in a cell: " << name.substr(0, 40);
     for (size_t i = 0; i < e.size(); ++i)
       if (e[i] == '|') EXPECT_TRUE(i > 0 && e[i - 1] == '\\') << "an unescaped '|' splits the cell: " << name.substr(0, 40);
+  }
+}
+
+TEST(Escape, YamlStringsReadBackByYamlCpp) {
+  for (const std::string& name : hostile_names()) {
+    if (invalid_utf8_at(name) != std::string::npos) continue;  // names are refused at input then
+    EXPECT_EQ(YAML::Load("key: " + yaml_string(name))["key"].as<std::string>(), name) << name.substr(0, 40);
   }
 }
 

@@ -59,6 +59,27 @@ TEST(AndOr, PrecedenceFileRoundTripsExactly) {
   EXPECT_FALSE(is_precedence_file(test::dataset("screw-two-plates/assembly.yaml")));
 }
 
+// Issue 34: names with quotes, line breaks, backslashes ("p\\x41" was read back as "pA") and YAML
+// line separators are written escaped and read back as they were, relations and all.
+TEST(AndOr, PrecedenceFileKeepsHostileNames) {
+  Assembly a = load_assembly(test::dataset("screw-two-plates/assembly.yaml"));
+  const std::vector<std::string> hostile = {"quote\" ] , [ x", "p\\x41", "line\nbreak \u2028 \t\x01"};
+  for (size_t p = 0; p < a.parts.size() && p < hostile.size(); ++p) a.parts[p].name = hostile[p];
+  BlockingTable t = build_mesh_table(a, cube_directions(3));
+  const std::string path = test::scratch_dir() + "/hostile.yaml";
+  save_precedence(path, t, Scope::global, {hostile[0]}, {"tool: \"x\"", "", ""}, {});
+  PrecedenceModel m = load_precedence(path);
+  EXPECT_EQ(m.table->part_names(), t.part_names());
+  EXPECT_EQ(m.fixed, (std::vector<std::string>{hostile[0]}));
+  EXPECT_EQ(m.tools[0], "tool: \"x\"");
+  const std::vector<std::vector<BlockerFamily>> before = and_or_precedence(t, Scope::global), after = and_or_precedence(*m.table, Scope::global);
+  ASSERT_EQ(before.size(), after.size());
+  for (size_t p = 0; p < before.size(); ++p) {
+    ASSERT_EQ(before[p].size(), after[p].size()) << p;
+    for (size_t k = 0; k < before[p].size(); ++k) EXPECT_EQ(before[p][k].blockers, after[p][k].blockers) << p;
+  }
+}
+
 TEST(AndOr, PrecedenceFileErrorsNameTheLine) {
   auto error = [](const std::string& body) {
     std::string path = test::write_file("bad.yaml", body);
