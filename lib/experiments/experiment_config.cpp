@@ -245,6 +245,19 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
     } else if (d.IsMap() && d["generate"] && d["generate"].IsMap() && d["name"]) {
       // Generator parameters given as lists or integer ranges ("1..500") are a grid: one dataset
       // per combination, named "NAME k=v ...", grouped under NAME for tables.
+      // The grid's size first (issue 34: one multiplied out to millions of datasets and 7.3 GB
+      // before a word): refused past kMaxGridDatasets, naming the product.
+      double size = 1;
+      std::string sizes;
+      for (const auto& kv : d["generate"]) {
+        if (!kv.second.IsSequence() && kv.second.IsScalar() && kv.second.as<std::string>().find("..") == std::string::npos) continue;
+        const size_t n = r.grid_values(kv.second, kv.first.as<std::string>()).size();
+        size *= static_cast<double>(n);
+        sizes += (sizes.empty() ? "" : " x ") + std::to_string(n);
+      }
+      if (size > kMaxGridDatasets)
+        r.fail(d, "the parameter grid makes " + sizes + " = " + std::to_string(static_cast<long long>(size)) + " datasets, more than " +
+                      std::to_string(kMaxGridDatasets) + " (split it over several configs or shards)");
       std::vector<YAML::Node> combos = {YAML::Clone(d)};
       for (const auto& kv : d["generate"]) {
         std::string k = kv.first.as<std::string>();
@@ -289,6 +302,11 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
     for (const auto& f : d.paper)
       if (!names.count("s:" + f.solver))
         throw_input_error(path, d.line, "dataset '" + d.name + "': paper figure '" + f.figure + "' names no solver entry '" + f.solver + "'");
+  const double runs = static_cast<double>(c.datasets.size()) * static_cast<double>(c.solvers.size()) * static_cast<double>(c.seeds.size());
+  if (runs > kMaxGridRuns)
+    throw_input_error(path, 0, std::to_string(c.datasets.size()) + " datasets x " + std::to_string(c.solvers.size()) + " solver entries x " +
+                                   std::to_string(c.seeds.size()) + " seeds make more than " + std::to_string(static_cast<long long>(kMaxGridRuns)) +
+                                   " runs (split the grid over several configs or shards)");
   return c;
 }
 

@@ -32,6 +32,11 @@
 
 namespace apart {
 
+// A generator entry's parameter grid may make at most this many datasets; a whole config at most
+// kMaxGridRuns runs (datasets x solver entries x seeds). Both are checked before anything is built.
+inline constexpr long kMaxGridDatasets = 100000;
+inline constexpr double kMaxGridRuns = 1e7;
+
 struct DatasetConfig {
   std::string name;
   PipelineOptions options;  // the keys of the pipeline's option schema (pipeline/option_schema.h)

@@ -179,6 +179,9 @@ add_test(NAME cli.precedence.direction_past_doubles COMMAND bash ${EXPECT} 0 "al
 add_test(NAME cli.precedence.direction_past_doubles_json COMMAND bash -c "set -o pipefail; '${APART_BIN}' precedence '${DATA}/box-stack/assembly.yaml' --graph dbg --direction=1e900,1,0 --json 2>/dev/null | python3 -c 'import json, sys; d = json.load(sys.stdin); assert d[\"direction\"] == [1.0, 0.0, 0.0], d[\"direction\"]'")
 add_test(NAME cli.plan.ball_in_a_hollow_shell COMMAND bash ${EXPECT} 4 "proven infeasible: no plan exists"
          ${APART_BIN} plan ${CMAKE_CURRENT_SOURCE_DIR}/ball-in-shell.yaml)
+add_test(NAME cli.bad.config_grid_too_large COMMAND bash ${EXPECT} 2 "grid-too-large.yaml:5: the parameter grid makes 40 x 40 x 99999 = 159998400 datasets, more than 100000"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/bad/grid-too-large.yaml)
+set_tests_properties(cli.bad.config_grid_too_large PROPERTIES TIMEOUT 20)
 # Issue 34: data never becomes a command (gnuplot, Graphviz, Chromium start without a shell).
 add_test(NAME cli.security.no_command_from_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/injection)
