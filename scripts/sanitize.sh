@@ -21,6 +21,8 @@ cmake --build "$build" -j"$jobs"
 echo "sanitize: built in $(( $(date +%s) - start )) s" >&2
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Leaks that are CGAL's, each argued in the file (the sweep left by an exception on overflow).
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitize/lsan.supp:print_suppressions=0
 # The Chromium page test, the STEP tests (LeakSanitizer reports allocations made inside
 # OpenCASCADE, e.g. its meshing's Poly_PolygonOnTriangulation, as leaked) and the heavy
 # integration tests are left to the ordinary run (the
