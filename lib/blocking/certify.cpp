@@ -35,9 +35,7 @@ Certificate compare(const Assembly& assembly, const BlockingTable& table, const 
   const auto start = std::chrono::steady_clock::now();
   std::vector<Vec3> directions;
   for (size_t c : cells) directions.push_back(table.cells()[c].representative);
-  MeshTableOptions options;
-  options.threads = 0;
-  const BlockingTable mesh = build_mesh_table(assembly, directions, options);
+  const BlockingTable mesh = build_mesh_table(assembly, directions);
   for (size_t k = 0; k < cells.size(); ++k) {
     const std::string differs = difference(table, cells[k], mesh, k);
     if (!differs.empty())
@@ -94,11 +92,11 @@ void certify_none_separable(const BlockingTable& table, const PartSet& remaining
   if (!table.probes()) return;
   const BlockingTable& probes = *table.probes();
   for (size_t k = 0; k < probes.cell_count(); ++k)
-      if (auto set = separating_subassembly(probes, k, remaining, scope))
-        throw CertificationError("certificate failed for " + claim + ": along the probe direction " +
-                                 direction_text(probes.cells()[k].representative) + " " + to_string(*set, probes.part_names()) +
-                                 " can move " + (scope == Scope::global ? "away" : "infinitesimally") +
-                                 " (the mesh engine agrees there), so a cell of the table is wrong. This is a bug in apart; no verdict is given.");
+    if (auto set = separating_subassembly(probes, k, remaining, scope))
+      throw CertificationError("certificate failed for " + claim + ": along the probe direction " +
+                               direction_text(probes.cells()[k].representative) + " " + to_string(*set, probes.part_names()) +
+                               " can move " + (scope == Scope::global ? "away" : "infinitesimally") +
+                               " (the mesh engine agrees there), so a cell of the table is wrong. This is a bug in apart; no verdict is given.");
 }
 
 SeparationVerdicts certified_verdicts(const Assembly& assembly, const BlockingTable& table, bool from_mesh_engine) {

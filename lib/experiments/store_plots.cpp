@@ -42,11 +42,6 @@ std::string words(const std::string& field) {
   return it == names.end() ? field : it->second;
 }
 
-// Every text in the script (titles, series names, file names) as a single-quoted gnuplot string:
-// no escapes, no backquote or macro substitution inside, no line break (core/escape.h). Named
-// so that no other quoting can be picked instead: the series titles came out as std::quoted
-// gives them (quotes escaped, line breaks kept, which gnuplot runs as new command lines).
-std::string gp_text(std::string_view t) { return gnuplot_string(t); }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -80,6 +75,8 @@ std::string plot_store(const StorePlotOptions& o) {
   }
   const std::string stem = o.out.substr(0, o.out.size() - 4);
   const bool share = o.kind == "success" || o.y == "gap" || o.y == "optimal" || o.y == "found";
+  // Every text in the script (titles, series names, file names) as a gnuplot single-quoted string
+  // (core/escape.h): the titles once came out std::quoted, line breaks kept, which gnuplot ran.
   std::ostringstream dat, gp;
   dat << std::setprecision(10);
   for (const std::string& s : series) {
@@ -108,22 +105,22 @@ std::string plot_store(const StorePlotOptions& o) {
                                                   : y_words + " against " + words(o.x) + ", by " + words(o.by);
   gp << "set terminal " << (ext == ".svg" ? "svg size 900,540 dynamic font 'sans,13'" : "pngcairo size 1350,810 font 'sans,13'") << "\n"
      << "set termoption noenhanced\n"  // names have underscores
-     << "set output " << gp_text(o.out) << "\n"
-     << "set title " << gp_text(title) << "\n"
-     << "set ylabel " << gp_text(y_words) << "\nset grid ytics\n"
+     << "set output " << gnuplot_string(o.out) << "\n"
+     << "set title " << gnuplot_string(title) << "\n"
+     << "set ylabel " << gnuplot_string(y_words) << "\nset grid ytics\n"
      << (o.log_y ? "set logscale y\nset format y \"%g\"\n" : "");
   if (o.kind == "box") {
     gp << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nset xtics (";
-    for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << gp_text(series[i]) << " " << i + 1;
-    gp << ") rotate by -30\nset xrange [0.4:" << series.size() + 0.6 << "]\nset xlabel " << gp_text(words(o.by)) << "\nunset key\nplot ";
+    for (size_t i = 0; i < series.size(); ++i) gp << (i ? ", " : "") << gnuplot_string(series[i]) << " " << i + 1;
+    gp << ") rotate by -30\nset xrange [0.4:" << series.size() + 0.6 << "]\nset xlabel " << gnuplot_string(words(o.by)) << "\nunset key\nplot ";
     for (size_t i = 0; i < series.size(); ++i)
-      gp << (i ? ", " : "") << gp_text(stem + ".dat") << " index " << i << " using (" << i + 1 << "):1 lc " << i + 1;
+      gp << (i ? ", " : "") << gnuplot_string(stem + ".dat") << " index " << i << " using (" << i + 1 << "):1 lc " << i + 1;
   } else {
-    gp << "set xlabel " << gp_text(words(o.x)) << "\nset key outside right\n" << (o.kind == "success" ? "set yrange [0:105]\n" : "")
+    gp << "set xlabel " << gnuplot_string(words(o.x)) << "\nset key outside right\n" << (o.kind == "success" ? "set yrange [0:105]\n" : "")
        << "plot ";
     const std::string style = o.kind == "points" ? "with points pointsize 1.2" : "with linespoints pointsize 1.2 linewidth 2";
     for (size_t i = 0; i < series.size(); ++i)
-      gp << (i ? ", " : "") << gp_text(stem + ".dat") << " index " << i << " using 1:2 " << style << " title " << gp_text(series[i]);
+      gp << (i ? ", " : "") << gnuplot_string(stem + ".dat") << " index " << i << " using 1:2 " << style << " title " << gnuplot_string(series[i]);
   }
   gp << "\n";
   write_output_file(stem + ".dat", dat.str(), "plot data");  // gnuplot reads both next

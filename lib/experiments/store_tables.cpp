@@ -206,13 +206,12 @@ std::string metric_table(const StoreTableOptions& o) {
                                   {"sd", st->n > 1 ? nlohmann::json(st->sd) : nlohmann::json(nullptr)}, {"min", st->min}, {"max", st->max}});
     out << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
-    auto tex = [](const std::string& s) { return latex_text(s); };
-    out << "% " << latex_text(title) << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << tex(o.rows);
-    for (const auto& c : cols) out << " & " << tex(c);
+    out << "% " << latex_text(title) << "\n\\begin{tabular}{l" << std::string(cols.size(), 'r') << "}\n\\hline\n" << latex_text(o.rows);
+    for (const auto& c : cols) out << " & " << latex_text(c);
     out << " \\\\\n\\hline\n";
     for (const auto& r : rows) {
-      out << tex(r);
-      for (const auto& c : cols) out << " & " << tex(cell_text(r, c));
+      out << latex_text(r);
+      for (const auto& c : cols) out << " & " << latex_text(cell_text(r, c));
       out << " \\\\\n";
     }
     out << "\\hline\n\\end{tabular}\n";

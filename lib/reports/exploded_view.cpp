@@ -49,8 +49,6 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-std::string html_escape(const std::string& t) { return html_text(t); }
-
 // The page: controls, texts, the scene as data and the bundled script, all inline (a page opened
 // from disk may not fetch files or load module scripts).
 void write_page(const std::string& dir, const nlohmann::json& gltf, const std::string& title, const std::string& bundle,
@@ -60,7 +58,7 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
   const std::string data = script_json(nlohmann::json{{"title", title}, {"gltf", gltf}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   std::ostringstream page;
   page << R"(<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>apart: )" << html_escape(title) << R"(</title>
+<html lang="en"><head><meta charset="utf-8"><title>apart: )" << html_text(title) << R"(</title>
 <style>
  body { margin: 0; font: 14px sans-serif; overflow: hidden; }
  #view { position: fixed; inset: 0; width: 100vw; height: 100vh; display: block; }
@@ -86,7 +84,7 @@ void write_page(const std::string& dir, const nlohmann::json& gltf, const std::s
 <div id="tags"></div>
 <div id="caption"></div>
 <div id="panel">
- <h1>)" << html_escape(title) << R"(</h1>
+ <h1>)" << html_text(title) << R"(</h1>
  <div><button id="play">play</button> <input id="slider" type="range" min="0" step="0.01" value="0"> step <span id="step">0</span></div>
  <div><span class="label">part</span> <span id="part">-</span></div>
  <div><span class="label">tool</span> <span id="tool">-</span></div>
@@ -151,7 +149,7 @@ void write_exploded_svg(const std::string& path, const Assembly& assembly, const
         for (auto [x, y] : d.points) cx += x, cy += y;
         cx /= static_cast<double>(d.points.size()), cy /= static_cast<double>(d.points.size());
         std::string caption = (removed_at[p] > 0 ? std::to_string(removed_at[p]) + ". " : std::string()) + assembly.parts[p].name;
-        out << "<text x=\"" << X(cx) << "\" y=\"" << Y(cy) << "\" text-anchor=\"middle\">" << html_escape(caption) << "</text>\n";
+        out << "<text x=\"" << X(cx) << "\" y=\"" << Y(cy) << "\" text-anchor=\"middle\">" << html_text(caption) << "</text>\n";
         break;
       }
   }

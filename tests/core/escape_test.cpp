@@ -126,7 +126,7 @@ TEST(Escape, DotStringsReadBackAndGraphvizTakesThem) {
     if (name.size() < 1000) file += "  n" + std::to_string(n++) + " [label=\"" + e + "\"];\n";
   }
   file += "}\n";
-  if (!program_on_path("dot")) GTEST_SKIP() << "Graphviz is not installed";
+  ASSERT_TRUE(program_on_path("dot")) << "Graphviz is a test dependency (scripts/install-deps.sh installs it)";
   const std::string path = test::write_file("hostile.dot", file), out = test::scratch_dir() + "/hostile.svg";
   const ProgramRun run = run_program({"dot", "-Tsvg", path, "-o", out}, "", test::scratch_dir() + "/dot.log");
   ASSERT_TRUE(run.started);
