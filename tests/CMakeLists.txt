@@ -16,6 +16,7 @@ set(APART_TEST_SOURCES
   model/mesh_io_test.cpp
   model/assembly_io_test.cpp
   model/check_topology_test.cpp
+  model/polygon_triangulation_test.cpp
   geometry/check_assembly_test.cpp
   geometry/overlap_test.cpp
   geometry/proximity_test.cpp

@@ -112,6 +112,12 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   out["unchecked_solids"] = nlohmann::json::array();
   for (const auto& [part, solid] : check.unchecked_solids)
     out["unchecked_solids"].push_back({{"part", a.parts[part].name}, {"solid", solid}});
+  out["solids_overlaps"] = nlohmann::json::array();
+  for (const SolidsOverlap& o : check.solids_overlaps)
+    out["solids_overlaps"].push_back({{"part", a.parts[o.part].name},
+                                      {"solids", {o.first, o.second}},
+                                      {"measure", to_double(o.measure)},
+                                      {"measure_exact", format_rational(o.measure)}});
   out["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
@@ -196,6 +202,14 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
                                      : "(not applied) ")
                 << j.evidence << "\n";
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
+  }
+  if (!check.solids_overlaps.empty()) {
+    std::cout << "\nsolids of one part that overlap (" << check.solids_overlaps.size()
+              << "; not a defect: blocking takes the part's union, but its volume, which picks the base, sums its solids):\n";
+    for (const SolidsOverlap& o : check.solids_overlaps)
+      std::cout << "  " << a.parts[o.part].name << ": solids " << o.first << " and " << o.second << ", "
+                << (a.dimension == 3 ? "volume " : "area ") << fixed_text(to_double(o.measure)) << " " << a.units
+                << (a.dimension == 3 ? "^3" : "^2") << (o.where.empty() ? "" : " at " + o.where) << "\n";
   }
   if (check.valid()) {
     const bool intended = std::any_of(check.overlaps.begin(), check.overlaps.end(), [](const Overlap& o) { return o.intended; });

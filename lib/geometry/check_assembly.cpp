@@ -117,6 +117,8 @@ class Checker {
     std::vector<std::vector<Box3>> boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const auto& mesh : a_.parts[i].placed_solids) boxes[i].push_back(bounding_box(mesh));
+    if (o_.within_parts)
+      for (size_t i = 0; i < a_.parts.size(); ++i) solids_of_one_part_3(i, boxes[i]);
     // Part pairs on every core, a chunk at a time (progress from this thread between chunks);
     // each pair's outcome lands in its own slot and is recorded in pair order, so the result
     // does not depend on the threads.
@@ -136,6 +138,20 @@ class Checker {
       }
     }
     o_.report.progress("check: part pairs", pairs.size(), pairs.size());
+  }
+
+  // Solids of one part may touch (a part modelled in bodies, convex pieces) or interpenetrate:
+  // listed, not refused (AssemblyCheck::solids_overlaps).
+  void solids_of_one_part_3(size_t i, const std::vector<Box3>& boxes) {
+    const Part& part = a_.parts[i];
+    for (size_t s = 0; s < part.placed_solids.size(); ++s)
+      for (size_t t = s + 1; t < part.placed_solids.size(); ++t) {
+        if (!sound(i, s) || !sound(i, t) || !boxes_meet(boxes[s], boxes[t])) continue;
+        const TriangleMesh &ms = part.placed_solids[s], &mt = part.placed_solids[t];
+        if (!box_inside(boxes[s], boxes[t]) && !box_inside(boxes[t], boxes[s]) && !internal::boundaries_meet(ms, mt)) continue;
+        const internal::SolidOverlap overlap = internal::overlap_volume(ms, mt);
+        if (overlap.volume != 0) result_.solids_overlaps.push_back({i, s, t, overlap.volume, overlap.where});
+      }
   }
 
   struct PairOutcome {
@@ -183,6 +199,15 @@ class Checker {
   }
 
   void run_2() {
+    for (size_t i = 0; i < a_.parts.size() && o_.within_parts; ++i) {
+      const auto& polygons = a_.parts[i].placed_polygons;
+      for (size_t s = 0; s < polygons.size(); ++s)
+        for (size_t t = s + 1; t < polygons.size(); ++t) {
+          if (!sound(i, s) || !sound(i, t) || !boxes_meet(polygon_box({polygons[s]}), polygon_box({polygons[t]}))) continue;
+          const Rational area = internal::overlap_area({polygons[s]}, {polygons[t]});
+          if (area != 0) result_.solids_overlaps.push_back({i, s, t, area, ""});
+        }
+    }
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (size_t j = i + 1; j < a_.parts.size(); ++j) {
         std::vector<Polygon2> pi, pj;

@@ -38,8 +38,18 @@ struct Overlap {
   bool intended = false;
 };
 
+// Two solids of one part that interpenetrate (a part modelled as overlapping bodies: common in
+// CAD). Not a defect: blocking takes the part's union either way; but the part's volume, the sum
+// of its solids', counts the overlap twice.
+struct SolidsOverlap {
+  size_t part = 0, first = 0, second = 0;  // solid indices within the part
+  Rational measure;                        // volume (area in 2D), exact
+  std::string where;
+};
+
 struct AssemblyCheck {
   Findings findings;             // every defect, overlaps included (but intended ones)
+  std::vector<SolidsOverlap> solids_overlaps;  // within parts (CheckOptions::within_parts)
   std::vector<Contact> contacts; // touching part pairs (only between solids without defects)
   std::vector<Overlap> overlaps;
   // Solids (part index, solid index) with defects of their own: they were not checked for
@@ -69,6 +79,7 @@ class OverlapMemo {
 
 struct CheckOptions {
   bool contacts = true;          // classify contacts (the slowest check on tessellated CAD)
+  bool within_parts = true;      // solids of one part that interpenetrate (AssemblyCheck::solids_overlaps)
   Reporter report;               // stage "check": part pairs done
   OverlapMemo* memo = nullptr;   // reuse and record exact overlap volumes (none: compute each)
 };

@@ -159,6 +159,10 @@ class Reader {
 
   Mat3 rotation(const YAML::Node& node, int dimension) const {
     allow_keys(node, {"matrix", "quaternion", "axis", "quarter_turns"}, "rotation");
+    // One way to give a rotation: two would need an order nobody wrote down.
+    const int forms = (node["matrix"] ? 1 : 0) + (node["quaternion"] ? 1 : 0) + (node["quarter_turns"] ? 1 : 0);
+    if (forms > 1) fail(node, "a rotation is one of matrix, quaternion or quarter_turns, not several");
+    if (node["axis"] && !node["quarter_turns"]) fail(node["axis"], "axis belongs to quarter_turns");
     Mat3 r = Mat3::identity();
     if (node["matrix"]) {
       const YAML::Node& m = node["matrix"];
@@ -186,7 +190,9 @@ class Reader {
       if (dimension == 2 && axis != "z") fail(node["axis"], "2D rotations turn about z");
       int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
       if (a < 0) fail(node["axis"], "axis must be x, y or z");
-      long turns = ((k.get_num().get_si() % 4) + 4) % 4;
+      mpz_class residue = k.get_num() % 4;  // any size of integer: only its residue matters
+      if (residue < 0) residue += 4;
+      const long turns = residue.get_si();
       Mat3 quarter = Mat3::identity();
       int u = (a + 1) % 3, v = (a + 2) % 3;  // u -> v -> -u
       quarter.m[u][u] = 0, quarter.m[v][v] = 0, quarter.m[v][u] = 1, quarter.m[u][v] = -1;

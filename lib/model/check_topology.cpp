@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/union_find.h"
 #include "model/integer_coordinates.h"
+#include "model/polygon_triangulation.h"
 
 #include <algorithm>
 #include <optional>
@@ -22,17 +23,6 @@ void add(Findings& out, Defect d, size_t count, const std::string& what, const s
 }
 
 int orient2(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(cross(b - a, c - a)); }
-
-bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  return orient2(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
-}
-
-bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  int o1 = orient2(a, b, c), o2 = orient2(a, b, d), o3 = orient2(c, d, a), o4 = orient2(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
-}
 
 }  // namespace
 
@@ -136,20 +126,18 @@ Findings check_polygon(const Polygon2& polygon) {
   const auto& v = polygon.vertices;
   size_t n = v.size();
   for (size_t i = 0; i < n; ++i)
-    if (v[i] == v[(i + 1) % n] || orient2(v[i], v[(i + 1) % n], v[(i + 2) % n]) == 0 &&
-                                      dot(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) <= 0) {
+    if (v[i] == v[(i + 1) % n] || (orient2(v[i], v[(i + 1) % n], v[(i + 2) % n]) == 0 &&
+                                      dot(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) <= 0)) {
       out.push_back({Defect::degenerate_face, "", 0, "vertex " + approx(v[(i + 1) % n]), "repeated vertex or spike"});
       return out;
     }
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j) {
-      bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-      if (adjacent) continue;
-      if (segments_meet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) {
-        out.push_back({Defect::not_simple_polygon, "", 0, "edges from " + approx(v[i]) + " and " + approx(v[j]), ""});
-        return out;
-      }
-    }
+  // O(n log n) sweep; the edges that meet are looked for only to name them.
+  if (!is_simple_ring(v)) {
+    const auto edges = meeting_edges(v);
+    out.push_back({Defect::not_simple_polygon, "", 0,
+                   edges ? "edges from " + approx(v[edges->first]) + " and " + approx(v[edges->second]) : "", ""});
+    return out;
+  }
   int s = sgn(twice_signed_area(polygon));
   if (s < 0) out.push_back({Defect::clockwise_polygon, "", 0, "", "list the vertices counter-clockwise"});
   if (s == 0) out.push_back({Defect::degenerate_face, "", 0, "", "zero area"});

@@ -1,6 +1,7 @@
 #include "model/mesh.h"
 
 #include "model/integer_coordinates.h"
+#include "model/polygon_triangulation.h"
 
 #include <algorithm>
 #include <map>
@@ -41,53 +42,29 @@ bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_
   if (is_zero(normal)) return false;
   for (uint32_t v : face)
     if (dot(normal, points[v] - points[face[0]]) != 0) return false;  // not planar
-  int drop = dominant_axis(normal);
-  int u = (drop + 1) % 3, w = (drop + 2) % 3;
-  // Orientation of the projection: flip so that the polygon is counter-clockwise in (u, w).
-  int sign = sgn(normal[drop]);
-  auto orient = [&](uint32_t a, uint32_t b, uint32_t c) {
-    const Vec3 &pa = points[a], &pb = points[b], &pc = points[c];
-    Rational det = (pb[u] - pa[u]) * (pc[w] - pa[w]) - (pb[w] - pa[w]) * (pc[u] - pa[u]);
-    return sgn(det) * sign;
-  };
-  std::vector<uint32_t> ring = face;
-  size_t guard = 0;
-  while (ring.size() > 3) {
-    bool cut = false;
-    for (size_t i = 0; i < ring.size() && !cut; ++i) {
-      uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
-      if (orient(a, b, c) <= 0) continue;  // reflex or flat corner
-      bool empty = true;
-      for (uint32_t v : ring) {
-        if (v == a || v == b || v == c) continue;
-        if (orient(a, b, v) >= 0 && orient(b, c, v) >= 0 && orient(c, a, v) >= 0) {
-          empty = false;
-          break;
-        }
-      }
-      if (!empty) continue;
-      out.push_back({a, b, c});
-      ring.erase(ring.begin() + static_cast<long>(i));
-      cut = true;
-    }
-    if (!cut || ++guard > face.size()) return false;
-  }
-  if (orient(ring[0], ring[1], ring[2]) <= 0) return false;
-  out.push_back({ring[0], ring[1], ring[2]});
+  // Dropping the dominant axis maps the face's plane onto a coordinate plane one to one, so the
+  // face is simple exactly when its projection is.
+  const int drop = dominant_axis(normal);
+  const int u = (drop + 1) % 3, w = (drop + 2) % 3;
+  std::vector<Vec2> ring;
+  ring.reserve(face.size());
+  for (uint32_t v : face) ring.push_back({points[v][u], points[v][w]});
+  std::vector<std::array<uint32_t, 3>> local;
+  if (!triangulate_simple_ring(ring, local)) return false;
+  // The triangles are counter-clockwise in (u, w); the face is when its normal points along +drop.
+  const bool flip = sgn(normal[drop]) < 0;
+  for (const auto& t : local)
+    out.push_back(flip ? std::array{face[t[0]], face[t[2]], face[t[1]]} : std::array{face[t[0]], face[t[1]], face[t[2]]});
   return true;
 }
 
 bool triangulate_polygon(const Polygon2& polygon, std::vector<std::array<Vec2, 3>>& out) {
-  std::vector<Vec3> lifted;
-  std::vector<uint32_t> ring;
-  for (const Vec2& p : polygon.vertices) {
-    ring.push_back(static_cast<uint32_t>(lifted.size()));
-    lifted.push_back({p.x, p.y, 0});
-  }
   std::vector<std::array<uint32_t, 3>> triangles;
-  if (!triangulate_face(lifted, ring, triangles)) return false;
+  if (!triangulate_simple_ring(polygon.vertices, triangles)) return false;
+  const bool flip = sgn(twice_signed_area(polygon)) < 0;
   const auto& v = polygon.vertices;
-  for (const auto& t : triangles) out.push_back({v[t[0]], v[t[1]], v[t[2]]});
+  for (const auto& t : triangles)
+    out.push_back(flip ? std::array{v[t[0]], v[t[2]], v[t[1]]} : std::array{v[t[0]], v[t[1]], v[t[2]]});
   return true;
 }
 

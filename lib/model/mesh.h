@@ -22,13 +22,13 @@ struct Polygon2 {
   friend bool operator==(const Polygon2&, const Polygon2&) = default;
 };
 
-// Splits a planar simple polygon face (vertex indices into `points`) into triangles by ear
-// clipping with exact orientation tests. Returns false when the face is not planar, has fewer
-// than three distinct vertices, or is not a simple polygon (no ear can be cut).
+// Splits a planar simple polygon face (vertex indices into `points`) into triangles that keep its
+// orientation, exactly and in O(n log n) (model/polygon_triangulation.h). Returns false when the
+// face is not planar, has fewer than three distinct vertices, or is not a simple polygon.
 bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_t>& face,
                       std::vector<std::array<uint32_t, 3>>& out);
 
-// Splits a simple polygon into triangles (ear clipping, exact), counter-clockwise ones for a
+// Splits a simple polygon into triangles (exact, O(n log n)), counter-clockwise ones for a
 // counter-clockwise polygon. Returns false when the polygon is not simple.
 bool triangulate_polygon(const Polygon2& polygon, std::vector<std::array<Vec2, 3>>& out);
 

@@ -104,6 +104,7 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
   CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
   check_options.report = report;
   check_options.memo = memo;
+  check_options.within_parts = false;  // the joints are between parts
   check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
                                        [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
   const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
@@ -351,6 +352,7 @@ void require_no_overlaps(const Assembly& assembly, const std::string& where, con
   require_sound_solids(assembly, assembly.source);  // the engine's own refusal first: an open solid is the first thing to mend
   CheckOptions check;
   check.contacts = false;
+  check.within_parts = false;  // blocking takes a part's union of solids: no refusal to make
   check.report = report;
   check.memo = memo;
   std::string pairs;

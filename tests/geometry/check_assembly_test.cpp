@@ -103,6 +103,35 @@ TEST(CheckAssembly, TouchingIsDecidedExactly) {
   EXPECT_EQ(overlap.overlaps[0].measure, Rational(4) / mpz_class("1000000000000000000000000000000"));
 }
 
+// Issue 34: two solids of one part that interpenetrate were not checked (the part's volume, which
+// picks the base, counts the overlap twice). Listed with the exact volume, not a defect: blocking
+// takes the union, and real CAD parts are often overlapping bodies (the starter motor's shaft).
+TEST(CheckAssembly, SolidsOfOnePartThatOverlapAreListedWithTheExactVolume) {
+  auto load = [](const std::string& second) {
+    return load_assembly(write_file("bodies.yaml", "units: mm\nparts:\n  - name: pin\n    box: [[5, 0, 0], [6, 1, 1]]\n"
+                                                   "  - name: bracket\n    solids:\n"
+                                                   "      - {box: [[0, 0, 0], [2, 2, 2]]}\n      - {box: " + second + "}\n"));
+  };
+  AssemblyCheck overlapping = check_assembly(load("[[1, 0, 0], [3, 2, \"1/2\"]]"));
+  EXPECT_TRUE(overlapping.valid());
+  ASSERT_EQ(overlapping.solids_overlaps.size(), 1u);
+  EXPECT_EQ(overlapping.solids_overlaps[0].part, 1u);
+  EXPECT_EQ(overlapping.solids_overlaps[0].first, 0u);
+  EXPECT_EQ(overlapping.solids_overlaps[0].second, 1u);
+  EXPECT_EQ(overlapping.solids_overlaps[0].measure, 1) << "[1, 2] x [0, 2] x [0, 1/2]";
+  EXPECT_TRUE(overlapping.overlaps.empty()) << "no part pair overlaps";
+  EXPECT_TRUE(check_assembly(load("[[2, 0, 0], [3, 2, 2]]")).solids_overlaps.empty()) << "bodies sharing a face";
+  CheckOptions plan_check;
+  plan_check.within_parts = false;
+  EXPECT_TRUE(check_assembly(load("[[1, 0, 0], [3, 2, \"1/2\"]]"), plan_check).solids_overlaps.empty());
+  // The same in 2D, by area.
+  Assembly flat = load_assembly(write_file("bodies2.yaml", "units: mm\ndimension: 2\nparts:\n  - name: a\n    polygons:\n"
+                                                          "      - [[0, 0], [2, 0], [2, 2], [0, 2]]\n      - [[1, 1], [3, 1], [3, 3], [1, 3]]\n"));
+  AssemblyCheck check2 = check_assembly(flat);
+  ASSERT_EQ(check2.solids_overlaps.size(), 1u);
+  EXPECT_EQ(check2.solids_overlaps[0].measure, 1);
+}
+
 TEST(CheckAssembly, SelfIntersectingSolidIsReported) {
   // One mesh made of two tetrahedra that pass through each other: closed, manifold, outward,
   // but its faces cross.

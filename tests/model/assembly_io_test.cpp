@@ -79,6 +79,9 @@ parts:
   - name: c
     box: [[0, 0, 0], [2, 1, 1]]
     placement: {rotation: {axis: z, quarter_turns: 1}}
+  - name: d
+    box: [[0, 0, 0], [2, 1, 1]]
+    placement: {rotation: {axis: z, quarter_turns: -36893488147419103231}}   # -(2^65 - 1): 1 turn mod 4
 )");
   Assembly a = load_assembly(path);
   // (1, 1, 1) rotated 90 degrees about x is (1, -1, 1), then translated.
@@ -89,6 +92,7 @@ parts:
   EXPECT_NE(std::find(b.begin(), b.end(), Vec3{Rational(3, 5), Rational(4, 5), 0}), b.end());
   const auto& c = a.parts[2].placed_solids[0].vertices;
   EXPECT_NE(std::find(c.begin(), c.end(), Vec3{0, 2, 0}), c.end()) << "x axis turns onto y";
+  EXPECT_EQ(a.parts[3].placed_solids[0].vertices, c) << "a turn count past 64 bits is taken mod 4";
   EXPECT_EQ(six_signed_volume(a.parts[1].placed_solids[0]), 6) << "rotations keep volume exactly";
 }
 
@@ -132,6 +136,12 @@ TEST(AssemblyIo, OtherMistakesAreNamed) {
       {"units: mm\ndimension: 2\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", "'box' does not fit a 2D assembly"},
       {"units: mm\nparts: [\n", "YAML syntax error"},
       {"units: mm\nrepair: [magic]\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n", ":2: unknown repair 'magic'"},
+      // Issue 34: three rotations at once were accepted and one of them silently used.
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n    placement: {rotation: {quaternion: [1,1,0,0], "
+       "matrix: [[1,0,0],[0,1,0],[0,0,1]], quarter_turns: 1}}\n",
+       ":5: a rotation is one of matrix, quaternion or quarter_turns, not several"},
+      {"units: mm\nparts:\n  - name: a\n    box: [[0,0,0],[1,1,1]]\n    placement: {rotation: {matrix: [[1,0,0],[0,1,0],[0,0,1]], axis: x}}\n",
+       "axis belongs to quarter_turns"},
   };
   int k = 0;
   for (const auto& c : cases) {
