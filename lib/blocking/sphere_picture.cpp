@@ -38,8 +38,8 @@ void write_sphere_svg(std::ostream& out, const BlockingTable& table, size_t part
     for (size_t c = 0; c < table.cell_count(); ++c) {
       if (is_free[c] != (pass == 1)) continue;
       const Vec3& d = table.cells()[c].representative;
-      double x = to_double(d.x), y = to_double(d.y), z = to_double(d.z), n = std::sqrt(x * x + y * y + z * z);
-      x /= n, y /= n, z /= n;
+      const std::array<double, 3> u = unit_doubles(d);  // a representative from --directions may be past doubles
+      const double x = u[0], y = u[1], z = u[2];
       int h = z >= 0 ? 0 : 1;
       double zz = h == 0 ? z : -z, xx = h == 0 ? x : -x;  // the lower hemisphere seen from below
       double k = std::sqrt(2 / (1 + zz)) / std::sqrt(2.0);  // equal-area, the hemisphere's rim at radius 1

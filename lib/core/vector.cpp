@@ -44,6 +44,17 @@ Rational determinant(const Mat3& a) {
 
 bool is_rotation(const Mat3& a) { return transpose(a) * a == Mat3::identity() && determinant(a) == 1; }
 
+std::array<double, 3> unit_doubles(const Vec3& direction) {
+  Rational largest = 0;
+  for (int k = 0; k < 3; ++k) largest = std::max<Rational>(largest, abs(direction[k]));
+  if (largest == 0) return {0, 0, 0};
+  std::array<double, 3> u;
+  for (int k = 0; k < 3; ++k) u[static_cast<size_t>(k)] = to_double(direction[k] / largest);  // each in [-1, 1]
+  const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);  // at least 1
+  for (double& c : u) c /= length;
+  return u;
+}
+
 Vec3 direction_from_cad(double x, double y, double z) {
   auto snapped = [](double c) -> Rational {
     if (std::abs(c) < 1e-12) return 0;

@@ -50,6 +50,11 @@ Rational determinant(const Mat3& a);
 // R^T R == I and det R == +1, decided exactly.
 bool is_rotation(const Mat3& a);
 
+// The unit vector of a non-zero direction in doubles, for drawing and display. Scaled exactly
+// by its largest component first, so that a direction past a double's range ("1e999 1 0") or
+// below it ("1e-999 0 0") rounds to the direction it is, not to inf or 0 (NaN once normalised).
+std::array<double, 3> unit_doubles(const Vec3& direction);
+
 // The same direction scaled to coprime integers (a primitive vector): one name per direction.
 Vec3 primitive(const Vec3& v);
 

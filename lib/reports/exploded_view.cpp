@@ -322,8 +322,8 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
       auto index = assembly.find(steps[k].part);
       if (!index) continue;  // named below, with the step
       const Vec3& d = steps[k].direction;
-      double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double u[3] = {dx / len, dy / len, dz / len};
+      const std::array<double, 3> unit = unit_doubles(d);
+      const double u[3] = {unit[0], unit[1], unit[2]};
       double assembly_front = -1e300;
       for (const Part& part : assembly.parts) assembly_front = std::max(assembly_front, extent(part, u)[1]);
       const auto own = extent(assembly.parts[*index], u);
@@ -348,13 +348,17 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
                                                  " (subassembly steps are not animated yet)");
     const Vec3& d = steps[k].direction;
     const double reach = reach_of[k];
-    double dx = to_double(d.x), dy = to_double(d.y), dz = to_double(d.z), len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    float off[3] = {static_cast<float>(dx / len * reach), static_cast<float>(dy / len * reach), static_cast<float>(dz / len * reach)};
+    const std::array<double, 3> u = unit_doubles(d);
+    float off[3] = {static_cast<float>(u[0] * reach), static_cast<float>(u[1] * reach), static_cast<float>(u[2] * reach)};
     // A two-step move makes its first move in the first half of the step (in metres).
     float first[3] = {0, 0, 0};
     const bool two_step = steps[k].first_move.has_value();
     if (two_step) {
       const Vec3& f = *steps[k].first_move;
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(static_cast<float>(to_double(f[c]) * scale)))
+          throw_input_error(o.plan_path, 0, "step " + std::to_string(k + 1) + ": the first move " + approx(f) +
+                                                " is too long to draw (past single precision in metres)");
       first[0] = static_cast<float>(to_double(f.x) * scale), first[1] = static_cast<float>(to_double(f.y) * scale),
       first[2] = static_cast<float>(to_double(f.z) * scale);
     }

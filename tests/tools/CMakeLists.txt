@@ -193,6 +193,8 @@ if(PYTHON3)
 else()
   message(STATUS "python3 not found: the glTF validation test is skipped")
 endif()
+# Issue 34: directions past a double's range drew NaN offsets ("explosion distance -2e+300 m").
+add_test(NAME cli.explode.directions_past_doubles COMMAND bash -c "set -e; '${APART_BIN}' explode '${DATA}/box-stack/assembly.yaml' '${CMAKE_CURRENT_SOURCE_DIR}/bad/plan-directions-past-doubles.json' --out '${CMAKE_CURRENT_BINARY_DIR}/explode-far' | grep -q 'explosion distance 0.0'; '${PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py' '${CMAKE_CURRENT_BINARY_DIR}/explode-far/exploded.gltf' 4 2")
 add_test(NAME cli.explode.no_plan COMMAND bash ${EXPECT} 2 "cannot open the plan" ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml no-plan.json --out x)
 # Separability names the side without fixed parts: the peg leaves the fixed block upwards.
 add_test(NAME cli.ndbg.separable_names_the_free_side COMMAND bash ${EXPECT} 0 "separable: \\{peg\\} can translate away along \\(0, 0, 1\\)"

@@ -14,6 +14,13 @@ for a in g["accessors"]:
     v = g["bufferViews"][a["bufferView"]]
     assert a["count"] * width[a["type"]] * size[a["componentType"]] <= v["byteLength"]
     assert v["byteOffset"] + v["byteLength"] <= len(data) and v["byteOffset"] % 4 == 0
+# Every float finite: a direction past a double's range (1e999) once drew NaN offsets.
+for a in g["accessors"]:
+    if a["componentType"] != 5126:
+        continue
+    v = g["bufferViews"][a["bufferView"]]
+    values = struct.unpack_from("<%df" % (a["count"] * width[a["type"]]), data, v["byteOffset"])
+    assert all(x == x and abs(x) != float("inf") for x in values), "a non-finite float in accessor %s" % a
 for m in g["meshes"]:
     pos = g["accessors"][m["primitives"][0]["attributes"]["POSITION"]]
     assert "min" in pos and "max" in pos
