@@ -479,7 +479,15 @@ Assembly load_mesh_folder(const std::string& dir, const Reporter& report) {
   for (const auto& entry : fs::directory_iterator(dir, error)) {
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (entry.is_regular_file() && (ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off")) meshes.push_back(entry.path());
+    if (ext != ".obj" && ext != ".stl" && ext != ".ply" && ext != ".off") continue;
+    // A mesh name on a folder, FIFO, device or dangling link is a mistake, not a file to skip:
+    // skipping it silently planned the product without that part.
+    std::error_code kind;
+    if (!entry.is_regular_file(kind))
+      throw_input_error(entry.path().string(), 0, "named like a mesh file but not a regular file (" +
+                                                     (kind ? kind.message() : std::string(entry.is_directory(kind) ? "a folder" : "a FIFO, device, socket or dangling link")) +
+                                                     "): rename or move it out of the folder");
+    meshes.push_back(entry.path());
   }
   if (error) throw_input_error(dir, 0, "cannot list the folder: " + error.message());
   if (meshes.empty()) {

@@ -30,3 +30,19 @@ err=$("$apart" inspect "$scratch/empty" 2>&1); code=$?
 set -e
 echo "$err"
 test "$code" -eq 2 && grep -q "no mesh files" <<< "$err"
+# Issue 34: an entry named like a mesh that is no regular file (a folder, a FIFO, a dangling
+# link) was skipped silently, and the product planned without that part.
+for odd in folder fifo dangling; do
+  rm -rf "$scratch/odd" && cp -r "$scratch/stack" "$scratch/odd"
+  case $odd in
+    folder) mkdir "$scratch/odd/cover.stl" ;;
+    fifo) mkfifo "$scratch/odd/cover.stl" ;;
+    dangling) ln -s "$scratch/nowhere.stl" "$scratch/odd/cover.stl" ;;
+  esac
+  set +e
+  err=$("$apart" inspect "$scratch/odd" 2>&1); code=$?
+  set -e
+  echo "$odd: $err"
+  test "$code" -eq 2 && grep -q "cover.stl: named like a mesh file but not a regular file" <<< "$err" ||
+    { echo "FAIL: the $odd cover.stl was not refused"; exit 1; }
+done
