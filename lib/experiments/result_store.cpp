@@ -82,16 +82,20 @@ bool ResultStore::has(const std::string& key) const {
   return records_.count(key) > 0;
 }
 
-void ResultStore::append(const nlohmann::json& record) {
-  std::string line = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+void ResultStore::append(const nlohmann::json& record) { append_all({record}); }
+
+void ResultStore::append_all(const std::vector<nlohmann::json>& records) {
+  if (records.empty()) return;
+  std::string lines;
+  for (const nlohmann::json& record : records) lines += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   std::lock_guard lock(mutex_);
-  for (size_t written = 0; written < line.size();) {
-    ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+  for (size_t written = 0; written < lines.size();) {
+    ssize_t n = ::write(fd_, lines.data() + written, lines.size() - written);
     if (n < 0) throw_input_error(path_, 0, "cannot append to the result store: " + system_reason(errno));
     written += static_cast<size_t>(n);
   }
   if (::fsync(fd_) != 0) throw_input_error(path_, 0, "cannot flush the result store to disk: " + system_reason(errno));
-  records_[record["key"].get<std::string>()] = record;
+  for (const nlohmann::json& record : records) records_[record["key"].get<std::string>()] = record;
 }
 
 }  // namespace apart

@@ -32,6 +32,9 @@ class ResultStore {
   bool has(const std::string& key) const;
   const nlohmann::json& get(const std::string& key) const { return records_.at(key); }
   void append(const nlohmann::json& record);  // needs record["key"]; thread-safe
+  // Many records in one write and one flush (merge: a flush per record made 5,000 records take
+  // 17 s). A crash part-way leaves whole lines only up to the last complete one, like append.
+  void append_all(const std::vector<nlohmann::json>& records);
   size_t size() const { return records_.size(); }
   const std::string& path() const { return path_; }
 

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <unordered_set>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -26,15 +27,23 @@ namespace apart {
 MergeSummary merge_stores(const std::string& into, const std::vector<std::string>& stores) {
   ResultStore out(into, false);
   size_t added = 0, present = 0;
-  for (const std::string& path : stores)
-    for (const nlohmann::json& r : read_records(path)) {
-      if (out.has(r["key"].get<std::string>())) {
+  std::unordered_set<std::string> pending;  // keys of this merge not yet written
+  std::vector<nlohmann::json> batch;
+  for (const std::string& path : stores) {
+    for (nlohmann::json& r : read_records(path)) {
+      const std::string key = r["key"].get<std::string>();
+      if (out.has(key) || pending.count(key)) {
         ++present;
         continue;
       }
-      out.append(r);
+      pending.insert(key);
+      batch.push_back(std::move(r));
       ++added;
     }
+    out.append_all(batch);  // a store at a time: one flush each, linear in the records
+    batch.clear();
+    pending.clear();
+  }
   return {added, present, out.size()};
 }
 

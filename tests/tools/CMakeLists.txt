@@ -135,6 +135,11 @@ add_test(NAME cli.run.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh 
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-resume)
 # Shards merged equal one run; tables from a store (golden gap table); generated datasets and a
 # parameter grid in the config.
+# Issue 34: merge flushed the store once per record (5,000 records took 17.5 s); now once per
+# store. Two stores of 3,000 records sharing 500 keys: 5,500 in all, each key once. The timeout
+# guards the hang; the speed itself is no claim of this test.
+add_test(NAME cli.merge.many_records COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/merge-many'; rm -rf \"$d\"; mkdir -p \"$d\"; '${PYTHON3}' -c 'import json, sys\nfor s in range(2):\n  with open(sys.argv[1] + \"/s%d.jsonl\" % s, \"w\") as f:\n    for i in range(2500 * s, 2500 * s + 3000): f.write(json.dumps({\"key\": \"k%d\" % i, \"cost\": i}) + chr(10))' \"$d\"; '${APART_BIN}' merge \"$d/out/runs.jsonl\" \"$d/s0.jsonl\" \"$d/s1.jsonl\" | grep -q 'merged 5500 records into .* (500 already there), 5500 in all'; test $(sort -u \"$d/out/runs.jsonl\" | wc -l) -eq 5500")
+set_tests_properties(cli.merge.many_records PROPERTIES TIMEOUT 60)
 add_test(NAME cli.run.shard_merge_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge.sh ${APART_BIN}
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/grid.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/run-shards
          ${CMAKE_CURRENT_SOURCE_DIR}/grid-gap.md)
