@@ -63,4 +63,9 @@ fuzz fuzz_config "$(corpus fuzz_config tests/tools/configs/*.yaml papers/*/*.yam
     --objective removals > "$build/plan-two-step.json" 2>/dev/null
 fuzz fuzz_plan_json "$(corpus fuzz_plan_json tests/tools/bad/*.json "$build/plan-two-step.json")"
 fuzz fuzz_tools_directions "$(PREFIX_BYTE='\x00' corpus fuzz_tools_directions datasets/costa2018-starter-motor/tools.txt tests/tools/*tools*.txt)"
+# Names into the writers, read back (issue 34): seeded with hostile names and the datasets' files.
+fuzz fuzz_writers "$(corpus fuzz_writers tests/tools/bad/*.yaml datasets/box-stack/assembly.yaml)"
+# STEP files through OpenCASCADE: leaks unchecked for this target alone (OpenCASCADE's own caches;
+# tests/fuzz/fuzz_step.cpp), everything else as for the others.
+ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 fuzz fuzz_step "$(corpus fuzz_step datasets/step-multi-file/*.stp)"
 echo "sanitize: done in $(( $(date +%s) - start )) s" >&2
