@@ -34,7 +34,7 @@ namespace {
 struct Options {
   explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table}) {}
   PipelineFlags flags;
-  bool json = false;
+  bool json = false, strict = false;
   std::string svg, part;
 };
 
@@ -45,8 +45,8 @@ const char* cell_kind(int dimension, int assembly_dimension, bool continuous = t
 }
 
 int run(const Options& o) {
-  const PipelineOptions options = o.flags.options();
   const Reporter report = terminal_reporter();
+  const PipelineOptions options = o.flags.options_with_input_defaults(o.strict, false, report);
   Assembly assembly = load_input(options.input, report);
   Engine engine_used = Engine::automatic;
   BlockingTable table = build_table(assembly, options.table, options.input.path, report, &engine_used);
@@ -200,6 +200,9 @@ void add_ndbg_command(CLI::App& app) {
   auto* command = app.add_subcommand("ndbg", "exact blocking: direction cells, free directions, blocking graphs");
   auto o = std::make_shared<Options>(*command);
   command->add_flag("--json", o->json, "print the result as JSON");
+  command->add_flag("--strict", o->strict,
+                    "no defaults fitted to the input (a bare STEP file otherwise gets joints inferred, every repair, a clearance "
+                    "from its chord error and the CAD and cube directions)");
   command->add_option("--svg", o->svg, "draw one part's free directions on the Gaussian sphere (with --part)");
   command->add_option("--part", o->part, "the part drawn by --svg [--svg]")->needs("--svg");
   on_run(command, [o] { return run(*o); });

@@ -66,4 +66,15 @@ PipelineOptions PipelineFlags::options(PipelineOptions o) const {
   return o;
 }
 
+PipelineOptions PipelineFlags::options_with_input_defaults(bool strict, bool planning, const Reporter& report,
+                                                          std::vector<InputDefault>* taken) const {
+  PipelineOptions defaults;
+  const std::vector<InputDefault> fitted =
+      strict ? std::vector<InputDefault>{} : bare_step_defaults(path_, [&](const std::string& key) { return given(key); }, planning);
+  apply_input_defaults(defaults, fitted);
+  if (!fitted.empty()) report.message("defaults", describe_input_defaults(fitted));
+  if (taken) *taken = fitted;
+  return options(defaults);
+}
+
 }  // namespace apart::cli

@@ -4,6 +4,8 @@
 // the .cpp files of the commands.
 #pragma once
 
+#include "core/report.h"
+#include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 
 #include <deque>
@@ -27,6 +29,10 @@ class PipelineFlags {
   // The options the user gave, applied in schema order over `defaults`. Throws InputError naming
   // the flag for a bad value.
   PipelineOptions options(PipelineOptions defaults = {}) const;
+  // The same over the defaults that fit a bare STEP input (pipeline/input_defaults.h), said in one
+  // message, unless `strict`; `taken` gets them (for the plan JSON).
+  PipelineOptions options_with_input_defaults(bool strict, bool planning, const Reporter& report,
+                                              std::vector<InputDefault>* taken = nullptr) const;
   // The options the user gave, by config key, in schema order, values as written (a shorthand
   // such as --axes as its key and value): what a plan records of how it was made.
   std::vector<std::pair<std::string, std::vector<std::string>>> given_values() const;

@@ -32,7 +32,7 @@ struct Options {
   std::vector<std::string> params;
   std::string seconds = "0", nodes = "0";
   unsigned seed = 1;
-  bool json = false, trace = false;
+  bool json = false, trace = false, strict = false;
   CLI::Option* seed_option = nullptr;
 };
 
@@ -47,7 +47,9 @@ std::map<std::string, std::string> parse_params(const std::vector<std::string>& 
 }
 
 int run(const Options& o) {
-  const PipelineOptions pipeline = o.flags.options();
+  const Reporter report = terminal_reporter();
+  std::vector<InputDefault> defaults;
+  const PipelineOptions pipeline = o.flags.options_with_input_defaults(o.strict, true, report, &defaults);
   const std::string& path = pipeline.input.path;
   // The solver, its parameters and what it can do are checked before any geometry is loaded.
   const SolverInfo* info = nullptr;
@@ -69,7 +71,6 @@ int run(const Options& o) {
   } catch (const std::invalid_argument& e) {
     throw_input_error(path, 0, e.what());
   }
-  const Reporter report = terminal_reporter();
   LoadedProblem loaded = load_problem(pipeline, "", report);
   const Problem& problem = *loaded.problem;
   const auto& table = loaded.table;
@@ -112,6 +113,13 @@ int run(const Options& o) {
     if (!o.params.empty()) given["params"] = o.params;
     if (info->capabilities.seeded) given["seed"] = {std::to_string(o.seed)};
     input["options"] = given;
+    if (!defaults.empty()) {  // the defaults a bare STEP input took (pipeline/input_defaults.h)
+      nlohmann::json taken = nlohmann::json::object();
+      for (const InputDefault& d : defaults)
+        taken[d.key] = d.key != "clearance" ? d.values
+                       : std::vector<std::string>{loaded.assembly && !loaded.assembly->clearance.empty() ? loaded.assembly->clearance : "0"};
+      input["defaults"] = taken;
+    }
     out["input"] = input;
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
@@ -150,6 +158,9 @@ void add_plan_command(CLI::App& app) {
                        ->capture_default_str()
                        ->check(CLI::Validator([](std::string& text) { return seed_problem(text); }, "0..4294967295"));
   command->add_flag("--json", o->json, "print the result as JSON");
+  command->add_flag("--strict", o->strict,
+                    "no defaults fitted to the input (a bare STEP file otherwise gets joints inferred, the base, every repair, a "
+                    "clearance from its chord error and the CAD and cube directions)");
   command->add_flag("--trace", o->trace, "print the solver's working" + for_solvers(&SolverCapabilities::trace));
   command->add_option("--dot", o->dot, "write the search tree as Graphviz DOT" + for_solvers(&SolverCapabilities::search_tree));
   command->add_option("--svg", o->svg, "render the search tree as SVG (needs Graphviz's dot)" + for_solvers(&SolverCapabilities::search_tree));

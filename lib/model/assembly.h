@@ -97,6 +97,9 @@ struct Assembly {
     friend bool operator==(const Subassembly&, const Subassembly&) = default;
   };
   std::vector<Subassembly> step_subassemblies;
+  // STEP input: the largest distance between a face and its triangles that the mesher measured
+  // (mm; 0 for other inputs). Two mating faces tessellated apart overlap by up to about this much.
+  double chord_error = 0;
   // Inferred joints a file over a STEP turns down (`drop_joints: [[screw, part], ...]`, either
   // order), with the file's line of each: the rest of the inference is kept (geometry/joints.h).
   struct DroppedJoint {

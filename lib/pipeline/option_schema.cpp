@@ -78,7 +78,7 @@ std::vector<OptionSpec> make_schema() {
        }},
       // The blocking table.
       {"directions", "--directions", "SET",
-       "directions: continuous, axes, cube, cad, or a file of 'x y z' lines (default continuous)", G::table, A::value,
+       "directions: continuous, axes, cube, cad, cad+cube, or a file of 'x y z' lines (default continuous; cad+cube for a bare STEP input)", G::table, A::value,
        [](PipelineOptions& o, V v, W where) {
          o.table.directions = parse_direction_set(one(v, "directions", where), o.table.directions_file, where);
        }},
@@ -201,6 +201,7 @@ const char* direction_set_name(DirectionSet set) {
     case DirectionSet::axes: return "axes";
     case DirectionSet::cube: return "cube";
     case DirectionSet::cad: return "cad";
+    case DirectionSet::cad_and_cube: return "cad+cube";
     case DirectionSet::file: return "file";
     case DirectionSet::given: return "given";
   }
@@ -232,7 +233,8 @@ DirectionSet parse_direction_set(const std::string& text, std::string& file, con
   if (text == "axes") return DirectionSet::axes;
   if (text == "cube") return DirectionSet::cube;
   if (text == "cad") return DirectionSet::cad;
-  file = existing_file(text, "direction file (or continuous, axes, cube, cad)", where);
+  if (text == "cad+cube") return DirectionSet::cad_and_cube;
+  file = existing_file(text, "direction file (or continuous, axes, cube, cad, cad+cube)", where);
   return DirectionSet::file;
 }
 

@@ -42,6 +42,9 @@ struct InputOptions {
   // Exact overlap volumes shared by the checks of one run (geometry/check_assembly.h): the joint
   // inference's, then inspect's or the one before the mesh engine. None: each check computes.
   std::shared_ptr<OverlapMemo> overlap_memo;
+  // STEP input without a clearance: half the tessellation's largest chord error (Assembly::
+  // chord_error), rounded up to two significant digits. The default for a bare STEP input.
+  bool clearance_from_chord_error = false;
   static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 
@@ -51,6 +54,7 @@ enum class DirectionSet {
   axes,        // the six axis directions (four in 2D)
   cube,        // the 26 directions of a cube (eight in 2D)
   cad,         // the model's candidate directions (STEP B-rep axes and normals, or the file's)
+  cad_and_cube,  // those and the cube's: what a STEP input gets by default (issue 35), never empty
   file,        // a direction file (TableOptions::directions_file)
   given,       // TableOptions::given, set by a caller
 };

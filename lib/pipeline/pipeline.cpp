@@ -13,6 +13,7 @@
 #include "geometry/repair.h"
 #include "model/assembly_io.h"
 #include "model/check_topology.h"
+#include "pipeline/input_defaults.h"
 #include "pipeline/plan_check.h"
 #include "planning/assembly_problem.h"
 #include "planning/precedence_problem.h"
@@ -281,6 +282,11 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     if (*clearance < 0) throw_input_error(options.path, 0, "clearance must not be negative");
   }
   assembly.clearance.clear();
+  if (!clearance && options.clearance_from_chord_error && assembly.chord_error > 0) {
+    clearance = clearance_for_chord_error(assembly.chord_error);
+    report.message("defaults", "clearance " + format_rational(*clearance) + " mm: half the tessellation's largest chord error (" +
+                                   std::to_string(assembly.chord_error) + " mm), so that two mating faces tessellated apart do not overlap");
+  }
   if (clearance && options.contacts_before_clearance) {
     StageTimer timer(report, "contacts");
     const BlockingTable touching_table = build_mesh_table(assembly, cube_directions(assembly.dimension));
@@ -328,6 +334,16 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
     case DirectionSet::given:
       if (o.given.empty()) throw_input_error(where, 0, "an empty direction set");
       return o.given;
+    case DirectionSet::cad_and_cube: {
+      // The CAD directions first (their order is the model's), then the cube's not among them:
+      // where the B-rep gives none (free-form faces), the cube's alone.
+      std::vector<Vec3> out = assembly.candidate_directions;
+      std::set<std::string> seen;
+      for (const Vec3& d : out) seen.insert(to_string(primitive(d)));
+      for (const Vec3& d : cube_directions(assembly.dimension))
+        if (seen.insert(to_string(primitive(d))).second) out.push_back(d);
+      return out;
+    }
     case DirectionSet::cad:
       if (assembly.candidate_directions.empty()) {
         const std::string ext = lowercase_extension(where);

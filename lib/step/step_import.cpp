@@ -285,6 +285,8 @@ class Importer {
         }
     assembly_.source = path_;
     assembly_.units = "mm";
+    assembly_.chord_error = chord_error_;
+    options_.report.message("step", "largest chord error of the tessellation " + std::to_string(chord_error_) + " mm");
     place_geometry(assembly_);
     return std::move(assembly_);
   }
@@ -352,6 +354,7 @@ class Importer {
         TopLoc_Location face_location;
         Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, face_location);
         if (mesh.IsNull()) continue;
+        chord_error_ = std::max(chord_error_, mesh->Deflection());
         bool reversed = face.Orientation() == TopAbs_REVERSED;
         for (int t = 1; t <= mesh->NbTriangles(); ++t) {
           int a, b, c;
@@ -633,6 +636,7 @@ class Importer {
   StepImportOptions options_;
   Handle(XCAFDoc_ShapeTool) shapes_;
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
+  double chord_error_ = 0;  // the largest of the faces' triangulations (OpenCASCADE measures it)
   std::map<std::string, int> occurrences_;
   std::map<std::string, int> sub_occurrences_;  // subassembly instances per product
   std::set<std::string> kept_;                  // keep_together names that matched

@@ -158,6 +158,10 @@ file(MAKE_DIRECTORY ${HOSTILE})
 add_test(NAME cli.bad.name_not_utf8 COMMAND bash -c "printf 'units: mm\\nparts:\\n  - {name: \"b\\xff\", box: [[0,0,0],[1,1,1]]}\\n' > '${HOSTILE}/latin1.yaml'; bash '${EXPECT}' 2 'latin1.yaml:3: text is not UTF-8 \\(byte 2 of it\\)' '${APART_BIN}' inspect --json '${HOSTILE}/latin1.yaml'")
 add_test(NAME cli.bad.symlink_loop COMMAND bash -c "cd '${HOSTILE}' && ln -sfn loop-b loop-a && ln -sfn loop-a loop-b && bash '${EXPECT}' 2 'loop-a: Too many levels of symbolic links' '${APART_BIN}' inspect loop-a")
 if(APART_WITH_STEP)
+  # Issue 35: a bare STEP input takes the defaults for one (the block, and the plan JSON's
+  # input.defaults: here the block is kept as the base); --strict and any of the set's options
+  # turn them off (both parts then leave).
+  add_test(NAME cli.plan.bare_step_defaults COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/bare-step'; mkdir -p \"$d\"; s='${DATA}/step-multi-file/assembly.step'; '${APART_BIN}' plan --json \"$s\" > \"$d/bare.json\" 2> \"$d/bare.err\"; grep -q '^defaults: defaults for a STEP input: joints inferred' \"$d/bare.err\"; '${APART_BIN}' plan --json --strict \"$s\" > \"$d/strict.json\" 2> \"$d/strict.err\"; ! grep -q '^defaults:' \"$d/strict.err\"; '${APART_BIN}' plan --json --axes \"$s\" > \"$d/axes.json\" 2>/dev/null; '${PYTHON3}' -c 'import json, sys\nb, s, a = (json.load(open(sys.argv[1] + f)) for f in (\"/bare.json\", \"/strict.json\", \"/axes.json\"))\nassert b[\"input\"][\"defaults\"] == {\"joints\": [\"inferred\"], \"base\": [\"auto\"], \"repair\": [\"all\"], \"clearance\": [\"0\"], \"directions\": [\"cad+cube\"]}, b[\"input\"]\nassert b[\"fixed\"] == [\"block-1\"] and [x[\"part\"] for x in b[\"plan\"][\"steps\"]] == [\"pin-1\"], b\nfor x in (s, a): assert \"defaults\" not in x[\"input\"] and len(x[\"plan\"][\"steps\"]) == 2, x' \"$d\"")
   add_test(NAME cli.bad.step_part_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step_part_files.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)

@@ -2,7 +2,8 @@
 # The engineer's order on the CAx-IF as1 assembly, planned from datasets/realcad/as1.yaml (the
 # STEP file with its nut/bolt threads and the fixed plate): every nut comes off before the bolt it
 # is screwed on, both rod nuts before the rod, the plate stays, and the plan is complete and
-# proven optimal; the same with the joints inferred from the bare STEP (--joints inferred). Then
+# proven optimal; the same with the joints inferred from the bare STEP (--joints inferred), and
+# from the bare STEP with no options (its defaults). Then
 # the user mistakes an annotation file over a STEP can hold.
 # usage: realcad_as1.sh APART DATA_DIR SCRATCH
 set -euo pipefail
@@ -22,9 +23,17 @@ print("as1: the 8 inferred joints are the hand-written ones")
 PY
 "$apart" plan -q --json "$data/realcad/as1-oc-214.stp" --joints inferred --repair all --clearance 0.05 --fixed plate-1 "${bnb[@]}" \
   > "$scratch/plan-inferred.json"
-for p in plan plan-inferred; do /usr/bin/python3 - "$scratch/$p.json" <<'PY'
+# Issue 35: the bare STEP file with no options at all takes the defaults for a STEP input (joints
+# inferred, the largest part kept, every repair, a clearance from the chord error, the CAD and
+# cube directions) and gives the same engineer's order.
+"$apart" plan -q --json "$data/realcad/as1-oc-214.stp" > "$scratch/plan-bare.json"
+for p in plan plan-inferred plan-bare; do /usr/bin/python3 - "$scratch/$p.json" <<'PY'
 import json, sys
 plan = json.load(open(sys.argv[1]))
+if sys.argv[1].endswith("plan-bare.json"):
+    taken = plan["input"]["defaults"]
+    assert taken == {"joints": ["inferred"], "base": ["auto"], "repair": ["all"], "clearance": ["0.026"],
+                     "directions": ["cad+cube"]}, taken
 order = [s["part"] for s in plan["plan"]["steps"]]
 at = {p: i for i, p in enumerate(order)}
 on = {"bolt-1": ["nut-3"], "bolt-2": ["nut-4"], "bolt-3": ["nut-5"], "bolt-4": ["nut-6"], "bolt-5": ["nut-7"],

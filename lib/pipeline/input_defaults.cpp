@@ -1,0 +1,63 @@
+#include "pipeline/input_defaults.h"
+
+#include "pipeline/option_schema.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace apart {
+
+const std::vector<std::string>& bare_step_default_keys() {
+  static const std::vector<std::string> keys = {"joints", "base", "repair", "clearance", "directions"};
+  return keys;
+}
+
+std::vector<InputDefault> bare_step_defaults(const std::string& path, const std::function<bool(const std::string&)>& given,
+                                             bool planning) {
+  const size_t dot = path.rfind('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != "step" && ext != "stp") return {};
+  for (const std::string& key : bare_step_default_keys())
+    if (given(key)) return {};
+  std::vector<InputDefault> out = {
+      {"joints", {"inferred"}, "joints inferred (threads, fits, rings from names, B-rep fits and overlaps)"},
+      {"repair", {"all"}, "every repair (collapsed triangles, fins, holes)"},
+      {"clearance", {}, "a clearance of half the tessellation's largest chord error"},
+      {"directions", {"cad+cube"}, "the CAD directions and the 26 of a cube"},
+  };
+  if (planning) out.insert(out.begin() + 1, {"base", {"auto"}, "the largest part kept as the base"});
+  return out;
+}
+
+void apply_input_defaults(PipelineOptions& options, const std::vector<InputDefault>& defaults) {
+  for (const InputDefault& d : defaults) {
+    if (d.key == "clearance") {
+      options.input.clearance_from_chord_error = true;
+      continue;
+    }
+    find_option_by_key(d.key)->apply(options, d.values, "the defaults for a STEP input");
+  }
+}
+
+std::string describe_input_defaults(const std::vector<InputDefault>& defaults) {
+  std::string text = "defaults for a STEP input: ";
+  for (size_t i = 0; i < defaults.size(); ++i) text += (i ? "; " : "") + defaults[i].why;
+  return text + ". Giving any of --joints, --base, --repair, --clearance or a direction option takes charge of them all; --strict "
+                "turns them off";
+}
+
+Rational clearance_for_chord_error(double chord_error) {
+  const double half = chord_error / 2;
+  if (!(half > 0)) return 0;
+  // Two significant digits: half / 10^(k-1) rounded up, for 10^k <= half < 10^(k+1).
+  const int k = static_cast<int>(std::floor(std::log10(half)));
+  mpz_class scale = 1;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(k - 1)));
+  const double digits = std::ceil(half / std::pow(10.0, k - 1) * (1 - 1e-12));  // 1e-12: 0.026 stays 26, not 27
+  const Rational count(static_cast<long>(digits));
+  return k - 1 >= 0 ? Rational(count * scale) : Rational(count / scale);
+}
+
+}  // namespace apart
