@@ -4,6 +4,7 @@
 #include "terminal_report.h"
 
 #include "core/error.h"
+#include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
 #include "planning/plan_file.h"
@@ -16,6 +17,38 @@
 #include <memory>
 
 namespace apart::cli {
+
+namespace {
+
+// The input options the plan records (issue 35: inspect -> plan -> explode needs no option twice),
+// applied under the ones given now: a given option wins, with a note where it differs.
+PipelineOptions recorded_input_options(const PlanFile& plan, const PipelineFlags& flags, const std::string& plan_path,
+                                       const Reporter& report) {
+  PipelineOptions base;
+  std::string applied, overridden;
+  auto written = [](const std::vector<std::string>& values) {
+    std::string text;
+    for (const std::string& v : values) text += (text.empty() ? "" : ",") + v;
+    return text;
+  };
+  for (const auto& [key, values] : plan.input_options) {
+    const OptionSpec* spec = find_option_by_key(key);
+    if (!spec || spec->group != OptionGroup::input) continue;  // the table's and the planner's are the plan's own business
+    const std::string flag = key == "clearance" && values.empty() ? "" : spec->flag + (spec->arity == OptionArity::flag ? "" : " " + written(values));
+    if (flags.given(key)) {
+      for (const auto& [given_key, given_values] : flags.given_values())
+        if (given_key == key && given_values != values) overridden += (overridden.empty() ? "" : ", ") + flag;
+      continue;
+    }
+    spec->apply(base, values, plan_path + " (input options)");
+    applied += (applied.empty() ? "" : " ") + flag;
+  }
+  if (!applied.empty()) report.message("explode", "the plan's input options: " + applied + " (given again, an option wins)");
+  if (!overridden.empty()) report.message("explode", "the plan was made with " + overridden + "; the options given now win");
+  return base;
+}
+
+}  // namespace
 
 void add_explode_command(CLI::App& app) {
   auto* command = app.add_subcommand("explode", "the exploded view of a plan as a glTF 2.0 scene with its animation");
@@ -34,11 +67,12 @@ void add_explode_command(CLI::App& app) {
   on_run(command, [o, step] {
     if (step->count() > 0 && o->view.png.empty() && o->view.svg.empty())
       throw CLI::ValidationError("--step", "chooses the step of a picture: give --png or --svg (the page itself has a step slider, and ?step=N)");
-    Assembly assembly = load_input(o->flags.options().input, terminal_reporter());
     if (!std::filesystem::exists(o->plan)) throw_input_error(o->plan, 0, "cannot open the plan (write one with apart plan --json)");
+    const PlanFile plan = read_plan_file(o->plan);
+    const Reporter report = terminal_reporter();
+    Assembly assembly = load_input(o->flags.options(recorded_input_options(plan, o->flags, o->plan, report)).input, report);
     ExplodedViewOptions view = o->view;
     view.plan_path = o->plan;
-    const PlanFile plan = read_plan_file(o->plan);
     check_plan_file(assembly, plan, o->plan, terminal_reporter());  // refuses a plan made for other parts or options
     for (const std::string& line : write_exploded_view(assembly, plan, view)) std::cout << line << "\n";
     return 0;

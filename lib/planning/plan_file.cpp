@@ -49,6 +49,23 @@ PlanFile parse_plan_json(const std::string& text, const std::string& path) {
       out.fixed.push_back(name.get<std::string>());
     }
   }
+  if (file.contains("input") && file["input"].is_object()) {
+    for (const char* part : {"defaults", "options"}) {
+      if (!file["input"].contains(part)) continue;
+      const nlohmann::json& recorded = file["input"][part];
+      const std::string what = std::string("input.") + part;
+      if (!recorded.is_object()) throw_input_error(path, 0, "'" + what + "' must map option keys to lists of values");
+      for (const auto& [key, values] : recorded.items()) {
+        std::vector<std::string> list;
+        if (!values.is_array()) throw_input_error(path, 0, "'" + what + "." + key + "' must be a list of values");
+        for (const auto& v : values) {
+          if (!v.is_string()) throw_input_error(path, 0, "'" + what + "." + key + "' must be a list of strings");
+          list.push_back(v.get<std::string>());
+        }
+        out.input_options.emplace_back(key, std::move(list));
+      }
+    }
+  }
   for (size_t k = 0; k < plan["steps"].size(); ++k) {
     const nlohmann::json& step = plan["steps"][k];
     const std::string where = "step " + std::to_string(k + 1);

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace apart {
@@ -22,6 +23,9 @@ struct PlanFileStep {
 struct PlanFile {
   std::vector<PlanFileStep> steps;
   std::vector<std::string> fixed;  // the parts the plan held in place (none in plans written before it)
+  // How the plan was made: `input.defaults` (a bare STEP input's) then `input.options` (the
+  // options given), by config key with the values as written; empty in plans written before.
+  std::vector<std::pair<std::string, std::vector<std::string>>> input_options;
 };
 
 PlanFile parse_plan_json(const std::string& text, const std::string& path);
