@@ -25,6 +25,9 @@
 namespace apart::cli {
 namespace {
 
+// The time limit a bare STEP input plans within unless one is given (pipeline/input_defaults.h).
+constexpr double kBareStepSeconds = 60;
+
 struct Options {
   explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table, OptionGroup::planning}) {}
   PipelineFlags flags;
@@ -34,6 +37,7 @@ struct Options {
   unsigned seed = 1;
   bool json = false, trace = false, strict = false;
   CLI::Option* seed_option = nullptr;
+  CLI::Option* time_limit_option = nullptr;
 };
 
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& list) {
@@ -58,6 +62,14 @@ int run(const Options& o) {
   std::ofstream dot;
   const std::string dot_path = !o.dot.empty() ? o.dot : !o.svg.empty() ? o.svg + ".dot" : "";
   options.budget = {parse_time_budget(o.seconds, "--time-limit"), parse_node_budget(o.nodes, "--node-limit")};
+  // A bare STEP input plans within a default budget: the best plan found by then, with the lower
+  // bound the search proved, instead of a run without end (the 26-part endstop board ran past 240 s).
+  const bool default_budget = !defaults.empty() && o.time_limit_option->count() == 0 && o.nodes == "0";
+  if (default_budget) {
+    options.budget.seconds = kBareStepSeconds;
+    report.message("defaults", "a time limit of " + std::to_string(static_cast<int>(kBareStepSeconds)) +
+                                   " s: then the best plan so far, with its lower bound (--time-limit 0: none)");
+  }
   try {
     info = &find_solver(o.solver);
     params = Params(info->params, parse_params(o.params), o.solver);
@@ -118,6 +130,7 @@ int run(const Options& o) {
       for (const InputDefault& d : defaults)
         taken[d.key] = d.key != "clearance" ? d.values
                        : std::vector<std::string>{loaded.assembly && !loaded.assembly->clearance.empty() ? loaded.assembly->clearance : "0"};
+      if (default_budget) taken["time_limit"] = {std::to_string(static_cast<int>(kBareStepSeconds))};
       input["defaults"] = taken;
     }
     out["input"] = input;
@@ -150,7 +163,9 @@ void add_plan_command(CLI::App& app) {
   for (const SolverInfo& s : solver_registry()) solvers += (solvers.empty() ? "" : ", ") + s.name;
   command->add_option("--solver", o->solver, "solver: " + solvers)->capture_default_str();
   command->add_option("--param", o->params, "solver parameter name=value (repeatable; see apart solvers)");
-  command->add_option("--time-limit", o->seconds, "seconds; the best plan so far is returned, marked not proven");
+  o->time_limit_option = command->add_option("--time-limit", o->seconds,
+                                             "seconds; the best plan so far is returned, marked not proven (a bare STEP input: 60 "
+                                             "unless given; 0: none)");
   command->add_option("--node-limit", o->nodes, "nodes expanded at most");
   // Which solvers an option applies to, from the registry; given to another solver, it is refused.
   auto for_solvers = [](bool SolverCapabilities::*capability) { return " [" + solvers_with(capability) + "]"; };
