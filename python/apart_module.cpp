@@ -9,6 +9,7 @@
 #include "experiments/runner.h"
 #include "geometry/check_assembly.h"
 #include "model/assembly_io.h"
+#include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "core/escape.h"
 #include "pipeline/pipeline.h"
@@ -65,11 +66,11 @@ std::vector<std::string> option_values(const py::handle& v, const OptionSpec& sp
   return out;
 }
 
-PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwargs) {
-  PipelineOptions o;
+PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwargs, PipelineOptions o = {}) {
   o.input.path = path;
   for (const auto& [key, value] : kwargs) {
     std::string name = key.cast<std::string>();
+    if (name == "strict") continue;  // load_problem's own: no defaults fitted to the input
     const OptionSpec* spec = find_option_by_key(name);
     if (!spec) {
       std::string valid;
@@ -333,8 +334,16 @@ PYBIND11_MODULE(apart, m) {
   }, py::arg("assembly"), py::arg("table"), "a Problem with the planning options (objective, targets, fixed, tools, ...)");
 
   m.def("load_problem", [](const std::string& path, const py::object& on_message, const py::kwargs& kwargs) {
-    PipelineOptions o = pipeline_options(path, kwargs);
+    // A bare STEP file gets the defaults the command line gives it (pipeline/input_defaults.h),
+    // unless strict=True or a keyword of the set is given.
+    const bool strict = kwargs.contains("strict") && kwargs["strict"].cast<bool>();
+    const std::vector<InputDefault> defaults =
+        strict ? std::vector<InputDefault>{} : bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true);
+    PipelineOptions fitted;
+    apply_input_defaults(fitted, defaults);
+    PipelineOptions o = pipeline_options(path, kwargs, fitted);
     Reporter report = python_reporter(on_message);
+    if (!defaults.empty()) report.message("defaults", describe_input_defaults(defaults));
     LoadedProblem loaded;
     {
       py::gil_scoped_release release;
@@ -346,9 +355,14 @@ PYBIND11_MODULE(apart, m) {
     out["table"] = std::const_pointer_cast<BlockingTable>(loaded.table);
     out["problem"] = PyProblem{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, loaded.engine == Engine::meshes};
     out["table_seconds"] = loaded.table_seconds;
+    py::list taken;
+    for (const InputDefault& d : defaults) taken.append(d.key);
+    out["defaults"] = taken;
     return out;
   }, py::arg("path"), py::arg("on_message") = py::none(),
-     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds'}; keyword options as in an experiment config");
+     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults'}; keyword options as in an experiment "
+     "config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions) unless strict=True "
+     "or one of those is given");
 
   m.def("options", [] {
     py::list out;

@@ -159,3 +159,16 @@ def test_run_a_config_into_a_store(tmp_path):
     again = apart.run(str(path))
     assert again["ran"] == 0 and again["resumed"] == 6
     assert [r["key"] for r in again["records"]] == [r["key"] for r in first["records"]]
+
+
+def test_a_bare_step_file_takes_the_defaults_for_one_unless_strict():
+    # Issue 35: as `apart plan FILE.step`: the pin leaves, the block (the largest part) stays.
+    step = str(DATA / "step-multi-file/assembly.step")
+    messages = []
+    loaded = apart.load_problem(step, on_message=lambda stage, text: messages.append((stage, text)))
+    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions"]
+    assert any(stage == "defaults" and "--strict" in text for stage, text in messages)
+    assert apart.solve(loaded["problem"], "exact").sequence == ["pin-1"]
+    for strict in (apart.load_problem(step, strict=True), apart.load_problem(step, directions="cube")):
+        assert strict["defaults"] == []
+        assert len(apart.solve(strict["problem"], "exact").sequence) == 2
