@@ -389,6 +389,9 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   // The engines refuse unsound solids themselves (require_sound_solids); overlaps the cone engine
   // refuses itself, the mesh engine after the exact check (require_no_overlaps).
   std::vector<Vec3> directions = table_directions(assembly, o, where);
+  if (o.directions == DirectionSet::cad_and_cube && assembly.candidate_directions.empty())
+    report.message("directions", "no CAD directions in this model (a STEP file's free-form faces give none; an assembly file "
+                                 "has them under 'directions'): the 26 cube directions alone");
   Engine engine = o.engine;
   if (engine == Engine::automatic) engine = directions.empty() ? Engine::cones : Engine::meshes;
   if (engine == Engine::meshes && directions.empty())

@@ -65,6 +65,8 @@ add_test(NAME cli.ndbg.meshes_need_directions COMMAND bash ${EXPECT} 2 "needs a 
          ${APART_BIN} ndbg --engine meshes ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.ndbg.no_cad_directions COMMAND bash ${EXPECT} 2 "no candidate directions"
          ${APART_BIN} ndbg --cad-directions ${DATA}/box-stack/assembly.yaml)
+# Issue 35: cad+cube where the model gives no CAD directions: the cube's alone, said.
+add_test(NAME cli.ndbg.cad_and_cube_falls_back_to_the_cube COMMAND bash -c "out=$('${APART_BIN}' ndbg --directions cad+cube '${DATA}/box-stack/assembly.yaml' 2>&1) && grep -q 'no CAD directions .*: the 26 cube directions alone' <<< \"$out\" && grep -q '26 directions' <<< \"$out\"")
 add_test(NAME cli.ndbg.overlap_is_an_error COMMAND bash ${EXPECT} 2 "overlap"
          ${APART_BIN} ndbg ${CMAKE_CURRENT_SOURCE_DIR}/overlapping.yaml)
 # The mesh engine would let each box slide out of the other: plan refuses the overlap after the exact check.
