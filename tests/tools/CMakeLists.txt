@@ -2,6 +2,10 @@
 set(APART_BIN $<TARGET_FILE:apart>)
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(DATA ${PROJECT_SOURCE_DIR}/datasets)
+# Python for the checks some tests run (found here, before any test uses it: a variable defined
+# further down is empty above it on a fresh configure, whatever an old cache says).
+find_program(PYTHON3 python3 REQUIRED)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 
 foreach(name box-stack peg-blind-hole peg-through-hole screw-two-plates l-in-slot interlocked-three
              2d-peg-in-slot 2d-interlocked)
@@ -282,7 +286,6 @@ add_test(NAME cli.plan.threaded_unknown_part COMMAND bash ${EXPECT} 2 "threaded 
          ${APART_BIN} plan --threaded lid,middle ${DATA}/box-stack/assembly.yaml)
 
 # Hardening: user mistakes get a clear message and exit 2, never an internal error or exit 0.
-set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 add_test(NAME cli.bad.duplicate_yaml_key COMMAND bash ${EXPECT} 2 "duplicate-key.yaml:6: duplicate key 'box'" ${APART_BIN} inspect ${BAD}/duplicate-key.yaml)
 add_test(NAME cli.bad.huge_exponent COMMAND bash ${EXPECT} 2 "number out of range: '1e999999'" ${APART_BIN} inspect ${BAD}/huge-exponent.yaml)
 add_test(NAME cli.bad.clearance_too_big COMMAND bash ${EXPECT} 2 "clearance 1000 is more than every solid can take" ${APART_BIN} inspect ${BAD}/clearance-too-big.yaml)
