@@ -32,7 +32,7 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitize/lsan.supp:print_suppression
 # -O1 sanitized build it did not return within 900 s (in append_patches_to_triangle_mesh): a
 # difference to look into (issue 14), not hidden: the release test runs it.
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 900 \
-      -E '^(StarterMotor|Step|DropJoints|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.inspect\.realcad_|cli\.plan\.realcad_|cli\.plan\.toolhead_|cli\.plan\.keep_together|Overlap\.NonManifoldIntersectionIsDecidedByNefPolyhedra|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step|cli\.bad\.step_part_files|StickMaze\.(Octagonal|EighteenSticks|Separable|LooseDecimal).*|ContinuousAgrees\.StickMaze.*|cli\.ndbg\.stick_maze_separable|GeneticSolver\.RepairFindsPlansOnTwentyPartProblems|LargeProblems\.EverySolverFindsTheOnlyOrderOfA130PartStack)'
+      -E '^(StarterMotor|Step|DropJoints|package\.|python\.|slurm\.|cli\.explode\.page_in_chromium|cli\.inspect\.step_defects|cli\.inspect\.realcad_|cli\.plan\.realcad_|cli\.plan\.toolhead_|cli\.plan\.keep_together|Overlap\.NonManifoldIntersectionIsDecidedByNefPolyhedra|cli\.ndbg\.defective_solids_are_refused|cli\.bad\.corrupt_step|cli\.bad\.step_part_files|cli\.bad\.step_crashes_opencascade|StickMaze\.(Octagonal|EighteenSticks|Separable|LooseDecimal).*|ContinuousAgrees\.StickMaze.*|cli\.ndbg\.stick_maze_separable|GeneticSolver\.RepairFindsPlansOnTwentyPartProblems|LargeProblems\.EverySolverFindsTheOnlyOrderOfA130PartStack)'
 echo "sanitize: tests passed at $(( $(date +%s) - start )) s" >&2
 # Fuzzing: each target from the datasets and test inputs of its kind, for $seconds seconds.
 mkdir -p "$build/findings"

@@ -38,7 +38,13 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <functional>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -236,7 +242,9 @@ class Importer {
       STEPCAFControl_Reader whole;
       whole.SetNameMode(true);
       set_code_page();
-      const bool transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc);  // a relative one misleads it
+      bool transferred = false;
+      survives_in_a_child([&] { transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc); });
+      transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc);  // a relative one misleads it
       std::vector<std::string> missing;
       for (auto it = whole.ExternFiles().cbegin(); it != whole.ExternFiles().cend(); ++it)
         if (it->IsNull() || (*it)->GetLoadStatus() != IFSelect_RetDone)
@@ -250,8 +258,9 @@ class Importer {
                                         std::filesystem::absolute(path_).parent_path().string() + "/)");
       }
       if (!transferred) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
-    } else if (!reader.Transfer(doc)) {
-      throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+    } else {
+      survives_in_a_child([&] { reader.Transfer(doc); });
+      if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     }
     report.read_seconds = seconds_since(start);
     options_.report.message("step", "read " + seconds_text(report.read_seconds));
@@ -338,6 +347,32 @@ class Importer {
     for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return lower.empty() || lower == "solid" || lower == "compound" || lower == "shell" || lower == "body" || lower == "part" ||
            lower.rfind("open cascade step translator", 0) == 0;
+  }
+
+  // OpenCASCADE's translation dereferences what its parser does not check (a LINE whose vector
+  // names no DIRECTION segfaulted in StepToGeom::MakeDirection: found by tests/fuzz/fuzz_step.cpp),
+  // so a hostile file could crash apart. The translation runs first in a forked child, on the
+  // parsed model the child inherits; a child killed by a signal refuses the file, naming it. The
+  // translation then runs here as before (twice the translation time: its share of the import is
+  // small beside the tessellation). An exception in the child is left to the real run to report.
+  void survives_in_a_child(const std::function<void()>& translate) {
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    if (child < 0) return;  // no child to spare: translate here, as before
+    if (child == 0) {
+      try {
+        translate();
+      } catch (...) {
+        ::_exit(1);
+      }
+      ::_exit(0);
+    }
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFSIGNALED(status))
+      throw_input_error(path_, 0, std::string("OpenCASCADE crashed translating this STEP file (") + ::strsignal(WTERMSIG(status)) +
+                                      "): an entity is malformed in a way its reader does not check; the file is refused");
   }
 
   // Solids of a product in its own frame, tessellated once per product.
