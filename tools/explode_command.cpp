@@ -34,7 +34,7 @@ PipelineOptions recorded_input_options(const PlanFile& plan, const PipelineFlags
   for (const auto& [key, values] : plan.input_options) {
     const OptionSpec* spec = find_option_by_key(key);
     if (!spec || spec->group != OptionGroup::input) continue;  // the table's and the planner's are the plan's own business
-    const std::string flag = key == "clearance" && values.empty() ? "" : spec->flag + (spec->arity == OptionArity::flag ? "" : " " + written(values));
+    const std::string flag = spec->flag + (spec->arity == OptionArity::flag ? "" : " " + written(values));
     if (flags.given(key)) {
       for (const auto& [given_key, given_values] : flags.given_values())
         if (given_key == key && given_values != values) overridden += (overridden.empty() ? "" : ", ") + flag;

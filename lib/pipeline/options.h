@@ -54,7 +54,7 @@ enum class DirectionSet {
   axes,        // the six axis directions (four in 2D)
   cube,        // the 26 directions of a cube (eight in 2D)
   cad,         // the model's candidate directions (STEP B-rep axes and normals, or the file's)
-  cad_and_cube,  // those and the cube's: what a STEP input gets by default (issue 35), never empty
+  cad_and_cube,  // the cube's and those (blocking/certify.h, probe_directions): a bare STEP input's default, never empty
   file,        // a direction file (TableOptions::directions_file)
   given,       // TableOptions::given, set by a caller
 };

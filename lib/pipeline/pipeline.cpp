@@ -334,16 +334,8 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
     case DirectionSet::given:
       if (o.given.empty()) throw_input_error(where, 0, "an empty direction set");
       return o.given;
-    case DirectionSet::cad_and_cube: {
-      // The CAD directions first (their order is the model's), then the cube's not among them:
-      // where the B-rep gives none (free-form faces), the cube's alone.
-      std::vector<Vec3> out = assembly.candidate_directions;
-      std::set<std::string> seen;
-      for (const Vec3& d : out) seen.insert(to_string(primitive(d)));
-      for (const Vec3& d : cube_directions(assembly.dimension))
-        if (seen.insert(to_string(primitive(d))).second) out.push_back(d);
-      return out;
-    }
+    case DirectionSet::cad_and_cube:  // the cube's and the CAD ones: the set continuous cells are certified at
+      return probe_directions(assembly);
     case DirectionSet::cad:
       if (assembly.candidate_directions.empty()) {
         const std::string ext = lowercase_extension(where);

@@ -242,9 +242,9 @@ class Importer {
       STEPCAFControl_Reader whole;
       whole.SetNameMode(true);
       set_code_page();
-      bool transferred = false;
-      survives_in_a_child([&] { transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc); });
-      transferred = whole.Perform(std::filesystem::absolute(path_).string().c_str(), doc);  // a relative one misleads it
+      const std::string absolute = std::filesystem::absolute(path_).string();  // a relative one misleads it
+      survives_in_a_child([&] { whole.Perform(absolute.c_str(), doc); });
+      const bool transferred = whole.Perform(absolute.c_str(), doc);
       std::vector<std::string> missing;
       for (auto it = whole.ExternFiles().cbegin(); it != whole.ExternFiles().cend(); ++it)
         if (it->IsNull() || (*it)->GetLoadStatus() != IFSelect_RetDone)
