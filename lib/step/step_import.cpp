@@ -1,5 +1,7 @@
 #include "step/step_import.h"
 
+#include "step/opencascade_child.h"
+
 #include "model/step_code_page.h"
 
 #include "core/error.h"
@@ -243,7 +245,7 @@ class Importer {
       whole.SetNameMode(true);
       set_code_page();
       const std::string absolute = std::filesystem::absolute(path_).string();  // a relative one misleads it
-      survives_in_a_child([&] { whole.Perform(absolute.c_str(), doc); });
+      refuse_a_crash(crash_in_a_child([&] { whole.Perform(absolute.c_str(), doc); }), "translating");
       const bool transferred = whole.Perform(absolute.c_str(), doc);
       std::vector<std::string> missing;
       for (auto it = whole.ExternFiles().cbegin(); it != whole.ExternFiles().cend(); ++it)
@@ -259,7 +261,7 @@ class Importer {
       }
       if (!transferred) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     } else {
-      survives_in_a_child([&] { reader.Transfer(doc); });
+      refuse_a_crash(crash_in_a_child([&] { reader.Transfer(doc); }), "translating");
       if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     }
     report.read_seconds = seconds_since(start);
@@ -269,6 +271,7 @@ class Importer {
     TDF_LabelSequence roots;
     shapes_->GetFreeShapes(roots);
     start = std::chrono::steady_clock::now();
+    mesh_products_in_a_child(roots);
     for (int i = 1; i <= roots.Length(); ++i) visit(roots.Value(i), TopLoc_Location(), "", nullptr);
     finish_directions();
     for (const std::string& wanted : options_.keep_together)
@@ -349,30 +352,42 @@ class Importer {
            lower.rfind("open cascade step translator", 0) == 0;
   }
 
-  // OpenCASCADE's translation dereferences what its parser does not check (a LINE whose vector
-  // names no DIRECTION segfaulted in StepToGeom::MakeDirection: found by tests/fuzz/fuzz_step.cpp),
-  // so a hostile file could crash apart. The translation runs first in a forked child, on the
-  // parsed model the child inherits; a child killed by a signal refuses the file, naming it. The
-  // translation then runs here as before (twice the translation time: its share of the import is
-  // small beside the tessellation). An exception in the child is left to the real run to report.
-  void survives_in_a_child(const std::function<void()>& translate) {
-    std::fflush(nullptr);
-    const pid_t child = ::fork();
-    if (child < 0) return;  // no child to spare: translate here, as before
-    if (child == 0) {
-      try {
-        translate();
-      } catch (...) {
-        ::_exit(1);
-      }
-      ::_exit(0);
+  // The translation and the mesher run first in a forked child (step/opencascade_child.h); the
+  // translation then runs here as well, on the parsed model (twice its time: small beside the
+  // tessellation), the triangulations come back from the child.
+  void refuse_a_crash(const std::optional<std::string>& signal, const std::string& doing, const std::string& product = "") {
+    if (signal)
+      throw_input_error(path_, 0, "OpenCASCADE crashed " + doing + " this STEP file" + (product.empty() ? "" : " (product '" + product + "')") +
+                                      " (" + *signal + "): an entity is malformed in a way it does not check; the file is refused");
+  }
+
+  // Every product a leaf instance refers to, once, in the order visit() meets them.
+  void collect_products(const TDF_Label& label, std::vector<TDF_Label>& out, std::set<std::string>& seen) const {
+    TDF_Label referred = label;
+    if (XCAFDoc_ShapeTool::IsReference(label)) XCAFDoc_ShapeTool::GetReferredShape(label, referred);
+    if (XCAFDoc_ShapeTool::IsAssembly(referred)) {
+      TDF_LabelSequence components;
+      XCAFDoc_ShapeTool::GetComponents(referred, components);
+      for (int i = 1; i <= components.Length(); ++i) collect_products(components.Value(i), out, seen);
+    } else if (seen.insert(product_key(referred)).second) {
+      out.push_back(referred);
     }
-    int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFSIGNALED(status))
-      throw_input_error(path_, 0, std::string("OpenCASCADE crashed translating this STEP file (") + ::strsignal(WTERMSIG(status)) +
-                                      "): an entity is malformed in a way its reader does not check; the file is refused");
+  }
+
+  // All products tessellated in a child, with the options product_solids() used to give the
+  // mesher here; a crash refuses the file naming the product.
+  void mesh_products_in_a_child(const TDF_LabelSequence& roots) {
+    std::vector<TDF_Label> products;
+    std::set<std::string> seen;
+    for (int i = 1; i <= roots.Length(); ++i) collect_products(roots.Value(i), products, seen);
+    std::vector<TopoDS_Shape> shapes;
+    for (const TDF_Label& product : products) shapes.push_back(XCAFDoc_ShapeTool::GetShape(product));
+    const ChildMeshing meshing = mesh_in_a_child(shapes, [&](const TopoDS_Shape& shape) {
+      BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, options_.angular_deflection, false);
+    });
+    if (!meshing.signal.empty())
+      refuse_a_crash(meshing.signal, "tessellating", meshing.crashed_on ? label_name(products[*meshing.crashed_on]) : "");
+    meshed_in_a_child_ = meshing.isolated;
   }
 
   // Solids of a product in its own frame, tessellated once per product.
@@ -380,7 +395,7 @@ class Importer {
     auto found = meshed_.find(product_key(product));
     if (found != meshed_.end()) return found->second;
     TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
-    BRepMesh_IncrementalMesh mesher(shape, options_.linear_deflection, false, options_.angular_deflection, false);
+    if (!meshed_in_a_child_) BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, options_.angular_deflection, false);
     std::vector<std::vector<std::array<gp_Pnt, 3>>> solids;
     for (TopExp_Explorer solid(shape, TopAbs_SOLID); solid.More(); solid.Next()) {
       std::vector<std::array<gp_Pnt, 3>> triangles;
@@ -671,6 +686,7 @@ class Importer {
   StepImportOptions options_;
   Handle(XCAFDoc_ShapeTool) shapes_;
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
+  bool meshed_in_a_child_ = false;  // the triangulations are on the faces already
   double chord_error_ = 0;  // the largest of the faces' triangulations (OpenCASCADE measures it)
   std::map<std::string, int> occurrences_;
   std::map<std::string, int> sub_occurrences_;  // subassembly instances per product

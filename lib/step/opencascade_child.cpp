@@ -1,0 +1,167 @@
+#include "step/opencascade_child.h"
+
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+namespace apart {
+namespace {
+
+// The child's end: `work` then _exit, never returning into the parent's code (no destructors,
+// no atexit handlers, no flush of stdio buffers the parent owns).
+[[noreturn]] void run_child(const std::function<void()>& work) {
+  try {
+    work();
+  } catch (...) {
+    ::_exit(1);
+  }
+  ::_exit(0);
+}
+
+// The child's exit: its signal's name when one killed it.
+std::optional<std::string> wait_for(pid_t child) {
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) return std::string(::strsignal(WTERMSIG(status)));
+  return std::nullopt;
+}
+
+template <class T>
+void put(std::FILE* out, const T& value) {
+  std::fwrite(&value, sizeof value, 1, out);
+}
+
+template <class T>
+bool get(std::FILE* in, T& value) {
+  return std::fread(&value, sizeof value, 1, in) == 1;
+}
+
+// Stream, per shape: 'P', its index, then per face in TopExp_Explorer order 0 (no triangulation)
+// or 1, the deflection, the node and triangle counts, the nodes (x y z) and the triangles (three
+// 1-based node indices); 'E' after the last shape. Both ends run on one machine: native layout.
+void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one, std::FILE* out) {
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    put(out, 'P');
+    put(out, static_cast<uint64_t>(i));
+    std::fflush(out);  // the parent knows which shape a crash came on
+    mesh_one(shapes[i]);
+    for (TopExp_Explorer f(shapes[i], TopAbs_FACE); f.More(); f.Next()) {
+      TopLoc_Location location;
+      const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(TopoDS::Face(f.Current()), location);
+      put(out, static_cast<uint8_t>(!mesh.IsNull()));
+      if (mesh.IsNull()) continue;
+      put(out, mesh->Deflection());
+      put(out, static_cast<int32_t>(mesh->NbNodes()));
+      put(out, static_cast<int32_t>(mesh->NbTriangles()));
+      for (int n = 1; n <= mesh->NbNodes(); ++n) {
+        const gp_Pnt p = mesh->Node(n);  // in the face's own frame, as the parent's face expects
+        put(out, p.X()), put(out, p.Y()), put(out, p.Z());
+      }
+      for (int t = 1; t <= mesh->NbTriangles(); ++t) {
+        int a, b, c;
+        mesh->Triangle(t).Get(a, b, c);
+        put(out, static_cast<int32_t>(a)), put(out, static_cast<int32_t>(b)), put(out, static_cast<int32_t>(c));
+      }
+    }
+  }
+  put(out, 'E');
+  std::fflush(out);
+}
+
+// The parent's end: reads the stream into the faces. Returns the index of the shape the stream
+// stopped in (0 when it holds none, shapes.size() when it ended with 'E').
+size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in) {
+  BRep_Builder builder;
+  size_t current = 0;
+  char tag = 0;
+  while (get(in, tag)) {
+    if (tag == 'E') return shapes.size();
+    uint64_t index = 0;
+    if (tag != 'P' || !get(in, index) || index >= shapes.size()) break;
+    current = static_cast<size_t>(index);
+    for (TopExp_Explorer f(shapes[current], TopAbs_FACE); f.More(); f.Next()) {
+      uint8_t present = 0;
+      if (!get(in, present)) return current;
+      if (!present) continue;
+      double deflection = 0;
+      int32_t nodes = 0, triangles = 0;
+      if (!get(in, deflection) || !get(in, nodes) || !get(in, triangles) || nodes < 0 || triangles < 0) return current;
+      Handle(Poly_Triangulation) mesh = new Poly_Triangulation(nodes, triangles, false);
+      for (int32_t n = 1; n <= nodes; ++n) {
+        double x, y, z;
+        if (!get(in, x) || !get(in, y) || !get(in, z)) return current;
+        mesh->SetNode(n, gp_Pnt(x, y, z));
+      }
+      for (int32_t t = 1; t <= triangles; ++t) {
+        int32_t a, b, c;
+        if (!get(in, a) || !get(in, b) || !get(in, c)) return current;
+        mesh->SetTriangle(t, Poly_Triangle(a, b, c));
+      }
+      mesh->Deflection(deflection);
+      builder.UpdateFace(TopoDS::Face(f.Current()), mesh);
+    }
+  }
+  return current;
+}
+
+}  // namespace
+
+std::optional<std::string> crash_in_a_child(const std::function<void()>& work) {
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return std::nullopt;  // no child to spare: the caller's own run goes ahead
+  if (child == 0) run_child(work);
+  return wait_for(child);
+}
+
+ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one) {
+  ChildMeshing outcome;
+  int ends[2];
+  if (::pipe(ends) != 0) return outcome;
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(ends[0]), ::close(ends[1]);
+    return outcome;
+  }
+  if (child == 0) {
+    ::close(ends[0]);
+    std::FILE* out = ::fdopen(ends[1], "wb");
+    if (!out) ::_exit(1);
+    run_child([&] { mesh_and_write(shapes, mesh_one, out); });
+  }
+  ::close(ends[1]);
+  outcome.isolated = true;
+  size_t stopped = 0;
+  if (std::FILE* in = ::fdopen(ends[0], "rb")) {
+    stopped = read_and_attach(shapes, in);
+    std::fclose(in);
+  } else {
+    ::close(ends[0]);
+  }
+  const std::optional<std::string> signal = wait_for(child);
+  if (signal) {
+    if (stopped < shapes.size()) outcome.crashed_on = stopped;
+    outcome.signal = *signal;
+  } else if (stopped < shapes.size()) {
+    // The child failed without a signal (an exception out of the mesher): mesh the rest here,
+    // as without a child, so that the same exception reaches the caller.
+    for (size_t i = stopped; i < shapes.size(); ++i) mesh_one(shapes[i]);
+  }
+  return outcome;
+}
+
+}  // namespace apart

@@ -1,0 +1,40 @@
+// OpenCASCADE's STEP translation and its mesher dereference what its parser does not check (a
+// LINE whose vector names no DIRECTION segfaulted in StepToGeom::MakeDirection: found by
+// tests/fuzz/fuzz_step.cpp), so a hostile file could crash apart. These run that work in a
+// forked child first; a child killed by a signal is reported, never a crash of apart.
+//
+// OpenCASCADE types stay out of this header (only the tools link OpenCASCADE; step_import.cpp
+// is its one user).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+class TopoDS_Shape;
+
+namespace apart {
+
+// Runs `work` in a forked child. The signal's name when the child was killed by one; nothing
+// when it ended otherwise (an exception there is left to the caller's own run to report) or when
+// no child could be made.
+std::optional<std::string> crash_in_a_child(const std::function<void()>& work);
+
+struct ChildMeshing {
+  bool isolated = false;  // false: no child could be made, nothing was meshed
+  // When the child was killed by a signal: the signal's name (else empty) and which shape it
+  // was meshing.
+  std::string signal;
+  std::optional<size_t> crashed_on;
+};
+
+// Meshes each shape in order with `mesh_one` (BRepMesh_IncrementalMesh: it leaves a
+// triangulation on the shape's faces) in a forked child, and attaches the child's face triangulations (nodes, triangles,
+// deflection) to the same faces here: afterwards BRep_Tool::Triangulation reads as if the
+// mesher had run in this process. When the child crashes on shape i, shapes before i are
+// attached and none after.
+using Mesher = std::function<void(const TopoDS_Shape&)>;
+ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one);
+
+}  // namespace apart
