@@ -358,11 +358,17 @@ PYBIND11_MODULE(apart, m) {
     py::list taken;
     for (const InputDefault& d : defaults) taken.append(d.key);
     out["defaults"] = taken;
+    py::list units;  // parts planned as one unit (pipeline/overlap_units.h)
+    if (assembly)
+      for (const Assembly::OverlapUnit& u : assembly->overlap_units)
+        units.append(py::dict(py::arg("name") = u.name, py::arg("parts") = u.parts, py::arg("overlap_volume") = format_rational(u.volume)));
+    out["units"] = units;
     return out;
   }, py::arg("path"), py::arg("on_message") = py::none(),
-     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults'}; keyword options as in an experiment "
-     "config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions) unless strict=True "
-     "or one of those is given");
+     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults', 'units'}; keyword options as in an "
+     "experiment config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions, overlaps) "
+     "unless strict=True or one of those is given; 'units': parts that interpenetrate with no joint to explain it, planned "
+     "as one (overlaps='units'), each {'name', 'parts', 'overlap_volume' (exact, a string)}");
 
   m.def("options", [] {
     py::list out;

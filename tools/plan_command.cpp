@@ -25,8 +25,16 @@
 namespace apart::cli {
 namespace {
 
-// The time limit a bare STEP input plans within unless one is given (pipeline/input_defaults.h).
-constexpr double kBareStepSeconds = 60;
+// The time limit a bare STEP input plans within unless one is given (pipeline/input_defaults.h):
+// with the bounds below, the shared real products that are not proven within it are not proven
+// within 60 s either (the 33-part toolhead), and the whole run stays near 20 s.
+constexpr double kBareStepSeconds = 15;
+
+// The branch-and-bound's bounds beyond Costa 2018, on for a bare STEP input unless a --param sets
+// them (off by default elsewhere: the paper's tables count the paper's search). Measured on the
+// shared products: as1 proven in 0.07 s (20 s without), the Hall-effect endstop board in 0.12 s
+// (not proven in 60 s without), the Daylight light bar in 0.007 s (not in 60 s).
+const std::vector<std::string> kBareStepBnbParams = {"tool_bound", "travel_bound", "dominance"};
 
 struct Options {
   explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table, OptionGroup::planning}) {}
@@ -70,9 +78,20 @@ int run(const Options& o) {
     report.message("defaults", "a time limit of " + std::to_string(static_cast<int>(kBareStepSeconds)) +
                                    " s: then the best plan so far, with its lower bound (--time-limit 0: none)");
   }
+  std::map<std::string, std::string> given_params = parse_params(o.params);
+  std::vector<std::string> default_params;
+  if (!defaults.empty() && o.solver == "bnb")
+    for (const std::string& name : kBareStepBnbParams)
+      if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
+  if (!default_params.empty())
+    report.message("defaults", "the branch-and-bound's bounds beyond the paper: --param " + [&] {
+      std::string joined;
+      for (const std::string& p : default_params) joined += (joined.empty() ? "" : " --param ") + p;
+      return joined;
+    }() + " (a --param of its own name sets one)");
   try {
     info = &find_solver(o.solver);
-    params = Params(info->params, parse_params(o.params), o.solver);
+    params = Params(info->params, given_params, o.solver);
     options.search_tree = dot_path.empty() ? nullptr : &dot;
     options.trace = o.trace ? &std::cout : nullptr;
     check_solve_options(*info, options);
@@ -131,9 +150,17 @@ int run(const Options& o) {
         taken[d.key] = d.key != "clearance" ? d.values
                        : std::vector<std::string>{loaded.assembly && !loaded.assembly->clearance.empty() ? loaded.assembly->clearance : "0"};
       if (default_budget) taken["time_limit"] = {std::to_string(static_cast<int>(kBareStepSeconds))};
+      if (!default_params.empty()) taken["params"] = default_params;
       input["defaults"] = taken;
     }
     out["input"] = input;
+    if (loaded.assembly && !loaded.assembly->overlap_units.empty()) {  // pipeline/overlap_units.h
+      nlohmann::json units = nlohmann::json::array();
+      for (const Assembly::OverlapUnit& u : loaded.assembly->overlap_units)
+        units.push_back({{"name", u.name}, {"parts", u.parts}, {"overlap_volume", to_double(u.volume)},
+                         {"overlap_volume_exact", format_rational(u.volume)}});
+      out["units"] = units;
+    }
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     if (!selective_note.empty()) out["note"] = selective_note;
@@ -143,6 +170,15 @@ int run(const Options& o) {
               << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "
               << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
     print_plan(std::cout, problem, result);
+    if (loaded.assembly)
+      for (const Assembly::OverlapUnit& u : loaded.assembly->overlap_units) {
+        std::string parts;
+        for (const std::string& p : u.parts) parts += (parts.empty() ? "" : ", ") + p;
+        char volume[32];
+        std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume));
+        std::cout << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
+                  << loaded.assembly->units << "^" << loaded.assembly->dimension << " with no joint to explain it)\n";
+      }
     if (!result.plan && !selective_note.empty()) std::cout << "  " << selective_note << "\n";
   }
   if (!dot_path.empty()) {

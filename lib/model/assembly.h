@@ -108,6 +108,16 @@ struct Assembly {
     friend bool operator==(const DroppedJoint&, const DroppedJoint&) = default;
   };
   std::vector<DroppedJoint> dropped_joints;
+  // Parts that interpenetrate with no joint to explain it, planned as one unit each when asked
+  // (pipeline/overlap_units.h): the unit's part name, its members' names, and the exact volume of
+  // their overlaps.
+  struct OverlapUnit {
+    std::string name;
+    std::vector<std::string> parts;
+    Rational volume;
+    friend bool operator==(const OverlapUnit&, const OverlapUnit&) = default;
+  };
+  std::vector<OverlapUnit> overlap_units;
 
   std::optional<size_t> find(const std::string& part_name) const;
 };

@@ -9,7 +9,7 @@
 namespace apart {
 
 const std::vector<std::string>& bare_step_default_keys() {
-  static const std::vector<std::string> keys = {"joints", "base", "repair", "clearance", "directions"};
+  static const std::vector<std::string> keys = {"joints", "base", "repair", "clearance", "directions", "overlaps"};
   return keys;
 }
 
@@ -26,6 +26,7 @@ std::vector<InputDefault> bare_step_defaults(const std::string& path, const std:
       {"repair", {"all"}, "every repair (collapsed triangles, fins, holes)"},
       {"clearance", {}, "a clearance of half the tessellation's largest chord error"},
       {"directions", {"cad+cube"}, "the CAD directions and the 26 of a cube"},
+      {"overlaps", {"units"}, "parts that still interpenetrate with no joint to explain it planned as one unit"},
   };
   if (planning) out.insert(out.begin() + 1, {"base", {"auto"}, "the largest part kept as the base"});
   return out;

@@ -59,6 +59,14 @@ std::vector<OptionSpec> make_schema() {
        }},
       {"clearance", "--clearance", "C", "shrink every solid by this distance (exact rational, assembly units) before checking",
        G::input, A::value, [](PipelineOptions& o, V v, W where) { o.input.clearance = parse_clearance(one(v, "clearance", where), where); }},
+      {"overlaps", "--overlaps", "WHICH",
+       "parts that interpenetrate with no joint to explain it: refuse (default) or units (each group planned as one part that "
+       "leaves whole; the default for a bare STEP input)",
+       G::input, A::value, [](PipelineOptions& o, V v, W where) {
+         const std::string which = one(v, "overlaps", where);
+         if (which != "units" && which != "refuse") fail(where, "overlaps is 'units' or 'refuse', not '" + which + "'");
+         o.input.overlaps_as_units = which == "units";
+       }},
       {"deflection", "--deflection", "MM", "STEP: linear tessellation tolerance, mm (default 0.5)", G::input, A::value,
        [](PipelineOptions& o, V v, W where) { o.input.deflection = positive(one(v, "deflection", where), "deflection", where); }},
       {"angular", "--angular", "RAD", "STEP: angular tessellation tolerance, radians (default 0.5)", G::input, A::value,

@@ -45,6 +45,10 @@ struct InputOptions {
   // STEP input without a clearance: half the tessellation's largest chord error (Assembly::
   // chord_error), rounded up to two significant digits. The default for a bare STEP input.
   bool clearance_from_chord_error = false;
+  // Parts that still interpenetrate after the joints and the clearance, with no joint to explain
+  // it, are planned as one unit each (pipeline/overlap_units.h) instead of refused. The default
+  // for a bare STEP input.
+  bool overlaps_as_units = false;
   static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 

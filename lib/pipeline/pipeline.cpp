@@ -14,6 +14,7 @@
 #include "model/assembly_io.h"
 #include "model/check_topology.h"
 #include "pipeline/input_defaults.h"
+#include "pipeline/overlap_units.h"
 #include "pipeline/plan_check.h"
 #include "planning/assembly_problem.h"
 #include "planning/precedence_problem.h"
@@ -322,6 +323,10 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
                                    format_rational(*options.contact_gap) + " count as in contact" +
                                    (clearance ? " (" + std::to_string(added) + " beyond those that touched before the clearance)" : ""));
   }
+  if (options.overlaps_as_units) {  // last: after the joints explained some and the clearance absorbed the slivers
+    StageTimer timer(report, "overlaps");
+    merge_unexplained_overlaps(assembly, report, options.overlap_memo.get());
+  }
   return assembly;
 }
 
@@ -422,6 +427,21 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
 }
 
 namespace {
+// Fixed parts, targets and fasteners named by a part that went into a unit (pipeline/
+// overlap_units.h) name the unit: the part cannot stay, go or be inserted without it.
+void name_units_in(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
+  if (assembly.overlap_units.empty()) return;
+  for (std::vector<std::string>* names : {&options.fixed, &options.targets, &options.fasteners}) {
+    std::vector<std::string> out;
+    for (const std::string& name : *names) {
+      const std::string unit = unit_of(assembly, name);
+      if (unit != name) report.message("overlaps", "'" + name + "' is in the unit '" + unit + "': the unit is meant");
+      if (std::find(out.begin(), out.end(), unit) == out.end()) out.push_back(unit);
+    }
+    *names = std::move(out);
+  }
+}
+
 // The base: where no part is fixed, the part of the largest volume (ties: the first by name), kept
 // in place with auto_base and named either way, so a plan never leaves the user guessing which
 // part stands at the end. Selective plans need none (their targets are what goes).
@@ -484,6 +504,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   // After the clearance, which moved each solid's faces in by up to its value.
   require_joined_annotations(assembly, named, stated, assembly.clearance.empty() ? Rational(0) : 2 * parse_rational(assembly.clearance));
   ProblemOptions problem_options = options.problem;
+  name_units_in(assembly, problem_options, report);
   choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();
   out.table = std::make_shared<const BlockingTable>(

@@ -16,8 +16,8 @@ std::vector<std::string> keys(const std::vector<InputDefault>& defaults) {
 TEST(InputDefaults, ABareStepFileGetsTheSetAndNothingElseDoes) {
   auto none = [](const std::string&) { return false; };
   EXPECT_EQ(keys(bare_step_defaults("x/Model.STEP", none, true)),
-            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions"}));
-  EXPECT_EQ(keys(bare_step_defaults("model.stp", none, false)), (std::vector<std::string>{"joints", "repair", "clearance", "directions"}))
+            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps"}));
+  EXPECT_EQ(keys(bare_step_defaults("model.stp", none, false)), (std::vector<std::string>{"joints", "repair", "clearance", "directions", "overlaps"}))
       << "no base where nothing is planned";
   for (const char* other : {"assembly.yaml", "meshes/", "precedence.yaml", "model.step.yaml"})
     EXPECT_TRUE(bare_step_defaults(other, none, true).empty()) << other << " states its own settings";
@@ -35,6 +35,7 @@ TEST(InputDefaults, AppliedThroughTheOptionSchema) {
   EXPECT_FALSE(o.input.clearance) << "known once the tessellation is";
   EXPECT_EQ(o.table.directions, DirectionSet::cad_and_cube);
   EXPECT_TRUE(o.problem.auto_base);
+  EXPECT_TRUE(o.input.overlaps_as_units);
   EXPECT_NE(describe_input_defaults(bare_step_defaults("m.step", [](const std::string&) { return false; }, true)).find("--strict"),
             std::string::npos);
 }

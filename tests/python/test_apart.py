@@ -166,9 +166,21 @@ def test_a_bare_step_file_takes_the_defaults_for_one_unless_strict():
     step = str(DATA / "step-multi-file/assembly.step")
     messages = []
     loaded = apart.load_problem(step, on_message=lambda stage, text: messages.append((stage, text)))
-    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions"]
+    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps"]
     assert any(stage == "defaults" and "--strict" in text for stage, text in messages)
     assert apart.solve(loaded["problem"], "exact").sequence == ["pin-1"]
     for strict in (apart.load_problem(step, strict=True), apart.load_problem(step, directions="cube")):
         assert strict["defaults"] == []
         assert len(apart.solve(strict["problem"], "exact").sequence) == 2
+
+
+def test_parts_that_interpenetrate_with_no_joint_are_planned_as_one_unit(tmp_path):
+    # Issue 35: overlaps="units" (a bare STEP input's default) plans the two boxes as one part.
+    boxes = tmp_path / "boxes.yaml"
+    boxes.write_text("units: mm\nparts:\n  - {name: a, box: [[0,0,0],[2,2,2]]}\n  - {name: b, box: [[1,1,1],[3,3,3]]}\n"
+                     "  - {name: c, box: [[0,0,-1],[3,3,0]]}\n")
+    with pytest.raises(apart.InputError, match="overlapping part pair"):
+        apart.load_problem(str(boxes), directions="cube")
+    loaded = apart.load_problem(str(boxes), directions="cube", overlaps="units", fixed=["c"])
+    assert loaded["units"] == [{"name": "a+b", "parts": ["a", "b"], "overlap_volume": "1"}]
+    assert apart.solve(loaded["problem"], "exact").sequence == ["a+b"]

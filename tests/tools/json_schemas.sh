@@ -36,6 +36,8 @@ plan precedence "$data/srinivasan2000/fig03-machine-vice.yaml" --solver mwp
 plan budget "$data/giri2019-cylinder/assembly.yaml" --solver bnb --node-limit 1
 plan budget-exact "$data/giri2019-cylinder/assembly.yaml" --solver exact --node-limit 3
 plan tool-changes "$data/box-stack/assembly.yaml" --objective tool-changes
+plan units "$scratch/overlap.yaml" --overlaps units  # the two boxes as one unit
+plan step-defaults "$data/step-multi-file/assembly.step"  # a bare STEP input: input.defaults
 graphs=()
 graph() {  # NAME ARGS...
   local name=$1; shift

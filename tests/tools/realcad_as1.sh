@@ -33,7 +33,8 @@ plan = json.load(open(sys.argv[1]))
 if sys.argv[1].endswith("plan-bare.json"):
     taken = plan["input"]["defaults"]
     assert taken == {"joints": ["inferred"], "base": ["auto"], "repair": ["all"], "clearance": ["0.026"],
-                     "directions": ["cad+cube"], "time_limit": ["60"]}, taken
+                     "directions": ["cad+cube"], "overlaps": ["units"], "time_limit": ["15"],
+                     "params": ["tool_bound=1", "travel_bound=1", "dominance=1"]}, taken
 order = [s["part"] for s in plan["plan"]["steps"]]
 at = {p: i for i, p in enumerate(order)}
 on = {"bolt-1": ["nut-3"], "bolt-2": ["nut-4"], "bolt-3": ["nut-5"], "bolt-4": ["nut-6"], "bolt-5": ["nut-7"],

@@ -1,0 +1,27 @@
+// Overlap triage's last class (issue 35): parts that still interpenetrate once the joints are
+// inferred and the clearance has absorbed the tessellation's slivers have no joint to explain the
+// overlap (modelled interference, a housing simplified through its flange, two alternative
+// sensors overlaid). Planned as one unit each: the parts of a connected group of such pairs
+// become one part (named by its members joined with '+'), so they leave together and a plan
+// comes out; the user can state a joint, --exclude a part, or refuse (--overlaps refuse).
+#pragma once
+
+#include "core/report.h"
+#include "model/assembly.h"
+
+#include <string>
+
+namespace apart {
+
+class OverlapMemo;
+
+// Merges every connected group of unexplained overlapping parts into one part, in place (at the
+// first member's index; solids in assembly coordinates, tool and fixed kept, annotations and
+// names elsewhere in the assembly renamed, those inside a unit dropped), and records the units in
+// Assembly::overlap_units. Reports each unit (stage "overlaps"). Returns how many units.
+size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo);
+
+// The unit a part name went into, or the name itself.
+std::string unit_of(const Assembly& assembly, const std::string& part);
+
+}  // namespace apart

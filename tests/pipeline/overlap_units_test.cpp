@@ -1,0 +1,124 @@
+// Overlap triage's last class (pipeline/overlap_units.h): parts that interpenetrate with no joint
+// to explain it become one unit each, with the exact volume; intended overlaps stay parts; names
+// elsewhere follow the unit; and a plan comes out where the refusal stood.
+#include "pipeline/overlap_units.h"
+
+#include "geometry/check_assembly.h"
+#include "model/assembly_io.h"
+#include "pipeline/pipeline.h"
+#include "planning/solver.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace apart {
+namespace {
+
+using test::input_error_of;
+
+// a and b interpenetrate (a unit cube of overlap); c touches nothing; d is threaded into c
+// through it (an intended overlap: a joint, not a unit). e sits on a.
+const char* kFive = R"(units: mm
+parts:
+  - name: a
+    box: [[0, 0, 0], [2, 2, 2]]
+  - name: b
+    box: [[1, 1, 1], [3, 3, 3]]
+  - name: c
+    box: [[10, 0, 0], [12, 2, 2]]
+  - name: d
+    box: [[10.5, 0.5, 1], [11.5, 1.5, 4]]
+  - name: e
+    box: [[0, 0, 2], [1, 1, 3]]
+annotations:
+  - {threaded: [d, c]}
+  - {threaded: [e, b]}
+)";
+
+std::vector<std::string> names(const Assembly& a) {
+  std::vector<std::string> out;
+  for (const Part& p : a.parts) out.push_back(p.name);
+  return out;
+}
+
+TEST(OverlapUnits, AnUnexplainedPairBecomesOneUnitWithItsExactVolume) {
+  Assembly a = parse_assembly(kFive, "five.yaml");
+  std::vector<std::string> said;
+  Reporter report;
+  report.on_message = [&](const std::string& stage, const std::string& text) {
+    if (stage == "overlaps") said.push_back(text);
+  };
+  ASSERT_EQ(merge_unexplained_overlaps(a, report, nullptr), 1u);
+  EXPECT_EQ(names(a), (std::vector<std::string>{"a+b", "c", "d", "e"})) << "the threaded pair d, c stays two parts";
+  ASSERT_EQ(a.overlap_units.size(), 1u);
+  EXPECT_EQ(a.overlap_units[0].name, "a+b");
+  EXPECT_EQ(a.overlap_units[0].parts, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(a.overlap_units[0].volume, 1);  // [1,2]^3, exactly
+  EXPECT_EQ(a.parts[0].solids.size(), 2u);
+  EXPECT_EQ(a.parts[0].placed_solids, a.parts[0].solids) << "in assembly coordinates";
+  // e was threaded into b, now into the unit.
+  EXPECT_TRUE(std::any_of(a.annotations.begin(), a.annotations.end(),
+                          [](const Annotation& n) { return n.kind == "threaded" && n.first == "e" && n.second == "a+b"; }));
+  EXPECT_EQ(unit_of(a, "b"), "a+b");
+  EXPECT_EQ(unit_of(a, "c"), "c");
+  ASSERT_FALSE(said.empty());
+  EXPECT_NE(said.front().find("'a' and 'b' (1 mm^3"), std::string::npos) << said.front();
+  CheckOptions check;
+  check.contacts = false;
+  for (const Overlap& o : check_assembly(a, check).overlaps) EXPECT_TRUE(o.intended) << a.parts[o.first].name << " " << a.parts[o.second].name;
+}
+
+TEST(OverlapUnits, AChainOfPairsIsOneUnitAndAnAnnotationInsideItIsLeftOut) {
+  Assembly a = parse_assembly(R"(units: mm
+parts:
+  - name: p
+    box: [[0, 0, 0], [2, 1, 1]]
+  - name: q
+    box: [[1, 0, 0], [4, 1, 1]]
+  - name: r
+    box: [[3, 0, 0], [6, 1, 1]]
+  - name: s
+    box: [[6, 0, 0], [7, 1, 1]]
+targets: [r]
+)",
+                              "chain.yaml");
+  a.annotations.push_back({"fit", "p", "r", 0, Vec3{1, 0, 0}});  // between two parts of one unit: meaningless now
+  ASSERT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 1u);
+  EXPECT_EQ(names(a), (std::vector<std::string>{"p+q+r", "s"})) << "s only touches r";
+  EXPECT_EQ(a.overlap_units[0].volume, 2);  // p-q and q-r, one each
+  EXPECT_TRUE(a.annotations.empty());
+  EXPECT_EQ(a.targets, (std::vector<std::string>{"p+q+r"}));
+}
+
+TEST(OverlapUnits, NothingToDoWithoutUnexplainedOverlaps) {
+  Assembly a = load_assembly(test::dataset("box-stack/assembly.yaml"));
+  const std::vector<std::string> before = names(a);
+  EXPECT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 0u);
+  EXPECT_EQ(names(a), before);
+  EXPECT_TRUE(a.overlap_units.empty());
+}
+
+TEST(OverlapUnits, ThePipelinePlansWithTheUnitWhereItRefusedBefore) {
+  PipelineOptions o;
+  o.input.path = test::write_file("five.yaml", kFive);
+  o.table.directions = DirectionSet::cube;
+  o.problem.objective.kind = ObjectiveKind::removals;
+  EXPECT_NE(input_error_of([&] { load_problem(o); }).find("overlapping part pair"), std::string::npos) << "refused by default";
+  o.input.overlaps_as_units = true;
+  o.problem.fixed = {"b"};  // a member names its unit
+  const LoadedProblem loaded = load_problem(o);
+  ASSERT_TRUE(loaded.problem && loaded.assembly);
+  EXPECT_EQ(loaded.problem->part_names(), (std::vector<std::string>{"a+b", "c", "d", "e"}));
+  const SolveResult exact = solve_and_validate("exact", {}, *loaded.problem, {});
+  ASSERT_TRUE(exact.plan);
+  std::vector<std::string> order;
+  for (const PlanStep& s : exact.plan->steps) order.push_back(loaded.problem->part_names()[s.part]);
+  EXPECT_EQ(order.size(), 3u) << "the unit stays as the fixed part; c, d and e leave";
+  EXPECT_EQ(std::find(order.begin(), order.end(), "a+b"), order.end());
+  EXPECT_LT(std::find(order.begin(), order.end(), "d") - order.begin(), std::find(order.begin(), order.end(), "c") - order.begin())
+      << "the screw d before the part c it holds";
+  certify_solution(loaded, exact);
+}
+
+}  // namespace
+}  // namespace apart
