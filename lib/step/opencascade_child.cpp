@@ -12,16 +12,30 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 
+// A sanitizer's runtime, when apart is built with one (scripts/sanitize.sh): its death callback
+// is libFuzzer's, which would save the input as a finding from the child, though the parent
+// refuses the file as it should.
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace apart {
 namespace {
+
+// A crash in the child is the child's end and nothing more: the default actions, not the
+// handlers of a sanitizer or a fuzzer inherited from the parent.
+void die_plainly() {
+  for (int signal : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) std::signal(signal, SIG_DFL);
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+}
 
 // The child's end: `work` then _exit, never returning into the parent's code (no destructors,
 // no atexit handlers, no flush of stdio buffers the parent owns).
 [[noreturn]] void run_child(const std::function<void()>& work) {
+  die_plainly();
   try {
     work();
   } catch (...) {

@@ -205,6 +205,9 @@ class Importer {
     reader.SetNameMode(true);
     set_code_page();  // read when the model is made, in ReadFile
     QuietOpenCascade quiet;
+    // The reader's own check of the parsed entities dereferences them too (an edge loop whose
+    // oriented edge is itself recursed until the stack overflowed: found by fuzz_step).
+    refuse_a_crash(crash_in_a_child([&] { reader.ReadFile(path_.c_str()); }), "reading");
     const IFSelect_ReturnStatus read = reader.ReadFile(path_.c_str());
     // A syntax error in one entity line: OpenCASCADE skips the entity and reads on, so a corrupt
     // file would give a plan for what is left. Refuse it, naming what was wrong.

@@ -172,6 +172,10 @@ if(APART_WITH_STEP)
   # names no DIRECTION); the translation runs in a child first, and the file is refused.
   add_test(NAME cli.bad.step_crashes_opencascade COMMAND bash ${EXPECT} 2 "OpenCASCADE crashed translating this STEP file \\(Segmentation fault\\)"
            ${APART_BIN} inspect ${CMAKE_CURRENT_SOURCE_DIR}/bad/step-crashes-opencascade.step)
+  # Then its reader's check of the parsed entities (an edge loop whose edge is itself recursed
+  # until the stack overflowed): the reading runs in a child first too.
+  add_test(NAME cli.bad.step_crashes_opencascade_reading COMMAND bash ${EXPECT} 2 "OpenCASCADE crashed reading this STEP file \\(Segmentation fault\\)"
+           ${APART_BIN} inspect ${CMAKE_CURRENT_SOURCE_DIR}/bad/step-crashes-opencascade-reading.step)
   add_test(NAME cli.bad.step_part_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step_part_files.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)
