@@ -44,14 +44,26 @@ FastenerRole fastener_role(const std::string& name) {
                                "tuerca", "dado", "porca"};
   static const char* screws[] = {"screw", "screws", "bolt", "bolts", "capscrew", "schraube", "zylinderschraube", "vis",
                                  "tornillo", "perno", "vite", "bullone", "parafuso"};
-  // M3x8, M2.5x6: a screw's size, as a word of its own.
+  // M3x8, M2.5x6: a screw's size, as a word of its own; ST2.2 x 6.5: a tapping screw's (ISO 1478).
   static const std::regex metric("(^|[^a-z0-9.])m[0-9]+(\\.[0-9]+)?x[0-9]+(\\.[0-9]+)?($|[^a-z0-9.])");
+  static const std::regex tapping("(^|[^a-z0-9.])st[0-9]+(\\.[0-9]+)? ?x ?[0-9]+(\\.[0-9]+)?($|[^a-z0-9.])");
   static const std::map<std::string, FastenerRole> standards = {
       {"4032", FastenerRole::nut},   {"4035", FastenerRole::nut},   {"934", FastenerRole::nut},    {"985", FastenerRole::nut},
       {"439", FastenerRole::nut},    {"4762", FastenerRole::screw}, {"4017", FastenerRole::screw}, {"4014", FastenerRole::screw},
       {"7380", FastenerRole::screw}, {"10642", FastenerRole::screw}, {"912", FastenerRole::screw}, {"933", FastenerRole::screw},
       {"931", FastenerRole::screw},  {"7991", FastenerRole::screw}, {"7985", FastenerRole::screw}, {"471", FastenerRole::retainer},
-      {"472", FastenerRole::retainer}, {"6799", FastenerRole::retainer}};
+      {"472", FastenerRole::retainer}, {"6799", FastenerRole::retainer},
+      // Machine screws with slotted, cross or hexalobular drives, set screws, and tapping screws
+      // (ISO 7049 = DIN 7981, pan head: the MiniSB ADXL mount's "DIN EN ISO 7049 - ST2.2 x 6.5").
+      {"1207", FastenerRole::screw}, {"1580", FastenerRole::screw}, {"2009", FastenerRole::screw}, {"7045", FastenerRole::screw},
+      {"7046", FastenerRole::screw}, {"7047", FastenerRole::screw}, {"14579", FastenerRole::screw}, {"14580", FastenerRole::screw},
+      {"14583", FastenerRole::screw}, {"84", FastenerRole::screw}, {"85", FastenerRole::screw}, {"963", FastenerRole::screw},
+      {"965", FastenerRole::screw}, {"4026", FastenerRole::screw}, {"4027", FastenerRole::screw}, {"4028", FastenerRole::screw},
+      {"4029", FastenerRole::screw}, {"913", FastenerRole::screw}, {"914", FastenerRole::screw}, {"915", FastenerRole::screw},
+      {"916", FastenerRole::screw}, {"7049", FastenerRole::screw}, {"7050", FastenerRole::screw}, {"7051", FastenerRole::screw},
+      {"1481", FastenerRole::screw}, {"1482", FastenerRole::screw}, {"1483", FastenerRole::screw}, {"1479", FastenerRole::screw},
+      {"14585", FastenerRole::screw}, {"14586", FastenerRole::screw}, {"14587", FastenerRole::screw}, {"7981", FastenerRole::screw},
+      {"7982", FastenerRole::screw}, {"7983", FastenerRole::screw}, {"7976", FastenerRole::screw}};
   // Retaining rings: the words run together in CAD names ("Φ10Circlip"), so as parts of words.
   static const char* rings[] = {"circlip", "sicherungsring", "seeger", "retainingring", "retaining ring", "snap ring", "snapring",
                                 "e-clip", "eclip", "circlips"};
@@ -66,18 +78,27 @@ FastenerRole fastener_role(const std::string& name) {
   for (const char* r : rings)
     if (lowered.find(r) != std::string::npos) return FastenerRole::retainer;
   const std::vector<std::string> w = words(name);
-  for (const std::string& x : w) {
+  // A word naming what the part is for after the fastener's word: a screw spacer, a nut cover.
+  static const char* for_fasteners[] = {"spacer", "spacers", "standoff", "cover", "cap", "holder", "guide", "boss", "sleeve",
+                                        "hole", "trap", "driver", "abstandshalter"};
+  auto named_for = [&](size_t i) {
+    for (size_t k = i + 1; k < w.size(); ++k)
+      for (const char* f : for_fasteners)
+        if (w[k] == f) return true;
+    return false;
+  };
+  for (size_t i = 0; i < w.size(); ++i) {
     for (const char* n : nuts)
-      if (x == n) return FastenerRole::nut;
+      if (w[i] == n) return named_for(i) ? FastenerRole::none : FastenerRole::nut;
     for (const char* s : screws)
-      if (x == s) return FastenerRole::screw;
+      if (w[i] == s) return named_for(i) ? FastenerRole::none : FastenerRole::screw;
   }
   for (size_t i = 0; i + 1 < w.size(); ++i)  // "ISO 4762", "DIN 934"
     if (w[i] == "iso" || w[i] == "din" || w[i] == "en") {
       auto it = standards.find(w[i + 1]);
       if (it != standards.end()) return it->second;
     }
-  if (std::regex_search(lower(name), metric)) return FastenerRole::screw;
+  if (std::regex_search(lowered, metric) || std::regex_search(lowered, tapping)) return FastenerRole::screw;
   return FastenerRole::none;
 }
 

@@ -51,6 +51,26 @@ void rename_references(Assembly& assembly, const std::map<std::string, std::stri
   }
 }
 
+// A screw whose thread the joints put in one part that overlaps another too passes through a
+// tight (or tessellated) hole of that one: it clamps it as it holds its thread's part, so the
+// other part stays until the screw is out, and the screw leaves it along the same axis (the
+// ADXL board's tapping screws through the board into the mount; the bowden module's M3x8
+// through the spacer into a chain anchor). Stated as a threaded joint of its own.
+bool passes_through(Assembly& assembly, const Overlap& o, const Reporter& report) {
+  for (const auto& [screw, other] : {std::pair(o.first, o.second), std::pair(o.second, o.first)}) {
+    const std::string& name = assembly.parts[screw].name;
+    const auto thread = std::find_if(assembly.annotations.begin(), assembly.annotations.end(),
+                                     [&](const Annotation& a) { return a.kind == "threaded" && a.first == name && a.axis; });
+    if (thread == assembly.annotations.end()) continue;
+    const Annotation through{"threaded", name, assembly.parts[other].name, 0, thread->axis};
+    report.message("overlaps", "'" + name + "' (screwed into '" + thread->second + "') passes through '" + through.second + "' (" +
+                                   volume_text(o.measure, assembly) + " of overlap): it clamps it, and leaves it along the same axis");
+    assembly.annotations.push_back(through);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
@@ -62,8 +82,11 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
   const AssemblyCheck checked = check_assembly(assembly, check);
   UnionFind groups(assembly.parts.size());
   std::vector<const Overlap*> unexplained;
-  for (const Overlap& o : checked.overlaps)
-    if (!o.intended) unexplained.push_back(&o), groups.join(o.first, o.second);
+  for (const Overlap& o : checked.overlaps) {
+    if (o.intended) continue;
+    if (passes_through(assembly, o, report)) continue;
+    unexplained.push_back(&o), groups.join(o.first, o.second);
+  }
   if (unexplained.empty()) return 0;
   std::map<size_t, std::vector<size_t>> members;  // root -> part indices, ascending
   for (size_t p = 0; p < assembly.parts.size(); ++p) members[groups.find(p)].push_back(p);

@@ -3,7 +3,9 @@
 // overlap (modelled interference, a housing simplified through its flange, two alternative
 // sensors overlaid). Planned as one unit each: the parts of a connected group of such pairs
 // become one part (named by its members joined with '+'), so they leave together and a plan
-// comes out; the user can state a joint, --exclude a part, or refuse (--overlaps refuse).
+// comes out; the user can state a joint, --exclude a part, or refuse (--overlaps refuse). One
+// more joint is read first: a screw threaded into one part that overlaps another passes through
+// that one's hole (a threaded joint of its own, same axis), and is no unit with it.
 #pragma once
 
 #include "core/report.h"

@@ -63,7 +63,7 @@ bool get(std::FILE* in, T& value) {
   return std::fread(&value, sizeof value, 1, in) == 1;
 }
 
-// Stream, per shape: 'P', its index, then per face in TopExp_Explorer order 0 (no triangulation)
+// Stream, per shape: 'P', its index, the note's length and text, then per face in TopExp_Explorer order 0 (no triangulation)
 // or 1, the deflection, the node and triangle counts, the nodes (x y z) and the triangles (three
 // 1-based node indices); 'E' after the last shape. Both ends run on one machine: native layout.
 void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one, std::FILE* out) {
@@ -71,7 +71,9 @@ void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_
     put(out, 'P');
     put(out, static_cast<uint64_t>(i));
     std::fflush(out);  // the parent knows which shape a crash came on
-    mesh_one(shapes[i]);
+    const std::string note = mesh_one(shapes[i]);
+    put(out, static_cast<uint32_t>(note.size()));
+    std::fwrite(note.data(), 1, note.size(), out);
     for (TopExp_Explorer f(shapes[i], TopAbs_FACE); f.More(); f.Next()) {
       TopLoc_Location location;
       const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(TopoDS::Face(f.Current()), location);
@@ -97,7 +99,7 @@ void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_
 
 // The parent's end: reads the stream into the faces. Returns the index of the shape the stream
 // stopped in (0 when it holds none, shapes.size() when it ended with 'E').
-size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in) {
+size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in, std::vector<std::pair<size_t, std::string>>& notes) {
   BRep_Builder builder;
   size_t current = 0;
   char tag = 0;
@@ -106,6 +108,11 @@ size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in) {
     uint64_t index = 0;
     if (tag != 'P' || !get(in, index) || index >= shapes.size()) break;
     current = static_cast<size_t>(index);
+    uint32_t length = 0;
+    if (!get(in, length) || length > (1u << 20)) return current;
+    std::string note(length, '\0');
+    if (length && std::fread(note.data(), 1, length, in) != length) return current;
+    if (!note.empty()) notes.emplace_back(current, std::move(note));
     for (TopExp_Explorer f(shapes[current], TopAbs_FACE); f.More(); f.Next()) {
       uint8_t present = 0;
       if (!get(in, present)) return current;
@@ -161,7 +168,7 @@ ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesh
   outcome.isolated = true;
   size_t stopped = 0;
   if (std::FILE* in = ::fdopen(ends[0], "rb")) {
-    stopped = read_and_attach(shapes, in);
+    stopped = read_and_attach(shapes, in, outcome.notes);
     std::fclose(in);
   } else {
     ::close(ends[0]);
@@ -173,7 +180,8 @@ ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesh
   } else if (stopped < shapes.size()) {
     // The child failed without a signal (an exception out of the mesher): mesh the rest here,
     // as without a child, so that the same exception reaches the caller.
-    for (size_t i = stopped; i < shapes.size(); ++i) mesh_one(shapes[i]);
+    for (size_t i = stopped; i < shapes.size(); ++i)
+      if (std::string note = mesh_one(shapes[i]); !note.empty()) outcome.notes.emplace_back(i, std::move(note));
   }
   return outcome;
 }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 class TopoDS_Shape;
@@ -27,14 +28,16 @@ struct ChildMeshing {
   // was meshing.
   std::string signal;
   std::optional<size_t> crashed_on;
+  // What the mesher said of a shape, for people (its retries), by shape index.
+  std::vector<std::pair<size_t, std::string>> notes;
 };
 
 // Meshes each shape in order with `mesh_one` (BRepMesh_IncrementalMesh: it leaves a
-// triangulation on the shape's faces) in a forked child, and attaches the child's face triangulations (nodes, triangles,
+// triangulation on the shape's faces, and returns a note for people or "") in a forked child, and attaches the child's face triangulations (nodes, triangles,
 // deflection) to the same faces here: afterwards BRep_Tool::Triangulation reads as if the
 // mesher had run in this process. When the child crashes on shape i, shapes before i are
 // attached and none after.
-using Mesher = std::function<void(const TopoDS_Shape&)>;
+using Mesher = std::function<std::string(const TopoDS_Shape&)>;
 ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one);
 
 }  // namespace apart

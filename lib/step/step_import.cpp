@@ -385,12 +385,44 @@ class Importer {
     for (int i = 1; i <= roots.Length(); ++i) collect_products(roots.Value(i), products, seen);
     std::vector<TopoDS_Shape> shapes;
     for (const TDF_Label& product : products) shapes.push_back(XCAFDoc_ShapeTool::GetShape(product));
-    const ChildMeshing meshing = mesh_in_a_child(shapes, [&](const TopoDS_Shape& shape) {
-      BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, options_.angular_deflection, false);
-    });
+    const ChildMeshing meshing = mesh_in_a_child(shapes, [&](const TopoDS_Shape& shape) { return mesh_product(shape); });
     if (!meshing.signal.empty())
       refuse_a_crash(meshing.signal, "tessellating", meshing.crashed_on ? label_name(products[*meshing.crashed_on]) : "");
     meshed_in_a_child_ = meshing.isolated;
+    for (const auto& [index, note] : meshing.notes) options_.report.message("step", "product '" + label_name(products[index]) + "': " + note);
+  }
+
+  // OpenCASCADE's mesher leaves a face it fails on without a triangulation, and the solid open
+  // (the chamfer cone of an M2 screw head, at 0.5 rad: the MiniSB ADXL mount's two screws). Such
+  // a shape is meshed again with the angular tolerance doubled, up to twice: the mesher keeps the
+  // faces it meshed and their edges, so the face it fills in meets them. Returns what it did.
+  std::string mesh_product(const TopoDS_Shape& shape) const {
+    auto untriangulated = [&] {
+      size_t count = 0;
+      for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
+        TopLoc_Location location;
+        count += BRep_Tool::Triangulation(TopoDS::Face(f.Current()), location).IsNull();
+      }
+      return count;
+    };
+    double angular = options_.angular_deflection;
+    BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, angular, false);
+    const size_t first = untriangulated();
+    size_t left = first;
+    for (int retry = 0; retry < 2 && left > 0; ++retry) {
+      angular *= 2;
+      BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, angular, false);
+      left = untriangulated();
+    }
+    if (first == 0) return "";
+    const auto rad = [](double a) {
+      char t[24];
+      std::snprintf(t, sizeof t, "%g rad", a);
+      return std::string(t);
+    };
+    return "the mesher left " + std::to_string(first) + " face" + (first == 1 ? "" : "s") + " untriangulated at " +
+           rad(options_.angular_deflection) + "; " +
+           (left == 0 ? "meshed again at " + rad(angular) + ", closed" : std::to_string(left) + " still untriangulated at " + rad(angular));
   }
 
   // Solids of a product in its own frame, tessellated once per product.
@@ -398,7 +430,10 @@ class Importer {
     auto found = meshed_.find(product_key(product));
     if (found != meshed_.end()) return found->second;
     TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
-    if (!meshed_in_a_child_) BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, options_.angular_deflection, false);
+    if (!meshed_in_a_child_) {
+      const std::string note = mesh_product(shape);
+      if (!note.empty()) options_.report.message("step", "product '" + label_name(product) + "': " + note);
+    }
     std::vector<std::vector<std::array<gp_Pnt, 3>>> solids;
     for (TopExp_Explorer solid(shape, TopAbs_SOLID); solid.More(); solid.Next()) {
       std::vector<std::array<gp_Pnt, 3>> triangles;

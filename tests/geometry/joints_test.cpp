@@ -14,7 +14,8 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
   for (const char* nut : {"nut-3", "Hex Nut M5", "Sechskantmutter", "ISO 4032 M6", "DIN 934 - M8", "écrou H M4", "tuerca", "locknut"})
     EXPECT_EQ(fastener_role(nut), FastenerRole::nut) << nut;
   for (const char* screw : {"bolt-1", "M3x8 BHCS-1", "M2.5x6", "ISO 4762 M3", "DIN 912", "Zylinderschraube", "vis CHC", "tornillo",
-                            "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1", "MountingScrew-1"})
+                            "M3 hexagon socket screw head-2", "M2x10 self tapping screw for plastic:11-1", "MountingScrew-1",
+                            "DIN EN ISO 7049 - ST2.2 x 6.5 - F - Z:1 (2) (1)-1", "ST3.5x13-2", "ISO 7045 - M4 x 10", "DIN 913 M5x8"})
     EXPECT_EQ(fastener_role(screw), FastenerRole::screw) << screw;
   for (const char* ring : {"\302\246\302\26510Circlip-1", "Sicherungsring DIN 471 10x1", "retaining ring", "DIN 472 - 20"})
     EXPECT_EQ(fastener_role(ring), FastenerRole::retainer) << ring;
@@ -23,7 +24,9 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
                              "Helicoil M6", "screw insert M3"})
     EXPECT_EQ(fastener_role(insert), FastenerRole::insert) << insert;
   // Words, not substrings: none of these is a fastener.
-  for (const char* other : {"Housing", "Inserter arm", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1"})
+  for (const char* other : {"Housing", "Inserter arm", "Nutrition label", "Screwdriver", "Boltzmann plate", "Solenoid-1", "M3 spacer", "DIN rail clip", "CoverCap-1", "BraidedCable-1",
+                            "ST2 bracket", "Stx5 plate", "ISO 9001 label",
+                            "adxl_screw_spacer:1 (2)-1", "M3 nut trap cover", "bolt holder-2"})
     EXPECT_EQ(fastener_role(other), FastenerRole::none) << other;
 }
 

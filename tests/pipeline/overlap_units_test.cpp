@@ -90,6 +90,47 @@ targets: [r]
   EXPECT_EQ(a.targets, (std::vector<std::string>{"p+q+r"}));
 }
 
+// A screw threaded into the base through a plate whose hole is tight: no unit, a second threaded
+// joint on the same axis (the plate stays until the screw is out).
+TEST(OverlapUnits, AScrewThroughATightHoleClampsThePartInsteadOfJoiningIt) {
+  Assembly a = parse_assembly(R"(units: mm
+parts:
+  - name: base
+    box: [[0, 0, 0], [4, 4, 2]]
+  - name: plate
+    box: [[0, 0, 2], [4, 4, 3]]
+  - name: screw
+    box: [[1.5, 1.5, 1], [2.5, 2.5, 4]]
+annotations:
+  - {threaded: [screw, base], axis: [0, 0, 1]}
+)",
+                              "clamp.yaml");
+  std::vector<std::string> said;
+  Reporter report;
+  report.on_message = [&](const std::string&, const std::string& text) { said.push_back(text); };
+  EXPECT_EQ(merge_unexplained_overlaps(a, report, nullptr), 0u);
+  EXPECT_EQ(names(a), (std::vector<std::string>{"base", "plate", "screw"}));
+  ASSERT_EQ(a.annotations.size(), 2u);
+  EXPECT_EQ(a.annotations[1].kind, "threaded");
+  EXPECT_EQ(a.annotations[1].first, "screw");
+  EXPECT_EQ(a.annotations[1].second, "plate");
+  EXPECT_EQ(a.annotations[1].axis, (std::optional<Vec3>(Vec3{0, 0, 1})));
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("'screw' (screwed into 'base') passes through 'plate' (1 mm^3"), std::string::npos) << said[0];
+  // Without an axis the thread's way out is unknown: the overlap stays unexplained, a unit.
+  a = parse_assembly(R"(units: mm
+parts:
+  - {name: base, box: [[0, 0, 0], [4, 4, 2]]}
+  - {name: plate, box: [[0, 0, 2], [4, 4, 3]]}
+  - {name: screw, box: [[1.5, 1.5, 1], [2.5, 2.5, 4]]}
+annotations:
+  - {threaded: [screw, base]}
+)",
+                     "clamp.yaml");
+  EXPECT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 1u);
+  EXPECT_EQ(names(a), (std::vector<std::string>{"base", "plate+screw"}));
+}
+
 TEST(OverlapUnits, NothingToDoWithoutUnexplainedOverlaps) {
   Assembly a = load_assembly(test::dataset("box-stack/assembly.yaml"));
   const std::vector<std::string> before = names(a);

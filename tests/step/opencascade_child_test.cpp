@@ -26,7 +26,10 @@ std::vector<TopoDS_Shape> three_solids() {
           BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 0, 0), gp_Dir(1, 1, 0)), 2, 1).Shape()};
 }
 
-void mesh(const TopoDS_Shape& shape) { BRepMesh_IncrementalMesh(shape, 0.05, false, 0.5, false); }
+std::string mesh(const TopoDS_Shape& shape) {
+  BRepMesh_IncrementalMesh(shape, 0.05, false, 0.5, false);
+  return "";
+}
 
 // Every face's triangulation as numbers: the deflection, then nodes and triangles in order.
 std::vector<double> triangulations(const TopoDS_Shape& shape) {
@@ -79,11 +82,21 @@ TEST(StepChild, TriangulationsFromTheChildAreTheMeshersHere) {
   }
 }
 
+TEST(StepChild, TheMeshersNotesComeBackByShape) {
+  const std::vector<TopoDS_Shape> shapes = three_solids();
+  const ChildMeshing outcome = mesh_in_a_child(shapes, [&](const TopoDS_Shape& shape) {
+    mesh(shape);
+    return shape.IsSame(shapes[1]) ? std::string("meshed again") : std::string();
+  });
+  EXPECT_EQ(outcome.notes, (std::vector<std::pair<size_t, std::string>>{{1, "meshed again"}}));
+  for (const TopoDS_Shape& s : shapes) EXPECT_TRUE(every_face_meshed(s));
+}
+
 TEST(StepChild, ACrashInTheMesherNamesTheShapeAndKeepsTheEarlierOnes) {
   const std::vector<TopoDS_Shape> shapes = three_solids();
   const ChildMeshing outcome = mesh_in_a_child(shapes, [&](const TopoDS_Shape& shape) {
     if (shape.IsSame(shapes[1])) std::raise(SIGKILL);  // not one a sanitizer turns into an exit
-    mesh(shape);
+    return mesh(shape);
   });
   EXPECT_TRUE(outcome.isolated);
   EXPECT_EQ(outcome.signal, "Killed");
@@ -99,7 +112,7 @@ TEST(StepChild, AnExceptionInTheChildMeshesTheRestHereAndReachesTheCaller) {
   EXPECT_THROW(mesh_in_a_child(shapes,
                                [&](const TopoDS_Shape& shape) {
                                  if (shape.IsSame(shapes[2]) && ++here) throw std::runtime_error("the mesher's own error");
-                                 mesh(shape);
+                                 return mesh(shape);
                                }),
                std::runtime_error);
   EXPECT_EQ(here, 1);  // the first two came back from the child
