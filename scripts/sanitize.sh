@@ -66,10 +66,12 @@ fuzz fuzz_tools_directions "$(PREFIX_BYTE='\x00' corpus fuzz_tools_directions da
 # Names into the writers, read back (issue 34): seeded with hostile names and the datasets' files.
 fuzz fuzz_writers "$(corpus fuzz_writers tests/tools/bad/*.yaml datasets/box-stack/assembly.yaml)"
 # STEP files through OpenCASCADE: leaks unchecked for this target alone (OpenCASCADE's own caches;
-# tests/fuzz/fuzz_step.cpp), everything else as for the others. Only with FUZZ_STEP_SECONDS > 0
-# for now: not yet fuzzed long enough here to know that OpenCASCADE's reader survives it, and a
-# finding inside OpenCASCADE would stop CI; the regression replay runs in every test run.
-if [ "${FUZZ_STEP_SECONDS:-0}" -gt 0 ]; then
-  seconds=$FUZZ_STEP_SECONDS ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 fuzz fuzz_step "$(corpus fuzz_step datasets/step-multi-file/*.stp)"
+# tests/fuzz/fuzz_step.cpp), everything else as for the others. OpenCASCADE's reading, translation
+# and meshing run in forked children (step/opencascade_child.h), so its crashes are refusals, not
+# findings; a finding here is one in apart's own code around it. FUZZ_STEP_SECONDS (default the
+# others' time; 0 skips it) for this target.
+step_seconds=${FUZZ_STEP_SECONDS:-$seconds}
+if [ "$step_seconds" -gt 0 ]; then
+  seconds=$step_seconds ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 fuzz fuzz_step "$(corpus fuzz_step datasets/step-multi-file/*.stp)"
 fi
 echo "sanitize: done in $(( $(date +%s) - start )) s" >&2
