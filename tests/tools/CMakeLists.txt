@@ -176,6 +176,11 @@ if(APART_WITH_STEP)
   # until the stack overflowed): the reading runs in a child first too.
   add_test(NAME cli.bad.step_crashes_opencascade_reading COMMAND bash ${EXPECT} 2 "OpenCASCADE crashed reading this STEP file \\(Segmentation fault\\)"
            ${APART_BIN} inspect ${CMAKE_CURRENT_SOURCE_DIR}/bad/step-crashes-opencascade-reading.step)
+  # Issue 35: three of the real products added later, from the bare STEP files (goldens argued in
+  # the script).
+  add_test(NAME cli.plan.realcad_bare COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_bare.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/realcad-bare)
+  set_tests_properties(cli.plan.realcad_bare PROPERTIES TIMEOUT 300)
   add_test(NAME cli.bad.step_part_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step_part_files.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Issue 35: three of the real STEP assemblies added later, planned as a new user would, with no
+# options (the defaults for a STEP input), each order argued from the model (datasets/realcad/README.md):
+# - MiniSB ADXL mount: two M2 screws' heads tessellate open at 0.5 rad and are meshed again; the
+#   board's tapping screws pass through its holes into the mount, so they come out before the
+#   board; the M2 screws hold the mount on the X carriage (kept: the largest part), so they come out
+#   before the mount; the M3 screw before the strain-relief plate it holds; proven optimal.
+# - Daylight light bar: the connectors' pins in the PCB make one unit with it, kept as the base;
+#   every other part (25 LEDs, 22 capacitors) leaves; proven optimal.
+# - Hotend mount: the clips with the heater block and nozzle are one unit, and it interlocks with
+#   the thermistor: proven infeasible (exit 4), the why-not says the two leave together.
+# usage: realcad_bare.sh APART DATA_DIR SCRATCH
+set -euo pipefail
+apart=$1 data=$2 scratch=$3
+rm -rf "$scratch" && mkdir -p "$scratch"
+"$apart" plan --json "$data/realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step" > "$scratch/minisb.json" 2> "$scratch/minisb.err"
+grep -q "product 'M2x6 SHCS:2': the mesher left 1 face untriangulated at 0.5 rad; meshed again at 1 rad, closed" "$scratch/minisb.err"
+grep -q "passes through 'adxl_15mm-1'" "$scratch/minisb.err"
+"$apart" plan --json "$data/realcad/Daylight_Disco_XXL.step" > "$scratch/daylight.json" 2>/dev/null
+set +e
+"$apart" plan --json "$data/realcad/Hotend_Mount_Bambu_X1C.step" > "$scratch/hotend.json" 2>/dev/null
+code=$?
+set -e
+test $code -eq 4 || { echo "hotend: exit $code, not 4 (proven infeasible)"; exit 1; }
+/usr/bin/python3 - "$scratch" <<'PY'
+import json, sys
+d = sys.argv[1]
+m = json.load(open(d + "/minisb.json"))
+order = [s["part"] for s in m["plan"]["steps"]]
+at = {p: i for i, p in enumerate(order)}
+tapping = [p for p in order if p.startswith("DIN EN ISO 7049")]
+assert len(tapping) == 2 and all(at[t] < at["adxl_15mm-1"] for t in tapping), order
+for screw in ("M2x6 SHCS:2-1", "M2x6 SHCS:3-1"):
+    assert at[screw] < at["MiniSB_adxl_mount_ldo_15mm_c_c (1)-1"], order
+assert at["M3x12 BHCS (2)-1"] < at["Strain Relief Plate:1-1"], order
+assert m["fixed"] == ["X Carriage:1-1"] and m["stats"]["proven_optimal"] and len(order) == 10, (m["fixed"], m["stats"])
+assert "units" not in m, m.get("units")
+print("MiniSB ADXL mount:", ", ".join(order))
+l = json.load(open(d + "/daylight.json"))
+unit = "JST_XH_S3B-XH-A-1_1x03_P2.50mm_Horizontal-1+JST_XH_S3B-XH-A-1_1x03_P2.50mm_Horizontal-2+PCB-1"
+assert [u["name"] for u in l["units"]] == [unit] and l["fixed"] == [unit], (l.get("units"), l["fixed"])
+parts = [s["part"] for s in l["plan"]["steps"]]
+assert len(parts) == 47 and all(p.startswith(("LED_WS2812B", "C_0805")) for p in parts) and l["stats"]["proven_optimal"], parts
+print("Daylight: the board and its connectors stay, every LED and capacitor leaves, proven optimal")
+h = json.load(open(d + "/hotend.json"))
+assert h["plan"] is None and h["stats"]["proven_optimal"], h["stats"]
+together = sorted(h["why_not"]["together"]["moving"])
+assert together == ["4_termistore-1", "5_clips-1+3_riscaldatore-1+2_nozzle-1"], together
+print("Hotend mount: proven infeasible; the heater unit and the thermistor leave together:", together)
+PY
