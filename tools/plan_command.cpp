@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "experiments/experiment_config.h"
+#include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/plan_report.h"
@@ -24,17 +25,6 @@
 
 namespace apart::cli {
 namespace {
-
-// The time limit a bare STEP input plans within unless one is given (pipeline/input_defaults.h):
-// with the bounds below, the shared real products that are not proven within it are not proven
-// within 60 s either (the 33-part toolhead), and the whole run stays near 20 s.
-constexpr double kBareStepSeconds = 15;
-
-// The branch-and-bound's bounds beyond Costa 2018, on for a bare STEP input unless a --param sets
-// them (off by default elsewhere: the paper's tables count the paper's search). Measured on the
-// shared products: as1 proven in 0.07 s (20 s without), the Hall-effect endstop board in 0.12 s
-// (not proven in 60 s without), the Daylight light bar in 0.007 s (not in 60 s).
-const std::vector<std::string> kBareStepBnbParams = {"tool_bound", "travel_bound", "dominance"};
 
 struct Options {
   explicit Options(CLI::App& command) : flags(command, {OptionGroup::input, OptionGroup::table, OptionGroup::planning}) {}
@@ -80,8 +70,8 @@ int run(const Options& o) {
   }
   std::map<std::string, std::string> given_params = parse_params(o.params);
   std::vector<std::string> default_params;
-  if (!defaults.empty() && o.solver == "bnb")
-    for (const std::string& name : kBareStepBnbParams)
+  if (!defaults.empty())
+    for (const std::string& name : bare_step_solver_params(o.solver))
       if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
   if (!default_params.empty())
     report.message("defaults", "the branch-and-bound's bounds beyond the paper: --param " + [&] {

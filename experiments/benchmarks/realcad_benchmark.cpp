@@ -4,6 +4,7 @@
 //
 //   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]
 #include "geometry/check_assembly.h"
+#include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -69,6 +70,45 @@ void inspect_step(benchmark::State& state, const Case& c) {
     state.counters["defects"] = static_cast<double>(check.findings.size());
   }
 }
+
+// `apart plan FILE.step` with no options (issue 35): the defaults for a STEP input, bnb with its
+// bounds beyond the paper and the default time limit, as the command line takes them. Counters: the
+// plan's steps (-1: none), proven (optimal or infeasible), the units of unexplained overlaps. The
+// issue's target: each under 20 s.
+void bare_step(benchmark::State& state, const std::string& file) {
+  for (auto _ : state) {
+    PipelineOptions o;
+    const std::vector<InputDefault> defaults =
+        bare_step_defaults(file, [](const std::string&) { return false; }, /*planning=*/true);
+    apply_input_defaults(o, defaults);
+    o.input.path = APART_SOURCE_DIR "/datasets/" + file;
+    const LoadedProblem loaded = load_problem(o);
+    std::map<std::string, std::string> params;
+    for (const std::string& p : bare_step_solver_params("bnb")) params[p] = "1";
+    SolveOptions solve;
+    solve.budget.seconds = kBareStepSeconds;
+    const SolveResult r = solve_and_validate("bnb", params, *loaded.problem, solve);
+    certify_solution(loaded, r);
+    state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
+    state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
+    state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;
+    state.counters["units"] = static_cast<double>(loaded.assembly->overlap_units.size());
+    state.counters["table_s"] = loaded.table_seconds;
+  }
+}
+
+#define BARE_STEP(name, file) \
+  BENCHMARK_CAPTURE(bare_step, name, std::string(file))->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()
+BARE_STEP(As1, "realcad/as1-oc-214.stp");
+BARE_STEP(MG17, "realcad/MG17-G10.step");
+BARE_STEP(DinMount, "realcad/SKR_E3_V3_Din_Mount.step");
+BARE_STEP(HallEndstop, "realcad/Hall_Effect_XY_Endstop.step");
+BARE_STEP(MiniSBAdxlMount, "realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step");
+BARE_STEP(DaylightBoard, "realcad/Daylight_Disco_XXL.step");
+BARE_STEP(HotendMountBambu, "realcad/Hotend_Mount_Bambu_X1C.step");
+BARE_STEP(BowdenModule, "realcad/Stealthburner_Bowden_Module.step");
+BARE_STEP(StarterMotor, "costa2018-starter-motor/StarterMotor.step");
+BARE_STEP(Toolhead33, "toolhead-33/toolhead.step");
 
 const std::string kTools = APART_SOURCE_DIR "/datasets/costa2018-starter-motor/tools.txt";
 

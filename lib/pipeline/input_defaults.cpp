@@ -49,6 +49,11 @@ std::string describe_input_defaults(const std::vector<InputDefault>& defaults) {
                 "turns them off";
 }
 
+std::vector<std::string> bare_step_solver_params(const std::string& solver) {
+  if (solver == "bnb") return {"tool_bound", "travel_bound", "dominance"};
+  return {};
+}
+
 Rational clearance_for_chord_error(double chord_error) {
   const double half = chord_error / 2;
   if (!(half > 0)) return 0;

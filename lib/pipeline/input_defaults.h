@@ -38,6 +38,17 @@ void apply_input_defaults(PipelineOptions& options, const std::vector<InputDefau
 // One block for people: "defaults for a STEP input: ...; --strict turns them off".
 std::string describe_input_defaults(const std::vector<InputDefault>& defaults);
 
+// A bare STEP input's search (`apart plan`, the benchmarks): the time limit unless a time or node
+// limit is given: with the bounds below, the shared real products that are not proven within it
+// are not within 60 s either (the 33-part toolhead), and a whole run stays near 20 s.
+constexpr double kBareStepSeconds = 15;
+
+// The solver parameters a bare STEP input's plan takes unless given: for bnb its bounds beyond
+// Costa 2018 (off elsewhere: the paper's tables count the paper's search). Measured on the shared
+// products: as1 proven in 0.07 s (20 s without), the Hall-effect endstop board in 0.12 s and the
+// Daylight board in 0.007 s (neither within 60 s without). None for other solvers.
+std::vector<std::string> bare_step_solver_params(const std::string& solver);
+
 // Half of the chord error, rounded up to two significant digits (0.051417 -> 0.026).
 Rational clearance_for_chord_error(double chord_error);
 
