@@ -4,6 +4,7 @@
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
+#include "pipeline/overlap_units.h"
 #include "pipeline/pipeline.h"
 
 #include "geometry/check_assembly.h"
@@ -57,6 +58,47 @@ std::string fixed_text(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
+}
+
+// Overlap triage (issue 35): every interpenetrating pair with its class. A joint: an annotation
+// (stated, inferred, or a screw through a tight hole) explains it. A sliver: it overlapped before
+// the clearance and no longer does, with no joint: the tessellation's. Unexplained: it is still
+// there with no joint, and its parts are planned as one unit (--overlaps units).
+struct OverlapClass {
+  std::string first, second, kind, detail;
+  Rational volume;
+};
+
+std::vector<OverlapClass> overlap_classes(const Assembly& a, const AssemblyCheck& check) {
+  std::vector<OverlapClass> out;
+  auto joint_between = [&](const std::string& x, const std::string& y) -> const Annotation* {
+    for (const Annotation& an : a.annotations)
+      if ((an.kind == "threaded" || an.kind == "fit") && ((an.first == x && an.second == y) || (an.first == y && an.second == x))) return &an;
+    return nullptr;
+  };
+  auto overlapping_now = [&](const std::string& x, const std::string& y) {
+    return std::any_of(check.overlaps.begin(), check.overlaps.end(), [&](const Overlap& o) {
+      const std::string &p = a.parts[o.first].name, &q = a.parts[o.second].name;
+      return (p == x && q == y) || (p == y && q == x);
+    });
+  };
+  for (const Overlap& o : check.overlaps)
+    if (const Annotation* an = o.intended ? joint_between(a.parts[o.first].name, a.parts[o.second].name) : nullptr)
+      out.push_back({a.parts[o.first].name, a.parts[o.second].name, "joint", an->kind + " [" + an->first + ", " + an->second + "]", o.measure});
+  for (const Assembly::OverlapUnit& u : a.overlap_units)
+    for (const Assembly::OverlapPair& p : u.pairs)
+      out.push_back({p.first, p.second, "unexplained", "planned as one unit '" + u.name + "'", p.volume});
+  for (const Assembly::OverlapPair& p : a.overlaps_before_clearance) {
+    const std::string x = unit_of(a, p.first), y = unit_of(a, p.second);
+    if (x == y) continue;  // inside a unit: listed with it (or absorbed there)
+    if (const Annotation* an = joint_between(x, y)) {
+      if (!overlapping_now(x, y))
+        out.push_back({p.first, p.second, "joint", an->kind + " [" + an->first + ", " + an->second + "], the overlap gone at the clearance", p.volume});
+    } else if (!overlapping_now(x, y)) {
+      out.push_back({p.first, p.second, "sliver", "gone at the clearance " + (a.clearance.empty() ? std::string("0") : a.clearance), p.volume});
+    }
+  }
+  return out;
 }
 
 nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts, const AssemblyCheck& check) {
@@ -118,6 +160,14 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
                                       {"solids", {o.first, o.second}},
                                       {"measure", to_double(o.measure)},
                                       {"measure_exact", format_rational(o.measure)}});
+  out["overlap_classes"] = nlohmann::json::array();
+  for (const OverlapClass& c : overlap_classes(a, check))
+    out["overlap_classes"].push_back({{"parts", {c.first, c.second}}, {"class", c.kind}, {"detail", c.detail},
+                                      {"volume", to_double(c.volume)}, {"volume_exact", format_rational(c.volume)}});
+  out["units_planned"] = nlohmann::json::array();
+  for (const Assembly::OverlapUnit& u : a.overlap_units)
+    out["units_planned"].push_back({{"name", u.name}, {"parts", u.parts}, {"overlap_volume", to_double(u.volume)},
+                                    {"overlap_volume_exact", format_rational(u.volume)}});
   out["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},
@@ -203,6 +253,17 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
                 << j.evidence << "\n";
     for (const std::string& u : joints.unpaired) std::cout << "  not inferred: " << u << "\n";
   }
+  const std::vector<OverlapClass> classes = overlap_classes(a, check);
+  if (!classes.empty()) {
+    size_t joints_n = 0, slivers = 0, unexplained = 0;
+    for (const OverlapClass& c : classes) (c.kind == "joint" ? joints_n : c.kind == "sliver" ? slivers : unexplained)++;
+    auto count = [](size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+    std::cout << "\noverlaps and what they are (" << count(joints_n, "joint", "joints") << ", "
+              << count(slivers, "tessellation sliver", "tessellation slivers") << ", " << unexplained << " unexplained):\n";
+    for (const OverlapClass& c : classes)
+      std::cout << "  " << c.kind << ": " << c.first << " - " << c.second << ", volume " << fixed_text(to_double(c.volume)) << " "
+                << a.units << (a.dimension == 3 ? "^3" : "^2") << ": " << c.detail << "\n";
+  }
   if (!check.solids_overlaps.empty()) {
     std::cout << "\nsolids of one part that overlap (" << check.solids_overlaps.size()
               << "; not a defect: blocking takes the part's union, but its volume, which picks the base, sums its solids):\n";
@@ -233,16 +294,18 @@ void add_inspect_command(CLI::App& app) {
   struct Options {
     explicit Options(CLI::App& command) : flags(command, {OptionGroup::input}, true, false) {}
     PipelineFlags flags;
-    bool json = false, no_contacts = false;
+    bool json = false, no_contacts = false, strict = false;
   };
   auto o = std::make_shared<Options>(*command);
   command->add_flag("--json", o->json, "print the report as JSON");
   command->add_flag("--no-contacts", o->no_contacts, "skip contact classification (faster on large CAD)");
+  command->add_flag("--strict", o->strict, "no defaults for a bare STEP input: the file as it is (joints, repairs, clearance, overlaps as given)");
   on_run(command, [o] {
     const bool json = o->json;
     auto start = std::chrono::steady_clock::now();
     const Reporter report = terminal_reporter();
-    InputOptions input = o->flags.options().input;
+    // A bare STEP file is inspected as plan takes it (pipeline/input_defaults.h) unless --strict.
+    InputOptions input = o->flags.options_with_input_defaults(o->strict, false, report).input;
     input.overlap_memo = std::make_shared<OverlapMemo>();  // the joints' check, then this one
     Assembly assembly = load_input(input, report);
     CheckOptions options;

@@ -111,13 +111,23 @@ struct Assembly {
   // Parts that interpenetrate with no joint to explain it, planned as one unit each when asked
   // (pipeline/overlap_units.h): the unit's part name, its members' names, and the exact volume of
   // their overlaps.
+  struct OverlapPair {
+    std::string first, second;
+    Rational volume;
+    friend bool operator==(const OverlapPair&, const OverlapPair&) = default;
+  };
   struct OverlapUnit {
     std::string name;
     std::vector<std::string> parts;
     Rational volume;
+    std::vector<OverlapPair> pairs;  // the unexplained overlaps that made it
     friend bool operator==(const OverlapUnit&, const OverlapUnit&) = default;
   };
   std::vector<OverlapUnit> overlap_units;
+  // The overlaps the joint inference saw, before any clearance (recorded only when joints are
+  // inferred): with the ones left after it, what tells a tessellation sliver (gone at the
+  // clearance) from a joint or an unexplained overlap (apart inspect's classes).
+  std::vector<OverlapPair> overlaps_before_clearance;
 
   std::optional<size_t> find(const std::string& part_name) const;
 };

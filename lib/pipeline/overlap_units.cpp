@@ -106,6 +106,7 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
     for (const Overlap* o : unexplained) {
       if (groups.find(o->first) != root) continue;
       unit.volume += o->measure;
+      unit.pairs.push_back({assembly.parts[o->first].name, assembly.parts[o->second].name, o->measure});
       ++count;
       if (listed++ < 4)
         pairs += (pairs.empty() ? "" : ", ") + std::string("'") + assembly.parts[o->first].name + "' and '" + assembly.parts[o->second].name +

@@ -109,7 +109,10 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
   check_options.within_parts = false;  // the joints are between parts
   check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
                                        [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
-  const JointInference inferred = infer_joints(assembly, check_assembly(assembly, check_options));
+  const AssemblyCheck checked = check_assembly(assembly, check_options);
+  for (const Overlap& o : checked.overlaps)
+    assembly.overlaps_before_clearance.push_back({assembly.parts[o.first].name, assembly.parts[o.second].name, o.measure});
+  const JointInference inferred = infer_joints(assembly, checked);
   std::set<const Assembly::DroppedJoint*> used;
   for (const InferredJoint& j : inferred.joints) {
     if (const Assembly::DroppedJoint* drop = dropped_by(assembly, j)) {

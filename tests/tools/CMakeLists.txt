@@ -21,13 +21,18 @@ add_test(NAME cli.help COMMAND bash ${EXPECT} 0 "inspect" ${APART_BIN} --help)
 add_test(NAME cli.unknown_command COMMAND bash ${EXPECT} nonzero "subcommand" ${APART_BIN} frobnicate)
 if(APART_WITH_STEP)
   add_test(NAME cli.inspect.step_defects COMMAND bash ${EXPECT} 1 "Pinon-1' solid 3: open boundary"
-           ${APART_BIN} inspect --no-contacts ${DATA}/costa2018-starter-motor/StarterMotor.step)
+           ${APART_BIN} inspect --strict --no-contacts ${DATA}/costa2018-starter-motor/StarterMotor.step)
   set_tests_properties(cli.inspect.step_defects PROPERTIES TIMEOUT 300)
   # The CAx-IF as1 assembly: touching solids whose intersection is no manifold stopped inspect
   # with an internal error (corefinement refused); now a verdict naming each pair that overlaps.
   add_test(NAME cli.inspect.realcad_as1_gets_a_verdict COMMAND bash ${EXPECT} 1 "part 'bolt-1' solid 0: parts overlap \\(overlaps 'plate-1', volume 3.38573 mm\\^3\\)"
-           ${APART_BIN} inspect --no-contacts ${DATA}/realcad/as1-oc-214.stp)
+           ${APART_BIN} inspect --strict --no-contacts ${DATA}/realcad/as1-oc-214.stp)
   set_tests_properties(cli.inspect.realcad_as1_gets_a_verdict PROPERTIES TIMEOUT 300)
+  # Issue 35: the bare file is inspected as plan takes it (the defaults for a STEP input): valid, and
+  # every overlap in a class: the eight threads (the hand-written ones of as1.yaml) are joints, the
+  # bolts and the rod in their nominal holes slivers the clearance absorbs, none unexplained.
+  add_test(NAME cli.inspect.realcad_as1_overlap_classes COMMAND bash -c "set -e; '${APART_BIN}' inspect --json --no-contacts '${DATA}/realcad/as1-oc-214.stp' 2>/dev/null | '${PYTHON3}' -c 'import json, sys\nr = json.load(sys.stdin)\nk = [c[\"class\"] for c in r[\"overlap_classes\"]]\nassert r[\"valid\"] and k.count(\"joint\") == 8 and k.count(\"sliver\") == 14 and \"unexplained\" not in k and r[\"units_planned\"] == [], k\nj = sorted(tuple(sorted(c[\"parts\"])) for c in r[\"overlap_classes\"] if c[\"class\"] == \"joint\")\nassert all(any(p.startswith(\"nut-\") for p in pair) for pair in j), j'")
+  set_tests_properties(cli.inspect.realcad_as1_overlap_classes PROPERTIES TIMEOUT 300)
   # A code page apart does not know: refused before the file is read; in a file over a STEP, with its line.
   add_test(NAME cli.inspect.unknown_codepage COMMAND bash ${EXPECT} 2 "--codepage: unknown code page 'klingon' \\(known: utf8, gb,"
            ${APART_BIN} inspect --codepage klingon ${DATA}/realcad/as1-oc-214.stp)

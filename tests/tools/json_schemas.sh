@@ -16,6 +16,10 @@ for f in "$data"/*/assembly.yaml "$scratch/overlap.yaml"; do
   "$apart" inspect --json -q "$f" > "$out" || [ $? -eq 1 ]  # 1: defects, still a report
   inspected+=("$out")
 done
+# Overlap classes and units (issue 35): the two boxes as a unit; a bare STEP file with its defaults.
+"$apart" inspect --json -q --overlaps units "$scratch/overlap.yaml" > "$scratch/inspect-units.json"
+"$apart" inspect --json -q "$data/step-multi-file/assembly.step" > "$scratch/inspect-step-defaults.json"
+inspected+=("$scratch/inspect-units.json" "$scratch/inspect-step-defaults.json")
 for f in "$data"/{box-stack,peg-blind-hole,interlocked-three,2d-peg-in-slot,l-in-slot}/assembly.yaml; do
   out="$scratch/ndbg-$(basename "$(dirname "$f")").json"
   "$apart" ndbg --json -q "$f" > "$out"

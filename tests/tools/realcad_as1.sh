@@ -13,7 +13,7 @@ bnb=(--axes --solver bnb --param tool_bound=1 --param travel_bound=1 --param dom
 "$apart" plan -q --json "$data/realcad/as1.yaml" "${bnb[@]}" > "$scratch/plan.json"
 # The same from the bare STEP file, with the joints apart infers (before the clearance) in place of
 # the hand-written ones: inspect's list equals the annotations of as1.yaml, one for one.
-"$apart" inspect -q --json --no-contacts "$data/realcad/as1-oc-214.stp" > "$scratch/inspect.json" || [ $? -eq 1 ]
+"$apart" inspect -q --json --no-contacts --strict "$data/realcad/as1-oc-214.stp" > "$scratch/inspect.json" || [ $? -eq 1 ]
 /usr/bin/python3 - "$scratch/inspect.json" "$data/realcad/as1.yaml" <<'PY'
 import json, re, sys
 inferred = sorted(tuple(j["parts"]) for j in json.load(open(sys.argv[1]))["inferred_joints"])
