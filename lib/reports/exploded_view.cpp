@@ -1,8 +1,8 @@
 // apart explode: the exploded view of a plan as a glTF 2.0 scene (one node per part, named, with
 // its own colour) and an animation that moves each part in plan order along its removal
 // direction (a two-step move: its first move, then the direction), one second per step, by a
-// distance that clears the assembly (1.5 times the diagonal of its bounding box; once more for
-// each later part leaving the same way, so that parts taken along one direction end up apart). The .gltf
+// distance that clears the assembly by a gap, and clears the parts already out that way whose
+// footprints across the direction meet its own (parts taken out side by side stay side by side). The .gltf
 // embeds its buffer, so it opens alone in any glTF viewer (Blender, online viewers); index.html
 // beside it is a page with the scene, a step slider, play/pause and the steps' part, tool and
 // direction, three.js inline (viewer/), that opens from disk; --png takes a picture of it through
@@ -317,21 +317,42 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
                                                             " step" + (n == 1 ? "" : "s") + " (give 0 to " + std::to_string(n) + ")");
   std::vector<double> reach_of(n, 0);
   {
-    std::map<std::string, double> stacked;  // per direction: how far out the stack already reaches
+    // Per direction, the parts already out: their footprint across the direction (a box in two
+    // axes perpendicular to it) and how far out they reach along it. A part goes just beyond the
+    // product, and beyond those only whose footprints meet its own (with the spacing as margin):
+    // screws taken out side by side sit side by side, not in a column (issue 35: the product kept
+    // large in the frame).
+    struct Out {
+      std::array<double, 4> footprint;  // [a_min, a_max, b_min, b_max]
+      double end;
+    };
+    std::map<std::string, std::vector<Out>> stacked;
     for (size_t k = n; k-- > 0;) {
       auto index = assembly.find(steps[k].part);
       if (!index) continue;  // named below, with the step
       const Vec3& d = steps[k].direction;
       const std::array<double, 3> unit = unit_doubles(d);
       const double u[3] = {unit[0], unit[1], unit[2]};
+      // Two axes across u: any vector not along u, made perpendicular, then their cross product.
+      double a[3] = {std::abs(u[0]) < 0.9 ? 1.0 : 0.0, std::abs(u[0]) < 0.9 ? 0.0 : 1.0, 0.0};
+      const double along_a = a[0] * u[0] + a[1] * u[1] + a[2] * u[2];
+      for (int i = 0; i < 3; ++i) a[i] -= along_a * u[i];
+      const double length = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      for (double& x : a) x /= length;
+      const double b[3] = {u[1] * a[2] - u[2] * a[1], u[2] * a[0] - u[0] * a[2], u[0] * a[1] - u[1] * a[0]};
       double assembly_front = -1e300;
       for (const Part& part : assembly.parts) assembly_front = std::max(assembly_front, extent(part, u)[1]);
-      const auto own = extent(assembly.parts[*index], u);
-      const std::string key = to_string(primitive(d));
-      const bool first = !stacked.count(key);
-      const double start = (first ? assembly_front + gap : stacked[key] + spacing(own[1] - own[0]));
-      reach_of[k] = start - own[0];  // its nearest side just beyond the product or the stack
-      stacked[key] = start + (own[1] - own[0]);
+      const Part& moving = assembly.parts[*index];
+      const auto own = extent(moving, u), across_a = extent(moving, a), across_b = extent(moving, b);
+      const double margin = spacing(own[1] - own[0]);
+      double start = assembly_front + gap;
+      std::vector<Out>& out = stacked[to_string(primitive(d))];
+      for (const Out& o : out)
+        if (across_a[0] < o.footprint[1] + margin && o.footprint[0] < across_a[1] + margin && across_b[0] < o.footprint[3] + margin &&
+            o.footprint[2] < across_b[1] + margin)
+          start = std::max(start, o.end + margin);
+      reach_of[k] = start - own[0];  // its nearest side just beyond the product or the parts in its way
+      out.push_back({{across_a[0], across_a[1], across_b[0], across_b[1]}, start + (own[1] - own[0])});
     }
   }
   const double distance = n ? *std::max_element(reach_of.begin(), reach_of.end()) : 0;
