@@ -143,6 +143,7 @@ TriangleMesh mesh_from_arrays(const py::array_t<double, py::array::c_style | py:
                               const std::string& part) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 3) throw InputError("part '" + part + "': vertices must be an N x 3 array");
   if (triangles.ndim() != 2 || triangles.shape(1) != 3) throw InputError("part '" + part + "': triangles must be an M x 3 array");
+  if (triangles.shape(0) == 0) throw InputError("part '" + part + "': no triangles: no solid");
   TriangleMesh m;
   auto v = vertices.unchecked<2>();
   for (py::ssize_t i = 0; i < vertices.shape(0); ++i) {

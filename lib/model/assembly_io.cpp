@@ -117,6 +117,7 @@ class Reader {
         else fail(f, "face is not a planar simple polygon");
       }
     }
+    if (mesh.triangles.empty()) fail(node, "inline mesh has no faces: no solid");
     weld_equal_vertices(mesh);
     return mesh;
   }

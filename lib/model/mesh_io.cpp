@@ -293,8 +293,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& text, const Rep
     if (pos + n > text.size()) throw_input_error(path, 0, "truncated PLY body");
     const char* p = text.data() + pos;
     pos += n;
-    if (type == "float" || type == "float32") return rational_from_double(load_binary<float>(p, big));
-    if (type == "double" || type == "float64") return rational_from_double(load_binary<double>(p, big));
+    try {
+      if (type == "float" || type == "float32") return rational_from_double(load_binary<float>(p, big));
+      if (type == "double" || type == "float64") return rational_from_double(load_binary<double>(p, big));
+    } catch (const std::invalid_argument&) {  // NaN or infinity
+      throw_input_error(path, 0, "a non-finite number (NaN or infinity) in the binary PLY body at byte " + std::to_string(pos - n));
+    }
     if (type == "char" || type == "int8") return Rational(static_cast<int>(load_binary<int8_t>(p, big)));
     if (type == "uchar" || type == "uint8") return Rational(static_cast<unsigned>(load_binary<uint8_t>(p, big)));
     if (type == "short" || type == "int16") return Rational(static_cast<int>(load_binary<int16_t>(p, big)));

@@ -56,6 +56,8 @@ def test_hostile_assemblies_from_meshes_are_refused():
     v, t = box((0, 0, 0), (1, 1, 1))
     with pytest.raises(apart.InputError, match="duplicate part name 'a'"):
         apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}, {"name": "a", "vertices": v + 2, "triangles": t}])
+    with pytest.raises(apart.InputError, match="part 'a': no triangles: no solid"):  # was an IndexError inside
+        apart.assembly_from_meshes([{"name": "a", "vertices": np.zeros((0, 3)), "triangles": np.zeros((0, 3), dtype=np.int64)}])
     with pytest.raises(apart.InputError, match="unknown units 'parsec'"):
         apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}], units="parsec")
     one = apart.assembly_from_meshes([{"name": "a", "vertices": v, "triangles": t}, {"name": "b", "vertices": v + [0, 0, 1], "triangles": t}])

@@ -190,6 +190,16 @@ if(APART_WITH_STEP)
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)
 endif()
+# Issue 34: internal errors (exit 3) on hostile files, now exit 2 naming the file: an inline mesh
+# with no faces (a range check inside the topology check), a binary PLY with a NaN coordinate, and
+# merge reading a device (it hung on /dev/zero).
+add_test(NAME cli.bad.mesh_inline_empty COMMAND bash ${EXPECT} 2 "mesh-inline-empty.yaml:4: inline mesh has no faces: no solid"
+         ${APART_BIN} inspect ${BAD}/mesh-inline-empty.yaml)
+add_test(NAME cli.bad.mesh_nan_binary_ply COMMAND bash ${EXPECT} 2 "nan-binary.ply: a non-finite number \\(NaN or infinity\\) in the binary PLY body at byte 205"
+         ${APART_BIN} inspect ${BAD}/mesh-nan-binary-ply.yaml)
+add_test(NAME cli.bad.merge_from_a_device COMMAND bash ${EXPECT} 2 "/dev/zero: result store is not a regular file"
+         ${APART_BIN} merge ${CMAKE_CURRENT_BINARY_DIR}/merged-from-device.jsonl /dev/zero)
+set_tests_properties(cli.bad.merge_from_a_device PROPERTIES TIMEOUT 30)
 # Issue 34: wrong answers with exit 0 and options not honoured, now refused (exit 2).
 add_test(NAME cli.bad.stdout_full COMMAND bash ${EXPECT} 2 "cannot write the output: No space left on device"
          bash -c "'${APART_BIN}' plan --json '${DATA}/box-stack/assembly.yaml' > /dev/full")

@@ -1,0 +1,4 @@
+units: mm
+parts:
+  - name: a
+    mesh: {vertices: [], faces: []}

@@ -1,0 +1,4 @@
+units: mm
+parts:
+  - name: t
+    mesh: nan-binary.ply
