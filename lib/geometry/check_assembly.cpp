@@ -1,4 +1,5 @@
 #include "geometry/check_assembly.h"
+#include "geometry/box_pairs.h"
 
 #include "core/parallel.h"
 
@@ -20,18 +21,33 @@ struct OverlapMemo::Entry {
 OverlapMemo::OverlapMemo() = default;
 OverlapMemo::~OverlapMemo() = default;
 
+namespace {
+// FNV-1a over the meshes' sizes, their triangles and the low limbs of every coordinate's
+// numerator and denominator: equal meshes hash equal; the exact comparison decides.
+uint64_t mesh_hash(const TriangleMesh& m, uint64_t h = 1469598103934665603ull) {
+  auto mix = [&](uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+  mix(m.vertices.size()), mix(m.triangles.size());
+  for (const auto& t : m.triangles) mix(t[0]), mix((uint64_t(t[1]) << 32) | t[2]);
+  for (const Vec3& v : m.vertices)
+    for (int k = 0; k < 3; ++k) mix(mpz_get_ui(v[k].get_num_mpz_t())), mix(mpz_get_ui(v[k].get_den_mpz_t()));
+  return h;
+}
+}  // namespace
+
 std::optional<std::pair<Rational, std::string>> OverlapMemo::find(const TriangleMesh& a, const TriangleMesh& b) const {
+  const uint64_t key = mesh_hash(b, mesh_hash(a));
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& e : entries_)
-    if (e->a.triangles.size() == a.triangles.size() && e->b.triangles.size() == b.triangles.size() && e->a == a && e->b == b)
-      return std::make_pair(e->volume, e->where);
+  const auto [from, to] = entries_.equal_range(key);
+  for (auto it = from; it != to; ++it)
+    if (it->second->a == a && it->second->b == b) return std::make_pair(it->second->volume, it->second->where);
   return std::nullopt;
 }
 
 void OverlapMemo::add(const TriangleMesh& a, const TriangleMesh& b, const Rational& volume, const std::string& where) {
+  const uint64_t key = mesh_hash(b, mesh_hash(a));
   auto entry = std::make_unique<Entry>(Entry{a, b, volume, where});
   std::lock_guard<std::mutex> lock(mutex_);
-  entries_.push_back(std::move(entry));
+  entries_.emplace(key, std::move(entry));
 }
 
 namespace {
@@ -122,9 +138,10 @@ class Checker {
     // Part pairs on every core, a chunk at a time (progress from this thread between chunks);
     // each pair's outcome lands in its own slot and is recorded in pair order, so the result
     // does not depend on the threads.
-    std::vector<std::pair<size_t, size_t>> pairs;
+    std::vector<std::optional<Box3>> part_boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
-      for (size_t j = i + 1; j < a_.parts.size(); ++j) pairs.emplace_back(i, j);
+      for (const Box3& b : boxes[i]) part_boxes[i] = part_boxes[i] ? union_box(*part_boxes[i], b) : b;
+    const std::vector<std::pair<size_t, size_t>> pairs = candidate_pairs(part_boxes);
     constexpr size_t kChunk = 16;
     for (size_t from = 0; from < pairs.size(); from += kChunk) {
       o_.report.progress("check: part pairs", from, pairs.size());
@@ -208,8 +225,10 @@ class Checker {
           if (area != 0) result_.solids_overlaps.push_back({i, s, t, area, ""});
         }
     }
+    std::vector<std::optional<Box3>> part_boxes(a_.parts.size());
     for (size_t i = 0; i < a_.parts.size(); ++i)
-      for (size_t j = i + 1; j < a_.parts.size(); ++j) {
+      if (!a_.parts[i].placed_polygons.empty()) part_boxes[i] = polygon_box(a_.parts[i].placed_polygons);
+    for (const auto& [i, j] : candidate_pairs(part_boxes)) {
         std::vector<Polygon2> pi, pj;
         for (size_t s = 0; s < a_.parts[i].placed_polygons.size(); ++s)
           if (sound(i, s)) pi.push_back(a_.parts[i].placed_polygons[s]);
@@ -223,6 +242,22 @@ class Checker {
         }
         if (o_.contacts) add_contact(i, j, internal::contact_2(pi, pj));
       }
+  }
+
+  // Part pairs whose boxes may meet (geometry/box_pairs.h), or every pair (CheckOptions::
+  // broad_phase off: the reference the broad phase is tested against).
+  std::vector<std::pair<size_t, size_t>> candidate_pairs(const std::vector<std::optional<Box3>>& part_boxes) const {
+    if (o_.broad_phase) return meeting_box_pairs(part_boxes);
+    std::vector<std::pair<size_t, size_t>> all;
+    for (size_t i = 0; i < part_boxes.size(); ++i)
+      for (size_t j = i + 1; j < part_boxes.size(); ++j) all.emplace_back(i, j);
+    return all;
+  }
+
+  static Box3 union_box(const Box3& a, const Box3& b) {
+    Box3 u = a;
+    for (int k = 0; k < 3; ++k) u.min[k] = std::min(u.min[k], b.min[k]), u.max[k] = std::max(u.max[k], b.max[k]);
+    return u;
   }
 
   void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {

@@ -10,7 +10,9 @@
 #include "model/finding.h"
 
 #include <memory>
+#include <cstdint>
 #include <mutex>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -74,7 +76,9 @@ class OverlapMemo {
 
  private:
   mutable std::mutex mutex_;
-  std::vector<std::unique_ptr<Entry>> entries_;
+  // By a hash of the two meshes' exact coordinates: a scan comparing meshes was quadratic in the
+  // pairs (a 1,000-box grid's 2,700 touching pairs spent 18 % of the check in mpq_equal).
+  std::unordered_multimap<uint64_t, std::unique_ptr<Entry>> entries_;
 };
 
 struct CheckOptions {
@@ -82,6 +86,9 @@ struct CheckOptions {
   bool within_parts = true;      // solids of one part that interpenetrate (AssemblyCheck::solids_overlaps)
   Reporter report;               // stage "check": part pairs done
   OverlapMemo* memo = nullptr;   // reuse and record exact overlap volumes (none: compute each)
+  // Only part pairs whose bounding boxes may meet (geometry/box_pairs.h); off: every pair, the
+  // reference for the tests.
+  bool broad_phase = true;
 };
 
 // Runs the topological checks (model/check_topology.h) and the geometric ones.
