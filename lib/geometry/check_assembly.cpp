@@ -154,6 +154,8 @@ class Checker {
         else add_contact(i, j, outcomes[k].contact);
       }
     }
+    if (pairs.empty() && a_.parts.size() > 1)  // the progress says nothing of 0 of 0: a line that the pairs are done
+      o_.report.message("check", "part pairs: none whose bounding boxes meet");
     o_.report.progress("check: part pairs", pairs.size(), pairs.size());
   }
 
