@@ -18,7 +18,10 @@ for f in "$data"/*/assembly.yaml "$scratch/overlap.yaml"; do
 done
 # Overlap classes and units (issue 35): the two boxes as a unit; a bare STEP file with its defaults.
 "$apart" inspect --json -q --overlaps units "$scratch/overlap.yaml" > "$scratch/inspect-units.json"
-"$apart" inspect --json -q "$data/step-multi-file/assembly.step" > "$scratch/inspect-step-defaults.json"
+# (STEP through OpenCASCADE: its caches read as leaks under LeakSanitizer, as scripts/sanitize.sh says;
+# leak checks off for these two commands alone, ignored outside a sanitizer build.)
+nostepleaks=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
+ASAN_OPTIONS=$nostepleaks "$apart" inspect --json -q "$data/step-multi-file/assembly.step" > "$scratch/inspect-step-defaults.json"
 inspected+=("$scratch/inspect-units.json" "$scratch/inspect-step-defaults.json")
 for f in "$data"/{box-stack,peg-blind-hole,interlocked-three,2d-peg-in-slot,l-in-slot}/assembly.yaml; do
   out="$scratch/ndbg-$(basename "$(dirname "$f")").json"
@@ -41,7 +44,7 @@ plan budget "$data/giri2019-cylinder/assembly.yaml" --solver bnb --node-limit 1
 plan budget-exact "$data/giri2019-cylinder/assembly.yaml" --solver exact --node-limit 3
 plan tool-changes "$data/box-stack/assembly.yaml" --objective tool-changes
 plan units "$scratch/overlap.yaml" --overlaps units  # the two boxes as one unit
-plan step-defaults "$data/step-multi-file/assembly.step"  # a bare STEP input: input.defaults
+ASAN_OPTIONS=$nostepleaks plan step-defaults "$data/step-multi-file/assembly.step"  # a bare STEP input: input.defaults
 graphs=()
 graph() {  # NAME ARGS...
   local name=$1; shift
