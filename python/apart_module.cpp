@@ -362,7 +362,7 @@ PYBIND11_MODULE(apart, m) {
     py::list units;  // parts planned as one unit (pipeline/overlap_units.h)
     if (assembly)
       for (const Assembly::OverlapUnit& u : assembly->overlap_units)
-        units.append(py::dict(py::arg("name") = u.name, py::arg("parts") = u.parts, py::arg("overlap_volume") = format_rational(u.volume)));
+        units.append(py::dict(py::arg("name") = u.name, py::arg("parts") = u.parts, py::arg("overlap_volume") = format_rational(u.volume())));
     out["units"] = units;
     return out;
   }, py::arg("path"), py::arg("on_message") = py::none(),

@@ -164,10 +164,7 @@ nlohmann::json to_json(const Assembly& a, const std::vector<PartSummary>& parts,
   for (const OverlapClass& c : overlap_classes(a, check))
     out["overlap_classes"].push_back({{"parts", {c.first, c.second}}, {"class", c.kind}, {"detail", c.detail},
                                       {"volume", to_double(c.volume)}, {"volume_exact", format_rational(c.volume)}});
-  out["units_planned"] = nlohmann::json::array();
-  for (const Assembly::OverlapUnit& u : a.overlap_units)
-    out["units_planned"].push_back({{"name", u.name}, {"parts", u.parts}, {"overlap_volume", to_double(u.volume)},
-                                    {"overlap_volume_exact", format_rational(u.volume)}});
+  out["units_planned"] = overlap_units_json(a);
   out["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : check.overlaps)
     out["overlaps"].push_back({{"parts", {a.parts[o.first].name, a.parts[o.second].name}},

@@ -1,6 +1,7 @@
 // apart plan: a disassembly plan from the blocking table by a chosen solver, printed readably
 // or as JSON; the search tree as DOT for the tree searches.
 #include "commands.h"
+#include "json_output.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -73,12 +74,11 @@ int run(const Options& o) {
   if (!defaults.empty())
     for (const std::string& name : bare_step_solver_params(o.solver))
       if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
-  if (!default_params.empty())
-    report.message("defaults", "the branch-and-bound's bounds beyond the paper: --param " + [&] {
-      std::string joined;
-      for (const std::string& p : default_params) joined += (joined.empty() ? "" : " --param ") + p;
-      return joined;
-    }() + " (a --param of its own name sets one)");
+  if (!default_params.empty()) {
+    std::string flags;
+    for (const std::string& p : default_params) flags += " --param " + p;
+    report.message("defaults", "the branch-and-bound's bounds beyond the paper:" + flags + " (a --param of its own name sets one)");
+  }
   try {
     info = &find_solver(o.solver);
     params = Params(info->params, given_params, o.solver);
@@ -144,13 +144,7 @@ int run(const Options& o) {
       input["defaults"] = taken;
     }
     out["input"] = input;
-    if (loaded.assembly && !loaded.assembly->overlap_units.empty()) {  // pipeline/overlap_units.h
-      nlohmann::json units = nlohmann::json::array();
-      for (const Assembly::OverlapUnit& u : loaded.assembly->overlap_units)
-        units.push_back({{"name", u.name}, {"parts", u.parts}, {"overlap_volume", to_double(u.volume)},
-                         {"overlap_volume_exact", format_rational(u.volume)}});
-      out["units"] = units;
-    }
+    if (loaded.assembly && !loaded.assembly->overlap_units.empty()) out["units"] = overlap_units_json(*loaded.assembly);
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     if (!selective_note.empty()) out["note"] = selective_note;
@@ -165,7 +159,7 @@ int run(const Options& o) {
         std::string parts;
         for (const std::string& p : u.parts) parts += (parts.empty() ? "" : ", ") + p;
         char volume[32];
-        std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume));
+        std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume()));
         std::cout << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
                   << loaded.assembly->units << "^" << loaded.assembly->dimension << " with no joint to explain it)\n";
       }

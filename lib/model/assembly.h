@@ -119,8 +119,12 @@ struct Assembly {
   struct OverlapUnit {
     std::string name;
     std::vector<std::string> parts;
-    Rational volume;
     std::vector<OverlapPair> pairs;  // the unexplained overlaps that made it
+    Rational volume() const {        // of those overlaps, exact
+      Rational sum = 0;
+      for (const OverlapPair& p : pairs) sum += p.volume;
+      return sum;
+    }
     friend bool operator==(const OverlapUnit&, const OverlapUnit&) = default;
   };
   std::vector<OverlapUnit> overlap_units;

@@ -105,7 +105,6 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
     size_t listed = 0, count = 0;
     for (const Overlap* o : unexplained) {
       if (groups.find(o->first) != root) continue;
-      unit.volume += o->measure;
       unit.pairs.push_back({assembly.parts[o->first].name, assembly.parts[o->second].name, o->measure});
       ++count;
       if (listed++ < 4)

@@ -355,9 +355,9 @@ class Importer {
            lower.rfind("open cascade step translator", 0) == 0;
   }
 
-  // The translation and the mesher run first in a forked child (step/opencascade_child.h); the
-  // translation then runs here as well, on the parsed model (twice its time: small beside the
-  // tessellation), the triangulations come back from the child.
+  // The reading and the translation run first in a forked child (step/opencascade_child.h), then
+  // here as well (twice their time: small beside the tessellation); the mesher runs only in a
+  // child, its triangulations come back. A child killed by a signal refuses the file.
   void refuse_a_crash(const std::optional<std::string>& signal, const std::string& doing, const std::string& product = "") {
     if (signal)
       throw_input_error(path_, 0, "OpenCASCADE crashed " + doing + " this STEP file" + (product.empty() ? "" : " (product '" + product + "')") +

@@ -53,7 +53,7 @@ TEST(OverlapUnits, AnUnexplainedPairBecomesOneUnitWithItsExactVolume) {
   ASSERT_EQ(a.overlap_units.size(), 1u);
   EXPECT_EQ(a.overlap_units[0].name, "a+b");
   EXPECT_EQ(a.overlap_units[0].parts, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(a.overlap_units[0].volume, 1);  // [1,2]^3, exactly
+  EXPECT_EQ(a.overlap_units[0].volume(), 1);  // [1,2]^3, exactly
   EXPECT_EQ(a.parts[0].solids.size(), 2u);
   EXPECT_EQ(a.parts[0].placed_solids, a.parts[0].solids) << "in assembly coordinates";
   // e was threaded into b, now into the unit.
@@ -85,7 +85,7 @@ targets: [r]
   a.annotations.push_back({"fit", "p", "r", 0, Vec3{1, 0, 0}});  // between two parts of one unit: meaningless now
   ASSERT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 1u);
   EXPECT_EQ(names(a), (std::vector<std::string>{"p+q+r", "s"})) << "s only touches r";
-  EXPECT_EQ(a.overlap_units[0].volume, 2);  // p-q and q-r, one each
+  EXPECT_EQ(a.overlap_units[0].volume(), 2);  // p-q and q-r, one each
   EXPECT_TRUE(a.annotations.empty());
   EXPECT_EQ(a.targets, (std::vector<std::string>{"p+q+r"}));
 }
