@@ -192,6 +192,17 @@ void snapshot(const std::string& page, int step, const std::string& png) {
     throw_input_error(png, 0, "headless Chromium did not write the picture (" + browser + ")");
 }
 
+// three.js writes a material's name into its shaders' source ("#define SHADER_NAME <name>"), so a
+// line break or a backslash there broke the program and nothing was drawn. A material's name is
+// only a label: printable ASCII without the backslash, the rest as '_'. (Nodes and meshes keep the
+// part's name as written; the viewer matches parts by it.)
+std::string shader_safe(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (c < 0x20 || c > 0x7e || c == '\\') c = '_';
+  return out;
+}
+
 std::string base64(const std::vector<unsigned char>& data) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -280,7 +291,7 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     const double c = 0.75, m = 0.2;
     double table[6][3] = {{c, x * c, 0}, {x * c, c, 0}, {0, c, x * c}, {0, x * c, c}, {x * c, 0, c}, {c, 0, x * c}};
     for (int k = 0; k < 3; ++k) rgb[k] = table[sector % 6][k] + m, colours.back()[k] = rgb[k];
-    materials.push_back({{"name", part.name},
+    materials.push_back({{"name", shader_safe(part.name)},
                          {"pbrMetallicRoughness", {{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1.0}}, {"metallicFactor", 0.1},
                                                    {"roughnessFactor", 0.7}}},
                          {"doubleSided", true}});

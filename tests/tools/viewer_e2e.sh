@@ -72,6 +72,18 @@ items=$(grep -o '<ol id="order">.*</ol>' <<< "$dom" | grep -o '<li' | wc -l)
 test "$items" -eq 3 || { echo "hostile names: the order list has $items of the plan's 3 steps"; exit 1; }
 grep -q '&lt;!--&lt;script&gt;alert(1)&lt;/script&gt;' <<< "$dom" || { echo "hostile names: the name is not shown as text"; exit 1; }
 echo "hostile names: the page loads at step 2 and lists all $items steps, names as text"
+# A line break inside a name (issue 34): three.js writes material names into its shaders, and the
+# page drew no part at all though labels, steps and data-loaded were right. Look at the picture.
+cat > "$scratch/newline.yaml" <<'YAML'
+units: mm
+parts:
+  - {name: base, box: [[0, 0, 0], [10, 10, 1]]}
+  - {name: "x\ny", box: [[0, 0, 1], [10, 10, 2]]}
+  - {name: "lid\\", box: [[0, 0, 2], [10, 10, 3]]}
+YAML
+"$apart" plan --json --cube --fixed base "$scratch/newline.yaml" > "$scratch/newline.json" 2>/dev/null
+"$apart" explode "$scratch/newline.yaml" "$scratch/newline.json" --out "$scratch/newline" --png "$scratch/newline.png" > /dev/null
+python3 "$(dirname "$0")/png_check.py" "$scratch/newline.png" --size 1600x1000 --min-share 0.4 || { echo "a name with a line break: no parts drawn"; exit 1; }
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
   "file://$scratch/page/index.html?step=0&figure=1" >/dev/null 2>&1
 timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
