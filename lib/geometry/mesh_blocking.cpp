@@ -258,6 +258,9 @@ struct ExactBoundary::Impl {
     std::vector<std::array<size_t, 3>> faces;
   };
   std::vector<PartBoundary> parts;
+  // Whether two parts' closed bounding boxes meet (part * parts + part). A local witness is a
+  // point the two boundaries share, so parts whose boxes are apart are settled by a global one.
+  std::vector<char> boxes_meet;
 };
 
 ExactBoundary::ExactBoundary(const Assembly& assembly) {
@@ -286,6 +289,24 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
     }
     impl->parts.push_back(std::move(boundary));
   }
+  const size_t n = impl->parts.size();
+  std::vector<std::array<Z, 3>> lo(n), hi(n);
+  std::vector<char> empty(n, 1);
+  for (size_t i = 0; i < n; ++i)
+    for (const auto& v : impl->parts[i].vertices) {
+      for (int k = 0; k < 3; ++k)
+        if (empty[i] || v[k] < lo[i][k]) lo[i][k] = v[k];
+      for (int k = 0; k < 3; ++k)
+        if (empty[i] || v[k] > hi[i][k]) hi[i][k] = v[k];
+      empty[i] = 0;
+    }
+  impl->boxes_meet.assign(n * n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      bool meet = !empty[i] && !empty[j];
+      for (int k = 0; k < 3 && meet; ++k) meet = lo[i][k] <= hi[j][k] && lo[j][k] <= hi[i][k];
+      impl->boxes_meet[i * n + j] = meet;
+    }
   impl_ = std::move(impl);
 }
 
@@ -424,7 +445,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         const ProjectedFace &a = faces[entry.info()], &bf = faces[exit.info()];
         if (a.part == bf.part || a.top < bf.bottom) return;  // same part, or entry a entirely behind exit b
         Relation& r = relations_[a.part * parts_ + bf.part];
-        if (r == Relation::local) return;
+        if (r == Relation::local || (r == Relation::global && !b.boxes_meet[a.part * parts_ + bf.part])) return;
         Witness w = witness(a, bf);
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;
