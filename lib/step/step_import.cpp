@@ -1,5 +1,6 @@
 #include "step/step_import.h"
 
+#include "step/brep_healing.h"
 #include "step/opencascade_child.h"
 
 #include "model/step_code_page.h"
@@ -7,6 +8,7 @@
 #include "core/error.h"
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
 #include <Standard_Version.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
@@ -390,6 +392,63 @@ class Importer {
       refuse_a_crash(meshing.signal, "tessellating", meshing.crashed_on ? label_name(products[*meshing.crashed_on]) : "");
     meshed_in_a_child_ = meshing.isolated;
     for (const auto& [index, note] : meshing.notes) options_.report.message("step", "product '" + label_name(products[index]) + "': " + note);
+    for (const TDF_Label& product : products) heal_if_open(product);
+  }
+
+  static size_t untriangulated_faces(const TopoDS_Shape& shape) {
+    size_t count = 0;
+    for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
+      TopLoc_Location location;
+      count += BRep_Tool::Triangulation(TopoDS::Face(f.Current()), location).IsNull();
+    }
+    return count;
+  }
+
+  static size_t faces_outside_solids(const TopoDS_Shape& shape) {
+    size_t count = 0;
+    for (TopExp_Explorer f(shape, TopAbs_FACE, TopAbs_SOLID); f.More(); f.Next()) ++count;
+    return count;
+  }
+
+  // A product whose B-rep would not tessellate to closed solids (faces outside any solid, edges
+  // on one face only, faces the mesher left empty) is healed (brep_healing.h) and meshed again;
+  // the healing runs in a child first, as the reader does. What is still no solid is said.
+  void heal_if_open(const TDF_Label& product) {
+    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
+    // (Without a child the products are meshed later, one by one: no face is empty yet.)
+    const size_t loose = faces_outside_solids(shape), open = free_edges(shape),
+                 empty = meshed_in_a_child_ ? untriangulated_faces(shape) : 0;
+    if (loose == 0 && open == 0 && empty == 0) return;
+    const std::string name = label_name(product);
+    refuse_a_crash(crash_in_a_child([&] {
+                     TopoDS_Shape copy = BRepBuilderAPI_Copy(shape).Shape();
+                     heal_brep(copy);
+                     BRepMesh_IncrementalMesh(copy, options_.linear_deflection, false, options_.angular_deflection, false);
+                   }),
+                   "healing", name);
+    // On a copy: the product's own faces keep their triangulations in case healing does not help.
+    TopoDS_Shape healed = BRepBuilderAPI_Copy(shape).Shape();
+    const BrepHealing healing = heal_brep(healed);
+    if (meshed_in_a_child_) {
+      const ChildMeshing meshing = mesh_in_a_child({healed}, [&](const TopoDS_Shape& s) { return mesh_product(s); });
+      if (!meshing.signal.empty()) refuse_a_crash(meshing.signal, "tessellating", name);
+    } else {
+      mesh_product(healed);
+    }
+    const size_t loose_after = faces_outside_solids(healed), empty_after = meshed_in_a_child_ ? untriangulated_faces(healed) : 0;
+    std::string said = "the B-rep has " + std::to_string(loose) + " faces outside solids, " + std::to_string(open) +
+                       " edges on one face only, " + std::to_string(empty) + " faces the mesher left empty";
+    for (const std::string& step : healing.steps) said += "; " + step;
+    const bool better = loose_after + healing.free_edges_after + empty_after < loose + open + empty;
+    if (!better) {
+      options_.report.message("step", "product '" + name + "': " + said + "; healing closed none of it: kept as read");
+      return;
+    }
+    said += "; now " + std::to_string(healing.solids_after) + " solid" + (healing.solids_after == 1 ? "" : "s") + ", " +
+            std::to_string(healing.free_edges_after) + " edges on one face only, " + std::to_string(empty_after) + " faces empty";
+    if (loose_after > 0) said += "; " + std::to_string(loose_after) + " faces bound no solid and are left out";
+    options_.report.message("step", "product '" + name + "': " + said);
+    healed_[product_key(product)] = healed;
   }
 
   // OpenCASCADE's mesher leaves a face it fails on without a triangulation, and the solid open
@@ -429,8 +488,9 @@ class Importer {
   const std::vector<std::vector<std::array<gp_Pnt, 3>>>& product_solids(const TDF_Label& product) {
     auto found = meshed_.find(product_key(product));
     if (found != meshed_.end()) return found->second;
-    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(product);
-    if (!meshed_in_a_child_) {
+    const auto healed = healed_.find(product_key(product));
+    TopoDS_Shape shape = healed != healed_.end() ? healed->second : XCAFDoc_ShapeTool::GetShape(product);
+    if (!meshed_in_a_child_ && healed == healed_.end()) {
       const std::string note = mesh_product(shape);
       if (!note.empty()) options_.report.message("step", "product '" + label_name(product) + "': " + note);
     }
@@ -725,6 +785,7 @@ class Importer {
   Handle(XCAFDoc_ShapeTool) shapes_;
   std::map<std::string, std::vector<std::vector<std::array<gp_Pnt, 3>>>> meshed_;
   bool meshed_in_a_child_ = false;  // the triangulations are on the faces already
+  std::map<std::string, TopoDS_Shape> healed_;  // by product_key: healed B-reps, meshed
   double chord_error_ = 0;  // the largest of the faces' triangulations (OpenCASCADE measures it)
   std::map<std::string, int> occurrences_;
   std::map<std::string, int> sub_occurrences_;  // subassembly instances per product

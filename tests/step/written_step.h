@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+class TopoDS_Shape;
+
 namespace apart::test {
 
 struct StepSolid {
@@ -18,7 +20,16 @@ struct StepSolid {
   std::vector<Cylinder> holes;
   bool tube = false;
   double centre[2] = {0, 0}, z_from = 0, z_to = 0, outer = 0, inner = 0;
+  // With no box and no tube, a solid cylinder (centre, z_from to z_to, outer radius).
+  bool cylinder = false;
+  // How the B-rep is written, as exporters do: "solid"; "shell" (its closed shell, no solid: a
+  // surface model); "loose faces" (each face with edges of its own: unsewn); "open" (loose
+  // faces less the last); "reversed face" (a solid whose first face points inwards).
+  std::string brep = "solid";
 };
+
+// The B-rep of `solid` as written (the shape write_step puts in the file).
+TopoDS_Shape written_brep(const StepSolid& solid);
 
 // Writes `path` (AP214, names kept); throws std::runtime_error where OpenCASCADE fails.
 void write_step(const std::string& path, const std::vector<StepSolid>& solids);
