@@ -54,7 +54,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> PipelineFlags::giv
     std::vector<std::string> values;
     for (const Shorthand& h : shorthands_)
       if (h.on && h.shorthand->key == b.spec->key) values = {h.shorthand->value};
-    if (b.option->count() > 0) values = b.spec->arity == OptionArity::flag ? std::vector<std::string>{"true"} : b.values;
+    // A switch as CLI11 read it: "--connected=0" and "--subassemblies=false" turn it off (they were read as on).
+    if (b.option->count() > 0) values = b.spec->arity == OptionArity::flag ? std::vector<std::string>{b.on ? "true" : "false"} : b.values;
     if (!values.empty()) out.emplace_back(b.spec->key, std::move(values));
   }
   return out;
