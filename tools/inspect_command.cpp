@@ -73,7 +73,7 @@ std::vector<OverlapClass> overlap_classes(const Assembly& a, const AssemblyCheck
   std::vector<OverlapClass> out;
   auto joint_between = [&](const std::string& x, const std::string& y) -> const Annotation* {
     for (const Annotation& an : a.annotations)
-      if ((an.kind == "threaded" || an.kind == "fit") && ((an.first == x && an.second == y) || (an.first == y && an.second == x))) return &an;
+      if (explains_overlap(an) && ((an.first == x && an.second == y) || (an.first == y && an.second == x))) return &an;
     return nullptr;
   };
   auto overlapping_now = [&](const std::string& x, const std::string& y) {
@@ -220,11 +220,12 @@ void print_text(const Assembly& a, const std::vector<PartSummary>& parts, const 
               << " contact" << measure << " at " << c.where << "\n";
   }
   for (const Annotation& an : a.annotations)
-    std::cout << "  annotation: " << an.first << " " << an.kind << " into " << an.second
+    std::cout << "  annotation: " << an.first << " " << an.kind << (an.kind == "clip" ? " on " : " into ") << an.second
+              << (an.kind == "clip" ? " (its spring: it comes off first, what it holds stays until then)" : "")
               << (an.axis ? (an.kind == "fit" ? ", slides out along " : ", unscrews along ") + direction_text(*an.axis) : "") << "\n";
   for (const Overlap& o : check.overlaps)
     if (o.intended)
-      std::cout << "  intended interference (a threaded or fit annotation): " << a.parts[o.first].name << " - " << a.parts[o.second].name << ", volume "
+      std::cout << "  intended interference (a threaded, fit or clip annotation): " << a.parts[o.first].name << " - " << a.parts[o.second].name << ", volume "
                 << fixed_text(to_double(o.measure)) << " " << a.units << "^3\n";
   const std::vector<CoaxialFit> fits = coaxial_fits(a);
   if (!fits.empty()) {

@@ -15,6 +15,7 @@
 #include "planning/solver.h"
 #include "precedence/dot.h"
 
+#include <algorithm>
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
@@ -111,6 +112,19 @@ int run(const Options& o) {
   }
   if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
   SolveResult result = solve_and_validate(*info, params, problem, options);
+  // A bare STEP input that no sequence of single parts takes apart (proven) is planned again with
+  // subassembly steps, said: the Bambu hotend's heater block, nozzle and thermistor leave its
+  // heatsink only together, as a mechanic takes the hot end out whole.
+  const auto given = o.flags.given_values();
+  const bool subassemblies_given =
+      std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "subassemblies"; });
+  const bool subassembly_fallback = !defaults.empty() && !subassemblies_given && info->capabilities.subassemblies &&
+                                    allow_subassemblies_after_proof(*loaded.problem, result);
+  if (subassembly_fallback) {
+    report.message("defaults", "no plan removes one part at a time (proven): planned again with subassembly steps (a group that "
+                               "leaves in one piece is one step, as --subassemblies; --subassemblies=false keeps single parts)");
+    result = solve_and_validate(*info, params, problem, options);
+  }
   certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
     errno = 0;
@@ -141,6 +155,7 @@ int run(const Options& o) {
                        : std::vector<std::string>{loaded.assembly && !loaded.assembly->clearance.empty() ? loaded.assembly->clearance : "0"};
       if (default_budget) taken["time_limit"] = {std::to_string(static_cast<int>(kBareStepSeconds))};
       if (!default_params.empty()) taken["params"] = default_params;
+      if (subassembly_fallback) taken["subassemblies"] = {"1"};
       input["defaults"] = taken;
     }
     out["input"] = input;

@@ -73,7 +73,8 @@ void inspect_step(benchmark::State& state, const Case& c) {
 
 // `apart plan FILE.step` with no options (issue 35): the defaults for a STEP input, bnb with its
 // bounds beyond the paper and the default time limit, as the command line takes them. Counters: the
-// plan's steps (-1: none), proven (optimal or infeasible), the units of unexplained overlaps. The
+// plan's steps (-1: none), proven (optimal or infeasible), the units of unexplained overlaps,
+// whether subassembly steps were allowed after a proof that single parts do not come apart. The
 // issue's target: each under 20 s.
 void bare_step(benchmark::State& state, const std::string& file) {
   for (auto _ : state) {
@@ -82,13 +83,16 @@ void bare_step(benchmark::State& state, const std::string& file) {
         bare_step_defaults(file, [](const std::string&) { return false; }, /*planning=*/true);
     apply_input_defaults(o, defaults);
     o.input.path = APART_SOURCE_DIR "/datasets/" + file;
-    const LoadedProblem loaded = load_problem(o);
+    LoadedProblem loaded = load_problem(o);
     std::map<std::string, std::string> params;
     for (const std::string& p : bare_step_solver_params("bnb")) params[p] = "1";
     SolveOptions solve;
     solve.budget.seconds = kBareStepSeconds;
-    const SolveResult r = solve_and_validate("bnb", params, *loaded.problem, solve);
+    SolveResult r = solve_and_validate("bnb", params, *loaded.problem, solve);
+    const bool subassemblies = allow_subassemblies_after_proof(*loaded.problem, r);  // as apart plan does
+    if (subassemblies) r = solve_and_validate("bnb", params, *loaded.problem, solve);
     certify_solution(loaded, r);
+    state.counters["subassemblies"] = subassemblies ? 1 : 0;
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;

@@ -238,9 +238,16 @@ bool along(const DirectionCell& cell, const Vec3& axis) {
 
 void apply_annotations(BlockingTable& table, const Assembly& assembly) {
   for (const Annotation& a : assembly.annotations) {
-    if (a.kind != "threaded" && a.kind != "fit") continue;
+    if (!explains_overlap(a)) continue;
     auto first = assembly.find(a.first), second = assembly.find(a.second);
     if (!first || !second) continue;
+    if (a.kind == "clip") {  // springs off: free of what it holds, which stays while it is on
+      for (Scope s : {Scope::global, Scope::local}) {
+        table.add_blocker_everywhere(*second, s, *first);
+        for (size_t c = 0; c < table.cell_count(); ++c) table.remove_blocker(*first, c, s, *second);
+      }
+      continue;
+    }
     const bool fit = a.kind == "fit";
     for (Scope s : {Scope::global, Scope::local}) {
       table.add_blocker_everywhere(*second, s, *first);

@@ -264,7 +264,7 @@ class Checker {
 
   void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {
     const bool intended = std::any_of(a_.annotations.begin(), a_.annotations.end(), [&](const Annotation& an) {
-      return (an.kind == "threaded" || an.kind == "fit") && ((an.first == a_.parts[i].name && an.second == a_.parts[j].name) ||
+      return explains_overlap(an) && ((an.first == a_.parts[i].name && an.second == a_.parts[j].name) ||
                                        (an.first == a_.parts[j].name && an.second == a_.parts[i].name));
     });
     result_.overlaps.push_back({i, j, measure, where, intended});

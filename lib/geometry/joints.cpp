@@ -102,6 +102,16 @@ FastenerRole fastener_role(const std::string& name) {
   return FastenerRole::none;
 }
 
+bool spring_clip_name(const std::string& name) {
+  if (fastener_role(name) != FastenerRole::none) return false;
+  static const char* clips[] = {"clip", "clips", "springclip", "klammer", "federklammer", "halteklammer", "agrafe", "molla",
+                                "fermaglio", "grapa", "presilha"};
+  for (const std::string& w : words(name))
+    for (const char* c : clips)
+      if (w == c) return true;
+  return false;
+}
+
 namespace {
 
 // The fits of a part as a shaft or as a bore, tightest first (geometry/coaxial_fits.h).

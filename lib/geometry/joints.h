@@ -37,6 +37,11 @@ enum class FastenerRole { none, nut, screw, retainer, insert };
 // its host: it leaves only along its axis, out of the hole's open side; screws go into it).
 FastenerRole fastener_role(const std::string& name);
 
+// A spring clip by its name: "clip", "clips", "spring clip", "Klammer", "Federklammer",
+// "agrafe", "molla" as a word ("5_clips-1", the Bambu hotend's). Its overlap with a part it is on
+// is its spring (annotation kind "clip"); a retaining ring (an e-clip) is a retainer instead.
+bool spring_clip_name(const std::string& name);
+
 struct InferredJoint {
   std::string kind = "threaded";  // or "press_fit", or "fit" (an insert in its host, a nozzle in its block)
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)

@@ -32,6 +32,10 @@ struct Placement {
 // simplified CAD model leaves solid) and leaves it only along `axis`, which it must have: in
 // every other direction `second` blocks `first`, and `first` blocks `second` but along -axis.
 // Their overlap is meant to be there (beyond the seeds, which have no fits).
+// Kind "clip": `first` is a spring clip on `second`: their overlap is the clip's spring (its
+// preload), so `second` does not block `first` in any direction (the clip is pulled off the way
+// the rest of the assembly lets it go), and `first` blocks `second` in every direction (what it
+// holds stays until it is off). No axis (beyond the seeds).
 struct Annotation {
   std::string kind;
   std::string first, second;
@@ -39,6 +43,9 @@ struct Annotation {
   std::optional<Vec3> axis;
   friend bool operator==(const Annotation&, const Annotation&) = default;
 };
+
+// Whether an annotation states that its two parts' overlap is meant (a thread, a fit, a clip).
+inline bool explains_overlap(const Annotation& a) { return a.kind == "threaded" || a.kind == "fit" || a.kind == "clip"; }
 
 // A cylindrical face group of a part's B-rep, as a STEP file states it (floating point, placed in
 // assembly coordinates): the faces of one part on one cylinder (same axis line, radius and side),

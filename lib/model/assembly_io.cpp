@@ -411,12 +411,15 @@ class Reader {
     if (root["annotations"]) {
       if (!root["annotations"].IsSequence()) fail(root["annotations"], "annotations must be a list");
       for (const auto& n : root["annotations"]) {
-        allow_keys(n, {"threaded", "fit", "axis"}, "annotation");
-        if (n.IsMap() && n["threaded"] && n["fit"]) fail(n, "an annotation is threaded or fit, not both");
-        const std::string kind = n.IsMap() && n["fit"] ? "fit" : "threaded";
+        allow_keys(n, {"threaded", "fit", "clip", "axis"}, "annotation");
+        if (n.IsMap() && (!!n["threaded"] + !!n["fit"] + !!n["clip"]) > 1) fail(n, "an annotation is threaded, fit or clip, one of them");
+        const std::string kind = n.IsMap() && n["fit"] ? "fit" : n.IsMap() && n["clip"] ? "clip" : "threaded";
         const YAML::Node& pair = n[kind];
         if (!pair || !pair.IsSequence() || pair.size() != 2)
-          fail(n, kind == "fit" ? "fit annotation is [part, seat] with an axis" : "threaded annotation is [screw, threaded part]");
+          fail(n, kind == "fit"    ? "fit annotation is [part, seat] with an axis"
+                  : kind == "clip" ? "clip annotation is [clip, part it holds]"
+                                   : "threaded annotation is [screw, threaded part]");
+        if (kind == "clip" && n["axis"]) fail(n["axis"], "a clip annotation has no axis: it comes off whichever way the rest lets it");
         Annotation an{kind, text(pair[0]), text(pair[1]), n.Mark().line + 1};
         if (n["axis"]) {
           if (a.dimension != 3) fail(n["axis"], "a " + kind + " annotation's axis needs a 3D assembly");
@@ -427,7 +430,8 @@ class Reader {
         }
         for (const auto& name : {an.first, an.second})
           if (!names.count(name)) fail(n, "annotation names unknown part '" + name + "'");
-        if (an.first == an.second) fail(n, kind == "fit" ? "a part cannot be fitted into itself" : "a part cannot be threaded into itself");
+        if (an.first == an.second)
+          fail(n, kind == "fit" ? "a part cannot be fitted into itself" : kind == "clip" ? "a clip cannot hold itself" : "a part cannot be threaded into itself");
         a.annotations.push_back(an);
       }
     }

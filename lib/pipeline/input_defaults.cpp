@@ -1,6 +1,7 @@
 #include "pipeline/input_defaults.h"
 
 #include "pipeline/option_schema.h"
+#include "planning/why_not.h"
 
 #include <algorithm>
 #include <cctype>
@@ -64,6 +65,13 @@ Rational clearance_for_chord_error(double chord_error) {
   const double digits = std::ceil(half / std::pow(10.0, k - 1) * (1 - 1e-12));  // 1e-12: 0.026 stays 26, not 27
   const Rational count(static_cast<long>(digits));
   return k - 1 >= 0 ? Rational(count * scale) : Rational(count / scale);
+}
+
+bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result) {
+  if (result.plan || !result.stats.proven_optimal || problem.subassemblies() || problem.connected_required()) return false;
+  if (!why_not(problem).together) return false;
+  problem.allow_subassemblies(true);
+  return true;
 }
 
 }  // namespace apart

@@ -10,6 +10,8 @@
 #pragma once
 
 #include "pipeline/options.h"
+#include "planning/plan.h"
+#include "planning/problem.h"
 
 #include <functional>
 #include <string>
@@ -48,6 +50,12 @@ constexpr double kBareStepSeconds = 15;
 // products: as1 proven in 0.07 s (20 s without), the Hall-effect endstop board in 0.12 s and the
 // Daylight board in 0.007 s (neither within 60 s without). None for other solvers.
 std::vector<std::string> bare_step_solver_params(const std::string& solver);
+
+// After a bare STEP input's search proved that no plan of single parts exists: whether a group of
+// the parts left stuck leaves in one piece, and then subassembly steps are allowed on `problem`
+// (plan again: the Bambu hotend's heater block, nozzle and thermistor leave its heatsink only
+// together, as a mechanic takes the hot end out whole). False, and nothing changed, otherwise.
+bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result);
 
 // Half of the chord error, rounded up to two significant digits (0.051417 -> 0.026).
 Rational clearance_for_chord_error(double chord_error);

@@ -2,6 +2,7 @@
 
 #include "core/union_find.h"
 #include "geometry/check_assembly.h"
+#include "geometry/joints.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -71,6 +72,21 @@ bool passes_through(Assembly& assembly, const Overlap& o, const Reporter& report
   return false;
 }
 
+// A part named a spring clip that overlaps one not so named is on it: the overlap is its spring
+// (the hotend's clips on the heater block and the nozzle). Stated as a clip joint: it comes off
+// first, and what it holds stays until then.
+bool clips_onto(Assembly& assembly, const Overlap& o, const Reporter& report) {
+  for (const auto& [clip, held] : {std::pair(o.first, o.second), std::pair(o.second, o.first)}) {
+    const std::string &name = assembly.parts[clip].name, &on = assembly.parts[held].name;
+    if (!spring_clip_name(name) || spring_clip_name(on)) continue;
+    report.message("overlaps", "'" + name + "' is named a clip and overlaps '" + on + "' (" + volume_text(o.measure, assembly) +
+                                   "): its spring; it holds '" + on + "' and comes off first");
+    assembly.annotations.push_back({"clip", name, on, 0, std::nullopt});
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
@@ -84,7 +100,7 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
   std::vector<const Overlap*> unexplained;
   for (const Overlap& o : checked.overlaps) {
     if (o.intended) continue;
-    if (passes_through(assembly, o, report)) continue;
+    if (passes_through(assembly, o, report) || clips_onto(assembly, o, report)) continue;
     unexplained.push_back(&o), groups.join(o.first, o.second);
   }
   if (unexplained.empty()) return 0;

@@ -525,6 +525,16 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
 }
 
 void certify_solution(const LoadedProblem& loaded, const SolveResult& result) {
+  // "Proven infeasible" re-checked by a path that shares nothing with the solvers' searches: the
+  // greedy pass (remove any part that can leave, until none can) empties every target exactly when
+  // a plan of single steps exists, since removing parts never blocks another. Where it does, the
+  // proof was wrong. (Connected states break that monotony: not checked there.)
+  if (!result.plan && result.stats.proven_optimal && loaded.problem && !loaded.problem->connected_required()) {
+    const Problem& p = *loaded.problem;
+    if (!(p.stuck_residue() & p.targets()))
+      throw CertificationError("the solver proved that no plan exists, but every part to remove leaves one at a time when any part "
+                               "free to leave is taken out in turn: the proof is wrong (a bug in apart)");
+  }
   if (!result.plan || !loaded.assembly || !loaded.problem) return;
   certify_plan(*loaded.assembly, *loaded.problem, *result.plan, loaded.engine == Engine::meshes);
 }

@@ -57,7 +57,8 @@ struct LoadedProblem {
 };
 
 // A solver's plan on a loaded problem, certified by the mesh engine where the table is the cone
-// engine's (pipeline/plan_check.h, certify_plan); no plan, or nothing to check: nothing happens.
+// engine's (pipeline/plan_check.h, certify_plan); a proof that no plan exists, by the greedy pass
+// (Problem::stuck_residue) where states need not stay connected. Throws CertificationError.
 void certify_solution(const LoadedProblem& loaded, const SolveResult& result);
 
 // The whole pipeline. `where` names the caller's source of the options in errors about them (a

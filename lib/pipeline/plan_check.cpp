@@ -11,7 +11,7 @@ namespace apart {
 
 void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::string& plan_path, const Reporter& report) {
   const std::string where = " of " + assembly.source;
-  std::vector<size_t> part_of(plan.steps.size());
+  std::vector<std::vector<size_t>> part_of(plan.steps.size());
   std::set<size_t> gone;
   std::vector<Vec3> directions;
   std::set<size_t> held;  // what the plan held in place: named in the assembly, and never moved
@@ -23,12 +23,14 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanFileStep& step = plan.steps[k];
     const std::string at = "step " + std::to_string(k + 1);
-    std::optional<size_t> index = assembly.find(step.part);
-    if (!index) throw_input_error(plan_path, 0, at + ": no part '" + step.part + "' in " + assembly.source + " (was the plan made for another assembly?)");
-    if (!gone.insert(*index).second) throw_input_error(plan_path, 0, at + ": '" + step.part + "' was removed before");
-    if (assembly.parts[*index].fixed) throw_input_error(plan_path, 0, at + ": '" + step.part + "' is fixed in " + assembly.source);
-    if (held.count(*index)) throw_input_error(plan_path, 0, at + ": '" + step.part + "' is one of the plan's own fixed parts");
-    part_of[k] = *index;
+    for (const std::string& name : step.moving) {  // the part, or each part of a subassembly step
+      std::optional<size_t> index = assembly.find(name);
+      if (!index) throw_input_error(plan_path, 0, at + ": no part '" + name + "' in " + assembly.source + " (was the plan made for another assembly?)");
+      if (!gone.insert(*index).second) throw_input_error(plan_path, 0, at + ": '" + name + "' was removed before");
+      if (assembly.parts[*index].fixed) throw_input_error(plan_path, 0, at + ": '" + name + "' is fixed in " + assembly.source);
+      if (held.count(*index)) throw_input_error(plan_path, 0, at + ": '" + name + "' is one of the plan's own fixed parts");
+      part_of[k].push_back(*index);
+    }
     if (!step.first_move) {
       const Vec3 d = primitive(step.direction);
       if (std::find(directions.begin(), directions.end(), d) == directions.end()) directions.push_back(d);
@@ -49,20 +51,20 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
   PartSet remaining = all_parts(table.part_count());
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanFileStep& step = plan.steps[k];
-    const size_t p = part_of[k];
     if (!step.first_move) {
       const Vec3 d = primitive(step.direction);
       size_t cell = 0;
       while (cell < table.cell_count() && primitive(table.cells()[cell].representative) != d) ++cell;
       if (cell == table.cell_count()) throw std::logic_error("check_plan_file: a plan direction has no cell");
-      PartSet in_the_way = table.blockers(p, cell, Scope::global) & remaining;
-      in_the_way.reset(p);
+      PartSet in_the_way = PartSet(table.part_count());
+      for (size_t p : part_of[k]) in_the_way |= table.blockers(p, cell, Scope::global) & remaining;
+      for (size_t p : part_of[k]) in_the_way.reset(p);  // a subassembly moves as one
       if (in_the_way.any())
         throw_input_error(plan_path, 0, "step " + std::to_string(k + 1) + ": '" + step.part + "' cannot leave along " + direction_text(d) + where +
                                             ": " + to_string(in_the_way, table.part_names()) +
                                             " still in its way (was the plan made with other options, --exclude say?)");
     }
-    remaining.reset(p);
+    for (size_t p : part_of[k]) remaining.reset(p);
   }
 }
 

@@ -76,6 +76,15 @@ PlanFile parse_plan_json(const std::string& text, const std::string& path) {
       if (step.contains(field) && !step[field].is_string()) throw_input_error(path, 0, where + ": '" + field + "' must be a string");
     PlanFileStep s;
     s.part = step["part"].get<std::string>();
+    if (step.contains("moving")) {
+      if (!step["moving"].is_array() || step["moving"].empty()) throw_input_error(path, 0, where + ": 'moving' must be a list of part names");
+      for (const auto& m : step["moving"]) {
+        if (!m.is_string()) throw_input_error(path, 0, where + ": 'moving' must be a list of part names");
+        s.moving.push_back(m.get<std::string>());
+      }
+    } else {
+      s.moving = {s.part};
+    }
     s.direction = vector_field(step, "direction", where, path);
     if (step.contains("first_move") || step.contains("first_move_exact")) s.first_move = vector_field(step, "first_move", where, path);
     s.tool = step.value("tool", "");

@@ -15,6 +15,7 @@ namespace apart {
 
 struct PlanFileStep {
   std::string part;
+  std::vector<std::string> moving;  // the parts that leave: {part}, or a subassembly step's members
   Vec3 direction;                 // exact, as written: "(x, y, z)"
   std::optional<Vec3> first_move; // a two-step move's first move (assembly units)
   std::string tool, motion;       // as written; motion defaults to the direction's text

@@ -326,6 +326,22 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   if (o.step > static_cast<int>(n))
     throw_input_error(o.png.empty() ? o.svg : o.png, 0, "--step " + std::to_string(o.step) + ": the plan has " + std::to_string(n) +
                                                             " step" + (n == 1 ? "" : "s") + " (give 0 to " + std::to_string(n) + ")");
+  // Each step's parts: the part, or a subassembly step's members, which move as one.
+  std::vector<std::vector<size_t>> members(n);
+  for (size_t k = 0; k < n; ++k)
+    for (const std::string& name : steps[k].moving) {
+      auto index = assembly.find(name);
+      if (!index) throw_input_error(o.plan_path, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source);
+      members[k].push_back(*index);
+    }
+  auto group_extent = [&](size_t k, const double u[3]) {
+    std::array<double, 2> e{1e300, -1e300};
+    for (size_t p : members[k]) {
+      const auto x = extent(assembly.parts[p], u);
+      e[0] = std::min(e[0], x[0]), e[1] = std::max(e[1], x[1]);
+    }
+    return e;
+  };
   std::vector<double> reach_of(n, 0);
   {
     // Per direction, the parts already out: their footprint across the direction (a box in two
@@ -339,8 +355,6 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     };
     std::map<std::string, std::vector<Out>> stacked;
     for (size_t k = n; k-- > 0;) {
-      auto index = assembly.find(steps[k].part);
-      if (!index) continue;  // named below, with the step
       const Vec3& d = steps[k].direction;
       const std::array<double, 3> unit = unit_doubles(d);
       const double u[3] = {unit[0], unit[1], unit[2]};
@@ -353,8 +367,7 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
       const double b[3] = {u[1] * a[2] - u[2] * a[1], u[2] * a[0] - u[0] * a[2], u[0] * a[1] - u[1] * a[0]};
       double assembly_front = -1e300;
       for (const Part& part : assembly.parts) assembly_front = std::max(assembly_front, extent(part, u)[1]);
-      const Part& moving = assembly.parts[*index];
-      const auto own = extent(moving, u), across_a = extent(moving, a), across_b = extent(moving, b);
+      const auto own = group_extent(k, u), across_a = group_extent(k, a), across_b = group_extent(k, b);
       const double margin = spacing(own[1] - own[0]);
       double start = assembly_front + gap;
       std::vector<Out>& out = stacked[to_string(primitive(d))];
@@ -375,9 +388,6 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   std::vector<std::array<double, 3>> displacement(assembly.parts.size(), {0, 0, 0});
   for (size_t k = 0; k < n; ++k) {
     const std::string& name = steps[k].part;
-    auto index = assembly.find(name);
-    if (!index) throw_input_error(o.plan_path, 0, "step " + std::to_string(k + 1) + ": no part '" + name + "' in " + assembly.source +
-                                                 " (subassembly steps are not animated yet)");
     const Vec3& d = steps[k].direction;
     const double reach = reach_of[k];
     const std::array<double, 3> u = unit_doubles(d);
@@ -400,8 +410,10 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
       times.push_back(static_cast<float>(t));
       for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(along_first * first[c] + along_last * off[c]));
     };
-    removed_at[*index] = static_cast<int>(k + 1);
-    for (int c = 0; c < 3; ++c) displacement[*index][c] = (first[c] + off[c]) / scale;  // model units
+    for (size_t p : members[k]) {
+      removed_at[p] = static_cast<int>(k + 1);
+      for (int c = 0; c < 3; ++c) displacement[p][c] = (first[c] + off[c]) / scale;  // model units
+    }
     if (k > 0) key(0, 0, 0);
     key(static_cast<double>(k), 0, 0);
     if (two_step) key(static_cast<double>(k) + 0.5, 1, 0);
@@ -413,7 +425,8 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
     size_t vv = view(buffer.add(values.data(), values.size() * sizeof(float)), values.size() * sizeof(float), std::nullopt);
     accessors.push_back({{"bufferView", vv}, {"componentType", 5126}, {"count", values.size() / 3}, {"type", "VEC3"}});
     samplers.push_back({{"input", accessors.size() - 2}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
-    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", *index}, {"path", "translation"}}}});
+    for (size_t p : members[k])  // one sampler: a subassembly's parts move together
+      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", p}, {"path", "translation"}}}});
     order.push_back({{"step", k + 1}, {"part", name}, {"tool", steps[k].tool}, {"direction", steps[k].motion}});
   }
   // glTF is +Y up; assemblies are +Z up. One root node turns the assembly (a quarter turn about

@@ -64,8 +64,33 @@ TEST(Annotations, AFitNeedsItsAxisAndKnownParts) {
   EXPECT_NE(test::input_error_of([] { peg_in_block("{fit: [peg, block]}"); }).find("needs the axis"), std::string::npos);
   EXPECT_NE(test::input_error_of([] { peg_in_block("{fit: [peg, lid], axis: [0, 0, 1]}"); }).find("unknown part 'lid'"), std::string::npos);
   EXPECT_NE(test::input_error_of([] { peg_in_block("{fit: [peg, peg], axis: [0, 0, 1]}"); }).find("fitted into itself"), std::string::npos);
-  EXPECT_NE(test::input_error_of([] { peg_in_block("{fit: [peg, block], threaded: [peg, block], axis: [0, 0, 1]}"); }).find("not both"),
+  EXPECT_NE(test::input_error_of([] { peg_in_block("{fit: [peg, block], threaded: [peg, block], axis: [0, 0, 1]}"); }).find("one of them"),
             std::string::npos);
+}
+
+// A clip (the peg here) on its part: the block never blocks it, it blocks the block everywhere;
+// the rest of the table is the plain one's.
+TEST(Annotations, AClipComesOffWhicheverWayAndHoldsItsPart) {
+  const BlockingTable plain = build_mesh_table(peg_in_block(""), axis_directions(3));
+  const Assembly a = peg_in_block("clip: [peg, block]");
+  ASSERT_EQ(a.annotations.size(), 1u);
+  EXPECT_EQ(a.annotations[0].kind, "clip");
+  const BlockingTable t = build_mesh_table(a, axis_directions(3));
+  size_t free_before = 0;
+  for (Scope s : {Scope::global, Scope::local})
+    for (size_t c = 0; c < t.cell_count(); ++c) {
+      free_before += !plain.blocks(kPeg, kBlock, c, s);
+      EXPECT_FALSE(t.blocks(kBlock, kPeg, c, s)) << c;
+      EXPECT_TRUE(t.blocks(kPeg, kBlock, c, s)) << c;
+    }
+  EXPECT_GT(free_before, 0u);  // the geometry let the block go somewhere: the clip holds it
+}
+
+TEST(Annotations, AClipNamesTwoPartsAndHasNoAxis) {
+  EXPECT_NE(test::input_error_of([] { peg_in_block("{clip: [peg, block], axis: [0, 0, 1]}"); }).find("has no axis"), std::string::npos);
+  EXPECT_NE(test::input_error_of([] { peg_in_block("{clip: [peg]}"); }).find("clip annotation is [clip, part it holds]"), std::string::npos);
+  EXPECT_NE(test::input_error_of([] { peg_in_block("{clip: [peg, peg]}"); }).find("cannot hold itself"), std::string::npos);
+  EXPECT_NE(test::input_error_of([] { peg_in_block("{clip: [peg, block], fit: [peg, block]}"); }).find("one of them"), std::string::npos);
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // The exploded view: every part lifted along +z in order; the page's data script as JSON.
   PlanFile plan;
-  for (const std::string& name : names) plan.steps.push_back({name, Vec3{0, 0, 1}, std::nullopt, "", "+z"});
+  for (const std::string& name : names) plan.steps.push_back({name, {name}, Vec3{0, 0, 1}, std::nullopt, "", "+z"});
   ExplodedViewOptions view;
   view.out = folder + "/view";
   view.plan_path = folder + "/plan.json";

@@ -32,6 +32,14 @@ TEST(Joints, RolesFromNamesInSeveralLanguagesAndStandards) {
 
 // bolt through plate, nut on the bolt (overlapping it by 5/8 and the plate by 3/8: the bolt is its
 // largest overlap); a screw in a block without a nut; a screw touching nothing; a ring on a shaft.
+TEST(Joints, SpringClipsByName) {
+  for (const char* clip : {"5_clips-1", "spring clip", "Clip-2", "Federklammer", "agrafe ressort", "molla"})
+    EXPECT_TRUE(spring_clip_name(clip)) << clip;
+  // A retaining ring is a retainer; words that only contain "clip" are no clip.
+  for (const char* other : {"e-clip", "circlip", "clipboard holder", "eclipse", "Heater Block", "5_nozzle-1"})
+    EXPECT_FALSE(spring_clip_name(other)) << other;
+}
+
 TEST(Joints, NutOnItsLargestOverlapScrewIntoItsPartUnpairedReported) {
   Assembly a = load_assembly(test::write_file("joints.yaml", R"(units: mm
 parts:

@@ -1,6 +1,7 @@
 // The library pipeline: the same Problem as the stages called by hand, unsound solids refused
 // with a message naming the part (never a crash inside CGAL), the option schema's parsers shared
 // by flags and config keys, and no output of its own: everything goes to the Reporter.
+#include "blocking/certify.h"
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "geometry/convex_pieces.h"
@@ -70,6 +71,24 @@ TEST(Pipeline, GivesTheProblemTheStagesGiveByHand) {
   ASSERT_TRUE(a1.plan && a2.plan);
   EXPECT_EQ(a1.plan->cost, 2);  // the screw, then the top plate
   EXPECT_EQ(a1.plan->cost, a2.plan->cost);
+}
+
+// "Proven infeasible" is re-checked by the greedy pass: a false proof on a problem that has a plan
+// is an internal error, never printed; a true one (Giri's rod, one part at a time) passes.
+TEST(Pipeline, AFalseProofOfInfeasibilityIsCaught) {
+  PipelineOptions o;
+  o.input.path = dataset("screw-two-plates/assembly.yaml");
+  o.table.directions = DirectionSet::cube;
+  const LoadedProblem feasible = load_problem(o);
+  SolveResult claimed;
+  claimed.stats.proven_optimal = true;  // "no plan exists"
+  EXPECT_THROW(certify_solution(feasible, claimed), CertificationError);
+  o.input.path = dataset("giri2019-connecting-rod/assembly.yaml");
+  o.table.directions = DirectionSet::axes;
+  const LoadedProblem rod = load_problem(o);
+  EXPECT_NO_THROW(certify_solution(rod, claimed));
+  SolveResult unproven;  // a budget ran out: nothing was claimed
+  EXPECT_NO_THROW(certify_solution(feasible, unproven));
 }
 
 TEST(Pipeline, PrecedenceFilesGoStraightToAProblem) {

@@ -398,6 +398,11 @@ add_test(NAME cli.explode.refuses_a_move_through_a_part COMMAND bash ${EXPECT} 2
 # Issue 35: explode applies the input options the plan records (here --exclude screw): nothing
 # to repeat; an option given again wins, with a note (here it makes the plan unfit: refused).
 add_test(NAME cli.explode.applies_the_plans_input_options COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/explode-exclude'; rm -rf \"$d\"; mkdir -p \"$d\"; '${APART_BIN}' plan --json '${DATA}/screw-two-plates/assembly.yaml' --exclude screw > \"$d/plan.json\" 2>/dev/null; '${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --out \"$d/view\" 2> \"$d/applied.err\" > /dev/null; grep -q \"the plan's input options: --exclude screw\" \"$d/applied.err\"; test -e \"$d/view/exploded.gltf\"; set +e; out=$('${APART_BIN}' explode '${DATA}/screw-two-plates/assembly.yaml' \"$d/plan.json\" --exclude top_plate --out \"$d/other\" 2>&1); code=$?; set -e; echo \"$out\"; test $code -eq 2; grep -q 'the plan was made with --exclude screw; the options given now win' <<< \"$out\"; test ! -e \"$d/other/exploded.gltf\"")
+add_test(NAME cli.explode.subassembly_steps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explode_subassembly.sh ${APART_BIN} ${DATA}
+         ${CMAKE_CURRENT_BINARY_DIR}/explode-subassembly)
+# "--subassemblies=false" turns the switch off (it was read as on).
+add_test(NAME cli.plan.switch_off_is_honoured COMMAND bash ${EXPECT} 4 "can never leave"
+         ${APART_BIN} plan ${DATA}/giri2019-connecting-rod/assembly.yaml --axes --solver exact --objective removals --subassemblies=false)
 # Every JSON output validates against its JSON Schema in schemas/.
 add_test(NAME cli.run.large_problems COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/large_run.sh ${APART_BIN} ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/large-run)

@@ -7,8 +7,12 @@
 #   before the mount; the M3 screw before the strain-relief plate it holds; proven optimal.
 # - Daylight light bar: the connectors' pins in the PCB make one unit with it, kept as the base;
 #   every other part (25 LEDs, 22 capacitors) leaves; proven optimal.
-# - Hotend mount: the clips with the heater block and nozzle are one unit, and it interlocks with
-#   the thermistor: proven infeasible (exit 4), the why-not says the two leave together.
+# - Hotend mount: the spring clips' overlap with the heater block and the nozzle is their spring
+#   (a clip joint: they come off first); the heater block, the nozzle and the thermistor in it
+#   interlock and leave the heatsink only together, along the nozzle's axis (+y in this model): no
+#   plan of single parts exists (proven), so the defaults plan again with subassembly steps, as a
+#   hot end is swapped whole; each insert leaves (heated out) after the screw in it; the heatsink
+#   and the mount (touching into each other by 0.004 mm^3) are one unit, kept; proven optimal.
 # usage: realcad_bare.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 scratch=$3
@@ -17,11 +21,9 @@ rm -rf "$scratch" && mkdir -p "$scratch"
 grep -q "product 'M2x6 SHCS:2': the mesher left 1 face untriangulated at 0.5 rad; meshed again at 1 rad, closed" "$scratch/minisb.err"
 grep -q "passes through 'adxl_15mm-1'" "$scratch/minisb.err"
 "$apart" plan --json "$data/realcad/Daylight_Disco_XXL.step" > "$scratch/daylight.json" 2>/dev/null
-set +e
-"$apart" plan --json "$data/realcad/Hotend_Mount_Bambu_X1C.step" > "$scratch/hotend.json" 2>/dev/null
-code=$?
-set -e
-test $code -eq 4 || { echo "hotend: exit $code, not 4 (proven infeasible)"; exit 1; }
+"$apart" plan --json "$data/realcad/Hotend_Mount_Bambu_X1C.step" > "$scratch/hotend.json" 2> "$scratch/hotend.err"
+grep -q "'5_clips-1' is named a clip and overlaps '3_riscaldatore-1'" "$scratch/hotend.err"
+grep -q "defaults: no plan removes one part at a time (proven): planned again with subassembly steps" "$scratch/hotend.err"
 /usr/bin/python3 - "$scratch" <<'PY'
 import json, sys
 d = sys.argv[1]
@@ -43,8 +45,14 @@ parts = [s["part"] for s in l["plan"]["steps"]]
 assert len(parts) == 47 and all(p.startswith(("LED_WS2812B", "C_0805")) for p in parts) and l["stats"]["proven_optimal"], parts
 print("Daylight: the board and its connectors stay, every LED and capacitor leaves, proven optimal")
 h = json.load(open(d + "/hotend.json"))
-assert h["plan"] is None and h["stats"]["proven_optimal"], h["stats"]
-together = sorted(h["why_not"]["together"]["moving"])
-assert together == ["4_termistore-1", "5_clips-1+3_riscaldatore-1+2_nozzle-1"], together
-print("Hotend mount: proven infeasible; the heater unit and the thermistor leave together:", together)
+steps = h["plan"]["steps"]
+at = {s["part"]: i for i, s in enumerate(steps)}
+group = [s for s in steps if len(s["moving"]) > 1]
+assert len(group) == 1 and sorted(group[0]["moving"]) == ["2_nozzle-1", "3_riscaldatore-1", "4_termistore-1", "5_clips-1"], steps
+assert group[0]["motion"] == "(0, 1, 0)", group[0]
+assert at["M3x25 BHCS-1"] < at["M3 Threaded Insert-2"] and at["M3x25 BHCS-2"] < at["M3 Threaded Insert-1"], list(at)
+assert all(s["tool"] == "heat" for s in steps if "Insert" in s["part"]), steps
+assert h["fixed"] == ["1_dissipatore-1+Hotend_Mount_Bambu_X1C-1"] and h["stats"]["proven_optimal"], (h["fixed"], h["stats"])
+assert h["input"]["defaults"]["subassemblies"] == ["1"], h["input"]["defaults"]
+print("Hotend mount: the hot end (clips, heater block, nozzle, thermistor) leaves whole along +y; proven optimal:", [s["part"] for s in steps])
 PY
