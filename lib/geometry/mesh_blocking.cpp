@@ -445,7 +445,10 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         const ProjectedFace &a = faces[entry.info()], &bf = faces[exit.info()];
         if (a.part == bf.part || a.top < bf.bottom) return;  // same part, or entry a entirely behind exit b
         Relation& r = relations_[a.part * parts_ + bf.part];
-        if (r == Relation::local || (r == Relation::global && !b.boxes_meet[a.part * parts_ + bf.part])) return;
+        if (r == Relation::local) return;
+        // Already global: only a shared point (local) is left to find, and two faces share none
+        // where their parts' boxes, or their own heights, are apart (bounds rounded outwards).
+        if (r == Relation::global && (!b.boxes_meet[a.part * parts_ + bf.part] || a.bottom > bf.top)) return;
         Witness w = witness(a, bf);
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;
