@@ -41,6 +41,36 @@ std::vector<std::string> names(const Assembly& a) {
   return out;
 }
 
+// A connector whose pins go through a board (named so, a thin plate) leaves along the board's
+// normal on the side its body stands; a clip on a part springs off; a plate not named a board,
+// or a part not named a clip, stays a unit with what it overlaps.
+TEST(OverlapUnits, PinsInABoardAndAClipAreJointsNotUnits) {
+  Assembly a = parse_assembly(R"(units: mm
+parts:
+  - {name: Main PCB, box: [[0, 0, 0], [50, 20, 1.6]]}
+  - {name: connector, box: [[10, 5, -0.5], [20, 10, 8]]}
+  - {name: buzzer, box: [[30, 5, -6], [36, 10, 0.5]]}
+  - {name: heater, box: [[100, 0, 0], [110, 10, 10]]}
+  - {name: spring clip, box: [[99.5, 2, 2], [110.5, 8, 8]]}
+  - {name: plate, box: [[200, 0, 0], [250, 20, 1.6]]}
+  - {name: peg, box: [[210, 5, -0.5], [220, 10, 8]]}
+)", "pins.yaml");
+  ASSERT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 1u);
+  EXPECT_EQ(a.overlap_units[0].parts, (std::vector<std::string>{"plate", "peg"}));
+  auto find = [&](const std::string& kind, const std::string& first) {
+    for (const Annotation& an : a.annotations)
+      if (an.kind == kind && an.first == first) return std::optional<Annotation>(an);
+    return std::optional<Annotation>();
+  };
+  const auto connector = find("fit", "connector"), buzzer = find("fit", "buzzer"), clip = find("clip", "spring clip");
+  ASSERT_TRUE(connector && buzzer && clip);
+  EXPECT_EQ(connector->second, "Main PCB");
+  EXPECT_EQ(*connector->axis, (Vec3{0, 0, 1}));  // its body above the board
+  EXPECT_EQ(*buzzer->axis, (Vec3{0, 0, -1}));    // below
+  EXPECT_EQ(clip->second, "heater");
+  EXPECT_FALSE(clip->axis);
+}
+
 TEST(OverlapUnits, AnUnexplainedPairBecomesOneUnitWithItsExactVolume) {
   Assembly a = parse_assembly(kFive, "five.yaml");
   std::vector<std::string> said;

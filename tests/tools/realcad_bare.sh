@@ -5,8 +5,9 @@
 #   board's tapping screws pass through its holes into the mount, so they come out before the
 #   board; the M2 screws hold the mount on the X carriage (kept: the largest part), so they come out
 #   before the mount; the M3 screw before the strain-relief plate it holds; proven optimal.
-# - Daylight light bar: the connectors' pins in the PCB make one unit with it, kept as the base;
-#   every other part (25 LEDs, 22 capacitors) leaves; proven optimal.
+# - Daylight light bar: the through-hole connectors' pins are in the PCB: each leaves along the
+#   board's normal, on the side its body stands (-z), desoldered; the board (the largest part) is
+#   kept; every other part (25 LEDs, 22 capacitors) leaves; proven optimal.
 # - Hotend mount: the spring clips' overlap with the heater block and the nozzle is their spring
 #   (a clip joint: they come off first); the heater block, the nozzle and the thermistor in it
 #   interlock and leave the heatsink only together, along the nozzle's axis (+y in this model): no
@@ -20,7 +21,8 @@ rm -rf "$scratch" && mkdir -p "$scratch"
 "$apart" plan --json "$data/realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step" > "$scratch/minisb.json" 2> "$scratch/minisb.err"
 grep -q "product 'M2x6 SHCS:2': the mesher left 1 face untriangulated at 0.5 rad; meshed again at 1 rad, closed" "$scratch/minisb.err"
 grep -q "passes through 'adxl_15mm-1'" "$scratch/minisb.err"
-"$apart" plan --json "$data/realcad/Daylight_Disco_XXL.step" > "$scratch/daylight.json" 2>/dev/null
+"$apart" plan --json "$data/realcad/Daylight_Disco_XXL.step" > "$scratch/daylight.json" 2> "$scratch/daylight.err"
+grep -q "'JST_XH_S3B-XH-A-1_1x03_P2.50mm_Horizontal-1' overlaps the board 'PCB-1' .*: its pins, soldered through it" "$scratch/daylight.err"
 "$apart" plan --json "$data/realcad/Hotend_Mount_Bambu_X1C.step" > "$scratch/hotend.json" 2> "$scratch/hotend.err"
 grep -q "'5_clips-1' is named a clip and overlaps '3_riscaldatore-1'" "$scratch/hotend.err"
 grep -q "defaults: no plan removes one part at a time (proven): planned again with subassembly steps" "$scratch/hotend.err"
@@ -39,11 +41,13 @@ assert m["fixed"] == ["X Carriage:1-1"] and m["stats"]["proven_optimal"] and len
 assert "units" not in m, m.get("units")
 print("MiniSB ADXL mount:", ", ".join(order))
 l = json.load(open(d + "/daylight.json"))
-unit = "JST_XH_S3B-XH-A-1_1x03_P2.50mm_Horizontal-1+JST_XH_S3B-XH-A-1_1x03_P2.50mm_Horizontal-2+PCB-1"
-assert [u["name"] for u in l["units"]] == [unit] and l["fixed"] == [unit], (l.get("units"), l["fixed"])
-parts = [s["part"] for s in l["plan"]["steps"]]
-assert len(parts) == 47 and all(p.startswith(("LED_WS2812B", "C_0805")) for p in parts) and l["stats"]["proven_optimal"], parts
-print("Daylight: the board and its connectors stay, every LED and capacitor leaves, proven optimal")
+assert "units" not in l and l["fixed"] == ["PCB-1"], (l.get("units"), l["fixed"])
+steps = l["plan"]["steps"]
+parts = [s["part"] for s in steps]
+jst = [s for s in steps if s["part"].startswith("JST_XH")]
+assert len(parts) == 49 and all(p.startswith(("LED_WS2812B", "C_0805", "JST_XH")) for p in parts) and l["stats"]["proven_optimal"], parts
+assert len(jst) == 2 and all(s["motion"] == "(0, 0, -1)" for s in jst), jst  # out of the board, on the side they stand
+print("Daylight: the board stays, every LED and capacitor leaves, the two connectors along the board's normal, proven optimal")
 h = json.load(open(d + "/hotend.json"))
 steps = h["plan"]["steps"]
 at = {s["part"]: i for i, s in enumerate(steps)}
