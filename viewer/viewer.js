@@ -44,6 +44,7 @@ let playing = false;
 let mixer = null;
 let action = null;
 let refit = () => {};
+let captionText = '';
 
 // Poses the scene at `t`: a finished LoopOnce action pauses itself, so it is woken each time.
 function pose(t) {
@@ -61,8 +62,9 @@ function show(t) {
   $('part').textContent = current ? current.part : '(assembled)';
   $('tool').textContent = current ? current.tool : '-';
   $('direction').textContent = current ? current.direction : '-';
-  $('caption').textContent = current ? `step ${done} of ${plan.length}: ${current.part} along ${current.direction}`
-                                     : `assembled (${plan.length} steps to take it apart)`;
+  captionText = current ? `step ${done} of ${plan.length}: ${current.part} along ${current.direction}`
+                        : `assembled (${plan.length} steps to take it apart)`;
+  $('caption').textContent = captionText;
   $('slider').value = String(time / perStep);
   for (const li of $('order').children) li.classList.toggle('gone', Number(li.dataset.step) <= done);
   document.body.dataset.step = String(done);
@@ -143,38 +145,80 @@ if (renderer) {
   };
   // Fits the camera to what is in view now: the assembled product at step 0, the product and the
   // parts taken out so far later on. The labels get a margin.
+  // The steps done at the current time, and each node's removal step (0: stays).
+  const stepsDone = () => Math.min(plan.length, Math.floor(time / perStep + 1e-9));
+  const stepOf = (n) => { const p = parts.find((q) => q.part === partName(n)); return p ? p.step : 0; };
+  // The product at this step: the parts still in it, and those leaving at this very step.
+  const productNodes = () => { const done = stepsDone(); return nodes.filter((n) => !stepOf(n) || stepOf(n) >= done); };
+  // Frames the product and the parts already out, as long as the product keeps at least half of
+  // the frame (issue 35); otherwise the parts out longest (the farthest: each stack's first) are
+  // let go off the frame's edge, one by one, until it does.
   const fit = () => {
     if (!nodes.length) return;
-    const box = new THREE.Box3();
-    for (const n of nodes) box.expandByObject(n);
-    if (box.isEmpty()) return;
+    const product = productNodes();
+    const out = nodes.filter((n) => !product.includes(n)).sort((a, b) => stepOf(a) - stepOf(b));
+    let framed = nodes;
+    for (let drop = 0; ; ++drop) {
+      framed = product.concat(out.slice(drop));
+      fitTo(framed);
+      if (drop >= out.length || !product.length || shareOf(product) >= 0.5) break;
+    }
+  };
+  // The corners of each object's own box: far tighter on screen than the corners of their union's
+  // box when parts lie out along diagonals.
+  const cornersOf = (objects) => {
+    const out = [];
+    for (const n of objects) {
+      const b = new THREE.Box3().setFromObject(n);
+      if (b.isEmpty()) continue;
+      for (const x of [b.min.x, b.max.x]) for (const y of [b.min.y, b.max.y]) for (const z of [b.min.z, b.max.z])
+        out.push(new THREE.Vector3(x, y, z));
+    }
+    return out;
+  };
+  // The share of the free area `objects` span on screen: the larger of width and height.
+  const shareOf = (objects) => {
+    const corners = cornersOf(objects).map((c) => c.project(camera));
+    if (!corners.length) return 0;
+    const xs = corners.map((p) => p.x), ys = corners.map((p) => p.y);
+    return Math.max((Math.max(...xs) - Math.min(...xs)) / 2, (Math.max(...ys) - Math.min(...ys)) / 2);
+  };
+  const place = (centre, distance) => {
+    camera.position.copy(centre).addScaledVector(viewDirection, distance);
+    camera.near = distance / 100;
+    camera.far = distance * 100;
+    camera.updateProjectionMatrix();
+    camera.lookAt(centre);
+    camera.updateMatrixWorld(true);
+  };
+  const fitTo = (objects) => {
+    const corners = cornersOf(objects);
+    if (!corners.length) return;
+    const box = new THREE.Box3().setFromPoints(corners);
     const centre = box.getCenter(new THREE.Vector3());
     const radius = box.getSize(new THREE.Vector3()).length() / 2 || 1;
     const vertical = THREE.MathUtils.degToRad(camera.fov) / 2;
     const horizontal = Math.atan(Math.tan(vertical) * camera.aspect);
     let distance = (radius / Math.sin(Math.min(vertical, horizontal))) * 1.08;  // the bounding sphere fits
-    const corners = [];
-    for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z])
-      corners.push(new THREE.Vector3(x, y, z));
-    // Then closer, until the box's corners fill 85 % of the frame (the labels need the rest).
+    // Then closer and centred, until the corners fill 85 % of the frame (the labels need the rest).
     // Assembled, the labels stand in columns left and right of the product: it keeps to the
     // middle of the width, leaving each column about a fifth of it.
     const across = assembled() ? Math.min(0.85, Math.max(0.45, 1 - 2 * (widestLabel() + 40) / area().width)) : 0.85;
-    for (let pass = 0; pass < 4; ++pass) {
-      camera.position.copy(centre).addScaledVector(viewDirection, distance);
-      camera.near = distance / 100;
-      camera.far = distance * 100;
-      camera.updateProjectionMatrix();
-      camera.lookAt(centre);
-      camera.updateMatrixWorld(true);
-      const reach = Math.max(...corners.map((c) => { const p = c.clone().project(camera); return Math.max(Math.abs(p.x) * 0.85 / across, Math.abs(p.y)); }));
-      if (!(reach > 0)) break;
+    for (let pass = 0; pass < 6; ++pass) {
+      place(centre, distance);
+      const ps = corners.map((c) => c.clone().project(camera));
+      const xs = ps.map((p) => p.x * 0.85 / across), ys = ps.map((p) => p.y);
+      const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+      if (!(x1 > x0 || y1 > y0)) break;
+      // Centre what is seen: move the target by the middle of the projected extents.
+      const halfHeight = distance * Math.tan(vertical), halfWidth = halfHeight * camera.aspect;
+      const right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0);
+      const up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+      centre.addScaledVector(right, ((x0 + x1) / 2) * halfWidth * across / 0.85).addScaledVector(up, ((y0 + y1) / 2) * halfHeight);
+      const reach = Math.max((x1 - x0) / 2, (y1 - y0) / 2);
       distance *= 0.5 + 0.5 * reach / 0.85;
     }
-    camera.position.copy(centre).addScaledVector(viewDirection, distance);
-    camera.near = distance / 100;
-    camera.far = distance * 100;
-    camera.updateProjectionMatrix();
+    place(centre, distance);
     controls.target.copy(centre);
     controls.update();
   };
@@ -255,7 +299,7 @@ if (renderer) {
   const placeLabels = () => {
     const a = area();
     const cx = a.left + a.width / 2, cy = a.top + a.height / 2;
-    let inside = 0, overProduct = 0;
+    let inside = 0, overProduct = 0, offFrame = 0;
     const placed = [];
     const product = assembled() ? screenBox(nodes) : null;
     if (product) placeColumns(product);
@@ -270,6 +314,11 @@ if (renderer) {
       if (!node) continue;
       const c = new THREE.Box3().setFromObject(node).getCenter(new THREE.Vector3()).project(camera);
       const px = a.left + (c.x + 1) / 2 * a.width, py = a.top + (1 - c.y) / 2 * a.height;
+      // A part let go off the frame (fit keeps the product large): no label pinned to the edge.
+      const beyond = px < a.left || px > a.left + a.width || py < a.top || py > a.top + a.height;
+      l.div.style.display = beyond ? 'none' : '';
+      l.line.style.display = beyond ? 'none' : '';
+      if (beyond) { ++offFrame; continue; }
       let dx = px - cx, dy = py - cy;
       const len = Math.hypot(dx, dy) || 1;
       dx /= len; dy /= len;
@@ -290,19 +339,15 @@ if (renderer) {
       if (lx >= 0 && ly >= 0 && lx + w <= window.innerWidth && ly + h <= window.innerHeight) inside++;
     }
     document.body.dataset.labelsInside = String(inside);
+    document.body.dataset.beyondFrame = String(offFrame);
+    const note = offFrame ? ` (${offFrame} part${offFrame === 1 ? '' : 's'} taken out earlier beyond the frame)` : '';
+    $('caption').textContent = captionText + note;
     document.body.dataset.labelsOverProduct = String(overProduct);
     document.body.dataset.labels = String(labels.length);
   };
-  // The share of the free area the product covers on screen (for the tests and for people).
-  const productShare = () => {
-    const box = new THREE.Box3();
-    for (const n of nodes) box.expandByObject(n);
-    const corners = [];
-    for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z])
-      corners.push(new THREE.Vector3(x, y, z).project(camera));
-    const xs = corners.map((p) => p.x), ys = corners.map((p) => p.y);
-    return Math.max((Math.max(...xs) - Math.min(...xs)) / 2, (Math.max(...ys) - Math.min(...ys)) / 2);
-  };
+  // The share of the free area the whole scene covers on screen, and the product at this step
+  // (for the tests and for people).
+  const productShare = () => shareOf(nodes);
   new GLTFLoader().parse(JSON.stringify(data.gltf), '', (gltf) => {
     scene.add(gltf.scene);
     const byName = new Map();  // first in traversal order, as getObjectByName
@@ -326,6 +371,18 @@ if (renderer) {
     renderer.render(scene, camera);
     placeLabels();
     document.body.dataset.productShare = productShare().toFixed(3);
+    document.body.dataset.productAtStepShare = shareOf(productNodes()).toFixed(3);
+    // `?shares=1`: the product's share at every step, framed as each step is (for the tests).
+    if (query.get('shares')) {
+      const at = time, shares = [];
+      for (let k = 0; k <= plan.length; ++k) {
+        show(k * perStep);
+        gltf.scene.updateMatrixWorld(true);
+        shares.push(shareOf(productNodes()).toFixed(3));
+      }
+      show(at);
+      document.body.dataset.productSharesByStep = shares.join(' ');
+    }
     document.body.dataset.loaded = 'yes';
   }, (error) => { $('message').textContent = `Cannot read the scene: ${error.message || error}`; });
   renderer.setScissorTest(true);

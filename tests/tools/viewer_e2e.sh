@@ -54,10 +54,12 @@ for step in 0 3; do
   dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/cad-names/index.html?step=$step&figure=1" 2>/dev/null)
   inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
   labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
-  # Every label placed (an unplaced one has no position and sits in the top-left corner).
-  corner=$(( $(grep -o '<div class="tag[^"]*"' <<< "$dom" | wc -l) - $(grep -o '<div class="tag[^"]*" style="left:' <<< "$dom" | wc -l) ))
-  echo "CAD names at step $step: $inside of $labels labels inside, $corner unplaced"
-  test "$labels" -eq 4 && test "$inside" -eq 4 && test "$corner" -eq 0 || { echo "CAD names: labels not placed"; exit 1; }
+  # Every label placed (an unplaced one has no position and sits in the top-left corner), but
+  # those of parts the framing let go beyond the frame's edge (hidden, counted in data-beyond-frame).
+  beyond=$(grep -o 'data-beyond-frame="[0-9]*"' <<< "$dom" | grep -o '[0-9]*' || echo 0)
+  corner=$(( $(grep -o '<div class="tag[^"]*"' <<< "$dom" | wc -l) - $(grep -o '<div class="tag[^"]*" style="left:' <<< "$dom" | wc -l) - beyond ))
+  echo "CAD names at step $step: $inside of $labels labels inside, $beyond beyond the frame, $corner unplaced"
+  test "$labels" -eq 4 && test $((inside + beyond)) -eq 4 && test "$corner" -eq 0 || { echo "CAD names: labels not placed"; exit 1; }
 done
 # Hostile part names (issue 34): "<!--<script>" stopped the page's script (empty order list, step
 # 0); a quote and a backslash too. The page must load, go to its step and list every part.
