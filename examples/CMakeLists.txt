@@ -3,8 +3,7 @@
 # package: cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX
 cmake_minimum_required(VERSION 3.20)
 project(apart_examples LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# No C++ standard set here: apart::apart carries cxx_std_20 (tests/package/external_project.sh).
 if(NOT TARGET apart::apart)
   find_package(apart 0.1 REQUIRED)
 endif()

@@ -26,10 +26,14 @@ if(APART_WITH_STEP)
 endif()
 # Per-stage targets as apart::core, apart::planning, ... in the build tree and the package alike.
 foreach(lib ${APART_LIBRARIES})
+  # The public headers are C++20 (defaulted comparisons, concepts): a project that links any
+  # stage compiles as C++20 without setting the standard itself (issue 38).
+  target_compile_features(${lib} PUBLIC cxx_std_20)
   string(REPLACE "apart_" "" stage ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${stage})
   add_library(apart::${stage} ALIAS ${lib})
 endforeach()
+target_compile_features(apart_all INTERFACE cxx_std_20)
 add_library(apart::apart ALIAS apart_all)
 
 include(GNUInstallDirs)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # apart as a CMake package: install the build into a fresh prefix, build examples/ as a project of
-# its own against it (find_package(apart)), and plan the Costa 2018 starter motor with it.
+# its own against it (find_package(apart); it sets no C++ standard: the targets carry cxx_std_20),
+# and plan the Costa 2018 starter motor with it.
 # usage: external_project.sh BUILD_DIR SOURCE_DIR SCRATCH
 set -euo pipefail
 build=$1 source=$2 scratch=$3
