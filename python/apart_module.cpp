@@ -1,8 +1,10 @@
 // The Python module `apart`: the library pipeline, the blocking table and its queries, problems,
 // every registered solver with its parameters, plan validation, and experiment configs run into
 // a store. Options are the pipeline schema's keys (the same as a config's and the command line's
-// flags), so `apart.load_problem(path, directions="cad", clearance="0.2")` accepts and refuses
-// what `apart plan --cad-directions --clearance 0.2` does. Meshes go in and out as NumPy arrays.
+// flags), so `apart.load_problem(path, directions="cad", clearance=0.2)` accepts and refuses
+// what `apart plan --cad-directions --clearance 0.2` does; a number goes in as its shortest
+// decimal text (0.2 is 1/5 exactly), a fractions.Fraction as "p/q", a string as written. Meshes go
+// in and out as NumPy arrays.
 // InputError is apart.InputError (a ValueError) with the library's message.
 #include "core/error.h"
 #include "experiments/experiment_config.h"

@@ -142,6 +142,18 @@ def test_errors_carry_the_librarys_messages():
         apart.solve(problem, "tabu")
 
 
+def test_a_clearance_is_a_number_a_fraction_or_a_rational_string():
+    path = str(DATA / "box-stack/assembly.yaml")
+    said = {}
+    for value in (0.01, Fraction(1, 100), "1/100", "0.01"):
+        seen = []
+        apart.load_problem(path, directions="axes", clearance=value, on_message=lambda stage, text: seen.append((stage, text)))
+        said[str(value)] = [t for s, t in seen if s == "clearance"]
+    assert said["0.01"] and all(v == said["0.01"] for v in said.values()), said
+    with pytest.raises(apart.InputError, match="clearance must not be negative"):
+        apart.load_problem(path, clearance=-0.5)
+
+
 def test_messages_go_to_the_callback():
     seen = []
     apart.load_problem(str(DATA / "box-stack/assembly.yaml"), directions="axes", clearance="1/100",
