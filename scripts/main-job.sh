@@ -104,7 +104,7 @@ $apart plan datasets/costa2018-starter-motor/StarterMotor.step --deflection 0.1 
 # optimum taken apart and assembled with its callouts, Giri's examples (exact plans with two-step
 # moves) and its cylinder's contact graph, Srinivasan's removal influence graphs (the RG figures).
 $apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
-  --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --png "$papers"/costa2018/exploded-config1.png > /dev/null 2>&1
+  --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --png "$papers"/costa2018/exploded-config1.png --frame all > /dev/null 2>&1
 cp out/costa2018/exploded.gltf "$papers"/costa2018/exploded-config1.gltf
 $apart explode datasets/costa2018-starter-motor/StarterMotor.step out/costa2018/optimum-config1.json \
   --deflection 0.1 --repair all --clearance 0.2 --exclude Shaft-1,Pinon-1,RubberStopper-1 --out out/costa2018 --step 0 --png "$papers"/costa2018/assembled-config1.png > /dev/null 2>&1

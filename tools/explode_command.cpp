@@ -64,7 +64,13 @@ void add_explode_command(CLI::App& app) {
   command->add_option("--png", o->view.png, "also a picture of the page through headless Chromium");
   command->add_option("--svg", o->view.svg, "2D assemblies: the exploded view as SVG, parts captioned with their step");
   CLI::Option* step = command->add_option("--step", o->view.step, "the step the pictures show (default: the last) [--png, --svg]");
-  on_run(command, [o, step] {
+  CLI::Option* frame = command->add_option("--frame", o->view.frame,
+                                           "what the PNG frames: product (at least half the frame; parts out long before may "
+                                           "go beyond its edge) or all (every part: an overview) [--png]")
+                           ->check(CLI::IsMember({"product", "all"}));
+  on_run(command, [o, step, frame] {
+    if (frame->count() > 0 && o->view.png.empty())
+      throw CLI::ValidationError("--frame", "chooses what a PNG frames: give --png (the page itself takes ?frame=all)");
     if (step->count() > 0 && o->view.png.empty() && o->view.svg.empty())
       throw CLI::ValidationError("--step", "chooses the step of a picture: give --png or --svg (the page itself has a step slider, and ?step=N)");
     if (!std::filesystem::exists(o->plan)) throw_input_error(o->plan, 0, "cannot open the plan (write one with apart plan --json)");

@@ -158,6 +158,7 @@ if (renderer) {
     const product = productNodes();
     const out = nodes.filter((n) => !product.includes(n)).sort((a, b) => stepOf(a) - stepOf(b));
     let framed = nodes;
+    if (query.get('frame') === 'all') { fitTo(nodes); return; }  // an overview: every part in view
     for (let drop = 0; ; ++drop) {
       framed = product.concat(out.slice(drop));
       fitTo(framed);

@@ -160,7 +160,7 @@ void write_exploded_svg(const std::string& path, const Assembly& assembly, const
 
 // A PNG of the page at a step, through headless Chromium: an argument vector, no shell
 // (core/subprocess.h), so no path can become a command.
-void snapshot(const std::string& page, int step, const std::string& png) {
+void snapshot(const std::string& page, int step, const std::string& frame, const std::string& png) {
   std::string browser;
   for (const char* name : {"chromium", "chromium-browser", "google-chrome"})
     if (program_on_path(name)) {
@@ -181,7 +181,7 @@ void snapshot(const std::string& page, int step, const std::string& png) {
       url += hex;
     }
   }
-  url += "?figure=1" + (step >= 0 ? "&step=" + std::to_string(step) : std::string());
+  url += "?figure=1" + (step >= 0 ? "&step=" + std::to_string(step) : std::string()) + (frame == "all" ? "&frame=all" : "");
   const ProgramRun run = run_program({browser, "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
                                       "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
                                       "--disable-default-apps", "--disable-extensions", "--hide-scrollbars", "--window-size=1600,1000",
@@ -480,7 +480,7 @@ std::vector<std::string> write_exploded_view(const Assembly& assembly, const Pla
   std::filesystem::copy_file(dir + "/three.js-LICENSE", o.out + "/three.js-LICENSE", std::filesystem::copy_options::overwrite_existing);
   written.push_back("wrote " + page + " (opens from disk: step slider, play, part, tool and direction of each step)");
   if (!o.png.empty()) {
-    snapshot(page, o.step < 0 ? static_cast<int>(n) : o.step, o.png);
+    snapshot(page, o.step < 0 ? static_cast<int>(n) : o.step, o.frame, o.png);
     written.push_back("wrote " + o.png);
   }
   return written;

@@ -17,6 +17,9 @@ struct ExplodedViewOptions {
   std::string out;         // folder: exploded.gltf, index.html, three.js-LICENSE
   std::string png, svg;    // optional pictures
   int step = -1;           // the step the pictures show (-1: the last, everything apart)
+  // What the PNG frames: "product" (the product at least half the frame, parts out long before
+  // may go beyond its edge) or "all" (every part in view: an overview of the plan).
+  std::string frame = "product";
   std::string plan_path;   // names the plan in errors
 };
 

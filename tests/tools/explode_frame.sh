@@ -25,4 +25,7 @@ for file in "$@"; do
   echo "$name: the product's share of the frame at steps 0-$steps: $shares"
   low=$(python3 -c "import sys; s=[float(x) for x in sys.argv[2].split()]; print(1 if len(s) == int(sys.argv[1]) + 1 and min(s) >= 0.5 else 0)" "$steps" "$shares")
   test $low -eq 1 || exit 1
+  # ?frame=all (explode --frame all): an overview, every part in view at the last step.
+  dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$dir/$name/index.html?step=$steps&figure=1&frame=all" 2>/dev/null)
+  grep -q 'data-beyond-frame="0"' <<< "$dom" || { echo "$name: parts beyond the frame with frame=all"; exit 1; }
 done
