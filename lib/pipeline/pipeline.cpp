@@ -373,8 +373,14 @@ void require_no_overlaps(const Assembly& assembly, const std::string& where, con
   check.memo = memo;
   std::string pairs;
   size_t count = 0;
-  for (const Finding& f : check_assembly(assembly, check).findings)
+  for (const Finding& f : check_assembly(assembly, check).findings) {
     if (f.defect == Defect::overlap && count++ < 4) pairs += (pairs.empty() ? "'" : "; '") + f.part + "' " + f.detail;
+    // Not refused (the shipped starter motor's casing cuts itself at the default 0.5 mm), but said:
+    // the engine reads such a boundary as given, so blocking right there is the tessellation's.
+    if (f.defect == Defect::self_intersection)
+      report.message("check", "part '" + f.part + "' solid " + std::to_string(f.solid) + " cuts itself (" + f.detail + ") at " + f.where +
+                                  ": blocking reads its boundary as tessellated; a finer tessellation (deflection) may mend it");
+  }
   if (count == 0) return;
   throw_input_error(where, 0, std::to_string(count) + " overlapping part pair" + (count == 1 ? "" : "s") + " (" + pairs +
                                   (count > 4 ? "; ..." : "") +

@@ -279,6 +279,9 @@ add_test(NAME cli.precedence.giri_table1 COMMAND bash ${EXPECT} 0 "  p6         
 add_test(NAME cli.explode.page_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
 set_tests_properties(cli.explode.page_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# A solid whose tessellation cuts itself is planned, and said (the starter motor's casing).
+add_test(NAME cli.plan.realcad_says_a_solid_cuts_itself COMMAND bash ${EXPECT} 0 "'DriveGearCasing-1' solid 0 cuts itself"
+         ${APART_BIN} plan ${DATA}/costa2018-starter-motor/StarterMotor.step)
 add_test(NAME cli.explode.frame_needs_a_png COMMAND bash ${EXPECT} 2 "chooses what a PNG frames: give --png"
          ${APART_BIN} explode ${DATA}/box-stack/assembly.yaml ${DATA}/box-stack/assembly.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/frame-no-png --frame all)
 # Real products from their bare STEP files: the product at least half the frame at every step.
