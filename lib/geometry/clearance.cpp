@@ -155,6 +155,10 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
                                 " (clearance is meant for the chordal error of tessellated curved faces, a small fraction of a part)");
   bool held_back = false;
   for (Part& part : assembly.parts) {
+    // Vertices held back, summed over the part's solids: one line per part (the bowden module's
+    // 20 parts printed 40 lines).
+    size_t limited = 0, vertices = 0, solids_limited = 0;
+    double least = 0;
     for (size_t s = 0; s < part.placed_solids.size(); ++s) {
       TriangleMesh& mesh = part.placed_solids[s];
       const std::string solid = "part '" + part.name + "' solid " + std::to_string(s);
@@ -176,12 +180,16 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
       }
       if (c != clearance)
         report.reduced.push_back(solid + ": clearance " + format_rational(c) + " (a thinner wall would self-intersect)");
-      else if (applied.limited > 0)
-      {
-        report.reduced.push_back(solid + ": " + std::to_string(applied.limited) + " of " + std::to_string(mesh.vertices.size()) +
-                                 " vertices moved less than the clearance, the least by " + round_text(applied.least));
-        held_back = true;
+      else if (applied.limited > 0) {
+        least = solids_limited++ == 0 ? applied.least : std::min(least, applied.least);
+        limited += applied.limited, vertices += mesh.vertices.size();
       }
+    }
+    if (limited > 0) {
+      report.reduced.push_back("part '" + part.name + "': " + std::to_string(limited) + " of " + std::to_string(vertices) +
+                               " vertices" + (solids_limited > 1 ? " in " + std::to_string(solids_limited) + " solids" : "") +
+                               " moved less than the clearance, the least by " + round_text(least));
+      held_back = true;
     }
     for (auto& polygon : part.placed_polygons) polygon = shrink(polygon, clearance);
   }

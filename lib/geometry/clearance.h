@@ -25,7 +25,8 @@ TriangleMesh shrink(const TriangleMesh& mesh, const Rational& clearance);
 Polygon2 shrink(const Polygon2& polygon, const Rational& clearance);
 
 struct ClearanceReport {
-  // "part 'P' solid s: clearance c ..." or "... N of M vertices moved less ...": where less than asked was applied
+  // "part 'P' solid s: clearance c ..." (a solid's clearance reduced) or "part 'P': N of M vertices
+  // moved less ..." (one line per part): where less than asked was applied
   std::vector<std::string> reduced;
 };
 

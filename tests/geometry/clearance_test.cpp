@@ -59,7 +59,7 @@ TEST(Clearance, ThinWallGetsLessClearanceAndSaysSo) {
                                                      "  - name: block\n    box: [[0, 0, 1], [10, 10, 11]]\n"));
   ClearanceReport report = apply_clearance(a, Rational(1, 2));
   ASSERT_FALSE(report.reduced.empty());
-  EXPECT_EQ(report.reduced[0].rfind("part 'plate' solid 0: ", 0), 0u) << report.reduced[0];
+  EXPECT_EQ(report.reduced[0].rfind("part 'plate'", 0), 0u) << report.reduced[0];
   for (const std::string& line : report.reduced) EXPECT_EQ(line.find("block"), std::string::npos) << line;
   EXPECT_TRUE(check_assembly(a).valid());
   EXPECT_GT(six_signed_volume(a.parts[0].placed_solids[0]), 0);
@@ -90,7 +90,7 @@ TEST(Clearance, VerticesHeldBackByAltitudesAreReported) {
   Assembly a = load_assembly(write_file("held-back.yaml", "units: mm\nparts:\n  - name: a\n    box: [[0, 0, 0], [1, 1, 1]]\n"));
   ClearanceReport report = apply_clearance(a, Rational(2, 5));
   ASSERT_EQ(report.reduced.size(), 2u);
-  EXPECT_EQ(report.reduced[0], "part 'a' solid 0: 8 of 8 vertices moved less than the clearance, the least by 0.136");
+  EXPECT_EQ(report.reduced[0], "part 'a': 8 of 8 vertices moved less than the clearance, the least by 0.136");
   EXPECT_NE(report.reduced[1].find("a third of its triangles' smallest altitude"), std::string::npos);
   EXPECT_NEAR(to_double(bounding_box(a.parts[0].placed_solids[0]).min.x), 0.136083, 1e-6);
   // A clearance the triangles allow is applied in full, silently.

@@ -13,7 +13,7 @@ if grep -q $'\r' "$scratch/stderr.txt"; then echo "FAIL: a carriage return in a 
 # (with the broad phase, two parts the clearance moved apart are no pair to check: said in a line of its own)
 grep -qE "^check: (part pairs: [0-9]*/[0-9]* done|part pairs: none whose bounding boxes meet)$" "$scratch/stderr.txt" ||
   { echo "FAIL: no line for the finished check"; exit 1; }
-grep -q "^clearance: part 'a' solid 0: 8 of 8 vertices moved less" "$scratch/stderr.txt" || { echo "FAIL: the clearance messages are missing"; exit 1; }
+grep -q "^clearance: part 'a': 8 of 8 vertices moved less" "$scratch/stderr.txt" || { echo "FAIL: the clearance messages are missing"; exit 1; }
 test "$(grep -c "^check: part pairs" "$scratch/stderr.txt")" -eq 1 || { echo "FAIL: more than one line for a stage"; exit 1; }
 "$apart" inspect "$input" --clearance 0.4 --quiet > "$scratch/plan-quiet.txt" 2> "$scratch/stderr-quiet.txt"
 test ! -s "$scratch/stderr-quiet.txt" || { echo "FAIL: --quiet wrote:"; cat "$scratch/stderr-quiet.txt"; exit 1; }
