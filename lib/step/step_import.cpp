@@ -456,14 +456,7 @@ class Importer {
   // a shape is meshed again with the angular tolerance doubled, up to twice: the mesher keeps the
   // faces it meshed and their edges, so the face it fills in meets them. Returns what it did.
   std::string mesh_product(const TopoDS_Shape& shape) const {
-    auto untriangulated = [&] {
-      size_t count = 0;
-      for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
-        TopLoc_Location location;
-        count += BRep_Tool::Triangulation(TopoDS::Face(f.Current()), location).IsNull();
-      }
-      return count;
-    };
+    auto untriangulated = [&] { return untriangulated_faces(shape); };
     double angular = options_.angular_deflection;
     BRepMesh_IncrementalMesh(shape, options_.linear_deflection, false, angular, false);
     const size_t first = untriangulated();
