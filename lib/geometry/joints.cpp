@@ -112,6 +112,20 @@ bool spring_clip_name(const std::string& name) {
   return false;
 }
 
+bool board_name(const std::string& name) {
+  // A word after the board's naming what the part is for makes it no board ("PCB spacer").
+  static const char* for_boards[] = {"spacer", "spacers", "standoff", "holder", "mount", "cover", "case", "clip", "bracket", "frame"};
+  const std::vector<std::string> w = words(name);
+  for (size_t i = 0; i < w.size(); ++i)
+    if (w[i] == "pcb" || w[i] == "pcba" || w[i] == "board" || w[i] == "platine" || w[i] == "leiterplatte") {
+      for (size_t k = i + 1; k < w.size(); ++k)
+        for (const char* f : for_boards)
+          if (w[k] == f) return false;
+      return true;
+    }
+  return false;
+}
+
 namespace {
 
 // The fits of a part as a shaft or as a bore, tightest first (geometry/coaxial_fits.h).

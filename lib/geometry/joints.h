@@ -42,6 +42,11 @@ FastenerRole fastener_role(const std::string& name);
 // is its spring (annotation kind "clip"); a retaining ring (an e-clip) is a retainer instead.
 bool spring_clip_name(const std::string& name);
 
+// A printed circuit board by its name: "PCB", "PCBA", "board", "Platine", "Leiterplatte" as a word
+// ("PCB-1", "Main Board"), not one named for a board ("PCB spacer", "board mount"). Parts whose
+// pins overlap one leave it along its normal.
+bool board_name(const std::string& name);
+
 struct InferredJoint {
   std::string kind = "threaded";  // or "press_fit", or "fit" (an insert in its host, a nozzle in its block)
   size_t fastener = 0, held = 0;  // part indices: `held` stays while `fastener` is in (press_fit: pressed, seat)

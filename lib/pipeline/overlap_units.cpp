@@ -5,7 +5,6 @@
 #include "geometry/joints.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -89,39 +88,29 @@ bool clips_onto(Assembly& assembly, const Overlap& o, const Reporter& report) {
   return false;
 }
 
-// A printed circuit board by its name ("PCB-1", "main board", "Platine") and shape: a plate whose
-// thinnest side along an axis is at most a fifth of the other two. Its normal, that axis; none
-// for a board turned off the axes (said by the caller: the overlap stays unexplained).
-std::optional<size_t> board_axis(const Part& part) {
-  bool named = false;
-  std::string word;
-  for (char c : part.name + " ") {
-    if (std::isalnum(static_cast<unsigned char>(c))) {
-      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      continue;
-    }
-    named = named || word == "pcb" || word == "pcba" || word == "board" || word == "platine" || word == "leiterplatte";
-    word.clear();
-  }
-  if (!named || part.placed_solids.empty()) return std::nullopt;
+// The box of a part's placed solids (none for a part without).
+std::optional<Box3> box_of(const Part& part) {
+  if (part.placed_solids.empty()) return std::nullopt;
   Box3 box = bounding_box(part.placed_solids.front());
   for (const TriangleMesh& m : part.placed_solids) {
     const Box3 b = bounding_box(m);
     for (int k = 0; k < 3; ++k) box.min[k] = std::min(box.min[k], b.min[k]), box.max[k] = std::max(box.max[k], b.max[k]);
   }
+  return box;
+}
+
+// A printed circuit board by its name (geometry/joints.h) and shape: a plate whose thinnest side
+// along an axis is at most a fifth of the other two. Its normal, that axis; none for a board
+// turned off the axes (the overlap then stays unexplained).
+std::optional<size_t> board_axis(const Part& part) {
+  const std::optional<Box3> box = box_of(part);
+  if (!board_name(part.name) || !box) return std::nullopt;
   for (size_t k = 0; k < 3; ++k) {
-    const Rational thin = box.max[k] - box.min[k];
-    const Rational a = box.max[(k + 1) % 3] - box.min[(k + 1) % 3], b = box.max[(k + 2) % 3] - box.min[(k + 2) % 3];
+    const Rational thin = box->max[k] - box->min[k];
+    const Rational a = box->max[(k + 1) % 3] - box->min[(k + 1) % 3], b = box->max[(k + 2) % 3] - box->min[(k + 2) % 3];
     if (thin * 5 <= a && thin * 5 <= b) return k;
   }
   return std::nullopt;
-}
-
-Rational centre_along(const Part& part, size_t axis) {
-  Rational lo = part.placed_solids.front().vertices.front()[axis], hi = lo;
-  for (const TriangleMesh& m : part.placed_solids)
-    for (const Vec3& v : m.vertices) lo = std::min(lo, v[axis]), hi = std::max(hi, v[axis]);
-  return (lo + hi) / 2;
 }
 
 // A part whose pins are in a circuit board (a through-hole connector: the Daylight bar's JST
@@ -133,8 +122,9 @@ bool pins_in_board(Assembly& assembly, const Overlap& o, const Reporter& report)
   for (const auto& [pins, board] : {std::pair(o.first, o.second), std::pair(o.second, o.first)}) {
     const Part &part = assembly.parts[pins], &plate = assembly.parts[board];
     const std::optional<size_t> axis = board_axis(plate);
-    if (!axis || board_axis(part) || part.placed_solids.empty()) continue;
-    const Rational side = centre_along(part, *axis) - centre_along(plate, *axis);
+    const std::optional<Box3> own = box_of(part), under = box_of(plate);
+    if (!axis || board_axis(part) || !own) continue;
+    const Rational side = (own->min[*axis] + own->max[*axis]) - (under->min[*axis] + under->max[*axis]);  // twice the centres' difference
     if (side == 0) continue;
     Vec3 out{0, 0, 0};
     out[*axis] = side > 0 ? 1 : -1;

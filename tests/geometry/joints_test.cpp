@@ -40,6 +40,12 @@ TEST(Joints, SpringClipsByName) {
     EXPECT_FALSE(spring_clip_name(other)) << other;
 }
 
+TEST(Joints, BoardsByName) {
+  for (const char* board : {"PCB-1", "Main PCB", "MainBoard", "adxl board", "Platine v2", "PCBA"}) EXPECT_TRUE(board_name(board)) << board;
+  for (const char* other : {"keyboard", "PCB_Spacer-1", "SKR board mount", "skateboard deck", "plate"})
+    EXPECT_FALSE(board_name(other)) << other;
+}
+
 TEST(Joints, NutOnItsLargestOverlapScrewIntoItsPartUnpairedReported) {
   Assembly a = load_assembly(test::write_file("joints.yaml", R"(units: mm
 parts:
