@@ -103,7 +103,7 @@ std::string generator_name(const GeneratorConfig& g) {
 
 Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
   Values v(g, where);
-  if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 10)));
+  if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 47)));
   if (g.family == "plate_stack") return datasets::plate_stack(static_cast<int>(v.integer("n", 1, 12)));
   if (g.family == "bolted_plates")
     return datasets::bolted_plates(static_cast<int>(v.integer("plates", 1, 200)), static_cast<int>(v.integer("bolts", 1, 32)));

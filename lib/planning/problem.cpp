@@ -1,5 +1,7 @@
 #include "planning/problem.h"
 
+#include "planning/free_parts.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -174,13 +176,10 @@ const std::string& Problem::step_tool(const StepChoice& c) const { return c.movi
 std::string Problem::step_name(const StepChoice& c) const { return c.moving ? mask_to_string(c.moving, names_) : names_[c.part]; }
 
 Mask Problem::stuck_residue() const {
-  Mask remaining = all_;
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (size_t p = 0; p < names_.size(); ++p)
-      if (remaining.has(p) && !fixed_.has(p) && first_free_cell(p, remaining)) remaining.erase(p), progress = true;
-  }
-  return remaining;
+  // Whatever is free goes, until nothing is (the order does not matter: removal only frees).
+  FreeParts parts(*this);
+  while (parts.free()) parts.remove(parts.free().first());
+  return parts.remaining();
 }
 
 Mask Problem::never_removable() const { return stuck_residue() & targets_; }

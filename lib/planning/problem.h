@@ -70,6 +70,11 @@ class Problem {
   bool done(const Mask& remaining) const { return !remaining.intersects(targets_); }
   // The first cell in which `part` leaves `remaining`, simplest direction first, if any.
   std::optional<size_t> first_free_cell(size_t part, const Mask& remaining) const;
+  // The cells, simplest direction first (smallest |x| + |y| + |z|, then table order).
+  const std::vector<size_t>& cell_order() const { return cell_order_; }
+  // Whether the choices are one per part, its first free cell (no direction objective, no
+  // subassemblies, no connected states): then planning/free_parts.h keeps them up to date.
+  bool one_choice_per_part() const { return !direction_matters() && !subassemblies_ && !connected_required(); }
   bool free_in(size_t part, size_t cell, const Mask& remaining) const {
     return !blockers_[cell * names_.size() + part].intersects(remaining);
   }
