@@ -58,16 +58,14 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<uint64_t> graph(2 * names.size() * words);  // one cell's rows: global, then local
   for (size_t c = 0; c < cells.size(); ++c) {
     std::fill(graph.begin(), graph.end(), 0);
-    for (size_t moving = 0; moving < names.size(); ++moving)
-      for (size_t obstacle = 0; obstacle < names.size(); ++obstacle) {
-        if (obstacle == moving) continue;
-        auto relation = projections[c]->relation(obstacle, moving);
-        if (relation == DirectionProjection::Relation::free) continue;
-        const uint64_t bit = uint64_t(1) << (obstacle % 64);
-        graph[moving * words + obstacle / 64] |= bit;
-        if (relation == DirectionProjection::Relation::local) graph[(names.size() + moving) * words + obstacle / 64] |= bit;
-      }
+    for (const auto& [obstacle, moving, relation] : projections[c]->blocking_pairs()) {
+      if (obstacle == moving) continue;
+      const uint64_t bit = uint64_t(1) << (obstacle % 64);
+      graph[moving * words + obstacle / 64] |= bit;
+      if (relation == DirectionProjection::Relation::local) graph[(names.size() + moving) * words + obstacle / 64] |= bit;
+    }
     table.set_cell(c, graph.data());
+    projections[c].reset();  // its pairs are in the table now
   }
   apply_annotations(table, assembly);
   return table;

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <unordered_map>
 #include <cstdio>
 
 namespace apart {
@@ -330,7 +332,13 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
   const ExactBoundary::Impl& b = boundary.impl();
   const int dimension = b.dimension;
   parts_ = b.parts.size();
-  relations_.assign(parts_ * parts_, Relation::free);
+  // While the faces are tested: a byte per part pair where that is small, else only the pairs met.
+  constexpr size_t dense_parts = 4096;
+  std::vector<Relation> dense(parts_ <= dense_parts ? parts_ * parts_ : 0, Relation::free);
+  std::unordered_map<uint64_t, Relation> sparse;
+  auto relation_of = [&](size_t obstacle, size_t moving) -> Relation& {
+    return parts_ <= dense_parts ? dense[obstacle * parts_ + moving] : sparse[uint64_t(obstacle) * parts_ + moving];
+  };
 
   // Integer basis (u, v, d) with u x v along +d: a face's projection is counter-clockwise exactly
   // when its outward normal points along d (exit face), clockwise when against (entry face).
@@ -444,7 +452,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
       [&](const Box& entry, const Box& exit) {
         const ProjectedFace &a = faces[entry.info()], &bf = faces[exit.info()];
         if (a.part == bf.part || a.top < bf.bottom) return;  // same part, or entry a entirely behind exit b
-        Relation& r = relations_[a.part * parts_ + bf.part];
+        Relation& r = relation_of(a.part, bf.part);
         if (r == Relation::local) return;
         // Already global: only a shared point (local) is left to find, and two faces share none
         // where their parts' boxes, or their own heights, are apart (bounds rounded outwards).
@@ -453,10 +461,23 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;
       });
+  if (parts_ <= dense_parts) {
+    for (size_t i = 0; i < parts_; ++i)
+      for (size_t j = 0; j < parts_; ++j)
+        if (dense[i * parts_ + j] != Relation::free) blocking_.push_back({uint32_t(i), uint32_t(j), dense[i * parts_ + j]});
+  } else {
+    for (const auto& [key, r] : sparse)
+      if (r != Relation::free) blocking_.push_back({uint32_t(key / parts_), uint32_t(key % parts_), r});
+    std::sort(blocking_.begin(), blocking_.end(),
+              [](const Blocking& x, const Blocking& y) { return std::tie(x.obstacle, x.moving) < std::tie(y.obstacle, y.moving); });
+  }
 }
 
 DirectionProjection::Relation DirectionProjection::relation(size_t obstacle, size_t moving) const {
-  return relations_[obstacle * parts_ + moving];
+  auto at = std::lower_bound(blocking_.begin(), blocking_.end(), std::make_pair(obstacle, moving), [](const Blocking& x, const auto& key) {
+    return std::make_pair(size_t(x.obstacle), size_t(x.moving)) < key;
+  });
+  return at != blocking_.end() && at->obstacle == obstacle && at->moving == moving ? at->relation : Relation::free;
 }
 
 bool DirectionProjection::blocks(size_t obstacle, size_t moving) const {

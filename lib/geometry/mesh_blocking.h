@@ -49,6 +49,14 @@ class DirectionProjection {
   // How `obstacle` blocks `moving` translating along the direction.
   Relation relation(size_t obstacle, size_t moving) const;
 
+  // The pairs that block, (obstacle, moving) in order: the rest are free. Held sparse, so a
+  // projection of 10^4 parts costs its contacts and near pairs, not the square of the parts.
+  struct Blocking {
+    uint32_t obstacle, moving;
+    Relation relation;
+  };
+  const std::vector<Blocking>& blocking_pairs() const { return blocking_; }
+
   // Whether `moving` translating along the direction collides with `obstacle` (global blocking).
   bool blocks(size_t obstacle, size_t moving) const;
   // Whether it collides at once (local blocking): a witness pair with zero height difference at
@@ -63,7 +71,7 @@ class DirectionProjection {
 
  private:
   size_t parts_;
-  std::vector<Relation> relations_;  // obstacle * parts_ + moving
+  std::vector<Blocking> blocking_;
   size_t tests_ = 0, small_ = 0, exact_ = 0;
 };
 

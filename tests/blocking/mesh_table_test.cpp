@@ -75,3 +75,47 @@ TEST(MeshTable, SmallIntegersAgreeWithTheFilterAndGmp) {
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// Past 4,096 parts a projection keeps only the pairs it meets (no byte per part pair): on a
+// 17 x 17 x 17 grid of unit cubes (4,913) and on the 16^3 grid below that size, each cube along
+// each axis is blocked by exactly the cubes ahead of it in its row, locally by the next one
+// (neighbours beside it slide along their shared faces).
+void expect_rows(int k) {
+  const Assembly a = datasets::cube_grid(k);
+  const std::vector<Vec3> axes = axis_directions(3);
+  const BlockingTable t = build_mesh_table(a, axes);
+  auto index = [k](int x, int y, int z) { return static_cast<size_t>((x * k + y) * k + z); };
+  size_t checked = 0;
+  for (size_t c = 0; c < axes.size(); ++c) {
+    const Vec3& d = t.cells()[c].representative;
+    const int axis = d.x != 0 ? 0 : d.y != 0 ? 1 : 2, sense = (d[axis] > 0) ? 1 : -1;
+    for (int x = 0; x < k; ++x)
+      for (int y = 0; y < k; ++y)
+        for (int z = 0; z < k; ++z) {
+          std::array<int, 3> at{x, y, z};
+          PartSet global(t.part_count()), local(t.part_count());
+          for (int s = at[axis] + sense; s >= 0 && s < k; s += sense) {
+            std::array<int, 3> b = at;
+            b[axis] = s;
+            global.set(index(b[0], b[1], b[2]));
+            if (s == at[axis] + sense) local.set(index(b[0], b[1], b[2]));
+          }
+          const size_t p = index(x, y, z);
+          ASSERT_EQ(t.blockers(p, c, Scope::global), global) << a.parts[p].name << " along " << d;
+          ASSERT_EQ(t.blockers(p, c, Scope::local), local) << a.parts[p].name << " along " << d;
+          ++checked;
+        }
+  }
+  EXPECT_EQ(checked, 6u * static_cast<size_t>(k * k * k));
+}
+
+TEST(MeshTable, PastFourThousandPartsOnlyThePairsMetAreKept) {
+  expect_rows(16);
+  expect_rows(17);
+}
+
+}  // namespace
+}  // namespace apart
