@@ -22,6 +22,7 @@ std::optional<internal::SolidOverlap> internal::overlap_volume_corefined(const T
 }
 
 internal::SolidOverlap internal::overlap_volume(const TriangleMesh& a, const TriangleMesh& b) {
+  if (separated_by_a_face_plane(a, b)) return {};  // touching at most: no corefinement needed
   if (auto corefined = overlap_volume_corefined(a, b)) return *corefined;
   // The check runs part pairs on several threads; Nef polyhedra, rare here, one at a time
   // (CGAL does not promise that Nef_3's construction is safe to run concurrently).

@@ -1,6 +1,7 @@
 // The exact overlap volume of two solids: corefinement, and Nef polyhedra where corefinement
 // refuses (a non-manifold intersection, as touching real CAD gives). Both against each other and
 // against the volumes of box intersections computed by hand.
+#include "geometry/blocking_cone.h"
 #include "geometry/check_assembly.h"
 #include "geometry/internal/solid_checks.h"
 
@@ -93,6 +94,49 @@ TEST(Overlap, NefAndCorefinementAgreeWithBoxArithmetic) {
     positive += expected > 0;
   }
   EXPECT_GT(positive, 10u);
+}
+
+// The separating face plane (geometry/separating_plane.cpp) is a shortcut before corefinement:
+// where it says "separated", corefinement must find no volume; on touching and apart boxes it
+// must say so (the case it is there for); on interpenetrating solids never; and past its integer
+// range it says nothing. Random convex hulls of 4-8 points, on integers and on thirds.
+TEST(Overlap, AFacePlaneSeparatesOnlyWhatCorefinementFindsApart) {
+  std::mt19937 rng(3700);
+  std::uniform_int_distribution<int> coord(0, 6);
+  size_t separated = 0, overlapping = 0, touching_boxes = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const Rational unit = trial % 2 ? Rational(1) : Rational(1, 3);
+    auto hull = [&] {
+      std::vector<Vec3> points;
+      const int n = 4 + static_cast<int>(rng() % 5);
+      for (int k = 0; k < n; ++k) points.push_back(unit * Vec3{coord(rng), coord(rng), coord(rng)});
+      return convex_hull_mesh(points);
+    };
+    const TriangleMesh a = hull(), b = hull();
+    if (a.triangles.empty() || b.triangles.empty()) continue;  // flat: no solid
+    auto corefined = internal::overlap_volume_corefined(a, b);
+    const Rational volume = corefined ? corefined->volume : internal::overlap_volume_nef(a, b).volume;
+    const bool apart = internal::separated_by_a_face_plane(a, b);
+    if (apart) EXPECT_EQ(volume, 0) << trial;
+    separated += apart, overlapping += volume > 0;
+  }
+  EXPECT_GT(separated, 10u);
+  EXPECT_GT(overlapping, 10u);
+  for (int trial = 0; trial < 40; ++trial) {  // boxes side by side, on a face, an edge or a corner
+    const Vec3 low{coord(rng), coord(rng), coord(rng)};
+    const Vec3 high = low + Vec3{1 + coord(rng), 1 + coord(rng), 1 + coord(rng)};
+    Vec3 shift{0, 0, 0};
+    shift[trial % 3] = high[trial % 3] - low[trial % 3];
+    if (trial % 2) shift[(trial + 1) % 3] = high[(trial + 1) % 3] - low[(trial + 1) % 3];
+    const TriangleMesh a = box_mesh(low, high), b = box_mesh(low + shift, high + shift);
+    EXPECT_TRUE(internal::separated_by_a_face_plane(a, b)) << trial;
+    EXPECT_EQ(internal::overlap_volume(a, b).volume, 0) << trial;
+    ++touching_boxes;
+  }
+  EXPECT_EQ(touching_boxes, 40u);
+  const Rational huge = Rational(mpz_class(1) << 41);  // past the 128-bit products: not shown, not wrong
+  EXPECT_FALSE(internal::separated_by_a_face_plane(box_mesh({0, 0, 0}, {huge, 1, 1}), box_mesh({huge, 0, 0}, {huge + 1, 1, 1})));
+  EXPECT_TRUE(internal::separated_by_a_face_plane(box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh({1, 0, 0}, {2, 1, 1})));
 }
 
 }  // namespace

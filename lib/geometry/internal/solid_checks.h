@@ -27,6 +27,11 @@ std::optional<SolidOverlap> overlap_volume_corefined(const TriangleMesh& a, cons
 // The same by Nef polyhedra: slower, but decides the non-manifold cases corefinement refuses.
 SolidOverlap overlap_volume_nef(const TriangleMesh& a, const TriangleMesh& b);
 
+// Whether a plane through a face of one solid has it on one closed side and the other solid on
+// the other (so they do not interpenetrate), decided exactly on integers where the coordinates
+// are small enough for 128-bit products; false where not shown.
+bool separated_by_a_face_plane(const TriangleMesh& a, const TriangleMesh& b);
+
 // Whether the boundaries of two solids share a point (a touch or a crossing), exactly.
 bool boundaries_meet(const TriangleMesh& a, const TriangleMesh& b);
 // The highest-dimensional contact between two sound, non-overlapping solid sets, if any.
