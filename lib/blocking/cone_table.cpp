@@ -2,6 +2,7 @@
 
 #include "blocking/boundary_cells.h"
 #include "blocking/direction_index.h"
+#include "blocking/piece_pair_order.h"
 #include "core/error.h"
 #include "core/integer_vector.h"
 #include "core/parallel.h"
@@ -176,6 +177,11 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   const bool use_hulls = assembly.dimension == 3 && options.hull_shortcut;
   std::vector<PartHull> hulls(pieces.size());
   if (use_hulls) parallel_for(pieces.size(), [&](size_t i) { hulls[i] = part_hull(pieces[i]); });
+  const bool premask = drop_masked && options.premask_far_pieces;
+  std::vector<std::vector<PieceBox>> boxes(pieces.size());
+  if (premask)
+    for (size_t i = 0; i < pieces.size(); ++i)
+      for (const ConvexPiece& piece : pieces[i]) boxes[i].push_back(piece_box(piece));
   st.pieces_seconds = since(start);
 
   start = std::chrono::steady_clock::now();
@@ -217,18 +223,45 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           continue;
         }
       }
-      st.coned_pairs += count;
       std::vector<BlockingCone> cones(count);
+      auto cone_of = [&](size_t k) {
+        const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
+        cones[k] = assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
+      };
       constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
-      for (size_t from = 0; from < count; from += kChunk) {
-        const size_t to = std::min(count, from + kChunk);
-        parallel_for(to - from, [&](size_t r) {
-          const size_t k = from + r;
-          const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
-          cones[k] = assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
-        });
-        done += to - from;
-        options.report.progress("cone engine: piece pairs", done, total_pairs);
+      if (premask) {
+        // Nearest piece pairs first; a far one whose box difference a computed cone already holds
+        // is never coned (piece_pair_order.h): left empty, it blocks nothing, as masked_cones would
+        // have it. Chunks grow with the cones computed, so the first wide cones mask early.
+        const PiecePairOrder order(boxes[i], boxes[j]);
+        std::vector<PiecePairOrder::Masker> maskers;
+        for (size_t from = 0; from < count;) {
+          const size_t to = std::min(count, from + std::clamp<size_t>(maskers.size(), 8, kChunk));
+          std::vector<char> skip(to - from, 0);
+          parallel_for(to - from, [&](size_t r) {
+            const size_t k = order.order()[from + r];
+            thread_local size_t hint = 0;
+            skip[r] = order.masked_by_any(k, maskers, hint);
+            if (!skip[r]) cone_of(k);
+          }, to - from < 64 ? 1 : 0);  // a thread costs more than a few cones
+          for (size_t r = 0; r < to - from; ++r) {
+            const BlockingCone& cone = cones[order.order()[from + r]];
+            if (skip[r]) ++st.premasked_pairs;
+            else if (cone.relation != PieceRelation::overlapping && cone.normal_count() > 0) maskers.push_back(PiecePairOrder::masker(cone));
+          }
+          st.coned_pairs += (to - from) - static_cast<size_t>(std::count(skip.begin(), skip.end(), 1));
+          done += to - from;
+          options.report.progress("cone engine: piece pairs", done, total_pairs);
+          from = to;
+        }
+      } else {
+        st.coned_pairs += count;
+        for (size_t from = 0; from < count; from += kChunk) {
+          const size_t to = std::min(count, from + kChunk);
+          parallel_for(to - from, [&](size_t r) { cone_of(from + r); });
+          done += to - from;
+          options.report.progress("cone engine: piece pairs", done, total_pairs);
+        }
       }
       pairs.push_back({i, j, {}});
       pairs.push_back({j, i, {}});

@@ -20,6 +20,10 @@ struct ConeTableOptions {
   // pieces cover that cone (cone_table.cpp, hull_shortcut); its other piece pairs are not coned.
   // Off: every piece pair coned (and, with region_boundaries off, the engine before issue 15).
   bool hull_shortcut = true;
+  // 3D continuous cells from region boundaries: a far piece pair whose pieces' box difference lies
+  // in a cone already computed for its part pair is not coned (blocking/piece_pair_order.h).
+  // Off: every piece pair coned, the reference the shortcut is tested against.
+  bool premask_far_pieces = true;
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.
   double memory_limit_bytes = 0;
@@ -36,6 +40,7 @@ struct ConeTableStats {
   size_t pieces = 0, piece_pairs = 0, contacts = 0, planes = 0;
   size_t merged_pieces = 0;  // pieces merged into others (merge_pieces)
   size_t hull_pairs = 0, coned_pairs = 0;  // part pairs decided by their hulls; piece pairs coned
+  size_t premasked_pairs = 0;  // piece pairs left uncomputed: a computed cone held their box difference
   size_t kept_cones = 0;  // region boundaries: the cones left after masked_cones (all otherwise)
   size_t cone_arcs = 0, boundary_arcs = 0;  // region boundaries: all face arcs, the ones kept
   double pairs_seconds = 0, overlay_seconds = 0;  // region boundaries: per part pair, their overlay

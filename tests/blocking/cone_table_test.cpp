@@ -217,3 +217,29 @@ parts:
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// Far piece pairs whose box difference a computed cone of their part pair already holds are not
+// coned (blocking/piece_pair_order.h): the table blocks as with every piece pair coned, on stacks
+// and piles (many far pieces), a drilled plate stack with bolts through it, and random assemblies
+// turned by rational rotations. Some pairs must be left out (else the test is void).
+TEST(ConeTable, FarPiecePairsLeftUnconedBlockAsEveryPiecePair) {
+  std::mt19937 rng(36);
+  std::vector<Assembly> cases = {datasets::plate_stack(3), datasets::woodpile(6, 3), datasets::log_cabin(6)};
+  for (int k = 0; k < 10; ++k) cases.push_back(datasets::random_assembly(rng, {7 + k % 4, 3 + k % 2, k % 2 == 0, k % 3 == 1}));
+  size_t left_out = 0;
+  for (const Assembly& a : cases) {
+    ConeTableStats stats;
+    build_cone_table(a, {}, &stats, {.merge_pieces = false, .hull_shortcut = false});
+    left_out += stats.premasked_pairs;
+    expect_same_blocking(a, {.merge_pieces = false, .hull_shortcut = false},
+                         {.merge_pieces = false, .hull_shortcut = false, .premask_far_pieces = false}, "far pairs left out against every pair");
+  }
+  EXPECT_GT(left_out, 100u);
+  std::cout << "[ pairs    ] " << left_out << " piece pairs left uncomputed\n";
+}
+
+}  // namespace
+}  // namespace apart
