@@ -12,6 +12,7 @@ packages=(
   graphviz gnuplot-nox
   pybind11-dev python3-dev python3-pytest python3-numpy python3-jsonschema
   slurm-wlm munge
+  mkdocs
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 # Wanted but not required: the exploded-view page needs npm at build time, its pictures and its
@@ -39,7 +40,7 @@ for p in "${optional[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue
   if [ "$updated" -eq 0 ]; then "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update || true; updated=1; fi
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$p" ||
-    echo "install-deps: could not install $p (optional; see README, Dependencies)" >&2
+    echo "install-deps: could not install $p (optional; see docs/dependencies.md)" >&2
 done
 # Debian ships npm apart from nodejs; other builds of nodejs bring their own.
 if ! command -v npm >/dev/null; then

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     }
     return code;
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every usage error exits 2, as the README's table says
+    // --help and --version exit 0; every usage error exits 2, as the exit-code table of docs/commands.md says
     // (CLI11's own codes, 104-109, would read as something else).
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

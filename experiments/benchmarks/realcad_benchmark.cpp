@@ -1,5 +1,5 @@
 // From a real STEP file to a checked plan, the whole pipeline as `apart plan` runs it (import,
-// repairs, joints, clearance, blocking table, search, the plan re-checked), with the README's
+// repairs, joints, clearance, blocking table, search, the plan re-checked), with the docs'
 // commands for each shipped real assembly. The target: each under 10 s.
 //
 //   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]

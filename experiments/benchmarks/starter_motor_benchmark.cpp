@@ -1,6 +1,6 @@
 // The starter motor (Costa 2018) through the mesh engine, stage by stage, from the STEP file:
 // import (read + tessellate at 0.5 mm / 0.5 rad), preparation (repairs and 0.2 mm clearance, as
-// the README's runs use), and the blocking table for each direction set. A full run from the
+// the docs' runs use), and the blocking table for each direction set. A full run from the
 // STEP is import + preparation + one table (BM_Motor_Pipeline_*: the library pipeline, as
 // apart plan runs it, from the STEP file to the Problem).
 //
@@ -26,7 +26,7 @@ Assembly prepare(Assembly a) {
   return a;
 }
 
-// The README's preparation: all repairs and a 0.2 mm clearance.
+// The docs' preparation: all repairs and a 0.2 mm clearance.
 PipelineOptions motor_options(DirectionSet directions) {
   PipelineOptions o;
   o.input.path = kStep;

@@ -1,5 +1,5 @@
 // The assembly file: YAML, human-writable, read strictly (unknown keys are errors with their line).
-// The format is described in README.md ("Assembly files"). Mesh paths are relative to the file.
+// The format is described in docs/assembly-files.md. Mesh paths are relative to the file.
 #pragma once
 
 #include "core/report.h"

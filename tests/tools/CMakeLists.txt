@@ -357,7 +357,7 @@ add_test(NAME cli.bad.config_name_escapes_output COMMAND bash ${EXPECT} 2 "name-
 add_test(NAME cli.bad.config_output_empty COMMAND bash ${EXPECT} 2 "empty-output.yaml:3: 'output' is empty" ${APART_BIN} run ${BAD}/empty-output.yaml)
 set_tests_properties(cli.bad.config_negative_budget cli.bad.unwritable_output cli.bad.config_name_escapes_output
                      cli.bad.config_output_empty PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# The README's own merge example: an output store without a folder part.
+# The merge example of docs/commands.md: an output store without a folder part.
 add_test(NAME cli.bad.merge_into_a_bare_file_name COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/merge-bare'; rm -rf \"$d\"; mkdir -p \"$d\"; cd \"$d\"; sed 's|OUTDIR|out|; s|DATA|${DATA}|g' '${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml' > small.yaml; '${APART_BIN}' run small.yaml >/dev/null 2>&1; '${APART_BIN}' merge all.jsonl out/small/runs.jsonl | grep -q 'merged 6 records into all.jsonl'")
 # One writer per store: a second run on a store in use is refused, and does no work.
 add_test(NAME cli.bad.store_in_use COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store_lock.sh ${APART_BIN}
@@ -375,7 +375,7 @@ if(APART_WITH_STEP)
   set_tests_properties(cli.bad.corrupt_step PROPERTIES TIMEOUT 300)
 endif()
 
-# The README's exit-code table, and what stderr gets in a log and with --quiet.
+# The exit-code table (docs/commands.md), and what stderr gets in a log and with --quiet.
 add_test(NAME cli.exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh ${APART_BIN} ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/exit-codes)
 add_test(NAME cli.progress_lines_and_quiet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_lines.sh ${APART_BIN} ${DATA}
          ${CMAKE_CURRENT_BINARY_DIR}/progress-lines)
@@ -423,3 +423,7 @@ set_tests_properties(cli.json_schemas PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
 add_test(NAME cli.export_ompl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ompl_export.sh ${APART_BIN}
          ${CMAKE_CURRENT_SOURCE_DIR}/configs/small.yaml ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/export-ompl)
 set_tests_properties(cli.export_ompl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The documentation: the option reference is what the schema gives, and the site builds with
+# MkDocs with warnings as errors (a broken link fails it).
+add_test(NAME docs.site_builds COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.sh --check $<TARGET_FILE:option-reference>)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's exit-code table, one command per row and kind: 0 done, 1 the assembly has defects,
+# The exit-code table (docs/commands.md), one command per row and kind: 0 done, 1 the assembly has defects,
 # 2 usage errors and input that cannot be read (or an output that cannot be written), 4 no plan
 # (none exists, or the budget or a guard stopped the search first). 3, an internal error, has no
 # command that should cause it; every case that once did is a test under cli.bad.*.
@@ -14,7 +14,7 @@ row() {  # CODE WHAT COMMAND...
   local want=$1 what=$2; shift 2
   "$@" > /dev/null 2>&1
   local got=$?
-  if [ "$got" -ne "$want" ]; then echo "FAIL: $what: exit $got, the README says $want: $*"; failures=$((failures + 1)); else echo "ok $want: $what"; fi
+  if [ "$got" -ne "$want" ]; then echo "FAIL: $what: exit $got, the docs say $want: $*"; failures=$((failures + 1)); else echo "ok $want: $what"; fi
 }
 row 0 "a valid assembly" "$apart" inspect "$stack"
 row 0 "a plan" "$apart" plan "$stack"
