@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
   pybind11-dev python3-dev python3-pytest python3-numpy python3-jsonschema
+  python3-venv python3-pip python3-setuptools
   slurm-wlm munge
   mkdocs
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
