@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace apart {
@@ -17,8 +18,9 @@ RepairOptions parse_repairs(const std::vector<std::string>& names) {
     if (name == "collapsed") options.collapsed = true;
     else if (name == "holes") options.holes = true;
     else if (name == "fins") options.fins = true;
-    else if (name == "all") options.collapsed = options.fins = options.holes = true;
-    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, fins, holes or all)");
+    else if (name == "caps") options.caps = true;
+    else if (name == "all") options.collapsed = options.caps = options.fins = options.holes = true;
+    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, caps, fins, holes or all)");
   }
   return options;
 }
@@ -27,6 +29,54 @@ size_t drop_collapsed_triangles(TriangleMesh& mesh) {
   size_t before = mesh.triangles.size();
   std::erase_if(mesh.triangles, [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
   return before - mesh.triangles.size();
+}
+
+size_t split_caps(TriangleMesh& mesh) {
+  // The middle corner of a triangle whose three distinct corners are collinear, if it has one.
+  auto middle_of = [&](const std::array<uint32_t, 3>& t) -> std::optional<int> {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return std::nullopt;
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    if (!is_zero(cross(b - a, c - a))) return std::nullopt;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &m = mesh.vertices[t[k]], &p = mesh.vertices[t[(k + 1) % 3]], &q = mesh.vertices[t[(k + 2) % 3]];
+      if (dot(p - m, q - m) < 0) return k;
+    }
+    return std::nullopt;  // two corners on one point: a collapsed triangle, not a cap
+  };
+  size_t split = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    // Directed edge -> the triangles using it, rebuilt after each round of splits.
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> using_edge;
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+      for (int k = 0; k < 3; ++k) using_edge[{mesh.triangles[i][k], mesh.triangles[i][(k + 1) % 3]}].push_back(i);
+    std::vector<bool> dropped(mesh.triangles.size(), false), touched(mesh.triangles.size(), false);
+    std::vector<std::array<uint32_t, 3>> added;
+    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+      if (touched[i]) continue;
+      const auto t = mesh.triangles[i];
+      const std::optional<int> k = middle_of(t);
+      if (!k) continue;
+      // The long edge runs from the corner after the middle one to the one before it (x -> y in
+      // the triangle's order); its one neighbour uses it as y -> x.
+      const uint32_t m = t[*k], x = t[(*k + 1) % 3], y = t[(*k + 2) % 3];
+      const auto other = using_edge.find({y, x});
+      if (other == using_edge.end() || other->second.size() != 1 || using_edge[{x, y}].size() != 1) continue;  // not manifold here
+      const size_t u = other->second.front();
+      if (touched[u] || middle_of(mesh.triangles[u])) continue;  // a cap beside a cap: the next round
+      const auto& n = mesh.triangles[u];
+      const int at = n[0] == y ? 0 : n[1] == y ? 1 : 2;  // n = (y, x, d) cyclically
+      const uint32_t d = n[(at + 2) % 3];
+      added.push_back({y, m, d});
+      added.push_back({m, x, d});
+      dropped[i] = dropped[u] = touched[i] = touched[u] = true;
+      ++split, progress = true;
+    }
+    size_t j = 0;
+    std::erase_if(mesh.triangles, [&](const auto&) { return dropped[j++]; });
+    mesh.triangles.insert(mesh.triangles.end(), added.begin(), added.end());
+  }
+  return split;
 }
 
 size_t drop_fins(TriangleMesh& mesh) {
@@ -147,6 +197,8 @@ RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
       std::string what;
       if (options.collapsed)
         if (size_t n = drop_collapsed_triangles(mesh)) what += std::to_string(n) + " collapsed triangles dropped";
+      if (options.caps)
+        if (size_t n = split_caps(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " caps removed (neighbour split at the middle corner)";
       if (options.fins)
         if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
       if (options.holes)

@@ -3,6 +3,10 @@
 //
 //   collapsed  drop triangles whose corners coincide after equal points are merged (OpenCASCADE
 //              emits them where an edge has zero length). Zero area: the surface is unchanged.
+//   caps       a triangle whose three distinct corners are collinear (zero area, the middle corner on
+//              the long edge: tessellations of thin faces, STL-derived models) goes, and the one
+//              triangle across its long edge is split at the middle corner into two. The surface is
+//              the same point set; no triangle of zero area is left where the neighbour was sound.
 //   fins       drop each pair of triangles on the same three corners in opposite orders (a
 //              zero-thickness fin OpenCASCADE emits where a thread ends on a face: the edge it
 //              hangs on is non-manifold). The two bound no volume: the solid is unchanged.
@@ -20,12 +24,13 @@ namespace apart {
 
 struct RepairOptions {
   bool collapsed = false;
+  bool caps = false;
   bool fins = false;
   bool holes = false;
   size_t max_hole_edges = 16;
 };
 
-// Parses "collapsed,fins,holes" (or "all"); throws std::invalid_argument for an unknown name.
+// Parses "collapsed,caps,fins,holes" (or "all"); throws std::invalid_argument for an unknown name.
 RepairOptions parse_repairs(const std::vector<std::string>& names);
 
 struct RepairLog {
@@ -33,6 +38,7 @@ struct RepairLog {
 };
 
 size_t drop_collapsed_triangles(TriangleMesh& mesh);           // returns triangles dropped
+size_t split_caps(TriangleMesh& mesh);                         // returns caps removed
 size_t drop_fins(TriangleMesh& mesh);                          // returns fins (triangle pairs) dropped
 size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
 

@@ -51,6 +51,54 @@ TEST(Repair, DropsFinsOnANonManifoldEdge) {
   EXPECT_EQ(drop_fins(doubled), 0u);
 }
 
+// A cap: a box whose top edge from p to q has a vertex m at a third of it, used by the top face
+// (split there) but not by the side face, and a zero-area triangle (p, m, q) closing the seam, as
+// STL-derived models and thin tessellated faces give. Removing it splits the side triangle at m:
+// the box again, same volume, every face of positive area, closed and oriented.
+TEST(Repair, RemovesACapBySplittingTheTriangleAcrossItsLongEdge) {
+  TriangleMesh box = box_mesh({0, 0, 0}, {1, 1, 1});
+  const Rational volume = six_signed_volume(box);
+  // A directed edge p -> q not along z (so that p, q and the new m are three points), and the
+  // triangle T using q -> p.
+  size_t T = 0;
+  uint32_t p = 0, q = 0;
+  bool found = false;
+  for (size_t i = 0; i < box.triangles.size() && !found; ++i)
+    for (int k = 0; k < 3 && !found; ++k) {
+      p = box.triangles[i][k], q = box.triangles[i][(k + 1) % 3];
+      for (size_t j = 0; j < box.triangles.size(); ++j)
+        for (int l = 0; l < 3; ++l)
+          if (box.triangles[j][l] == q && box.triangles[j][(l + 1) % 3] == p && !is_zero(cross(box.vertices[q] - box.vertices[p], {0, 0, 1}))) {
+            T = j, found = true;
+          }
+    }
+  ASSERT_TRUE(found);
+  TriangleMesh capped = box;
+  const uint32_t m = static_cast<uint32_t>(capped.vertices.size());
+  capped.vertices.push_back(box.vertices[p] + Rational(1, 3) * (box.vertices[q] - box.vertices[p]));
+  const auto t = capped.triangles[T];
+  const int at = t[0] == q ? 0 : t[1] == q ? 1 : 2;  // t = (q, p, d)
+  const uint32_t d = t[(at + 2) % 3];
+  capped.triangles[T] = {q, m, d};
+  capped.triangles.push_back({m, p, d});
+  capped.triangles.push_back({p, m, q});  // the cap
+  ASSERT_FALSE(check_mesh_topology(capped).empty());
+  EXPECT_EQ(six_signed_volume(capped), volume);
+  EXPECT_EQ(split_caps(capped), 1u);
+  EXPECT_TRUE(check_mesh_topology(capped).empty());
+  EXPECT_EQ(six_signed_volume(capped), volume);
+  EXPECT_EQ(capped.triangles.size(), box.triangles.size() + 2);  // S and T each in two
+  for (const auto& tri : capped.triangles)
+    EXPECT_FALSE(is_zero(cross(capped.vertices[tri[1]] - capped.vertices[tri[0]], capped.vertices[tri[2]] - capped.vertices[tri[0]])));
+  // Nothing else is a cap: a collapsed triangle (two corners on one point), a sound box.
+  TriangleMesh sound = box;
+  EXPECT_EQ(split_caps(sound), 0u);
+  EXPECT_EQ(sound.triangles, box.triangles);
+  TriangleMesh collapsed = tetrahedron();
+  collapsed.triangles.push_back({1, 3, 3});
+  EXPECT_EQ(split_caps(collapsed), 0u);
+}
+
 TEST(Repair, LeavesLargeHolesOpen) {
   TriangleMesh open = box_mesh({0, 0, 0}, {1, 1, 1});
   open.triangles.erase(open.triangles.begin(), open.triangles.begin() + 2);
@@ -60,9 +108,10 @@ TEST(Repair, LeavesLargeHolesOpen) {
 
 TEST(Repair, ParsesRepairNames) {
   RepairOptions all = parse_repairs({"all"});
-  EXPECT_TRUE(all.collapsed && all.fins && all.holes);
+  EXPECT_TRUE(all.collapsed && all.caps && all.fins && all.holes);
   RepairOptions one = parse_repairs({"holes"});
-  EXPECT_TRUE(one.holes && !one.collapsed);
+  EXPECT_TRUE(one.holes && !one.collapsed && !one.caps);
+  EXPECT_TRUE(parse_repairs({"caps"}).caps);
   EXPECT_THROW(parse_repairs({"glue"}), std::invalid_argument);
 }
 

@@ -427,3 +427,8 @@ set_tests_properties(cli.export_ompl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The documentation: the option reference is what the schema gives, and the site builds with
 # MkDocs with warnings as errors (a broken link fails it).
 add_test(NAME docs.site_builds COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.sh --check $<TARGET_FILE:option-reference>)
+
+# A cap (a zero-area triangle of three collinear corners sealing a T-junction): a defect as read,
+# a sound solid after --repair caps, which says what it did.
+add_test(NAME cli.inspect.cap_is_a_defect COMMAND bash ${EXPECT} 1 "degenerate faces" ${APART_BIN} inspect ${BAD}/capped-box.yaml)
+add_test(NAME cli.inspect.repair_caps COMMAND bash ${EXPECT} 0 "solid 0: 1 caps removed .neighbour split at the middle corner." ${APART_BIN} inspect ${BAD}/capped-box.yaml --repair caps)

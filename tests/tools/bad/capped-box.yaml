@@ -1,0 +1,4 @@
+units: mm
+parts:
+  - name: capped
+    mesh: capped-box.obj
