@@ -8,6 +8,7 @@ target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT
 
 set(APART_TEST_SOURCES
   core/rational_test.cpp
+  core/progress_estimate_test.cpp
   core/integer_vector_test.cpp
   core/files_test.cpp
   core/escape_test.cpp
