@@ -16,7 +16,7 @@
 #include "core/escape.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/plan_report.h"
 #include "planning/precedence_problem.h"
 #include "planning/solver.h"

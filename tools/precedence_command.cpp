@@ -17,7 +17,7 @@
 #include "precedence/and_or.h"
 #include "precedence/dot.h"
 #include "precedence/graphs.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/json_values.h"
 
 #include <CLI/CLI.hpp>

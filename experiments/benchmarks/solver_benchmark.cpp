@@ -7,7 +7,7 @@
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "datasets/random_precedence.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/precedence_problem.h"
 #include "planning/solver.h"
 

@@ -1,4 +1,5 @@
 #include "blocking/blocking_table.h"
+#include "blocking/table_annotations.h"
 
 #include "core/error.h"
 

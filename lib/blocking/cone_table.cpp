@@ -1,4 +1,5 @@
 #include "blocking/cone_table.h"
+#include "blocking/table_annotations.h"
 
 #include "blocking/boundary_cells.h"
 #include "blocking/direction_index.h"

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "blocking/blocking_table.h"
+#include "model/assembly.h"
 #include "core/report.h"
 
 #include <optional>

@@ -1,4 +1,5 @@
 #include "blocking/mesh_table.h"
+#include "blocking/table_annotations.h"
 
 #include "core/parallel.h"
 #include "geometry/blocking_cone.h"

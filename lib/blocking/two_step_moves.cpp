@@ -1,4 +1,5 @@
 #include "blocking/two_step_moves.h"
+#include "blocking/table_annotations.h"
 
 #include "core/error.h"
 #include "geometry/blocking_cone.h"

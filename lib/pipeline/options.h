@@ -6,7 +6,7 @@
 #include "core/rational.h"
 #include "core/vector.h"
 #include "pipeline/generators.h"
-#include "planning/assembly_problem.h"
+#include "planning/problem_options.h"
 
 #include <memory>
 #include <optional>

@@ -1,4 +1,5 @@
 #include "pipeline/pipeline.h"
+#include "blocking/table_annotations.h"
 
 #include "blocking/certify.h"
 #include "blocking/cone_table.h"
@@ -16,7 +17,7 @@
 #include "pipeline/input_defaults.h"
 #include "pipeline/overlap_units.h"
 #include "pipeline/plan_check.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/precedence_problem.h"
 #include "precedence/and_or.h"
 #ifdef APART_WITH_STEP

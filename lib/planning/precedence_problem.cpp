@@ -1,7 +1,7 @@
 #include "planning/precedence_problem.h"
 
 #include "core/error.h"
-#include "planning/assembly_problem.h"
+#include "planning/problem_options.h"
 
 namespace apart {
 

@@ -2,7 +2,7 @@
 // relations a paper states without geometry.
 #pragma once
 
-#include "planning/assembly_problem.h"
+#include "planning/problem_options.h"
 #include "precedence/and_or.h"
 
 namespace apart {

@@ -2,6 +2,7 @@
 // table, cell by cell, against the same assembly's table without them. The peg is drawn
 // interfering with its block (a press fit modelled as shared material).
 #include "blocking/blocking_table.h"
+#include "blocking/table_annotations.h"
 #include "blocking/mesh_table.h"
 #include "model/assembly_io.h"
 #include "support/test_support.h"

@@ -8,7 +8,7 @@
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>

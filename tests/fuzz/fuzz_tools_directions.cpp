@@ -2,7 +2,7 @@
 // and pipeline/pipeline.h. The first byte picks which.
 #include "fuzz_support.h"
 #include "pipeline/pipeline.h"
-#include "planning/assembly_problem.h"
+#include "planning/problem_options.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;

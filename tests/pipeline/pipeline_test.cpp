@@ -10,7 +10,7 @@
 #include "model/assembly_io.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/solver.h"
 #include "support/test_support.h"
 

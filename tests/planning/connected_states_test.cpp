@@ -7,7 +7,7 @@
 #include "blocking/mesh_table.h"
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/solver.h"
 #include "support/test_support.h"
 

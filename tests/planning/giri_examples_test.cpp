@@ -4,7 +4,7 @@
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "model/assembly_io.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/edge_cut_decoder.h"
 #include "precedence/graphs.h"
 #include "support/test_support.h"

@@ -6,7 +6,7 @@
 #include "blocking/cone_table.h"
 #include "blocking/mesh_table.h"
 #include "datasets/families.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/interchangeable.h"
 #include "planning/solver.h"
 

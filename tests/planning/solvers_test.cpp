@@ -7,7 +7,7 @@
 #include "datasets/random_precedence.h"
 #include "planning/precedence_problem.h"
 #include "model/assembly_io.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
 #include "support/test_support.h"

@@ -4,7 +4,7 @@
 #include "blocking/blocking_table.h"
 #include "blocking/cone_table.h"
 #include "model/assembly_io.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>

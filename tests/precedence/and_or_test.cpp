@@ -4,7 +4,7 @@
 #include "blocking/mesh_table.h"
 #include "datasets/random_cells.h"
 #include "model/assembly_io.h"
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 #include "planning/precedence_problem.h"
 #include "planning/solver.h"
 #include "precedence/and_or.h"

@@ -1,5 +1,6 @@
-// From an assembly and its blocking table to a planning Problem: which parts are fixed or
-// targets, each part's tool and reference point (in metres).
+// What a planning Problem is asked for (fixed parts, targets, objective, tools) and the rules for
+// part names and tools files, for any source of parts: an assembly (pipeline/assembly_problem.h)
+// or a precedence file (planning/precedence_problem.h). No geometry here.
 #pragma once
 
 #include "planning/problem.h"
@@ -45,14 +46,7 @@ std::optional<std::string> tool_from_file(const std::vector<std::pair<std::strin
 // silently. `tools` are the removable parts' own tools (empty: none); InputError names `source`.
 void check_start_tool(const std::vector<std::string>& tools, const Objective& objective, const std::string& source);
 
-// Tools: the tools file's entry for the part name, else for its product, else the assembly's
-// `tool`, else the file's default, else the objective's start tool (a part that needs no special
-// tool is taken with the one in hand). A tools-file name matching no part, and unknown fixed or
-// target names, are input errors.
-Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTable> table, const ProblemOptions& options);
-
-// The part's reference point in metres: volume (2D: area) centroid of its placed geometry,
-// centre of its bounding box, or its frame origin (the placement's translation).
-std::array<double, 3> reference_point(const Assembly& assembly, const Part& part, ReferencePoint kind);
+// A part name's product: the name without its "-N" instance suffix ("Bolt-2" -> "Bolt").
+std::string product_of_part(const std::string& part);
 
 }  // namespace apart

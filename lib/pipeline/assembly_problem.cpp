@@ -1,68 +1,11 @@
-#include "planning/assembly_problem.h"
+#include "pipeline/assembly_problem.h"
 
 #include "core/error.h"
-#include "core/input_file.h"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace apart {
-namespace {
-
-std::string trim(const std::string& s) {
-  size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-std::string product_of(const std::string& part) {
-  size_t dash = part.rfind('-');
-  if (dash == std::string::npos || dash + 1 == part.size()) return part;
-  for (size_t i = dash + 1; i < part.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(part[i]))) return part;
-  return part.substr(0, dash);
-}
-
-
-}  // namespace
-
-Mask names_to_mask(const std::vector<std::string>& parts, const std::vector<std::string>& names, const std::string& what,
-                   const std::string& source) {
-  Mask m;
-  for (const std::string& n : names) {
-    auto it = std::find(parts.begin(), parts.end(), n);
-    if (it == parts.end()) throw_input_error(source, 0, "unknown " + what + " part '" + n + "'");
-    m.insert(static_cast<size_t>(it - parts.begin()));
-  }
-  return m;
-}
-
-std::optional<std::string> tool_from_file(const std::vector<std::pair<std::string, std::string>>& file, const std::string& part,
-                                          bool with_default) {
-  for (const std::string& key : {part, product_of(part), std::string("*")}) {
-    if (key == "*" && !with_default) break;
-    for (const auto& [name, tool] : file)
-      if (name == key) return tool;
-  }
-  return std::nullopt;
-}
-
-std::vector<std::pair<std::string, std::string>> read_tools_file(const std::string& path) {
-  std::istringstream in(read_input_file(path, "tools file"));
-  std::vector<std::pair<std::string, std::string>> out;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    if (trim(line).empty()) continue;
-    auto arrow = line.find("->");
-    if (arrow == std::string::npos) throw_input_error(path, number, "expected 'Name -> Tool'");
-    std::string name = trim(line.substr(0, arrow)), tool = trim(line.substr(arrow + 2));
-    if (name.empty() || tool.empty()) throw_input_error(path, number, "expected 'Name -> Tool'");
-    out.emplace_back(name, tool);
-  }
-  return out;
-}
 
 std::array<double, 3> reference_point(const Assembly& assembly, const Part& part, ReferencePoint kind) {
   const Rational scale = metres_per_unit(assembly.units).value_or(Rational(1, 1000));
@@ -110,25 +53,14 @@ std::array<double, 3> reference_point(const Assembly& assembly, const Part& part
   return {to_double(point.x * scale), to_double(point.y * scale), to_double(point.z * scale)};
 }
 
-void check_start_tool(const std::vector<std::string>& tools, const Objective& objective, const std::string& source) {
-  if (objective.start_tool == Objective{}.start_tool) return;
-  std::set<std::string> used;
-  for (const std::string& t : tools) {
-    if (t.empty() || t == objective.start_tool) return;  // a part is taken with it
-    used.insert(t);
-  }
-  std::string list;
-  for (const std::string& t : used) list += (list.empty() ? "" : ", ") + t;
-  throw_input_error(source, 0, "start tool '" + objective.start_tool + "' is no part's tool (tools: " + list + ")");
-}
 
 Problem make_problem(const Assembly& assembly, std::shared_ptr<const BlockingTable> table, const ProblemOptions& options) {
   std::vector<std::pair<std::string, std::string>> file;
   if (!options.tools_file.empty()) file = read_tools_file(options.tools_file);
   std::optional<std::string> default_tool;
   std::set<std::string> names, products;
-  for (const Part& p : assembly.parts) names.insert(p.name), products.insert(product_of(p.name));
-  for (const std::string& p : assembly.excluded) names.insert(p), products.insert(product_of(p));  // left out, not unknown
+  for (const Part& p : assembly.parts) names.insert(p.name), products.insert(product_of_part(p.name));
+  for (const std::string& p : assembly.excluded) names.insert(p), products.insert(product_of_part(p));  // left out, not unknown
   for (const auto& [name, tool] : file) {
     if (name == "*") default_tool = tool;
     else if (!names.count(name) && !products.count(name))
