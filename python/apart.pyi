@@ -86,6 +86,8 @@ def inspect(assembly: Assembly, contacts: bool = True) -> Dict[str, Any]:
     """Check an assembly exactly: defects, contacts, overlaps (exact volumes)."""
 def blocking_table(assembly: Assembly, **options: Option) -> BlockingTable:
     """The blocking table with the table options (directions, engine, two_step)."""
+def ndbg(assembly: Assembly, **options: Option) -> Dict[str, Any]:
+    """What `apart ndbg --json` prints: cells, distinct graphs, NDBG regions, free cells, separability, the certificate."""
 def problem(assembly: Assembly, table: BlockingTable, **options: Option) -> Problem:
     """A Problem with the planning options (objective, targets, fixed, tools, ...)."""
 def load_problem(path: str, on_message: OnMessage = None, **options: Option) -> Dict[str, Any]:

@@ -20,6 +20,7 @@
 #include "planning/plan_report.h"
 #include "planning/precedence_problem.h"
 #include "planning/solver.h"
+#include "reports/ndbg_report.h"
 
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -315,6 +316,18 @@ PYBIND11_MODULE(apart, m) {
     py::gil_scoped_release release;
     return std::make_shared<BlockingTable>(build_table(a, o.table, a.source));
   }, py::arg("assembly"), "the blocking table with the table options (directions, engine, two_step)");
+
+  m.def("ndbg", [](const Assembly& a, const py::kwargs& kwargs) {
+    PipelineOptions o = pipeline_options(a.source, kwargs);
+    nlohmann::json out;
+    {
+      py::gil_scoped_release release;
+      Engine used = Engine::automatic;
+      const BlockingTable table = build_table(a, o.table, a.source, {}, &used);
+      out = to_json(ndbg_report(a, table, used == Engine::meshes, engine_name(used)));
+    }
+    return to_python(out);
+  }, py::arg("assembly"), "what `apart ndbg --json` prints: cells, distinct graphs, NDBG regions, free cells, separability, the certificate");
 
   py::class_<PyProblem>(m, "Problem", "a planning problem on a blocking table: objective, fixed parts, targets, tools")
       .def_property_readonly("part_names", [](const PyProblem& p) { return p.problem->part_names(); })

@@ -87,7 +87,7 @@ set_tests_properties(package.external_project PROPERTIES TIMEOUT 900)
 if(TARGET apart_python)
   add_test(NAME python.pytest COMMAND ${APART_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   add_test(NAME python.example_starter_motor COMMAND bash -c "set -o pipefail; '${APART_PYTHON}' '${PROJECT_SOURCE_DIR}/examples/python/plan_starter_motor.py' 2>/dev/null | tee /dev/stderr | grep -q '^exact: cost 2.536 (proven optimal): Bolt-1, Bolt-2, Screw-1, Screw-2, CoverCap-1'")
-  set_tests_properties(python.pytest python.example_starter_motor PROPERTIES ENVIRONMENT "PYTHONPATH=${APART_PYTHON_DIR}" TIMEOUT 600)
+  set_tests_properties(python.pytest python.example_starter_motor PROPERTIES ENVIRONMENT "PYTHONPATH=${APART_PYTHON_DIR};APART_BIN=$<TARGET_FILE:apart>" TIMEOUT 600)
   # pip install . into a fresh virtual environment: the module and its stubs, outside the tree.
   add_test(NAME python.pip_install_in_a_venv COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(python.pip_install_in_a_venv PROPERTIES TIMEOUT 600)

@@ -198,3 +198,18 @@ def test_parts_that_interpenetrate_with_no_joint_are_planned_as_one_unit(tmp_pat
     loaded = apart.load_problem(str(boxes), directions="cube", overlaps="units", fixed=["c"])
     assert loaded["units"] == [{"name": "a+b", "parts": ["a", "b"], "overlap_volume": "1"}]
     assert apart.solve(loaded["problem"], "exact").sequence == ["a+b"]
+
+
+def test_ndbg_is_the_report_the_command_line_prints():
+    """apart.ndbg returns what `apart ndbg --json` prints (one report, built by the library)."""
+    import json
+    import subprocess
+    path = str(DATA / "box-stack/assembly.yaml")
+    report = apart.ndbg(apart.load(path))
+    apart_bin = ROOT / "build" / "tools" / "apart"
+    if "APART_BIN" in os.environ:
+        apart_bin = pathlib.Path(os.environ["APART_BIN"])
+    printed = json.loads(subprocess.run([str(apart_bin), "ndbg", "--json", path], check=True, capture_output=True, text=True).stdout)
+    assert report == printed
+    assert report["schema"].startswith("apart-ndbg/") and report["separable"] is not None
+    assert [p["name"] for p in report["parts"]] == ["base", "bottom", "middle", "top"]
