@@ -83,7 +83,7 @@ def assembly_from_meshes(parts: Sequence[Mapping[str, Any]], units: str = "mm") 
 def load(path: str, on_message: OnMessage = None, **options: Option) -> Assembly:
     """Load an assembly file, a STEP file, a folder of meshes or a generated family."""
 def inspect(assembly: Assembly, contacts: bool = True) -> Dict[str, Any]:
-    """Check an assembly exactly: defects, contacts, overlaps (exact volumes)."""
+    """What `apart inspect --json` prints: parts, contacts, fits, inferred joints, defects, overlaps and their classes."""
 def blocking_table(assembly: Assembly, **options: Option) -> BlockingTable:
     """The blocking table with the table options (directions, engine, two_step)."""
 def ndbg(assembly: Assembly, **options: Option) -> Dict[str, Any]:

@@ -20,6 +20,7 @@
 #include "planning/plan_report.h"
 #include "planning/precedence_problem.h"
 #include "planning/solver.h"
+#include "reports/inspect_report.h"
 #include "reports/ndbg_report.h"
 
 #include <pybind11/functional.h>
@@ -264,26 +265,16 @@ PYBIND11_MODULE(apart, m) {
      "load an assembly (YAML, STEP, generated) with the input options (exclude, repair, clearance, deflection, angular)");
 
   m.def("inspect", [](const Assembly& a, bool contacts) {
-    AssemblyCheck check;
+    nlohmann::json out;
     {
       py::gil_scoped_release release;
       CheckOptions o;
       o.contacts = contacts;
-      check = check_assembly(a, o);
+      const AssemblyCheck check = check_assembly(a, o);
+      out = to_json(InspectReport{a, check});
     }
-    py::dict out;
-    out["valid"] = check.valid();
-    py::list findings, touching, overlaps;
-    for (const Finding& f : check.findings) findings.append(f.describe());
-    for (const Contact& c : check.contacts)
-      touching.append(py::dict(py::arg("parts") = py::make_tuple(a.parts[c.first].name, a.parts[c.second].name),
-                               py::arg("kind") = to_string(c.kind), py::arg("measure") = c.measure));
-    for (const Overlap& o : check.overlaps)
-      overlaps.append(py::dict(py::arg("parts") = py::make_tuple(a.parts[o.first].name, a.parts[o.second].name),
-                               py::arg("measure") = format_rational(o.measure)));
-    out["findings"] = findings, out["contacts"] = touching, out["overlaps"] = overlaps;
-    return out;
-  }, py::arg("assembly"), py::arg("contacts") = true, "check an assembly exactly: defects, contacts, overlaps (exact volumes)");
+    return to_python(out);
+  }, py::arg("assembly"), py::arg("contacts") = true, "what `apart inspect --json` prints: parts, contacts, fits, inferred joints, defects, overlaps and their classes");
 
   py::class_<BlockingTable, std::shared_ptr<BlockingTable>>(m, "BlockingTable", "for every part and direction cell, the parts that block it")
       .def_property_readonly("part_names", &BlockingTable::part_names)

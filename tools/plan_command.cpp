@@ -1,7 +1,6 @@
 // apart plan: a disassembly plan from the blocking table by a chosen solver, printed readably
 // or as JSON; the search tree as DOT for the tree searches.
 #include "commands.h"
-#include "json_output.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -11,6 +10,7 @@
 #include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
+#include "reports/report_json.h"
 #include "planning/plan_report.h"
 #include "planning/solver.h"
 #include "precedence/dot.h"

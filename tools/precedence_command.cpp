@@ -3,12 +3,12 @@
 // subassemblies, the NDBG, Srinivasan's removal influence, AND/OR precedence (and the precedence
 // file), Giri's interference matrix. Text, JSON, DOT, and SVG when Graphviz is installed.
 #include "commands.h"
-#include "json_output.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
+#include "reports/report_json.h"
 
 #include "blocking/mesh_table.h"
 #include "core/error.h"

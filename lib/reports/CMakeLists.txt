@@ -1,7 +1,7 @@
-# Reports: exploded views (glTF, the web page, PNG through headless Chromium, 2D SVG); the ndbg
-# report (one structure, rendered as JSON and as text).
-add_library(apart_reports STATIC exploded_view.cpp ndbg_report.cpp)
-target_link_libraries(apart_reports PUBLIC apart_planning apart_model nlohmann_json::nlohmann_json)
+# Reports: exploded views (glTF, the web page, PNG through headless Chromium, 2D SVG); the inspect
+# and ndbg reports (each one structure, rendered as JSON and as text); JSON pieces commands share.
+add_library(apart_reports STATIC exploded_view.cpp ndbg_report.cpp inspect_report.cpp report_json.cpp)
+target_link_libraries(apart_reports PUBLIC apart_pipeline nlohmann_json::nlohmann_json)
 # The exploded-view page's script: viewer/viewer.js bundled with three.js from the npm registry
 # (versions pinned by viewer/package-lock.json) when npm is there; the page inlines it.
 find_program(APART_NPM npm)

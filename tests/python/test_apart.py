@@ -27,8 +27,8 @@ def test_load_and_inspect_box_stack():
     a = apart.load(str(DATA / "box-stack/assembly.yaml"))
     assert a.part_names == ["base", "bottom", "middle", "top"]
     report = apart.inspect(a)
-    assert report["valid"] and report["findings"] == []
-    assert sorted(c["parts"] for c in report["contacts"]) == [("base", "bottom"), ("bottom", "middle"), ("middle", "top")]
+    assert report["valid"] and report["defects"] == []
+    assert sorted(c["parts"] for c in report["contacts"]) == [["base", "bottom"], ["bottom", "middle"], ["middle", "top"]]
     assert all(c["kind"] == "face" for c in report["contacts"])
 
 
@@ -75,8 +75,8 @@ def test_doubles_convert_exactly_and_overlaps_have_exact_volumes():
     report = apart.inspect(a)
     assert not report["valid"]
     # The overlap is 1 x 1 x (1 - 0.1) with 0.1 the double it really is, not a tenth.
-    assert Fraction(report["overlaps"][0]["measure"]) == 1 - Fraction(0.1)
-    assert Fraction(report["overlaps"][0]["measure"]) != Fraction(9, 10)
+    assert Fraction(report["overlaps"][0]["measure_exact"]) == 1 - Fraction(0.1)
+    assert Fraction(report["overlaps"][0]["measure_exact"]) != Fraction(9, 10)
 
 
 def test_unsound_solids_raise_naming_the_part_instead_of_crashing():
@@ -213,3 +213,13 @@ def test_ndbg_is_the_report_the_command_line_prints():
     assert report == printed
     assert report["schema"].startswith("apart-ndbg/") and report["separable"] is not None
     assert [p["name"] for p in report["parts"]] == ["base", "bottom", "middle", "top"]
+
+
+def test_inspect_is_the_report_the_command_line_prints():
+    """apart.inspect returns what `apart inspect --json` prints (one report, built by the library)."""
+    import json
+    import subprocess
+    path = str(DATA / "screw-two-plates/assembly.yaml")
+    apart_bin = pathlib.Path(os.environ.get("APART_BIN", ROOT / "build" / "tools" / "apart"))
+    printed = json.loads(subprocess.run([str(apart_bin), "inspect", "--json", path], check=True, capture_output=True, text=True).stdout)
+    assert apart.inspect(apart.load(path)) == printed

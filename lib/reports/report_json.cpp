@@ -1,10 +1,10 @@
-#include "json_output.h"
+#include "reports/report_json.h"
 
 #include "geometry/check_assembly.h"
 #include "model/assembly.h"
 #include "planning/json_values.h"
 
-namespace apart::cli {
+namespace apart {
 
 nlohmann::json overlap_units_json(const Assembly& a) {
   nlohmann::json units = nlohmann::json::array();
@@ -20,4 +20,4 @@ nlohmann::json contact_json(const Assembly& a, const Contact& c) {
   return contact;
 }
 
-}  // namespace apart::cli
+}  // namespace apart

@@ -6,9 +6,6 @@
 namespace apart {
 struct Assembly;
 struct Contact;
-}  // namespace apart
-
-namespace apart::cli {
 
 // A contact between two parts: their names, the kind, its measure and an exact point on it.
 nlohmann::json contact_json(const Assembly& assembly, const Contact& contact);
@@ -16,4 +13,4 @@ nlohmann::json contact_json(const Assembly& assembly, const Contact& contact);
 // The units of unexplained overlaps (pipeline/overlap_units.h): name, parts, exact overlap volume.
 nlohmann::json overlap_units_json(const Assembly& assembly);
 
-}  // namespace apart::cli
+}  // namespace apart
