@@ -9,6 +9,7 @@ theme:
   name: readthedocs
 nav:
   - Home: index.md
+  - Tutorials: tutorials.md
   - Commands: commands.md
   - Option reference: reference/options.md
   - Assembly files: assembly-files.md
