@@ -92,13 +92,13 @@ void BM_Cones_RandomCells(benchmark::State& s) {
 // space): continuous cells, NDBG regions and the verdict (does some cell let a subassembly move).
 // Arguments: peg sides, interlocked (1) or separable (0). max_rss_mib is the process's peak so
 // far: run one case per process (--benchmark_filter) to read it for that case.
-void stick_maze(benchmark::State& state, bool region_boundaries) {
+void stick_maze(benchmark::State& state, bool region_boundaries, bool premask = true) {
   const Assembly a = datasets::stick_maze(static_cast<int>(state.range(0)), state.range(1) != 0);
   for (auto _ : state) {
     ConeTableStats stats;
     std::optional<BlockingTable> built;
     try {
-      built.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries, .merge_pieces = region_boundaries, .hull_shortcut = region_boundaries, .memory_limit_bytes = default_memory_limit_bytes()}));
+      built.emplace(build_cone_table(a, {}, &stats, {.region_boundaries = region_boundaries, .merge_pieces = region_boundaries, .hull_shortcut = region_boundaries, .premask_far_pieces = premask, .memory_limit_bytes = default_memory_limit_bytes()}));
     } catch (const LimitError& e) {
       state.SkipWithError(e.what());
       break;
@@ -117,6 +117,8 @@ void stick_maze(benchmark::State& state, bool region_boundaries) {
 }
 void BM_Cones_StickMaze(benchmark::State& s) { stick_maze(s, true); }
 void BM_ConesAllCircles_StickMaze(benchmark::State& s) { stick_maze(s, false); }
+// The same with every piece pair coned (no far pair left out): the baseline of the premask, run beside it.
+void BM_ConesEveryPiecePair_StickMaze(benchmark::State& s) { stick_maze(s, true, false); }
 void BM_Meshes26_CubeGrid(benchmark::State& s) {
   mesh_table(s, datasets::cube_grid(static_cast<int>(s.range(0))), cube_directions(3));
 }
@@ -159,6 +161,7 @@ BENCHMARK(BM_Cones_StickMaze)->ArgsProduct({{4, 8, 16, 32}, {1, 0}})->Unit(bench
 // The engine before issue 15 on the square-peg maze (issue 15 saw it pass 7.8 GB in 300 s; the
 // memory limit now refuses it: the counters then stay empty and the error is printed).
 BENCHMARK(BM_ConesAllCircles_StickMaze)->Args({4, 1})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_ConesEveryPiecePair_StickMaze)->ArgsProduct({{4, 32}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 // The mesh engine up to 1,000 parts (cube grid 10), each beside the filter-and-GMP path.
 BENCHMARK(BM_Meshes26_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
 BENCHMARK(BM_Meshes26Filter_CubeGrid)->DenseRange(2, 4)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity(benchmark::oN);
