@@ -55,9 +55,7 @@ NdbgReport ndbg_report(const Assembly& assembly, const BlockingTable& table, boo
     PartSet set = verdicts.separation->second;
     Vec3 d = table.cells()[verdicts.separation->first].representative;
     if (set.intersects(fixed) && !(everything - set).intersects(fixed)) set = everything - set, d = Rational(-1) * d;
-    NdbgReport::Separation s{{}, d};
-    for (size_t p = set.find_first(); p != PartSet::npos; p = set.find_next(p)) s.moving.push_back(table.part_names()[p]);
-    r.separable = std::move(s);
+    r.separable = NdbgReport::Separation{set, d};
   }
   r.certificate = verdicts.certificate;
   return r;
@@ -107,7 +105,9 @@ nlohmann::json to_json(const NdbgReport& r) {
     out["parts"].push_back(part);
   }
   if (r.separable) {
-    out["separable"] = {{"moving", r.separable->moving}};
+    nlohmann::json moving = nlohmann::json::array();
+    for (size_t p = r.separable->moving.find_first(); p != PartSet::npos; p = r.separable->moving.find_next(p)) moving.push_back(r.part_names[p]);
+    out["separable"] = {{"moving", moving}};
     put_vector(out["separable"], "direction", r.separable->direction, r.dimension);
   } else {
     out["separable"] = nullptr;
@@ -151,9 +151,8 @@ std::string to_text(const NdbgReport& r) {
     }
   }
   if (r.separable) {
-    std::string moving = "{";
-    for (size_t k = 0; k < r.separable->moving.size(); ++k) moving += (k ? ", " : "") + r.separable->moving[k];
-    out << "\nseparable: " << moving << "} can translate away along " << direction_text(r.separable->direction, r.dimension) << "\n";
+    out << "\nseparable: " << to_string(r.separable->moving, r.part_names) << " can translate away along "
+        << direction_text(r.separable->direction, r.dimension) << "\n";
   } else {
     out << "\nnot separable: no subassembly can be translated away in any of " << r.cells.size()
         << (r.continuous ? " cells" : " directions") << " (interlocked)\n";

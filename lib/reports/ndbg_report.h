@@ -36,7 +36,7 @@ struct NdbgReport {
   };
   std::vector<PartFreedom> parts;
   struct Separation {
-    std::vector<std::string> moving;  // the side without fixed parts
+    PartSet moving;  // the side without fixed parts
     Vec3 direction;
   };
   std::optional<Separation> separable;
