@@ -90,6 +90,7 @@ int run(const Options& o) {
       throw CLI::ValidationError("--seed", "solver '" + o.solver + "' is deterministic: a seed does not change its plan (randomised solvers: " +
                                                solvers_with(&SolverCapabilities::seeded) + ")");
     check_connected(*info, pipeline.problem.connected);
+    check_subassemblies(*info, pipeline.problem.subassemblies);
   } catch (const std::invalid_argument& e) {
     throw_input_error(path, 0, e.what());
   }

@@ -299,6 +299,12 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
           throw_input_error(path, d.line, "dataset '" + d.name + "' asks for connected states, which solver entry '" + s.name +
                                               "' cannot keep (solvers that do: " + solvers_with(&SolverCapabilities::connected) + ")");
   for (const auto& d : c.datasets)
+    if (d.options.problem.subassemblies)
+      for (const auto& s : c.solvers)
+        if (!find_solver(s.solver).capabilities.subassemblies)
+          throw_input_error(path, d.line, "dataset '" + d.name + "' allows subassembly steps, which solver entry '" + s.name +
+                                              "' never takes (solvers that do: " + solvers_with(&SolverCapabilities::subassemblies) + ")");
+  for (const auto& d : c.datasets)
     for (const auto& f : d.paper)
       if (!names.count("s:" + f.solver))
         throw_input_error(path, d.line, "dataset '" + d.name + "': paper figure '" + f.figure + "' names no solver entry '" + f.solver + "'");

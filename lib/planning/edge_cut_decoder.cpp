@@ -165,7 +165,18 @@ std::optional<std::vector<StepChoice>> main_assembly_steps(const Problem& proble
       if (complete) break;
       return std::nullopt;
     }
-    steps.push_back({first_part(op.moving), op.cell, op.moving.count() > 1 ? op.moving : Mask()});
+    if (op.moving.count() == 1) {
+      steps.push_back({first_part(op.moving), op.cell, Mask()});
+    } else {
+      // The cut may move any set that leaves; the plan takes it as the steps the other solvers
+      // search (single parts and minimal subassemblies), so no plan counts a larger set as one.
+      auto split = problem.split_into_choices(op.moving, op.cell, main);
+      if (!split) {
+        if (complete) break;
+        return std::nullopt;
+      }
+      steps.insert(steps.end(), split->begin(), split->end());
+    }
     main -= op.moving;
   }
   if (complete) {

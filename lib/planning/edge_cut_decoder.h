@@ -55,7 +55,8 @@ DecodedChromosome decode_chromosome(const Problem& problem, const std::vector<Co
 // The removals of the main assembly (the parts that have not left it) in order, as plan steps,
 // until the problem's targets are gone; parts no edge reaches are taken last. None when an
 // operation on the main assembly before that is illegal, or a subassembly would leave where the
-// problem allows none.
+// problem allows none. A subassembly that leaves is taken as the steps the other solvers search
+// (Problem::split_into_choices: single parts and minimal subassemblies within it).
 // With `complete` (ours, the GA's repair), the plan follows the operations up to the first that
 // is illegal or moves a subassembly where none is allowed, and then takes the first removable
 // part until the targets are gone: a plan whenever one exists.

@@ -38,6 +38,8 @@ std::string validate_plan(const Problem& problem, const Plan& plan) {
     if (s.cell >= problem.table().cell_count()) return where + "no direction cell " + std::to_string(s.cell);
     if (s.moving && !problem.set_free_in(moving, s.cell, remaining))
       return where + problem.step_name(choice) + " cannot leave together along " + direction_text(s.direction);
+    if (s.moving && !problem.is_subassembly_choice(moving, remaining))
+      return where + problem.step_name(choice) + " is not a minimal subassembly (a smaller set within it leaves, or all that is left)";
     if (!s.moving && !problem.free_in(s.part, s.cell, remaining))
       return where + names[s.part] + " is blocked along " + direction_text(s.direction) + " by " +
              mask_to_string(remaining & problem.blockers_of(s.part, s.cell), names);

@@ -106,7 +106,52 @@ std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) cons
     if (!has_smaller) minimal.push_back(a);
   }
   std::stable_sort(minimal.begin(), minimal.end(), [](const StepChoice& a, const StepChoice& b) { return a.moving < b.moving; });
-  return minimal;
+  if (!direction_matters()) return minimal;
+  std::vector<StepChoice> every_cell;  // the direction is part of the cost: each cell is its own step
+  for (const StepChoice& m : minimal) {
+    every_cell.push_back(m);
+    for (size_t c : cell_order_)
+      if (c != m.cell && set_free_in(m.moving, c, remaining)) every_cell.push_back({m.part, c, m.moving});
+  }
+  return every_cell;
+}
+
+bool Problem::is_subassembly_choice(const Mask& moving, const Mask& remaining) const {
+  const std::vector<StepChoice> sets = subassembly_choices(remaining);
+  return std::any_of(sets.begin(), sets.end(), [&](const StepChoice& s) { return s.moving == moving; });
+}
+
+std::optional<std::vector<StepChoice>> Problem::split_into_choices(const Mask& moving, size_t cell, const Mask& remaining) const {
+  if (!set_free_in(moving, cell, remaining) || moving.intersects(fixed_) || !moving.subset_of(remaining) || moving == remaining)
+    throw std::invalid_argument("Problem::split_into_choices: the set does not leave along the cell");
+  std::vector<StepChoice> steps;
+  Mask left = moving, here = remaining;
+  while (left) {
+    // `left` still leaves `here` along `cell`: the reach set of its first part there lies within it.
+    const size_t p = left.first();
+    Mask reach = Mask::single(p), frontier = reach;
+    while (frontier) {
+      Mask next;
+      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[cell * names_.size() + q] & here;
+      frontier = next - reach;
+      reach |= next;
+    }
+    StepChoice step{p, cell};
+    if (reach.count() > 1) {
+      // reach is one of the sets subassembly_choices starts from, so a minimal one lies within it.
+      const std::vector<StepChoice> sets = subassembly_choices(here);
+      auto within = std::find_if(sets.begin(), sets.end(), [&](const StepChoice& s) { return s.moving.subset_of(reach); });
+      if (within == sets.end()) throw std::logic_error("Problem::split_into_choices: no minimal set within a reach set");
+      auto along = std::find_if(within, sets.end(), [&](const StepChoice& s) { return s.moving == within->moving && s.cell == cell; });
+      step = along != sets.end() ? *along : *within;
+    }
+    const Mask taken = moving_mask(step);
+    if (!keeps_connected(here, taken)) return std::nullopt;
+    steps.push_back(step);
+    here -= taken;
+    left -= taken;
+  }
+  return steps;
 }
 
 void Problem::require_connected(std::vector<Mask> neighbours) {

@@ -82,9 +82,17 @@ class Problem {
   // option per part (its first free cell) unless the objective depends on the direction. With
   // subassemblies allowed, also every minimal set of two or more parts (no fixed one) that can
   // translate away together along a cell while the others stay (Wilson: the reach set of a part
-  // in the cell's blocking graph), once each, along its simplest cell.
+  // in the cell's blocking graph), once each, along its simplest cell (along every cell it leaves
+  // by when the objective depends on the direction). Minimal: no smaller such set lies within.
   std::vector<StepChoice> choices(const Mask& remaining) const;
   std::vector<StepChoice> subassembly_choices(const Mask& remaining) const;
+  // Whether `moving` is one of subassembly_choices(remaining) as a set: a plan's subassembly step
+  // must be one, since the solvers that prove optima search no others.
+  bool is_subassembly_choice(const Mask& moving, const Mask& remaining) const;
+  // A set that leaves `remaining` along `cell` (no fixed part, not all of `remaining`) as the
+  // steps the solvers search, each within the set: a part alone where it is free along `cell`,
+  // else a minimal subassembly of its reach set there. None if a step would leave parts floating.
+  std::optional<std::vector<StepChoice>> split_into_choices(const Mask& moving, size_t cell, const Mask& remaining) const;
   void allow_subassemblies(bool allow) { subassemblies_ = allow; }
   bool subassemblies() const { return subassemblies_; }
   // Fasteners (screws, bolts, pins): parts an algorithm may first plan without, then insert where

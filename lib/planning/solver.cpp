@@ -125,9 +125,16 @@ void check_connected(const SolverInfo& info, bool connected) {
                                 solvers_with(&SolverCapabilities::connected) + ")");
 }
 
+void check_subassemblies(const SolverInfo& info, bool subassemblies) {
+  if (subassemblies && !info.capabilities.subassemblies)
+    throw std::invalid_argument("solver '" + info.name + "' removes one part at a time and takes no subassembly steps (solvers that do: " +
+                                solvers_with(&SolverCapabilities::subassemblies) + ")");
+}
+
 SolveResult solve_and_validate(const SolverInfo& info, const Params& params, const Problem& problem, const SolveOptions& options) {
   check_solve_options(info, options);
   check_connected(info, problem.connected_required());
+  check_subassemblies(info, problem.subassemblies());
   SolveResult result = info.make(params)->solve(problem, options);
   if (result.plan) {
     std::string invalid = validate_plan(problem, *result.plan);

@@ -96,6 +96,8 @@ std::string solvers_with(bool SolverCapabilities::*capability);
 void check_solve_options(const SolverInfo& info, const SolveOptions& options);
 // Throws std::invalid_argument when connected states are asked of a solver that cannot keep them.
 void check_connected(const SolverInfo& info, bool connected);
+// Throws std::invalid_argument when subassembly steps are allowed to a solver that never takes them.
+void check_subassemblies(const SolverInfo& info, bool subassemblies);
 
 // The one way to solve: checks the options against the solver's capabilities, solves, and
 // re-checks the plan with validate_plan. An invalid plan is a solver bug: std::logic_error

@@ -209,6 +209,82 @@ TEST(Solvers, BranchAndBoundEqualsExactWithSubassemblySteps) {
   EXPECT_EQ(tally.disagreements, 0u);
 }
 
+// A subassembly step is a minimal set: {a, b} hold each other along z and leave together, c is
+// free alone; {a, b, c} leaves along z too but is {a, b}'s step and then c's.
+TEST(Solvers, SubassemblyStepsAreMinimalSetsOnly) {
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"a", "b", "c", "base"},
+                                               std::vector<DirectionCell>{{0, {0, 0, 1}}, {0, {1, 0, 0}}}, false);
+  for (Scope s : {Scope::global, Scope::local}) {
+    table->add_blocker(0, 0, s, 1), table->add_blocker(1, 0, s, 0);                               // along z: a and b
+    for (size_t p : {0, 1, 2}) table->add_blocker(p, 1, s, 3);                                   // along x: the base
+  }
+  Objective o;
+  o.kind = ObjectiveKind::removals;
+  Problem p(table, Scope::global, part_bit(3), Mask(), o, {"", "", "", ""}, {{{0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 0}}});
+  p.allow_subassemblies(true);
+  const Mask abc = Mask::from_word(0b0111), ab = Mask::from_word(0b0011), all = p.all();
+  EXPECT_TRUE(p.set_free_in(abc, 0, all));
+  EXPECT_FALSE(p.is_subassembly_choice(abc, all));
+  EXPECT_TRUE(p.is_subassembly_choice(ab, all));
+  EXPECT_NE(validate_plan(p, make_plan(p, {{0, 0, abc}})).find("not a minimal subassembly"), std::string::npos);
+  EXPECT_EQ(validate_plan(p, make_plan(p, {{0, 0, ab}, {2, 0}})), "");
+  auto split = p.split_into_choices(abc, 0, all);
+  ASSERT_TRUE(split);
+  ASSERT_EQ(split->size(), 2u);
+  EXPECT_EQ(p.step_name((*split)[0]), "{a, b}");
+  EXPECT_EQ(p.step_name((*split)[1]), "c");
+  EXPECT_EQ(validate_plan(p, make_plan(p, *split)), "");
+  EXPECT_DOUBLE_EQ(solve("exact", p).plan->cost, 2.0);
+  // With no base, what is left may not leave as a whole: that separates nothing.
+  Problem loose(table, Scope::global, Mask(), Mask(), o, {"", "", "", ""}, {{{0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 0}}});
+  loose.allow_subassemblies(true);
+  const Mask abd = Mask::from_word(0b1011);
+  EXPECT_NE(validate_plan(loose, make_plan(loose, {{2, 0}, {0, 0, abd}})), "");
+}
+
+// Every solver that takes subassembly steps plans valid ones (minimal sets only) and never below
+// the optimum the exact solver proves over them; a plan of larger sets would be cheaper in steps.
+TEST(Solvers, EverySolverNoBetterThanExactWithSubassemblySteps) {
+  std::mt19937 rng(4242);
+  size_t problems = 0, with_sets = 0;
+  std::map<std::string, size_t> subassembly_steps;
+  for (int i = 0; i < 150; ++i) {
+    Problem p = random_problem(rng, i % 3 == 0 ? ObjectiveKind::costa : i % 3 == 1 ? ObjectiveKind::removals
+                                                                                    : ObjectiveKind::direction_changes);
+    p.allow_subassemblies(true);
+    const SolveResult oracle = solve_and_validate("exact", {}, p, {});
+    ASSERT_TRUE(oracle.stats.proven_optimal);
+    ++problems;
+    if (!oracle.plan) continue;
+    with_sets += std::any_of(oracle.plan->steps.begin(), oracle.plan->steps.end(), [](const PlanStep& s) { return !s.moving.empty(); });
+    for (const SolverInfo& s : solver_registry()) {
+      if (!s.capabilities.subassemblies) {
+        EXPECT_THROW(solve_and_validate(s.name, {}, p, {}), std::invalid_argument) << s.name;
+        continue;
+      }
+      SolveOptions seeded;
+      seeded.seed = static_cast<unsigned>(i);
+      SolveResult r;
+      ASSERT_NO_THROW(r = solve_and_validate(s.name, s.name == "ga" ? std::map<std::string, std::string>{{"generations", "20"}}
+                                                                    : std::map<std::string, std::string>{},
+                                             p, seeded))
+          << s.name << " on problem " << i;
+      if (!r.plan) continue;
+      for (const PlanStep& step : r.plan->steps) subassembly_steps[s.name] += !step.moving.empty();
+      EXPECT_GE(r.plan->cost, oracle.plan->cost - 1e-9 * std::max(1.0, oracle.plan->cost)) << s.name << " on problem " << i;
+      if (r.stats.proven_optimal) {
+        EXPECT_NEAR(r.plan->cost, oracle.plan->cost, 1e-9 * std::max(1.0, oracle.plan->cost)) << s.name << " on problem " << i;
+      }
+    }
+  }
+  std::cout << "[ solvers  ] subassembly steps allowed: " << problems << " problems, " << with_sets
+            << " with a set in the optimum; sets taken:";
+  for (const auto& [name, n] : subassembly_steps) std::cout << " " << name << " " << n;
+  std::cout << "\n";
+  EXPECT_GT(with_sets, 10u);
+  EXPECT_GT(subassembly_steps["ga"], 0u);  // the GA's cuts move sets, split into minimal steps
+}
+
 TEST(Solvers, BranchAndBoundEqualsExactOnRandomGeometry) {
   std::mt19937 rng(5);
   Tally tally;

@@ -114,10 +114,14 @@ add_test(NAME cli.run.unknown_solver COMMAND bash ${EXPECT} 2 "bad-solver.yaml:6
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-solver.yaml)
 add_test(NAME cli.run.connected_with_a_wave_solver COMMAND bash ${EXPECT} 2 "bad-connected.yaml:4: dataset 'stack' asks for connected states, which solver entry 'mwp' cannot keep"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-connected.yaml)
+add_test(NAME cli.run.subassemblies_with_a_wave_solver COMMAND bash ${EXPECT} 2 "bad-subassemblies.yaml:4: dataset 'stack' allows subassembly steps, which solver entry 'pie' never takes"
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-subassemblies.yaml)
+add_test(NAME cli.plan.subassemblies_with_a_wave_solver COMMAND bash ${EXPECT} 2 "solver 'mwp' removes one part at a time and takes no subassembly steps"
+         ${APART_BIN} plan --subassemblies --targets top --solver mwp ${DATA}/box-stack/assembly.yaml)
 add_test(NAME cli.run.missing_file COMMAND bash ${EXPECT} 2 "dataset file 'no/such.yaml' not found"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/missing-file.yaml)
 # Paths in configs are relative to the working directory: the repository, as for a user.
-set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.connected_with_a_wave_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.connected_with_a_wave_solver cli.run.subassemblies_with_a_wave_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # apart precedence: each graph from the command line; a precedence file through apart plan.
 add_test(NAME cli.precedence.contact COMMAND bash ${EXPECT} 0 "middle -- top: face 100 mm\\^2"
