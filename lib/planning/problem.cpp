@@ -80,19 +80,24 @@ bool Problem::set_free_in(const Mask& moving, size_t cell, const Mask& remaining
   return true;
 }
 
+Mask Problem::reach_set(size_t part, size_t cell, const Mask& remaining) const {
+  Mask reach = Mask::single(part), frontier = reach;
+  while (frontier) {
+    Mask next;
+    for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[cell * names_.size() + q] & remaining;
+    frontier = next - reach;
+    reach |= next;
+  }
+  return reach;
+}
+
 std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) const {
   std::vector<StepChoice> out;
   std::vector<Mask> seen;
   for (size_t c : cell_order_)
     for (size_t p = 0; p < names_.size(); ++p) {
       if (!remaining.has(p) || fixed_.has(p)) continue;
-      Mask reach = Mask::single(p), frontier = reach;
-      while (frontier) {
-        Mask next;
-        for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[c * names_.size() + q] & remaining;
-        frontier = next - reach;
-        reach |= next;
-      }
+      const Mask reach = reach_set(p, c, remaining);
       if (reach.count() < 2 || reach == remaining || reach.intersects(fixed_)) continue;
       if (std::find(seen.begin(), seen.end(), reach) != seen.end()) continue;
       seen.push_back(reach);
@@ -129,13 +134,7 @@ std::optional<std::vector<StepChoice>> Problem::split_into_choices(const Mask& m
   while (left) {
     // `left` still leaves `here` along `cell`: the reach set of its first part there lies within it.
     const size_t p = left.first();
-    Mask reach = Mask::single(p), frontier = reach;
-    while (frontier) {
-      Mask next;
-      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[cell * names_.size() + q] & here;
-      frontier = next - reach;
-      reach |= next;
-    }
+    const Mask reach = reach_set(p, cell, here);
     StepChoice step{p, cell};
     if (reach.count() > 1) {
       // reach is one of the sets subassembly_choices starts from, so a minimal one lies within it.

@@ -99,6 +99,9 @@ class Problem {
   // they must go (Srinivasan & Gadh 2000, section 4). Other solvers treat them as parts.
   void set_fasteners(Mask fasteners) { fasteners_ = fasteners; }
   const Mask& fasteners() const { return fasteners_; }
+  // What `part` drags along when it moves along the cell among `remaining` (itself included):
+  // the closure under "is blocked by"; it leaves with `part` and can leave as a whole.
+  Mask reach_set(size_t part, size_t cell, const Mask& remaining) const;
   // Whether the parts `moving` can leave `remaining` together along the cell.
   bool set_free_in(const Mask& moving, size_t cell, const Mask& remaining) const;
 
