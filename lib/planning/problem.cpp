@@ -2,6 +2,8 @@
 
 #include "planning/free_parts.h"
 
+#include "blocking/reach_sets.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -80,36 +82,34 @@ bool Problem::set_free_in(const Mask& moving, size_t cell, const Mask& remaining
   return true;
 }
 
+template <>
+struct SetOps<Mask> {
+  static constexpr size_t npos = Mask::npos;
+  static size_t first(const Mask& s) { return s.first(); }
+  static size_t next(const Mask& s, size_t p) { return s.next(p); }
+  static bool empty(const Mask& s) { return !s; }
+  static bool subset(const Mask& a, const Mask& b) { return a.subset_of(b); }
+  static Mask none_like(const Mask&) { return Mask(); }
+};
+
 Mask Problem::reach_set(size_t part, size_t cell, const Mask& remaining) const {
-  Mask reach = Mask::single(part), frontier = reach;
-  while (frontier) {
-    Mask next;
-    for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= blockers_[cell * names_.size() + q] & remaining;
-    frontier = next - reach;
-    reach |= next;
-  }
-  return reach;
+  return apart::reach_set(Mask::single(part), [&](size_t q) { return blockers_[cell * names_.size() + q] & remaining; });
 }
 
 std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) const {
-  std::vector<StepChoice> out;
-  std::vector<Mask> seen;
+  std::vector<Mask> sets;
+  std::vector<size_t> found_in;  // the simplest cell each set was found in
   for (size_t c : cell_order_)
     for (size_t p = 0; p < names_.size(); ++p) {
       if (!remaining.has(p) || fixed_.has(p)) continue;
       const Mask reach = reach_set(p, c, remaining);
       if (reach.count() < 2 || reach == remaining || reach.intersects(fixed_)) continue;
-      if (std::find(seen.begin(), seen.end(), reach) != seen.end()) continue;
-      seen.push_back(reach);
-      out.push_back({reach.first(), c, reach});
+      if (std::find(sets.begin(), sets.end(), reach) != sets.end()) continue;
+      sets.push_back(reach);
+      found_in.push_back(c);
     }
-  // Minimal ones only: a set containing another one is that one's step followed by the rest.
   std::vector<StepChoice> minimal;
-  for (const StepChoice& a : out) {
-    bool has_smaller = false;
-    for (const StepChoice& b : out) has_smaller = has_smaller || (b.moving != a.moving && b.moving.subset_of(a.moving));
-    if (!has_smaller) minimal.push_back(a);
-  }
+  for (size_t i : minimal_set_indices(sets)) minimal.push_back({sets[i].first(), found_in[i], sets[i]});
   std::stable_sort(minimal.begin(), minimal.end(), [](const StepChoice& a, const StepChoice& b) { return a.moving < b.moving; });
   if (!direction_matters()) return minimal;
   std::vector<StepChoice> every_cell;  // the direction is part of the cost: each cell is its own step

@@ -1,5 +1,7 @@
 #include "precedence/graphs.h"
 
+#include "blocking/reach_sets.h"
+
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>
 
@@ -75,29 +77,17 @@ std::vector<NdbgEntry> non_directional_blocking_graph(const BlockingTable& table
 }
 
 std::vector<PartSet> separable_subassemblies(const BlockingTable& table, size_t cell, const PartSet& remaining, Scope scope) {
-  // The reach set of a part: everything its motion drags along (the closure under "p hits q").
-  // A set can move away iff it is closed; the minimal closed sets are the reach sets of parts in
-  // sink components, and every reach set is closed. We list the distinct proper reach sets,
-  // minimal ones first (by size, then by smallest part).
+  // The distinct proper reach sets (blocking/reach_sets.h, the algorithm planning uses too),
+  // minimal ones, smallest first (by size, then by smallest part).
   std::vector<PartSet> out;
   for (size_t p = remaining.find_first(); p != PartSet::npos; p = remaining.find_next(p)) {
-    PartSet reach(table.part_count()), frontier(table.part_count());
-    reach.set(p), frontier.set(p);
-    while (frontier.any()) {
-      PartSet next(table.part_count());
-      for (size_t q = frontier.find_first(); q != PartSet::npos; q = frontier.find_next(q)) next |= blockers_in(table, q, cell, scope, remaining);
-      frontier = next - reach;
-      reach |= next;
-    }
+    const PartSet reach =
+        reach_set(single_part(table.part_count(), p), [&](size_t q) { return blockers_in(table, q, cell, scope, remaining); });
     if (reach != remaining && std::find(out.begin(), out.end(), reach) == out.end()) out.push_back(reach);
   }
   // Keep the minimal ones: a closed set containing another closed set is their union's business.
   std::vector<PartSet> minimal;
-  for (const PartSet& s : out) {
-    bool has_smaller = false;
-    for (const PartSet& t : out) has_smaller = has_smaller || (t != s && t.is_subset_of(s));
-    if (!has_smaller) minimal.push_back(s);
-  }
+  for (size_t i : minimal_set_indices(out)) minimal.push_back(out[i]);
   std::sort(minimal.begin(), minimal.end(), [](const PartSet& a, const PartSet& b) {
     return a.count() != b.count() ? a.count() < b.count() : a.find_first() < b.find_first();
   });
