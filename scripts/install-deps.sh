@@ -13,7 +13,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest python3-numpy python3-jsonschema
   python3-venv python3-pip python3-setuptools
   slurm-wlm munge
-  mkdocs
+  mkdocs doxygen
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 # Wanted but not required: the exploded-view page needs npm at build time, its pictures and its

@@ -14,8 +14,8 @@ namespace apart {
 // than tab and newline (not allowed in XML 1.0) as U+FFFD.
 std::string html_text(std::string_view text);
 
-// JSON text placed inside an HTML <script> element: '<', '>', '&' and U+2028/U+2029 written as
-// \u escapes (JSON strings hold them so), so that no "</script>", "<!--" or line separator ends
+// JSON text placed inside an HTML `<script>` element: '<', '>', '&' and U+2028/U+2029 written as
+// `\u` escapes (JSON strings hold them so), so that no `</script>`, `<!--` or line separator ends
 // or changes the script. `json` must be JSON (all of those characters are inside its strings).
 std::string script_json(std::string_view json);
 

@@ -1,4 +1,4 @@
-// The code pages a STEP file's names may be written in besides STEP's own escapes (\X2\ ...):
+// The code pages a STEP file's names may be written in besides STEP's own escapes (`\X2\` ...):
 // some CAD systems write product names in the local code page (the MG17 gearbox's "Φ10Circlip"
 // arrives as "¦µ10Circlip" read as UTF-8: its bytes are GB2312). OpenCASCADE decodes them when
 // told which (its "read.step.codepage"); apart's names for them, and OpenCASCADE's. Header only,

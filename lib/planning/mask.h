@@ -215,7 +215,9 @@ inline size_t Mask::hash() const {
 
 }  // namespace apart
 
+// \cond hash (for unordered containers: not part of the API reference)
 template <>
 struct std::hash<apart::Mask> {
   size_t operator()(const apart::Mask& m) const { return m.hash(); }
 };
+// \endcond
