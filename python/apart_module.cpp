@@ -13,6 +13,7 @@
 #include "model/assembly_io.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
+#include "pipeline/option_spelling.h"
 #include "core/escape.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
@@ -93,7 +94,7 @@ Reporter python_reporter(const py::object& on_message) {
   auto callback = std::make_shared<py::object>(on_message);
   r.on_message = [callback](const std::string& stage, const std::string& text) {
     py::gil_scoped_acquire gil;
-    (*callback)(stage, text);
+    (*callback)(stage, spell_options(text, OptionSpelling::python));  // options by their keyword arguments
   };
   return r;
 }
@@ -200,7 +201,7 @@ PYBIND11_MODULE(apart, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      input_error(e.what());
+      input_error(spell_options(e.what(), OptionSpelling::python).c_str());
     }
   });
 

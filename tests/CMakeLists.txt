@@ -58,6 +58,7 @@ set(APART_TEST_SOURCES
   pipeline/pipeline_test.cpp
   pipeline/input_defaults_test.cpp
   pipeline/overlap_units_test.cpp
+  pipeline/option_spelling_test.cpp
   experiments/runner_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main ${CSV_LIBRARY})

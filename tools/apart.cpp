@@ -1,5 +1,6 @@
 // apart: exact disassembly planning from geometry. Subcommands live in their own files.
 #include "commands.h"
+#include "option_spelling_stream.h"
 #include "terminal_report.h"
 
 #include "core/error.h"
@@ -12,6 +13,8 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+  // Library messages name options by their config keys; here they read as flags.
+  apart::cli::spell_options_on_output(apart::OptionSpelling::command_line);
   CLI::App app{"apart: plans how to take a mechanical product apart from its exact geometry"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "apart 0.1.0");

@@ -30,7 +30,7 @@ void add_import_step_command(CLI::App& app) {
     std::optional<Rational> clearance = input.clearance;
     input.clearance.reset();  // recorded, not applied: the saved meshes stay as tessellated
     Assembly assembly = load_input(input, terminal_reporter());
-    if (clearance) assembly.clearance = format_rational(*clearance);
+    assembly.clearance = clearance;
     save_assembly(assembly, o->output);
     size_t triangles = 0;
     for (const Part& p : assembly.parts) triangles += p.triangle_count();

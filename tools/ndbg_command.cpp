@@ -2,6 +2,7 @@
 // each part's free directions, the distinct directional blocking graphs, and whether any
 // subassembly can be separated by one translation.
 #include "commands.h"
+#include "option_spelling_stream.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -47,7 +48,7 @@ int run(const Options& o) {
                      o.part + " in " + assembly.source);
     write_output_file(o.svg, svg.str(), "picture");
   }
-  if (o.json) std::cout << to_json(ndbg).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (o.json) write_unspelled(to_json(ndbg).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // apart plan: a disassembly plan from the blocking table by a chosen solver, printed readably
 // or as JSON; the search tree as DOT for the tree searches.
 #include "commands.h"
+#include "option_spelling_stream.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -153,7 +154,7 @@ int run(const Options& o) {
       nlohmann::json taken = nlohmann::json::object();
       for (const InputDefault& d : defaults)
         taken[d.key] = d.key != "clearance" ? d.values
-                       : std::vector<std::string>{loaded.assembly && !loaded.assembly->clearance.empty() ? loaded.assembly->clearance : "0"};
+                       : std::vector<std::string>{loaded.assembly && loaded.assembly->clearance ? format_rational(*loaded.assembly->clearance) : "0"};
       if (default_budget) taken["time_limit"] = {std::to_string(static_cast<int>(kBareStepSeconds))};
       if (!default_params.empty()) taken["params"] = default_params;
       if (subassembly_fallback) taken["subassemblies"] = {"1"};
@@ -164,7 +165,7 @@ int run(const Options& o) {
     out["solver"] = o.solver;
     out["objective"] = objective_name(problem.objective().kind);
     if (!selective_note.empty()) out["note"] = selective_note;
-    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    write_unspelled(out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   } else {
     std::cout << "plan for " << loaded.source << ": solver " << o.solver << ", objective "
               << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "

@@ -3,6 +3,7 @@
 // subassemblies, the NDBG, Srinivasan's removal influence, AND/OR precedence (and the precedence
 // file), Giri's interference matrix. Text, JSON, DOT, and SVG when Graphviz is installed.
 #include "commands.h"
+#include "option_spelling_stream.h"
 #include "pipeline_flags.h"
 #include "terminal_report.h"
 
@@ -149,7 +150,7 @@ int run(Options& o) {
     built.text += "wrote " + o.save + "\n";
   }
   if (built.drawing) emit(o, *built.drawing, built.drawing_title);
-  if (o.json) std::cout << built.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (o.json) write_unspelled(built.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   else std::cout << built.text;
   return 0;
 }

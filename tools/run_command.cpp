@@ -1,6 +1,7 @@
 // apart run: an experiment config's grid (datasets x solvers x seeds) through the library's
 // ExperimentRunner; prints results.md and where the store and tables are.
 #include "commands.h"
+#include "option_spelling_stream.h"
 #include "terminal_report.h"
 
 #include "experiments/runner.h"
@@ -27,6 +28,7 @@ void add_run_command(CLI::App& app) {
   command->add_option("--output", o->output, "write the store and tables under this folder instead of the config's 'output'");
   command->add_option("--shard", o->shard, "K/N: run only every N-th run of the grid, starting at the K-th (join with apart merge)");
   on_run(command, [o] {
+    spell_options_on_output(OptionSpelling::config);  // the datasets' options are a config's keys
     RunnerOptions options;
     std::tie(options.shard, options.shards) = parse_shard(o->shard);
     options.fresh = o->fresh;

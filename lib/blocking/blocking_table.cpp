@@ -221,7 +221,7 @@ void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_
   throw LimitError(where + ": the blocking table would need about " + mib(need) + " (" + std::to_string(cells) + " cells, " +
                    std::to_string(graphs) + " distinct blocking graphs of " + std::to_string(parts) + " parts" +
                    (rows > 0 ? ", " + std::to_string(rows) + " distinct rows" : "") + "), over the memory limit of " + mib(limit_bytes) +
-                   ": raise --memory-limit (MiB) or use a finite direction set (--axes, --cube, --directions)");
+                   ": raise `memory_limit` (MiB) or use a finite direction set (`directions: axes`, `directions: cube`, `directions: FILE`)");
 }
 
 double default_memory_limit_bytes() {

@@ -203,7 +203,7 @@ class Checker {
         } catch (const std::exception& e) {  // CGAL's own failures: say which solids, and what helps
           throw InputError(a_.source + ": cannot decide whether '" + pi.name + "' (solid " + std::to_string(s) + ") and '" + pj.name +
                                    "' (solid " + std::to_string(t) + ") overlap: " + e.what() +
-                                   " (a --clearance separates touching solids; --exclude leaves one out)");
+                                   " (a `clearance` separates touching solids; `exclude` leaves one out)");
         }
         if (overlap.volume != 0 && out.where.empty()) out.where = overlap.where;
         out.volume += overlap.volume;

@@ -195,7 +195,7 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
   }
   if (held_back)
     report.reduced.push_back("(a vertex moves at most a third of its triangles' smallest altitude, so that no triangle folds)");
-  assembly.clearance = format_rational(clearance);
+  assembly.clearance = clearance;
   return report;
 }
 

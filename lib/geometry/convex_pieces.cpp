@@ -29,7 +29,7 @@ std::vector<ConvexPiece> convex_pieces(const Part& part, int dimension, const st
     if (Findings defects = check_mesh_topology(mesh); !defects.empty()) {
       Finding& first = defects.front();
       first.part = part.name, first.solid = static_cast<int>(s);
-      throw_input_error(source, part.line, first.describe() + "; blocking needs sound solids (see apart inspect; --repair, --exclude)");
+      throw_input_error(source, part.line, first.describe() + "; blocking needs sound solids (see apart inspect; `repair`, `exclude`)");
     }
     if (part.convex_pieces || is_convex(mesh)) {
       pieces.push_back({mesh.vertices});

@@ -31,7 +31,7 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
   }
   // Nothing left is no assembly: an empty plan would read as "proven optimal" (issue 34).
   if (!names.empty() && assembly.parts.empty())
-    throw_input_error(assembly.source, 0, "--exclude leaves no part (every part of the assembly is excluded)");
+    throw_input_error(assembly.source, 0, "`exclude` leaves no part (every part of the assembly is excluded)");
 }
 
 void place_geometry(Assembly& assembly) {

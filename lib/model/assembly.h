@@ -92,7 +92,7 @@ struct Assembly {
   std::vector<Vec3> candidate_directions;
   std::vector<std::string> excluded;  // parts left out by exclude_parts, by name
   std::vector<std::string> targets;   // the file's selective-disassembly targets (`targets:`); --targets wins
-  std::string clearance;              // clearance to apply (from the file), then the one applied; "" for none
+  std::optional<Rational> clearance;  // clearance to apply (from the file), then the one applied; none: none
   // Parts that touched or overlapped before the clearance separated them, by name (recorded only
   // when asked: connected states count them as in contact).
   std::vector<std::pair<std::string, std::string>> touching_before_clearance;

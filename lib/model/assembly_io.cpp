@@ -379,7 +379,7 @@ class Reader {
  private:
   // Keys an assembly file and one over a STEP file share.
   void shared_keys(const YAML::Node& root, Assembly& a) const {
-    if (root["clearance"]) a.clearance = format_rational(number(root["clearance"]));
+    if (root["clearance"]) a.clearance = number(root["clearance"]);
     if (root["repair"]) {
       if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, caps, fins, holes, all)");
       for (const auto& r : root["repair"]) {
@@ -602,7 +602,7 @@ void save_assembly(const Assembly& a, const std::string& path) {
   out << YAML::BeginMap;
   out << YAML::Key << "units" << YAML::Value << a.units;
   out << YAML::Key << "dimension" << YAML::Value << a.dimension;
-  if (!a.clearance.empty()) out << YAML::Key << "clearance" << YAML::Value << a.clearance;
+  if (a.clearance) out << YAML::Key << "clearance" << YAML::Value << format_rational(*a.clearance);
   if (!a.repairs.empty()) out << YAML::Key << "repair" << YAML::Value << YAML::Flow << a.repairs;
   if (!a.candidate_directions.empty()) {
     out << YAML::Key << "directions" << YAML::Value << YAML::BeginSeq;

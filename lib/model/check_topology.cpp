@@ -179,7 +179,7 @@ void require_sound_solids(const Assembly& assembly, const std::string& source) {
   for (const Finding& f : defects) list += "\n  " + f.describe();
   throw_input_error(source, 0,
                     std::to_string(defects.size()) + " defective solids, blocking needs sound ones (see apart inspect; "
-                    "--repair, --exclude):" + list);
+                    "`repair`, `exclude`):" + list);
 }
 
 }  // namespace apart

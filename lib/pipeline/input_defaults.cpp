@@ -46,7 +46,7 @@ void apply_input_defaults(PipelineOptions& options, const std::vector<InputDefau
 std::string describe_input_defaults(const std::vector<InputDefault>& defaults) {
   std::string text = "defaults for a STEP input: ";
   for (size_t i = 0; i < defaults.size(); ++i) text += (i ? "; " : "") + defaults[i].why;
-  return text + ". Giving any of --joints, --base, --repair, --clearance or a direction option takes charge of them all; --strict "
+  return text + ". Giving any of `joints`, `base`, `repair`, `clearance` or a direction option takes charge of them all; `strict` "
                 "turns them off";
 }
 

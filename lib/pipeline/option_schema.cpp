@@ -117,7 +117,7 @@ std::vector<OptionSpec> make_schema() {
       {"base", "--base", "WHICH", "auto: where no part is fixed, keep the largest as the base; none (default): take every part off",
        G::planning, A::value, [](PipelineOptions& o, V v, W where) {
          const std::string which = one(v, "base", where);
-         if (which != "auto" && which != "none") fail(where, "base is 'auto' or 'none', not '" + which + "' (--fixed NAME names one)");
+         if (which != "auto" && which != "none") fail(where, "base is 'auto' or 'none', not '" + which + "' (`fixed: NAME` names one)");
          o.problem.auto_base = which == "auto";
        }},
       {"fasteners", "--fasteners", "PART,...", "fasteners: mwp and pie plan without them, then insert them", G::planning, A::list,

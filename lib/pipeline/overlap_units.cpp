@@ -199,8 +199,8 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
     whole.placed_solids = whole.solids;
     whole.placed_polygons = whole.polygons;
     report.message("overlaps", "interpenetrating with no joint to explain it: " + pairs + ". Planned as one unit '" + unit.name +
-                                   "' (its parts leave together); state a joint, leave a part out (--exclude NAME) or refuse "
-                                   "(--overlaps refuse)");
+                                   "' (its parts leave together); state a joint, leave a part out (`exclude: NAME`) or refuse "
+                                   "(`overlaps: refuse`)");
     for (size_t p : parts) renamed[assembly.parts[p].name] = unit.name;
     for (size_t k = 1; k < parts.size(); ++k) merged_away[parts[k]] = true;
     assembly.parts[parts.front()] = std::move(whole);

@@ -274,19 +274,15 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   }
   if (!infer && !assembly.dropped_joints.empty())
     throw_input_error(options.path, assembly.dropped_joints.front().line,
-                      "drop_joints leaves out inferred joints, and none are inferred: add 'joints: inferred' (or give --joints inferred)");
+                      "drop_joints leaves out inferred joints, and none are inferred: add `joints: inferred`");
   if (infer) add_inferred_joints(assembly, options.path, report, options.overlap_memo.get());
   require_joined_annotations(assembly, options.path);
   std::optional<Rational> clearance = options.clearance;
-  if (!clearance && !assembly.clearance.empty()) {
-    try {
-      clearance = parse_rational(assembly.clearance);
-    } catch (const std::invalid_argument& e) {
-      throw_input_error(options.path, 0, std::string("bad clearance: ") + e.what());
-    }
+  if (!clearance && assembly.clearance) {
+    clearance = assembly.clearance;
     if (*clearance < 0) throw_input_error(options.path, 0, "clearance must not be negative");
   }
-  assembly.clearance.clear();
+  assembly.clearance.reset();
   if (!clearance && options.clearance_from_chord_error && assembly.chord_error > 0) {
     clearance = clearance_for_chord_error(assembly.chord_error);
     report.message("defaults", "clearance " + format_rational(*clearance) + " mm: half the tessellation's largest chord error (" +
@@ -350,10 +346,10 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
         const std::string ext = lowercase_extension(where);
         if (ext == "step" || ext == "stp" || step_geometry_named(where))  // a STEP model whose faces are all free-form
           throw_input_error(where, 0, "no candidate directions: this STEP model has no planar faces shared by two parts and no "
-                                      "cylinder or cone axes (free-form B-spline faces say none); give --axes, --cube, "
-                                      "--directions FILE, or continuous cells (the default)");
+                                      "cylinder or cone axes (free-form B-spline faces say none); give `directions: axes`, "
+                                      "`directions: cube`, `directions: FILE`, or continuous cells (the default)");
         throw_input_error(where, 0, "no candidate directions: an assembly file has them only under 'directions' (a STEP "
-                                    "file has its axes and shared plane normals); give --axes, --cube or --directions FILE");
+                                    "file has its axes and shared plane normals); give `directions: axes`, `directions: cube` or `directions: FILE`");
       }
       return assembly.candidate_directions;
   }
@@ -386,8 +382,8 @@ void require_no_overlaps(const Assembly& assembly, const std::string& where, con
   throw_input_error(where, 0, std::to_string(count) + " overlapping part pair" + (count == 1 ? "" : "s") + " (" + pairs +
                                   (count > 4 ? "; ..." : "") +
                                   "): between interpenetrating solids no direction is known to be free. Give a clearance for "
-                                  "tessellation overlaps (--clearance C), state an intended one ({fit: [part, seat], axis: [x, y, z]} or "
-                                  "{threaded: [screw, part]}), or leave a part out (--exclude NAME); apart inspect lists every overlap");
+                                  "tessellation overlaps (`clearance: C`), state an intended one ({fit: [part, seat], axis: [x, y, z]} or "
+                                  "{threaded: [screw, part]}), or leave a part out (`exclude: NAME`); apart inspect lists every overlap");
 }
 }  // namespace
 
@@ -402,10 +398,10 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   Engine engine = o.engine;
   if (engine == Engine::automatic) engine = directions.empty() ? Engine::cones : Engine::meshes;
   if (engine == Engine::meshes && directions.empty())
-    throw_input_error(where, 0, "the mesh engine needs a finite direction set (--axes, --cube or --directions)");
+    throw_input_error(where, 0, "the mesh engine needs a finite direction set (`directions: axes`, `directions: cube` or `directions: FILE`)");
   if (engine_used) *engine_used = engine;
   if (o.two_step && (directions.empty() || assembly.dimension != 3))
-    throw_input_error(where, 0, "two-step moves need a 3D assembly and a direction set (--axes, --cube, --directions, --cad-directions)");
+    throw_input_error(where, 0, "two-step moves need a 3D assembly and a direction set (`directions: axes`, `directions: cube`, `directions: FILE`, `directions: cad`)");
   const double limit = o.memory_limit_mib > 0 ? o.memory_limit_mib * 1024 * 1024 : default_memory_limit_bytes();
   MeshTableOptions mesh;
   mesh.report = report;
@@ -432,7 +428,7 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
     report.message("joints", a->kind + " [" + a->first + ", " + a->second + "] " +
                                  (a->kind == "fit" ? "slides out along " : "unscrews along ") + direction_text(*a->axis) +
                                  ", which is no direction here: '" + a->first + "' stays blocked by '" + a->second +
-                                 "' (--cad-directions has the CAD axes; --directions can add it)");
+                                 "' (`directions: cad` has the CAD axes; `directions: FILE` can add it)");
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
 
@@ -473,9 +469,9 @@ void choose_base(const Assembly& assembly, ProblemOptions& options, const Report
                           (assembly.dimension == 3 ? "^3" : "^2") + ")";
   if (options.auto_base) {
     options.fixed.push_back(largest->name);
-    report.message("base", why + ", stays in place as the base (--base none takes every part off)");
+    report.message("base", why + ", stays in place as the base (`base: none` takes every part off)");
   } else {
-    report.message("base", "no part is fixed: every part is taken off; --base auto would keep " + why + ", or --fixed NAME");
+    report.message("base", "no part is fixed: every part is taken off; `base: auto` would keep " + why + ", or `fixed: NAME`");
   }
 }
 }  // namespace
@@ -502,7 +498,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   input_with_contacts.contacts_before_clearance = options.problem.connected;
   if (!input_with_contacts.overlap_memo) input_with_contacts.overlap_memo = std::make_shared<OverlapMemo>();
   if (input.contact_gap && !options.problem.connected)
-    throw_input_error(named, 0, "a contact gap applies to connected states: give --connected (config: connected: true) as well");
+    throw_input_error(named, 0, "a contact gap applies to connected states: give `connected` as well");
   Assembly assembly = load_input(input_with_contacts, report);
   const size_t stated = assembly.annotations.size();
   for (const auto& [screw, part] : options.threaded) {
@@ -512,7 +508,7 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
     assembly.annotations.push_back({"threaded", screw, part, 0});
   }
   // After the clearance, which moved each solid's faces in by up to its value.
-  require_joined_annotations(assembly, named, stated, assembly.clearance.empty() ? Rational(0) : 2 * parse_rational(assembly.clearance));
+  require_joined_annotations(assembly, named, stated, 2 * assembly.clearance.value_or(Rational(0)));
   ProblemOptions problem_options = options.problem;
   name_units_in(assembly, problem_options, report);
   choose_base(assembly, problem_options, report);

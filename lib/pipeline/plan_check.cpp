@@ -45,7 +45,7 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
       return build_table(assembly, options, plan_path, report);
     } catch (const InputError& e) {  // defective solids: most often the plan was made with repairs or a clearance
       throw InputError(std::string(e.what()) + "\n(checking the plan needs the assembly it was made on: give the options it was made with," +
-                       " recorded in the plan under input.options, e.g. --repair all --clearance 0.2)");
+                       " recorded in the plan under input.options, e.g. `repair: all` `clearance: 0.2`)");
     }
   }();
   PartSet remaining = all_parts(table.part_count());
@@ -62,7 +62,7 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
       if (in_the_way.any())
         throw_input_error(plan_path, 0, "step " + std::to_string(k + 1) + ": '" + step.part + "' cannot leave along " + direction_text(d) + where +
                                             ": " + to_string(in_the_way, table.part_names()) +
-                                            " still in its way (was the plan made with other options, --exclude say?)");
+                                            " still in its way (was the plan made with other options, `exclude` say?)");
     }
     for (size_t p : part_of[k]) remaining.reset(p);
   }

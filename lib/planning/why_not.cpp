@@ -1,5 +1,7 @@
 #include "planning/why_not.h"
 
+#include "core/option_ref.h"
+
 #include "planning/json_values.h"
 
 #include <algorithm>
@@ -55,14 +57,14 @@ std::vector<std::string> why_not_lines(const Problem& problem, const WhyNot& why
     if (s.fewest.count() == 1) {
       const size_t q = s.fewest.first();
       help.push_back(names[s.part] + " would leave along " + direction_text(problem.table().cells()[s.fewest_cell].representative) +
-                     " without " + names[q] + (problem.fixed().has(q) ? " (fixed: drop it from --fixed)" : " (leave it out: --exclude " + names[q] + ")"));
+                     " without " + names[q] + (problem.fixed().has(q) ? " (fixed: drop it from `fixed`)" : " (leave it out: " + option_ref("exclude", names[q]) + ")"));
     }
   if (why.together)
     help.push_back(mask_to_string(why.together->moving, names) + " leave together along " +
                    direction_text(problem.table().cells()[why.together->cell].representative) +
-                   (problem.subassemblies() ? "" : ": allow subassembly steps (--subassemblies)"));
+                   (problem.subassemblies() ? "" : ": allow subassembly steps (`subassemblies`)"));
   if (!problem.table().continuous()) help.push_back("a finite direction set was used: continuous cells (the default) try every direction");
-  help.push_back("intended interference (a press fit, a thread cut into plastic) reads as blocking: a clearance (--clearance C) "
+  help.push_back("intended interference (a press fit, a thread cut into plastic) reads as blocking: a clearance (`clearance: C`) "
                  "or a joint annotation ({threaded: ...} with its axis, {fit: [part, seat], axis: ...}) states it; apart inspect lists "
                  "the overlaps and contacts between these parts");
   for (const std::string& h : help) lines.push_back("would help: " + h);

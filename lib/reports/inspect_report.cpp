@@ -16,6 +16,8 @@
 namespace apart {
 namespace {
 
+std::string clearance_text(const Assembly& a) { return a.clearance ? format_rational(*a.clearance) : "0"; }
+
 // printf's formatting into a string (the part table's columns).
 std::string printed(const char* format, ...) {
   char buffer[1024];
@@ -97,7 +99,7 @@ std::vector<OverlapClass> overlap_classes(const Assembly& a, const AssemblyCheck
       if (!overlapping_now(x, y))
         out.push_back({p.first, p.second, "joint", an->kind + " [" + an->first + ", " + an->second + "], the overlap gone at the clearance", p.volume});
     } else if (!overlapping_now(x, y)) {
-      out.push_back({p.first, p.second, "sliver", "gone at the clearance " + (a.clearance.empty() ? std::string("0") : a.clearance), p.volume});
+      out.push_back({p.first, p.second, "sliver", "gone at the clearance " + clearance_text(a), p.volume});
     }
   }
   return out;
@@ -109,7 +111,7 @@ nlohmann::json report_json(const Assembly& a, const std::vector<PartSummary>& pa
   out["file"] = a.source;
   out["dimension"] = a.dimension;
   out["units"] = a.units;
-  out["clearance"] = a.clearance.empty() ? "0" : a.clearance;
+  out["clearance"] = clearance_text(a);
   out["valid"] = check.valid();
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto& p = parts[i];
@@ -188,7 +190,7 @@ nlohmann::json report_json(const Assembly& a, const std::vector<PartSummary>& pa
 
 void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSummary>& parts, const AssemblyCheck& check, double seconds) {
   cout << "assembly " << a.source << ": " << a.dimension << "D, units " << a.units << ", " << parts.size()
-            << " parts, clearance " << (a.clearance.empty() ? "0" : a.clearance) << "\n\n";
+            << " parts, clearance " << clearance_text(a) << "\n\n";
   cout << printed("%-24s %6s %9s %14s  %s\n", "part", "solids", "triangles", a.dimension == 3 ? "volume" : "area", "bounding box");
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto& p = parts[i];
@@ -205,7 +207,7 @@ void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSum
                     box.c_str(), extra.c_str());
   }
   if (!a.step_subassemblies.empty()) {
-    cout << "\nsubassemblies of the STEP file (" << a.step_subassemblies.size() << "; --keep-together NAME imports one as a part):\n";
+    cout << "\nsubassemblies of the STEP file (" << a.step_subassemblies.size() << "; `keep_together: NAME` imports one as a part):\n";
     for (const Assembly::Subassembly& sub : a.step_subassemblies) {
       std::string parts;
       for (const std::string& p : sub.parts) parts += (parts.empty() ? "" : ", ") + p;
@@ -236,11 +238,11 @@ void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSum
   const JointInference joints = infer_joints(a, check);
   if (!joints.joints.empty() || !joints.unpaired.empty()) {
     cout << "\njoints inferred from names, fits and overlaps (" << joints.joints.size()
-              << "; state them under 'annotations' or give --joints inferred)"
-              << (a.clearance.empty() || a.clearance == "0"
+              << "; state them under 'annotations' or give `joints: inferred`)"
+              << (!a.clearance || *a.clearance == 0
                       ? std::string()
-                      : ", here after the clearance " + a.clearance +
-                            " (--joints inferred infers before it, where the overlaps it removes are evidence too; the annotations above "
+                      : ", here after the clearance " + clearance_text(a) +
+                            " (`joints: inferred` infers before it, where the overlaps it removes are evidence too; the annotations above "
                             "are what was applied)")
               << ":\n";
     for (const InferredJoint& j : joints.joints)
@@ -281,9 +283,9 @@ void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSum
   for (const Finding& f : check.findings) cout << "  " << a.source << ": " << f.describe() << "\n";
   for (const auto& [part, solid] : check.unchecked_solids)
     cout << "not checked for overlaps and contacts (defective): part '" << a.parts[part].name << "' solid " << solid << "\n";
-  cout << "repair: fix the model, set a clearance (--clearance C) for tessellation overlaps, state an intended "
+  cout << "repair: fix the model, set a clearance (`clearance: C`) for tessellation overlaps, state an intended "
                "overlap in an assembly file ({threaded: [screw, part]} or {fit: [part, seat], axis: [x, y, z]}), "
-               "or leave a part out (--exclude NAME)\n";
+               "or leave a part out (`exclude: NAME`)\n";
 }
 
 }  // namespace

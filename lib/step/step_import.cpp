@@ -297,7 +297,7 @@ class Importer {
       for (const Part& p : assembly_.parts)
         if (latin_looking(p.name)) {
           options_.report.message("step", "names with characters of the Latin-1 range, as in '" + p.name +
-                                              "': if they read wrong, they are in a local code page; give --codepage (gb, sjis, cp1252, ...)");
+                                              "': if they read wrong, they are in a local code page; give `codepage` (gb, sjis, cp1252, ...)");
           break;
         }
     assembly_.source = path_;

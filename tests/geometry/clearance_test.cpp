@@ -48,7 +48,8 @@ TEST(Clearance, SeparatesASmallOverlapAndIsRecorded) {
   EXPECT_FALSE(check_assembly(a).valid());
   ClearanceReport report = apply_clearance(a, Rational(1, 20));
   EXPECT_TRUE(report.reduced.empty());
-  EXPECT_EQ(a.clearance, "0.05");
+  ASSERT_TRUE(a.clearance);
+  EXPECT_EQ(*a.clearance, Rational(1, 20));
   EXPECT_TRUE(check_assembly(a).valid());
 }
 

@@ -36,7 +36,7 @@ TEST(InputDefaults, AppliedThroughTheOptionSchema) {
   EXPECT_EQ(o.table.directions, DirectionSet::cad_and_cube);
   EXPECT_TRUE(o.problem.auto_base);
   EXPECT_TRUE(o.input.overlaps_as_units);
-  EXPECT_NE(describe_input_defaults(bare_step_defaults("m.step", [](const std::string&) { return false; }, true)).find("--strict"),
+  EXPECT_NE(describe_input_defaults(bare_step_defaults("m.step", [](const std::string&) { return false; }, true)).find("`strict`"),
             std::string::npos);
 }
 

@@ -40,8 +40,8 @@ TEST(WhyNot, HookedPairIsStuckAndWouldLeaveAsASubassembly) {
   EXPECT_EQ(why.together->moving, Mask::from_word(0b0011));
   auto lines = why_not_lines(p, why);
   EXPECT_TRUE(has_line(lines, "a: blocked in all 2 directions by b in 2")) << lines.front();
-  EXPECT_TRUE(has_line(lines, "a would leave along (0, 0, 1) without b (leave it out: --exclude b)"));
-  EXPECT_TRUE(has_line(lines, "{a, b} leave together along (0, 0, 1): allow subassembly steps (--subassemblies)"));
+  EXPECT_TRUE(has_line(lines, "a would leave along (0, 0, 1) without b (leave it out: `exclude: b`)"));
+  EXPECT_TRUE(has_line(lines, "{a, b} leave together along (0, 0, 1): allow subassembly steps (`subassemblies`)"));
   EXPECT_TRUE(has_line(lines, "a finite direction set was used"));
   nlohmann::json j = why_not_json(p, why);
   EXPECT_EQ(j["stuck"][0]["blockers"][0]["part"], "b");
@@ -57,7 +57,7 @@ TEST(WhyNot, HeldByAFixedPartSaysSo) {
   WhyNot why = why_not(p);
   ASSERT_EQ(why.stuck.size(), 1u);
   EXPECT_FALSE(why.together);  // a fixed part never moves with others
-  EXPECT_TRUE(has_line(why_not_lines(p, why), "pin would leave along (0, 0, 1) without frame (fixed: drop it from --fixed)"));
+  EXPECT_TRUE(has_line(why_not_lines(p, why), "pin would leave along (0, 0, 1) without frame (fixed: drop it from `fixed`)"));
 }
 
 // The interlocked three on continuous cells: every part stuck, no subassembly leaves (interlocked),

@@ -135,6 +135,9 @@ def test_errors_carry_the_librarys_messages():
         apart.load_problem(path, targets="lid")
     with pytest.raises(apart.InputError, match="assembly file not found"):
         apart.load(str(DATA / "nowhere.yaml"))
+    # Options named in a message read as keyword arguments, not as the command line's flags.
+    with pytest.raises(apart.InputError, match=r"a direction set \(directions=axes, directions=cube, directions=FILE, directions=cad\)"):
+        apart.load_problem(str(DATA / "2d-peg-in-slot/assembly.yaml"), two_step=True)
     problem = apart.load_problem(path, directions="axes")["problem"]
     with pytest.raises(apart.InputError, match="has no parameter 'depth'"):
         apart.solve(problem, "beam", params={"depth": "3"})
@@ -181,7 +184,8 @@ def test_a_bare_step_file_takes_the_defaults_for_one_unless_strict():
     messages = []
     loaded = apart.load_problem(step, on_message=lambda stage, text: messages.append((stage, text)))
     assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps"]
-    assert any(stage == "defaults" and "--strict" in text for stage, text in messages)
+    # The library names options by their keys; Python spells them as its keyword arguments.
+    assert any(stage == "defaults" and "strict=True" in text and "--" not in text for stage, text in messages)
     assert apart.solve(loaded["problem"], "exact").sequence == ["pin-1"]
     for strict in (apart.load_problem(step, strict=True), apart.load_problem(step, directions="cube")):
         assert strict["defaults"] == []

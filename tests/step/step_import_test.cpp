@@ -339,7 +339,7 @@ TEST(StepImport, NamesInALocalCodePage) {
   StepImportOptions plain;
   plain.report.on_message = [&](const std::string& stage, const std::string& text) { messages.push_back(stage + ": " + text); };
   EXPECT_EQ(circlip(import_step(test::dataset("realcad/MG17-G10.step"), plain)), "\u00a6\u00b510Circlip-1");
-  ASSERT_EQ(std::count_if(messages.begin(), messages.end(), [](const std::string& m) { return m.find("--codepage") != std::string::npos; }), 1);
+  ASSERT_EQ(std::count_if(messages.begin(), messages.end(), [](const std::string& m) { return m.find("`codepage`") != std::string::npos; }), 1);
   StepImportOptions gb;
   gb.code_page = "gb";
   EXPECT_EQ(circlip(import_step(test::dataset("realcad/MG17-G10.step"), gb)), "\u03a610Circlip-1");

@@ -118,10 +118,15 @@ add_test(NAME cli.run.subassemblies_with_a_wave_solver COMMAND bash ${EXPECT} 2 
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-subassemblies.yaml)
 add_test(NAME cli.plan.subassemblies_with_a_wave_solver COMMAND bash ${EXPECT} 2 "solver 'mwp' removes one part at a time and takes no subassembly steps"
          ${APART_BIN} plan --subassemblies --targets top --solver mwp ${DATA}/box-stack/assembly.yaml)
+# Library messages name options by their keys: a config reads them as keys, the command line as flags.
+add_test(NAME cli.run.options_spelled_as_a_config COMMAND bash ${EXPECT} 2 "direction set .`directions: axes`, `directions: cube`, `directions: FILE`, `directions: cad`."
+         ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad-two-step.yaml)
+add_test(NAME cli.plan.options_spelled_as_flags COMMAND bash ${EXPECT} 2 "direction set .--axes, --cube, --directions FILE, --cad-directions."
+         ${APART_BIN} plan --two-step ${DATA}/2d-peg-in-slot/assembly.yaml)
 add_test(NAME cli.run.missing_file COMMAND bash ${EXPECT} 2 "dataset file 'no/such.yaml' not found"
          ${APART_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/configs/missing-file.yaml)
 # Paths in configs are relative to the working directory: the repository, as for a user.
-set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.connected_with_a_wave_solver cli.run.subassemblies_with_a_wave_solver cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.unknown_key cli.run.unknown_solver cli.run.connected_with_a_wave_solver cli.run.subassemblies_with_a_wave_solver cli.run.options_spelled_as_a_config cli.run.missing_file PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # apart precedence: each graph from the command line; a precedence file through apart plan.
 add_test(NAME cli.precedence.contact COMMAND bash ${EXPECT} 0 "middle -- top: face 100 mm\\^2"
