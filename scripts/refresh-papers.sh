@@ -22,7 +22,8 @@ while IFS= read -r -d '' file; do
     same=$((same + 1)); continue
   else
     changed=$((changed + 1)); echo "differs:  $target"
-    if $check && [[ $target == *.md ]]; then diff -u "$target" "$file" | sed -n '3,22p' | sed 's/^/    /'; fi
+    # diff exits 1 on a difference: under pipefail and set -e that would end the check at the first.
+    if $check && [[ $target == *.md ]]; then { diff -u "$target" "$file" || true; } | sed -n '3,22p' | sed 's/^/    /'; fi
   fi
   $check || { mkdir -p "$(dirname "$target")"; cp "$file" "$target"; }
 done < <(find "$from" -type f -print0 | sort -z)

@@ -150,8 +150,8 @@ if (renderer) {
   const stepOf = (n) => { const p = parts.find((q) => q.part === partName(n)); return p ? p.step : 0; };
   // The product at this step: the parts still in it, and those leaving at this very step.
   const productNodes = () => { const done = stepsDone(); return nodes.filter((n) => !stepOf(n) || stepOf(n) >= done); };
-  // Frames the product and the parts already out, as long as the product keeps at least half of
-  // the frame (issue 35); otherwise the parts out longest (the farthest: each stack's first) are
+  // Frames the product and the parts already out, as long as the product (on its base) keeps at
+  // least half of the frame (issue 35); otherwise the parts out longest (the farthest: each stack's first) are
   // let go off the frame's edge, one by one, until it does.
   const fit = () => {
     if (!nodes.length) return;
@@ -159,6 +159,9 @@ if (renderer) {
     const out = nodes.filter((n) => !product.includes(n)).sort((a, b) => stepOf(a) - stepOf(b));
     let framed = nodes;
     if (query.get('frame') === 'all') { fitTo(nodes); return; }  // an overview: every part in view
+    // Without a base (every part is taken off: nothing stays) there is no product to keep large,
+    // and at the last steps it would be a part or two: every part in view, as taken apart.
+    if (!product.some((n) => !stepOf(n))) { fitTo(nodes); return; }
     for (let drop = 0; ; ++drop) {
       framed = product.concat(out.slice(drop));
       fitTo(framed);

@@ -298,6 +298,9 @@ add_test(NAME cli.explode.product_half_the_frame COMMAND bash ${CMAKE_CURRENT_SO
          ${CMAKE_CURRENT_BINARY_DIR}/explode-frame realcad/as1-oc-214.stp realcad/Hotend_Mount_Bambu_X1C.step
          realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step)
 set_tests_properties(cli.explode.product_half_the_frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME cli.explode.no_base_every_part_in_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explode_no_base.sh ${APART_BIN} ${DATA}
+         ${CMAKE_CURRENT_BINARY_DIR}/explode-no-base)
+set_tests_properties(cli.explode.no_base_every_part_in_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME cli.explode.gltf_validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.sh ${APART_BIN} ${DATA}
          ${PROJECT_BINARY_DIR}/viewer ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator)
 set_tests_properties(cli.explode.gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
