@@ -16,6 +16,9 @@
 #include "model/check_topology.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/overlap_units.h"
+#include "pipeline/base_stage.h"
+#include "pipeline/joint_stage.h"
+#include "pipeline/stage_timer.h"
 #include "pipeline/plan_check.h"
 #include "pipeline/assembly_problem.h"
 #include "planning/precedence_problem.h"
@@ -34,24 +37,6 @@
 
 namespace apart {
 namespace {
-
-// Reports how long a stage took when it ends.
-class StageTimer {
- public:
-  StageTimer(const Reporter& report, std::string stage)
-      : report_(report), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
-  ~StageTimer() {
-    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start_;
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f s", took.count());
-    report_.message(stage_, text);
-  }
-
- private:
-  const Reporter& report_;
-  std::string stage_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 std::string lowercase_extension(const std::string& path) {
   std::string ext = path.substr(path.find_last_of('.') + 1);
@@ -95,112 +80,6 @@ namespace {
 bool step_geometry_named(const std::string& path) {
   const std::string ext = lowercase_extension(path);
   return (ext == "yaml" || ext == "yml") && std::filesystem::is_regular_file(path) && step_geometry(path).has_value();
-}
-
-// Before any clearance: the overlaps of tessellated threads and the B-rep's fits are the evidence.
-// Each inferred threaded joint becomes a threaded annotation unless one between the same parts is
-// stated already; a press fit gives the pressed part the tool "press" unless it has a tool.
-// Entries of the file's drop_joints turn joints down by their parts; one that names no inferred
-// joint is a mistake (the names of another pair, or a joint the geometry no longer gives).
-void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo) {
-  StageTimer timer(report, "joints");
-  CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
-  check_options.report = report;
-  check_options.memo = memo;
-  check_options.within_parts = false;  // the joints are between parts
-  check_options.contacts = std::any_of(assembly.parts.begin(), assembly.parts.end(),
-                                       [](const Part& p) { return fastener_role(p.name) == FastenerRole::retainer; });
-  const AssemblyCheck checked = check_assembly(assembly, check_options);
-  for (const Overlap& o : checked.overlaps)
-    assembly.overlaps_before_clearance.push_back({assembly.parts[o.first].name, assembly.parts[o.second].name, o.measure});
-  const JointInference inferred = infer_joints(assembly, checked);
-  std::set<const Assembly::DroppedJoint*> used;
-  for (const InferredJoint& j : inferred.joints) {
-    if (const Assembly::DroppedJoint* drop = dropped_by(assembly, j)) {
-      used.insert(drop);
-      report.message("joints", "dropped (" + path + " line " + std::to_string(drop->line) + "): " + j.kind + " [" +
-                                   assembly.parts[j.fastener].name + ", " + assembly.parts[j.held].name + "]: " + j.evidence);
-      continue;
-    }
-    if (j.kind == "press_fit") {  // pressed out along its axis with a press: a fit, and its tool
-      Part& pressed = assembly.parts[j.fastener];
-      const std::string& seat = assembly.parts[j.held].name;
-      if (!j.confirmed) {
-        report.message("joints", "not applied: press fit of '" + pressed.name + "': " + j.evidence);
-        continue;
-      }
-      std::string tool = "gets the tool 'press'";
-      if (!pressed.tool.empty()) tool = "keeps its tool '" + pressed.tool + "'";
-      else pressed.tool = "press";
-      // Between the interfering solids the geometry cannot say which way is free (the plan refuses
-      // an overlap no annotation explains): the fit says it, where the B-rep gave the sense.
-      const bool stated = std::any_of(assembly.annotations.begin(), assembly.annotations.end(), [&](const Annotation& s) {
-        return s.kind == "fit" && ((s.first == pressed.name && s.second == seat) || (s.first == seat && s.second == pressed.name));
-      });
-      if (j.axis && !stated) assembly.annotations.push_back({"fit", pressed.name, seat, 0, j.axis});
-      report.message("joints", "press fit [" + pressed.name + ", " + seat + "]" +
-                                   (stated   ? ", as stated"
-                                    : j.axis ? ", leaves along " + direction_text(*j.axis)
-                                             : " (which way it leaves the B-rep does not say: state {fit: [" + pressed.name + ", " + seat +
-                                                   "], axis: [x, y, z]})") +
-                                   ", " + tool + ": " + j.evidence);
-      continue;
-    }
-    if (j.kind == "fit") {  // an insert heated out of its host, a nozzle unscrewed from its block: only along the axis
-      Part& inserted = assembly.parts[j.fastener];
-      if (!j.axis) {
-        report.message("joints", "not applied: '" + inserted.name + "' in '" + assembly.parts[j.held].name + "' (state {fit: [" +
-                                     inserted.name + ", " + assembly.parts[j.held].name + "], axis: [x, y, z]}): " + j.evidence);
-        continue;
-      }
-      if (inserted.tool.empty()) inserted.tool = j.tool.empty() ? "heat" : j.tool;
-    }
-    Annotation a{j.kind, assembly.parts[j.fastener].name, assembly.parts[j.held].name, 0, j.axis};
-    if (std::any_of(assembly.annotations.begin(), assembly.annotations.end(),
-                    [&](const Annotation& s) { return s.kind == a.kind && s.first == a.first && s.second == a.second; }))
-      continue;  // stated already: the statement wins
-    assembly.annotations.push_back(a);
-    report.message("joints", a.kind + " [" + a.first + ", " + a.second + "]" +
-                                 (a.axis ? (a.kind == "fit" ? ", leaves along " : ", unscrews along ") + direction_text(*a.axis) : "") + ": " +
-                                 j.evidence);
-  }
-  for (const std::string& line : inferred.unpaired) report.message("joints", "not inferred: " + line);
-  for (const Assembly::DroppedJoint& drop : assembly.dropped_joints) {
-    if (used.count(&drop)) continue;
-    std::string listed;
-    for (const InferredJoint& j : inferred.joints)
-      listed += (listed.empty() ? "" : ", ") + std::string("[") + assembly.parts[j.fastener].name + ", " + assembly.parts[j.held].name + "]";
-    throw_input_error(path, drop.line, "drop_joints: no joint was inferred between '" + drop.first + "' and '" + drop.second +
-                                           "' (the inferred ones: " + (listed.empty() ? "none" : listed) + ")");
-  }
-}
-
-// A joint holds parts that touch, interpenetrate or nearly so (a screw in a clearance hole whose
-// thread is not modelled): one between parts further apart than the smaller one's own size (the
-// longest side of its bounding box) is a mistake in the annotations, a name mixed up or a file
-// for another model. `spread`: how far a clearance already applied may have moved them apart.
-// Only `from` on (annotations added earlier were checked then).
-void require_joined_annotations(const Assembly& assembly, const std::string& path, size_t from = 0, const Rational& spread = 0) {
-  if (assembly.dimension != 3) return;
-  for (size_t k = from; k < assembly.annotations.size(); ++k) {
-    const Annotation& a = assembly.annotations[k];
-    const auto first = assembly.find(a.first), second = assembly.find(a.second);
-    if (!first || !second) continue;
-    Rational size = -1;
-    for (size_t p : {*first, *second}) {
-      Rational longest = 0;
-      for (const TriangleMesh& mesh : assembly.parts[p].placed_solids) {
-        const Box3 b = bounding_box(mesh);
-        for (const Rational& side : {Rational(b.max.x - b.min.x), Rational(b.max.y - b.min.y), Rational(b.max.z - b.min.z)})
-          if (side > longest) longest = side;
-      }
-      if (size < 0 || longest < size) size = longest;
-    }
-    if (parts_within(assembly, *first, *second, size + spread)) continue;
-    throw_input_error(path, a.line, a.kind + " [" + a.first + ", " + a.second + "]: the two parts are further apart than the smaller " +
-                                        "one's size (" + format_rational(size) + " " + assembly.units + "), so no " +
-                                        (a.kind == "fit" ? "fit" : "thread") + " joins them: a name mixed up? (apart inspect lists the parts and contacts)");
-  }
 }
 
 Assembly load_step(const std::string& path, std::optional<double> deflection, std::optional<double> angular,
@@ -431,50 +310,6 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
                                  "' (`directions: cad` has the CAD axes; `directions: FILE` can add it)");
   return o.two_step ? with_two_step_moves(table, assembly) : table;
 }
-
-namespace {
-// Fixed parts, targets and fasteners named by a part that went into a unit (pipeline/
-// overlap_units.h) name the unit: the part cannot stay, go or be inserted without it.
-void name_units_in(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
-  if (assembly.overlap_units.empty()) return;
-  for (std::vector<std::string>* names : {&options.fixed, &options.targets, &options.fasteners}) {
-    std::vector<std::string> out;
-    for (const std::string& name : *names) {
-      const std::string unit = unit_of(assembly, name);
-      if (unit != name) report.message("overlaps", "'" + name + "' is in the unit '" + unit + "': the unit is meant");
-      if (std::find(out.begin(), out.end(), unit) == out.end()) out.push_back(unit);
-    }
-    *names = std::move(out);
-  }
-}
-
-// The base: where no part is fixed, the part of the largest volume (ties: the first by name), kept
-// in place with auto_base and named either way, so a plan never leaves the user guessing which
-// part stands at the end. Selective plans need none (their targets are what goes).
-void choose_base(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
-  if (!options.fixed.empty() || !options.targets.empty() || !assembly.targets.empty() || assembly.parts.size() < 2) return;
-  for (const Part& p : assembly.parts)
-    if (p.fixed) return;
-  const Part* largest = nullptr;
-  Rational most = -1;
-  for (const Part& p : assembly.parts) {
-    Rational six_volume = 0;
-    for (const TriangleMesh& solid : p.placed_solids) six_volume += six_signed_volume(solid);
-    for (const Polygon2& polygon : p.placed_polygons) six_volume += 3 * twice_signed_area(polygon);  // six times the area
-    if (six_volume > most || (six_volume == most && largest && p.name < largest->name)) most = six_volume, largest = &p;
-  }
-  char volume[48];
-  std::snprintf(volume, sizeof volume, "%.6g", to_double(most / 6));
-  const std::string why = "'" + largest->name + "', the largest part (" + volume + " " + assembly.units +
-                          (assembly.dimension == 3 ? "^3" : "^2") + ")";
-  if (options.auto_base) {
-    options.fixed.push_back(largest->name);
-    report.message("base", why + ", stays in place as the base (`base: none` takes every part off)");
-  } else {
-    report.message("base", "no part is fixed: every part is taken off; `base: auto` would keep " + why + ", or `fixed: NAME`");
-  }
-}
-}  // namespace
 
 LoadedProblem load_problem(const PipelineOptions& options, const std::string& where, const Reporter& report) {
   const InputOptions& input = options.input;
