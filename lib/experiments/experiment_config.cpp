@@ -292,18 +292,21 @@ static ExperimentConfig read_experiment_unguarded(const std::string& path) {
       if (!names.insert("s:" + entry.name).second) r.fail(s, "two solver entries named '" + entry.name + "'");
       c.solvers.push_back(std::move(entry));
     }
-  for (const auto& d : c.datasets)
-    if (d.options.problem.connected)
-      for (const auto& s : c.solvers)
-        if (!find_solver(s.solver).capabilities.connected)
-          throw_input_error(path, d.line, "dataset '" + d.name + "' asks for connected states, which solver entry '" + s.name +
-                                              "' cannot keep (solvers that do: " + solvers_with(&SolverCapabilities::connected) + ")");
-  for (const auto& d : c.datasets)
-    if (d.options.problem.subassemblies)
-      for (const auto& s : c.solvers)
-        if (!find_solver(s.solver).capabilities.subassemblies)
-          throw_input_error(path, d.line, "dataset '" + d.name + "' allows subassembly steps, which solver entry '" + s.name +
-                                              "' never takes (solvers that do: " + solvers_with(&SolverCapabilities::subassemblies) + ")");
+  // What a dataset asks of its problem that a solver entry cannot do is refused before any run.
+  struct Asked {
+    bool ProblemOptions::*asked;
+    bool SolverCapabilities::*can;
+    const char* what;  // "dataset 'x' <what>, which solver entry 'y' <cannot>"
+    const char* cannot;
+  };
+  for (const Asked& a : {Asked{&ProblemOptions::connected, &SolverCapabilities::connected, "asks for connected states", "cannot keep"},
+                         Asked{&ProblemOptions::subassemblies, &SolverCapabilities::subassemblies, "allows subassembly steps", "never takes"}})
+    for (const auto& d : c.datasets)
+      if (d.options.problem.*a.asked)
+        for (const auto& s : c.solvers)
+          if (!(find_solver(s.solver).capabilities.*a.can))
+            throw_input_error(path, d.line, "dataset '" + d.name + "' " + a.what + ", which solver entry '" + s.name + "' " + a.cannot +
+                                                " (solvers that do: " + solvers_with(a.can) + ")");
   for (const auto& d : c.datasets)
     for (const auto& f : d.paper)
       if (!names.count("s:" + f.solver))

@@ -8,24 +8,21 @@
 set -euo pipefail
 apart=$1 data=$2 dir=$3
 shift 3
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then echo "SKIPPED: headless Chromium is not installed"; exit 77; fi
+source "$(dirname "$0")/chromium.sh"
+use_chromium "$dir/profile" 1600,1000
 rm -rf "$dir" && mkdir -p "$dir"
-flags=(--headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking
-       --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions
-       --user-data-dir="$dir/profile" --virtual-time-budget=4000 --window-size=1600,1000)
 for file in "$@"; do
   name=$(basename "$file"); name=${name%.*}
   "$apart" plan --json "$data/$file" > "$dir/$name.json" 2>/dev/null || test $? -eq 4
   "$apart" explode "$data/$file" "$dir/$name.json" --out "$dir/$name" > "$dir/$name.txt" 2>/dev/null
   if ! grep -q "index.html" "$dir/$name.txt"; then echo "SKIPPED: the viewer script was not built"; exit 77; fi
   steps=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['plan']; print(len(p['steps']) if p else 0)" "$dir/$name.json")
-  dom=$(timeout 300 "$browser" "${flags[@]}" --dump-dom "file://$dir/$name/index.html?step=0&figure=1&shares=1" 2>/dev/null)
+  dom=$(timeout 300 "$browser" "${chromium_flags[@]}" --dump-dom "file://$dir/$name/index.html?step=0&figure=1&shares=1" 2>/dev/null)
   shares=$(grep -o 'data-product-shares-by-step="[0-9. ]*"' <<< "$dom" | sed 's/.*="//; s/"$//')
   echo "$name: the product's share of the frame at steps 0-$steps: $shares"
   low=$(python3 -c "import sys; s=[float(x) for x in sys.argv[2].split()]; print(1 if len(s) == int(sys.argv[1]) + 1 and min(s) >= 0.5 else 0)" "$steps" "$shares")
   test $low -eq 1 || exit 1
   # ?frame=all (explode --frame all): an overview, every part in view at the last step.
-  dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$dir/$name/index.html?step=$steps&figure=1&frame=all" 2>/dev/null)
+  dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$dir/$name/index.html?step=$steps&figure=1&frame=all" 2>/dev/null)
   grep -q 'data-beyond-frame="0"' <<< "$dom" || { echo "$name: parts beyond the frame with frame=all"; exit 1; }
 done

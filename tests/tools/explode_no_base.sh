@@ -6,18 +6,15 @@
 # usage: explode_no_base.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 dir=$3
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then echo "SKIPPED: headless Chromium is not installed"; exit 77; fi
+source "$(dirname "$0")/chromium.sh"
+use_chromium "$dir/profile" 1600,1000
 rm -rf "$dir" && mkdir -p "$dir"
-flags=(--headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking
-       --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions
-       --user-data-dir="$dir/profile" --virtual-time-budget=4000 --window-size=1600,1000)
 file=$data/giri2019-cylinder/assembly.yaml
 "$apart" plan "$file" --axes --two-step --solver exact --objective removals --json > "$dir/plan.json" 2>/dev/null
 "$apart" explode "$file" "$dir/plan.json" --out "$dir/view" > "$dir/explode.txt" 2>/dev/null
 if ! grep -q "index.html" "$dir/explode.txt"; then echo "SKIPPED: the viewer script was not built"; exit 77; fi
 for step in 1 4 6 7; do
-  dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$dir/view/index.html?step=$step&figure=1" 2>/dev/null)
+  dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$dir/view/index.html?step=$step&figure=1" 2>/dev/null)
   beyond=$(grep -o 'data-beyond-frame="[0-9]*"' <<< "$dom" | head -1)
   echo "step $step: $beyond"
   test "$beyond" = 'data-beyond-frame="0"'

@@ -7,25 +7,22 @@
 # usage: viewer_e2e.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 scratch=$3
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then echo "SKIPPED: headless Chromium is not installed (apt-get install chromium)"; exit 77; fi
+source "$(dirname "$0")/chromium.sh"
+use_chromium "$scratch/profile"
 rm -rf "$scratch" && mkdir -p "$scratch"
 "$apart" plan --json "$data/box-stack/assembly.yaml" > "$scratch/plan.json" 2>/dev/null
 "$apart" explode "$data/box-stack/assembly.yaml" "$scratch/plan.json" --out "$scratch/page" > "$scratch/explode.txt"
 if ! grep -q "index.html" "$scratch/explode.txt"; then echo "SKIPPED: the viewer script was not built (npm missing)"; exit 77; fi
-flags=(--headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-background-networking
-       --disable-component-update --disable-sync --no-first-run --disable-default-apps --disable-extensions
-       --user-data-dir="$scratch/profile" --virtual-time-budget=4000)
 for step in 1 2 3; do
   expected=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['plan']['steps'][int(sys.argv[2]) - 1]['part'])" \
              "$scratch/plan.json" "$step")
-  dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$scratch/page/index.html?step=$step" 2>/dev/null)
+  dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$scratch/page/index.html?step=$step" 2>/dev/null)
   grep -q "<span id=\"part\">$expected</span>" <<< "$dom" || { echo "step $step: the page does not name $expected"; exit 1; }
   grep -q "data-step=\"$step\"" <<< "$dom" || { echo "step $step: the page is not at step $step"; exit 1; }
   grep -q 'data-loaded="yes"' <<< "$dom" || { echo "step $step: the scene did not load"; exit 1; }
 done
 # Step 0 as a figure: the product large in the frame, every label inside.
-dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --dump-dom "file://$scratch/page/index.html?step=0&figure=1" 2>/dev/null)
+dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --window-size=800,600 --dump-dom "file://$scratch/page/index.html?step=0&figure=1" 2>/dev/null)
 share=$(grep -o 'data-product-share="[0-9.]*"' <<< "$dom" | grep -o '[0-9.]*')
 labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
 inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
@@ -36,7 +33,7 @@ test "$labels" -eq 4 && test "$inside" -eq "$labels" || { echo "labels missing o
 "$apart" plan --json "$data/giri2019-cylinder/assembly.yaml" --axes --two-step --solver exact --objective removals > "$scratch/cylinder.json" 2>/dev/null
 "$apart" explode "$data/giri2019-cylinder/assembly.yaml" "$scratch/cylinder.json" --out "$scratch/cylinder" > /dev/null
 for page in page cylinder; do
-  dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/$page/index.html?step=0&figure=1" 2>/dev/null)
+  dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/$page/index.html?step=0&figure=1" 2>/dev/null)
   over=$(grep -o 'data-labels-over-product="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
   inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
   labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
@@ -51,7 +48,7 @@ sed 's/name: bottom/name: "bottom plate: M3.5 x 2"/; s/name: top/name: "top cap 
 "$apart" plan --json "$scratch/cad-names.yaml" > "$scratch/cad-names.json" 2>/dev/null
 "$apart" explode "$scratch/cad-names.yaml" "$scratch/cad-names.json" --out "$scratch/cad-names" > /dev/null
 for step in 0 3; do
-  dom=$(timeout 120 "$browser" "${flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/cad-names/index.html?step=$step&figure=1" 2>/dev/null)
+  dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --window-size=1600,1000 --dump-dom "file://$scratch/cad-names/index.html?step=$step&figure=1" 2>/dev/null)
   inside=$(grep -o 'data-labels-inside="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
   labels=$(grep -o 'data-labels="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
   # Every label placed (an unplaced one has no position and sits in the top-left corner), but
@@ -67,7 +64,7 @@ sed 's/name: bottom/name: "<!--<script>alert(1)<\/script>"/; s/name: middle/name
   "$data/box-stack/assembly.yaml" > "$scratch/hostile.yaml"
 "$apart" plan --json "$scratch/hostile.yaml" > "$scratch/hostile.json" 2>/dev/null
 "$apart" explode "$scratch/hostile.yaml" "$scratch/hostile.json" --out "$scratch/hostile" > /dev/null
-dom=$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$scratch/hostile/index.html?step=2" 2>/dev/null)
+dom=$(timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$scratch/hostile/index.html?step=2" 2>/dev/null)
 grep -q 'data-loaded="yes"' <<< "$dom" || { echo "hostile names: the scene did not load"; exit 1; }
 grep -q 'data-step="2"' <<< "$dom" || { echo "hostile names: the page is not at step 2"; exit 1; }
 items=$(grep -o '<ol id="order">.*</ol>' <<< "$dom" | grep -o '<li' | wc -l)
@@ -86,9 +83,9 @@ YAML
 "$apart" plan --json --cube --fixed base "$scratch/newline.yaml" > "$scratch/newline.json" 2>/dev/null
 "$apart" explode "$scratch/newline.yaml" "$scratch/newline.json" --out "$scratch/newline" --png "$scratch/newline.png" > /dev/null
 python3 "$(dirname "$0")/png_check.py" "$scratch/newline.png" --size 1600x1000 --min-share 0.4 || { echo "a name with a line break: no parts drawn"; exit 1; }
-timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
+timeout 120 "$browser" "${chromium_flags[@]}" --window-size=800,600 --screenshot="$scratch/shot0.png" \
   "file://$scratch/page/index.html?step=0&figure=1" >/dev/null 2>&1
-timeout 120 "$browser" "${flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
+timeout 120 "$browser" "${chromium_flags[@]}" --window-size=800,600 --screenshot="$scratch/shot.png" "file://$scratch/page/index.html?step=2" \
   >/dev/null 2>&1
 "$apart" explode "$data/box-stack/assembly.yaml" "$scratch/plan.json" --out "$scratch/page" --png "$scratch/figure.png" --step 0 > /dev/null
 here=$(dirname "$0")
