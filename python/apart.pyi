@@ -76,7 +76,8 @@ class Result:
     @property
     def stats(self) -> Dict[str, Any]: ...
     def json(self) -> Dict[str, Any]:
-        """The plan as `apart plan --json` prints it."""
+        """The plan as `apart plan --json` prints it, with how it was made (the input, its options
+        by key, the solver): a file `apart explode` reads back."""
 
 def assembly_from_meshes(parts: Sequence[Mapping[str, Any]], units: str = "mm") -> Assembly:
     """An assembly from [{'name', 'vertices' (N x 3), 'triangles' (M x 3), 'fixed'?, 'tool'?}, ...]."""

@@ -14,6 +14,7 @@
 #include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/option_spelling.h"
+#include "reports/plan_document.h"
 #include "core/escape.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
@@ -71,7 +72,9 @@ std::vector<std::string> option_values(const py::handle& v, const OptionSpec& sp
   return out;
 }
 
-PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwargs, PipelineOptions o = {}) {
+// `given` (when asked) receives each option as the schema's text values, by key: the plan's record.
+PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwargs, PipelineOptions o = {},
+                                 std::vector<std::pair<std::string, std::vector<std::string>>>* given = nullptr) {
   o.input.path = path;
   for (const auto& [key, value] : kwargs) {
     std::string name = key.cast<std::string>();
@@ -82,7 +85,9 @@ PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwar
       for (const OptionSpec& s : pipeline_option_schema()) valid += (valid.empty() ? "" : ", ") + s.key;
       throw InputError("unknown option '" + name + "' (valid: " + valid + ")");
     }
-    spec->apply(o, option_values(value, *spec), name);
+    const std::vector<std::string> values = option_values(value, *spec);
+    spec->apply(o, values, name);
+    if (given) given->push_back({name, values});
   }
   return o;
 }
@@ -182,10 +187,13 @@ struct PyProblem {
   // none for precedence inputs.
   std::shared_ptr<const Assembly> assembly;
   bool from_mesh_engine = false;
+  // How it was loaded (load_problem: the input and its options), for the plans' records.
+  std::string source;
+  PlanProvenance how;
 };
 
 struct PyResult {
-  std::shared_ptr<Problem> problem;
+  PyProblem on;
   SolveResult result;
 };
 
@@ -349,7 +357,10 @@ PYBIND11_MODULE(apart, m) {
         strict ? std::vector<InputDefault>{} : bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true);
     PipelineOptions fitted;
     apply_input_defaults(fitted, defaults);
-    PipelineOptions o = pipeline_options(path, kwargs, fitted);
+    PlanProvenance how;  // what a plan made on this problem records (reports/plan_document.h)
+    how.path = path;
+    how.defaults = defaults;
+    PipelineOptions o = pipeline_options(path, kwargs, fitted, &how.given);
     Reporter report = python_reporter(on_message);
     if (!defaults.empty()) report.message("defaults", describe_input_defaults(defaults));
     LoadedProblem loaded;
@@ -361,7 +372,8 @@ PYBIND11_MODULE(apart, m) {
     std::shared_ptr<Assembly> assembly = loaded.assembly ? std::make_shared<Assembly>(std::move(*loaded.assembly)) : nullptr;
     out["assembly"] = assembly ? py::cast(assembly) : py::none();
     out["table"] = std::const_pointer_cast<BlockingTable>(loaded.table);
-    out["problem"] = PyProblem{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, loaded.engine == Engine::meshes};
+    out["problem"] = PyProblem{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, loaded.engine == Engine::meshes,
+                               loaded.source, how};
     out["table_seconds"] = loaded.table_seconds;
     py::list taken;
     for (const InputDefault& d : defaults) taken.append(d.key);
@@ -412,7 +424,7 @@ PYBIND11_MODULE(apart, m) {
       .def_property_readonly("sequence", [](const PyResult& r) {
         std::vector<std::string> out;
         if (r.result.plan)
-          for (const PlanStep& s : r.result.plan->steps) out.push_back(r.problem->step_name(s.choice()));
+          for (const PlanStep& s : r.result.plan->steps) out.push_back(r.on.problem->step_name(s.choice()));
         return out;
       })
       .def_property_readonly("proven_optimal", [](const PyResult& r) { return r.result.stats.proven_optimal; })
@@ -420,16 +432,25 @@ PYBIND11_MODULE(apart, m) {
       .def_property_readonly("lower_bound", [](const PyResult& r) { return r.result.stats.lower_bound; },
                              "a proven lower bound on the optimum (exact, bnb), None where the solver proves none")
       .def_property_readonly("stats", [](const PyResult& r) { return to_python(stats_json(r.result.stats)); })
-      .def("json", [](const PyResult& r) { return to_python(plan_json(*r.problem, r.result)); }, "the plan as `apart plan --json` prints it");
+      .def("json", [](const PyResult& r) {
+        const PlannedInput on{r.on.source, r.on.assembly.get(), r.on.problem.get(), r.on.table.get()};
+        return to_python(plan_document_json(on, r.result, r.on.how));
+      }, "the plan as `apart plan --json` prints it, with how it was made (the input and its options, for apart explode)");
 
   m.def("solve", [](const PyProblem& p, const std::string& solver, const std::map<std::string, std::string>& params, double seconds,
                     size_t nodes, unsigned seed) {
     SolveOptions o;
     o.budget = {seconds, nodes};
     o.seed = seed;
-    PyResult r{p.problem, {}};
+    PyResult r{p, {}};
+    r.on.how.solver = solver;
+    r.on.how.given.push_back({"solver", {solver}});
+    std::vector<std::string> listed;
+    for (const auto& [name, value] : params) listed.push_back(name + "=" + value);
+    if (!listed.empty()) r.on.how.given.push_back({"params", listed});
     try {
       const SolverInfo& info = find_solver(solver);
+      if (info.capabilities.seeded) r.on.how.given.push_back({"seed", {std::to_string(seed)}});
       Params checked(info.params, params, solver);
       py::gil_scoped_release release;
       r.result = solve_and_validate(info, checked, *p.problem, o);

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(apart_test_support STATIC support/test_support.cpp)
 target_include_directories(apart_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apart_test_support PUBLIC apart_experiments apart_pipeline apart_planning apart_precedence apart_datasets GTest::gtest)
+target_link_libraries(apart_test_support PUBLIC apart_experiments apart_reports apart_pipeline apart_planning apart_precedence apart_datasets GTest::gtest)
 target_compile_definitions(apart_test_support PUBLIC APART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(APART_TEST_SOURCES
@@ -59,6 +59,7 @@ set(APART_TEST_SOURCES
   pipeline/input_defaults_test.cpp
   pipeline/overlap_units_test.cpp
   pipeline/option_spelling_test.cpp
+  reports/plan_document_test.cpp
   experiments/runner_test.cpp)
 add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main ${CSV_LIBRARY})

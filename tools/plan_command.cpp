@@ -6,13 +6,11 @@
 #include "terminal_report.h"
 
 #include "core/error.h"
-#include "core/input_file.h"
-#include "experiments/experiment_config.h"
+#include "core/input_file.h"  // system_reason
 #include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
-#include "reports/report_json.h"
-#include "planning/plan_report.h"
+#include "reports/plan_document.h"
 #include "planning/solver.h"
 #include "precedence/dot.h"
 
@@ -97,7 +95,6 @@ int run(const Options& o) {
   }
   LoadedProblem loaded = load_problem(pipeline, "", report);
   const Problem& problem = *loaded.problem;
-  const auto& table = loaded.table;
 
   // Srinivasan & Gadh's wave propagation reaches targets; without any it is outside its method.
   std::string selective_note;
@@ -133,55 +130,20 @@ int run(const Options& o) {
     dot.close();
     if (dot.fail()) throw_input_error(dot_path, 0, "cannot write the search tree: " + system_reason(errno ? errno : EIO));
   }
-  if (o.json) {
-    nlohmann::json out = plan_json(problem, result);
-    out["file"] = loaded.source;
-    // How the plan was made: the input (its size and FNV-1a hash, to tell a changed file) and
-    // every option given, by config key, so that it can be made again.
-    nlohmann::json input{{"file", path}};
-    if (std::filesystem::is_regular_file(path)) {
-      const std::string bytes = read_input_file(path, "input file");
-      input["bytes"] = bytes.size();
-      input["fnv1a64"] = stable_hash(bytes);
-    }
-    nlohmann::json given = nlohmann::json::object();
-    for (const auto& [key, values] : o.flags.given_values()) given[key] = values;
-    given["solver"] = {o.solver};
-    if (!o.params.empty()) given["params"] = o.params;
-    if (info->capabilities.seeded) given["seed"] = {std::to_string(o.seed)};
-    input["options"] = given;
-    if (!defaults.empty()) {  // the defaults a bare STEP input took (pipeline/input_defaults.h)
-      nlohmann::json taken = nlohmann::json::object();
-      for (const InputDefault& d : defaults)
-        taken[d.key] = d.key != "clearance" ? d.values
-                       : std::vector<std::string>{loaded.assembly && loaded.assembly->clearance ? format_rational(*loaded.assembly->clearance) : "0"};
-      if (default_budget) taken["time_limit"] = {std::to_string(static_cast<int>(kBareStepSeconds))};
-      if (!default_params.empty()) taken["params"] = default_params;
-      if (subassembly_fallback) taken["subassemblies"] = {"1"};
-      input["defaults"] = taken;
-    }
-    out["input"] = input;
-    if (loaded.assembly && !loaded.assembly->overlap_units.empty()) out["units"] = overlap_units_json(*loaded.assembly);
-    out["solver"] = o.solver;
-    out["objective"] = objective_name(problem.objective().kind);
-    if (!selective_note.empty()) out["note"] = selective_note;
-    write_unspelled(out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  } else {
-    std::cout << "plan for " << loaded.source << ": solver " << o.solver << ", objective "
-              << objective_name(problem.objective().kind) << ", " << problem.part_count() << " parts, "
-              << table->cell_count() << (table->continuous() ? " direction cells" : " directions") << "\n\n";
-    print_plan(std::cout, problem, result);
-    if (loaded.assembly)
-      for (const Assembly::OverlapUnit& u : loaded.assembly->overlap_units) {
-        std::string parts;
-        for (const std::string& p : u.parts) parts += (parts.empty() ? "" : ", ") + p;
-        char volume[32];
-        std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume()));
-        std::cout << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
-                  << loaded.assembly->units << "^" << loaded.assembly->dimension << " with no joint to explain it)\n";
-      }
-    if (!result.plan && !selective_note.empty()) std::cout << "  " << selective_note << "\n";
-  }
+  PlanProvenance how;  // how the plan was made, by config key, so that it can be made again
+  how.path = path;
+  how.given = o.flags.given_values();
+  how.given.push_back({"solver", {o.solver}});
+  if (!o.params.empty()) how.given.push_back({"params", o.params});
+  if (info->capabilities.seeded) how.given.push_back({"seed", {std::to_string(o.seed)}});
+  how.defaults = defaults;
+  if (default_budget) how.default_time_limit = kBareStepSeconds;
+  how.default_params = default_params;
+  how.subassembly_fallback = subassembly_fallback;
+  how.solver = o.solver;
+  how.note = selective_note;
+  if (o.json) write_unspelled(plan_document_json(planned_input(loaded), result, how).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  else print_plan_document(std::cout, planned_input(loaded), result, how);
   if (!dot_path.empty()) {
     // --svg asked for a picture: not drawn is an error (exit 2) with Graphviz's reason, the DOT kept.
     const std::string why = o.svg.empty() ? "" : render_svg(dot_path, o.svg);

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/output_file.h"
+#include "core/stable_hash.h"
 #include "planning/solver.h"
 
 #include "model/strict_yaml.h"
@@ -164,14 +165,6 @@ std::vector<std::string> glob_files(const std::string& pattern) {
   if (::glob(pattern.c_str(), 0, nullptr, &found) == 0)
     for (size_t i = 0; i < found.gl_pathc; ++i) out.push_back(found.gl_pathv[i]);  // sorted by glob
   globfree(&found);
-  return out;
-}
-
-std::string stable_hash(const std::string& text) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
 }
 

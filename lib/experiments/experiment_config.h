@@ -71,9 +71,6 @@ struct ExperimentConfig {
 // The files matching a shell pattern, sorted.
 std::vector<std::string> glob_files(const std::string& pattern);
 
-// 64-bit FNV-1a as 16 hex digits: stable across runs, machines and compilers (std::hash is not).
-std::string stable_hash(const std::string& text);
-
 // Throws InputError (file:line) on anything malformed or unknown, solver names and parameters included.
 ExperimentConfig load_experiment(const std::string& path);
 

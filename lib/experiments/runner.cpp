@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/output_file.h"
+#include "core/stable_hash.h"
 #include "core/parallel.h"
 #include "experiments/build_info.h"
 #include "experiments/csv_field.h"

@@ -1,6 +1,6 @@
 # Reports: exploded views (glTF, the web page, PNG through headless Chromium, 2D SVG); the inspect,
-# ndbg and precedence reports (each one structure, rendered as JSON and as text); JSON pieces commands share.
-add_library(apart_reports STATIC exploded_view.cpp ndbg_report.cpp inspect_report.cpp precedence_report.cpp report_json.cpp)
+# ndbg, precedence and plan reports (each one structure, rendered as JSON and as text); JSON pieces commands share.
+add_library(apart_reports STATIC exploded_view.cpp ndbg_report.cpp inspect_report.cpp precedence_report.cpp plan_document.cpp report_json.cpp)
 target_link_libraries(apart_reports PUBLIC apart_pipeline nlohmann_json::nlohmann_json)
 # The exploded-view page's script: viewer/viewer.js bundled with three.js from the npm registry
 # (versions pinned by viewer/package-lock.json) when npm is there; the page inlines it.

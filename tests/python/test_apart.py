@@ -227,3 +227,26 @@ def test_inspect_is_the_report_the_command_line_prints():
     apart_bin = pathlib.Path(os.environ.get("APART_BIN", ROOT / "build" / "tools" / "apart"))
     printed = json.loads(subprocess.run([str(apart_bin), "inspect", "--json", path], check=True, capture_output=True, text=True).stdout)
     assert apart.inspect(apart.load(path)) == printed
+
+
+def test_a_python_plan_is_the_command_lines_plan_file_and_explodes(tmp_path):
+    """Result.json() is what `apart plan --json` prints, with how the plan was made, so that
+    `apart explode` reads a plan made in Python back with the options it was made with."""
+    import json
+    import subprocess
+    path = str(DATA / "box-stack/assembly.yaml")
+    apart_bin = ROOT / "build" / "tools" / "apart"
+    if "APART_BIN" in os.environ:
+        apart_bin = pathlib.Path(os.environ["APART_BIN"])
+    plan = apart.solve(apart.load_problem(path, directions="axes", objective="removals")["problem"], "exact").json()
+    printed = json.loads(subprocess.run([str(apart_bin), "plan", "--json", "--axes", "--objective", "removals", "--solver", "exact", path],
+                                        check=True, capture_output=True, text=True).stdout)
+    for document in (plan, printed):
+        del document["stats"]  # timings differ from run to run
+    # The command line records --axes as the option it is (directions), as Python does.
+    assert plan["input"]["options"] == {"directions": ["axes"], "objective": ["removals"], "solver": ["exact"]}
+    assert plan == printed
+    (tmp_path / "plan.json").write_text(json.dumps(plan))
+    done = subprocess.run([str(apart_bin), "explode", path, str(tmp_path / "plan.json"), "--out", str(tmp_path / "view")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

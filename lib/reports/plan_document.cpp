@@ -1,0 +1,64 @@
+#include "reports/plan_document.h"
+
+#include "core/input_file.h"
+#include "core/stable_hash.h"
+#include "planning/plan_report.h"
+#include "reports/report_json.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace apart {
+
+nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& result, const PlanProvenance& how) {
+  const Problem& problem = *on.problem;
+  nlohmann::json out = plan_json(problem, result);
+  out["file"] = on.source;
+  nlohmann::json input{{"file", how.path}};
+  if (std::filesystem::is_regular_file(how.path)) {
+    const std::string bytes = read_input_file(how.path, "input file");
+    input["bytes"] = bytes.size();
+    input["fnv1a64"] = stable_hash(bytes);
+  }
+  nlohmann::json given = nlohmann::json::object();
+  for (const auto& [key, values] : how.given) given[key] = values;
+  input["options"] = given;
+  if (!how.defaults.empty()) {
+    nlohmann::json taken = nlohmann::json::object();
+    for (const InputDefault& d : how.defaults)  // the clearance as applied (it comes from the tessellation)
+      taken[d.key] = d.key != "clearance" ? d.values
+                                          : std::vector<std::string>{on.assembly && on.assembly->clearance
+                                                                         ? format_rational(*on.assembly->clearance)
+                                                                         : "0"};
+    if (how.default_time_limit) taken["time_limit"] = {std::to_string(static_cast<int>(*how.default_time_limit))};
+    if (!how.default_params.empty()) taken["params"] = how.default_params;
+    if (how.subassembly_fallback) taken["subassemblies"] = {"1"};
+    input["defaults"] = taken;
+  }
+  out["input"] = input;
+  if (on.assembly && !on.assembly->overlap_units.empty()) out["units"] = overlap_units_json(*on.assembly);
+  out["solver"] = how.solver;
+  out["objective"] = objective_name(problem.objective().kind);
+  if (!how.note.empty()) out["note"] = how.note;
+  return out;
+}
+
+void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveResult& result, const PlanProvenance& how) {
+  const Problem& problem = *on.problem;
+  out << "plan for " << on.source << ": solver " << how.solver << ", objective " << objective_name(problem.objective().kind) << ", "
+      << problem.part_count() << " parts, " << on.table->cell_count()
+      << (on.table->continuous() ? " direction cells" : " directions") << "\n\n";
+  print_plan(out, problem, result);
+  if (on.assembly)
+    for (const Assembly::OverlapUnit& u : on.assembly->overlap_units) {
+      std::string parts;
+      for (const std::string& p : u.parts) parts += (parts.empty() ? "" : ", ") + p;
+      char volume[32];
+      std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume()));
+      out << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
+          << on.assembly->units << "^" << on.assembly->dimension << " with no joint to explain it)\n";
+    }
+  if (!result.plan && !how.note.empty()) out << "  " << how.note << "\n";
+}
+
+}  // namespace apart
