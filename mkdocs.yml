@@ -12,6 +12,8 @@ nav:
   - Tutorials: tutorials.md
   - Commands: commands.md
   - Option reference: reference/options.md
+  - Python API reference: reference/python.md
+  - C++ API reference: api/index.html
   - Assembly files: assembly-files.md
   - Validation and real CAD: validation.md
   - Exact blocking: blocking.md

@@ -26,3 +26,13 @@ def link(match):
 
 
 (stage / "index.md").write_text(re.sub(r"\[([^\]]*)\]\(([^)]*)\)", link, front), encoding="utf-8")
+
+# The Python API reference: the module's type stubs (python/apart.pyi, each function with its
+# types and docstring), as a page of the site.
+stubs = (root / "python" / "apart.pyi").read_text(encoding="utf-8")
+(stage / "reference" / "python.md").write_text(
+    "# Python API reference\n\n"
+    "The `apart` module's type stubs (`python/apart.pyi`, installed beside the module by `pip install .`):\n"
+    "every function and class with its types and what it does. How to use them: [the library](../library.md).\n\n"
+    "```python\n" + stubs + ("" if stubs.endswith("\n") else "\n") + "```\n",
+    encoding="utf-8")
