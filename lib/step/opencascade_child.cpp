@@ -148,6 +148,53 @@ std::optional<std::string> crash_in_a_child(const std::function<void()>& work) {
   return wait_for(child);
 }
 
+ChildAnswer answer_of_a_child(const std::function<std::string(const std::function<void(char)>& stage)>& work) {
+  ChildAnswer outcome;
+  int ends[2];
+  if (::pipe(ends) != 0) return outcome;
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(ends[0]), ::close(ends[1]);
+    return outcome;
+  }
+  if (child == 0) {
+    ::close(ends[0]);
+    std::FILE* out = ::fdopen(ends[1], "wb");
+    if (!out) ::_exit(1);
+    // Stream: 'S' and a stage byte, flushed as each is said; 'A', the answer's length and bytes.
+    run_child([&] {
+      const std::string answer = work([&](char stage) {
+        put(out, 'S'), put(out, stage);
+        std::fflush(out);
+      });
+      put(out, 'A'), put(out, static_cast<uint64_t>(answer.size()));
+      std::fwrite(answer.data(), 1, answer.size(), out);
+      std::fflush(out);
+    });
+  }
+  ::close(ends[1]);
+  outcome.isolated = true;
+  if (std::FILE* in = ::fdopen(ends[0], "rb")) {
+    for (char tag = 0; get(in, tag);) {
+      if (tag == 'S' && get(in, outcome.last_stage)) continue;
+      uint64_t length = 0;
+      if (tag != 'A' || !get(in, length)) break;
+      std::string answer(static_cast<size_t>(length), '\0');
+      if (std::fread(answer.data(), 1, answer.size(), in) == answer.size()) outcome.text = std::move(answer);
+      break;
+    }
+    std::fclose(in);
+  } else {
+    ::close(ends[0]);
+  }
+  if (const std::optional<std::string> signal = wait_for(child)) {
+    outcome.signal = *signal;
+    outcome.text.reset();
+  }
+  return outcome;
+}
+
 ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one) {
   ChildMeshing outcome;
   int ends[2];

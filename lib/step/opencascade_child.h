@@ -22,6 +22,18 @@ namespace apart {
 // no child could be made.
 std::optional<std::string> crash_in_a_child(const std::function<void()>& work);
 
+// Runs `work` in a forked child and hands back the text it returns (the child's answer). `work`
+// may call `stage(c)` to say where it is: the last stage said is kept, to name where a killed
+// child was. `text` is none when the child was killed (`signal` names the signal), ended without
+// its whole answer (an exception) or could not be made (`isolated` false).
+struct ChildAnswer {
+  bool isolated = false;
+  std::optional<std::string> text;
+  std::string signal;
+  char last_stage = 0;
+};
+ChildAnswer answer_of_a_child(const std::function<std::string(const std::function<void(char)>& stage)>& work);
+
 struct ChildMeshing {
   bool isolated = false;  // false: no child could be made, nothing was meshed
   // When the child was killed by a signal: the signal's name (else empty) and which shape it

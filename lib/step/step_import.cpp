@@ -39,6 +39,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <XCAFApp_Application.hxx>
+#include <BinXCAFDrivers.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
@@ -56,6 +57,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <optional>
 #include <set>
 
@@ -199,9 +201,74 @@ class Importer {
       throw std::logic_error("OpenCASCADE refused the code page " + *page);
   }
 
-  Assembly run(StepImportReport& report) {
-    auto start = std::chrono::steady_clock::now();
-    Handle(TDocStd_Document) doc;
+  // What the reader's messages say is corrupt in the file, and the entities it failed on as the
+  // file labels them (#30), where it can; empty when nothing is.
+  static std::string corruption(const std::vector<std::string>& lines, STEPCAFControl_Reader& reader) {
+    std::string syntax;
+    for (const std::string& line : lines) {
+      if (line.find("ERR") == std::string::npos) continue;
+      std::string trimmed = line;
+      for (char c : {'*', ' '})
+        while (!trimmed.empty() && (trimmed.front() == c || trimmed.front() == ' ')) trimmed.erase(trimmed.begin());
+      while (!trimmed.empty() && (trimmed.back() == '*' || trimmed.back() == ' ')) trimmed.pop_back();
+      syntax += (syntax.empty() ? "" : "; ") + trimmed;
+    }
+    if (syntax.empty()) return "";
+    std::string entities;
+    Handle(Interface_InterfaceModel) model = reader.ChangeReader().WS()->Model();
+    Interface_CheckIterator checks = reader.ChangeReader().WS()->ModelCheckList();
+    size_t named = 0;
+    for (checks.Start(); checks.More() && named < 5; checks.Next()) {
+      const Handle(Interface_Check)& check = checks.Value();
+      if (check.IsNull() || check->NbFails() == 0 || checks.Number() <= 0 || model.IsNull()) continue;
+      Handle(TCollection_HAsciiString) label = model->StringLabel(model->Value(checks.Number()));
+      entities += std::string(named++ ? ", " : "") + (label.IsNull() ? "?" : label->ToCString()) + " (" + check->CFail(1) + ")";
+    }
+    return syntax + (entities.empty() ? "" : "; at " + entities);
+  }
+
+  // The common case read once (issue 37: the parser and the translation ran twice, in the guard's
+  // child and again here): the child reads and translates, and hands the document back in
+  // OpenCASCADE's binary format (BinXCAF), which loads here in a few hundredths of a second; this
+  // process never parses the file. False where the long way must go: parts in files of their
+  // own (read beside the file, read_here), or a child that could not answer.
+  bool read_in_a_child(Handle(TDocStd_Document)& doc) {
+    const Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
+    static std::once_flag binary_format;
+    std::call_once(binary_format, [&] { BinXCAFDrivers::DefineFormat(app); });
+    STEPCAFControl_Reader reader;  // its constructor registers the code page's setting
+    reader.SetNameMode(true);
+    set_code_page();  // read when the model is made, in ReadFile
+    QuietOpenCascade quiet;  // the child collects into its copy
+    const ChildAnswer answer = answer_of_a_child([&](const std::function<void(char)>& stage) -> std::string {
+      const IFSelect_ReturnStatus read = reader.ReadFile(path_.c_str());
+      if (const std::string corrupt = corruption(quiet.lines(), reader); !corrupt.empty()) return "E" + corrupt;
+      if (read != IFSelect_RetDone) return "R";
+      if (references_part_files(reader)) return "F";
+      stage('t');
+      Handle(TDocStd_Document) translated;
+      app->NewDocument("BinXCAF", translated);
+      if (!reader.Transfer(translated)) return "T";
+      std::ostringstream bytes;
+      if (app->SaveAs(translated, bytes) != PCDM_SS_OK) return "F";
+      return "D" + bytes.str();
+    });
+    if (!answer.signal.empty()) refuse_a_crash(answer.signal, answer.last_stage == 't' ? "translating" : "reading");
+    if (!answer.text || answer.text->empty()) return false;
+    switch ((*answer.text)[0]) {
+      case 'E': throw_input_error(path_, 0, "the STEP file is corrupt: " + answer.text->substr(1));
+      case 'R': throw_input_error(path_, 0, "cannot read STEP file");
+      case 'T': throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
+      case 'D': {
+        std::istringstream in(answer.text->substr(1));
+        return app->Open(in, doc) == PCDM_RS_OK;
+      }
+      default: return false;
+    }
+  }
+
+  // The long way: the guard's child reads, then this process; the same for the translation.
+  void read_here(Handle(TDocStd_Document)& doc) {
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
     STEPCAFControl_Reader reader;
     reader.SetNameMode(true);
@@ -213,29 +280,8 @@ class Importer {
     const IFSelect_ReturnStatus read = reader.ReadFile(path_.c_str());
     // A syntax error in one entity line: OpenCASCADE skips the entity and reads on, so a corrupt
     // file would give a plan for what is left. Refuse it, naming what was wrong.
-    std::string syntax;
-    for (const std::string& line : quiet.lines()) {
-      if (line.find("ERR") == std::string::npos) continue;
-      std::string trimmed = line;
-      for (char c : {'*', ' '})
-        while (!trimmed.empty() && (trimmed.front() == c || trimmed.front() == ' ')) trimmed.erase(trimmed.begin());
-      while (!trimmed.empty() && (trimmed.back() == '*' || trimmed.back() == ' ')) trimmed.pop_back();
-      syntax += (syntax.empty() ? "" : "; ") + trimmed;
-    }
-    if (!syntax.empty()) {
-      // Name the entities the reader failed on, as the file labels them (#30), where it can.
-      std::string entities;
-      Handle(Interface_InterfaceModel) model = reader.ChangeReader().WS()->Model();
-      Interface_CheckIterator checks = reader.ChangeReader().WS()->ModelCheckList();
-      size_t named = 0;
-      for (checks.Start(); checks.More() && named < 5; checks.Next()) {
-        const Handle(Interface_Check)& check = checks.Value();
-        if (check.IsNull() || check->NbFails() == 0 || checks.Number() <= 0 || model.IsNull()) continue;
-        Handle(TCollection_HAsciiString) label = model->StringLabel(model->Value(checks.Number()));
-        entities += std::string(named++ ? ", " : "") + (label.IsNull() ? "?" : label->ToCString()) + " (" + check->CFail(1) + ")";
-      }
-      throw_input_error(path_, 0, "the STEP file is corrupt: " + syntax + (entities.empty() ? "" : "; at " + entities));
-    }
+    if (const std::string corrupt = corruption(quiet.lines(), reader); !corrupt.empty())
+      throw_input_error(path_, 0, "the STEP file is corrupt: " + corrupt);
     if (read != IFSelect_RetDone) throw_input_error(path_, 0, "cannot read STEP file");
     if (references_part_files(reader)) {
       {
@@ -269,6 +315,12 @@ class Importer {
       refuse_a_crash(crash_in_a_child([&] { reader.Transfer(doc); }), "translating");
       if (!reader.Transfer(doc)) throw_input_error(path_, 0, "cannot transfer STEP file into an assembly");
     }
+  }
+
+  Assembly run(StepImportReport& report) {
+    auto start = std::chrono::steady_clock::now();
+    Handle(TDocStd_Document) doc;
+    if (!read_in_a_child(doc)) read_here(doc);
     report.read_seconds = seconds_since(start);
     options_.report.message("step", "read " + seconds_text(report.read_seconds));
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstring>
 #include <stdexcept>
 
 namespace apart {
@@ -124,6 +125,35 @@ TEST(StepChild, CrashInAChildSaysWhichSignal) {
   EXPECT_EQ(crash_in_a_child([] { std::raise(SIGKILL); }), std::optional<std::string>("Killed"));
   EXPECT_EQ(crash_in_a_child([] {}), std::nullopt);
   EXPECT_EQ(crash_in_a_child([] { throw std::runtime_error("left to the caller's run"); }), std::nullopt);
+}
+
+// The reading's child hands its answer back whole (a megabyte with every byte value), says where it
+// was when a signal killed it, and an exception there is no answer, no crash.
+TEST(StepChild, AnAnswerComesBackWholeAndACrashSaysItsStage) {
+  std::string big(1 << 20, '\0');
+  for (size_t i = 0; i < big.size(); ++i) big[i] = static_cast<char>(i * 7 + i / 256);
+  const ChildAnswer answered = answer_of_a_child([&](const std::function<void(char)>& stage) {
+    stage('r');
+    return big;
+  });
+  ASSERT_TRUE(answered.isolated);
+  ASSERT_TRUE(answered.text.has_value());
+  EXPECT_EQ(*answered.text, big);
+  EXPECT_TRUE(answered.signal.empty());
+  EXPECT_EQ(answered.last_stage, 'r');
+  const ChildAnswer crashed = answer_of_a_child([](const std::function<void(char)>& stage) -> std::string {
+    stage('r');
+    stage('t');
+    std::raise(SIGSEGV);
+    return "never";
+  });
+  EXPECT_FALSE(crashed.text.has_value());
+  EXPECT_EQ(crashed.signal, ::strsignal(SIGSEGV));
+  EXPECT_EQ(crashed.last_stage, 't');
+  const ChildAnswer threw = answer_of_a_child([](const std::function<void(char)>&) -> std::string { throw std::runtime_error("no"); });
+  EXPECT_TRUE(threw.isolated);
+  EXPECT_FALSE(threw.text.has_value());
+  EXPECT_TRUE(threw.signal.empty());
 }
 
 }  // namespace
