@@ -14,6 +14,7 @@ nav:
   - Option reference: reference/options.md
   - Python API reference: reference/python.md
   - C++ API reference: api/index.html
+  - Benchmarks: reference/benchmarks.md
   - Assembly files: assembly-files.md
   - Validation and real CAD: validation.md
   - Exact blocking: blocking.md

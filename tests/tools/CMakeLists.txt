@@ -438,6 +438,7 @@ set_tests_properties(cli.export_ompl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The documentation: the option reference is what the schema gives, and the site builds with
 # MkDocs with warnings as errors (a broken link fails it).
+add_test(NAME docs.benchmark_tables COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_tables.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/benchmark-tables)
 add_test(NAME docs.site_builds COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.sh --check $<TARGET_FILE:option-reference>)
 
 # A cap (a zero-area triangle of three collinear corners sealing a T-junction): a defect as read,
