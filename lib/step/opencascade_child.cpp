@@ -138,6 +138,29 @@ size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in, s
   return current;
 }
 
+// A child that writes to a pipe: `write(out)` runs in it (then _exit); here, the pipe's read end
+// (null when it could not be opened) and the child's pid. None when no pipe or no child could be made.
+std::optional<std::pair<pid_t, std::FILE*>> child_writing(const std::function<void(std::FILE* out)>& write) {
+  int ends[2];
+  if (::pipe(ends) != 0) return std::nullopt;
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(ends[0]), ::close(ends[1]);
+    return std::nullopt;
+  }
+  if (child == 0) {
+    ::close(ends[0]);
+    std::FILE* out = ::fdopen(ends[1], "wb");
+    if (!out) ::_exit(1);
+    run_child([&] { write(out); });
+  }
+  ::close(ends[1]);
+  std::FILE* in = ::fdopen(ends[0], "rb");
+  if (!in) ::close(ends[0]);
+  return std::pair{child, in};
+}
+
 }  // namespace
 
 std::optional<std::string> crash_in_a_child(const std::function<void()>& work) {
@@ -150,32 +173,19 @@ std::optional<std::string> crash_in_a_child(const std::function<void()>& work) {
 
 ChildAnswer answer_of_a_child(const std::function<std::string(const std::function<void(char)>& stage)>& work) {
   ChildAnswer outcome;
-  int ends[2];
-  if (::pipe(ends) != 0) return outcome;
-  std::fflush(nullptr);
-  const pid_t child = ::fork();
-  if (child < 0) {
-    ::close(ends[0]), ::close(ends[1]);
-    return outcome;
-  }
-  if (child == 0) {
-    ::close(ends[0]);
-    std::FILE* out = ::fdopen(ends[1], "wb");
-    if (!out) ::_exit(1);
-    // Stream: 'S' and a stage byte, flushed as each is said; 'A', the answer's length and bytes.
-    run_child([&] {
-      const std::string answer = work([&](char stage) {
-        put(out, 'S'), put(out, stage);
-        std::fflush(out);
-      });
-      put(out, 'A'), put(out, static_cast<uint64_t>(answer.size()));
-      std::fwrite(answer.data(), 1, answer.size(), out);
+  // Stream: 'S' and a stage byte, flushed as each is said; 'A', the answer's length and bytes.
+  const auto child = child_writing([&](std::FILE* out) {
+    const std::string answer = work([&](char stage) {
+      put(out, 'S'), put(out, stage);
       std::fflush(out);
     });
-  }
-  ::close(ends[1]);
+    put(out, 'A'), put(out, static_cast<uint64_t>(answer.size()));
+    std::fwrite(answer.data(), 1, answer.size(), out);
+    std::fflush(out);
+  });
+  if (!child) return outcome;
   outcome.isolated = true;
-  if (std::FILE* in = ::fdopen(ends[0], "rb")) {
+  if (std::FILE* in = child->second) {
     for (char tag = 0; get(in, tag);) {
       if (tag == 'S' && get(in, outcome.last_stage)) continue;
       uint64_t length = 0;
@@ -185,10 +195,8 @@ ChildAnswer answer_of_a_child(const std::function<std::string(const std::functio
       break;
     }
     std::fclose(in);
-  } else {
-    ::close(ends[0]);
   }
-  if (const std::optional<std::string> signal = wait_for(child)) {
+  if (const std::optional<std::string> signal = wait_for(child->first)) {
     outcome.signal = *signal;
     outcome.text.reset();
   }
@@ -197,30 +205,15 @@ ChildAnswer answer_of_a_child(const std::function<std::string(const std::functio
 
 ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one) {
   ChildMeshing outcome;
-  int ends[2];
-  if (::pipe(ends) != 0) return outcome;
-  std::fflush(nullptr);
-  const pid_t child = ::fork();
-  if (child < 0) {
-    ::close(ends[0]), ::close(ends[1]);
-    return outcome;
-  }
-  if (child == 0) {
-    ::close(ends[0]);
-    std::FILE* out = ::fdopen(ends[1], "wb");
-    if (!out) ::_exit(1);
-    run_child([&] { mesh_and_write(shapes, mesh_one, out); });
-  }
-  ::close(ends[1]);
+  const auto child = child_writing([&](std::FILE* out) { mesh_and_write(shapes, mesh_one, out); });
+  if (!child) return outcome;
   outcome.isolated = true;
   size_t stopped = 0;
-  if (std::FILE* in = ::fdopen(ends[0], "rb")) {
+  if (std::FILE* in = child->second) {
     stopped = read_and_attach(shapes, in, outcome.notes);
     std::fclose(in);
-  } else {
-    ::close(ends[0]);
   }
-  const std::optional<std::string> signal = wait_for(child);
+  const std::optional<std::string> signal = wait_for(child->first);
   if (signal) {
     if (stopped < shapes.size()) outcome.crashed_on = stopped;
     outcome.signal = *signal;
