@@ -43,7 +43,7 @@ void add_inspect_command(CLI::App& app) {
     AssemblyCheck check = check_assembly(assembly, options);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const InspectReport inspected{assembly, check, seconds};
-    if (json) write_unspelled(to_json(inspected).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    if (json) print_json_document(to_json(inspected));
     else std::cout << to_text(inspected);
     if (!check.valid()) std::cerr << "apart: error: " << assembly.source << ": " << check.findings.size() << " defects\n";
     return check.valid() ? 0 : 1;

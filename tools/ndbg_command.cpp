@@ -48,7 +48,7 @@ int run(const Options& o) {
                      o.part + " in " + assembly.source);
     write_output_file(o.svg, svg.str(), "picture");
   }
-  if (o.json) write_unspelled(to_json(ndbg).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (o.json) print_json_document(to_json(ndbg));
   return 0;
 }
 

@@ -71,4 +71,8 @@ void write_unspelled(std::string_view text) {
   if (!spelled_out->write_as_is(text)) std::cout.setstate(std::ios::badbit);
 }
 
+void print_json_document(const nlohmann::json& document) {
+  write_unspelled(document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
 }  // namespace apart::cli

@@ -5,6 +5,8 @@
 
 #include "pipeline/option_spelling.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string_view>
 
 namespace apart::cli {
@@ -14,5 +16,7 @@ void spell_options_on_output(OptionSpelling spelling);
 // Writes `text` to std::cout as it is: JSON documents keep the config spelling every front end
 // gives them (Python returns the same JSON).
 void write_unspelled(std::string_view text);
+// A JSON document on std::cout (indented, invalid UTF-8 replaced), as it is.
+void print_json_document(const nlohmann::json& document);
 
 }  // namespace apart::cli

@@ -142,7 +142,7 @@ int run(const Options& o) {
   how.subassembly_fallback = subassembly_fallback;
   how.solver = o.solver;
   how.note = selective_note;
-  if (o.json) write_unspelled(plan_document_json(planned_input(loaded), result, how).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (o.json) print_json_document(plan_document_json(planned_input(loaded), result, how));
   else print_plan_document(std::cout, planned_input(loaded), result, how);
   if (!dot_path.empty()) {
     // --svg asked for a picture: not drawn is an error (exit 2) with Graphviz's reason, the DOT kept.

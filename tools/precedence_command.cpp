@@ -150,7 +150,7 @@ int run(Options& o) {
     built.text += "wrote " + o.save + "\n";
   }
   if (built.drawing) emit(o, *built.drawing, built.drawing_title);
-  if (o.json) write_unspelled(built.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (o.json) print_json_document(built.json);
   else std::cout << built.text;
   return 0;
 }
