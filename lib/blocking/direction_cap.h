@@ -16,11 +16,10 @@ namespace apart {
 struct Cap {
   std::array<double, 3> centre{0, 0, 1};
   double radius = 4;  // an angle; past pi: everything
+  double least_cos = -2;  // cos(radius + 1e-6): a direction this near the centre (no acos per test)
   bool whole() const { return radius > 3.2; }
   bool may_hold(const std::array<double, 3>& u) const {
-    if (whole()) return true;
-    const double c = std::clamp(centre[0] * u[0] + centre[1] * u[1] + centre[2] * u[2], -1.0, 1.0);
-    return std::acos(c) <= radius + 1e-6;
+    return whole() || centre[0] * u[0] + centre[1] * u[1] + centre[2] * u[2] >= least_cos;
   }
 };
 
@@ -46,6 +45,7 @@ inline Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
     cap.radius = std::max(cap.radius, std::acos(std::clamp(cap.centre[0] * c[0] + cap.centre[1] * c[1] + cap.centre[2] * c[2], -1.0, 1.0)));
   // A cap wider than a hemisphere is not convex: it need not hold the hull of the corners.
   if (cap.radius > 1.5) cap.radius = 4;
+  cap.least_cos = std::cos(std::min(cap.radius + 1e-6, 3.14159));
   return cap;
 }
 
