@@ -35,6 +35,7 @@ set(APART_TEST_SOURCES
   blocking/direction_cells_test.cpp
   blocking/direction_index_test.cpp
   blocking/boundary_cells_test.cpp
+  blocking/closed_union_test.cpp
   blocking/cone_table_test.cpp
   blocking/certify_test.cpp
   blocking/continuous_agrees_test.cpp
