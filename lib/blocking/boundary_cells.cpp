@@ -1,4 +1,5 @@
 #include "blocking/boundary_cells.h"
+#include "blocking/closed_union.h"
 
 #include "blocking/direction_cap.h"
 
@@ -26,13 +27,20 @@ Vec3 negated(const Vec3& v) { return Rational(-1) * v; }
 struct PairRegion {
   std::vector<std::vector<IntegerVector>> cones;
   std::vector<bool> touching;
+  // Cones of flat patches (closed_union.h): the region is the interior of the union of their
+  // closures, so a direction on the arcs where neighbouring cones meet is inside it.
+  bool closed = false;
   uint8_t status(const Vec3& direction) const {
     IntegerVector d(direction);
     uint8_t s = 0;
     for (size_t k = 0; k < cones.size() && s != 3; ++k)
       if (std::all_of(cones[k].begin(), cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) < 0; }))
         s |= touching[k] ? 3 : 1;
-    return s;
+    if (s != 0 || !closed) return s;
+    std::vector<std::vector<IntegerVector>> holding;
+    for (const auto& cone : cones)
+      if (std::all_of(cone.begin(), cone.end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) <= 0; })) holding.push_back(cone);
+    return !holding.empty() && inside_union_of_closed_cones(d, holding) ? 1 : 0;
   }
 };
 
@@ -164,9 +172,10 @@ namespace {
 // cone's coincident rim is tested on its own). The arc lies in a convex open cone when its ends
 // and a point inside it do: each half of it is a positive combination of its ends. (Cones inside
 // another of the pair the cone engine drops before: masked_cones.)
-RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input) {
+RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input, bool closed) {
   RegionBoundary out;
   PairRegion region;
+  region.closed = closed;
   std::vector<GreatArc> arcs;
   std::vector<size_t> owner;  // the cone of each arc
   std::vector<Cap> caps;
@@ -413,12 +422,12 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
          std::all_of(arrangement.vertices.begin(), arrangement.vertices.end(), [&](const auto& v) { return same(v.point); });
 }
 
-BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones) {
+BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading) {
   BoundaryCells out;
   std::vector<RegionBoundary> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
   auto start = std::chrono::steady_clock::now();
-  parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p]); });
+  parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p], p < closed_reading.size() && closed_reading[p]); });
   out.pairs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   start = std::chrono::steady_clock::now();
   // Both senses of every pair, each arc once: the reverse pair blocks on the antipodal region,

@@ -52,7 +52,9 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 
 // One entry per unordered part pair: the cones of the first part (obstacle) against the second
 // (moving); the reverse sense is implied. Cones without normals block nothing and are skipped.
-BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones);
+// `closed_reading`: per pair, whether its cones are flat patches' (blocking/closed_union.h), whose
+// region is the interior of the union of their closures.
+BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading = {});
 
 // The arcs of the boundary of one open convex cone {d : n.d < 0 for all normals n}: per face the
 // arc of its circle where the other faces hold (n.d <= 0), a whole circle for a half-space.

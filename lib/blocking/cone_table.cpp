@@ -2,6 +2,7 @@
 #include "blocking/table_annotations.h"
 
 #include "blocking/boundary_cells.h"
+#include "blocking/closed_union.h"
 #include "blocking/direction_index.h"
 #include "blocking/piece_pair_order.h"
 #include "core/error.h"
@@ -9,6 +10,8 @@
 #include "core/parallel.h"
 #include "geometry/blocking_cone.h"
 #include "geometry/merge_convex_pieces.h"
+#include "geometry/convolution.h"
+#include "geometry/proximity.h"
 #include "model/check_topology.h"
 
 
@@ -16,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <memory>
 #include <optional>
 #include <set>
@@ -40,6 +44,10 @@ struct IndexedCone {
   bool narrow = false;
   std::vector<uint32_t> inside;
   size_t cursor = 0;  // into `inside`, as the table is filled chunk after chunk
+  // A pair read by closure (closed_reading): the cells on the narrow cone's boundary, ascending.
+  bool closed_reading = false;
+  std::vector<uint32_t> rim;
+  size_t rim_cursor = 0;
 };
 
 struct PlaneIndex {
@@ -79,6 +87,10 @@ struct PlaneIndex {
 struct PartPairCones {
   size_t obstacle, moving;
   std::vector<IndexedCone> cones;
+  // Cones of convolution patches, flat sets whose cones only share boundaries: the pair blocks in
+  // the interior of the union of their closures (blocking/closed_union.h), not in the union of
+  // the open cones, which misses the directions on those shared boundaries.
+  bool closed_reading = false;
 };
 
 // The points of the circle and the arcs between them alternate: each point bounds its two arcs.
@@ -148,6 +160,99 @@ std::optional<BlockingCone> hull_shortcut(const std::vector<ConvexPiece>& obstac
   return whole;
 }
 
+// A patch's cone, the positive hull of its corners: a triangle's three (a face minus a vertex)
+// or a parallelogram's four in turn (two edges: e0-g0, e1-g0, e1-g1, e0-g1), which are its rays
+// (a flat convex polygon off the origin projects onto a convex polygon with the same corners);
+// its normals are the cross products of consecutive rays, turned outwards. No hull. Empty when
+// the corners lie in a plane through the origin: a wedge without interior.
+template <class Point, class Cross, class Det>
+std::optional<std::vector<Point>> patch_normals(const std::vector<Point>& rays, Cross cross_of, Det det_of) {
+  const int orientation = det_of(rays[0], rays[1], rays[2]);
+  if (orientation == 0) return std::nullopt;
+  std::vector<Point> normals;
+  for (size_t k = 0; k < rays.size(); ++k) {
+    const Point& a = rays[k];
+    const Point& b = rays[(k + 1) % rays.size()];
+    normals.push_back(orientation > 0 ? cross_of(b, a) : cross_of(a, b));  // n.(other corners) < 0
+  }
+  return normals;
+}
+
+BlockingCone patch_cone(const ConvolutionPatch& p, const PartBoundary& obstacle, const PartBoundary& moving, const IntegerPiece& oi,
+                        const IntegerPiece& mi) {
+  // Corner order: (a0 - b0, a1 - b0, a2 - b0), (a0 - b0, a0 - b1, a0 - b2) or the parallelogram's.
+  std::array<std::pair<uint32_t, uint32_t>, 4> corners{};
+  size_t count = 0;
+  if (p.obstacle_count == 3) {
+    for (size_t k = 0; k < 3; ++k) corners[count++] = {p.obstacle[k], p.moving[0]};
+  } else if (p.moving_count == 3) {
+    for (size_t k = 0; k < 3; ++k) corners[count++] = {p.obstacle[0], p.moving[k]};
+  } else {
+    corners = {{{p.obstacle[0], p.moving[0]}, {p.obstacle[1], p.moving[0]}, {p.obstacle[1], p.moving[1]}, {p.obstacle[0], p.moving[1]}}};
+    count = 4;
+  }
+  BlockingCone cone;
+  using P = std::array<int64_t, 3>;
+  // Both parts over one denominator, coordinates below 2^26: differences below 2^27, cross
+  // products below 2^55, determinants in 128 bits.
+  const int64_t common = oi.denominator != 0 && mi.denominator != 0 ? std::lcm(oi.denominator, mi.denominator) : 0;
+  std::vector<P> rays;
+  bool small = common != 0 && common < (int64_t(1) << 26);
+  for (size_t k = 0; k < count && small; ++k) {
+    const P &a = oi.points[corners[k].first], &b = mi.points[corners[k].second];
+    P r{};
+    for (size_t c = 0; c < 3 && small; ++c) {
+      const int64_t x = a[c] * (common / oi.denominator), y = b[c] * (common / mi.denominator);
+      small = std::abs(x) < (int64_t(1) << 26) && std::abs(y) < (int64_t(1) << 26);
+      r[c] = x - y;
+    }
+    rays.push_back(r);
+  }
+  if (small) {
+    auto cross_of = [](const P& u, const P& v) {
+      return P{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    };
+    auto det_of = [&](const P& u, const P& v, const P& w) {
+      const P c = cross_of(v, w);
+      const __int128 x = __int128(u[0]) * c[0] + __int128(u[1]) * c[1] + __int128(u[2]) * c[2];
+      return x < 0 ? -1 : x > 0 ? 1 : 0;
+    };
+    auto normals = patch_normals(rays, cross_of, det_of);
+    if (!normals) return cone;
+    auto reduce = [](P v) {
+      int64_t g = 0;
+      for (int64_t c : v) g = std::gcd(g, c < 0 ? -c : c);
+      if (g > 1)
+        for (int64_t& c : v) c /= g;
+      return v;
+    };
+    cone.compact = true;
+    for (const P& n : *normals) cone.small_normals.push_back(reduce(n));
+    for (const P& r : rays) cone.small_rays.push_back(reduce(r));
+    return cone;
+  }
+  std::vector<Vec3> exact_rays;
+  for (size_t k = 0; k < count; ++k) exact_rays.push_back(obstacle.vertices[corners[k].first] - moving.vertices[corners[k].second]);
+  auto normals = patch_normals(exact_rays, [](const Vec3& u, const Vec3& v) { return cross(u, v); },
+                               [](const Vec3& u, const Vec3& v, const Vec3& w) { return sgn(dot(u, cross(v, w))); });
+  if (!normals) return cone;
+  for (const Vec3& n : *normals) cone.normals.push_back(primitive(n));
+  for (const Vec3& r : exact_rays) cone.rays.push_back(primitive(r));
+  return cone;
+}
+
+// The cones of a part pair apart, from its convolution patches (geometry/convolution.h), in
+// parallel. A patch whose corners lie in a plane through the origin spans a wedge without
+// interior: the pair's blocked set is the interior of the union of the patches' closed cones (the
+// directions of a regular closed set), which the full cones alone give; the wedge goes.
+std::vector<BlockingCone> patch_cones(const PartBoundary& obstacle, const PartBoundary& moving, const IntegerPiece& obstacle_integers,
+                                      const IntegerPiece& moving_integers) {
+  const std::vector<ConvolutionPatch> patches = convolution_patches(obstacle, moving);
+  std::vector<BlockingCone> cones(patches.size());
+  parallel_for(patches.size(), [&](size_t k) { cones[k] = patch_cone(patches[k], obstacle, moving, obstacle_integers, moving_integers); });
+  return cones;
+}
+
 }  // namespace
 
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats,
@@ -156,9 +261,28 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   ConeTableStats local_stats;
   ConeTableStats& st = stats ? *stats : local_stats;
   auto start = std::chrono::steady_clock::now();
+  // Part pairs apart (no common point) of which one is not convex are coned from their
+  // boundaries' convolution (geometry/convolution.h); a part in no other pair needs no convex
+  // decomposition at all. Touching pairs need the local cones of their contacts: convex pieces.
+  const size_t n = assembly.parts.size();
+  std::vector<char> touches(n * n, 0), convex(n, 0), needs_pieces(n, 1);
+  const bool patches = options.boundary_patches && assembly.dimension == 3;
+  if (patches) {
+    for (const auto& [i, j] : parts_within(assembly, Rational(0))) touches[i * n + j] = touches[j * n + i] = 1;
+    for (size_t i = 0; i < n; ++i) {
+      const Part& part = assembly.parts[i];
+      convex[i] = part.convex_pieces || std::all_of(part.placed_solids.begin(), part.placed_solids.end(), [](const TriangleMesh& m) { return is_convex(m); });
+      needs_pieces[i] = part.placed_solids.empty() || convex[i] || std::any_of(touches.begin() + static_cast<long>(i * n), touches.begin() + static_cast<long>((i + 1) * n), [](char t) { return t != 0; });
+    }
+  }
+  auto by_patches = [&](size_t i, size_t j) { return patches && !touches[i * n + j] && !(convex[i] && convex[j]) && !assembly.parts[i].placed_solids.empty() && !assembly.parts[j].placed_solids.empty(); };
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {
     options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
+    if (!needs_pieces[pieces.size()]) {
+      pieces.emplace_back();
+      continue;
+    }
     std::vector<ConvexPiece> own = convex_pieces(part, assembly.dimension, assembly.source);
     const size_t given = own.size();
     if (options.merge_pieces) own = merge_convex_pieces(std::move(own), assembly.dimension);
@@ -167,6 +291,15 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     pieces.push_back(std::move(own));
   }
   options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
+  std::vector<std::optional<PartBoundary>> boundaries(n);
+  std::vector<IntegerPiece> boundary_integers(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      if (i != j && by_patches(i, j) && !boundaries[i]) {
+        boundaries[i] = part_boundary(assembly.parts[i]);
+        boundary_integers[i] = integer_piece(ConvexPiece{boundaries[i]->vertices});
+        ++st.boundary_parts;
+      }
   std::vector<std::vector<IntegerPiece>> integers(pieces.size());
   if (assembly.dimension == 3)
     parallel_for(pieces.size(), [&](size_t i) {
@@ -191,25 +324,29 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   // (masked_cones: they change no blocking), so far-apart parts' many nested cones never pile up.
   size_t total_pairs = 0;
   for (size_t i = 0; i < pieces.size(); ++i)
-    for (size_t j = i + 1; j < pieces.size(); ++j) total_pairs += pieces[i].size() * pieces[j].size();
+    for (size_t j = i + 1; j < pieces.size(); ++j)
+      if (by_patches(i, j)) ++st.patch_pairs;
+      else total_pairs += pieces[i].size() * pieces[j].size();
   options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
-                                            " piece pairs to cone");
+                                            " piece pairs to cone" + (st.patch_pairs ? "; " + std::to_string(st.patch_pairs) +
+                                            " part pairs apart from their boundaries (" + std::to_string(st.boundary_parts) + " parts)" : std::string()));
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<std::vector<Cap>> pair_caps;            // their caps (from the rays, before they go)
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
-  size_t done = 0, hull_failures = 0;
+  size_t done = 0, hull_failures = 0, done_patch_pairs = 0;
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j) {
       const size_t nb = pieces[j].size(), count = pieces[i].size() * nb;
       // Tried while it pays: where the corner pieces seldom cover (parts that interleave, as the
       // stick maze's sticks with their pegs and holes), each failed cover costs an arrangement.
-      if (use_hulls && hull_failures <= 16 + 4 * st.hull_pairs) {
+      const bool from_patches = by_patches(i, j);
+      if (use_hulls && !from_patches && hull_failures <= 16 + 4 * st.hull_pairs) {
         std::optional<BlockingCone> whole = hull_shortcut(pieces[i], pieces[j], hulls[i], hulls[j], integers[i], integers[j], hull_failures);
         if (whole) {
-          pairs.push_back({i, j, {}});
-          pairs.push_back({j, i, {}});
+          pairs.push_back({i, j, {}, false});
+          pairs.push_back({j, i, {}, false});
           std::vector<std::array<double, 3>> corners;
           for (const Vec3& r : whole->rays) corners.push_back(unit(r));
           pair_caps.push_back({corners.empty() ? Cap{} : cap_around(corners)});
@@ -224,16 +361,23 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           continue;
         }
       }
-      std::vector<BlockingCone> cones(count);
+      // The cones computed: one per piece pair (left empty where the premask skips it), or one
+      // per convolution patch.
+      std::vector<BlockingCone> cones;
       auto cone_of = [&](size_t k) {
         const ConvexPiece &a = pieces[i][k / nb], &b = pieces[j][k % nb];
-        cones[k] = assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
+        return assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
       };
       constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
-      if (premask) {
+      if (from_patches) {
+        cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j]);
+        st.patches += cones.size();
+        options.report.progress("cone engine: part pairs apart", ++done_patch_pairs, st.patch_pairs);
+      } else if (premask) {
         // Nearest piece pairs first; a far one whose box difference a computed cone already holds
         // is never coned (piece_pair_order.h): left empty, it blocks nothing, as masked_cones would
         // have it. Chunks grow with the cones computed, so the first wide cones mask early.
+        cones.resize(count);
         const PiecePairOrder order(boxes[i], boxes[j]);
         std::vector<PiecePairOrder::Masker> maskers;
         for (size_t from = 0; from < count;) {
@@ -243,7 +387,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
             const size_t k = order.order()[from + r];
             thread_local size_t hint = 0;
             skip[r] = order.masked_by_any(k, maskers, hint);
-            if (!skip[r]) cone_of(k);
+            if (!skip[r]) cones[k] = cone_of(k);
           }, to - from < 64 ? 1 : 0);  // a thread costs more than a few cones
           for (size_t r = 0; r < to - from; ++r) {
             const BlockingCone& cone = cones[order.order()[from + r]];
@@ -257,15 +401,16 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         }
       } else {
         st.coned_pairs += count;
+        cones.resize(count);
         for (size_t from = 0; from < count; from += kChunk) {
           const size_t to = std::min(count, from + kChunk);
-          parallel_for(to - from, [&](size_t r) { cone_of(from + r); });
+          parallel_for(to - from, [&](size_t r) { cones[from + r] = cone_of(from + r); });
           done += to - from;
           options.report.progress("cone engine: piece pairs", done, total_pairs);
         }
       }
-      pairs.push_back({i, j, {}});
-      pairs.push_back({j, i, {}});
+      pairs.push_back({i, j, {}, from_patches});
+      pairs.push_back({j, i, {}, from_patches});
       pair_cones.emplace_back();
       pair_caps.emplace_back();
       for (const BlockingCone& cone : cones) {
@@ -275,8 +420,8 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         if (cone.relation == PieceRelation::touching) ++st.contacts;
         st.planes += cone.normal_count();
       }
-      std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(count, false);
-      for (size_t k = 0; k < count; ++k) {
+      std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(cones.size(), false);
+      for (size_t k = 0; k < cones.size(); ++k) {
         if (masked[k]) continue;
         cones[k].expand();
         if (!drop_masked) normals.insert(normals.end(), cones[k].normals.begin(), cones[k].normals.end());  // the old cells take every normal
@@ -296,6 +441,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       const BlockingCone& cone = pair_cones[u][k];
       IndexedCone indexed{cone.relation == PieceRelation::touching, {}, pair_caps[u][k], false, {}, 0};
       for (const Vec3& n : cone.normals) indexed.faces.push_back(plane_index.add(n));
+      indexed.closed_reading = pairs[2 * u].closed_reading;
       IndexedCone reverse = indexed;
       for (auto& face : reverse.faces) face.second = static_cast<int8_t>(-face.second);
       for (double& c : reverse.cap.centre) c = -c;
@@ -307,7 +453,9 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<DirectionCell> cells;
   std::vector<CellIncidence> incidences;
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
-    BoundaryCells boundary = boundary_cells(pair_cones);
+    std::vector<char> closed_reading(pair_cones.size());
+    for (size_t u = 0; u < pair_cones.size(); ++u) closed_reading[u] = pairs[2 * u].closed_reading;
+    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
@@ -348,7 +496,6 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   // cells, 20 s of the 32-gon stick maze's 69 s.
   const size_t cell_words = (cells.size() + 63) / 64;
   std::vector<std::vector<uint64_t>> negative(plane_index.planes.size()), positive(plane_index.planes.size());
-  {
     // 64-bit copies of the representatives for the inline 128-bit sign where they fit.
     std::vector<IntegerVector> representatives;
     representatives.reserve(cells.size());
@@ -392,10 +539,18 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       IndexedCone& cone = *narrow[k];
       std::vector<uint32_t> near;
       index.candidates(cone.cap, near);
-      for (uint32_t d : near)
-        if (std::all_of(cone.faces.begin(), cone.faces.end(), [&](const auto& face) { return sign(plane_index.planes[face.first], d) == -face.second; }))
-          cone.inside.push_back(d);
+      for (uint32_t d : near) {
+        bool open = true, closed = true;
+        for (const auto& face : cone.faces) {
+          const int s = sign(plane_index.planes[face.first], d);
+          open = open && s == -face.second, closed = closed && s != face.second;
+          if (!closed) break;
+        }
+        if (open) cone.inside.push_back(d);
+        else if (closed && cone.closed_reading) cone.rim.push_back(d);
+      }
       std::sort(cone.inside.begin(), cone.inside.end());  // read in cell order, chunk after chunk
+      std::sort(cone.rim.begin(), cone.rim.end());
     });
     parallel_for(plane_index.planes.size(), [&](size_t k) {
       if (!wide_plane[k]) return;
@@ -408,16 +563,16 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         pos[d / 64] |= uint64_t(s > 0) << (d % 64);
       }
     });
-  }
   const size_t parts = names.size(), row_words = table.row_words(), graph_words = 2 * parts * row_words;
   // 64 x 16 cells a chunk: the chunk's graphs stay below a few MiB for hundreds of parts.
   const size_t chunk_words = std::max<size_t>(1, std::min<size_t>(16, (size_t(1) << 22) / std::max<size_t>(1, 64 * graph_words)));
-  std::vector<uint64_t> chunk(chunk_words * 64 * graph_words), global(chunk_words), local(chunk_words), inside(chunk_words);
+  std::vector<uint64_t> chunk(chunk_words * 64 * graph_words), global(chunk_words), local(chunk_words), inside(chunk_words), closure(chunk_words);
   for (size_t w0 = 0; w0 < cell_words; w0 += chunk_words) {
     const size_t w1 = std::min(cell_words, w0 + chunk_words), first = w0 * 64, last = std::min(cells.size(), w1 * 64);
     std::fill(chunk.begin(), chunk.end(), 0);
     for (PartPairCones& pair : pairs) {
       std::fill(global.begin(), global.end(), 0), std::fill(local.begin(), local.end(), 0);
+      if (pair.closed_reading) std::fill(closure.begin(), closure.end(), 0);
       for (IndexedCone& cone : pair.cones) {
         if (cone.faces.empty()) continue;
         if (cone.narrow) {
@@ -425,6 +580,10 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
             const size_t at = cone.inside[cone.cursor] - first;
             global[at / 64] |= uint64_t(1) << (at % 64);
             if (cone.touching) local[at / 64] |= uint64_t(1) << (at % 64);
+          }
+          for (; cone.rim_cursor < cone.rim.size() && cone.rim[cone.rim_cursor] < last; ++cone.rim_cursor) {
+            const size_t at = cone.rim[cone.rim_cursor] - first;
+            closure[at / 64] |= uint64_t(1) << (at % 64);
           }
           continue;
         }
@@ -436,7 +595,37 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         for (size_t w = 0; w < w1 - w0; ++w) global[w] |= inside[w];
         if (cone.touching)
           for (size_t w = 0; w < w1 - w0; ++w) local[w] |= inside[w];
+        if (pair.closed_reading) {
+          // The closed cone: no face's plane strictly on its outer side.
+          std::fill(inside.begin(), inside.end(), ~uint64_t(0));
+          for (const auto& [plane, sense] : cone.faces) {
+            const std::vector<uint64_t>& outer = sense > 0 ? positive[plane] : negative[plane];
+            for (size_t w = w0; w < w1; ++w) inside[w - w0] &= ~outer[w];
+          }
+          for (size_t w = 0; w < w1 - w0; ++w) closure[w] |= inside[w];
+        }
       }
+      if (pair.closed_reading)
+        // Cells on some closed cone's boundary and in no open one: inside the union only where
+        // the closed cones holding them cover all around (closed_union.h), exactly.
+        for (size_t w = 0; w < w1 - w0; ++w)
+          for (uint64_t bits = closure[w] & ~global[w]; bits; bits &= bits - 1) {
+            const size_t c = first + w * 64 + static_cast<size_t>(__builtin_ctzll(bits));
+            if (c >= cells.size()) break;
+            std::vector<std::vector<IntegerVector>> holding;
+            for (const IndexedCone& cone : pair.cones) {
+              if (cone.faces.empty() || !std::all_of(cone.faces.begin(), cone.faces.end(), [&](const auto& face) {
+                    return sign(plane_index.planes[face.first], c) != face.second;
+                  }))
+                continue;
+              holding.emplace_back();
+              for (const auto& [plane, sense] : cone.faces) {
+                const IntegerVector& p = plane_index.planes[plane];
+                holding.back().push_back(sense > 0 ? p : IntegerVector(-p[0], -p[1], -p[2]));
+              }
+            }
+            if (inside_union_of_closed_cones(representatives[c], holding)) global[w] |= uint64_t(1) << (c - first - w * 64);
+          }
       const size_t offset = pair.moving * row_words + pair.obstacle / 64;
       const uint64_t bit = uint64_t(1) << (pair.obstacle % 64);
       for (size_t w = 0; w < w1 - w0; ++w) {

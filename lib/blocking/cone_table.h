@@ -25,6 +25,13 @@ struct ConeTableOptions {
   // in a cone already computed for its part pair is not coned (blocking/piece_pair_order.h).
   // Off: every piece pair coned, the reference the shortcut is tested against.
   bool premask_far_pieces = true;
+  // 3D: a part pair apart (no common point), not both convex, is coned from the convolution of
+  // its boundaries (geometry/convolution.h) instead of its convex pieces: the same blocked set,
+  // no exact convex decomposition of a part that touches nothing. Off: every pair by its convex
+  // pieces, the reference the patches are tested against. Off by default until the overlay of
+  // their many cones is fast on tessellated products (issue 36: as1's 153 pairs cone in 80 s,
+  // the overlay does not finish).
+  bool boundary_patches = false;
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.
   double memory_limit_bytes = 0;
@@ -40,6 +47,8 @@ struct ConeTableOptions {
 struct ConeTableStats {
   size_t pieces = 0, piece_pairs = 0, contacts = 0, planes = 0;
   size_t merged_pieces = 0;  // pieces merged into others (merge_pieces)
+  size_t boundary_parts = 0, patch_pairs = 0;  // parts read as boundaries, part pairs coned from patches
+  size_t patches = 0;  // convolution patches coned (boundary_patches)
   size_t hull_pairs = 0, coned_pairs = 0;  // part pairs decided by their hulls; piece pairs coned
   size_t premasked_pairs = 0;  // piece pairs left uncomputed: a computed cone held their box difference
   size_t kept_cones = 0;  // region boundaries: the cones left after masked_cones (all otherwise)

@@ -2,6 +2,8 @@
 #include "blocking/cone_table.h"
 
 #include "blocking/separation.h"
+#include "blocking/mesh_table.h"
+#include "geometry/clearance.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
 #include "model/assembly_io.h"
@@ -239,6 +241,68 @@ TEST(ConeTable, FarPiecePairsLeftUnconedBlockAsEveryPiecePair) {
   }
   EXPECT_GT(left_out, 100u);
   std::cout << "[ pairs    ] " << left_out << " piece pairs left uncomputed\n";
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// Copies of the drilled block (one non-convex genus-1 mesh) and boxes through and beside them,
+// placed at random and shrunk by a clearance so that no two parts touch: every pair not both
+// convex is coned from its boundaries' convolution (geometry/convolution.h), axis-aligned (many
+// patch cones meeting along shared arcs and corners: fails when the table reads the union of the
+// open cones, tried) and turned. Tables with and without the patches block alike (cells of each
+// evaluated by the other), and both agree with the mesh engine, which shares no code with them,
+// along the cube's directions.
+Assembly scattered_blocks(std::mt19937& rng, int blocks, bool turned = false) {
+  const Assembly one = load_assembly(test::dataset("peg-through-hole/assembly.yaml"));
+  Assembly out;
+  out.source = "scattered blocks";
+  std::uniform_int_distribution<int> jitter(0, 6);
+  for (int b = 0; b < blocks; ++b) {
+    const Vec3 at(40 * b + jitter(rng), jitter(rng), 30 * (b % 2) + jitter(rng));
+    for (const Part& source : one.parts) {
+      Part p = source;
+      p.name = source.name + std::to_string(b);
+      p.fixed = false;
+      for (TriangleMesh& mesh : p.placed_solids)
+        for (Vec3& v : mesh.vertices) {
+          v = v + at;
+          // Turned off the axes by the 3-4-5 rotations about z, then about x (exact rationals):
+          // no face stays parallel to a coordinate plane.
+          if (turned) {
+            v = Vec3((3 * v.x - 4 * v.y) / 5, (4 * v.x + 3 * v.y) / 5, v.z);
+            v = Vec3(v.x, (3 * v.y - 4 * v.z) / 5, (4 * v.y + 3 * v.z) / 5);
+          }
+        }
+      out.parts.push_back(std::move(p));
+    }
+  }
+  apply_clearance(out, Rational(1, 4));
+  return out;
+}
+
+TEST(ConeTable, BoundaryPatchesBlockAsConvexPiecesAndAsTheMeshEngine) {
+  std::mt19937 rng(3636);
+  size_t patch_pairs = 0;
+  for (int k = 0; k < 6; ++k) {
+    const Assembly a = scattered_blocks(rng, 2 + k % 2, k >= 4);
+    ConeTableStats stats;
+    build_cone_table(a, {}, &stats, {.boundary_patches = true});
+    patch_pairs += stats.patch_pairs;
+    expect_same_blocking(a, {.boundary_patches = true}, {.boundary_patches = false}, "boundary patches against convex pieces");
+    const std::vector<Vec3> cube = cube_directions(3);
+    const BlockingTable from_patches = build_cone_table(a, cube, nullptr, {.boundary_patches = true});
+    const BlockingTable meshes = build_mesh_table(a, cube);
+    for (size_t c = 0; c < cube.size(); ++c)
+      for (size_t p = 0; p < a.parts.size(); ++p)
+        for (Scope s : {Scope::global, Scope::local})
+          ASSERT_EQ(to_string(from_patches.blockers(p, c, s), meshes.part_names()), to_string(meshes.blockers(p, c, s), meshes.part_names()))
+              << "case " << k << ", part " << a.parts[p].name << " along " << to_string(cube[c]);
+  }
+  EXPECT_GT(patch_pairs, 4u);
 }
 
 }  // namespace
