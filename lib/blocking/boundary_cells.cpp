@@ -30,16 +30,21 @@ struct PairRegion {
   // Cones of flat patches (closed_union.h): the region is the interior of the union of their
   // closures, so a direction on the arcs where neighbouring cones meet is inside it.
   bool closed = false;
+  // Per cone, a cap holding its closure: a cone whose cap misses a direction is not asked (the
+  // exact tests on GMP integers cost; CAD pairs have thousands of cones, each narrow).
+  std::vector<Cap> caps;
   uint8_t status(const Vec3& direction) const {
     IntegerVector d(direction);
+    const std::array<double, 3> u = unit(direction);
     uint8_t s = 0;
     for (size_t k = 0; k < cones.size() && s != 3; ++k)
-      if (std::all_of(cones[k].begin(), cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) < 0; }))
+      if (caps[k].may_hold(u) && std::all_of(cones[k].begin(), cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) < 0; }))
         s |= touching[k] ? 3 : 1;
     if (s != 0 || !closed) return s;
     std::vector<std::vector<IntegerVector>> holding;
-    for (const auto& cone : cones)
-      if (std::all_of(cone.begin(), cone.end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) <= 0; })) holding.push_back(cone);
+    for (size_t k = 0; k < cones.size(); ++k)
+      if (caps[k].may_hold(u) && std::all_of(cones[k].begin(), cones[k].end(), [&](const IntegerVector& n) { return sign_of_dot(n, d) <= 0; }))
+        holding.push_back(cones[k]);
     return !holding.empty() && inside_union_of_closed_cones(d, holding) ? 1 : 0;
   }
 };
@@ -199,6 +204,7 @@ RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& i
     region.cones.push_back(std::move(normals));
     region.touching.push_back(cone.relation == PieceRelation::touching);
   }
+  region.caps = caps;
   if (region.cones.size() <= 1) {  // one convex cone: all of its rim changes the status
     out.arcs = std::move(arcs);
     return out;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace apart {
 namespace {
@@ -34,6 +35,37 @@ bool arcs_meet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   if (is_zero(r)) return on_arc(a, c, d, q) || on_arc(b, c, d, q) || on_arc(c, a, b, p) || on_arc(d, a, b, p);
   const Vec3 minus_r = Vec3{} - r;
   return (on_arc(r, a, b, p) && on_arc(r, c, d, q)) || (on_arc(minus_r, a, b, p) && on_arc(minus_r, c, d, q));
+}
+
+D3 cross_d(const D3& a, const D3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double norm_d(const D3& a) { return std::sqrt(dot_d(a, a)); }
+
+// arcs_meet on unit doubles where every sign it reads is far from zero (normals rounded by about
+// 1e-16, arcs not near points, circles not near one circle, so each product is off by far less
+// than the margins); nullopt where one is near zero: the exact test decides.
+std::optional<bool> arcs_meet_in_doubles(const D3& a, const D3& b, const D3& c, const D3& d) {
+  const D3 p = cross_d(a, b), q = cross_d(c, d);
+  const double np = norm_d(p), nq = norm_d(q);
+  if (np < 1e-5 || nq < 1e-5) return std::nullopt;
+  const D3 r = cross_d(p, q);
+  const double nr = norm_d(r);
+  if (nr < 1e-5 * np * nq) return std::nullopt;
+  // 1: s inside the arc x-y about pp; 0: outside; -1: too near an end to tell.
+  auto side = [](const D3& s, const D3& x, const D3& y, const D3& pp) {
+    const double tolerance = 1e-4 * norm_d(s) * norm_d(pp);
+    const double v1 = dot_d(cross_d(x, s), pp), v2 = dot_d(cross_d(s, y), pp);
+    if (v1 < -tolerance || v2 < -tolerance) return 0;
+    if (v1 > tolerance && v2 > tolerance) return 1;
+    return -1;
+  };
+  bool unsure = false;
+  for (const D3& s : {r, D3{-r[0], -r[1], -r[2]}}) {
+    const int first = side(s, a, b, p), second = side(s, c, d, q);
+    if (first == 1 && second == 1) return true;
+    if ((first == -1 && second != 0) || (second == -1 && first != 0)) unsure = true;
+  }
+  if (unsure) return std::nullopt;
+  return false;
 }
 
 // n.e >= 0 for every edge e leaving vertex v of `part`: -n is in the part's normal cone at v.
@@ -101,6 +133,7 @@ PartBoundary part_boundary(const Part& part) {
   }
   for (const PartBoundary::Edge& e : out.convex_edges) {
     const D3 a = to_unit(e.left), b = to_unit(e.right);
+    out.edge_left_unit.push_back(a), out.edge_right_unit.push_back(b);
     D3 c{a[0] + b[0], a[1] + b[1], a[2] + b[2]};
     const double n = std::sqrt(dot_d(c, c));
     if (n > 1e-12)
@@ -142,7 +175,10 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
         if (-dot_d(obstacle.edge_cap_centre[a], moving.edge_cap_centre[b]) < cos_sum - 1e-6) continue;
       }
       const PartBoundary::Edge &e = obstacle.convex_edges[a], &g = moving.convex_edges[b];
-      if (!arcs_meet(e.left, e.right, Vec3{} - g.left, Vec3{} - g.right)) continue;
+      const D3 &gl = moving.edge_left_unit[b], &gr = moving.edge_right_unit[b];
+      const std::optional<bool> quick =
+          arcs_meet_in_doubles(obstacle.edge_left_unit[a], obstacle.edge_right_unit[a], D3{-gl[0], -gl[1], -gl[2]}, D3{-gr[0], -gr[1], -gr[2]});
+      if (quick ? !*quick : !arcs_meet(e.left, e.right, Vec3{} - g.left, Vec3{} - g.right)) continue;
       ConvolutionPatch p;
       p.obstacle = {e.from, e.to, 0}, p.obstacle_count = 2, p.moving = {g.from, g.to, 0}, p.moving_count = 2;
       out.push_back(p);

@@ -43,6 +43,7 @@ struct PartBoundary {
   std::vector<std::array<double, 3>> unit_face_normals;
   std::vector<std::vector<std::array<double, 3>>> unit_edges;   // per vertex, to each neighbour
   std::vector<std::array<double, 3>> edge_cap_centre;            // per convex edge, of its normals' arc
+  std::vector<std::array<double, 3>> edge_left_unit, edge_right_unit;
   std::vector<double> edge_cap_radius, edge_cap_cos, edge_cap_sin;
 };
 // Presumes closed, outward, manifold solids (model/check_topology.h).
