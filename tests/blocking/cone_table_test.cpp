@@ -262,7 +262,8 @@ Assembly scattered_blocks(std::mt19937& rng, int blocks, bool turned = false) {
   out.source = "scattered blocks";
   std::uniform_int_distribution<int> jitter(0, 6);
   for (int b = 0; b < blocks; ++b) {
-    const Vec3 at(40 * b + jitter(rng), jitter(rng), 30 * (b % 2) + jitter(rng));
+    const int dx = jitter(rng), dy = jitter(rng), dz = jitter(rng);  // drawn in this order on every compiler
+    const Vec3 at{Rational(40 * b + dx), Rational(dy), Rational(30 * (b % 2) + dz)};
     for (const Part& source : one.parts) {
       Part p = source;
       p.name = source.name + std::to_string(b);
@@ -273,8 +274,8 @@ Assembly scattered_blocks(std::mt19937& rng, int blocks, bool turned = false) {
           // Turned off the axes by the 3-4-5 rotations about z, then about x (exact rationals):
           // no face stays parallel to a coordinate plane.
           if (turned) {
-            v = Vec3((3 * v.x - 4 * v.y) / 5, (4 * v.x + 3 * v.y) / 5, v.z);
-            v = Vec3(v.x, (3 * v.y - 4 * v.z) / 5, (4 * v.y + 3 * v.z) / 5);
+            v = Vec3{(3 * v.x - 4 * v.y) / 5, (4 * v.x + 3 * v.y) / 5, v.z};
+            v = Vec3{v.x, (3 * v.y - 4 * v.z) / 5, (4 * v.y + 3 * v.z) / 5};
           }
         }
       out.parts.push_back(std::move(p));
