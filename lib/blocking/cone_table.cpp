@@ -265,8 +265,8 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   // boundaries' convolution (geometry/convolution.h); a part in no other pair needs no convex
   // decomposition at all. Touching pairs need the local cones of their contacts: convex pieces.
   const size_t n = assembly.parts.size();
-  std::vector<char> touches(n * n, 0), convex(n, 0), needs_pieces(n, 1);
   const bool patches = options.boundary_patches && assembly.dimension == 3;
+  std::vector<char> touches(patches ? n * n : 0, 0), convex(n, 0), needs_pieces(n, 1);  // parts^2 only when asked
   if (patches) {
     for (const auto& [i, j] : parts_within(assembly, Rational(0))) touches[i * n + j] = touches[j * n + i] = 1;
     for (size_t i = 0; i < n; ++i) {

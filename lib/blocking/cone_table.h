@@ -28,9 +28,9 @@ struct ConeTableOptions {
   // 3D: a part pair apart (no common point), not both convex, is coned from the convolution of
   // its boundaries (geometry/convolution.h) instead of its convex pieces: the same blocked set,
   // no exact convex decomposition of a part that touches nothing. Off: every pair by its convex
-  // pieces, the reference the patches are tested against. Off by default until the overlay of
-  // their many cones is fast on tessellated products (issue 36: as1's 153 pairs cone in 80 s,
-  // the overlay does not finish).
+  // pieces, the reference the patches are tested against. Off by default until the region
+  // boundaries of their many cones are fast on tessellated products (issue 36: as1's 153 pairs
+  // cone in 50-150 s, their region boundaries run past 4 minutes; docs/blocking.md).
   bool boundary_patches = false;
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.

@@ -11,11 +11,6 @@ namespace {
 
 using D3 = std::array<double, 3>;
 
-D3 to_unit(const Vec3& v) {
-  const D3 d{v.x.get_d(), v.y.get_d(), v.z.get_d()};
-  const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  return n > 0 ? D3{d[0] / n, d[1] / n, d[2] / n} : D3{0, 0, 0};
-}
 double dot_d(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 constexpr double kUnsure = std::numeric_limits<double>::quiet_NaN();
 
@@ -98,7 +93,7 @@ PartBoundary part_boundary(const Part& part) {
       const std::array<uint32_t, 3> f{t[0] + offset, t[1] + offset, t[2] + offset};
       out.faces.push_back(f);
       out.face_normals.push_back(cross(out.vertices[f[1]] - out.vertices[f[0]], out.vertices[f[2]] - out.vertices[f[0]]));
-      out.unit_face_normals.push_back(to_unit(out.face_normals.back()));
+      out.unit_face_normals.push_back(unit_doubles(out.face_normals.back()));
       for (int k = 0; k < 3; ++k) {
         const uint32_t from = f[static_cast<size_t>(k)], to = f[static_cast<size_t>((k + 1) % 3)];
         auto& slot = edges.try_emplace({std::min(from, to), std::max(from, to)}, std::array<int64_t, 2>{-1, -1}).first->second;
@@ -132,7 +127,7 @@ PartBoundary part_boundary(const Part& part) {
     }
   }
   for (const PartBoundary::Edge& e : out.convex_edges) {
-    const D3 a = to_unit(e.left), b = to_unit(e.right);
+    const D3 a = unit_doubles(e.left), b = unit_doubles(e.right);
     out.edge_left_unit.push_back(a), out.edge_right_unit.push_back(b);
     D3 c{a[0] + b[0], a[1] + b[1], a[2] + b[2]};
     const double n = std::sqrt(dot_d(c, c));
