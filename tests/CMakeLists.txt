@@ -59,6 +59,7 @@ set(APART_TEST_SOURCES
   pipeline/pipeline_test.cpp
   pipeline/input_defaults_test.cpp
   pipeline/overlap_units_test.cpp
+  pipeline/seated_inserts_test.cpp
   pipeline/option_spelling_test.cpp
   reports/plan_document_test.cpp
   experiments/runner_test.cpp)

@@ -94,7 +94,7 @@ int run(const Options& o) {
     throw_input_error(path, 0, e.what());
   }
   LoadedProblem loaded = load_problem(pipeline, "", report);
-  const Problem& problem = *loaded.problem;
+  const Problem& problem = *loaded.problem;  // (replaced below only by a fallback, in place)
 
   // Srinivasan & Gadh's wave propagation reaches targets; without any it is outside its method.
   std::string selective_note;
@@ -117,12 +117,32 @@ int run(const Options& o) {
   const auto given = o.flags.given_values();
   const bool subassemblies_given =
       std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "subassemblies"; });
-  const bool subassembly_fallback = !defaults.empty() && !subassemblies_given && info->capabilities.subassemblies &&
-                                    allow_subassemblies_after_proof(*loaded.problem, result);
-  if (subassembly_fallback) {
+  auto subassemblies_after_proof = [&] {
+    if (defaults.empty() || subassemblies_given || !info->capabilities.subassemblies ||
+        !allow_subassemblies_after_proof(*loaded.problem, result))
+      return false;
     report.message("defaults", "no plan removes one part at a time (proven): planned again with subassembly steps (a group that "
                                "leaves in one piece is one step, as --subassemblies; --subassemblies=false keeps single parts)");
-    result = solve_and_validate(*info, params, problem, options);
+    result = solve_and_validate(*info, params, *loaded.problem, options);
+    return true;
+  };
+  bool subassembly_fallback = subassemblies_after_proof();
+  // Where the units of unexplained overlaps leave no plan (proven), each such pair is read as
+  // passing through the other instead, said: the bowden module's cable cover is drawn into both
+  // plates, so as a unit with the front plate it can leave neither way.
+  const bool overlaps_given = std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "overlaps"; });
+  const bool overlap_fallback = !defaults.empty() && !overlaps_given && !result.plan && result.stats.proven_optimal &&
+                                loaded.assembly && !loaded.assembly->overlap_units.empty();
+  if (overlap_fallback) {
+    report.message("defaults", "no plan with the unexplained overlaps as units (proven): planned again with each pair read as "
+                               "passing through the other (neither blocks the other; as --overlaps pass; --overlaps units keeps the units)");
+    certify_solution(loaded, result);  // the proof that made the fallback, checked before it is left
+    PipelineOptions passing = pipeline;
+    passing.input.overlaps_as_units = false;
+    passing.input.overlaps_pass = true;
+    loaded = load_problem(passing, "", report);
+    result = solve_and_validate(*info, params, *loaded.problem, options);
+    subassembly_fallback = subassemblies_after_proof();
   }
   certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
@@ -140,6 +160,7 @@ int run(const Options& o) {
   if (default_budget) how.default_time_limit = kBareStepSeconds;
   how.default_params = default_params;
   how.subassembly_fallback = subassembly_fallback;
+  how.overlap_fallback = overlap_fallback;
   how.solver = o.solver;
   how.note = selective_note;
   if (o.json) print_json_document(plan_document_json(planned_input(loaded), result, how));

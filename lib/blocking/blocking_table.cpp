@@ -242,6 +242,11 @@ void apply_annotations(BlockingTable& table, const Assembly& assembly) {
     if (!explains_overlap(a)) continue;
     auto first = assembly.find(a.first), second = assembly.find(a.second);
     if (!first || !second) continue;
+    if (a.kind == "pass") {  // read as modelling: free of each other everywhere
+      for (Scope s : {Scope::global, Scope::local})
+        for (size_t c = 0; c < table.cell_count(); ++c) table.remove_blocker(*first, c, s, *second), table.remove_blocker(*second, c, s, *first);
+      continue;
+    }
     if (a.kind == "clip") {  // springs off: free of what it holds, which stays while it is on
       for (Scope s : {Scope::global, Scope::local}) {
         table.add_blocker_everywhere(*second, s, *first);

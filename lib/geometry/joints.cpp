@@ -383,9 +383,11 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
       continue;
     }
     std::optional<Vec3> axis = seat ? unscrew_axis(assembly, *seat, p, *host) : std::nullopt;
-    out.joints.push_back({"fit", p, *host, evidence + ": it leaves only along its axis" + (axis ? "" : " (the B-rep does not say which way)") +
-                                               ", heated out",
-                          axis});
+    InferredJoint joint{"fit", p, *host,
+                        evidence + ": it leaves only along its axis" + (axis ? "" : " (the B-rep does not say which way)") + ", heated out",
+                        axis};
+    joint.seat = evidence;
+    out.joints.push_back(std::move(joint));
   }
   // Parts screwed in that are no fasteners (a nozzle into its heater block, a heat break, a
   // pneumatic coupler): a thread size in the name, M6, whose nominal radius is the radius of a

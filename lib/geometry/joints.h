@@ -62,6 +62,7 @@ struct InferredJoint {
   // The tool --joints inferred gives the fastener where it has none: "press" for a press fit,
   // "heat" for an insert, "wrench" for a part screwed in that is no fastener (a nozzle).
   std::string tool;
+  std::string seat;  // an insert's: why this host, without what the fit then means (pipeline/seated_inserts.h)
 };
 
 struct JointInference {

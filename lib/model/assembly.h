@@ -36,6 +36,9 @@ struct Placement {
 // preload), so `second` does not block `first` in any direction (the clip is pulled off the way
 // the rest of the assembly lets it go), and `first` blocks `second` in every direction (what it
 // holds stays until it is off). No axis (beyond the seeds).
+// Kind "pass": neither part blocks the other in any direction: an overlap read as modelling
+// (two alternatives overlaid, a part drawn into another that no motion frees), as the last
+// reading of an unexplained overlap (pipeline/overlap_units.h). Set by apart, never stated.
 struct Annotation {
   std::string kind;
   std::string first, second;
@@ -44,8 +47,11 @@ struct Annotation {
   friend bool operator==(const Annotation&, const Annotation&) = default;
 };
 
-// Whether an annotation states that its two parts' overlap is meant (a thread, a fit, a clip).
-inline bool explains_overlap(const Annotation& a) { return a.kind == "threaded" || a.kind == "fit" || a.kind == "clip"; }
+// Whether an annotation states that its two parts' overlap is meant (a thread, a fit, a clip),
+// or read as passing through.
+inline bool explains_overlap(const Annotation& a) {
+  return a.kind == "threaded" || a.kind == "fit" || a.kind == "clip" || a.kind == "pass";
+}
 
 // A cylindrical face group of a part's B-rep, as a STEP file states it (floating point, placed in
 // assembly coordinates): the faces of one part on one cylinder (same axis line, radius and side),
@@ -135,6 +141,20 @@ struct Assembly {
     friend bool operator==(const OverlapUnit&, const OverlapUnit&) = default;
   };
   std::vector<OverlapUnit> overlap_units;
+  // The unexplained overlaps read as passing through instead (InputOptions::overlaps_pass): each
+  // pair has a "pass" annotation.
+  std::vector<OverlapPair> passing_overlaps;
+  // Inserts left in the part they are seated in (InputOptions::inserts_stay, pipeline/
+  // seated_inserts.h): a mechanic does not heat a heat-set insert out to take a product apart, so
+  // the insert's solids become its host's. The joint stage records each seat; the seating stage
+  // merges them. `host` follows the host into a unit.
+  struct SeatedInsert {
+    std::string insert, host;
+    std::string evidence;  // why this host (the joint inference's words, or "stated")
+    Rational overlap;      // their overlap before any clearance (0 where none was measured)
+    friend bool operator==(const SeatedInsert&, const SeatedInsert&) = default;
+  };
+  std::vector<SeatedInsert> seated_inserts;
   // The overlaps the joint inference saw, before any clearance (recorded only when joints are
   // inferred): with the ones left after it, what tells a tessellation sliver (gone at the
   // clearance) from a joint or an unexplained overlap (apart inspect's classes).

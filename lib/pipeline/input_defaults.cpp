@@ -29,6 +29,8 @@ std::vector<InputDefault> bare_step_defaults(const std::string& path, const std:
       {"directions", {"cad+cube"}, "the CAD directions and the 26 of a cube"},
       {"overlaps", {"units"}, "parts that still interpenetrate with no joint to explain it planned as one unit"},
   };
+  // Not one of the keys that take charge of the rest: `inserts` given is just itself.
+  if (!given("inserts")) out.push_back({"inserts", {"stay"}, "inserts left in the part they are seated in"});
   if (planning) out.insert(out.begin() + 1, {"base", {"auto"}, "the largest part kept as the base"});
   return out;
 }

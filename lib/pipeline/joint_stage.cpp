@@ -11,7 +11,7 @@
 
 namespace apart {
 
-void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo) {
+void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo, bool inserts_stay) {
   StageTimer timer(report, "joints");
   CheckOptions check_options;  // contacts only for retaining rings (one may only touch its shaft): the slowest check
   check_options.report = report;
@@ -53,6 +53,14 @@ void add_inferred_joints(Assembly& assembly, const std::string& path, const Repo
                                              : " (which way it leaves the B-rep does not say: state {fit: [" + pressed.name + ", " + seat +
                                                    "], axis: [x, y, z]})") +
                                    ", " + tool + ": " + j.evidence);
+      continue;
+    }
+    if (j.kind == "fit" && inserts_stay && fastener_role(assembly.parts[j.fastener].name) == FastenerRole::insert) {
+      const std::string &insert = assembly.parts[j.fastener].name, &host = assembly.parts[j.held].name;
+      Rational overlap = 0;
+      for (const Overlap& o : checked.overlaps)
+        if ((o.first == j.fastener && o.second == j.held) || (o.first == j.held && o.second == j.fastener)) overlap = o.measure;
+      assembly.seated_inserts.push_back({insert, host, j.seat, overlap});
       continue;
     }
     if (j.kind == "fit") {  // an insert heated out of its host, a nozzle unscrewed from its block: only along the axis

@@ -17,7 +17,10 @@ class OverlapMemo;
 // stated already; a press fit gives the pressed part the tool "press" unless it has a tool.
 // Entries of the file's drop_joints turn joints down by their parts; one that names no inferred
 // joint is a mistake (the names of another pair, or a joint the geometry no longer gives).
-void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo);
+// With `inserts_stay`, an insert's joint records its seat (Assembly::seated_inserts, merged later
+// by pipeline/seated_inserts.h) instead of a fit it would be heated out along.
+void add_inferred_joints(Assembly& assembly, const std::string& path, const Reporter& report, OverlapMemo* memo,
+                         bool inserts_stay = false);
 
 // A joint holds parts that touch, interpenetrate or nearly so: one between parts further apart
 // than the smaller one's own size is a mistake in the annotations. `spread`: how far a clearance

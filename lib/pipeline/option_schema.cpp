@@ -60,12 +60,23 @@ std::vector<OptionSpec> make_schema() {
       {"clearance", "--clearance", "C", "shrink every solid by this distance (exact rational, assembly units) before checking",
        G::input, A::value, [](PipelineOptions& o, V v, W where) { o.input.clearance = parse_clearance(one(v, "clearance", where), where); }},
       {"overlaps", "--overlaps", "WHICH",
-       "parts that interpenetrate with no joint to explain it: refuse (default) or units (each group planned as one part that "
-       "leaves whole; the default for a bare STEP input)",
+       "parts that interpenetrate with no joint to explain it: refuse (default), units (each group planned as one part that "
+       "leaves whole; the default for a bare STEP input) or pass (each pair read as passing through the other: neither blocks "
+       "the other; a bare STEP input's fallback where the units leave no plan)",
        G::input, A::value, [](PipelineOptions& o, V v, W where) {
          const std::string which = one(v, "overlaps", where);
-         if (which != "units" && which != "refuse") fail(where, "overlaps is 'units' or 'refuse', not '" + which + "'");
+         if (which != "units" && which != "refuse" && which != "pass")
+           fail(where, "overlaps is 'units', 'pass' or 'refuse', not '" + which + "'");
          o.input.overlaps_as_units = which == "units";
+         o.input.overlaps_pass = which == "pass";
+       }},
+      {"inserts", "--inserts", "WHICH",
+       "heat-set and threaded inserts seated in a part: remove (default: planned out, heated) or stay (left in their part, "
+       "what is screwed into them screwed into it; the default for a bare STEP input)",
+       G::input, A::value, [](PipelineOptions& o, V v, W where) {
+         const std::string which = one(v, "inserts", where);
+         if (which != "stay" && which != "remove") fail(where, "inserts is 'stay' or 'remove', not '" + which + "'");
+         o.input.inserts_stay = which == "stay";
        }},
       {"deflection", "--deflection", "MM", "STEP: linear tessellation tolerance, mm (default 0.5)", G::input, A::value,
        [](PipelineOptions& o, V v, W where) { o.input.deflection = positive(one(v, "deflection", where), "deflection", where); }},

@@ -49,6 +49,13 @@ struct InputOptions {
   // it, are planned as one unit each (pipeline/overlap_units.h) instead of refused. The default
   // for a bare STEP input.
   bool overlaps_as_units = false;
+  // Instead: such pairs read as passing through each other (neither blocks the other anywhere;
+  // a "pass" annotation each). What a bare STEP input's plan falls back to where the units leave
+  // no plan (tools/plan_command.cpp).
+  bool overlaps_pass = false;
+  // Inserts (named so, seated by an inferred or stated fit) stay in their host instead of being
+  // planned out (pipeline/seated_inserts.h). The default for a bare STEP input.
+  bool inserts_stay = false;
   static constexpr double kDefaultDeflection = 0.5, kDefaultAngular = 0.5;
 };
 

@@ -3,6 +3,7 @@
 #include "core/union_find.h"
 #include "geometry/check_assembly.h"
 #include "geometry/joints.h"
+#include "pipeline/part_merge.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -16,41 +17,6 @@ std::string volume_text(const Rational& volume, const Assembly& assembly) {
   char text[48];
   std::snprintf(text, sizeof text, "%.3g", to_double(volume));
   return std::string(text) + " " + assembly.units + (assembly.dimension == 3 ? "^3" : "^2");
-}
-
-// Renames member names to their unit's; `renamed` maps every member.
-void rename_references(Assembly& assembly, const std::map<std::string, std::string>& renamed, const Reporter& report) {
-  auto unit = [&](const std::string& name) {
-    const auto it = renamed.find(name);
-    return it == renamed.end() ? name : it->second;
-  };
-  std::vector<Annotation> kept;
-  for (Annotation a : assembly.annotations) {
-    const std::string first = unit(a.first), second = unit(a.second);
-    if (first == second) {
-      report.message("overlaps", a.kind + " [" + a.first + ", " + a.second + "] is inside the unit '" + first + "': left out");
-      continue;
-    }
-    a.first = first, a.second = second;
-    if (std::find(kept.begin(), kept.end(), a) == kept.end()) kept.push_back(a);
-  }
-  assembly.annotations = std::move(kept);
-  for (Assembly::DroppedJoint& d : assembly.dropped_joints) d.first = unit(d.first), d.second = unit(d.second);
-  std::vector<std::string> targets;
-  for (const std::string& t : assembly.targets)
-    if (std::find(targets.begin(), targets.end(), unit(t)) == targets.end()) targets.push_back(unit(t));
-  assembly.targets = std::move(targets);
-  std::vector<std::pair<std::string, std::string>> touching;
-  for (const auto& [a, b] : assembly.touching_before_clearance)
-    if (unit(a) != unit(b) && std::find(touching.begin(), touching.end(), std::pair(unit(a), unit(b))) == touching.end())
-      touching.emplace_back(unit(a), unit(b));
-  assembly.touching_before_clearance = std::move(touching);
-  for (Assembly::Subassembly& s : assembly.step_subassemblies) {
-    std::vector<std::string> parts;
-    for (const std::string& p : s.parts)
-      if (std::find(parts.begin(), parts.end(), unit(p)) == parts.end()) parts.push_back(unit(p));
-    s.parts = std::move(parts);
-  }
 }
 
 // A screw whose thread the joints put in one part that overlaps another too passes through a
@@ -137,27 +103,48 @@ bool pins_in_board(Assembly& assembly, const Overlap& o, const Reporter& report)
   return false;
 }
 
-}  // namespace
-
-size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
+// The overlaps no joint explains, once the joints read here (a screw through a hole, a clip, pins
+// in a board) are stated as annotations.
+std::vector<Overlap> unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
   CheckOptions check;
   check.contacts = false;
   check.within_parts = false;
   check.report = report;
   check.memo = memo;
   const AssemblyCheck checked = check_assembly(assembly, check);
-  UnionFind groups(assembly.parts.size());
-  std::vector<const Overlap*> unexplained;
+  std::vector<Overlap> out;
   for (const Overlap& o : checked.overlaps) {
     if (o.intended) continue;
     if (passes_through(assembly, o, report) || clips_onto(assembly, o, report) || pins_in_board(assembly, o, report)) continue;
-    unexplained.push_back(&o), groups.join(o.first, o.second);
+    out.push_back(o);
   }
+  return out;
+}
+
+}  // namespace
+
+size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
+  const std::vector<Overlap> unexplained = unexplained_overlaps(assembly, report, memo);
+  for (const Overlap& o : unexplained) {
+    const std::string &a = assembly.parts[o.first].name, &b = assembly.parts[o.second].name;
+    assembly.annotations.push_back({"pass", a, b, 0, std::nullopt});
+    assembly.passing_overlaps.push_back({a, b, o.measure});
+    report.message("overlaps", "interpenetrating with no joint to explain it: '" + a + "' and '" + b + "' (" +
+                                   volume_text(o.measure, assembly) + " at " + o.where +
+                                   "): read as passing through each other (neither blocks the other)");
+  }
+  return unexplained.size();
+}
+
+size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
+  const std::vector<Overlap> overlaps = unexplained_overlaps(assembly, report, memo);
+  UnionFind groups(assembly.parts.size());
+  std::vector<const Overlap*> unexplained;
+  for (const Overlap& o : overlaps) unexplained.push_back(&o), groups.join(o.first, o.second);
   if (unexplained.empty()) return 0;
   std::map<size_t, std::vector<size_t>> members;  // root -> part indices, ascending
   for (size_t p = 0; p < assembly.parts.size(); ++p) members[groups.find(p)].push_back(p);
-  std::map<std::string, std::string> renamed;
-  std::vector<bool> merged_away(assembly.parts.size(), false);
+  std::vector<PartGroup> groups_to_merge;
   std::vector<Assembly::OverlapUnit> units;
   for (const auto& [root, parts] : members) {
     if (parts.size() < 2) continue;
@@ -178,44 +165,20 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
                  "' (" + volume_text(o->measure, assembly) + " at " + o->where + ")";
     }
     if (count > 4) pairs += ", ...";
-    Part whole;
-    whole.name = unit.name;
-    whole.line = assembly.parts[parts.front()].line;
-    whole.convex_pieces = true;
-    for (size_t p : parts) {
-      const Part& part = assembly.parts[p];
-      whole.solids.insert(whole.solids.end(), part.placed_solids.begin(), part.placed_solids.end());
-      whole.polygons.insert(whole.polygons.end(), part.placed_polygons.begin(), part.placed_polygons.end());
-      whole.cylinders.insert(whole.cylinders.end(), part.cylinders.begin(), part.cylinders.end());
-      whole.fixed = whole.fixed || part.fixed;
-      whole.convex_pieces = whole.convex_pieces && part.convex_pieces;
-      if (whole.tool.empty()) {
-        whole.tool = part.tool;
-      } else if (!part.tool.empty() && part.tool != whole.tool) {
-        report.message("overlaps", "the unit '" + unit.name + "' takes the tool '" + whole.tool + "' of its first part, not '" +
-                                       part.tool + "' of '" + part.name + "'");
-      }
-    }
-    whole.placed_solids = whole.solids;
-    whole.placed_polygons = whole.polygons;
     report.message("overlaps", "interpenetrating with no joint to explain it: " + pairs + ". Planned as one unit '" + unit.name +
                                    "' (its parts leave together); state a joint, leave a part out (`exclude: NAME`) or refuse "
                                    "(`overlaps: refuse`)");
-    for (size_t p : parts) renamed[assembly.parts[p].name] = unit.name;
-    for (size_t k = 1; k < parts.size(); ++k) merged_away[parts[k]] = true;
-    assembly.parts[parts.front()] = std::move(whole);
+    groups_to_merge.push_back({unit.name, parts});
     units.push_back(std::move(unit));
   }
-  std::vector<Part> kept;
-  for (size_t p = 0; p < assembly.parts.size(); ++p)
-    if (!merged_away[p]) kept.push_back(std::move(assembly.parts[p]));
-  assembly.parts = std::move(kept);
-  rename_references(assembly, renamed, report);
+  merge_part_groups(assembly, groups_to_merge, report);
   assembly.overlap_units.insert(assembly.overlap_units.end(), units.begin(), units.end());
   return units.size();
 }
 
 std::string unit_of(const Assembly& assembly, const std::string& part) {
+  for (const Assembly::SeatedInsert& s : assembly.seated_inserts)  // its host, or the host's unit (renamed along)
+    if (s.insert == part) return s.host;
   for (const Assembly::OverlapUnit& u : assembly.overlap_units)
     if (std::find(u.parts.begin(), u.parts.end(), part) != u.parts.end()) return u.name;
   return part;

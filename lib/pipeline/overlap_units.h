@@ -23,6 +23,13 @@ class OverlapMemo;
 // Assembly::overlap_units. Reports each unit (stage "overlaps"). Returns how many units.
 size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo);
 
+// The last reading, where the units leave no plan (a bare STEP input's fallback, tools/
+// plan_command.cpp): each unexplained pair gets a "pass" annotation (model/assembly.h): neither
+// blocks the other in any direction (two alternatives overlaid; a part drawn into another, as the
+// Stealthburner bowden module's cable cover is into both plates, that no motion frees). Recorded
+// in Assembly::passing_overlaps and reported (stage "overlaps"). Returns how many pairs.
+size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo);
+
 // The unit a part name went into, or the name itself.
 std::string unit_of(const Assembly& assembly, const std::string& part);
 

@@ -16,6 +16,7 @@
 #include "model/check_topology.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/overlap_units.h"
+#include "pipeline/seated_inserts.h"
 #include "pipeline/base_stage.h"
 #include "pipeline/joint_stage.h"
 #include "pipeline/stage_timer.h"
@@ -154,7 +155,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   if (!infer && !assembly.dropped_joints.empty())
     throw_input_error(options.path, assembly.dropped_joints.front().line,
                       "drop_joints leaves out inferred joints, and none are inferred: add `joints: inferred`");
-  if (infer) add_inferred_joints(assembly, options.path, report, options.overlap_memo.get());
+  if (infer) add_inferred_joints(assembly, options.path, report, options.overlap_memo.get(), options.inserts_stay);
   require_joined_annotations(assembly, options.path);
   std::optional<Rational> clearance = options.clearance;
   if (!clearance && assembly.clearance) {
@@ -202,9 +203,14 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
                                    format_rational(*options.contact_gap) + " count as in contact" +
                                    (clearance ? " (" + std::to_string(added) + " beyond those that touched before the clearance)" : ""));
   }
-  if (options.overlaps_as_units) {  // last: after the joints explained some and the clearance absorbed the slivers
+  if (options.inserts_stay) {  // after the clearance (the insert's own overlaps were classified), before the units
+    StageTimer timer(report, "inserts");
+    seat_inserts(assembly, report);
+  }
+  if (options.overlaps_as_units || options.overlaps_pass) {  // last: after the joints explained some and the clearance absorbed the slivers
     StageTimer timer(report, "overlaps");
-    merge_unexplained_overlaps(assembly, report, options.overlap_memo.get());
+    if (options.overlaps_pass) let_unexplained_overlaps_pass(assembly, report, options.overlap_memo.get());
+    else merge_unexplained_overlaps(assembly, report, options.overlap_memo.get());
   }
   return assembly;
 }

@@ -88,10 +88,14 @@ std::vector<OverlapClass> overlap_classes(const Assembly& a, const AssemblyCheck
   };
   for (const Overlap& o : check.overlaps)
     if (const Annotation* an = o.intended ? joint_between(a.parts[o.first].name, a.parts[o.second].name) : nullptr)
-      out.push_back({a.parts[o.first].name, a.parts[o.second].name, "joint", an->kind + " [" + an->first + ", " + an->second + "]", o.measure});
+      out.push_back({a.parts[o.first].name, a.parts[o.second].name, an->kind == "pass" ? "unexplained" : "joint",
+                     an->kind == "pass" ? "read as passing through each other" : an->kind + " [" + an->first + ", " + an->second + "]",
+                     o.measure});
   for (const Assembly::OverlapUnit& u : a.overlap_units)
     for (const Assembly::OverlapPair& p : u.pairs)
       out.push_back({p.first, p.second, "unexplained", "planned as one unit '" + u.name + "'", p.volume});
+  for (const Assembly::SeatedInsert& i : a.seated_inserts)
+    if (i.overlap > 0) out.push_back({i.insert, i.host, "joint", "insert seated in '" + i.host + "': stays in it", i.overlap});
   for (const Assembly::OverlapPair& p : a.overlaps_before_clearance) {
     const std::string x = unit_of(a, p.first), y = unit_of(a, p.second);
     if (x == y) continue;  // inside a unit: listed with it (or absorbed there)
@@ -223,8 +227,11 @@ void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSum
               << " contact" << measure << " at " << c.where << "\n";
   }
   for (const Annotation& an : a.annotations)
-    cout << "  annotation: " << an.first << " " << an.kind << (an.kind == "clip" ? " on " : " into ") << an.second
-              << (an.kind == "clip" ? " (its spring: it comes off first, what it holds stays until then)" : "")
+    cout << "  annotation: " << an.first << " " << (an.kind == "pass" ? "passes through" : an.kind)
+              << (an.kind == "clip" ? " on " : an.kind == "pass" ? " " : " into ") << an.second
+              << (an.kind == "clip"   ? " (its spring: it comes off first, what it holds stays until then)"
+                  : an.kind == "pass" ? " (an unexplained overlap read as modelling: neither blocks the other)"
+                                      : "")
               << (an.axis ? (an.kind == "fit" ? ", slides out along " : ", unscrews along ") + direction_text(*an.axis) : "") << "\n";
   for (const Overlap& o : check.overlaps)
     if (o.intended)

@@ -33,10 +33,22 @@ nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& res
     if (how.default_time_limit) taken["time_limit"] = {std::to_string(static_cast<int>(*how.default_time_limit))};
     if (!how.default_params.empty()) taken["params"] = how.default_params;
     if (how.subassembly_fallback) taken["subassemblies"] = {"1"};
+    if (how.overlap_fallback) taken["overlaps"] = {"pass"};
     input["defaults"] = taken;
   }
   out["input"] = input;
   if (on.assembly && !on.assembly->overlap_units.empty()) out["units"] = overlap_units_json(*on.assembly);
+  if (on.assembly && !on.assembly->passing_overlaps.empty()) {
+    nlohmann::json passing = nlohmann::json::array();
+    for (const Assembly::OverlapPair& p : on.assembly->passing_overlaps)
+      passing.push_back({{"parts", {p.first, p.second}}, {"overlap_volume", to_double(p.volume)}, {"overlap_volume_exact", format_rational(p.volume)}});
+    out["passing_overlaps"] = passing;
+  }
+  if (on.assembly && !on.assembly->seated_inserts.empty()) {
+    nlohmann::json seated = nlohmann::json::array();
+    for (const Assembly::SeatedInsert& i : on.assembly->seated_inserts) seated.push_back({{"insert", i.insert}, {"host", i.host}});
+    out["inserts_seated"] = seated;
+  }
   out["solver"] = how.solver;
   out["objective"] = objective_name(problem.objective().kind);
   if (!how.note.empty()) out["note"] = how.note;
@@ -58,6 +70,16 @@ void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveR
       out << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
           << on.assembly->units << "^" << on.assembly->dimension << " with no joint to explain it)\n";
     }
+  if (on.assembly)
+    for (const Assembly::OverlapPair& p : on.assembly->passing_overlaps) {
+      char volume[32];
+      std::snprintf(volume, sizeof volume, "%.3g", to_double(p.volume));
+      out << "  " << p.first << " and " << p.second << " pass through each other (they interpenetrate by " << volume << " "
+          << on.assembly->units << "^" << on.assembly->dimension << " with no joint to explain it)\n";
+    }
+  if (on.assembly)
+    for (const Assembly::SeatedInsert& i : on.assembly->seated_inserts)
+      out << "  insert " << i.insert << " stays in " << i.host << " (not taken out)\n";
   if (!result.plan && !how.note.empty()) out << "  " << how.note << "\n";
 }
 

@@ -28,6 +28,7 @@ struct PlanProvenance {
   std::optional<double> default_time_limit;  // seconds, where a default budget was taken
   std::vector<std::string> default_params;   // "name=1", a default solver parameter each
   bool subassembly_fallback = false;         // planned again with subassembly steps, after a proof
+  bool overlap_fallback = false;             // planned again with unexplained overlaps passing, after a proof
   std::string solver;
   std::string note;  // a solver outside its method, for people (empty: none)
 };

@@ -16,9 +16,13 @@ std::vector<std::string> keys(const std::vector<InputDefault>& defaults) {
 TEST(InputDefaults, ABareStepFileGetsTheSetAndNothingElseDoes) {
   auto none = [](const std::string&) { return false; };
   EXPECT_EQ(keys(bare_step_defaults("x/Model.STEP", none, true)),
-            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps"}));
-  EXPECT_EQ(keys(bare_step_defaults("model.stp", none, false)), (std::vector<std::string>{"joints", "repair", "clearance", "directions", "overlaps"}))
+            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps", "inserts"}));
+  EXPECT_EQ(keys(bare_step_defaults("model.stp", none, false)),
+            (std::vector<std::string>{"joints", "repair", "clearance", "directions", "overlaps", "inserts"}))
       << "no base where nothing is planned";
+  EXPECT_EQ(keys(bare_step_defaults("model.stp", [](const std::string& k) { return k == "inserts"; }, true)),
+            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps"}))
+      << "`inserts` given takes charge of itself only";
   for (const char* other : {"assembly.yaml", "meshes/", "precedence.yaml", "model.step.yaml"})
     EXPECT_TRUE(bare_step_defaults(other, none, true).empty()) << other << " states its own settings";
   for (const std::string& key : bare_step_default_keys())
@@ -36,6 +40,7 @@ TEST(InputDefaults, AppliedThroughTheOptionSchema) {
   EXPECT_EQ(o.table.directions, DirectionSet::cad_and_cube);
   EXPECT_TRUE(o.problem.auto_base);
   EXPECT_TRUE(o.input.overlaps_as_units);
+  EXPECT_TRUE(o.input.inserts_stay);
   EXPECT_NE(describe_input_defaults(bare_step_defaults("m.step", [](const std::string&) { return false; }, true)).find("`strict`"),
             std::string::npos);
 }

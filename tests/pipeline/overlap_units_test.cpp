@@ -191,5 +191,57 @@ TEST(OverlapUnits, ThePipelinePlansWithTheUnitWhereItRefusedBefore) {
   certify_solution(loaded, exact);
 }
 
+// A cover x drawn into the fixed frame f (seated: it leaves only along +y) and into the block y
+// (an unexplained overlap). As one unit with y, it leaves f only along +y, where the lid g holds
+// y: no plan (proven). Read as passing through each other, x lifts off along +y and y slides out
+// along +x; the plan is certified on the geometry with the reading applied.
+TEST(OverlapUnits, WhereTheUnitsLeaveNoPlanTheOverlapsReadAsPassingThroughDo) {
+  PipelineOptions o;
+  o.input.path = test::write_file("cover.yaml", R"(units: mm
+parts:
+  - {name: f, box: [[0, 0, 0], [10, 10, 10]]}
+  - {name: y, box: [[10, 0, 0], [20, 10, 10]]}
+  - {name: x, box: [[-5, 8, 0], [15, 12, 10]]}
+  - {name: g, box: [[15, 10, 0], [25, 12, 10]]}
+annotations:
+  - {fit: [x, f], axis: [0, 1, 0]}
+)");
+  o.table.directions = DirectionSet::axes;
+  o.problem.objective.kind = ObjectiveKind::removals;
+  o.problem.fixed = {"f", "g"};
+  o.input.overlaps_as_units = true;
+  const LoadedProblem units = load_problem(o);
+  EXPECT_EQ(units.problem->part_names(), (std::vector<std::string>{"f", "y+x", "g"}));
+  const SolveResult none = solve_and_validate("exact", {}, *units.problem, {});
+  EXPECT_FALSE(none.plan);
+  EXPECT_TRUE(none.stats.proven_optimal);
+  certify_solution(units, none);
+
+  o.input.overlaps_as_units = false;
+  o.input.overlaps_pass = true;
+  const LoadedProblem passing = load_problem(o);
+  EXPECT_EQ(passing.problem->part_names(), (std::vector<std::string>{"f", "y", "x", "g"}));
+  ASSERT_EQ(passing.assembly->passing_overlaps.size(), 1u);
+  EXPECT_EQ(passing.assembly->passing_overlaps[0].volume, 5 * 2 * 10) << "exact";
+  for (size_t c = 0; c < passing.table->cell_count(); ++c)
+    for (Scope scope : {Scope::global, Scope::local}) {
+      EXPECT_FALSE(passing.table->blocks(2, 1, c, scope)) << "x never blocks y, cell " << c;
+      EXPECT_FALSE(passing.table->blocks(1, 2, c, scope)) << "y never blocks x, cell " << c;
+      EXPECT_TRUE(passing.table->blocks(0, 2, c, scope) == (passing.table->cells()[c].representative != Vec3{0, 1, 0}))
+          << "the frame holds x but along its fit's axis, cell " << c;
+    }
+  const SolveResult plan = solve_and_validate("exact", {}, *passing.problem, {});
+  ASSERT_TRUE(plan.plan);
+  ASSERT_EQ(plan.plan->steps.size(), 2u);
+  for (const PlanStep& s : plan.plan->steps) {
+    const std::string& part = passing.problem->part_names()[s.part];
+    const Vec3 along = passing.table->cells()[s.cell].representative;
+    EXPECT_EQ(along, part == "x" ? (Vec3{0, 1, 0}) : (Vec3{1, 0, 0})) << part;
+  }
+  certify_solution(passing, plan);
+  o.input.overlaps_pass = false;  // refused, as by default
+  EXPECT_NE(input_error_of([&] { load_problem(o); }).find("overlapping part pair"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace apart

@@ -183,7 +183,7 @@ def test_a_bare_step_file_takes_the_defaults_for_one_unless_strict():
     step = str(DATA / "step-multi-file/assembly.step")
     messages = []
     loaded = apart.load_problem(step, on_message=lambda stage, text: messages.append((stage, text)))
-    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps"]
+    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps", "inserts"]
     # The library names options by their keys; Python spells them as its keyword arguments.
     assert any(stage == "defaults" and "strict=True" in text and "--" not in text for stage, text in messages)
     assert apart.solve(loaded["problem"], "exact").sequence == ["pin-1"]

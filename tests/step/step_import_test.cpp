@@ -470,6 +470,24 @@ TEST(StepJoints, AHeatSetInsertLeavesItsBodyAlongTheHolesAxisWithHeat) {
   EXPECT_NE(test::input_error_of([&] { load_problem(plain); }).find("overlapping part pair"), std::string::npos);
 }
 
+// Left in its body (`inserts: stay`, the bare STEP default): the B-rep's fit seats it, the body
+// holds its solid, and only the body is left to plan. A bearing is no insert: still pressed out.
+TEST(StepJoints, AHeatSetInsertSeatedByTheBrepStaysInItsBody) {
+  PipelineOptions o = pressed_in_options("printed body", "M3 heat set insert", 1.5);
+  o.input.inserts_stay = true;
+  const LoadedProblem loaded = load_problem(o);
+  ASSERT_EQ(loaded.assembly->parts.size(), 1u);
+  EXPECT_EQ(loaded.assembly->parts[0].name, "printed body-1");
+  EXPECT_EQ(loaded.assembly->parts[0].placed_solids.size(), 2u);
+  ASSERT_EQ(loaded.assembly->seated_inserts.size(), 1u);
+  EXPECT_NE(loaded.assembly->seated_inserts[0].evidence.find("the B-rep seats it in 'printed body-1'"), std::string::npos)
+      << loaded.assembly->seated_inserts[0].evidence;
+  EXPECT_TRUE(loaded.assembly->annotations.empty()) << "the fit is inside the body now";
+  PipelineOptions bearing = pressed_in_options("housing", "bearing", 1.0);
+  bearing.input.inserts_stay = true;
+  EXPECT_EQ(load_problem(bearing).assembly->parts.size(), 2u);
+}
+
 // The same geometry as a bearing pressed into a housing: a press fit, confirmed by the exact
 // check's overlap, with the tool 'press'.
 TEST(StepJoints, ABearingPressedIntoItsHousingLeavesAlongTheBoreWithAPress) {

@@ -181,7 +181,7 @@ if(APART_WITH_STEP)
   # Issue 35: a bare STEP input takes the defaults for one (the block, and the plan JSON's
   # input.defaults: here the block is kept as the base); --strict and any of the set's options
   # turn them off (both parts then leave).
-  add_test(NAME cli.plan.bare_step_defaults COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/bare-step'; mkdir -p \"$d\"; s='${DATA}/step-multi-file/assembly.step'; '${APART_BIN}' plan --json \"$s\" > \"$d/bare.json\" 2> \"$d/bare.err\"; grep -q '^defaults: defaults for a STEP input: joints inferred' \"$d/bare.err\"; '${APART_BIN}' plan --json --strict \"$s\" > \"$d/strict.json\" 2> \"$d/strict.err\"; ! grep -q '^defaults:' \"$d/strict.err\"; '${APART_BIN}' plan --json --axes \"$s\" > \"$d/axes.json\" 2>/dev/null; '${PYTHON3}' -c 'import json, sys\nb, s, a = (json.load(open(sys.argv[1] + f)) for f in (\"/bare.json\", \"/strict.json\", \"/axes.json\"))\nassert b[\"input\"][\"defaults\"] == {\"joints\": [\"inferred\"], \"base\": [\"auto\"], \"repair\": [\"all\"], \"clearance\": [\"0\"], \"directions\": [\"cad+cube\"], \"overlaps\": [\"units\"], \"time_limit\": [\"15\"], \"params\": [\"tool_bound=1\", \"travel_bound=1\", \"dominance=1\"]}, b[\"input\"]\nassert b[\"fixed\"] == [\"block-1\"] and [x[\"part\"] for x in b[\"plan\"][\"steps\"]] == [\"pin-1\"], b\nfor x in (s, a): assert \"defaults\" not in x[\"input\"] and len(x[\"plan\"][\"steps\"]) == 2, x' \"$d\"")
+  add_test(NAME cli.plan.bare_step_defaults COMMAND bash -c "set -e; d='${CMAKE_CURRENT_BINARY_DIR}/bare-step'; mkdir -p \"$d\"; s='${DATA}/step-multi-file/assembly.step'; '${APART_BIN}' plan --json \"$s\" > \"$d/bare.json\" 2> \"$d/bare.err\"; grep -q '^defaults: defaults for a STEP input: joints inferred' \"$d/bare.err\"; '${APART_BIN}' plan --json --strict \"$s\" > \"$d/strict.json\" 2> \"$d/strict.err\"; ! grep -q '^defaults:' \"$d/strict.err\"; '${APART_BIN}' plan --json --axes \"$s\" > \"$d/axes.json\" 2>/dev/null; '${PYTHON3}' -c 'import json, sys\nb, s, a = (json.load(open(sys.argv[1] + f)) for f in (\"/bare.json\", \"/strict.json\", \"/axes.json\"))\nassert b[\"input\"][\"defaults\"] == {\"joints\": [\"inferred\"], \"base\": [\"auto\"], \"repair\": [\"all\"], \"clearance\": [\"0\"], \"directions\": [\"cad+cube\"], \"overlaps\": [\"units\"], \"inserts\": [\"stay\"], \"time_limit\": [\"15\"], \"params\": [\"tool_bound=1\", \"travel_bound=1\", \"dominance=1\"]}, b[\"input\"]\nassert b[\"fixed\"] == [\"block-1\"] and [x[\"part\"] for x in b[\"plan\"][\"steps\"]] == [\"pin-1\"], b\nfor x in (s, a): assert \"defaults\" not in x[\"input\"] and len(x[\"plan\"][\"steps\"]) == 2, x' \"$d\"")
   # Issue 34: fuzz_step found a file on which OpenCASCADE's translation segfaults (a LINE's vector
   # names no DIRECTION); the translation runs in a child first, and the file is refused.
   add_test(NAME cli.bad.step_crashes_opencascade COMMAND bash ${EXPECT} 2 "OpenCASCADE crashed translating this STEP file \\(Segmentation fault\\)"
@@ -195,6 +195,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_bare COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_bare.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/realcad-bare)
   set_tests_properties(cli.plan.realcad_bare PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.realcad_bowden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_bowden.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/realcad-bowden)
+  set_tests_properties(cli.plan.realcad_bowden PROPERTIES TIMEOUT 300)
   add_test(NAME cli.bad.step_part_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step_part_files.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/step-part-files)
   set_tests_properties(cli.bad.step_part_files PROPERTIES TIMEOUT 300)

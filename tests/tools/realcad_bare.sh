@@ -12,8 +12,9 @@
 #   (a clip joint: they come off first); the heater block, the nozzle and the thermistor in it
 #   interlock and leave the heatsink only together, along the nozzle's axis (+y in this model): no
 #   plan of single parts exists (proven), so the defaults plan again with subassembly steps, as a
-#   hot end is swapped whole; each insert leaves (heated out) after the screw in it; the heatsink
-#   and the mount (touching into each other by 0.004 mm^3) are one unit, kept; proven optimal.
+#   hot end is swapped whole; the two threaded inserts stay in the mount (a mechanic leaves them;
+#   the screws in them come out first); the heatsink and the mount (touching into each other by
+#   0.004 mm^3) are one unit, kept; proven optimal.
 # usage: realcad_bare.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 scratch=$3
@@ -54,8 +55,10 @@ at = {s["part"]: i for i, s in enumerate(steps)}
 group = [s for s in steps if len(s["moving"]) > 1]
 assert len(group) == 1 and sorted(group[0]["moving"]) == ["2_nozzle-1", "3_riscaldatore-1", "4_termistore-1", "5_clips-1"], steps
 assert group[0]["motion"] == "(0, 1, 0)", group[0]
-assert at["M3x25 BHCS-1"] < at["M3 Threaded Insert-2"] and at["M3x25 BHCS-2"] < at["M3 Threaded Insert-1"], list(at)
-assert all(s["tool"] == "heat" for s in steps if "Insert" in s["part"]), steps
+assert sorted(at) == ["M3x25 BHCS-1", "M3x25 BHCS-2", group[0]["part"]] and at[group[0]["part"]] == 2, list(at)
+assert sorted(i["insert"] for i in h["inserts_seated"]) == ["M3 Threaded Insert-1", "M3 Threaded Insert-2"], h["inserts_seated"]
+assert all(i["host"] == "1_dissipatore-1+Hotend_Mount_Bambu_X1C-1" for i in h["inserts_seated"]), h["inserts_seated"]
+assert h["input"]["defaults"]["inserts"] == ["stay"], h["input"]["defaults"]
 assert h["fixed"] == ["1_dissipatore-1+Hotend_Mount_Bambu_X1C-1"] and h["stats"]["proven_optimal"], (h["fixed"], h["stats"])
 assert h["input"]["defaults"]["subassemblies"] == ["1"], h["input"]["defaults"]
 print("Hotend mount: the hot end (clips, heater block, nozzle, thermistor) leaves whole along +y; proven optimal:", [s["part"] for s in steps])
