@@ -4,6 +4,7 @@
 #include "pipeline/overlap_units.h"
 
 #include "geometry/check_assembly.h"
+#include "geometry/joints.h"
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -241,6 +242,24 @@ annotations:
   certify_solution(passing, plan);
   o.input.overlaps_pass = false;  // refused, as by default
   EXPECT_NE(input_error_of([&] { load_problem(o); }).find("overlapping part pair"), std::string::npos);
+}
+
+// A unit is no fastener, whatever its members are named: inspect infers the joints again on the
+// assembly as planned, and a unit "M3 screw+block" must not read as a screw with no partner.
+TEST(OverlapUnits, AUnitIsNoFastenerWhateverItsMembersAreNamed) {
+  Assembly a = parse_assembly(R"(units: mm
+parts:
+  - {name: M3 screw, box: [[0, 0, 0], [2, 2, 10]]}
+  - {name: block, box: [[1, 1, 1], [5, 5, 5]]}
+  - {name: plate, box: [[20, 0, 0], [30, 10, 2]]}
+)", "unit-screw.yaml");
+  ASSERT_EQ(merge_unexplained_overlaps(a, {}, nullptr), 1u);
+  ASSERT_EQ(a.parts[0].name, "M3 screw+block");
+  CheckOptions check;
+  check.contacts = false;
+  const JointInference joints = infer_joints(a, check_assembly(a, check));
+  EXPECT_TRUE(joints.joints.empty());
+  EXPECT_TRUE(joints.unpaired.empty()) << joints.unpaired.front();
 }
 
 }  // namespace
