@@ -131,16 +131,10 @@ int run(const Options& o) {
   // passing through the other instead, said: the bowden module's cable cover is drawn into both
   // plates, so as a unit with the front plate it can leave neither way.
   const bool overlaps_given = std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "overlaps"; });
-  const bool overlap_fallback = !defaults.empty() && !overlaps_given && !result.plan && result.stats.proven_optimal &&
-                                loaded.assembly && !loaded.assembly->overlap_units.empty();
+  const bool may_pass = !defaults.empty() && !overlaps_given && !result.plan && result.stats.proven_optimal;
+  if (may_pass) certify_solution(loaded, result);  // the proof the fallback rests on, checked before it is left
+  const bool overlap_fallback = may_pass && pass_overlaps_after_proof(loaded, result, pipeline, report);
   if (overlap_fallback) {
-    report.message("defaults", "no plan with the unexplained overlaps as units (proven): planned again with each pair read as "
-                               "passing through the other (neither blocks the other; as --overlaps pass; --overlaps units keeps the units)");
-    certify_solution(loaded, result);  // the proof that made the fallback, checked before it is left
-    PipelineOptions passing = pipeline;
-    passing.input.overlaps_as_units = false;
-    passing.input.overlaps_pass = true;
-    loaded = load_problem(passing, "", report);
     result = solve_and_validate(*info, params, *loaded.problem, options);
     subassembly_fallback = subassemblies_after_proof();
   }

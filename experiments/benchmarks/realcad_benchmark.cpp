@@ -74,7 +74,8 @@ void inspect_step(benchmark::State& state, const Case& c) {
 // `apart plan FILE.step` with no options (issue 35): the defaults for a STEP input, bnb with its
 // bounds beyond the paper and the default time limit, as the command line takes them. Counters: the
 // plan's steps (-1: none), proven (optimal or infeasible), the units of unexplained overlaps,
-// whether subassembly steps were allowed after a proof that single parts do not come apart. The
+// whether subassembly steps were allowed after a proof that single parts do not come apart, and
+// whether the unexplained overlaps were read as passing through after a proof with units. The
 // issue's target: each under 20 s.
 void bare_step(benchmark::State& state, const std::string& file) {
   for (auto _ : state) {
@@ -92,11 +93,19 @@ void bare_step(benchmark::State& state, const std::string& file) {
     const bool subassemblies = allow_subassemblies_after_proof(*loaded.problem, r);  // as apart plan does
     if (subassemblies) r = solve_and_validate("bnb", params, *loaded.problem, solve);
     certify_solution(loaded, r);
+    const size_t units = loaded.assembly->overlap_units.size();
+    const bool passing = pass_overlaps_after_proof(loaded, r, o);
+    if (passing) {
+      r = solve_and_validate("bnb", params, *loaded.problem, solve);
+      if (allow_subassemblies_after_proof(*loaded.problem, r)) r = solve_and_validate("bnb", params, *loaded.problem, solve);
+      certify_solution(loaded, r);
+    }
+    state.counters["passing"] = passing ? 1 : 0;
     state.counters["subassemblies"] = subassemblies ? 1 : 0;
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;
-    state.counters["units"] = static_cast<double>(loaded.assembly->overlap_units.size());
+    state.counters["units"] = static_cast<double>(units);
     state.counters["table_s"] = loaded.table_seconds;
   }
 }

@@ -68,7 +68,7 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
     table.set_cell(c, graph.data());
     projections[c].reset();  // its pairs are in the table now
   }
-  apply_annotations(table, assembly);
+  if (options.annotations) apply_annotations(table, assembly);
   return table;
 }
 

@@ -14,6 +14,7 @@ struct MeshTableOptions {
   // filter and GMP everywhere, the engine as it was; the same table, for tests and benchmarks).
   bool small_integers = true;
   double memory_limit_bytes = 0;  // refuse (LimitError) a larger table before allocating it; 0: none
+  bool annotations = true;        // off: the geometry's blocking alone (blocking/table_merge.h merges it first)
 };
 
 struct MeshTableStats {
@@ -23,7 +24,7 @@ struct MeshTableStats {
   double seconds = 0;
 };
 
-// One cell per direction (dimension 0). Annotations applied.
+// One cell per direction (dimension 0). Annotations applied (unless options.annotations is off).
 BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>& directions,
                                const MeshTableOptions& options = {}, MeshTableStats* stats = nullptr);
 

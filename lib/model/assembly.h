@@ -127,6 +127,7 @@ struct Assembly {
   struct OverlapPair {
     std::string first, second;
     Rational volume;
+    std::string where;  // near where, for people (may be empty)
     friend bool operator==(const OverlapPair&, const OverlapPair&) = default;
   };
   struct OverlapUnit {

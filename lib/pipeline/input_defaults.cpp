@@ -76,4 +76,14 @@ bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result
   return true;
 }
 
+bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
+                               const Reporter& report) {
+  if (result.plan || !result.stats.proven_optimal || !loaded.passing || !loaded.assembly || loaded.assembly->overlap_units.empty())
+    return false;
+  report.message("defaults", "no plan with the unexplained overlaps as units (proven): planned again with each pair read as passing "
+                             "through the other (neither blocks the other; as `overlaps: pass`; `overlaps: units` keeps the units)");
+  loaded = passing_problem(loaded, options, report);
+  return true;
+}
+
 }  // namespace apart

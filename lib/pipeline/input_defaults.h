@@ -10,6 +10,7 @@
 #pragma once
 
 #include "pipeline/options.h"
+#include "pipeline/pipeline.h"
 #include "planning/plan.h"
 #include "planning/problem.h"
 
@@ -56,6 +57,13 @@ std::vector<std::string> bare_step_solver_params(const std::string& solver);
 // (plan again: the Bambu hotend's heater block, nozzle and thermistor leave its heatsink only
 // together, as a mechanic takes the hot end out whole). False, and nothing changed, otherwise.
 bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result);
+
+// After a bare STEP input's search proved that no plan exists with the units of unexplained
+// overlaps: `loaded` becomes its passing reading (pipeline.h, passing_problem: each such pair read
+// as passing through the other, from the same engine run), to plan again. False, and nothing
+// changed, where there is no proof, no unit, or no passing reading.
+bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
+                               const Reporter& report = {});
 
 // Half of the chord error, rounded up to two significant digits (0.051417 -> 0.026).
 Rational clearance_for_chord_error(double chord_error);

@@ -53,6 +53,7 @@ struct InputOptions {
   // a "pass" annotation each). What a bare STEP input's plan falls back to where the units leave
   // no plan (tools/plan_command.cpp).
   bool overlaps_pass = false;
+  bool say_passing = true;  // off: the passing pairs are not reported one by one (load_problem reads them as units then)
   // Inserts (named so, seated by an inferred or stated fit) stay in their host instead of being
   // planned out (pipeline/seated_inserts.h). The default for a bare STEP input.
   bool inserts_stay = false;

@@ -123,24 +123,27 @@ std::vector<Overlap> unexplained_overlaps(Assembly& assembly, const Reporter& re
 
 }  // namespace
 
-size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
+size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo, bool say_each) {
   const std::vector<Overlap> unexplained = unexplained_overlaps(assembly, report, memo);
   for (const Overlap& o : unexplained) {
     const std::string &a = assembly.parts[o.first].name, &b = assembly.parts[o.second].name;
     assembly.annotations.push_back({"pass", a, b, 0, std::nullopt});
-    assembly.passing_overlaps.push_back({a, b, o.measure});
-    report.message("overlaps", "interpenetrating with no joint to explain it: '" + a + "' and '" + b + "' (" +
-                                   volume_text(o.measure, assembly) + " at " + o.where +
-                                   "): read as passing through each other (neither blocks the other)");
+    assembly.passing_overlaps.push_back({a, b, o.measure, o.where});
+    if (say_each)
+      report.message("overlaps", "interpenetrating with no joint to explain it: '" + a + "' and '" + b + "' (" +
+                                     volume_text(o.measure, assembly) + " at " + o.where +
+                                     "): read as passing through each other (neither blocks the other)");
   }
   return unexplained.size();
 }
 
-size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
-  const std::vector<Overlap> overlaps = unexplained_overlaps(assembly, report, memo);
+size_t passing_overlaps_into_units(Assembly& assembly, const Reporter& report) {
+  const std::vector<Assembly::OverlapPair> unexplained = std::move(assembly.passing_overlaps);
+  assembly.passing_overlaps.clear();
+  std::erase_if(assembly.annotations, [](const Annotation& a) { return a.kind == "pass"; });
   UnionFind groups(assembly.parts.size());
-  std::vector<const Overlap*> unexplained;
-  for (const Overlap& o : overlaps) unexplained.push_back(&o), groups.join(o.first, o.second);
+  auto index = [&](const std::string& name) { return *assembly.find(name); };
+  for (const Assembly::OverlapPair& o : unexplained) groups.join(index(o.first), index(o.second));
   if (unexplained.empty()) return 0;
   std::map<size_t, std::vector<size_t>> members;  // root -> part indices, ascending
   for (size_t p = 0; p < assembly.parts.size(); ++p) members[groups.find(p)].push_back(p);
@@ -156,13 +159,13 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
     while (assembly.find(unit.name)) unit.name += "'";  // a part of that name already: never two of one name
     std::string pairs;
     size_t listed = 0, count = 0;
-    for (const Overlap* o : unexplained) {
-      if (groups.find(o->first) != root) continue;
-      unit.pairs.push_back({assembly.parts[o->first].name, assembly.parts[o->second].name, o->measure});
+    for (const Assembly::OverlapPair& o : unexplained) {
+      if (groups.find(index(o.first)) != root) continue;
+      unit.pairs.push_back({o.first, o.second, o.volume, o.where});
       ++count;
       if (listed++ < 4)
-        pairs += (pairs.empty() ? "" : ", ") + std::string("'") + assembly.parts[o->first].name + "' and '" + assembly.parts[o->second].name +
-                 "' (" + volume_text(o->measure, assembly) + " at " + o->where + ")";
+        pairs += (pairs.empty() ? "" : ", ") + std::string("'") + o.first + "' and '" + o.second + "' (" + volume_text(o.volume, assembly) +
+                 " at " + o.where + ")";
     }
     if (count > 4) pairs += ", ...";
     report.message("overlaps", "interpenetrating with no joint to explain it: " + pairs + ". Planned as one unit '" + unit.name +
@@ -174,6 +177,11 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
   merge_part_groups(assembly, groups_to_merge, report);
   assembly.overlap_units.insert(assembly.overlap_units.end(), units.begin(), units.end());
   return units.size();
+}
+
+size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, OverlapMemo* memo) {
+  let_unexplained_overlaps_pass(assembly, report, memo, false);
+  return passing_overlaps_into_units(assembly, report);
 }
 
 std::string unit_of(const Assembly& assembly, const std::string& part) {

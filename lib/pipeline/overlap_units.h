@@ -28,7 +28,13 @@ size_t merge_unexplained_overlaps(Assembly& assembly, const Reporter& report, Ov
 // blocks the other in any direction (two alternatives overlaid; a part drawn into another, as the
 // Stealthburner bowden module's cable cover is into both plates, that no motion frees). Recorded
 // in Assembly::passing_overlaps and reported (stage "overlaps"). Returns how many pairs.
-size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo);
+size_t let_unexplained_overlaps_pass(Assembly& assembly, const Reporter& report, OverlapMemo* memo, bool say_each = true);
+
+// The passing reading turned into units: the "pass" annotations go, and each connected group of
+// the passing pairs is merged as merge_unexplained_overlaps would (which is exactly this after
+// let_unexplained_overlaps_pass). What lets load_problem build one geometric table for both
+// readings (blocking/table_merge.h). Returns how many units.
+size_t passing_overlaps_into_units(Assembly& assembly, const Reporter& report);
 
 // The unit a part name went into, or the name itself.
 std::string unit_of(const Assembly& assembly, const std::string& part);

@@ -16,6 +16,8 @@
 #include "model/check_topology.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/overlap_units.h"
+#include "blocking/table_merge.h"
+#include "blocking/table_annotations.h"
 #include "pipeline/seated_inserts.h"
 #include "pipeline/base_stage.h"
 #include "pipeline/joint_stage.h"
@@ -209,7 +211,7 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
   }
   if (options.overlaps_as_units || options.overlaps_pass) {  // last: after the joints explained some and the clearance absorbed the slivers
     StageTimer timer(report, "overlaps");
-    if (options.overlaps_pass) let_unexplained_overlaps_pass(assembly, report, options.overlap_memo.get());
+    if (options.overlaps_pass) let_unexplained_overlaps_pass(assembly, report, options.overlap_memo.get(), options.say_passing);
     else merge_unexplained_overlaps(assembly, report, options.overlap_memo.get());
   }
   return assembly;
@@ -273,7 +275,7 @@ void require_no_overlaps(const Assembly& assembly, const std::string& where, con
 }  // namespace
 
 BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const std::string& where, const Reporter& report,
-                          Engine* engine_used, OverlapMemo* memo) {
+                          Engine* engine_used, OverlapMemo* memo, bool annotations) {
   // The engines refuse unsound solids themselves (require_sound_solids); overlaps the cone engine
   // refuses itself, the mesh engine after the exact check (require_no_overlaps).
   std::vector<Vec3> directions = table_directions(assembly, o, where);
@@ -291,6 +293,7 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   MeshTableOptions mesh;
   mesh.report = report;
   mesh.memory_limit_bytes = limit;
+  mesh.annotations = annotations;
   ConeTableOptions cones;
   cones.memory_limit_bytes = limit;
   cones.report = report;
@@ -340,6 +343,16 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   if (!input_with_contacts.overlap_memo) input_with_contacts.overlap_memo = std::make_shared<OverlapMemo>();
   if (input.contact_gap && !options.problem.connected)
     throw_input_error(named, 0, "a contact gap applies to connected states: give `connected` as well");
+  // Units on the mesh engine: the passing reading is loaded, and the units made from it, so that
+  // one engine run gives both tables (the units' rows merged, blocking/table_merge.h): the plan's
+  // fallback to the passing reading costs no second run.
+  const bool shared = input.overlaps_as_units && !input.overlaps_pass && options.table.engine != Engine::cones &&
+                      options.table.directions != DirectionSet::continuous && !options.table.two_step;
+  if (shared) {
+    input_with_contacts.overlaps_as_units = false;
+    input_with_contacts.overlaps_pass = true;
+    input_with_contacts.say_passing = false;
+  }
   Assembly assembly = load_input(input_with_contacts, report);
   const size_t stated = assembly.annotations.size();
   for (const auto& [screw, part] : options.threaded) {
@@ -350,12 +363,39 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
   }
   // After the clearance, which moved each solid's faces in by up to its value.
   require_joined_annotations(assembly, named, stated, 2 * assembly.clearance.value_or(Rational(0)));
+  std::optional<Assembly> passing;
+  if (shared) {
+    passing = assembly;
+    passing_overlaps_into_units(assembly, report);
+  }
   ProblemOptions problem_options = options.problem;
   name_units_in(assembly, problem_options, report);
   choose_base(assembly, problem_options, report);
   auto start = std::chrono::steady_clock::now();
-  out.table = std::make_shared<const BlockingTable>(
-      build_table(assembly, options.table, input.path, report, &out.engine, input_with_contacts.overlap_memo.get()));
+  if (passing && !assembly.overlap_units.empty()) {
+    BlockingTable geometric =
+        build_table(*passing, options.table, input.path, report, &out.engine, input_with_contacts.overlap_memo.get(), false);
+    auto passing_table = std::make_shared<BlockingTable>(geometric);
+    apply_annotations(*passing_table, *passing);
+    std::vector<std::vector<size_t>> groups;  // the units' parts, each as the passing reading's parts
+    std::vector<std::string> names;
+    for (const Part& p : assembly.parts) {
+      names.push_back(p.name);
+      const auto unit = std::find_if(assembly.overlap_units.begin(), assembly.overlap_units.end(),
+                                     [&](const Assembly::OverlapUnit& u) { return u.name == p.name; });
+      std::vector<size_t> members;
+      for (const std::string& member : unit == assembly.overlap_units.end() ? std::vector<std::string>{p.name} : unit->parts)
+        members.push_back(*passing->find(member));
+      groups.push_back(std::move(members));
+    }
+    BlockingTable units = merge_table_parts(geometric, groups, names);
+    apply_annotations(units, assembly);
+    out.table = std::make_shared<const BlockingTable>(std::move(units));
+    out.passing = std::make_shared<const PassingReading>(PassingReading{std::move(*passing), std::move(passing_table)});
+  } else {
+    out.table = std::make_shared<const BlockingTable>(
+        build_table(assembly, options.table, input.path, report, &out.engine, input_with_contacts.overlap_memo.get()));
+  }
   out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
     out.problem.emplace(make_problem(assembly, out.table, problem_options));
@@ -365,6 +405,20 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
     throw_input_error(where, 0, e.what());
   }
   out.assembly = std::move(assembly);
+  return out;
+}
+
+LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions& options, const Reporter& report) {
+  if (!loaded.passing) throw std::logic_error("passing_problem: this problem was loaded without a passing reading");
+  LoadedProblem out;
+  out.source = loaded.source;
+  out.assembly = loaded.passing->assembly;
+  out.table = loaded.passing->table;
+  out.engine = loaded.engine;
+  out.table_seconds = loaded.table_seconds;
+  ProblemOptions problem_options = options.problem;
+  choose_base(*out.assembly, problem_options, report);
+  out.problem.emplace(make_problem(*out.assembly, out.table, problem_options));
   return out;
 }
 

@@ -44,8 +44,19 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
 // The blocking table: continuous cells (cone engine) when no direction set is given, else the
 // asked (or automatic) engine; two-step moves added on request. `where` names the input in errors.
 // `memo`: the overlap volumes the input's checks found (the mesh engine's overlap check reuses them).
+// `annotations` off: the mesh engine's geometry alone (blocking/table_merge.h merges it first).
 BlockingTable build_table(const Assembly& assembly, const TableOptions& options, const std::string& where,
-                          const Reporter& report = {}, Engine* engine_used = nullptr, OverlapMemo* memo = nullptr);
+                          const Reporter& report = {}, Engine* engine_used = nullptr, OverlapMemo* memo = nullptr,
+                          bool annotations = true);
+
+// The passing reading of a problem loaded with units on the mesh engine (InputOptions::
+// overlaps_pass on the same input): its assembly and table, the table from the same engine run
+// as the units' (blocking/table_merge.h merges that run's rows into the units'). What `apart
+// plan` falls back to where the units leave no plan, at no second engine run.
+struct PassingReading {
+  Assembly assembly;
+  std::shared_ptr<const BlockingTable> table;
+};
 
 struct LoadedProblem {
   std::string source;                         // the input's path (or generator)
@@ -54,7 +65,13 @@ struct LoadedProblem {
   std::optional<Problem> problem;
   double table_seconds = 0;                   // building the table
   Engine engine = Engine::automatic;          // the engine that built it (automatic: none, a precedence input)
+  std::shared_ptr<const PassingReading> passing;  // units on the mesh engine only; else none
 };
+
+// The problem of a loaded problem's passing reading (its base chosen again, said): the same
+// options, a LoadedProblem of its own (without a passing reading). Throws std::logic_error where
+// `loaded` has none.
+LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions& options, const Reporter& report = {});
 
 // A solver's plan on a loaded problem, certified by the mesh engine where the table is the cone
 // engine's (pipeline/plan_check.h, certify_plan); a proof that no plan exists, by the greedy pass

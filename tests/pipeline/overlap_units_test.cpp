@@ -262,5 +262,39 @@ parts:
   EXPECT_TRUE(joints.unpaired.empty()) << joints.unpaired.front();
 }
 
+// With units on the mesh engine the table comes from one run on the passing reading, its rows
+// merged (blocking/table_merge.h): it must be the table the engine builds on the units
+// themselves, cell by cell, both scopes; and the passing reading's table the one it builds there.
+TEST(OverlapUnits, TheUnitsTableFromThePassingReadingsRunIsTheUnitsOwn) {
+  for (const char* text : {kFive, R"(units: mm
+parts:
+  - {name: f, box: [[0, 0, 0], [10, 10, 10]]}
+  - {name: y, box: [[10, 0, 0], [20, 10, 10]]}
+  - {name: x, box: [[-5, 8, 0], [15, 12, 10]]}
+  - {name: g, box: [[15, 10, 0], [25, 12, 10]]}
+  - {name: z, box: [[18, 2, 2], [22, 4, 4]]}
+annotations:
+  - {fit: [x, f], axis: [0, 1, 0]}
+  - {threaded: [z, y], axis: [1, 0, 0]}
+)"}) {
+    PipelineOptions o;
+    o.input.path = test::write_file("merged.yaml", text);
+    o.input.overlaps_as_units = true;
+    for (DirectionSet set : {DirectionSet::axes, DirectionSet::cube}) {
+      o.table.directions = set;
+      const LoadedProblem loaded = load_problem(o);
+      ASSERT_TRUE(loaded.passing) << "units on the mesh engine keep the passing reading";
+      ASSERT_FALSE(loaded.assembly->overlap_units.empty());
+      const BlockingTable own = build_table(*loaded.assembly, o.table, "merged.yaml");
+      EXPECT_TRUE(*loaded.table == own) << "the merged rows are the units' own table";
+      const BlockingTable passing = build_table(loaded.passing->assembly, o.table, "merged.yaml");
+      EXPECT_TRUE(*loaded.passing->table == passing);
+      EXPECT_FALSE(loaded.passing->assembly.passing_overlaps.empty());
+      const LoadedProblem again = passing_problem(loaded, o);
+      EXPECT_EQ(again.problem->part_count(), loaded.passing->assembly.parts.size());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace apart
