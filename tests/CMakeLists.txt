@@ -32,6 +32,7 @@ set(APART_TEST_SOURCES
   geometry/visibility_test.cpp
   blocking/annotations_test.cpp
   blocking/blocking_table_test.cpp
+  blocking/table_merge_test.cpp
   blocking/direction_cells_test.cpp
   blocking/direction_index_test.cpp
   blocking/boundary_cells_test.cpp
