@@ -417,6 +417,16 @@ LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions
   out.engine = loaded.engine;
   out.table_seconds = loaded.table_seconds;
   ProblemOptions problem_options = options.problem;
+  for (std::vector<std::string>* names : {&problem_options.fixed, &problem_options.targets, &problem_options.fasteners}) {
+    std::vector<std::string> members;  // a unit named by its joined name means its parts now
+    for (const std::string& name : *names) {
+      const auto unit = std::find_if(loaded.assembly->overlap_units.begin(), loaded.assembly->overlap_units.end(),
+                                     [&](const Assembly::OverlapUnit& u) { return u.name == name; });
+      if (unit == loaded.assembly->overlap_units.end()) members.push_back(name);
+      else members.insert(members.end(), unit->parts.begin(), unit->parts.end());
+    }
+    *names = std::move(members);
+  }
   choose_base(*out.assembly, problem_options, report);
   out.problem.emplace(make_problem(*out.assembly, out.table, problem_options));
   return out;

@@ -69,8 +69,8 @@ struct LoadedProblem {
 };
 
 // The problem of a loaded problem's passing reading (its base chosen again, said): the same
-// options, a LoadedProblem of its own (without a passing reading). Throws std::logic_error where
-// `loaded` has none.
+// options (a unit named in fixed, targets or fasteners means its parts), a LoadedProblem of its
+// own (without a passing reading). Throws std::logic_error where `loaded` has none.
 LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions& options, const Reporter& report = {});
 
 // A solver's plan on a loaded problem, certified by the mesh engine where the table is the cone

@@ -292,6 +292,10 @@ annotations:
       EXPECT_FALSE(loaded.passing->assembly.passing_overlaps.empty());
       const LoadedProblem again = passing_problem(loaded, o);
       EXPECT_EQ(again.problem->part_count(), loaded.passing->assembly.parts.size());
+      PipelineOptions fixing = o;
+      fixing.problem.fixed = {loaded.assembly->overlap_units[0].name};
+      const LoadedProblem fixed = passing_problem(loaded, fixing);
+      EXPECT_EQ(fixed.problem->fixed().count(), loaded.assembly->overlap_units[0].parts.size()) << "the unit's name: its parts";
     }
   }
 }
