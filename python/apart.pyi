@@ -92,7 +92,7 @@ def ndbg(assembly: Assembly, **options: Option) -> Dict[str, Any]:
 def problem(assembly: Assembly, table: BlockingTable, **options: Option) -> Problem:
     """A Problem with the planning options (objective, targets, fixed, tools, ...)."""
 def load_problem(path: str, on_message: OnMessage = None, **options: Option) -> Dict[str, Any]:
-    """Load, check, build the table and the Problem: {'problem', 'table', 'assembly', 'defaults', 'units', 'table_seconds'}."""
+    """Load, check, build the table and the Problem: {'problem', 'table', 'assembly', 'defaults', 'units', 'passing', 'table_seconds'}."""
 def options() -> List[Dict[str, str]]:
     """Every option: its config key (the keyword), flag and help."""
 def solvers() -> List[Dict[str, Any]]:

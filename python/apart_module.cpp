@@ -364,11 +364,23 @@ PYBIND11_MODULE(apart, m) {
     Reporter report = python_reporter(on_message);
     if (!defaults.empty()) report.message("defaults", describe_input_defaults(defaults));
     LoadedProblem loaded;
+    std::optional<LoadedProblem> passing;  // the passing reading of the units (pipeline.h), quietly
     {
       py::gil_scoped_release release;
       loaded = load_problem(o, "", report);
+      if (loaded.passing && loaded.assembly && !loaded.assembly->overlap_units.empty()) passing = passing_problem(loaded, o);
     }
     py::dict out;
+    if (passing) {  // what `apart plan` falls back to where the units leave no plan: recorded so
+      PlanProvenance read = how;
+      if (!defaults.empty()) read.overlap_fallback = true;
+      for (auto& [key, values] : read.given)
+        if (key == "overlaps") values = {"pass"};
+      auto held = std::make_shared<const Assembly>(std::move(*passing->assembly));
+      out["passing"] = PyProblem{passing->table, std::make_shared<Problem>(std::move(*passing->problem)), held, true, passing->source, read};
+    } else {
+      out["passing"] = py::none();
+    }
     std::shared_ptr<Assembly> assembly = loaded.assembly ? std::make_shared<Assembly>(std::move(*loaded.assembly)) : nullptr;
     out["assembly"] = assembly ? py::cast(assembly) : py::none();
     out["table"] = std::const_pointer_cast<BlockingTable>(loaded.table);
@@ -385,10 +397,12 @@ PYBIND11_MODULE(apart, m) {
     out["units"] = units;
     return out;
   }, py::arg("path"), py::arg("on_message") = py::none(),
-     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults', 'units'}; keyword options as in an "
-     "experiment config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions, overlaps) "
-     "unless strict=True or one of those is given; 'units': parts that interpenetrate with no joint to explain it, planned "
-     "as one (overlaps='units'), each {'name', 'parts', 'overlap_volume' (exact, a string)}");
+     "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults', 'units', 'passing'}; keyword options "
+     "as in an experiment config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions, "
+     "overlaps, inserts) unless strict=True or one of those is given; 'units': parts that interpenetrate with no joint to "
+     "explain it, planned as one (overlaps='units'), each {'name', 'parts', 'overlap_volume' (exact, a string)}; 'passing': "
+     "with units on the mesh engine, the Problem with each such pair read as passing through the other instead (what "
+     "`apart plan` plans where the units leave no plan), else None");
 
   m.def("options", [] {
     py::list out;

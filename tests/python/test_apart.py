@@ -204,6 +204,21 @@ def test_parts_that_interpenetrate_with_no_joint_are_planned_as_one_unit(tmp_pat
     assert apart.solve(loaded["problem"], "exact").sequence == ["a+b"]
 
 
+def test_where_the_units_leave_no_plan_the_passing_reading_has_one(tmp_path):
+    # A cover x seated in the frame f (leaves along +y only) and drawn into the block y: as a unit
+    # with y it can leave neither way (g holds y from above); read as passing through, x lifts off
+    # along +y and y slides out along +x: what `apart plan` falls back to.
+    cover = tmp_path / "cover.yaml"
+    cover.write_text("units: mm\nparts:\n  - {name: f, box: [[0,0,0],[10,10,10]]}\n  - {name: y, box: [[10,0,0],[20,10,10]]}\n"
+                     "  - {name: x, box: [[-5,8,0],[15,12,10]]}\n  - {name: g, box: [[15,10,0],[25,12,10]]}\n"
+                     "annotations:\n  - {fit: [x, f], axis: [0, 1, 0]}\n")
+    loaded = apart.load_problem(str(cover), directions="axes", overlaps="units", fixed=["f", "g"], objective="removals")
+    assert [u["name"] for u in loaded["units"]] == ["y+x"]
+    assert apart.solve(loaded["problem"], "exact").sequence == []
+    assert sorted(apart.solve(loaded["passing"], "exact").sequence) == ["x", "y"]
+    assert apart.load_problem(str(cover), directions="axes", fixed=["f", "g"], overlaps="pass")["passing"] is None
+
+
 def test_ndbg_is_the_report_the_command_line_prints():
     """apart.ndbg returns what `apart ndbg --json` prints (one report, built by the library)."""
     import json
