@@ -221,10 +221,7 @@ JointInference infer_joints(const Assembly& assembly, const AssemblyCheck& check
   });
   std::vector<FastenerRole> role(n);
   for (size_t p = 0; p < n; ++p)  // a unit of overlapping parts is no fastener, whatever its members' names
-    role[p] = std::any_of(assembly.overlap_units.begin(), assembly.overlap_units.end(),
-                          [&](const Assembly::OverlapUnit& u) { return u.name == assembly.parts[p].name; })
-                  ? FastenerRole::none
-                  : fastener_role(assembly.parts[p].name);
+    role[p] = assembly.unit_named(assembly.parts[p].name) ? FastenerRole::none : fastener_role(assembly.parts[p].name);
   auto name = [&](size_t p) { return "'" + assembly.parts[p].name + "'"; };
   // Each part's overlaps, largest first (exact volumes; ties by name for a fixed order).
   std::vector<std::vector<std::pair<Rational, size_t>>> overlaps(n);

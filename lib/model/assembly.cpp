@@ -18,6 +18,12 @@ std::optional<size_t> Assembly::find(const std::string& part_name) const {
   return std::nullopt;
 }
 
+const Assembly::OverlapUnit* Assembly::unit_named(const std::string& part_name) const {
+  for (const OverlapUnit& u : overlap_units)
+    if (u.name == part_name) return &u;
+  return nullptr;
+}
+
 void exclude_parts(Assembly& assembly, const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     auto index = assembly.find(name);

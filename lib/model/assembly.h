@@ -162,6 +162,7 @@ struct Assembly {
   std::vector<OverlapPair> overlaps_before_clearance;
 
   std::optional<size_t> find(const std::string& part_name) const;
+  const OverlapUnit* unit_named(const std::string& part_name) const;  // the unit that part is, or null
 };
 
 // Removes the named parts (and annotations naming them): the documented way to set aside a

@@ -381,10 +381,9 @@ LoadedProblem load_problem(const PipelineOptions& options, const std::string& wh
     std::vector<std::string> names;
     for (const Part& p : assembly.parts) {
       names.push_back(p.name);
-      const auto unit = std::find_if(assembly.overlap_units.begin(), assembly.overlap_units.end(),
-                                     [&](const Assembly::OverlapUnit& u) { return u.name == p.name; });
+      const Assembly::OverlapUnit* unit = assembly.unit_named(p.name);
       std::vector<size_t> members;
-      for (const std::string& member : unit == assembly.overlap_units.end() ? std::vector<std::string>{p.name} : unit->parts)
+      for (const std::string& member : unit ? unit->parts : std::vector<std::string>{p.name})
         members.push_back(*passing->find(member));
       groups.push_back(std::move(members));
     }
@@ -420,10 +419,8 @@ LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions
   for (std::vector<std::string>* names : {&problem_options.fixed, &problem_options.targets, &problem_options.fasteners}) {
     std::vector<std::string> members;  // a unit named by its joined name means its parts now
     for (const std::string& name : *names) {
-      const auto unit = std::find_if(loaded.assembly->overlap_units.begin(), loaded.assembly->overlap_units.end(),
-                                     [&](const Assembly::OverlapUnit& u) { return u.name == name; });
-      if (unit == loaded.assembly->overlap_units.end()) members.push_back(name);
-      else members.insert(members.end(), unit->parts.begin(), unit->parts.end());
+      if (const Assembly::OverlapUnit* unit = loaded.assembly->unit_named(name)) members.insert(members.end(), unit->parts.begin(), unit->parts.end());
+      else members.push_back(name);
     }
     *names = std::move(members);
   }

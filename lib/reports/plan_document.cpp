@@ -61,22 +61,21 @@ void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveR
       << problem.part_count() << " parts, " << on.table->cell_count()
       << (on.table->continuous() ? " direction cells" : " directions") << "\n\n";
   print_plan(out, problem, result);
+  auto interpenetrating = [&](const Rational& volume) {  // of an unexplained overlap, for people
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", to_double(volume));
+    return std::string(" (they interpenetrate by ") + text + " " + on.assembly->units + "^" + std::to_string(on.assembly->dimension) +
+           " with no joint to explain it)";
+  };
   if (on.assembly)
     for (const Assembly::OverlapUnit& u : on.assembly->overlap_units) {
       std::string parts;
       for (const std::string& p : u.parts) parts += (parts.empty() ? "" : ", ") + p;
-      char volume[32];
-      std::snprintf(volume, sizeof volume, "%.3g", to_double(u.volume()));
-      out << "  unit " << u.name << ": " << parts << " leave together (they interpenetrate by " << volume << " "
-          << on.assembly->units << "^" << on.assembly->dimension << " with no joint to explain it)\n";
+      out << "  unit " << u.name << ": " << parts << " leave together" << interpenetrating(u.volume()) << "\n";
     }
   if (on.assembly)
-    for (const Assembly::OverlapPair& p : on.assembly->passing_overlaps) {
-      char volume[32];
-      std::snprintf(volume, sizeof volume, "%.3g", to_double(p.volume));
-      out << "  " << p.first << " and " << p.second << " pass through each other (they interpenetrate by " << volume << " "
-          << on.assembly->units << "^" << on.assembly->dimension << " with no joint to explain it)\n";
-    }
+    for (const Assembly::OverlapPair& p : on.assembly->passing_overlaps)
+      out << "  " << p.first << " and " << p.second << " pass through each other" << interpenetrating(p.volume) << "\n";
   if (on.assembly)
     for (const Assembly::SeatedInsert& i : on.assembly->seated_inserts)
       out << "  insert " << i.insert << " stays in " << i.host << " (not taken out)\n";
