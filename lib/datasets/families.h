@@ -1,5 +1,6 @@
 // Generated assembly families whose size can be scaled, for benchmarks and experiments. Every
-// part is made of axis-aligned boxes given as convex pieces, all contacts exact.
+// part is made of axis-aligned boxes given as convex pieces, all contacts exact, except the
+// stick maze's pegs and the tessellated cylinders.
 #pragma once
 
 #include "model/assembly.h"
@@ -49,5 +50,12 @@ enum class PegFit { tight_integer, loose_decimal };
 Assembly stick_maze(int peg_sides, bool interlocked, PegFit fit = PegFit::tight_integer);
 // The index of the loose stick, x_y2_z1.
 size_t stick_maze_loose_stick();
+
+// n tessellated cylinders as a CAD export gives them (issue 36's eight cylinders): regular
+// `sides`-gon prisms of radius 5 and corners rounded to six decimals, each a triangle mesh
+// (4 sides - 4 triangles), not declared convex. `row`: standing 12 apart along x (2 between
+// neighbours), 20 high, touching nothing; `stack`: coaxial, 10 high each, each on the one below.
+enum class CylinderLayout { row, stack };
+Assembly cylinders(int n, int sides, CylinderLayout layout);
 
 }  // namespace apart::datasets

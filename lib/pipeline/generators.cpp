@@ -18,6 +18,7 @@ const std::map<std::string, std::map<std::string, std::string>>& families() {
   // family -> parameter -> default
   static const std::map<std::string, std::map<std::string, std::string>> all = {
       {"cube_grid", {{"k", "3"}}},
+      {"cylinders", {{"n", "8"}, {"sides", "25"}, {"layout", "row"}}},
       {"plate_stack", {{"n", "2"}}},
       {"bolted_plates", {{"plates", "3"}, {"bolts", "8"}}},
       {"woodpile", {{"n", "6"}, {"length", "6"}}},
@@ -104,6 +105,12 @@ std::string generator_name(const GeneratorConfig& g) {
 Assembly generate_assembly(const GeneratorConfig& g, const std::string& where) {
   Values v(g, where);
   if (g.family == "cube_grid") return datasets::cube_grid(static_cast<int>(v.integer("k", 1, 47)));
+  if (g.family == "cylinders") {
+    Assembly a = datasets::cylinders(static_cast<int>(v.integer("n", 1, 200)), static_cast<int>(v.integer("sides", 3, 400)),
+                                     v.choice("layout", {"row", "stack"}) == "row" ? datasets::CylinderLayout::row : datasets::CylinderLayout::stack);
+    a.source = generator_name(g);
+    return a;
+  }
   if (g.family == "plate_stack") return datasets::plate_stack(static_cast<int>(v.integer("n", 1, 12)));
   if (g.family == "bolted_plates")
     return datasets::bolted_plates(static_cast<int>(v.integer("plates", 1, 200)), static_cast<int>(v.integer("bolts", 1, 32)));

@@ -60,5 +60,30 @@ TEST(LogCabin, EighteenSticksOf126Boxes) {
   EXPECT_EQ(boxes, 126u);
 }
 
+// Tessellated cylinders, derived by hand. In the row, the first cylinder (radius 5, the next 12
+// along x, 20 high) meets the second along every direction d with d.x > 0 among the cube's: the
+// axis of the second passes within 12 / sqrt(2) < 10 of the line of motion, at a height shift
+// below 20. Nothing touches, so d.x <= 0 is free (17 directions). In the stack each cylinder rests
+// on the one below: the top one leaves along the closed upper half (17), sliding included.
+TEST(Cylinders, RowAndStackLeaveAsArgued) {
+  for (auto layout : {datasets::CylinderLayout::row, datasets::CylinderLayout::stack}) {
+    Assembly a = datasets::cylinders(4, 25, layout);
+    ASSERT_EQ(a.parts.size(), 4u);
+    EXPECT_EQ(a.parts[0].placed_solids[0].triangles.size(), 96u);
+    EXPECT_FALSE(a.parts[0].convex_pieces);
+    const AssemblyCheck check = check_assembly(a);
+    EXPECT_TRUE(check.overlaps.empty());
+    EXPECT_TRUE(check.valid()) << (check.findings.empty() ? "" : check.findings.front().describe());
+    const BlockingTable table = build_mesh_table(a, cube_directions(3));
+    const size_t part = layout == datasets::CylinderLayout::row ? 0 : 3;
+    const std::vector<size_t> free = table.removable(part, all_parts(4));
+    EXPECT_EQ(free.size(), 17u);
+    for (size_t c : free) {
+      const Vec3& d = table.cells()[c].representative;
+      EXPECT_TRUE(layout == datasets::CylinderLayout::row ? d.x <= 0 : d.z >= 0) << d;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace apart
