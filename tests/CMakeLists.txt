@@ -20,6 +20,7 @@ set(APART_TEST_SOURCES
   model/polygon_triangulation_test.cpp
   geometry/check_assembly_test.cpp
   geometry/box_pairs_test.cpp
+  geometry/cone_union_test.cpp
   geometry/overlap_test.cpp
   geometry/proximity_test.cpp
   geometry/joints_test.cpp

@@ -2,6 +2,7 @@
 #include "blocking/closed_union.h"
 
 #include "blocking/direction_cap.h"
+#include "geometry/cone_union.h"
 
 #include "core/integer_vector.h"
 #include "core/parallel.h"
@@ -177,14 +178,23 @@ namespace {
 // cone's coincident rim is tested on its own). The arc lies in a convex open cone when its ends
 // and a point inside it do: each half of it is a positive combination of its ends. (Cones inside
 // another of the pair the cone engine drops before: masked_cones.)
-RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input, bool closed) {
+RegionBoundary region_boundary(const std::vector<BlockingCone>& cones, size_t& input, bool closed, bool project_union) {
   RegionBoundary out;
+  if (closed && project_union) {
+    // The interior of a union of closed cones has no isolated free direction (its complement is
+    // closed and every point of it bounds the union): its boundary arcs are the whole region
+    // boundary (geometry/cone_union.h).
+    std::vector<std::vector<Vec3>> rays;
+    for (const BlockingCone& cone : cones)
+      if (!cone.normals.empty() && !cone.rays.empty()) rays.push_back(cone.rays), input += cone.normals.size();
+    out.arcs = union_boundary_arcs(rays);
+    return out;
+  }
   PairRegion region;
   region.closed = closed;
   std::vector<GreatArc> arcs;
   std::vector<size_t> owner;  // the cone of each arc
   std::vector<Cap> caps;
-  input = 0;
   for (const BlockingCone& cone : cones) {
     if (cone.normals.empty()) continue;
     std::vector<GreatArc> own = cone_boundary_arcs(cone.normals);
@@ -428,12 +438,13 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
          std::all_of(arrangement.vertices.begin(), arrangement.vertices.end(), [&](const auto& v) { return same(v.point); });
 }
 
-BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading) {
+BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading,
+                             bool project_unions) {
   BoundaryCells out;
   std::vector<RegionBoundary> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
   auto start = std::chrono::steady_clock::now();
-  parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p], p < closed_reading.size() && closed_reading[p]); });
+  parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p], p < closed_reading.size() && closed_reading[p], project_unions); });
   out.pairs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   start = std::chrono::steady_clock::now();
   // Both senses of every pair, each arc once: the reverse pair blocks on the antipodal region,

@@ -53,8 +53,11 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 // One entry per unordered part pair: the cones of the first part (obstacle) against the second
 // (moving); the reverse sense is implied. Cones without normals block nothing and are skipped.
 // `closed_reading`: per pair, whether its cones are flat patches' (blocking/closed_union.h), whose
-// region is the interior of the union of their closures.
-BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading = {});
+// region is the interior of the union of their closures. Such a pair's boundary is its union's
+// (geometry/cone_union.h: the cones need their rays) when `project_unions`; else the arrangement
+// of all its cones' rims, each cell's status tested, the reference the union is tested against.
+BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading = {},
+                             bool project_unions = true);
 
 // The arcs of the boundary of one open convex cone {d : n.d < 0 for all normals n}: per face the
 // arc of its circle where the other faces hold (n.d <= 0), a whole circle for a half-space.

@@ -428,7 +428,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         std::vector<std::array<double, 3>> corners;
         for (const Vec3& r : cones[k].rays) corners.push_back(unit(r));
         pair_caps.back().push_back(corners.empty() ? Cap{} : cap_around(corners));
-        cones[k].rays = {};
+        if (!from_patches || !options.project_patch_unions) cones[k].rays = {};  // a patch pair's union needs them
         pair_cones.back().push_back(std::move(cones[k]));
         ++st.kept_cones;
       }
@@ -455,7 +455,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     std::vector<char> closed_reading(pair_cones.size());
     for (size_t u = 0; u < pair_cones.size(); ++u) closed_reading[u] = pairs[2 * u].closed_reading;
-    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading);
+    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading, options.project_patch_unions);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;

@@ -294,6 +294,8 @@ TEST(ConeTable, BoundaryPatchesBlockAsConvexPiecesAndAsTheMeshEngine) {
     build_cone_table(a, {}, &stats, {.boundary_patches = true});
     patch_pairs += stats.patch_pairs;
     expect_same_blocking(a, {.boundary_patches = true}, {.boundary_patches = false}, "boundary patches against convex pieces");
+    expect_same_blocking(a, {.boundary_patches = true}, {.boundary_patches = true, .project_patch_unions = false},
+                         "the patches' unions joined on the cube's faces against their rims' arrangement");
     const std::vector<Vec3> cube = cube_directions(3);
     const BlockingTable from_patches = build_cone_table(a, cube, nullptr, {.boundary_patches = true});
     const BlockingTable meshes = build_mesh_table(a, cube);

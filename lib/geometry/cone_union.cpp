@@ -1,0 +1,124 @@
+#include "geometry/cone_union.h"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+
+#include <array>
+#include <iterator>
+#include <optional>
+#include <utility>
+
+namespace apart {
+namespace {
+
+using K = CGAL::Epeck;
+using Point2 = K::Point_2;
+using Polygon = CGAL::Polygon_2<K>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
+
+struct CubeFace {
+  int axis, sign, b, c;  // the plane x_axis = sign; (b, c) the other axes, in cyclic order
+};
+
+Rational coordinate(const Vec3& v, int axis) { return v[axis]; }
+
+// The clip of a pointed cone (rays in order) by the half-space h.x >= 0: the rays in order again
+// (Sutherland-Hodgman on rays; a crossing is the positive combination of its edge's ends on h's plane).
+std::vector<Vec3> clipped(const std::vector<Vec3>& rays, const Vec3& h) {
+  std::vector<Vec3> out;
+  const size_t n = rays.size();
+  std::vector<Rational> side(n);
+  for (size_t k = 0; k < n; ++k) side[k] = dot(h, rays[k]);
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 &p = rays[k], &q = rays[(k + 1) % n];
+    const Rational &sp = side[k], &sq = side[(k + 1) % n];
+    if (sp >= 0) out.push_back(p);
+    if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) out.push_back(primitive(abs(sp) * q + abs(sq) * p));  // h.x = 0, both weights positive
+  }
+  return out;
+}
+
+// The cone on face f's plane, clipped to the square [-2, 2]^2: a counter-clockwise convex polygon,
+// none where nothing of positive area is left.
+std::optional<Polygon> on_face(const std::vector<Vec3>& rays, const CubeFace& f) {
+  std::vector<Vec3> clip = rays;
+  for (int other : {f.b, f.c})
+    for (int sense : {-1, 1}) {
+      Vec3 h{0, 0, 0};
+      h[f.axis] = Rational(2 * f.sign), h[other] = Rational(sense);
+      clip = clipped(clip, h);
+      if (clip.size() < 3) return std::nullopt;
+    }
+  Polygon polygon;
+  for (const Vec3& r : clip) {
+    const Rational height = f.sign * coordinate(r, f.axis);  // > 0 inside the pyramid
+    polygon.push_back(Point2(K::FT(coordinate(r, f.b) / height), K::FT(coordinate(r, f.c) / height)));
+  }
+  const CGAL::Orientation turn = polygon.orientation();
+  if (turn == CGAL::COLLINEAR) return std::nullopt;
+  if (turn == CGAL::CLOCKWISE) polygon.reverse_orientation();
+  return polygon;
+}
+
+// The part of segment p-q inside the closed square [-1, 1]^2 (Liang-Barsky, exact).
+std::optional<std::pair<Vec2, Vec2>> in_unit_square(const Vec2& p, const Vec2& q) {
+  Rational from = 0, to = 1;
+  const Vec2 d{q.x - p.x, q.y - p.y};
+  auto bound = [&](const Rational& step, const Rational& room) {  // step * t <= room
+    if (step == 0) return room >= 0;
+    const Rational t = room / step;
+    if (step > 0) to = std::min(to, t);
+    else from = std::max(from, t);
+    return from <= to;
+  };
+  if (!bound(d.x, 1 - p.x) || !bound(-d.x, 1 + p.x) || !bound(d.y, 1 - p.y) || !bound(-d.y, 1 + p.y)) return std::nullopt;
+  if (from == to) return std::nullopt;  // a point
+  return std::pair<Vec2, Vec2>{{p.x + from * d.x, p.y + from * d.y}, {p.x + to * d.x, p.y + to * d.y}};
+}
+
+Vec3 direction_of(const Vec2& at, const CubeFace& f) {
+  Vec3 v;
+  v[f.axis] = Rational(f.sign), v[f.b] = at.x, v[f.c] = at.y;
+  return primitive(v);
+}
+
+}  // namespace
+
+std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones) {
+  std::vector<GreatArc> arcs;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      const CubeFace face{axis, sign, (axis + 1) % 3, (axis + 2) % 3};
+      std::vector<Polygon> polygons;
+      for (const std::vector<Vec3>& rays : cones)
+        if (std::optional<Polygon> p = on_face(rays, face)) polygons.push_back(std::move(*p));
+      if (polygons.empty()) continue;
+      CGAL::Polygon_set_2<K> joined;
+      joined.join(polygons.begin(), polygons.end());
+      std::vector<PolygonWithHoles> parts;
+      joined.polygons_with_holes(std::back_inserter(parts));
+      auto add_boundary = [&](const Polygon& boundary) {
+        for (auto e = boundary.edges_begin(); e != boundary.edges_end(); ++e) {
+          const Vec2 p{CGAL::exact(e->source().x()), CGAL::exact(e->source().y())};
+          const Vec2 q{CGAL::exact(e->target().x()), CGAL::exact(e->target().y())};
+          const std::optional<std::pair<Vec2, Vec2>> inside = in_unit_square(p, q);
+          if (!inside) continue;
+          const auto& [s, t] = *inside;
+          // On the square's side: the seam with the face of axis b (u = +-1) or c (v = +-1),
+          // whose directions belong to the lower axis.
+          const bool on_b_side = abs(s.x) == 1 && s.x == t.x, on_c_side = abs(s.y) == 1 && s.y == t.y;
+          if ((on_b_side && face.b < axis) || (on_c_side && face.c < axis)) continue;
+          const Vec3 source = direction_of(s, face), target = direction_of(t, face);
+          arcs.push_back({source, target, primitive(cross(source, target)), false});
+        }
+      };
+      for (const PolygonWithHoles& part : parts) {
+        add_boundary(part.outer_boundary());
+        for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) add_boundary(*hole);
+      }
+    }
+  return arcs;
+}
+
+}  // namespace apart

@@ -1,0 +1,31 @@
+// The boundary of a union of closed convex cones, exactly, in time that grows with the union's
+// boundary more than with the cones (issue 36).
+//
+// A part pair apart blocks in the interior of the union of its convolution patches' closed cones
+// (blocking/closed_union.h): thousands of narrow cones on a tessellated CAD pair whose union has a
+// few dozen boundary arcs (as1: 1,112 cones, 55 arcs). The arrangement of every cone's rim, each of
+// its cells tested against the cones, cost seconds a pair; here the union is built instead.
+//
+// Gnomonic projection: the directions whose largest coordinate (in magnitude) is axis a with sign
+// s, seen on the plane x_a = s, form a square; great circles become lines, a pointed convex cone a
+// convex polygon with rational corners (x_b / s x_a, x_c / s x_a). Per face of the cube, each cone
+// is clipped to the square enlarged twice (so every direction of the square has a whole
+// neighbourhood on that plane: the union's interior there is decided on one plane), the polygons
+// are joined (CGAL's Boolean set operations, regularised, on the exact kernel: divide and
+// conquer), and the joined boundary's segments within the square are the arcs. A segment on the
+// square's side shared with another face is taken by the face of the lower axis only.
+#pragma once
+
+#include "geometry/sphere_arrangement.h"
+
+#include <vector>
+
+namespace apart {
+
+// `cones`: each pointed (inside an open half-space) and given by its rays in order around it
+// (the corners of a triangle or a parallelogram off the origin, as the patch cones are). Cones
+// without interior are allowed and add nothing. The arcs of the boundary of the union's interior,
+// each a minor arc; no arc lies inside the union's interior.
+std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones);
+
+}  // namespace apart
