@@ -439,12 +439,15 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 }
 
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading,
-                             bool project_unions) {
+                             bool project_unions, const std::vector<std::optional<std::vector<GreatArc>>>& known) {
   BoundaryCells out;
   std::vector<RegionBoundary> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
   auto start = std::chrono::steady_clock::now();
-  parallel_for(pair_cones.size(), [&](size_t p) { kept[p] = region_boundary(pair_cones[p], input[p], p < closed_reading.size() && closed_reading[p], project_unions); });
+  parallel_for(pair_cones.size(), [&](size_t p) {
+    if (p < known.size() && known[p]) kept[p].arcs = *known[p], input[p] = known[p]->size();
+    else kept[p] = region_boundary(pair_cones[p], input[p], p < closed_reading.size() && closed_reading[p], project_unions);
+  });
   out.pairs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   start = std::chrono::steady_clock::now();
   // Both senses of every pair, each arc once: the reverse pair blocks on the antipodal region,

@@ -24,6 +24,7 @@
 #include "geometry/sphere_arrangement.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace apart {
@@ -56,8 +57,10 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 // region is the interior of the union of their closures. Such a pair's boundary is its union's
 // (geometry/cone_union.h: the cones need their rays) when `project_unions`; else the arrangement
 // of all its cones' rims, each cell's status tested, the reference the union is tested against.
+// `known`: per pair, where given, its region's boundary arcs already found (the cone engine joins
+// a patch pair's cones itself, geometry/cone_union.h).
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading = {},
-                             bool project_unions = true);
+                             bool project_unions = true, const std::vector<std::optional<std::vector<GreatArc>>>& known = {});
 
 // The arcs of the boundary of one open convex cone {d : n.d < 0 for all normals n}: per face the
 // arc of its circle where the other faces hold (n.d <= 0), a whole circle for a half-space.

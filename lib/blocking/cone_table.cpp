@@ -11,6 +11,7 @@
 #include "geometry/blocking_cone.h"
 #include "geometry/merge_convex_pieces.h"
 #include "geometry/convolution.h"
+#include "geometry/cone_union.h"
 #include "geometry/proximity.h"
 #include "model/check_topology.h"
 
@@ -178,8 +179,84 @@ std::optional<std::vector<Point>> patch_normals(const std::vector<Point>& rays, 
   return normals;
 }
 
+// A part's vertices as integers below 2^40 over one denominator below 2^40 (a clearance's
+// 10^-9 grid on a product of a metre: 2^37), for the 128-bit patch cones; denominator 0: none.
+constexpr int64_t kWideLimit = int64_t(1) << 40;
+IntegerPiece wide_integer_piece(const std::vector<Vec3>& vertices) {
+  mpz_class denominator = 1;
+  for (const Vec3& v : vertices)
+    for (int c = 0; c < 3; ++c) mpz_lcm(denominator.get_mpz_t(), denominator.get_mpz_t(), v[c].get_den_mpz_t());
+  IntegerPiece out;
+  if (denominator >= kWideLimit) return out;
+  for (const Vec3& v : vertices) {
+    std::array<int64_t, 3> p{};
+    for (int c = 0; c < 3; ++c) {
+      const mpz_class x = v[c].get_num() * (denominator / v[c].get_den());
+      if (abs(x) >= kWideLimit) return IntegerPiece{};
+      p[static_cast<size_t>(c)] = x.get_si();
+    }
+    out.points.push_back(p);
+  }
+  out.denominator = denominator.get_si();
+  return out;
+}
+
+Rational rational_of(__int128 x) {
+  const bool negative = x < 0;
+  const unsigned __int128 m = negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  mpz_class z = static_cast<unsigned long>(m >> 64);
+  z <<= 64;
+  z += static_cast<unsigned long>(static_cast<uint64_t>(m));
+  return Rational(negative ? mpz_class(-z) : z);
+}
+
+// The patch cone in 128-bit integers where both parts have 40-bit integer forms over a common
+// denominator below 2^40: rays below 2^41, normals (cross products) below 2^83, orientation
+// determinants below 3 * 2^124, all exact. None where the forms do not fit.
+std::optional<BlockingCone> wide_patch_cone(const std::array<std::pair<uint32_t, uint32_t>, 4>& corners, size_t count, const IntegerPiece& ow,
+                                            const IntegerPiece& mw) {
+  if (ow.denominator == 0 || mw.denominator == 0) return std::nullopt;
+  const __int128 common = static_cast<__int128>(ow.denominator / std::gcd(ow.denominator, mw.denominator)) * mw.denominator;
+  if (common >= kWideLimit) return std::nullopt;
+  using W = std::array<__int128, 3>;
+  std::vector<W> rays;
+  for (size_t k = 0; k < count; ++k) {
+    const auto &a = ow.points[corners[k].first], &b = mw.points[corners[k].second];
+    W r{};
+    for (size_t c = 0; c < 3; ++c) {
+      const __int128 x = a[c] * (common / ow.denominator), y = b[c] * (common / mw.denominator);
+      if (x >= kWideLimit || -x >= kWideLimit || y >= kWideLimit || -y >= kWideLimit) return std::nullopt;
+      r[c] = x - y;
+    }
+    rays.push_back(r);
+  }
+  auto cross_of = [](const W& u, const W& v) { return W{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]}; };
+  auto det_of = [&](const W& u, const W& v, const W& w) {
+    const W c = cross_of(v, w);
+    const __int128 x = u[0] * c[0] + u[1] * c[1] + u[2] * c[2];
+    return x < 0 ? -1 : x > 0 ? 1 : 0;
+  };
+  BlockingCone cone;
+  auto normals = patch_normals(rays, cross_of, det_of);
+  if (!normals) return cone;
+  auto exact = [](W v) {
+    auto gcd = [](__int128 a, __int128 b) {
+      while (b != 0) a %= b, std::swap(a, b);
+      return a;
+    };
+    __int128 g = 0;
+    for (__int128 c : v) g = gcd(g, c < 0 ? -c : c);
+    if (g > 1)
+      for (__int128& c : v) c /= g;
+    return Vec3{rational_of(v[0]), rational_of(v[1]), rational_of(v[2])};
+  };
+  for (const W& n : *normals) cone.normals.push_back(exact(n));
+  for (const W& r : rays) cone.rays.push_back(exact(r));
+  return cone;
+}
+
 BlockingCone patch_cone(const ConvolutionPatch& p, const PartBoundary& obstacle, const PartBoundary& moving, const IntegerPiece& oi,
-                        const IntegerPiece& mi) {
+                        const IntegerPiece& mi, const IntegerPiece& ow, const IntegerPiece& mw) {
   // Corner order: (a0 - b0, a1 - b0, a2 - b0), (a0 - b0, a0 - b1, a0 - b2) or the parallelogram's.
   std::array<std::pair<uint32_t, uint32_t>, 4> corners{};
   size_t count = 0;
@@ -231,6 +308,7 @@ BlockingCone patch_cone(const ConvolutionPatch& p, const PartBoundary& obstacle,
     for (const P& r : rays) cone.small_rays.push_back(reduce(r));
     return cone;
   }
+  if (std::optional<BlockingCone> wide = wide_patch_cone(corners, count, ow, mw)) return *wide;
   std::vector<Vec3> exact_rays;
   for (size_t k = 0; k < count; ++k) exact_rays.push_back(obstacle.vertices[corners[k].first] - moving.vertices[corners[k].second]);
   auto normals = patch_normals(exact_rays, [](const Vec3& u, const Vec3& v) { return cross(u, v); },
@@ -241,15 +319,29 @@ BlockingCone patch_cone(const ConvolutionPatch& p, const PartBoundary& obstacle,
   return cone;
 }
 
+// The closed cone of a triangle of directions (a patch union's, geometry/cone_union.h).
+BlockingCone triangle_cone(const std::array<Vec3, 3>& rays) {
+  BlockingCone cone;
+  const std::vector<Vec3> corners(rays.begin(), rays.end());
+  auto normals = patch_normals(corners, [](const Vec3& u, const Vec3& v) { return cross(u, v); },
+                               [](const Vec3& u, const Vec3& v, const Vec3& w) { return sgn(dot(u, cross(v, w))); });
+  if (!normals) return cone;
+  for (const Vec3& n : *normals) cone.normals.push_back(primitive(n));
+  cone.rays = corners;
+  return cone;
+}
+
 // The cones of a part pair apart, from its convolution patches (geometry/convolution.h), in
 // parallel. A patch whose corners lie in a plane through the origin spans a wedge without
 // interior: the pair's blocked set is the interior of the union of the patches' closed cones (the
 // directions of a regular closed set), which the full cones alone give; the wedge goes.
 std::vector<BlockingCone> patch_cones(const PartBoundary& obstacle, const PartBoundary& moving, const IntegerPiece& obstacle_integers,
-                                      const IntegerPiece& moving_integers) {
+                                      const IntegerPiece& moving_integers, const IntegerPiece& obstacle_wide, const IntegerPiece& moving_wide) {
   const std::vector<ConvolutionPatch> patches = convolution_patches(obstacle, moving);
   std::vector<BlockingCone> cones(patches.size());
-  parallel_for(patches.size(), [&](size_t k) { cones[k] = patch_cone(patches[k], obstacle, moving, obstacle_integers, moving_integers); });
+  parallel_for(patches.size(), [&](size_t k) {
+    cones[k] = patch_cone(patches[k], obstacle, moving, obstacle_integers, moving_integers, obstacle_wide, moving_wide);
+  });
   return cones;
 }
 
@@ -292,12 +384,13 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   }
   options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
   std::vector<std::optional<PartBoundary>> boundaries(n);
-  std::vector<IntegerPiece> boundary_integers(n);
+  std::vector<IntegerPiece> boundary_integers(n), boundary_wide(n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j)
       if (i != j && by_patches(i, j) && !boundaries[i]) {
         boundaries[i] = part_boundary(assembly.parts[i]);
         boundary_integers[i] = integer_piece(ConvexPiece{boundaries[i]->vertices});
+        if (boundary_integers[i].denominator == 0) boundary_wide[i] = wide_integer_piece(boundaries[i]->vertices);
         ++st.boundary_parts;
       }
   std::vector<std::vector<IntegerPiece>> integers(pieces.size());
@@ -333,6 +426,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<std::vector<Cap>> pair_caps;            // their caps (from the rays, before they go)
+  std::vector<std::optional<std::vector<GreatArc>>> known_boundaries;  // per unordered pair: a patch pair's union's
   std::vector<Vec3> normals;
   PlaneIndex plane_index;
   size_t done = 0, hull_failures = 0, done_patch_pairs = 0;
@@ -354,6 +448,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           st.planes += whole->normals.size();
           if (!drop_masked) normals.insert(normals.end(), whole->normals.begin(), whole->normals.end());
           pair_cones.push_back({std::move(*whole)});
+          known_boundaries.emplace_back();
           ++st.kept_cones, ++st.hull_pairs;
           st.coned_pairs += hulls[i].extreme.size() * hulls[j].extreme.size();
           done += count;
@@ -370,7 +465,9 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       };
       constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
       if (from_patches) {
-        cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j]);
+        const auto coning = std::chrono::steady_clock::now();
+        cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j], boundary_wide[i], boundary_wide[j]);
+        st.patch_seconds += since(coning);
         st.patches += cones.size();
         options.report.progress("cone engine: part pairs apart", ++done_patch_pairs, st.patch_pairs);
       } else if (premask) {
@@ -420,7 +517,25 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         if (cone.relation == PieceRelation::touching) ++st.contacts;
         st.planes += cone.normal_count();
       }
+      const auto masking = std::chrono::steady_clock::now();
       std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(cones.size(), false);
+      st.masking_seconds += since(masking);
+      known_boundaries.emplace_back();
+      if (from_patches && drop_masked && options.project_patch_unions) {
+        // The pair's region as the union of its patch cones (geometry/cone_union.h): its boundary
+        // for the cells, and the union's few triangles in place of the many cones for the fill.
+        std::vector<std::vector<Vec3>> rays;
+        for (size_t k = 0; k < cones.size(); ++k)
+          if (!masked[k] && (cones[k].expand(), !cones[k].normals.empty())) rays.push_back(std::move(cones[k].rays));
+        const auto joining = std::chrono::steady_clock::now();
+        ConeUnion joined = cone_union(rays);
+        st.union_seconds += since(joining);
+        known_boundaries.back() = std::move(joined.boundary);
+        cones.clear();
+        for (const std::array<Vec3, 3>& t : joined.triangles) cones.push_back(triangle_cone(t));
+        masked.assign(cones.size(), false);
+        st.union_triangles += cones.size();
+      }
       for (size_t k = 0; k < cones.size(); ++k) {
         if (masked[k]) continue;
         cones[k].expand();
@@ -428,7 +543,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         std::vector<std::array<double, 3>> corners;
         for (const Vec3& r : cones[k].rays) corners.push_back(unit(r));
         pair_caps.back().push_back(corners.empty() ? Cap{} : cap_around(corners));
-        if (!from_patches || !options.project_patch_unions) cones[k].rays = {};  // a patch pair's union needs them
+        cones[k].rays = {};
         pair_cones.back().push_back(std::move(cones[k]));
         ++st.kept_cones;
       }
@@ -455,7 +570,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     std::vector<char> closed_reading(pair_cones.size());
     for (size_t u = 0; u < pair_cones.size(); ++u) closed_reading[u] = pairs[2 * u].closed_reading;
-    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading, options.project_patch_unions);
+    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading, options.project_patch_unions, known_boundaries);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;

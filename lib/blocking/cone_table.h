@@ -53,12 +53,14 @@ struct ConeTableStats {
   size_t merged_pieces = 0;  // pieces merged into others (merge_pieces)
   size_t boundary_parts = 0, patch_pairs = 0;  // parts read as boundaries, part pairs coned from patches
   size_t patches = 0;  // convolution patches coned (boundary_patches)
+  size_t union_triangles = 0;  // the triangles of the patch pairs' unions, read by the fill in their place
   size_t hull_pairs = 0, coned_pairs = 0;  // part pairs decided by their hulls; piece pairs coned
   size_t premasked_pairs = 0;  // piece pairs left uncomputed: a computed cone held their box difference
   size_t kept_cones = 0;  // region boundaries: the cones left after masked_cones (all otherwise)
   size_t cone_arcs = 0, boundary_arcs = 0;  // region boundaries: all face arcs, the ones kept
   double pairs_seconds = 0, overlay_seconds = 0;  // region boundaries: per part pair, their overlay
   double pieces_seconds = 0, cones_seconds = 0, cells_seconds = 0, table_seconds = 0;
+  double patch_seconds = 0, masking_seconds = 0, union_seconds = 0;  // parts of cones_seconds
 };
 
 // Continuous cells when `directions` is empty, else the given finite direction set. Annotations applied. Throws InputError for overlapping pieces.

@@ -3,6 +3,9 @@
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_triangulation_decomposition_2.h>
+
+#include "core/parallel.h"
 
 #include <array>
 #include <iterator>
@@ -85,40 +88,65 @@ Vec3 direction_of(const Vec2& at, const CubeFace& f) {
 
 }  // namespace
 
-std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones) {
-  std::vector<GreatArc> arcs;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int sign : {-1, 1}) {
-      const CubeFace face{axis, sign, (axis + 1) % 3, (axis + 2) % 3};
-      std::vector<Polygon> polygons;
-      for (const std::vector<Vec3>& rays : cones)
-        if (std::optional<Polygon> p = on_face(rays, face)) polygons.push_back(std::move(*p));
-      if (polygons.empty()) continue;
-      CGAL::Polygon_set_2<K> joined;
-      joined.join(polygons.begin(), polygons.end());
-      std::vector<PolygonWithHoles> parts;
-      joined.polygons_with_holes(std::back_inserter(parts));
-      auto add_boundary = [&](const Polygon& boundary) {
-        for (auto e = boundary.edges_begin(); e != boundary.edges_end(); ++e) {
-          const Vec2 p{CGAL::exact(e->source().x()), CGAL::exact(e->source().y())};
-          const Vec2 q{CGAL::exact(e->target().x()), CGAL::exact(e->target().y())};
-          const std::optional<std::pair<Vec2, Vec2>> inside = in_unit_square(p, q);
-          if (!inside) continue;
-          const auto& [s, t] = *inside;
-          // On the square's side: the seam with the face of axis b (u = +-1) or c (v = +-1),
-          // whose directions belong to the lower axis.
-          const bool on_b_side = abs(s.x) == 1 && s.x == t.x, on_c_side = abs(s.y) == 1 && s.y == t.y;
-          if ((on_b_side && face.b < axis) || (on_c_side && face.c < axis)) continue;
-          const Vec3 source = direction_of(s, face), target = direction_of(t, face);
-          arcs.push_back({source, target, primitive(cross(source, target)), false});
-        }
-      };
-      for (const PolygonWithHoles& part : parts) {
-        add_boundary(part.outer_boundary());
-        for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) add_boundary(*hole);
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles) {
+  std::array<ConeUnion, 6> per_face;
+  parallel_for(6, [&](size_t index) {
+    const int axis = static_cast<int>(index / 2), sign = index % 2 == 0 ? -1 : 1;
+    const CubeFace face{axis, sign, (axis + 1) % 3, (axis + 2) % 3};
+    ConeUnion& out = per_face[index];
+    std::vector<Polygon> polygons;
+    for (const std::vector<Vec3>& rays : cones)
+      if (std::optional<Polygon> p = on_face(rays, face)) polygons.push_back(std::move(*p));
+    if (polygons.empty()) return;
+    CGAL::Polygon_set_2<K> joined;
+    joined.join(polygons.begin(), polygons.end());
+    std::vector<PolygonWithHoles> parts;
+    joined.polygons_with_holes(std::back_inserter(parts));
+    auto add_boundary = [&](const Polygon& boundary) {
+      for (auto e = boundary.edges_begin(); e != boundary.edges_end(); ++e) {
+        const Vec2 p{CGAL::exact(e->source().x()), CGAL::exact(e->source().y())};
+        const Vec2 q{CGAL::exact(e->target().x()), CGAL::exact(e->target().y())};
+        const std::optional<std::pair<Vec2, Vec2>> inside = in_unit_square(p, q);
+        if (!inside) continue;
+        const auto& [s, t] = *inside;
+        // On the square's side: the seam with the face of axis b (u = +-1) or c (v = +-1),
+        // whose directions belong to the lower axis.
+        const bool on_b_side = abs(s.x) == 1 && s.x == t.x, on_c_side = abs(s.y) == 1 && s.y == t.y;
+        if ((on_b_side && face.b < axis) || (on_c_side && face.c < axis)) continue;
+        const Vec3 source = direction_of(s, face), target = direction_of(t, face);
+        out.boundary.push_back({source, target, primitive(cross(source, target)), false});
+      }
+    };
+    for (const PolygonWithHoles& part : parts) {
+      add_boundary(part.outer_boundary());
+      for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) add_boundary(*hole);
+    }
+    if (!with_triangles) return;
+    // The union within the closed square (each face's share; together the whole union), as
+    // triangles.
+    Polygon square;
+    for (const auto& [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) square.push_back(Point2(u, v));
+    joined.intersection(square);
+    parts.clear();
+    joined.polygons_with_holes(std::back_inserter(parts));
+    const CGAL::Polygon_triangulation_decomposition_2<K> triangulate;
+    for (const PolygonWithHoles& part : parts) {
+      std::vector<Polygon> triangles;
+      triangulate(part, std::back_inserter(triangles));
+      for (const Polygon& t : triangles) {
+        if (t.size() != 3 || t.orientation() == CGAL::COLLINEAR) continue;
+        std::array<Vec3, 3> rays;
+        for (size_t k = 0; k < 3; ++k) rays[k] = direction_of({CGAL::exact(t[static_cast<int>(k)].x()), CGAL::exact(t[static_cast<int>(k)].y())}, face);
+        out.triangles.push_back(rays);
       }
     }
-  return arcs;
+  });
+  ConeUnion all;
+  for (ConeUnion& f : per_face) {
+    all.boundary.insert(all.boundary.end(), f.boundary.begin(), f.boundary.end());
+    all.triangles.insert(all.triangles.end(), f.triangles.begin(), f.triangles.end());
+  }
+  return all;
 }
 
 }  // namespace apart

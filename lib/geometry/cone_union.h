@@ -18,14 +18,23 @@
 
 #include "geometry/sphere_arrangement.h"
 
+#include <array>
 #include <vector>
 
 namespace apart {
 
 // `cones`: each pointed (inside an open half-space) and given by its rays in order around it
 // (the corners of a triangle or a parallelogram off the origin, as the patch cones are). Cones
-// without interior are allowed and add nothing. The arcs of the boundary of the union's interior,
-// each a minor arc; no arc lies inside the union's interior.
-std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones);
+// without interior are allowed and add nothing.
+struct ConeUnion {
+  // The arcs of the boundary of the union's interior, each a minor arc; none lies inside it.
+  std::vector<GreatArc> boundary;
+  // Closed triangular cones (rays, primitive) whose union is the cones' union: per face, the
+  // joined polygons within the square, triangulated. Their interiors are disjoint; the union's
+  // interior is that of their union (blocking/closed_union.h reads it so).
+  std::vector<std::array<Vec3, 3>> triangles;
+};
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles = true);
+inline std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones) { return cone_union(cones, false).boundary; }
 
 }  // namespace apart

@@ -78,6 +78,10 @@ bool supports_vertex(const PartBoundary& part, uint32_t v, const Vec3& n, const 
   return true;
 }
 
+// A patch with outward normal n through the point -offset (the obstacle's point minus the
+// moving one's) faces the origin: n.offset > 0, the origin strictly on its outer side.
+bool faces_the_origin(const Vec3& n, const Vec3& offset) { return sgn(dot(n, offset)) > 0; }
+
 }  // namespace
 
 PartBoundary part_boundary(const Part& part) {
@@ -104,13 +108,17 @@ PartBoundary part_boundary(const Part& part) {
       const auto [low, high] = key;
       out.neighbours[low].push_back(high), out.neighbours[high].push_back(low);
       if (faces[0] < 0 || faces[1] < 0) continue;  // not a closed solid: no edge to support
-      // Convex or flat: the second face's far corner is not above the first face's plane.
+      // Convex: the second face's far corner below the first face's plane. A flat edge (the
+      // two faces in one plane, as every planar CAD face triangulated has them) adds no patch:
+      // a point of M from it slides, along the other edge, to one from a face and a vertex or
+      // from a convex edge of that plane (a reflex one supports nothing, so never one), so the
+      // other patches cover M's boundary without it.
       const auto& second = out.faces[static_cast<size_t>(faces[1])];
       uint32_t far = second[0];
       for (uint32_t v : second)
         if (v != low && v != high) far = v;
       const Vec3& first_normal = out.face_normals[static_cast<size_t>(faces[0])];
-      if (dot(first_normal, out.vertices[far] - out.vertices[low]) > 0) continue;  // reflex
+      if (dot(first_normal, out.vertices[far] - out.vertices[low]) >= 0) continue;  // reflex or flat
       out.convex_edges.push_back({low, high, first_normal, out.face_normals[static_cast<size_t>(faces[1])]});
     }
   }
@@ -145,7 +153,8 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
   // Face of the obstacle, vertex of the moving part: -n_f in the moving part's normal cone.
   for (size_t f = 0; f < obstacle.faces.size(); ++f)
     for (uint32_t v = 0; v < moving.vertices.size(); ++v)
-      if (supports_vertex(moving, v, obstacle.face_normals[f], obstacle.unit_face_normals[f])) {
+      if (supports_vertex(moving, v, obstacle.face_normals[f], obstacle.unit_face_normals[f]) &&
+          faces_the_origin(obstacle.face_normals[f], moving.vertices[v] - obstacle.vertices[obstacle.faces[f][0]])) {
         ConvolutionPatch p;
         p.obstacle = obstacle.faces[f], p.obstacle_count = 3, p.moving = {v, 0, 0}, p.moving_count = 1;
         out.push_back(p);
@@ -153,7 +162,8 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
   // Vertex of the obstacle, face of the moving part: n_g.e >= 0 for the obstacle's edges at v.
   for (size_t g = 0; g < moving.faces.size(); ++g)
     for (uint32_t v = 0; v < obstacle.vertices.size(); ++v)
-      if (supports_vertex(obstacle, v, moving.face_normals[g], moving.unit_face_normals[g])) {
+      if (supports_vertex(obstacle, v, moving.face_normals[g], moving.unit_face_normals[g]) &&
+          faces_the_origin(moving.face_normals[g], obstacle.vertices[v] - moving.vertices[moving.faces[g][0]])) {
         ConvolutionPatch p;
         p.obstacle = {v, 0, 0}, p.obstacle_count = 1, p.moving = moving.faces[g], p.moving_count = 3;
         out.push_back(p);
@@ -174,6 +184,10 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
       const std::optional<bool> quick =
           arcs_meet_in_doubles(obstacle.edge_left_unit[a], obstacle.edge_right_unit[a], D3{-gl[0], -gl[1], -gl[2]}, D3{-gr[0], -gr[1], -gr[2]});
       if (quick ? !*quick : !arcs_meet(e.left, e.right, Vec3{} - g.left, Vec3{} - g.right)) continue;
+      // The patch's outward normal: along the edges' cross product, on the obstacle's normal arc.
+      Vec3 normal = cross(obstacle.vertices[e.to] - obstacle.vertices[e.from], moving.vertices[g.to] - moving.vertices[g.from]);
+      if (dot(normal, e.left + e.right) < 0) normal = Vec3{} - normal;
+      if (!is_zero(normal) && !faces_the_origin(normal, moving.vertices[g.from] - obstacle.vertices[e.from])) continue;
       ConvolutionPatch p;
       p.obstacle = {e.from, e.to, 0}, p.obstacle_count = 2, p.moving = {g.from, g.to, 0}, p.moving_count = 2;
       out.push_back(p);

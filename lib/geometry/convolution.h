@@ -10,13 +10,24 @@
 //   face f of A  - vertex v of B   where the outward normal n_f of f satisfies n_f.e >= 0 for
 //                                  every edge e leaving v in B (-n_f in B's normal cone at v),
 //   vertex v of A - face g of B    where n_g.e >= 0 for every edge e leaving v in A,
-//   edge of A     - edge of B      both convex, where the arc of A's two face normals meets the
+//   edge of A     - edge of B      both convex (not flat), where the arc of A's two face normals meets the
 //                                  arc of B's two face normals negated,
 // each a triangle or a parallelogram lying in M (the convolution of the two boundaries; reflex
 // edges and vertices whose edges span no half-space support nothing). Every patch is in M, so
 // the union of the patches' cones is exactly the directions of M: O(faces + edge crossings)
 // convex cones instead of one per pair of convex pieces or of triangles. Tests keep a patch
 // where a sign is zero (a kept patch only costs a cone; one dropped wrongly would lose blocking).
+//
+// Only patches facing the origin are kept (the origin strictly on the outer side of the patch's
+// plane, outward being away from M: n_f, -n_g, or the edges' common normal): about half. A
+// direction d the pair blocks has a first point x of the ray in M, on its boundary; for almost
+// every d (all but the directions of the patches' edges) x is inside a patch P and the ray not
+// in P's plane. M holds a half-ball of x on P's inner side (A's face there is a half-ball, B's
+// tangent cone at v lies in the half-space), so a ray arriving from the inner side was in M
+// before x: P faces the origin. The union of the facing patches' closed cones thus holds a dense
+// part of the blocked directions and lies within M's directions, so its interior, the pair's
+// region as the cone engine reads it (blocking/closed_union.h), is the same. A patch whose plane
+// holds the origin spans no interior and goes as well.
 #pragma once
 
 #include "model/assembly.h"
