@@ -78,9 +78,17 @@ bool supports_vertex(const PartBoundary& part, uint32_t v, const Vec3& n, const 
   return true;
 }
 
-// A patch with outward normal n through the point -offset (the obstacle's point minus the
-// moving one's) faces the origin: n.offset > 0, the origin strictly on its outer side.
-bool faces_the_origin(const Vec3& n, const Vec3& offset) { return sgn(dot(n, offset)) > 0; }
+// A patch with outward normal n through the point p - q (the obstacle's point minus the moving
+// one's) faces the origin: n.(q - p) > 0, the origin strictly on its outer side. In doubles where
+// the value is far beyond their rounding (about 1e-15 of the points' size), else exactly.
+bool faces_the_origin(const Vec3& n, const D3& unit_n, const Vec3& q, const D3& qd, const Vec3& p, const D3& pd) {
+  const D3 offset{qd[0] - pd[0], qd[1] - pd[1], qd[2] - pd[2]};
+  const double value = dot_d(unit_n, offset);
+  const double size = std::abs(qd[0]) + std::abs(qd[1]) + std::abs(qd[2]) + std::abs(pd[0]) + std::abs(pd[1]) + std::abs(pd[2]);
+  if (value > 1e-12 * size) return true;
+  if (value < -1e-12 * size) return false;
+  return sgn(dot(n, q - p)) > 0;
+}
 
 }  // namespace
 
@@ -96,7 +104,9 @@ PartBoundary part_boundary(const Part& part) {
       const auto face = static_cast<int64_t>(out.faces.size());
       const std::array<uint32_t, 3> f{t[0] + offset, t[1] + offset, t[2] + offset};
       out.faces.push_back(f);
-      out.face_normals.push_back(cross(out.vertices[f[1]] - out.vertices[f[0]], out.vertices[f[2]] - out.vertices[f[0]]));
+      // Primitive integer normals: every test reads only their directions, and integers are
+      // cheaper than the fractions of a clearance's grid.
+      out.face_normals.push_back(primitive(cross(out.vertices[f[1]] - out.vertices[f[0]], out.vertices[f[2]] - out.vertices[f[0]])));
       out.unit_face_normals.push_back(unit_doubles(out.face_normals.back()));
       for (int k = 0; k < 3; ++k) {
         const uint32_t from = f[static_cast<size_t>(k)], to = f[static_cast<size_t>((k + 1) % 3)];
@@ -122,6 +132,7 @@ PartBoundary part_boundary(const Part& part) {
       out.convex_edges.push_back({low, high, first_normal, out.face_normals[static_cast<size_t>(faces[1])]});
     }
   }
+  for (const Vec3& v : out.vertices) out.points.push_back({v.x.get_d(), v.y.get_d(), v.z.get_d()});
   out.unit_edges.resize(out.vertices.size());
   for (size_t v = 0; v < out.vertices.size(); ++v) {
     const D3 at{out.vertices[v].x.get_d(), out.vertices[v].y.get_d(), out.vertices[v].z.get_d()};
@@ -154,7 +165,8 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
   for (size_t f = 0; f < obstacle.faces.size(); ++f)
     for (uint32_t v = 0; v < moving.vertices.size(); ++v)
       if (supports_vertex(moving, v, obstacle.face_normals[f], obstacle.unit_face_normals[f]) &&
-          faces_the_origin(obstacle.face_normals[f], moving.vertices[v] - obstacle.vertices[obstacle.faces[f][0]])) {
+          faces_the_origin(obstacle.face_normals[f], obstacle.unit_face_normals[f], moving.vertices[v], moving.points[v],
+                           obstacle.vertices[obstacle.faces[f][0]], obstacle.points[obstacle.faces[f][0]])) {
         ConvolutionPatch p;
         p.obstacle = obstacle.faces[f], p.obstacle_count = 3, p.moving = {v, 0, 0}, p.moving_count = 1;
         out.push_back(p);
@@ -163,7 +175,8 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
   for (size_t g = 0; g < moving.faces.size(); ++g)
     for (uint32_t v = 0; v < obstacle.vertices.size(); ++v)
       if (supports_vertex(obstacle, v, moving.face_normals[g], moving.unit_face_normals[g]) &&
-          faces_the_origin(moving.face_normals[g], obstacle.vertices[v] - moving.vertices[moving.faces[g][0]])) {
+          faces_the_origin(moving.face_normals[g], moving.unit_face_normals[g], obstacle.vertices[v], obstacle.points[v],
+                           moving.vertices[moving.faces[g][0]], moving.points[moving.faces[g][0]])) {
         ConvolutionPatch p;
         p.obstacle = {v, 0, 0}, p.obstacle_count = 1, p.moving = moving.faces[g], p.moving_count = 3;
         out.push_back(p);
@@ -184,10 +197,16 @@ std::vector<ConvolutionPatch> convolution_patches(const PartBoundary& obstacle, 
       const std::optional<bool> quick =
           arcs_meet_in_doubles(obstacle.edge_left_unit[a], obstacle.edge_right_unit[a], D3{-gl[0], -gl[1], -gl[2]}, D3{-gr[0], -gr[1], -gr[2]});
       if (quick ? !*quick : !arcs_meet(e.left, e.right, Vec3{} - g.left, Vec3{} - g.right)) continue;
-      // The patch's outward normal: along the edges' cross product, on the obstacle's normal arc.
+      // The patch's outward normal: along the edges' cross product, the sense on the obstacle's
+      // normal arc (within its half-width, below a quarter turn, of the arc's middle; exactly
+      // where doubles cannot tell).
       Vec3 normal = cross(obstacle.vertices[e.to] - obstacle.vertices[e.from], moving.vertices[g.to] - moving.vertices[g.from]);
-      if (dot(normal, e.left + e.right) < 0) normal = Vec3{} - normal;
-      if (!is_zero(normal) && !faces_the_origin(normal, moving.vertices[g.from] - obstacle.vertices[e.from])) continue;
+      if (is_zero(normal)) continue;  // parallel edges: the patch is a segment, no interior
+      const double towards = dot_d(unit_doubles(normal), obstacle.edge_cap_centre[a]);
+      const bool along = std::abs(towards) > 1e-6 ? towards > 0 : on_arc(normal, e.left, e.right, cross(e.left, e.right));
+      if (!along) normal = Vec3{} - normal;
+      if (!faces_the_origin(normal, unit_doubles(normal), moving.vertices[g.from], moving.points[g.from], obstacle.vertices[e.from], obstacle.points[e.from]))
+        continue;
       ConvolutionPatch p;
       p.obstacle = {e.from, e.to, 0}, p.obstacle_count = 2, p.moving = {g.from, g.to, 0}, p.moving_count = 2;
       out.push_back(p);

@@ -51,6 +51,7 @@ struct PartBoundary {
   std::vector<Edge> convex_edges;
   std::vector<std::vector<uint32_t>> neighbours;
   // Floating-point copies for the filters that skip hopeless exact tests.
+  std::vector<std::array<double, 3>> points;
   std::vector<std::array<double, 3>> unit_face_normals;
   std::vector<std::vector<std::array<double, 3>>> unit_edges;   // per vertex, to each neighbour
   std::vector<std::array<double, 3>> edge_cap_centre;            // per convex edge, of its normals' arc

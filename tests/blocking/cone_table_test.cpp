@@ -285,6 +285,55 @@ Assembly scattered_blocks(std::mt19937& rng, int blocks, bool turned = false) {
   return out;
 }
 
+// A dart (a concave quadrilateral (0,0), (12,3), (4,4), (3,12) extruded 5 high): its edges at
+// (12,3) and (3,12) are sharp, their faces' normals over a quarter turn apart, and its edge at
+// (4,4) reflex. (An edge patch's outward sense read from the sum of its two primitive face
+// normals, not from their arc, fails the drilled blocks below, tried; these darts pass with it.)
+Part dart(const std::string& name, const Vec3& at, bool turned) {
+  const std::vector<std::pair<int, int>> corners = {{0, 0}, {12, 3}, {4, 4}, {3, 12}};
+  TriangleMesh m;
+  for (int z : {0, 5})
+    for (const auto& [x, y] : corners) {
+      Vec3 v = Vec3{Rational(x), Rational(y), Rational(z)} + at;
+      if (turned) {
+        v = Vec3{(3 * v.x - 4 * v.y) / 5, (4 * v.x + 3 * v.y) / 5, v.z};
+        v = Vec3{v.x, (3 * v.y - 4 * v.z) / 5, (4 * v.y + 3 * v.z) / 5};
+      }
+      m.vertices.push_back(v);
+    }
+  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};  // bottom (down), top (up); (4,4) the reflex corner
+  for (uint32_t k = 0; k < 4; ++k) {
+    const uint32_t next = (k + 1) % 4;
+    m.triangles.push_back({k, next, 4 + next});
+    m.triangles.push_back({k, 4 + next, 4 + k});
+  }
+  Part p;
+  p.name = name;
+  p.solids = {m};
+  p.placed_solids = {m};
+  return p;
+}
+
+TEST(ConeTable, BoundaryPatchesOfSharpEdgesBlockAsConvexPieces) {
+  std::mt19937 rng(3637);
+  std::uniform_int_distribution<int> jitter(0, 9);
+  size_t patch_pairs = 0;
+  for (int k = 0; k < 4; ++k) {
+    Assembly a;
+    a.source = "darts";
+    for (int d = 0; d < 3; ++d) {
+      const int dx = jitter(rng), dy = jitter(rng), dz = jitter(rng);
+      a.parts.push_back(dart("dart" + std::to_string(d), Vec3{Rational(16 * d + dx), Rational(dy), Rational(8 * (d % 2) + dz)}, k % 2 == 1));
+    }
+    apply_clearance(a, Rational(1, 4));
+    ConeTableStats stats;
+    build_cone_table(a, {}, &stats, {.boundary_patches = true});
+    patch_pairs += stats.patch_pairs;
+    expect_same_blocking(a, {.boundary_patches = true}, {.boundary_patches = false}, "sharp patches against convex pieces");
+  }
+  EXPECT_GT(patch_pairs, 4u);
+}
+
 TEST(ConeTable, BoundaryPatchesBlockAsConvexPiecesAndAsTheMeshEngine) {
   std::mt19937 rng(3636);
   size_t patch_pairs = 0;
