@@ -22,6 +22,7 @@
 #include <map>
 #include <numeric>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -336,12 +337,13 @@ BlockingCone triangle_cone(const std::array<Vec3, 3>& rays) {
 // interior: the pair's blocked set is the interior of the union of the patches' closed cones (the
 // directions of a regular closed set), which the full cones alone give; the wedge goes.
 std::vector<BlockingCone> patch_cones(const PartBoundary& obstacle, const PartBoundary& moving, const IntegerPiece& obstacle_integers,
-                                      const IntegerPiece& moving_integers, const IntegerPiece& obstacle_wide, const IntegerPiece& moving_wide) {
+                                      const IntegerPiece& moving_integers, const IntegerPiece& obstacle_wide, const IntegerPiece& moving_wide,
+                                      size_t threads = 0) {
   const std::vector<ConvolutionPatch> patches = convolution_patches(obstacle, moving);
   std::vector<BlockingCone> cones(patches.size());
   parallel_for(patches.size(), [&](size_t k) {
     cones[k] = patch_cone(patches[k], obstacle, moving, obstacle_integers, moving_integers, obstacle_wide, moving_wide);
-  });
+  }, threads);
   return cones;
 }
 
@@ -423,6 +425,49 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
                                             " piece pairs to cone" + (st.patch_pairs ? "; " + std::to_string(st.patch_pairs) +
                                             " part pairs apart from their boundaries (" + std::to_string(st.boundary_parts) + " parts)" : std::string()));
+  // Patch pairs joined (geometry/cone_union.h) in parallel, a pair a job: its patches, those no
+  // other masks, their union's boundary for the cells and its triangles for the fill.
+  const bool join_patches = drop_masked && options.project_patch_unions;
+  struct JoinedPair {
+    std::vector<BlockingCone> cones;  // the union's triangles
+    std::vector<GreatArc> boundary;
+    size_t patches = 0;
+    double patch_seconds = 0, masking_seconds = 0, union_seconds = 0;
+  };
+  std::map<std::pair<size_t, size_t>, JoinedPair> joined_pairs;
+  if (join_patches) {
+    std::vector<std::pair<size_t, size_t>> list;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if (by_patches(i, j)) list.emplace_back(i, j);
+    std::vector<JoinedPair> joined(list.size());
+    std::mutex progress;
+    size_t finished = 0;
+    parallel_for(list.size(), [&](size_t k) {
+      const auto [i, j] = list[k];
+      JoinedPair& out = joined[k];
+      auto t = std::chrono::steady_clock::now();
+      std::vector<BlockingCone> cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j], boundary_wide[i], boundary_wide[j], 1);
+      out.patches = cones.size();
+      out.patch_seconds = since(t), t = std::chrono::steady_clock::now();
+      const std::vector<bool> masked = masked_cones(cones);
+      out.masking_seconds = since(t), t = std::chrono::steady_clock::now();
+      std::vector<std::vector<Vec3>> rays;
+      for (size_t c = 0; c < cones.size(); ++c)
+        if (!masked[c] && (cones[c].expand(), !cones[c].normals.empty())) rays.push_back(std::move(cones[c].rays));
+      ConeUnion joined_union = cone_union(rays, true, false);
+      out.boundary = std::move(joined_union.boundary);
+      for (const std::array<Vec3, 3>& triangle : joined_union.triangles) out.cones.push_back(triangle_cone(triangle));
+      out.union_seconds = since(t);
+      std::lock_guard lock(progress);
+      options.report.progress("cone engine: part pairs apart", ++finished, list.size());
+    });
+    for (size_t k = 0; k < list.size(); ++k) {
+      st.patches += joined[k].patches, st.union_triangles += joined[k].cones.size();
+      st.patch_seconds += joined[k].patch_seconds, st.masking_seconds += joined[k].masking_seconds, st.union_seconds += joined[k].union_seconds;
+      joined_pairs.emplace(list[k], std::move(joined[k]));
+    }
+  }
   std::vector<PartPairCones> pairs;  // both orders; the reverse cone is the negated one
   std::vector<std::vector<BlockingCone>> pair_cones;  // per unordered pair, first part the obstacle
   std::vector<std::vector<Cap>> pair_caps;            // their caps (from the rays, before they go)
@@ -464,7 +509,12 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         return assembly.dimension == 3 ? blocking_cone_3_compact(a, b, integers[i][k / nb], integers[j][k % nb]) : blocking_cone_2(a, b);
       };
       constexpr size_t kChunk = 4096;  // progress from this thread between chunks: a part pair of CAD holds thousands
-      if (from_patches) {
+      std::optional<std::vector<GreatArc>> known_boundary;
+      if (from_patches && join_patches) {
+        JoinedPair& joined = joined_pairs.at({i, j});
+        cones = std::move(joined.cones);
+        known_boundary = std::move(joined.boundary);
+      } else if (from_patches) {
         const auto coning = std::chrono::steady_clock::now();
         cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j], boundary_wide[i], boundary_wide[j]);
         st.patch_seconds += since(coning);
@@ -518,24 +568,10 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         st.planes += cone.normal_count();
       }
       const auto masking = std::chrono::steady_clock::now();
-      std::vector<bool> masked = drop_masked ? masked_cones(cones) : std::vector<bool>(cones.size(), false);
+      // (A joined patch pair's triangles have disjoint interiors: none masks another.)
+      std::vector<bool> masked = drop_masked && !known_boundary ? masked_cones(cones) : std::vector<bool>(cones.size(), false);
       st.masking_seconds += since(masking);
-      known_boundaries.emplace_back();
-      if (from_patches && drop_masked && options.project_patch_unions) {
-        // The pair's region as the union of its patch cones (geometry/cone_union.h): its boundary
-        // for the cells, and the union's few triangles in place of the many cones for the fill.
-        std::vector<std::vector<Vec3>> rays;
-        for (size_t k = 0; k < cones.size(); ++k)
-          if (!masked[k] && (cones[k].expand(), !cones[k].normals.empty())) rays.push_back(std::move(cones[k].rays));
-        const auto joining = std::chrono::steady_clock::now();
-        ConeUnion joined = cone_union(rays);
-        st.union_seconds += since(joining);
-        known_boundaries.back() = std::move(joined.boundary);
-        cones.clear();
-        for (const std::array<Vec3, 3>& t : joined.triangles) cones.push_back(triangle_cone(t));
-        masked.assign(cones.size(), false);
-        st.union_triangles += cones.size();
-      }
+      known_boundaries.push_back(std::move(known_boundary));
       for (size_t k = 0; k < cones.size(); ++k) {
         if (masked[k]) continue;
         cones[k].expand();

@@ -44,10 +44,26 @@ std::vector<Vec3> clipped(const std::vector<Vec3>& rays, const Vec3& h) {
 
 // The cone on face f's plane, clipped to the square [-2, 2]^2: a counter-clockwise convex polygon,
 // none where nothing of positive area is left.
-std::optional<Polygon> on_face(const std::vector<Vec3>& rays, const CubeFace& f) {
-  std::vector<Vec3> clip = rays;
+std::optional<Polygon> on_face(const std::vector<Vec3>& rays, const std::vector<std::array<double, 3>>& units, const CubeFace& f) {
+  // In doubles first (unit rays, rounded by about 1e-16): a plane with every ray far outside
+  // leaves nothing; one with every ray far inside clips nothing.
+  std::array<bool, 4> needed{};
+  size_t plane = 0;
   for (int other : {f.b, f.c})
     for (int sense : {-1, 1}) {
+      bool outside = true, inside = true;
+      for (const auto& u : units) {
+        const double value = 2 * f.sign * u[static_cast<size_t>(f.axis)] + sense * u[static_cast<size_t>(other)];
+        outside = outside && value < -1e-9, inside = inside && value > 1e-9;
+      }
+      if (outside) return std::nullopt;
+      needed[plane++] = !inside;
+    }
+  std::vector<Vec3> clip = rays;
+  plane = 0;
+  for (int other : {f.b, f.c})
+    for (int sense : {-1, 1}) {
+      if (!needed[plane++]) continue;
       Vec3 h{0, 0, 0};
       h[f.axis] = Rational(2 * f.sign), h[other] = Rational(sense);
       clip = clipped(clip, h);
@@ -88,15 +104,18 @@ Vec3 direction_of(const Vec2& at, const CubeFace& f) {
 
 }  // namespace
 
-ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles) {
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles, bool parallel) {
+  std::vector<std::vector<std::array<double, 3>>> units(cones.size());
+  for (size_t k = 0; k < cones.size(); ++k)
+    for (const Vec3& r : cones[k]) units[k].push_back(unit_doubles(r));
   std::array<ConeUnion, 6> per_face;
   parallel_for(6, [&](size_t index) {
     const int axis = static_cast<int>(index / 2), sign = index % 2 == 0 ? -1 : 1;
     const CubeFace face{axis, sign, (axis + 1) % 3, (axis + 2) % 3};
     ConeUnion& out = per_face[index];
     std::vector<Polygon> polygons;
-    for (const std::vector<Vec3>& rays : cones)
-      if (std::optional<Polygon> p = on_face(rays, face)) polygons.push_back(std::move(*p));
+    for (size_t k = 0; k < cones.size(); ++k)
+      if (std::optional<Polygon> p = on_face(cones[k], units[k], face)) polygons.push_back(std::move(*p));
     if (polygons.empty()) return;
     CGAL::Polygon_set_2<K> joined;
     joined.join(polygons.begin(), polygons.end());
@@ -140,7 +159,7 @@ ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_tria
         out.triangles.push_back(rays);
       }
     }
-  });
+  }, parallel ? 0 : 1);
   ConeUnion all;
   for (ConeUnion& f : per_face) {
     all.boundary.insert(all.boundary.end(), f.boundary.begin(), f.boundary.end());

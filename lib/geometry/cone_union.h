@@ -34,7 +34,8 @@ struct ConeUnion {
   // interior is that of their union (blocking/closed_union.h reads it so).
   std::vector<std::array<Vec3, 3>> triangles;
 };
-ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles = true);
+// `parallel`: the six faces of the cube on all cores (off where the caller runs unions side by side).
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles = true, bool parallel = true);
 inline std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones) { return cone_union(cones, false).boundary; }
 
 }  // namespace apart
