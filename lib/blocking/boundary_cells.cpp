@@ -439,7 +439,8 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 }
 
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading,
-                             bool project_unions, const std::vector<std::optional<std::vector<GreatArc>>>& known) {
+                             bool project_unions, const std::vector<std::optional<std::vector<GreatArc>>>& known,
+                             const std::vector<Vec3>& extra_points) {
   BoundaryCells out;
   std::vector<RegionBoundary> kept(pair_cones.size());
   std::vector<size_t> input(pair_cones.size(), 0);
@@ -454,7 +455,7 @@ BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_
   // and the arc from -s to -t about the same normal is the antipodal arc.
   std::map<ArcKey, size_t> seen;
   std::vector<GreatArc> arcs;
-  std::vector<Vec3> points;
+  std::vector<Vec3> points = extra_points;
   for (size_t p = 0; p < kept.size(); ++p) {
     out.input_arcs += 2 * input[p];
     for (const GreatArc& a : kept[p].arcs)

@@ -58,9 +58,11 @@ bool cones_cover(const std::vector<BlockingCone>& parts, const BlockingCone& who
 // (geometry/cone_union.h: the cones need their rays) when `project_unions`; else the arrangement
 // of all its cones' rims, each cell's status tested, the reference the union is tested against.
 // `known`: per pair, where given, its region's boundary arcs already found (the cone engine joins
-// a patch pair's cones itself, geometry/cone_union.h).
+// a patch pair's cones itself, geometry/cone_union.h). `points`: directions that must be cells of
+// their own (primitive; the joints' axes).
 BoundaryCells boundary_cells(const std::vector<std::vector<BlockingCone>>& pair_cones, const std::vector<char>& closed_reading = {},
-                             bool project_unions = true, const std::vector<std::optional<std::vector<GreatArc>>>& known = {});
+                             bool project_unions = true, const std::vector<std::optional<std::vector<GreatArc>>>& known = {},
+                             const std::vector<Vec3>& points = {});
 
 // The arcs of the boundary of one open convex cone {d : n.d < 0 for all normals n}: per face the
 // arc of its circle where the other faces hold (n.d <= 0), a whole circle for a half-space.

@@ -16,11 +16,28 @@ std::string cell_words(const BlockingTable& table, size_t cell, int dimension) {
   return std::to_string(cell) + " (" + kind + " " + direction_text(c.representative, dimension) + ")";
 }
 
+// Per part, the parts a joint that explains an overlap ties it to (a thread, a fit, a clip, a
+// pass). Their blocking is the joint's rule over interpenetrating material, which the engines
+// read differently (the cone engine: blocked everywhere, then the joint; the mesh engine: its
+// entry and exit faces through the overlap), so it is no geometric claim to certify.
+std::vector<std::vector<size_t>> joint_partners(const Assembly& assembly, size_t parts) {
+  std::vector<std::vector<size_t>> out(parts);
+  for (const Annotation& a : assembly.annotations) {
+    if (!explains_overlap(a)) continue;
+    const auto first = assembly.find(a.first), second = assembly.find(a.second);
+    if (!first || !second || *first >= parts || *second >= parts) continue;
+    out[*first].push_back(*second), out[*second].push_back(*first);
+  }
+  return out;
+}
+
 // The first part and scope where `table` at `cell` and `mesh` at `mesh_cell` differ, as words.
-std::string difference(const BlockingTable& table, size_t cell, const BlockingTable& mesh, size_t mesh_cell) {
+std::string difference(const BlockingTable& table, size_t cell, const BlockingTable& mesh, size_t mesh_cell,
+                       const std::vector<std::vector<size_t>>& partners) {
   for (size_t p = 0; p < table.part_count(); ++p)
     for (Scope s : {Scope::global, Scope::local}) {
-      const PartSet a = table.blockers(p, cell, s), b = mesh.blockers(p, mesh_cell, s);
+      PartSet a = table.blockers(p, cell, s), b = mesh.blockers(p, mesh_cell, s);
+      for (size_t q : partners[p]) a.reset(q), b.reset(q);
       if (a != b)
         return "'" + table.part_names()[p] + "' is blocked " + (s == Scope::global ? "globally" : "locally") + " by " +
                to_string(a, table.part_names()) + " in the table, by " + to_string(b, table.part_names()) + " by the mesh engine";
@@ -36,8 +53,9 @@ Certificate compare(const Assembly& assembly, const BlockingTable& table, const 
   std::vector<Vec3> directions;
   for (size_t c : cells) directions.push_back(table.cells()[c].representative);
   const BlockingTable mesh = build_mesh_table(assembly, directions);
+  const std::vector<std::vector<size_t>> partners = joint_partners(assembly, table.part_count());
   for (size_t k = 0; k < cells.size(); ++k) {
-    const std::string differs = difference(table, cells[k], mesh, k);
+    const std::string differs = difference(table, cells[k], mesh, k, partners);
     if (!differs.empty())
       throw CertificationError("certificate failed for " + claim + ": at " + what + " " + cell_words(table, cells[k], assembly.dimension) +
                                " of " + assembly.source + ", " + differs + ". This is a bug in apart (the two engines share no code); "

@@ -35,7 +35,8 @@ struct Certificate {
 };
 
 // The table's blocking graphs (every part, both scopes) at `cells` equal the mesh engine's at
-// their representative directions; `claim` says what rests on them ("separable along ..."), for
+// their representative directions (but between the two parts of a joint that explains an
+// overlap: the joint's rule, not geometry, and the engines read the material differently); `claim` says what rests on them ("separable along ..."), for
 // the error. Throws CertificationError at the first difference.
 Certificate certify_cells(const Assembly& assembly, const BlockingTable& table, std::vector<size_t> cells, const std::string& claim);
 

@@ -93,6 +93,8 @@ struct PartPairCones {
   // the interior of the union of their closures (blocking/closed_union.h), not in the union of
   // the open cones, which misses the directions on those shared boundaries.
   bool closed_reading = false;
+  // An intended overlap (ConeTableOptions::intended_overlaps): blocks in every cell, both scopes.
+  bool everywhere = false;
 };
 
 // The points of the circle and the arcs between them alternate: each point bounds its two arcs.
@@ -359,17 +361,21 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   // boundaries' convolution (geometry/convolution.h); a part in no other pair needs no convex
   // decomposition at all. Touching pairs need the local cones of their contacts: convex pieces.
   const size_t n = assembly.parts.size();
+  std::set<std::pair<size_t, size_t>> everywhere;
+  for (auto [i, j] : options.intended_overlaps) everywhere.insert({std::min(i, j), std::max(i, j)});
+  auto intended = [&](size_t i, size_t j) { return everywhere.count({std::min(i, j), std::max(i, j)}) > 0; };
   const bool patches = options.boundary_patches && assembly.dimension == 3;
   std::vector<char> touches(patches ? n * n : 0, 0), convex(n, 0), needs_pieces(n, 1);  // parts^2 only when asked
   if (patches) {
-    for (const auto& [i, j] : parts_within(assembly, Rational(0))) touches[i * n + j] = touches[j * n + i] = 1;
+    for (const auto& [i, j] : parts_within(assembly, Rational(0)))
+      if (!intended(i, j)) touches[i * n + j] = touches[j * n + i] = 1;  // an intended overlap needs no cones
     for (size_t i = 0; i < n; ++i) {
       const Part& part = assembly.parts[i];
       convex[i] = part.convex_pieces || std::all_of(part.placed_solids.begin(), part.placed_solids.end(), [](const TriangleMesh& m) { return is_convex(m); });
       needs_pieces[i] = part.placed_solids.empty() || convex[i] || std::any_of(touches.begin() + static_cast<long>(i * n), touches.begin() + static_cast<long>((i + 1) * n), [](char t) { return t != 0; });
     }
   }
-  auto by_patches = [&](size_t i, size_t j) { return patches && !touches[i * n + j] && !(convex[i] && convex[j]) && !assembly.parts[i].placed_solids.empty() && !assembly.parts[j].placed_solids.empty(); };
+  auto by_patches = [&](size_t i, size_t j) { return patches && !intended(i, j) && !touches[i * n + j] && !(convex[i] && convex[j]) && !assembly.parts[i].placed_solids.empty() && !assembly.parts[j].placed_solids.empty(); };
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {
     options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
@@ -421,7 +427,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j)
       if (by_patches(i, j)) ++st.patch_pairs;
-      else total_pairs += pieces[i].size() * pieces[j].size();
+      else if (!intended(i, j)) total_pairs += pieces[i].size() * pieces[j].size();
   options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
                                             " piece pairs to cone" + (st.patch_pairs ? "; " + std::to_string(st.patch_pairs) +
                                             " part pairs apart from their boundaries (" + std::to_string(st.boundary_parts) + " parts)" : std::string()));
@@ -478,6 +484,12 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j) {
       const size_t nb = pieces[j].size(), count = pieces[i].size() * nb;
+      if (intended(i, j)) {
+        pairs.push_back({i, j, {}, false, true});
+        pairs.push_back({j, i, {}, false, true});
+        pair_cones.emplace_back(), pair_caps.emplace_back(), known_boundaries.emplace_back(std::vector<GreatArc>{});
+        continue;
+      }
       // Tried while it pays: where the corner pieces seldom cover (parts that interleave, as the
       // stick maze's sticks with their pegs and holes), each failed cover costs an arrangement.
       const bool from_patches = by_patches(i, j);
@@ -606,7 +618,13 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   if (continuous && assembly.dimension == 3 && options.region_boundaries) {
     std::vector<char> closed_reading(pair_cones.size());
     for (size_t u = 0; u < pair_cones.size(); ++u) closed_reading[u] = pairs[2 * u].closed_reading;
-    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading, options.project_patch_unions, known_boundaries);
+    // The joints' axes, both senses, as cells of their own: where a screw unscrews (table_annotations.h).
+    std::vector<Vec3> axes;
+    for (const Annotation& a : assembly.annotations)
+      if ((a.kind == "threaded" || a.kind == "fit") && a.axis && !is_zero(*a.axis))
+        for (const Vec3& d : {primitive(*a.axis), primitive(Vec3{} - *a.axis)})
+          if (std::find(axes.begin(), axes.end(), d) == axes.end()) axes.push_back(d);
+    BoundaryCells boundary = boundary_cells(pair_cones, closed_reading, options.project_patch_unions, known_boundaries, axes);
     cells = std::move(boundary.cells), incidences = std::move(boundary.incidences);
     st.cone_arcs = boundary.input_arcs, st.boundary_arcs = boundary.kept_arcs;
     st.pairs_seconds = boundary.pairs_seconds, st.overlay_seconds = boundary.overlay_seconds;
@@ -722,7 +740,8 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     const size_t w1 = std::min(cell_words, w0 + chunk_words), first = w0 * 64, last = std::min(cells.size(), w1 * 64);
     std::fill(chunk.begin(), chunk.end(), 0);
     for (PartPairCones& pair : pairs) {
-      std::fill(global.begin(), global.end(), 0), std::fill(local.begin(), local.end(), 0);
+      const uint64_t all = pair.everywhere ? ~uint64_t(0) : 0;
+      std::fill(global.begin(), global.end(), all), std::fill(local.begin(), local.end(), all);
       if (pair.closed_reading) std::fill(closure.begin(), closure.end(), 0);
       for (IndexedCone& cone : pair.cones) {
         if (cone.faces.empty()) continue;

@@ -36,6 +36,11 @@ struct ConeTableOptions {
   // cones, joined per face of the cube in gnomonic coordinates (geometry/cone_union.h). Off: the
   // arrangement of every cone's rim with each cell tested, the reference it is tested against.
   bool project_patch_unions = true;
+  // Part pairs (indices) that interpenetrate where a joint explains it (the pipeline's exact
+  // check finds them): blocked everywhere both ways, as the mesh engine reads an overlap, before
+  // the joints apply; no cones. The joints' axes are cells of their own. Any other overlap is
+  // refused (InputError).
+  std::vector<std::pair<size_t, size_t>> intended_overlaps;
   // Refuse (LimitError) a table larger than this, before allocating it; 0: no limit. The
   // arrangement of every circle is refused before it is built when its bound passes the limit.
   double memory_limit_bytes = 0;

@@ -298,6 +298,15 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   cones.memory_limit_bytes = limit;
   cones.report = report;
   if (engine == Engine::meshes) require_no_overlaps(assembly, where, report, memo);
+  if (engine == Engine::cones && std::any_of(assembly.annotations.begin(), assembly.annotations.end(), [](const Annotation& a) { return explains_overlap(a); })) {
+    // The interpenetrating pairs a joint explains: the cone engine reads them as the mesh engine
+    // does (blocked everywhere, then the joint), the exact volumes from the memo where the joint
+    // stage found them.
+    CheckOptions check;
+    check.contacts = false, check.within_parts = false, check.memo = memo;
+    for (const Overlap& o : check_assembly(assembly, check).overlaps)
+      if (o.intended) cones.intended_overlaps.emplace_back(o.first, o.second);
+  }
   // Continuous cells are probed at the cube's and the CAD directions, and the probes' graphs
   // certified by the mesh engine at once (blocking/certify.h): what every verdict over all cells
   // is cross-checked on.

@@ -1,8 +1,10 @@
 // Golden tests of the cone engine on the shipped datasets and hand-made cases.
+#include "blocking/certify.h"
 #include "blocking/cone_table.h"
 
 #include "blocking/separation.h"
 #include "blocking/mesh_table.h"
+#include "core/error.h"
 #include "geometry/clearance.h"
 #include "datasets/families.h"
 #include "datasets/random_cells.h"
@@ -118,6 +120,47 @@ TEST(ConeTable, ThreadedScrewMustGoFirst) {
   a.annotations.clear();
   BlockingTable geometric = build_cone_table(a);
   EXPECT_FALSE(geometric.separable(top_and_screw, all).empty());
+}
+
+// A screw in a plate with its thread modelled as material: a shank 1 wider than the plate's
+// hole (they overlap by 12^2 - 10^2 = 44 a unit of depth, 10 deep). Unstated, the overlap is
+// refused. Stated (intended_overlaps, as the pipeline's check finds it), the pair blocks in every
+// cell before the joint applies; the axis is a cell of its own, and the screw unscrews there and
+// only there, over continuous cells as along the cube's directions.
+TEST(ConeTable, AThreadModelledAsMaterialUnscrewsAlongItsAxisOnly) {
+  Assembly a = load_assembly(test::write_file("thread.yaml", R"(units: mm
+parts:
+  - name: plate
+    pieces:
+      - box: [[0, 0, 0], [15, 40, 10]]
+      - box: [[25, 0, 0], [40, 40, 10]]
+      - box: [[15, 0, 0], [25, 15, 10]]
+      - box: [[15, 25, 0], [25, 40, 10]]
+  - name: screw
+    fastener: screw
+    pieces:
+      - box: [[10, 10, 10], [30, 30, 15]]  # head, on the plate
+      - box: [[14, 14, 0], [26, 26, 10]]   # shank with its thread
+annotations:
+  - {threaded: [screw, plate], axis: [0, 0, 1]}
+)"));
+  const size_t plate = *a.find("plate"), screw = *a.find("screw");
+  EXPECT_THROW(build_cone_table(a), InputError);
+  ConeTableOptions options;
+  options.intended_overlaps = {{plate, screw}};
+  const BlockingTable t = build_cone_table(a, {}, nullptr, options);
+  EXPECT_EQ(free_directions(t, screw, all_parts(2)), (std::vector<Vec3>{{0, 0, 1}}));
+  EXPECT_TRUE(free_directions(t, plate, all_parts(2)).empty());
+  const std::vector<Vec3> cube = cube_directions(3);
+  const BlockingTable at_cube = build_cone_table(a, cube, nullptr, options);
+  for (size_t c = 0; c < cube.size(); ++c) {
+    EXPECT_EQ(at_cube.blockers(screw, c, Scope::global).test(plate), !(cube[c] == Vec3{0, 0, 1})) << to_string(cube[c]);
+    EXPECT_TRUE(at_cube.blockers(plate, c, Scope::global).test(screw)) << to_string(cube[c]);
+  }
+  // The certificate leaves the joint's pair to the joint: the mesh engine reads the thread's
+  // material as free to go down through the plate, so comparing that pair would fail (tried).
+  options.probes = cube;
+  EXPECT_NO_THROW(certify_probes(a, build_cone_table(a, {}, nullptr, options)));
 }
 
 TEST(ConeTable, FiniteDirectionSetsAreCellsOfTheirOwn) {
