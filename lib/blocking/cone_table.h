@@ -28,9 +28,9 @@ struct ConeTableOptions {
   // 3D: a part pair apart (no common point), not both convex, is coned from the convolution of
   // its boundaries (geometry/convolution.h) instead of its convex pieces: the same blocked set,
   // no exact convex decomposition of a part that touches nothing. Off: every pair by its convex
-  // pieces, the reference the patches are tested against. Off by default until the patch cones
-  // are fast on tessellated products (issue 36: as1's 153 pairs give 830,114 patch cones, 250k
-  // kept; 295 s in all, the fill of 70k cells 130 s of it; docs/blocking.md).
+  // pieces, the reference the patches are tested against. Off by default until they are fast on
+  // tessellated products (issue 36: as1 15 s, the DIN mount 49 s against the issue's 10 s;
+  // docs/blocking.md).
   bool boundary_patches = false;
   // With boundary_patches: a patch pair's region boundary is the boundary of the union of its
   // cones, joined per face of the cube in gnomonic coordinates (geometry/cone_union.h). Off: the

@@ -8,7 +8,8 @@ add_library(apart_geometry STATIC
 target_link_libraries(apart_geometry PUBLIC apart_model PRIVATE CGAL::CGAL)
 # UBSan's vptr check flags CGAL's own arrangement iterators (I_Filtered_iterator downcasts an
 # In_place_list iterator to the derived face type, Arrangement_2_iterators.h:293): CGAL's code,
-# not apart's. The sanitized build checks everything else in this file.
+# not apart's; the Boolean set operations of cone_union.cpp run on the same arrangements. The
+# sanitized build checks everything else in these files.
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  set_source_files_properties(sphere_arrangement.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+  set_source_files_properties(sphere_arrangement.cpp cone_union.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
