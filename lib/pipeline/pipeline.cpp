@@ -299,9 +299,10 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   cones.report = report;
   if (engine == Engine::meshes) require_no_overlaps(assembly, where, report, memo);
   if (engine == Engine::cones && std::any_of(assembly.annotations.begin(), assembly.annotations.end(), [](const Annotation& a) { return explains_overlap(a); })) {
-    // The interpenetrating pairs a joint explains: the cone engine reads them as the mesh engine
-    // does (blocked everywhere, then the joint), the exact volumes from the memo where the joint
-    // stage found them.
+    // The interpenetrating pairs a joint explains: the cone engine reads them as blocked
+    // everywhere, then the joint (the mesh engine reads their material its own way, so the
+    // certificate leaves them to the joint); the exact volumes from the memo where the joint stage
+    // found them.
     CheckOptions check;
     check.contacts = false, check.within_parts = false, check.memo = memo;
     for (const Overlap& o : check_assembly(assembly, check).overlaps)
