@@ -18,6 +18,7 @@
 #include <CGAL/mpz_class.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <limits>
 #include <list>
@@ -48,6 +49,10 @@ Fixed fixed_from_mpz(const mpz_class& x) {
 template <> Int256 from_mpz<Int256>(const mpz_class& x) { return fixed_from_mpz<Int256>(x); }
 mpz_class gcd_of(const mpz_class& a, const mpz_class& b) { return gcd(a, b); }
 Int256 gcd_of(const Int256& a, const Int256& b) { return boost::multiprecision::gcd(a, b); }
+size_t bit_length(const mpz_class& x) { return x == 0 ? 0 : mpz_sizeinbase(x.get_mpz_t(), 2); }
+size_t bit_length(const Int256& x) { return x == 0 ? 0 : boost::multiprecision::msb(boost::multiprecision::abs(x)) + 1; }
+double approximate(const mpz_class& x) { return x.get_d(); }
+double approximate(const Int256& x) { return x.template convert_to<double>(); }
 
 template <class NT>
 struct Sphere {
@@ -66,6 +71,12 @@ struct Sphere {
   static V combine(const NT& p, const V& a, const NT& q, const V& b) { return {p * a[0] + q * b[0], p * a[1] + q * b[1], p * a[2] + q * b[2]}; }
   static V negated(const V& a) { return {-a[0], -a[1], -a[2]}; }
   static NT magnitude(const NT& x) { return x < 0 ? NT(-x) : x; }
+  static size_t bits(const V& v) { return std::max({bit_length(v[0]), bit_length(v[1]), bit_length(v[2])}); }
+  static NT power_of_two(size_t e) {
+    NT p = 1;
+    for (size_t i = 0; i < e; ++i) p *= 2;
+    return p;
+  }
   static V primitive(V v) {
     NT g = gcd_of(gcd_of(magnitude(v[0]), magnitude(v[1])), magnitude(v[2]));
     if (g > 1)
@@ -107,8 +118,15 @@ struct Sphere {
   // a half turn a s + b (n x s) with b > 0 is, inside a whole turn any (a, b) not along s.
   static V inside_arc(const V& s, const V& t, const V& n, int k) {
     int turn = sign(dot(cross(s, t), n));
-    if (turn > 0) return combine(k, s, 1, t);
-    if (turn < 0) return combine(-k, s, -1, t);
+    // Weighted by the other end's length (to within a factor 2, powers of two): s + t of ends whose
+    // lengths differ by orders (decimal CAD coordinates) lies next to the longer end, and the face
+    // points stepped from it next to a corner; ends of like length keep the plain sum.
+    NT ws = 1, wt = 1;
+    const size_t bs = bits(s), bt = bits(t);
+    if (bs > bt + 1) wt = power_of_two(bs - bt);
+    if (bt > bs + 1) ws = power_of_two(bt - bs);
+    if (turn > 0) return combine(k * ws, s, wt, t);
+    if (turn < 0) return combine(-k * ws, s, -wt, t);
     V quarter = cross(n, s);
     if (dot(s, t) < 0) return combine(k - 1, s, 1, quarter);
     return combine(-1, s, k - 1, quarter);
@@ -160,6 +178,32 @@ struct Sphere {
       V r = combine(2 * j * den, m, num, T);
       if (std::none_of(avoid.begin(), avoid.end(), [&](const V& a) { return zero(cross(a, r)) && dot(a, r) > 0; })) return r;
     }
+  }
+
+  // A face's point r as a person would write the direction: the first of r rounded to 1, 2, 4,
+  // ... 2^20 units that lies strictly on r's side of every circle of the face's boundary (then
+  // in the face: a region no such circle crosses meets no boundary arc) and is none of its
+  // isolated vertices; r itself where none is, or where r lies on one of those circles. Exact:
+  // the doubles only propose. A plan reads (1, 1, 2), not a 19-digit vector beside it.
+  static V rounded_inside(const V& r, const std::vector<V>& planes, const std::vector<V>& avoid, const Shear& shear) {
+    std::vector<int> side;
+    for (const V& p : planes) {
+      side.push_back(sign(dot(p, r)));
+      if (side.back() == 0) return r;
+    }
+    const V out = shear.direction_out(r);
+    const double x = approximate(out[0]), y = approximate(out[1]), z = approximate(out[2]);
+    const double length = std::sqrt(x * x + y * y + z * z);
+    if (!(length > 0) || !std::isfinite(length)) return r;
+    for (long units = 1; units <= (1L << 20); units *= 2) {
+      const double scale = static_cast<double>(units) / length;
+      const V c = shear.direction_in(V{NT(static_cast<long>(std::llround(x * scale))), NT(static_cast<long>(std::llround(y * scale))), NT(static_cast<long>(std::llround(z * scale)))});
+      if (zero(c)) continue;
+      bool inside = true;
+      for (size_t i = 0; i < planes.size() && inside; ++i) inside = sign(dot(planes[i], c)) == side[i];
+      if (inside && std::none_of(avoid.begin(), avoid.end(), [&](const V& a) { return zero(cross(a, c)) && dot(a, c) > 0; })) return c;
+    }
+    return r;
   }
 
   static bool same_circle(Halfedge a, Halfedge b) { return zero(cross(of(a->curve().normal()), of(b->curve().normal()))); }
@@ -283,8 +327,11 @@ struct Sphere {
       Vec3 interior{0, 0, 1};
       std::vector<V> isolated;
       for (auto v = f->isolated_vertices_begin(); v != f->isolated_vertices_end(); ++v) isolated.push_back(of(v->point()));
-      if (f->number_of_outer_ccbs() > 0) interior = direction_out(inside_face(*f->outer_ccbs_begin(), boundary_planes(f), isolated));
-      else if (f->number_of_inner_ccbs() > 0) interior = direction_out(inside_face(*f->inner_ccbs_begin(), boundary_planes(f), isolated));
+      if (f->number_of_outer_ccbs() + f->number_of_inner_ccbs() > 0) {
+        const std::vector<V> planes = boundary_planes(f);
+        const Halfedge h = f->number_of_outer_ccbs() > 0 ? Halfedge(*f->outer_ccbs_begin()) : Halfedge(*f->inner_ccbs_begin());
+        interior = direction_out(rounded_inside(inside_face(h, planes, isolated), planes, isolated, shear));
+      }
       else if (!isolated.empty()) {
         // The whole sphere but points: a direction none of them is.
         V d{0, 0, 1};
