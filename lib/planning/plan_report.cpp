@@ -109,10 +109,14 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       reversed += (reversed.empty() ? "" : ", ") + problem.step_name(it->choice());
     out << "assembly sequence (the reverse): " << reversed << "\n";
   }
+  // A finite direction set proves only what its directions allow (the slanted key leaves between them).
+  const std::string infeasible = problem.table().continuous()
+                                     ? "; proven infeasible: no plan exists"
+                                     : "; proven infeasible: no plan exists along these " + std::to_string(problem.table().cell_count()) + " directions";
   out << st.nodes_expanded << " nodes expanded, " << st.branches_pruned << " branches pruned, " << st.solutions_found
       << " solutions, " << st.feasibility_tests << " feasibility tests; " << std::setprecision(3) << st.seconds << " s"
       << (st.seconds_to_first >= 0 ? ", first after " + std::to_string(st.seconds_to_first) + " s" : std::string())
-      << (st.proven_optimal ? (result.plan ? "; proven optimal" : "; proven infeasible: no plan exists")
+      << (st.proven_optimal ? (result.plan ? "; proven optimal" : infeasible)
                             : "; not proven optimal" + (st.stopped_by == StopReason::finished ? std::string() : std::string(" (stopped by ") + stop_reason_name(st.stopped_by) + ")"))
       << "\n";
   if (!st.proven_optimal && st.lower_bound) {  // what the search proved before it stopped

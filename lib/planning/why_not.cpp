@@ -63,7 +63,7 @@ std::vector<std::string> why_not_lines(const Problem& problem, const WhyNot& why
     help.push_back(mask_to_string(why.together->moving, names) + " leave together along " +
                    direction_text(problem.table().cells()[why.together->cell].representative) +
                    (problem.subassemblies() ? "" : ": allow subassembly steps (`subassemblies`)"));
-  if (!problem.table().continuous()) help.push_back("a finite direction set was used: continuous cells (the default) try every direction");
+  if (!problem.table().continuous()) help.push_back("a finite direction set was used: continuous direction cells (`directions: continuous`) try every direction");
   help.push_back("intended interference (a press fit, a thread cut into plastic) reads as blocking: a clearance (`clearance: C`) "
                  "or a joint annotation ({threaded: ...} with its axis, {fit: [part, seat], axis: ...}) states it; apart inspect lists "
                  "the overlaps and contacts between these parts");
