@@ -21,6 +21,7 @@ std::optional<std::string> spell_one(std::string_view reference, OptionSpelling 
       for (const OptionShorthand& s : pipeline_option_shorthands())
         if (s.key == key && s.value == value) return s.flag;
       if (flag && (value.empty() || value == "true")) return spec->flag;
+      if (flag) return spec->flag + "=" + value;  // a flag takes its value joined (CLI11): --subassemblies=false
       return value.empty() ? spec->flag : spec->flag + " " + value;
     case OptionSpelling::python:
       if (flag) return key + "=" + (value.empty() || value == "true" ? "True" : value == "false" ? "False" : value);

@@ -20,7 +20,7 @@ TEST(OptionSpelling, EachFrontEndSpellsTheKeysItsOwnWay) {
             "give clearance=C, directions=axes, directions=FILE or subassemblies=True; exclude=bolt-1");
   EXPECT_EQ(spell_options(text, OptionSpelling::config), text);
   // The front ends' own `strict`, and flags given a value.
-  EXPECT_EQ(spell_options("`strict` turns them off; `connected: false`", OptionSpelling::command_line), "--strict turns them off; --connected false");
+  EXPECT_EQ(spell_options("`strict` turns them off; `connected: false`", OptionSpelling::command_line), "--strict turns them off; --connected=false");  // CLI11 takes a flag's value joined
   EXPECT_EQ(spell_options("`strict`", OptionSpelling::python), "strict=True");
 }
 
