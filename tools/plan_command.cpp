@@ -9,6 +9,7 @@
 #include "core/input_file.h"  // system_reason
 #include "pipeline/input_defaults.h"
 #include "pipeline/option_schema.h"
+#include "pipeline/plan_fallbacks.h"
 #include "pipeline/pipeline.h"
 #include "reports/plan_document.h"
 #include "planning/solver.h"
@@ -110,34 +111,18 @@ int run(const Options& o) {
     if (!dot) throw_input_error(dot_path, 0, "cannot write the search tree");
   }
   if (o.trace) options.trace = o.json ? &std::cerr : &std::cout;  // JSON keeps stdout to itself
-  SolveResult result = solve_and_validate(*info, params, problem, options);
-  // A bare STEP input that no sequence of single parts takes apart (proven) is planned again with
-  // subassembly steps, said: the Bambu hotend's heater block, nozzle and thermistor leave its
-  // heatsink only together, as a mechanic takes the hot end out whole.
+  // A bare STEP input plans again after a proof that no plan exists (pipeline/plan_fallbacks.h):
+  // with subassembly steps, with the passing reading of unexplained overlaps, on continuous cells;
+  // an option given for one takes charge of it.
   const auto given = o.flags.given_values();
-  const bool subassemblies_given =
-      std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "subassemblies"; });
-  auto subassemblies_after_proof = [&] {
-    if (defaults.empty() || subassemblies_given || !info->capabilities.subassemblies ||
-        !allow_subassemblies_after_proof(*loaded.problem, result))
-      return false;
-    report.message("defaults", "no plan removes one part at a time (proven): planned again with subassembly steps (a group that "
-                               "leaves in one piece is one step, as --subassemblies; --subassemblies=false keeps single parts)");
-    result = solve_and_validate(*info, params, *loaded.problem, options);
-    return true;
-  };
-  bool subassembly_fallback = subassemblies_after_proof();
-  // Where the units of unexplained overlaps leave no plan (proven), each such pair is read as
-  // passing through the other instead, said: the bowden module's cable cover is drawn into both
-  // plates, so as a unit with the front plate it can leave neither way.
-  const bool overlaps_given = std::any_of(given.begin(), given.end(), [](const auto& g) { return g.first == "overlaps"; });
-  const bool may_pass = !defaults.empty() && !overlaps_given && !result.plan && result.stats.proven_optimal;
-  if (may_pass) certify_solution(loaded, result);  // the proof the fallback rests on, checked before it is left
-  const bool overlap_fallback = may_pass && pass_overlaps_after_proof(loaded, result, pipeline, report);
-  if (overlap_fallback) {
-    result = solve_and_validate(*info, params, *loaded.problem, options);
-    subassembly_fallback = subassemblies_after_proof();
-  }
+  auto is_given = [&](const char* key) { return std::any_of(given.begin(), given.end(), [&](const auto& g) { return g.first == key; }); };
+  FallbackPermissions allowed;
+  allowed.subassemblies = !defaults.empty() && !is_given("subassemblies") && info->capabilities.subassemblies;
+  allowed.passing = !defaults.empty() && !is_given("overlaps");
+  allowed.cells = !defaults.empty();  // a direction option given turns the defaults off
+  FallbacksTaken taken;
+  const SolveResult result = solve_with_fallbacks(
+      loaded, pipeline, [&](const Problem& p) { return solve_and_validate(*info, params, p, options); }, allowed, taken, report);
   certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
     errno = 0;
@@ -153,8 +138,9 @@ int run(const Options& o) {
   how.defaults = defaults;
   if (default_budget) how.default_time_limit = kBareStepSeconds;
   how.default_params = default_params;
-  how.subassembly_fallback = subassembly_fallback;
-  how.overlap_fallback = overlap_fallback;
+  how.subassembly_fallback = taken.subassemblies;
+  how.overlap_fallback = taken.passing;
+  how.cells_fallback = taken.cells;
   how.solver = o.solver;
   how.note = selective_note;
   if (o.json) print_json_document(plan_document_json(planned_input(loaded), result, how));

@@ -5,6 +5,7 @@
 //   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]
 #include "geometry/check_assembly.h"
 #include "pipeline/input_defaults.h"
+#include "pipeline/plan_fallbacks.h"
 #include "pipeline/option_schema.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -75,7 +76,8 @@ void inspect_step(benchmark::State& state, const Case& c) {
 // bounds beyond the paper and the default time limit, as the command line takes them. Counters: the
 // plan's steps (-1: none), proven (optimal or infeasible), the units of unexplained overlaps,
 // whether subassembly steps were allowed after a proof that single parts do not come apart, and
-// whether the unexplained overlaps were read as passing through after a proof with units. The
+// whether the unexplained overlaps were read as passing through after a proof with units, and
+// whether continuous cells were tried after a proof along the finite directions. The
 // issue's target: each under 20 s.
 void bare_step(benchmark::State& state, const std::string& file) {
   for (auto _ : state) {
@@ -89,19 +91,13 @@ void bare_step(benchmark::State& state, const std::string& file) {
     for (const std::string& p : bare_step_solver_params("bnb")) params[p] = "1";
     SolveOptions solve;
     solve.budget.seconds = kBareStepSeconds;
-    SolveResult r = solve_and_validate("bnb", params, *loaded.problem, solve);
-    const bool subassemblies = allow_subassemblies_after_proof(*loaded.problem, r);  // as apart plan does
-    if (subassemblies) r = solve_and_validate("bnb", params, *loaded.problem, solve);
-    certify_solution(loaded, r);
     const size_t units = loaded.assembly->overlap_units.size();
-    const bool passing = pass_overlaps_after_proof(loaded, r, o);
-    if (passing) {
-      r = solve_and_validate("bnb", params, *loaded.problem, solve);
-      if (allow_subassemblies_after_proof(*loaded.problem, r)) r = solve_and_validate("bnb", params, *loaded.problem, solve);
-      certify_solution(loaded, r);
-    }
-    state.counters["passing"] = passing ? 1 : 0;
-    state.counters["subassemblies"] = subassemblies ? 1 : 0;
+    FallbacksTaken taken;  // as apart plan takes them
+    const SolveResult r = solve_with_fallbacks(loaded, o, [&](const Problem& p) { return solve_and_validate("bnb", params, p, solve); }, {}, taken);
+    certify_solution(loaded, r);
+    state.counters["passing"] = taken.passing ? 1 : 0;
+    state.counters["subassemblies"] = taken.subassemblies ? 1 : 0;
+    state.counters["cells"] = taken.cells ? 1 : 0;
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;
@@ -122,6 +118,7 @@ BARE_STEP(HotendMountBambu, "realcad/Hotend_Mount_Bambu_X1C.step");
 BARE_STEP(BowdenModule, "realcad/Stealthburner_Bowden_Module.step");
 BARE_STEP(StarterMotor, "costa2018-starter-motor/StarterMotor.step");
 BARE_STEP(Toolhead33, "toolhead-33/toolhead.step");
+BARE_STEP(SlantedKey, "slanted-key/slanted-key.step");
 
 const std::string kTools = APART_SOURCE_DIR "/datasets/costa2018-starter-motor/tools.txt";
 

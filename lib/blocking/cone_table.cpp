@@ -354,6 +354,16 @@ std::vector<BlockingCone> patch_cones(const PartBoundary& obstacle, const PartBo
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats,
                                const ConeTableOptions& options) {
   require_sound_solids(assembly, assembly.source);
+  // The time limit, at every progress report and before each part pair's join.
+  auto out_of_time = [&options] {
+    if (options.deadline && std::chrono::steady_clock::now() > *options.deadline)
+      throw LimitError("continuous direction cells: not done within their time limit");
+  };
+  Reporter report = options.report;
+  report.on_progress = [&options, out_of_time](const std::string& stage, size_t done, size_t total) {
+    out_of_time();
+    options.report.progress(stage, done, total);
+  };
   ConeTableStats local_stats;
   ConeTableStats& st = stats ? *stats : local_stats;
   auto start = std::chrono::steady_clock::now();
@@ -378,7 +388,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   auto by_patches = [&](size_t i, size_t j) { return patches && !intended(i, j) && !touches[i * n + j] && !(convex[i] && convex[j]) && !assembly.parts[i].placed_solids.empty() && !assembly.parts[j].placed_solids.empty(); };
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {
-    options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
+    report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
     if (!needs_pieces[pieces.size()]) {
       pieces.emplace_back();
       continue;
@@ -390,7 +400,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     st.pieces += own.size();
     pieces.push_back(std::move(own));
   }
-  options.report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
+  report.progress("cone engine: convex pieces", pieces.size(), assembly.parts.size());
   std::vector<std::optional<PartBoundary>> boundaries(n);
   std::vector<IntegerPiece> boundary_integers(n), boundary_wide(n);
   for (size_t i = 0; i < n; ++i)
@@ -428,7 +438,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     for (size_t j = i + 1; j < pieces.size(); ++j)
       if (by_patches(i, j)) ++st.patch_pairs;
       else if (!intended(i, j)) total_pairs += pieces[i].size() * pieces[j].size();
-  options.report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
+  report.message("cone engine", std::to_string(st.pieces) + " convex pieces, " + std::to_string(total_pairs) +
                                             " piece pairs to cone" + (st.patch_pairs ? "; " + std::to_string(st.patch_pairs) +
                                             " part pairs apart from their boundaries (" + std::to_string(st.boundary_parts) + " parts)" : std::string()));
   // Patch pairs joined (geometry/cone_union.h) in parallel, a pair a job: its patches, those no
@@ -450,6 +460,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     std::mutex progress;
     size_t finished = 0;
     parallel_for(list.size(), [&](size_t k) {
+      out_of_time();
       const auto [i, j] = list[k];
       JoinedPair& out = joined[k];
       auto t = std::chrono::steady_clock::now();
@@ -466,7 +477,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
       for (const std::array<Vec3, 3>& triangle : joined_union.triangles) out.cones.push_back(triangle_cone(triangle));
       out.union_seconds = since(t);
       std::lock_guard lock(progress);
-      options.report.progress("cone engine: part pairs apart", ++finished, list.size());
+      report.progress("cone engine: part pairs apart", ++finished, list.size());
     });
     for (size_t k = 0; k < list.size(); ++k) {
       st.patches += joined[k].patches, st.union_triangles += joined[k].cones.size();
@@ -509,7 +520,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           ++st.kept_cones, ++st.hull_pairs;
           st.coned_pairs += hulls[i].extreme.size() * hulls[j].extreme.size();
           done += count;
-          options.report.progress("cone engine: piece pairs", done, total_pairs);
+          report.progress("cone engine: piece pairs", done, total_pairs);
           continue;
         }
       }
@@ -531,7 +542,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
         cones = patch_cones(*boundaries[i], *boundaries[j], boundary_integers[i], boundary_integers[j], boundary_wide[i], boundary_wide[j]);
         st.patch_seconds += since(coning);
         st.patches += cones.size();
-        options.report.progress("cone engine: part pairs apart", ++done_patch_pairs, st.patch_pairs);
+        report.progress("cone engine: part pairs apart", ++done_patch_pairs, st.patch_pairs);
       } else if (premask) {
         // Nearest piece pairs first; a far one whose box difference a computed cone already holds
         // is never coned (piece_pair_order.h): left empty, it blocks nothing, as masked_cones would
@@ -555,7 +566,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           }
           st.coned_pairs += (to - from) - static_cast<size_t>(std::count(skip.begin(), skip.end(), 1));
           done += to - from;
-          options.report.progress("cone engine: piece pairs", done, total_pairs);
+          report.progress("cone engine: piece pairs", done, total_pairs);
           from = to;
         }
       } else {
@@ -565,7 +576,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
           const size_t to = std::min(count, from + kChunk);
           parallel_for(to - from, [&](size_t r) { cones[from + r] = cone_of(from + r); });
           done += to - from;
-          options.report.progress("cone engine: piece pairs", done, total_pairs);
+          report.progress("cone engine: piece pairs", done, total_pairs);
         }
       }
       pairs.push_back({i, j, {}, from_patches});
@@ -808,7 +819,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     for (size_t c = first; c < last; ++c)
       (c < own_cells ? table : probe_table).set_cell(c < own_cells ? c : c - own_cells, chunk.data() + (c - first) * graph_words);
     require_table_fits(parts, own_cells, table.graph_count(), options.memory_limit_bytes, assembly.source, table.row_count());
-    options.report.progress("cone engine: blocking graphs", std::min(last, own_cells), own_cells);
+    report.progress("cone engine: blocking graphs", std::min(last, own_cells), own_cells);
   }
   apply_annotations(table, assembly);
   if (!probe_cells.empty()) {

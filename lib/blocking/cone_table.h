@@ -5,6 +5,7 @@
 #include "model/assembly.h"
 #include "core/report.h"
 
+#include <chrono>
 #include <optional>
 
 namespace apart {
@@ -51,6 +52,10 @@ struct ConeTableOptions {
   // same fill, kept beside the table (BlockingTable::probes) for the certificates of its verdicts
   // (blocking/certify.h): the cube's and the CAD directions, where the mesh engine checks them.
   std::vector<Vec3> probes;
+  // Stop (LimitError) once past this time, checked between units of work (a part's convex
+  // pieces, a part pair's join, a chunk of piece pairs or of cells): a bare STEP plan tries
+  // continuous cells after the finite directions proved no plan, within a budget.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 struct ConeTableStats {

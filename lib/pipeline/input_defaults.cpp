@@ -1,11 +1,14 @@
 #include "pipeline/input_defaults.h"
 
+#include "core/error.h"
+
 #include "pipeline/option_schema.h"
 #include "planning/why_not.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 
 namespace apart {
 
@@ -83,6 +86,28 @@ bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result,
   report.message("defaults", "no plan with the unexplained overlaps as units (proven): planned again with each pair read as passing "
                              "through the other (neither blocks the other; as `overlaps: pass`; `overlaps: units` keeps the units)");
   loaded = passing_problem(loaded, options, report);
+  return true;
+}
+
+bool continuous_cells_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
+                                  const Reporter& report, double seconds) {
+  if (result.plan || !result.stats.proven_optimal || !loaded.assembly || !loaded.table || loaded.table->continuous()) return false;
+  if (!loaded.assembly->overlap_units.empty()) {
+    report.message("defaults", "no plan along the CAD and cube directions (proven); continuous direction cells not tried: the units of "
+                               "unexplained overlaps are the mesh engine's reading");
+    return false;
+  }
+  std::ostringstream budget;
+  budget << seconds << " s";
+  report.message("defaults", "no plan along the CAD and cube directions (proven): planned again on continuous direction cells, every "
+                             "direction (as `directions: continuous`), if they are done within " + budget.str());
+  try {
+    loaded = continuous_problem(loaded, options, seconds, report);
+  } catch (const LimitError&) {
+    report.message("defaults", "continuous direction cells not done within " + budget.str() +
+                                   ": the answer along the CAD and cube directions stands (`directions: continuous` runs them without a limit)");
+    return false;
+  }
   return true;
 }
 

@@ -65,6 +65,21 @@ bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result
 bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
                                const Reporter& report = {});
 
+// The continuous cells' budget where a bare STEP input's finite directions proved that no plan
+// leaves along them: the slanted key's cells take 0.1 s, as1's 15 s; a product whose cells take
+// longer keeps the finite answer, said.
+constexpr double kBareStepCellSeconds = 30;
+
+// After a bare STEP input's search proved that no plan leaves along its finite directions (the
+// CAD and cube ones; a part may leave between them, as the slanted key does): `loaded` becomes
+// the same assembly on continuous direction cells (pipeline.h, continuous_problem), to plan
+// again, said. False, and nothing changed, where the table is continuous already, there is no
+// proof, the parts include units (the mesh engine's reading of an unexplained overlap), or the
+// cells are not done within `seconds` (said: the answer along the finite directions
+// stands).
+bool continuous_cells_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
+                                  const Reporter& report = {}, double seconds = kBareStepCellSeconds);
+
 // Half of the chord error, rounded up to two significant digits (0.051417 -> 0.026).
 Rational clearance_for_chord_error(double chord_error);
 

@@ -89,6 +89,9 @@ struct TableOptions {
   // Continuous cells: probe them at the cube and CAD directions and certify those graphs by the
   // mesh engine (blocking/certify.h). Always on for users; off only to measure its cost.
   bool certify = true;
+  // Continuous cells: give up (LimitError) past this many seconds; 0: no limit. Not an option of
+  // its own: the bare STEP plan's fallback to continuous cells sets it (pipeline.h).
+  double cell_seconds = 0;
 };
 
 // Everything from an input to a Problem.

@@ -234,7 +234,7 @@ std::vector<Vec3> table_directions(const Assembly& assembly, const TableOptions&
         if (ext == "step" || ext == "stp" || step_geometry_named(where))  // a STEP model whose faces are all free-form
           throw_input_error(where, 0, "no candidate directions: this STEP model has no planar faces shared by two parts and no "
                                       "cylinder or cone axes (free-form B-spline faces say none); give `directions: axes`, "
-                                      "`directions: cube`, `directions: FILE`, or continuous cells (the default)");
+                                      "`directions: cube`, `directions: FILE`, or `directions: continuous`");
         throw_input_error(where, 0, "no candidate directions: an assembly file has them only under 'directions' (a STEP "
                                     "file has its axes and shared plane normals); give `directions: axes`, `directions: cube` or `directions: FILE`");
       }
@@ -297,6 +297,8 @@ BlockingTable build_table(const Assembly& assembly, const TableOptions& o, const
   ConeTableOptions cones;
   cones.memory_limit_bytes = limit;
   cones.report = report;
+  if (o.cell_seconds > 0)
+    cones.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.cell_seconds));
   if (engine == Engine::meshes) require_no_overlaps(assembly, where, report, memo);
   if (engine == Engine::cones && std::any_of(assembly.annotations.begin(), assembly.annotations.end(), [](const Annotation& a) { return explains_overlap(a); })) {
     // The interpenetrating pairs a joint explains: the cone engine reads them as blocked
@@ -435,6 +437,26 @@ LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions
     *names = std::move(members);
   }
   choose_base(*out.assembly, problem_options, report);
+  out.problem.emplace(make_problem(*out.assembly, out.table, problem_options));
+  return out;
+}
+
+LoadedProblem continuous_problem(const LoadedProblem& loaded, const PipelineOptions& options, double seconds, const Reporter& report) {
+  if (!loaded.assembly || !loaded.problem) throw std::logic_error("continuous_problem: a problem loaded from geometry is needed");
+  if (!loaded.assembly->overlap_units.empty()) throw std::logic_error("continuous_problem: units are the mesh engine's");
+  LoadedProblem out;
+  out.source = loaded.source;
+  out.assembly = loaded.assembly;
+  TableOptions table = options.table;
+  table.directions = DirectionSet::continuous;
+  table.engine = Engine::cones;
+  table.two_step = false;
+  table.cell_seconds = seconds;
+  const auto start = std::chrono::steady_clock::now();
+  out.table = std::make_shared<const BlockingTable>(build_table(*out.assembly, table, loaded.source, report, &out.engine));
+  out.table_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ProblemOptions problem_options = options.problem;
+  choose_base(*out.assembly, problem_options, {});  // as when loaded (said then)
   out.problem.emplace(make_problem(*out.assembly, out.table, problem_options));
   return out;
 }

@@ -73,6 +73,13 @@ struct LoadedProblem {
 // own (without a passing reading). Throws std::logic_error where `loaded` has none.
 LoadedProblem passing_problem(const LoadedProblem& loaded, const PipelineOptions& options, const Reporter& report = {});
 
+// A loaded problem again on continuous direction cells (the cone engine, every direction), its
+// assembly as loaded: what a bare STEP plan falls back to where the finite directions proved that
+// no plan leaves along them (the slanted key leaves between them). LimitError past `seconds`
+// (0: none). Throws std::logic_error for a problem with no geometry or with units (the units are
+// the mesh engine's reading).
+LoadedProblem continuous_problem(const LoadedProblem& loaded, const PipelineOptions& options, double seconds, const Reporter& report = {});
+
 // A solver's plan on a loaded problem, certified by the mesh engine where the table is the cone
 // engine's (pipeline/plan_check.h, certify_plan); a proof that no plan exists, by the greedy pass
 // (Problem::stuck_residue) where states need not stay connected. Throws CertificationError.

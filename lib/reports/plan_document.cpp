@@ -34,6 +34,7 @@ nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& res
     if (!how.default_params.empty()) taken["params"] = how.default_params;
     if (how.subassembly_fallback) taken["subassemblies"] = {"1"};
     if (how.overlap_fallback) taken["overlaps"] = {"pass"};
+    if (how.cells_fallback) taken["directions"] = {"continuous"};
     input["defaults"] = taken;
   }
   out["input"] = input;

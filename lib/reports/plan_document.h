@@ -29,6 +29,7 @@ struct PlanProvenance {
   std::vector<std::string> default_params;   // "name=1", a default solver parameter each
   bool subassembly_fallback = false;         // planned again with subassembly steps, after a proof
   bool overlap_fallback = false;             // planned again with unexplained overlaps passing, after a proof
+  bool cells_fallback = false;               // planned again on continuous cells, after a proof on finite directions
   std::string solver;
   std::string note;  // a solver outside its method, for people (empty: none)
 };

@@ -8,6 +8,7 @@
 // grazing a wall is no collision), a cone of about 4 degrees about (1, 1, 2) that holds no cube
 // direction and no plane normal of the model. Moving down or level, the floor or a wall stops it.
 #include "blocking/certify.h"
+#include "core/error.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -95,6 +96,38 @@ TEST(StepSlantedKey, ContinuousCellsFindTheKeysWayOut) {
   EXPECT_EQ(plan_parts(cells, *result.plan), (std::vector<std::string>{"cover-1", "slanted key-1"})) << "the block is the base";
   EXPECT_EQ(result.plan->steps[1].direction, (Vec3{1, 1, 2})) << "the face of the key's cone, read as a person would write it";
   EXPECT_NO_THROW(certify_solution(cells, result));  // the mesh engine at every step's direction
+}
+
+// The bare STEP plan's fallback (pipeline/input_defaults.h): after the proof along the finite
+// directions, the same assembly on continuous cells, said; past its budget the finite answer
+// stands, said, and nothing changes.
+TEST(StepSlantedKey, TheFallbackToContinuousCellsHasABudget) {
+  const PipelineOptions o = bare_step("cad+cube");
+  LoadedProblem loaded = load_problem(o);
+  const SolveResult proof = solve_and_validate("bnb", {}, *loaded.problem, {});
+  ASSERT_FALSE(proof.plan);
+  std::vector<std::string> said;
+  Reporter report;
+  report.on_message = [&](const std::string&, const std::string& text) { said.push_back(text); };
+  EXPECT_THROW(continuous_problem(loaded, o, 1e-9), LimitError);
+  EXPECT_FALSE(continuous_cells_after_proof(loaded, proof, o, report, 1e-9));
+  EXPECT_FALSE(loaded.table->continuous()) << "nothing changed";
+  ASSERT_EQ(said.size(), 2u);
+  EXPECT_NE(said[1].find("not done within 1e-09 s: the answer along the CAD and cube directions stands"), std::string::npos) << said[1];
+  said.clear();
+  ASSERT_TRUE(continuous_cells_after_proof(loaded, proof, o, report));
+  EXPECT_TRUE(loaded.table->continuous());
+  EXPECT_EQ(loaded.problem->part_names(), (std::vector<std::string>{"block-1", "slanted key-1", "cover-1"}));
+  EXPECT_TRUE(loaded.problem->fixed().has(0)) << "the base chosen as when loaded";
+  const SolveResult plan = solve_and_validate("bnb", {}, *loaded.problem, {});
+  ASSERT_TRUE(plan.plan);
+  EXPECT_NO_THROW(certify_solution(loaded, plan));
+  // No proof, or cells already: nothing to fall back from.
+  EXPECT_FALSE(continuous_cells_after_proof(loaded, proof, o, report));
+  SolveResult unproven = proof;
+  unproven.stats.proven_optimal = false;
+  LoadedProblem again = load_problem(o);
+  EXPECT_FALSE(continuous_cells_after_proof(again, unproven, o, report));
 }
 
 }  // namespace

@@ -195,6 +195,8 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_bare COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_bare.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/realcad-bare)
   set_tests_properties(cli.plan.realcad_bare PROPERTIES TIMEOUT 300)
+  add_test(NAME cli.plan.slanted_key_on_continuous_cells COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slanted_key.sh ${APART_BIN} ${DATA}
+           ${CMAKE_CURRENT_BINARY_DIR}/slanted-key)
   add_test(NAME cli.plan.realcad_bowden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_bowden.sh ${APART_BIN} ${DATA}
            ${CMAKE_CURRENT_BINARY_DIR}/realcad-bowden)
   set_tests_properties(cli.plan.realcad_bowden PROPERTIES TIMEOUT 300)

@@ -1,0 +1,36 @@
+#include "pipeline/plan_fallbacks.h"
+
+namespace apart {
+
+SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& options, const std::function<SolveResult(const Problem&)>& solve,
+                                 const FallbackPermissions& allowed, FallbacksTaken& taken, const Reporter& report, double cell_seconds) {
+  SolveResult result = solve(*loaded.problem);
+  auto with_subassemblies = [&] {
+    if (!allowed.subassemblies || !allow_subassemblies_after_proof(*loaded.problem, result)) return false;
+    report.message("defaults", "no plan removes one part at a time (proven): planned again with subassembly steps (a group that leaves "
+                               "in one piece is one step, as `subassemblies`; `subassemblies: false` keeps single parts)");
+    result = solve(*loaded.problem);
+    return true;
+  };
+  taken.subassemblies = with_subassemblies();
+  if (allowed.passing && !result.plan && result.stats.proven_optimal) {
+    certify_solution(loaded, result);  // the proof the fallback rests on, checked before it is left
+    taken.passing = pass_overlaps_after_proof(loaded, result, options, report);
+    if (taken.passing) {
+      result = solve(*loaded.problem);
+      taken.subassemblies = with_subassemblies() || taken.subassemblies;
+    }
+  }
+  if (allowed.cells && !result.plan && result.stats.proven_optimal && !loaded.table->continuous()) {
+    certify_solution(loaded, result);
+    taken.cells = continuous_cells_after_proof(loaded, result, options, report, cell_seconds);
+    if (taken.cells) {
+      if (taken.subassemblies) loaded.problem->allow_subassemblies(true);
+      result = solve(*loaded.problem);
+      taken.subassemblies = with_subassemblies() || taken.subassemblies;
+    }
+  }
+  return result;
+}
+
+}  // namespace apart
