@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <random>
@@ -166,6 +167,70 @@ TEST(ContinuousAgrees, RandomPiecesWithNearlyParallelFacets) {
     compare(a, tally);
   }
   report("random pieces, nearly parallel facets", tally);
+}
+
+// Issue 36 item 2 on tessellated parts (boundary patches, not convex pieces): the cylinders
+// family as a CAD export gives it, in a row (apart) and stacked (touching: convex pieces there).
+TEST(ContinuousAgrees, TessellatedCylinders) {
+  family("cylinders 3 x 12 sides, row", datasets::cylinders(3, 12, datasets::CylinderLayout::row));
+  family("cylinders 3 x 12 sides, stack", datasets::cylinders(3, 12, datasets::CylinderLayout::stack));
+}
+
+// A prism over a random star-shaped polygon about (cx, cy) (k corners at random radii, six
+// decimal places), from z0 to z1: not convex, each cap a fan from its centre, outward.
+TriangleMesh star_prism(std::mt19937& rng, double cx, double cy, int k, const Rational& z0, const Rational& z1) {
+  std::uniform_real_distribution<double> radius(1.0, 4.0);
+  auto six_places = [](double x) { return Rational(static_cast<long>(std::llround(x * 1e6)), 1000000); };
+  std::vector<double> r(static_cast<size_t>(k));
+  for (double& x : r) x = radius(rng);
+  TriangleMesh m;
+  for (const Rational& z : {z0, z1}) {
+    m.vertices.push_back({six_places(cx), six_places(cy), z});
+    for (int i = 0; i < k; ++i) {
+      const double a = 2 * M_PI * i / k;
+      m.vertices.push_back({six_places(cx + r[static_cast<size_t>(i)] * std::cos(a)), six_places(cy + r[static_cast<size_t>(i)] * std::sin(a)), z});
+    }
+  }
+  const auto n = static_cast<uint32_t>(k), top = n + 1;
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t a = 1 + i, b = 1 + (i + 1) % n;
+    m.triangles.push_back({0, b, a});                  // bottom, facing down
+    m.triangles.push_back({top, top + a, top + b});    // top, facing up
+    m.triangles.push_back({a, b, top + b});            // side
+    m.triangles.push_back({a, top + b, top + a});
+  }
+  return m;
+}
+
+// Random tessellated assemblies: star prisms on a jittered grid (9 apart, radii up to 4: they
+// never meet), of random heights and stacked levels, some in a part of two; turned and moved as
+// the families are. Pairs apart: the patches' unions against the mesh engine at every cell.
+TEST(ContinuousAgrees, RandomTessellatedStarPrisms) {
+  std::mt19937 rng(36);
+  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
+  std::uniform_int_distribution<int> corners(5, 9), height(2, 6), level(0, 3), parts_of(2, 4), two(0, 2);
+  Tally tally;
+  for (int trial = 0; trial < 6; ++trial) {
+    Assembly a;
+    const int parts = parts_of(rng);
+    for (int p = 0; p < parts; ++p) {
+      Part part;
+      part.name = "star_" + std::to_string(p + 1);
+      const int solids = two(rng) == 0 ? 2 : 1;
+      for (int s = 0; s < solids; ++s) {
+        const int cell = p * 2 + s;
+        const Rational z0 = 7 * level(rng);
+        part.solids.push_back(star_prism(rng, 9.0 * (cell % 3) + jitter(rng), 9.0 * (cell / 3) + jitter(rng), corners(rng), z0, z0 + height(rng)));
+      }
+      a.parts.push_back(std::move(part));
+    }
+    a.source = "random star prisms " + std::to_string(trial);
+    place_geometry(a);
+    ASSERT_TRUE(check_assembly(a, CheckOptions{.contacts = false}).valid()) << a.source;
+    compare(a, tally);
+    compare(transformed(a, quaternion_rotation(2, 1, -1, 3), {parse_rational("0.25"), 0, parse_rational("-1.5")}, "turned (2, 1, -1, 3)"), tally);
+  }
+  report("random tessellated star prisms", tally);
 }
 
 }  // namespace
