@@ -71,7 +71,7 @@ target_include_directories(apart_tests PRIVATE ${CSV_INCLUDE_DIR})  # the CSV te
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)
 
 if(APART_WITH_STEP)
-  add_executable(apart_step_tests step/step_import_test.cpp step/opencascade_child_test.cpp step/brep_healing_test.cpp step/slanted_key_test.cpp
+  add_executable(apart_step_tests step/step_import_test.cpp step/opencascade_child_test.cpp step/brep_healing_test.cpp step/slanted_key_test.cpp step/continuous_real_test.cpp
                  step/written_step.cpp)
   target_link_libraries(apart_step_tests PRIVATE apart_test_support apart_step apart_blocking apart_pipeline GTest::gtest_main
                         TKXDESTEP TKXCAF TKSTEP TKXSBase TKLCAF TKCAF TKMesh TKShHealing TKBO TKPrim TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
