@@ -5,6 +5,7 @@
 #include "blocking/reach_sets.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <bit>
 #include <cmath>
 #include <stdexcept>
@@ -67,6 +68,33 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
       for (size_t b = set.find_first(); b != PartSet::npos; b = set.find_next(b))
         if (b != p) m.insert(b);
     }
+  keep_one_cell_per_graph();
+}
+
+// Cells with one blocking graph (in this scope) are one choice to the searches: the first in
+// cell order stands for them all, its direction the simplest. The first free cell of a part, the
+// sets that leave together and so every plan are those over every cell (a later cell of the same
+// graph is free exactly where the first is). Continuous cells on tessellated CAD number tens of
+// thousands with far fewer graphs (as1: 70,150 cells), and every search step scanned them all.
+// Where the direction is part of the cost, every cell stays a choice of its own.
+void Problem::keep_one_cell_per_graph() {
+  if (direction_matters()) return;
+  const size_t n = names_.size();
+  std::unordered_map<size_t, std::vector<size_t>> kept_by_hash;
+  std::vector<size_t> kept;
+  for (size_t c : cell_order_) {
+    size_t h = 0;
+    for (size_t p = 0; p < n; ++p) h ^= blockers_[c * n + p].hash() + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+    std::vector<size_t>& same_hash = kept_by_hash[h];
+    const bool seen = std::any_of(same_hash.begin(), same_hash.end(), [&](size_t k) {
+      return std::equal(blockers_.begin() + static_cast<long>(c * n), blockers_.begin() + static_cast<long>((c + 1) * n),
+                        blockers_.begin() + static_cast<long>(k * n));
+    });
+    if (seen) continue;
+    same_hash.push_back(c);
+    kept.push_back(c);
+  }
+  cell_order_ = std::move(kept);
 }
 
 std::optional<size_t> Problem::first_free_cell(size_t part, const Mask& remaining) const {

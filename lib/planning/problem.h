@@ -70,7 +70,9 @@ class Problem {
   bool done(const Mask& remaining) const { return !remaining.intersects(targets_); }
   // The first cell in which `part` leaves `remaining`, simplest direction first, if any.
   std::optional<size_t> first_free_cell(size_t part, const Mask& remaining) const;
-  // The cells, simplest direction first (smallest |x| + |y| + |z|, then table order).
+  // The cells the searches choose from, simplest direction first (smallest |x| + |y| + |z|, then
+  // table order): one per distinct blocking graph (its first), unless the direction is part of the
+  // cost (then every cell).
   const std::vector<size_t>& cell_order() const { return cell_order_; }
   // Whether the choices are one per part, its first free cell (no direction objective, no
   // subassemblies, no connected states): then planning/free_parts.h keeps them up to date.
@@ -153,6 +155,7 @@ class Problem {
   std::vector<std::array<double, 3>> points_;
   std::vector<Mask> blockers_;  // [cell * parts + part], for the scope; never the part itself
   std::vector<size_t> cell_order_;
+  void keep_one_cell_per_graph();
   bool subassemblies_ = false;
   Mask fasteners_;
   std::vector<Mask> neighbours_;  // empty: states need not stay connected
