@@ -17,8 +17,12 @@ if [ "${1:-}" = "--docs" ]; then
     --benchmark_out="$dir/realcad_benchmark.json" --benchmark_out_format=json >&2
   build/experiments/benchmarks/scale_benchmark \
     --benchmark_out="$dir/scale_benchmark.json" --benchmark_out_format=json >&2
+  # Continuous cells on tessellated CAD against the mesh engine on the CAD and cube directions
+  # (issue 36's targets, docs/blocking.md).
+  build/experiments/benchmarks/cad_cells_benchmark \
+    --benchmark_out="$dir/cad_cells_benchmark.json" --benchmark_out_format=json >&2
   python3 scripts/benchmark_tables.py docs/reference/benchmarks.md "Benchmarks (revision $revision)" \
-    "$dir/realcad_benchmark.json" "$dir/scale_benchmark.json"
+    "$dir/realcad_benchmark.json" "$dir/scale_benchmark.json" "$dir/cad_cells_benchmark.json"
   echo "wrote docs/reference/benchmarks.md"
   exit 0
 fi

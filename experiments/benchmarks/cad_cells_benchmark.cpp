@@ -75,6 +75,7 @@ CAD_CELLS(EightCylinders, "cylinders");
 CAD_CELLS(As1, "realcad/as1-oc-214.stp");
 CAD_CELLS(DinMount, "realcad/SKR_E3_V3_Din_Mount.step");
 CAD_CELLS(MiniSBAdxlMount, "realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step");
+CAD_CELLS(SlantedKey, "slanted-key/slanted-key.step");
 
 }  // namespace
 }  // namespace apart

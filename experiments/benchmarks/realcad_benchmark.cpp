@@ -49,6 +49,8 @@ void step_to_plan(benchmark::State& state, const Case& c) {
     const SolveResult r = solve_and_validate(c.solver, c.params, *loaded.problem, {});
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
+    state.counters["cost"] = r.plan ? r.plan->cost : -1;
+    state.counters["cells"] = static_cast<double>(loaded.table->cell_count());
     state.counters["proven_optimal"] = r.stats.proven_optimal ? 1 : 0;
     state.counters["table_s"] = loaded.table_seconds;
   }
@@ -79,13 +81,16 @@ void inspect_step(benchmark::State& state, const Case& c) {
 // whether the unexplained overlaps were read as passing through after a proof with units, and
 // whether continuous cells were tried after a proof along the finite directions. The
 // issue's target: each under 20 s.
-void bare_step(benchmark::State& state, const std::string& file) {
+// `cells`: the same on continuous direction cells (issue 36: plans there at least as good as on
+// the CAD and cube directions; the `cost` counters side by side).
+void bare_step(benchmark::State& state, const std::string& file, bool cells) {
   for (auto _ : state) {
     PipelineOptions o;
     const std::vector<InputDefault> defaults =
         bare_step_defaults(file, [](const std::string&) { return false; }, /*planning=*/true);
     apply_input_defaults(o, defaults);
     o.input.path = APART_SOURCE_DIR "/datasets/" + file;
+    if (cells) o.table.directions = DirectionSet::continuous;
     LoadedProblem loaded = load_problem(o);
     std::map<std::string, std::string> params;
     for (const std::string& p : bare_step_solver_params("bnb")) params[p] = "1";
@@ -97,9 +102,11 @@ void bare_step(benchmark::State& state, const std::string& file) {
     certify_solution(loaded, r);
     state.counters["passing"] = taken.passing ? 1 : 0;
     state.counters["subassemblies"] = taken.subassemblies ? 1 : 0;
-    state.counters["cells"] = taken.cells ? 1 : 0;
+    state.counters["fallback_cells"] = taken.cells ? 1 : 0;
     state.counters["parts"] = static_cast<double>(loaded.problem->part_count());
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
+    state.counters["cost"] = r.plan ? r.plan->cost : -1;
+    state.counters["cells"] = static_cast<double>(loaded.table->cell_count());
     state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;
     state.counters["units"] = static_cast<double>(units);
     state.counters["table_s"] = loaded.table_seconds;
@@ -107,7 +114,9 @@ void bare_step(benchmark::State& state, const std::string& file) {
 }
 
 #define BARE_STEP(name, file) \
-  BENCHMARK_CAPTURE(bare_step, name, std::string(file))->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()
+  BENCHMARK_CAPTURE(bare_step, name, std::string(file), false)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()
+#define BARE_STEP_ON_CELLS(name, file) \
+  BENCHMARK_CAPTURE(bare_step, name##OnContinuousCells, std::string(file), true)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()
 BARE_STEP(As1, "realcad/as1-oc-214.stp");
 BARE_STEP(MG17, "realcad/MG17-G10.step");
 BARE_STEP(DinMount, "realcad/SKR_E3_V3_Din_Mount.step");
@@ -119,6 +128,11 @@ BARE_STEP(BowdenModule, "realcad/Stealthburner_Bowden_Module.step");
 BARE_STEP(StarterMotor, "costa2018-starter-motor/StarterMotor.step");
 BARE_STEP(Toolhead33, "toolhead-33/toolhead.step");
 BARE_STEP(SlantedKey, "slanted-key/slanted-key.step");
+// Where continuous cells finish (docs/blocking.md): the same plans on every direction.
+BARE_STEP_ON_CELLS(As1, "realcad/as1-oc-214.stp");
+BARE_STEP_ON_CELLS(MiniSBAdxlMount, "realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step");
+BARE_STEP_ON_CELLS(DinMount, "realcad/SKR_E3_V3_Din_Mount.step");
+BARE_STEP_ON_CELLS(SlantedKey, "slanted-key/slanted-key.step");
 
 const std::string kTools = APART_SOURCE_DIR "/datasets/costa2018-starter-motor/tools.txt";
 
