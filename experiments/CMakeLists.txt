@@ -33,11 +33,11 @@ endif()
 
 # The toolhead dataset's writer (datasets/toolhead-33: its STEP file is shipped; this remakes it).
 if(APART_WITH_STEP)
-  add_executable(make_toolhead_step make_toolhead_step.cpp)
+  add_executable(make_toolhead_step make_toolhead_step.cpp named_parts_step.cpp)
   target_link_libraries(make_toolhead_step PRIVATE TKXDESTEP TKXCAF TKSTEP TKXSBase TKLCAF TKCAF TKBO TKPrim TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
   target_include_directories(make_toolhead_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   # datasets/slanted-key likewise.
-  add_executable(make_slanted_key_step make_slanted_key_step.cpp)
+  add_executable(make_slanted_key_step make_slanted_key_step.cpp named_parts_step.cpp)
   target_link_libraries(make_slanted_key_step PRIVATE TKXDESTEP TKXCAF TKSTEP TKXSBase TKLCAF TKCAF TKBO TKPrim TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
   target_include_directories(make_slanted_key_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 endif()

@@ -12,15 +12,9 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <STEPCAFControl_Writer.hxx>
-#include <TDataStd_Name.hxx>
-#include <TDocStd_Document.hxx>
-#include <XCAFApp_Application.hxx>
-#include <XCAFDoc_DocumentTool.hxx>
-#include <XCAFDoc_ShapeTool.hxx>
 #include <TopoDS.hxx>
+
+#include "named_parts_step.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -55,22 +49,7 @@ int main(int argc, char** argv) {
       {"cover", BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 20), gp_Pnt(60, 60, 24)).Shape()},
   };
 
-  Handle(TDocStd_Document) doc;
-  XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
-  Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
-  const TDF_Label root = shapes->NewShape();
-  TDataStd_Name::Set(root, "slanted key");
-  for (const auto& [name, shape] : parts) {
-    const TDF_Label part = shapes->AddShape(shape, false);
-    TDataStd_Name::Set(part, TCollection_ExtendedString(name.c_str(), true));
-    const TDF_Label instance = shapes->AddComponent(root, part, TopLoc_Location());
-    TDataStd_Name::Set(instance, TCollection_ExtendedString((name + "-1").c_str(), true));
-  }
-  shapes->UpdateAssemblies();
-  Message::DefaultMessenger()->ChangePrinters().Clear();
-  STEPCAFControl_Writer writer;
-  writer.SetNameMode(true);
-  if (!writer.Transfer(doc, STEPControl_AsIs) || writer.Write(argv[1]) != IFSelect_RetDone) {
+  if (!write_named_parts(argv[1], "slanted key", parts)) {
     std::fprintf(stderr, "make_slanted_key_step: could not write %s\n", argv[1]);
     return 1;
   }

@@ -13,15 +13,9 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <STEPCAFControl_Writer.hxx>
-#include <TDataStd_Name.hxx>
-#include <TDocStd_Document.hxx>
-#include <XCAFApp_Application.hxx>
-#include <XCAFDoc_DocumentTool.hxx>
-#include <XCAFDoc_ShapeTool.hxx>
 #include <gp_Ax2.hxx>
+
+#include "named_parts_step.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -143,22 +137,7 @@ int main(int argc, char** argv) {
   add("ISO 4762 M3x10 bracket screw 1", screw_up(15, 0, 31, 44));
   add("ISO 4762 M3x10 bracket screw 2", screw_up(25, 0, 31, 44));
 
-  Handle(TDocStd_Document) doc;
-  XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
-  Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
-  const TDF_Label root = shapes->NewShape();
-  TDataStd_Name::Set(root, "toolhead");
-  for (const auto& [name, shape] : parts) {
-    const TDF_Label part = shapes->AddShape(shape, false);
-    TDataStd_Name::Set(part, TCollection_ExtendedString(name.c_str(), true));
-    const TDF_Label instance = shapes->AddComponent(root, part, TopLoc_Location());
-    TDataStd_Name::Set(instance, TCollection_ExtendedString((name + "-1").c_str(), true));
-  }
-  shapes->UpdateAssemblies();
-  Message::DefaultMessenger()->ChangePrinters().Clear();
-  STEPCAFControl_Writer writer;
-  writer.SetNameMode(true);
-  if (!writer.Transfer(doc, STEPControl_AsIs) || writer.Write(argv[1]) != IFSelect_RetDone) {
+  if (!write_named_parts(argv[1], "toolhead", parts)) {
     std::fprintf(stderr, "make_toolhead_step: could not write %s\n", argv[1]);
     return 1;
   }
