@@ -351,6 +351,46 @@ std::vector<BlockingCone> patch_cones(const PartBoundary& obstacle, const PartBo
 
 }  // namespace
 
+namespace {
+
+// Part pairs apart (no common point) of which one is not convex are coned from their boundaries'
+// convolution (geometry/convolution.h); a part in no other pair needs no convex decomposition at
+// all. Touching pairs need the local cones of their contacts: convex pieces.
+struct PieceNeeds {
+  bool patches = false;
+  std::set<std::pair<size_t, size_t>> intended;  // (low, high)
+  std::vector<char> touches, convex, needs_pieces;  // parts^2 touches only with patches
+};
+
+PieceNeeds piece_needs(const Assembly& assembly, const ConeTableOptions& options) {
+  const size_t n = assembly.parts.size();
+  PieceNeeds out;
+  for (auto [i, j] : options.intended_overlaps) out.intended.insert({std::min(i, j), std::max(i, j)});
+  out.patches = options.boundary_patches && assembly.dimension == 3;
+  out.touches.assign(out.patches ? n * n : 0, 0), out.convex.assign(n, 0), out.needs_pieces.assign(n, 1);
+  for (size_t i = 0; i < n; ++i) {
+    const Part& part = assembly.parts[i];
+    out.convex[i] = part.convex_pieces || std::all_of(part.placed_solids.begin(), part.placed_solids.end(), [](const TriangleMesh& m) { return is_convex(m); });
+  }
+  if (!out.patches) return out;
+  for (const auto& [i, j] : parts_within(assembly, Rational(0)))
+    if (!out.intended.count({std::min(i, j), std::max(i, j)})) out.touches[i * n + j] = out.touches[j * n + i] = 1;  // an intended overlap needs no cones
+  for (size_t i = 0; i < n; ++i)
+    out.needs_pieces[i] = assembly.parts[i].placed_solids.empty() || out.convex[i] ||
+                          std::any_of(out.touches.begin() + static_cast<long>(i * n), out.touches.begin() + static_cast<long>((i + 1) * n), [](char t) { return t != 0; });
+  return out;
+}
+
+}  // namespace
+
+std::vector<size_t> parts_to_decompose(const Assembly& assembly, const ConeTableOptions& options) {
+  const PieceNeeds needs = piece_needs(assembly, options);
+  std::vector<size_t> out;
+  for (size_t i = 0; i < assembly.parts.size(); ++i)
+    if (needs.needs_pieces[i] && !needs.convex[i] && !assembly.parts[i].placed_solids.empty()) out.push_back(i);
+  return out;
+}
+
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions, ConeTableStats* stats,
                                const ConeTableOptions& options) {
   require_sound_solids(assembly, assembly.source);
@@ -367,24 +407,11 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
   ConeTableStats local_stats;
   ConeTableStats& st = stats ? *stats : local_stats;
   auto start = std::chrono::steady_clock::now();
-  // Part pairs apart (no common point) of which one is not convex are coned from their
-  // boundaries' convolution (geometry/convolution.h); a part in no other pair needs no convex
-  // decomposition at all. Touching pairs need the local cones of their contacts: convex pieces.
   const size_t n = assembly.parts.size();
-  std::set<std::pair<size_t, size_t>> everywhere;
-  for (auto [i, j] : options.intended_overlaps) everywhere.insert({std::min(i, j), std::max(i, j)});
-  auto intended = [&](size_t i, size_t j) { return everywhere.count({std::min(i, j), std::max(i, j)}) > 0; };
-  const bool patches = options.boundary_patches && assembly.dimension == 3;
-  std::vector<char> touches(patches ? n * n : 0, 0), convex(n, 0), needs_pieces(n, 1);  // parts^2 only when asked
-  if (patches) {
-    for (const auto& [i, j] : parts_within(assembly, Rational(0)))
-      if (!intended(i, j)) touches[i * n + j] = touches[j * n + i] = 1;  // an intended overlap needs no cones
-    for (size_t i = 0; i < n; ++i) {
-      const Part& part = assembly.parts[i];
-      convex[i] = part.convex_pieces || std::all_of(part.placed_solids.begin(), part.placed_solids.end(), [](const TriangleMesh& m) { return is_convex(m); });
-      needs_pieces[i] = part.placed_solids.empty() || convex[i] || std::any_of(touches.begin() + static_cast<long>(i * n), touches.begin() + static_cast<long>((i + 1) * n), [](char t) { return t != 0; });
-    }
-  }
+  const PieceNeeds needs = piece_needs(assembly, options);
+  const std::vector<char>&touches = needs.touches, &convex = needs.convex, &needs_pieces = needs.needs_pieces;
+  auto intended = [&](size_t i, size_t j) { return needs.intended.count({std::min(i, j), std::max(i, j)}) > 0; };
+  const bool patches = needs.patches;
   auto by_patches = [&](size_t i, size_t j) { return patches && !intended(i, j) && !touches[i * n + j] && !(convex[i] && convex[j]) && !assembly.parts[i].placed_solids.empty() && !assembly.parts[j].placed_solids.empty(); };
   std::vector<std::vector<ConvexPiece>> pieces;
   for (const Part& part : assembly.parts) {

@@ -73,6 +73,12 @@ struct ConeTableStats {
   double patch_seconds = 0, masking_seconds = 0, union_seconds = 0;  // parts of cones_seconds
 };
 
+// The parts the cone engine decomposes into convex pieces that are not convex already (with
+// boundary patches: a part in a touching pair; without: every such part). Their exact Nef
+// decomposition cannot be stopped midway (ConeTableOptions::deadline waits for it) and grows
+// with their triangles: the starter motor's casing did not finish in 15 minutes.
+std::vector<size_t> parts_to_decompose(const Assembly& assembly, const ConeTableOptions& options);
+
 // Continuous cells when `directions` is empty, else the given finite direction set. Annotations applied. Throws InputError for overlapping pieces.
 BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>& directions = {},
                                ConeTableStats* stats = nullptr, const ConeTableOptions& options = {});

@@ -1,5 +1,6 @@
 #include "pipeline/input_defaults.h"
 
+#include "blocking/cone_table.h"
 #include "core/error.h"
 
 #include "pipeline/option_schema.h"
@@ -90,11 +91,32 @@ bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result,
 }
 
 bool continuous_cells_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
-                                  const Reporter& report, double seconds) {
+                                  const Reporter& report, double seconds, size_t decomposed_triangles) {
   if (result.plan || !result.stats.proven_optimal || !loaded.assembly || !loaded.table || loaded.table->continuous()) return false;
   if (!loaded.assembly->overlap_units.empty()) {
     report.message("defaults", "no plan along the CAD and cube directions (proven); continuous direction cells not tried: the units of "
                                "unexplained overlaps are the mesh engine's reading");
+    return false;
+  }
+  // The budget is checked between units of work, and a part's exact convex decomposition is one:
+  // where touching parts would need one of many triangles, the cells are not tried at all.
+  ConeTableOptions cones;
+  const Assembly& a = *loaded.assembly;
+  for (const Annotation& j : a.annotations)  // a joint's pair is read as blocked everywhere: no pieces for it
+    if (explains_overlap(j) && a.find(j.first) && a.find(j.second)) cones.intended_overlaps.emplace_back(*a.find(j.first), *a.find(j.second));
+  size_t triangles = 0;
+  std::string largest;
+  size_t most = 0;
+  for (size_t p : parts_to_decompose(a, cones)) {
+    size_t own = 0;
+    for (const TriangleMesh& m : a.parts[p].placed_solids) own += m.triangles.size();
+    triangles += own;
+    if (own > most) most = own, largest = a.parts[p].name;
+  }
+  if (triangles > decomposed_triangles) {
+    report.message("defaults", "no plan along the CAD and cube directions (proven); continuous direction cells not tried: touching "
+                               "parts would need their exact convex decomposition, " + std::to_string(triangles) + " triangles ('" + largest +
+                               "' " + std::to_string(most) + "), which no time limit can stop (`directions: continuous` runs them)");
     return false;
   }
   std::ostringstream budget;

@@ -69,16 +69,22 @@ bool pass_overlaps_after_proof(LoadedProblem& loaded, const SolveResult& result,
 // leaves along them: the slanted key's cells take 0.1 s, as1's 15 s; a product whose cells take
 // longer keeps the finite answer, said.
 constexpr double kBareStepCellSeconds = 30;
+// ... and the triangles of touching non-convex parts that would need their exact convex
+// decomposition (blocking/cone_table.h, parts_to_decompose: it cannot be stopped midway; the
+// toolhead's 1,550 pieces took 24 s), beyond which the cells are not tried.
+constexpr size_t kBareStepDecomposedTriangles = 4000;
 
 // After a bare STEP input's search proved that no plan leaves along its finite directions (the
 // CAD and cube ones; a part may leave between them, as the slanted key does): `loaded` becomes
 // the same assembly on continuous direction cells (pipeline.h, continuous_problem), to plan
 // again, said. False, and nothing changed, where the table is continuous already, there is no
-// proof, the parts include units (the mesh engine's reading of an unexplained overlap), or the
+// proof, the parts include units (the mesh engine's reading of an unexplained overlap), touching
+// parts would need a convex decomposition of more than `decomposed_triangles`, or the
 // cells are not done within `seconds` (said: the answer along the finite directions
 // stands).
 bool continuous_cells_after_proof(LoadedProblem& loaded, const SolveResult& result, const PipelineOptions& options,
-                                  const Reporter& report = {}, double seconds = kBareStepCellSeconds);
+                                  const Reporter& report = {}, double seconds = kBareStepCellSeconds,
+                                  size_t decomposed_triangles = kBareStepDecomposedTriangles);
 
 // Half of the chord error, rounded up to two significant digits (0.051417 -> 0.026).
 Rational clearance_for_chord_error(double chord_error);

@@ -8,6 +8,7 @@
 // grazing a wall is no collision), a cone of about 4 degrees about (1, 1, 2) that holds no cube
 // direction and no plane normal of the model. Moving down or level, the floor or a wall stops it.
 #include "blocking/certify.h"
+#include "blocking/cone_table.h"
 #include "core/error.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/pipeline.h"
@@ -122,6 +123,21 @@ TEST(StepSlantedKey, TheFallbackToContinuousCellsHasABudget) {
   const SolveResult plan = solve_and_validate("bnb", {}, *loaded.problem, {});
   ASSERT_TRUE(plan.plan);
   EXPECT_NO_THROW(certify_solution(loaded, plan));
+  // Here the clearance keeps every pair apart: no part needs convex pieces. A touching part that
+  // does (the genus-1 block round its peg; the peg is convex) counts against the guard, which no
+  // time limit can stop.
+  EXPECT_TRUE(parts_to_decompose(*loaded.assembly, ConeTableOptions{}).empty());
+  PipelineOptions peg;
+  peg.input.path = APART_SOURCE_DIR "/datasets/peg-through-hole/assembly.yaml";
+  peg.table.directions = DirectionSet::cube;
+  LoadedProblem guarded = load_problem(peg);
+  EXPECT_EQ(parts_to_decompose(*guarded.assembly, ConeTableOptions{}), (std::vector<size_t>{0}));
+  said.clear();
+  EXPECT_FALSE(continuous_cells_after_proof(guarded, proof, peg, report, 30, 10));
+  EXPECT_FALSE(guarded.table->continuous());
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("continuous direction cells not tried: touching parts would need their exact convex decomposition"), std::string::npos) << said[0];
+  EXPECT_NE(said[0].find("('block' "), std::string::npos) << said[0];
   // No proof, or cells already: nothing to fall back from.
   EXPECT_FALSE(continuous_cells_after_proof(loaded, proof, o, report));
   SolveResult unproven = proof;
