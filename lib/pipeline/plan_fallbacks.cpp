@@ -16,15 +16,15 @@ SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& o
   if (allowed.passing && !result.plan && result.stats.proven_optimal) {
     certify_solution(loaded, result);  // the proof the fallback rests on, checked before it is left
     taken.passing = pass_overlaps_after_proof(loaded, result, options, report);
-    if (taken.passing) {
+    if (taken.passing) {  // a problem of its own: single parts first, as on the units
       result = solve(*loaded.problem);
-      taken.subassemblies = with_subassemblies() || taken.subassemblies;
+      taken.subassemblies = with_subassemblies();
     }
   }
   if (allowed.cells && !result.plan && result.stats.proven_optimal && !loaded.table->continuous()) {
     certify_solution(loaded, result);
     taken.cells = continuous_cells_after_proof(loaded, result, options, report, cell_seconds);
-    if (taken.cells) {
+    if (taken.cells) {  // the same parts on other cells: subassembly steps stay allowed where they were
       if (taken.subassemblies) loaded.problem->allow_subassemblies(true);
       result = solve(*loaded.problem);
       taken.subassemblies = with_subassemblies() || taken.subassemblies;
