@@ -141,7 +141,7 @@ std::string to_text(const NdbgReport& r) {
   for (size_t p = 0; p < r.parts.size(); ++p) {
     const auto& free = r.parts[p].free;
     out << r.part_names[p] << ": ";
-    if (free.empty()) out << "blocked in every direction";
+    if (free.empty()) out << (r.continuous ? std::string("blocked in every direction") : "blocked in all " + std::to_string(r.cells.size()) + " directions");
     else out << "free in " << free.size() << " of " << r.cells.size() << (r.continuous ? " cells" : " directions");
     out << " (locally free in " << r.parts[p].locally_free << ")\n";
     for (size_t c : free) {
@@ -155,7 +155,7 @@ std::string to_text(const NdbgReport& r) {
         << direction_text(r.separable->direction, r.dimension) << "\n";
   } else {
     out << "\nnot separable: no subassembly can be translated away in any of " << r.cells.size()
-        << (r.continuous ? " cells" : " directions") << " (interlocked)\n";
+        << (r.continuous ? " cells (interlocked)" : " directions (a finite set: continuous cells try every direction)") << "\n";
   }
   if (r.certificate) {
     out << "certified: the mesh engine gives the same blocking graphs at the " << r.certificate->cells << " cell"

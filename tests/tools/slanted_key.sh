@@ -5,7 +5,7 @@
 # cover and prove that nothing more leaves along them; the defaults then plan again on continuous
 # cells, say so and record it (input.defaults.directions), and the key leaves along (1, 1, 2), the
 # block kept. Given a direction set, the user's set is final: exit 4, the proof said to hold
-# along those directions only.
+# along those directions only; so does apart ndbg.
 # usage: slanted_key.sh APART DATA_DIR SCRATCH
 set -euo pipefail
 apart=$1 data=$2 scratch=$3
@@ -20,6 +20,9 @@ set -e
 [ "$code" = 4 ] || { echo "expected exit 4 on the CAD directions, got $code"; cat "$scratch/cad.txt"; exit 1; }
 grep -q "proven infeasible: no plan exists along these 30 directions" "$scratch/cad.txt"
 grep -q "would help: a finite direction set was used: continuous direction cells (--directions continuous) try every direction" "$scratch/cad.txt"
+# apart ndbg on the same directions says what holds along them, not "in every direction".
+"$apart" ndbg "$step" > "$scratch/ndbg.txt" 2> /dev/null
+grep -q "^slanted key-1: blocked in all 30 directions (locally free in 30)" "$scratch/ndbg.txt"
 /usr/bin/python3 - "$scratch/bare.json" <<'PY'
 import json, sys
 b = json.load(open(sys.argv[1]))
