@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <vector>
 
 namespace apart {
@@ -48,5 +50,76 @@ inline Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
   cap.least_cos = std::cos(std::min(cap.radius + 1e-6, 3.14159));
   return cap;
 }
+
+// Which of many caps may hold a direction, without asking each: the sphere cut into the cells of
+// a cube map (6 x kSide x kSide), each cap listed in every cell it may meet (its centre within
+// its radius plus the widest cell's, with slack), a whole cap in all. Every cap whose may_hold(u) is true
+// is among candidates(u), in the order the caps were added.
+class CapGrid {
+ public:
+  static constexpr int kSide = 16;
+  CapGrid() {
+    for (int c = 0; c < 6 * kSide * kSide; ++c) {
+      const int face = c / (kSide * kSide), i = (c / kSide) % kSide, j = c % kSide;
+      centre_[c] = point(face, (i + 0.5) / kSide * 2 - 1, (j + 0.5) / kSide * 2 - 1);
+      double r = 0;
+      for (double a : {-1.0, 1.0})
+        for (double b : {-1.0, 1.0}) {
+          const auto corner = point(face, (i + 0.5 + a / 2) / kSide * 2 - 1, (j + 0.5 + b / 2) / kSide * 2 - 1);
+          r = std::max(r, std::acos(std::clamp(dot(corner, centre_[c]), -1.0, 1.0)));
+        }
+      radius_[c] = r;
+      widest_ = std::max(widest_, r);
+    }
+  }
+  // Caps are numbered in the order added (0, 1, ...).
+  void add(const Cap& cap) {
+    const auto id = static_cast<uint32_t>(count_++);
+    if (cap.whole()) {
+      whole_.push_back(id);
+      return;
+    }
+    const double reach = cap.radius + 1e-6 + widest_ + 1e-9;  // the widest cell's: one cosine a cap
+    const double least = reach >= 3.14159 ? -2 : std::cos(reach);
+    for (int c = 0; c < 6 * kSide * kSide; ++c)
+      if (dot(cap.centre, centre_[c]) >= least) cells_[c].push_back(id);
+  }
+  // The caps that may hold `u`, in the order added.
+  std::vector<uint32_t> candidates(const std::array<double, 3>& u) const {
+    const std::vector<uint32_t>& here = cells_[cell_of(u)];
+    std::vector<uint32_t> out;
+    out.reserve(here.size() + whole_.size());
+    std::merge(here.begin(), here.end(), whole_.begin(), whole_.end(), std::back_inserter(out));
+    return out;
+  }
+
+ private:
+  static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  // Face f: axis f / 2, sign + for even f; (s, t) in [-1, 1]^2 on that face, as a unit vector.
+  static std::array<double, 3> point(int face, double s, double t) {
+    const int axis = face / 2;
+    std::array<double, 3> p{};
+    p[axis] = face % 2 == 0 ? 1 : -1;
+    p[(axis + 1) % 3] = s, p[(axis + 2) % 3] = t;
+    const double length = std::sqrt(dot(p, p));
+    for (double& x : p) x /= length;
+    return p;
+  }
+  static int cell_of(const std::array<double, 3>& u) {
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(u[k]) > std::abs(u[axis])) axis = k;
+    const double m = std::abs(u[axis]);
+    const int face = axis * 2 + (u[axis] >= 0 ? 0 : 1);
+    auto index = [&](double v) { return std::clamp(static_cast<int>((v / m + 1) / 2 * kSide), 0, kSide - 1); };
+    return (face * kSide + index(u[(axis + 1) % 3])) * kSide + index(u[(axis + 2) % 3]);
+  }
+  std::array<std::array<double, 3>, 6 * kSide * kSide> centre_{};
+  std::array<double, 6 * kSide * kSide> radius_{};
+  double widest_ = 0;
+  std::array<std::vector<uint32_t>, 6 * kSide * kSide> cells_;
+  std::vector<uint32_t> whole_;
+  size_t count_ = 0;
+};
 
 }  // namespace apart
