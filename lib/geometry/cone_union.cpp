@@ -1,5 +1,7 @@
 #include "geometry/cone_union.h"
 
+#include "geometry/cone_merge.h"
+
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
@@ -104,7 +106,9 @@ Vec3 direction_of(const Vec2& at, const CubeFace& f) {
 
 }  // namespace
 
-ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles, bool parallel) {
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& given, bool with_triangles, bool parallel, bool merge_neighbours) {
+  // Neighbours joined first where their union is convex: the same union, fewer polygons to join.
+  const std::vector<std::vector<Vec3>> cones = merge_neighbours ? merge_adjacent_cones(given) : given;
   std::vector<std::vector<std::array<double, 3>>> units(cones.size());
   for (size_t k = 0; k < cones.size(); ++k)
     for (const Vec3& r : cones[k]) units[k].push_back(unit_doubles(r));

@@ -35,7 +35,10 @@ struct ConeUnion {
   std::vector<std::array<Vec3, 3>> triangles;
 };
 // `parallel`: the six faces of the cube on all cores (off where the caller runs unions side by side).
-ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles = true, bool parallel = true);
+// `merge_neighbours`: cones that share an edge joined first where their union is convex
+// (geometry/cone_merge.h); off only to compare.
+ConeUnion cone_union(const std::vector<std::vector<Vec3>>& cones, bool with_triangles = true, bool parallel = true,
+                     bool merge_neighbours = true);
 inline std::vector<GreatArc> union_boundary_arcs(const std::vector<std::vector<Vec3>>& cones) { return cone_union(cones, false).boundary; }
 
 }  // namespace apart
