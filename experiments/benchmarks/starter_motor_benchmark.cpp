@@ -26,12 +26,15 @@ Assembly prepare(Assembly a) {
   return a;
 }
 
-// The docs' preparation: all repairs and a 0.2 mm clearance.
+// The docs' preparation: all repairs and a 0.2 mm clearance, the shaft and its pinion (pressed
+// on, 77 mm^3 interpenetrating) left out as the docs' command does: the pipeline refuses an
+// unexplained overlap where no joints are inferred.
 PipelineOptions motor_options(DirectionSet directions) {
   PipelineOptions o;
   o.input.path = kStep;
   o.input.repair = {"all"};
   o.input.clearance = Rational(1, 5);
+  o.input.exclude = {"Shaft-1", "Pinon-1"};
   o.table.directions = directions;
   return o;
 }
@@ -73,7 +76,13 @@ void BM_Motor_Table_CadDirections(benchmark::State& s) { table(s, motor().candid
 
 void pipeline(benchmark::State& state, DirectionSet directions) {
   for (auto _ : state) {
-    LoadedProblem loaded = load_problem(motor_options(directions));
+    LoadedProblem loaded;
+    try {
+      loaded = load_problem(motor_options(directions));
+    } catch (const std::exception& e) {  // a benchmark reports what stopped it, never aborts the run
+      state.SkipWithError(e.what());
+      break;
+    }
     state.counters["directions"] = static_cast<double>(loaded.table->cell_count());
     state.counters["table_s"] = loaded.table_seconds;
   }
