@@ -100,6 +100,10 @@ def solvers() -> List[Dict[str, Any]]:
 def solve(problem: Problem, solver: str = "bnb", params: Mapping[str, str] = ..., seconds: float = 0.0, nodes: int = 0,
           seed: int = 1) -> Result:
     """Solve with a registered solver; the plan is re-checked (an invalid plan raises RuntimeError)."""
+def plan(path: str, solver: str = "bnb", params: Mapping[str, str] = ..., seconds: Optional[float] = None, nodes: int = 0,
+         seed: int = 1, on_message: OnMessage = None, **options: Option) -> Result:
+    """What `apart plan PATH` does: load (a bare STEP file with its defaults), solve, and for a bare STEP file the
+    default budget (seconds=None: 15 s, 0: none), bounds and fallbacks after a proof that no plan exists; certified."""
 def validate(problem: Problem, sequence: Sequence[str]) -> str:
     """'' when removing the parts in this order is a valid plan, else the first problem."""
 def run(config: str, fresh: bool = False, jobs: int = 1, shard: str = "", on_message: OnMessage = None) -> Dict[str, Any]:

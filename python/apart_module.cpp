@@ -18,6 +18,7 @@
 #include "core/escape.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/plan_check.h"
+#include "pipeline/plan_fallbacks.h"
 #include "pipeline/assembly_problem.h"
 #include "planning/plan_report.h"
 #include "planning/precedence_problem.h"
@@ -90,6 +91,26 @@ PipelineOptions pipeline_options(const std::string& path, const py::kwargs& kwar
     if (given) given->push_back({name, values});
   }
   return o;
+}
+
+// A bare STEP file gets the defaults the command line gives it (pipeline/input_defaults.h),
+// unless strict=True or a keyword of the set is given; said through `report`.
+struct FittedInput {
+  std::vector<InputDefault> defaults;
+  PlanProvenance how;  // what a plan made on this input records (reports/plan_document.h)
+  PipelineOptions options;
+};
+FittedInput fit_input(const std::string& path, const py::kwargs& kwargs, const Reporter& report) {
+  FittedInput out;
+  const bool strict = kwargs.contains("strict") && kwargs["strict"].cast<bool>();
+  if (!strict) out.defaults = bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true);
+  PipelineOptions fitted;
+  apply_input_defaults(fitted, out.defaults);
+  out.how.path = path;
+  out.how.defaults = out.defaults;
+  out.options = pipeline_options(path, kwargs, fitted, &out.how.given);
+  if (!out.defaults.empty()) report.message("defaults", describe_input_defaults(out.defaults));
+  return out;
 }
 
 // Library messages to a Python callable(stage, text), from whichever thread sends them.
@@ -350,19 +371,11 @@ PYBIND11_MODULE(apart, m) {
   }, py::arg("assembly"), py::arg("table"), "a Problem with the planning options (objective, targets, fixed, tools, ...)");
 
   m.def("load_problem", [](const std::string& path, const py::object& on_message, const py::kwargs& kwargs) {
-    // A bare STEP file gets the defaults the command line gives it (pipeline/input_defaults.h),
-    // unless strict=True or a keyword of the set is given.
-    const bool strict = kwargs.contains("strict") && kwargs["strict"].cast<bool>();
-    const std::vector<InputDefault> defaults =
-        strict ? std::vector<InputDefault>{} : bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true);
-    PipelineOptions fitted;
-    apply_input_defaults(fitted, defaults);
-    PlanProvenance how;  // what a plan made on this problem records (reports/plan_document.h)
-    how.path = path;
-    how.defaults = defaults;
-    PipelineOptions o = pipeline_options(path, kwargs, fitted, &how.given);
     Reporter report = python_reporter(on_message);
-    if (!defaults.empty()) report.message("defaults", describe_input_defaults(defaults));
+    const FittedInput fitted = fit_input(path, kwargs, report);
+    const std::vector<InputDefault>& defaults = fitted.defaults;
+    const PlanProvenance& how = fitted.how;
+    const PipelineOptions& o = fitted.options;
     LoadedProblem loaded;
     std::optional<LoadedProblem> passing;  // the passing reading of the units (pipeline.h), quietly
     {
@@ -477,6 +490,74 @@ PYBIND11_MODULE(apart, m) {
   }, py::arg("problem"), py::arg("solver") = "bnb", py::arg("params") = std::map<std::string, std::string>{},
      py::arg("seconds") = 0.0, py::arg("nodes") = 0, py::arg("seed") = 1,
      "solve with a registered solver; the plan is re-checked by the validator (an invalid plan raises RuntimeError)");
+
+  // `apart plan FILE` from Python: the same defaults for a bare STEP file, the same default budget
+  // and bounds, the same fallbacks after a proof that no plan exists (pipeline/plan_fallbacks.h),
+  // the plan certified by the mesh engine; `Result.json()` records it all as the command does.
+  m.def("plan", [](const std::string& path, const std::string& solver, const std::map<std::string, std::string>& params,
+                   const std::optional<double>& seconds, size_t nodes, unsigned seed, const py::object& on_message, const py::kwargs& kwargs) {
+    Reporter report = python_reporter(on_message);
+    FittedInput in = fit_input(path, kwargs, report);
+    const bool bare = !in.defaults.empty();
+    try {
+      const SolverInfo& info = find_solver(solver);
+      SolveOptions options;
+      options.budget = {seconds.value_or(0.0), nodes};
+      options.seed = seed;
+      options.report = report;
+      const bool default_budget = bare && !seconds && nodes == 0;
+      if (default_budget) {
+        options.budget.seconds = kBareStepSeconds;
+        report.message("defaults", "a time limit of " + std::to_string(static_cast<int>(kBareStepSeconds)) +
+                                       " s: then the best plan so far, with its lower bound (`seconds` 0: none)");
+      }
+      std::map<std::string, std::string> given_params = params;
+      std::vector<std::string> default_params;
+      if (bare)
+        for (const std::string& name : bare_step_solver_params(solver))
+          if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
+      const Params checked(info.params, given_params, solver);
+      check_solve_options(info, options);
+      check_connected(info, in.options.problem.connected);
+      check_subassemblies(info, in.options.problem.subassemblies);
+      FallbackPermissions allowed;
+      allowed.subassemblies = bare && !kwargs.contains("subassemblies") && info.capabilities.subassemblies;
+      allowed.passing = bare && !kwargs.contains("overlaps");
+      allowed.cells = bare;
+      FallbacksTaken taken;
+      LoadedProblem loaded;
+      SolveResult result;
+      {
+        py::gil_scoped_release release;
+        loaded = load_problem(in.options, "", report);
+        result = solve_with_fallbacks(loaded, in.options, [&](const Problem& p) { return solve_and_validate(info, checked, p, options); },
+                                      allowed, taken, report);
+        certify_solution(loaded, result);
+      }
+      PlanProvenance& how = in.how;
+      how.given.push_back({"solver", {solver}});
+      std::vector<std::string> listed;
+      for (const auto& [name, value] : params) listed.push_back(name + "=" + value);
+      if (!listed.empty()) how.given.push_back({"params", listed});
+      if (info.capabilities.seeded) how.given.push_back({"seed", {std::to_string(seed)}});
+      if (default_budget) how.default_time_limit = kBareStepSeconds;
+      how.default_params = default_params;
+      how.subassembly_fallback = taken.subassemblies;
+      how.overlap_fallback = taken.passing;
+      how.cells_fallback = taken.cells;
+      how.solver = solver;
+      const bool meshes = loaded.engine == Engine::meshes;
+      auto assembly = loaded.assembly ? std::make_shared<const Assembly>(std::move(*loaded.assembly)) : nullptr;
+      PyProblem on{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, meshes, loaded.source, how};
+      return PyResult{on, std::move(result)};
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }, py::arg("path"), py::arg("solver") = "bnb", py::arg("params") = std::map<std::string, std::string>{},
+     py::arg("seconds") = py::none(), py::arg("nodes") = 0, py::arg("seed") = 1, py::arg("on_message") = py::none(),
+     "what `apart plan PATH` does: load (a bare STEP file with its defaults, as load_problem), solve, and for a bare STEP "
+     "file the same default budget (seconds=None: 15 s; 0: none), bounds and fallbacks after a proof that no plan exists "
+     "(subassembly steps, the passing reading, continuous cells), the plan certified; keyword options as in a config");
 
   m.def("validate", [](const PyProblem& p, const std::vector<std::string>& sequence) {
     // A plan given as part names in removal order, each along its first free cell.

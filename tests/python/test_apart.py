@@ -265,3 +265,28 @@ def test_a_python_plan_is_the_command_lines_plan_file_and_explodes(tmp_path):
     done = subprocess.run([str(apart_bin), "explode", path, str(tmp_path / "plan.json"), "--out", str(tmp_path / "view")],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_plan_of_a_bare_step_file_is_the_command_lines_with_its_fallback():
+    """apart.plan(FILE.step) is `apart plan FILE.step`: the defaults, then, after the proof that
+    no plan exists along the finite directions (the slanted key leaves only between them), the
+    plan on continuous cells, recorded the same way; load_problem + solve alone stops at the proof."""
+    import json
+    import subprocess
+    path = str(DATA / "slanted-key/slanted-key.step")
+    apart_bin = pathlib.Path(os.environ.get("APART_BIN", ROOT / "build" / "tools" / "apart"))
+    messages = []
+    result = apart.plan(path, on_message=lambda stage, text: messages.append((stage, text)))
+    assert result.found and result.proven_optimal
+    assert result.sequence == ["cover-1", "slanted key-1"]  # the block is the base
+    plan = result.json()
+    assert plan["input"]["defaults"]["directions"] == ["continuous"]
+    assert any(stage == "defaults" for stage, _ in messages)
+    printed = json.loads(subprocess.run([str(apart_bin), "plan", "--json", path], check=True, capture_output=True, text=True).stdout)
+    for document in (plan, printed):
+        del document["stats"]  # timings differ from run to run
+    assert plan == printed
+    alone = apart.solve(apart.load_problem(path)["problem"], "bnb")
+    assert not alone.found and alone.proven_optimal  # the finite directions' proof, which plan() goes past
+    with pytest.raises(apart.InputError, match="unknown option"):
+        apart.plan(path, no_such_option=1)
