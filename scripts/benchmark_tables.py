@@ -8,50 +8,42 @@ import json
 import pathlib
 import sys
 
-
-def seconds(value, unit):
-    return value * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[unit]
+from benchmark_data import STANDARD, cpu, key, number_text, runs, time_text, wall
 
 
-def time_text(s):
-    return f"{s:.3g} s" if s >= 1 else f"{s * 1e3:.3g} ms"
+def family_table(family, rows):
+    """One family's runs as a table: wall, CPU and every numeric counter any of them reports."""
+    counters = []
+    for b in rows:
+        for k in b:
+            if k not in STANDARD and k not in counters and isinstance(b[k], (int, float)):
+                counters.append(k)
+    out = ["| benchmark | wall | CPU | " + " | ".join(counters) + " |", "|---|---|---|" + "---|" * len(counters)]
+    for b in rows:
+        if b.get("error_occurred"):
+            out.append(f"| {key(b['name'])} | error: {b.get('error_message', '')} | | " + " | " * len(counters))
+            continue
+        cells = [key(b["name"]), time_text(wall(b)), time_text(cpu(b))]
+        cells += [number_text(b[k]) if k in b else "" for k in counters]
+        out.append("| " + " | ".join(cells) + " |")
+    return out
 
 
-def number_text(x):
-    return str(int(x)) if float(x).is_integer() else f"{x:.4g}"
-
-
-STANDARD = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
-            "repetition_index", "threads", "iterations", "real_time", "cpu_time", "time_unit", "aggregate_name",
-            "aggregate_unit", "label", "error_occurred", "error_message"}
+def families(document):
+    grouped = {}
+    for b in runs(document):
+        grouped.setdefault(b["name"].split("/")[0], []).append(b)
+    return grouped
 
 
 def tables(path):
     document = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
     context = document.get("context", {})
-    families = {}
-    for b in document.get("benchmarks", []):
-        if b.get("run_type") == "aggregate":
-            continue
-        families.setdefault(b["name"].split("/")[0], []).append(b)
-    out = [f"## {pathlib.Path(path).stem}", "",
-           f"{context.get('date', '?')} on {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs.", ""]
-    for family, rows in families.items():
-        counters = []
-        for b in rows:
-            for k in b:
-                if k not in STANDARD and k not in counters and isinstance(b[k], (int, float)):
-                    counters.append(k)
-        out += [f"### {family}", "", "| benchmark | wall | CPU | " + " | ".join(counters) + " |",
-                "|---|---|---|" + "---|" * len(counters)]
-        for b in rows:
-            if b.get("error_occurred"):
-                out.append(f"| {b['name']} | error: {b.get('error_message', '')} | | " + " | " * len(counters))
-                continue
-            cells = [b["name"], time_text(seconds(b["real_time"], b["time_unit"])), time_text(seconds(b["cpu_time"], b["time_unit"]))]
-            cells += [number_text(b[k]) if k in b else "" for k in counters]
-            out.append("| " + " | ".join(cells) + " |")
-        out.append("")
+    out = [f"## {pathlib.Path(path).name.removesuffix('.json')}", "",
+           f"{context.get('date', '?')} on {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs"
+           + (f", revision {context['revision']}." if "revision" in context else "."), ""]
+    for family, rows in families(document).items():
+        out += [f"### {family}", ""] + family_table(family, rows) + [""]
     return out
 
 
