@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -116,14 +117,16 @@ std::vector<bool> masked_cones_as(const std::vector<BlockingCone>& cones, std::v
   // those are looked up, still widest first: the same cones go as when every one was asked.
   // (A few hundred cones are fewer tests than the grid's cells: asked in turn.)
   const bool indexed = all.size() > 512;
-  CapGrid grid;
-  if (indexed)
-    for (size_t b : by_width) grid.add(all[b].cap);
+  std::optional<CapGrid> grid;  // built only where it is asked
+  if (indexed) {
+    grid.emplace();
+    for (size_t b : by_width) grid->add(all[b].cap);
+  }
   std::vector<uint32_t> every(by_width.size());
   for (size_t k = 0; k < every.size(); ++k) every[k] = static_cast<uint32_t>(k);
   for (size_t a = 0; a < all.size(); ++a) {
     if (all[a].rays.empty() || dropped[a]) continue;
-    for (uint32_t rank : indexed ? grid.candidates(all[a].cap.centre) : every) {
+    for (uint32_t rank : indexed ? grid->candidates(all[a].cap.centre) : every) {
       const size_t b = by_width[rank];
       if (b == a || all[b].normals.empty() || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) ||
           !in_closure(all[a], all[b]))

@@ -58,20 +58,8 @@ inline Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
 class CapGrid {
  public:
   static constexpr int kSide = 16;
-  CapGrid() {
-    for (int c = 0; c < 6 * kSide * kSide; ++c) {
-      const int face = c / (kSide * kSide), i = (c / kSide) % kSide, j = c % kSide;
-      centre_[c] = point(face, (i + 0.5) / kSide * 2 - 1, (j + 0.5) / kSide * 2 - 1);
-      double r = 0;
-      for (double a : {-1.0, 1.0})
-        for (double b : {-1.0, 1.0}) {
-          const auto corner = point(face, (i + 0.5 + a / 2) / kSide * 2 - 1, (j + 0.5 + b / 2) / kSide * 2 - 1);
-          r = std::max(r, std::acos(std::clamp(dot(corner, centre_[c]), -1.0, 1.0)));
-        }
-      radius_[c] = r;
-      widest_ = std::max(widest_, r);
-    }
-  }
+  static constexpr int kCells = 6 * kSide * kSide;
+  CapGrid() : cells_(kCells) {}
   // Caps are numbered in the order added (0, 1, ...).
   void add(const Cap& cap) {
     const auto id = static_cast<uint32_t>(count_++);
@@ -79,14 +67,15 @@ class CapGrid {
       whole_.push_back(id);
       return;
     }
-    const double reach = cap.radius + 1e-6 + widest_ + 1e-9;  // the widest cell's: one cosine a cap
+    const Cells& grid = cells();
+    const double reach = cap.radius + 1e-6 + grid.widest + 1e-9;  // the widest cell's: one cosine a cap
     const double least = reach >= 3.14159 ? -2 : std::cos(reach);
-    for (int c = 0; c < 6 * kSide * kSide; ++c)
-      if (dot(cap.centre, centre_[c]) >= least) cells_[c].push_back(id);
+    for (int c = 0; c < kCells; ++c)
+      if (dot(cap.centre, grid.centre[static_cast<size_t>(c)]) >= least) cells_[static_cast<size_t>(c)].push_back(id);
   }
   // The caps that may hold `u`, in the order added.
   std::vector<uint32_t> candidates(const std::array<double, 3>& u) const {
-    const std::vector<uint32_t>& here = cells_[cell_of(u)];
+    const std::vector<uint32_t>& here = cells_[static_cast<size_t>(cell_of(u))];
     std::vector<uint32_t> out;
     out.reserve(here.size() + whole_.size());
     std::merge(here.begin(), here.end(), whole_.begin(), whole_.end(), std::back_inserter(out));
@@ -114,10 +103,30 @@ class CapGrid {
     auto index = [&](double v) { return std::clamp(static_cast<int>((v / m + 1) / 2 * kSide), 0, kSide - 1); };
     return (face * kSide + index(u[(axis + 1) % 3])) * kSide + index(u[(axis + 2) % 3]);
   }
-  std::array<std::array<double, 3>, 6 * kSide * kSide> centre_{};
-  std::array<double, 6 * kSide * kSide> radius_{};
-  double widest_ = 0;
-  std::array<std::vector<uint32_t>, 6 * kSide * kSide> cells_;
+  // The cells' centres and the widest cell's angular radius: the same for every grid, made once
+  // (made per grid they cost 6,144 arc cosines, once per part pair of the cone engine).
+  struct Cells {
+    std::array<std::array<double, 3>, kCells> centre{};
+    double widest = 0;
+  };
+  static const Cells& cells() {
+    static const Cells made = [] {
+      Cells out;
+      for (int c = 0; c < kCells; ++c) {
+        const int face = c / (kSide * kSide), i = (c / kSide) % kSide, j = c % kSide;
+        std::array<double, 3>& centre = out.centre[static_cast<size_t>(c)];
+        centre = point(face, (i + 0.5) / kSide * 2 - 1, (j + 0.5) / kSide * 2 - 1);
+        for (double a : {-1.0, 1.0})
+          for (double b : {-1.0, 1.0}) {
+            const auto corner = point(face, (i + 0.5 + a / 2) / kSide * 2 - 1, (j + 0.5 + b / 2) / kSide * 2 - 1);
+            out.widest = std::max(out.widest, std::acos(std::clamp(dot(corner, centre), -1.0, 1.0)));
+          }
+      }
+      return out;
+    }();
+    return made;
+  }
+  std::vector<std::vector<uint32_t>> cells_;
   std::vector<uint32_t> whole_;
   size_t count_ = 0;
 };
