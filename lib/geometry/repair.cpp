@@ -19,8 +19,9 @@ RepairOptions parse_repairs(const std::vector<std::string>& names) {
     else if (name == "holes") options.holes = true;
     else if (name == "fins") options.fins = true;
     else if (name == "caps") options.caps = true;
-    else if (name == "all") options.collapsed = options.caps = options.fins = options.holes = true;
-    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, caps, fins, holes or all)");
+    else if (name == "pinches") options.pinches = true;
+    else if (name == "all") options.collapsed = options.caps = options.fins = options.pinches = options.holes = true;
+    else throw std::invalid_argument("unknown repair '" + name + "' (expected collapsed, caps, fins, pinches, holes or all)");
   }
   return options;
 }
@@ -189,6 +190,51 @@ size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges) {
   return filled;
 }
 
+size_t split_pinched_vertices(TriangleMesh& mesh) {
+  // Per vertex, its corners (triangle, corner) joined into fans across the edges they share:
+  // two corners at v are in one fan when their triangles both hold an edge from v to some w.
+  std::vector<std::vector<std::pair<size_t, int>>> corners(mesh.vertices.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) corners[mesh.triangles[t][k]].push_back({t, k});
+  size_t added = 0;
+  const size_t original = mesh.vertices.size();
+  for (size_t v = 0; v < original; ++v) {
+    const auto& at = corners[v];
+    if (at.size() < 2) continue;
+    std::vector<size_t> fan(at.size());
+    for (size_t i = 0; i < fan.size(); ++i) fan[i] = i;
+    auto find = [&](size_t i) {
+      while (fan[i] != i) i = fan[i] = fan[fan[i]];
+      return i;
+    };
+    std::map<uint32_t, size_t> first_with_neighbour;  // w -> a corner at v whose triangle holds the edge v-w
+    for (size_t i = 0; i < at.size(); ++i) {
+      const auto& tri = mesh.triangles[at[i].first];
+      for (uint32_t w : {tri[(at[i].second + 1) % 3], tri[(at[i].second + 2) % 3]}) {
+        const auto [it, inserted] = first_with_neighbour.emplace(w, i);
+        if (!inserted) fan[find(i)] = find(it->second);
+      }
+    }
+    // The fan of the first corner keeps v; each other fan, in the order of its first corner, a copy.
+    std::map<size_t, uint32_t> vertex_of_fan;
+    for (size_t i = 0; i < at.size(); ++i) {
+      const size_t root = find(i);
+      auto found = vertex_of_fan.find(root);
+      if (found == vertex_of_fan.end()) {
+        uint32_t id = static_cast<uint32_t>(v);
+        if (!vertex_of_fan.empty()) {
+          id = static_cast<uint32_t>(mesh.vertices.size());
+          mesh.vertices.push_back(mesh.vertices[v]);
+          ++added;
+        }
+        found = vertex_of_fan.emplace(root, id).first;
+      }
+      mesh.triangles[at[i].first][at[i].second] = found->second;
+    }
+  }
+  return added;
+}
+
 RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
   RepairLog log;
   for (Part& part : assembly.parts)
@@ -201,6 +247,9 @@ RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
         if (size_t n = split_caps(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " caps removed (neighbour split at the middle corner)";
       if (options.fins)
         if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
+      if (options.pinches)
+        if (size_t n = split_pinched_vertices(mesh))
+          what += (what.empty() ? "" : ", ") + std::to_string(n) + " pinched vertices split (one per fan of triangles)";
       if (options.holes)
         if (size_t n = fill_small_holes(mesh, options.max_hole_edges))
           what += (what.empty() ? "" : ", ") + std::to_string(n) + " holes filled";

@@ -10,6 +10,10 @@
 //   fins       drop each pair of triangles on the same three corners in opposite orders (a
 //              zero-thickness fin OpenCASCADE emits where a thread ends on a face: the edge it
 //              hangs on is non-manifold). The two bound no volume: the solid is unchanged.
+//   pinches    a vertex where separate fans of triangles meet (two lobes of one solid touching at
+//              a point, as printed parts and merged bodies have) becomes one vertex per fan, at
+//              the same point: each fan's corners are those joined across shared edges. Only
+//              the vertex indices change, not a coordinate: the surface and the volume are the same.
 //   holes      close each boundary loop of at most `max_hole_edges` edges with a fan of triangles
 //              (Pinon's 80 nm sliver hole has 4 edges): the best-shaped fan that adds no
 //              self-intersection, decided exactly. The added triangles are the only change.
@@ -26,11 +30,12 @@ struct RepairOptions {
   bool collapsed = false;
   bool caps = false;
   bool fins = false;
+  bool pinches = false;
   bool holes = false;
   size_t max_hole_edges = 16;
 };
 
-// Parses "collapsed,caps,fins,holes" (or "all"); throws std::invalid_argument for an unknown name.
+// Parses "collapsed,caps,fins,pinches,holes" (or "all"); throws std::invalid_argument for an unknown name.
 RepairOptions parse_repairs(const std::vector<std::string>& names);
 
 struct RepairLog {
@@ -40,6 +45,7 @@ struct RepairLog {
 size_t drop_collapsed_triangles(TriangleMesh& mesh);           // returns triangles dropped
 size_t split_caps(TriangleMesh& mesh);                         // returns caps removed
 size_t drop_fins(TriangleMesh& mesh);                          // returns fins (triangle pairs) dropped
+size_t split_pinched_vertices(TriangleMesh& mesh);             // returns vertices added
 size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
 
 // Repairs every solid of every part, then places the geometry again.

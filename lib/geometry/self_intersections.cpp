@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <iterator>
+#include <optional>
 
 namespace apart {
 namespace {
@@ -46,6 +47,38 @@ FacePairs intersecting_faces(const SurfaceMesh& sm) {
   return out;
 }
 
+// Whether faces f and g meet only at a corner they share by position, not by index: the two
+// fans of a pinched vertex split by the `pinches` repair (geometry/repair.h), where the solid
+// touches itself at one point. Near the common corner p each triangle is the sector its two edges
+// from p span, and each lies within that sector, so they meet only at p exactly when the sectors
+// meet only at p: on two planes, when neither sector holds a direction of the planes' common
+// line; on one plane, when no ray bounding one lies in the other.
+bool meet_only_at_a_shared_corner(const TriangleMesh& mesh, size_t f, size_t g) {
+  const auto &tf = mesh.triangles[f], &tg = mesh.triangles[g];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (tf[i] == tg[j] || mesh.vertices[tf[i]] != mesh.vertices[tg[j]]) continue;
+      const Vec3& p = mesh.vertices[tf[i]];
+      const Vec3 u1 = mesh.vertices[tf[(i + 1) % 3]] - p, v1 = mesh.vertices[tf[(i + 2) % 3]] - p;
+      const Vec3 u2 = mesh.vertices[tg[(j + 1) % 3]] - p, v2 = mesh.vertices[tg[(j + 2) % 3]] - p;
+      const Vec3 n1 = cross(u1, v1), n2 = cross(u2, v2);
+      if (is_zero(n1) || is_zero(n2)) return false;
+      auto holds = [](const Vec3& u, const Vec3& v, const Vec3& n, const Vec3& w) {  // w in the closed sector of u, v (w in its plane)
+        return dot(cross(u, w), n) >= 0 && dot(cross(w, v), n) >= 0;
+      };
+      const Vec3 line = cross(n1, n2);
+      if (is_zero(line)) {
+        // One plane: two convex sectors meet beyond p exactly when a ray bounding one lies in the other.
+        if (dot(n1, u2) != 0) return false;
+        return !holds(u1, v1, n1, u2) && !holds(u1, v1, n1, v2) && !holds(u2, v2, n2, u1) && !holds(u2, v2, n2, v1);
+      }
+      for (const Vec3& w : {line, Rational(-1) * line})
+        if (holds(u1, v1, n1, w) && holds(u2, v2, n2, w)) return false;
+      return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 cgal::Mesh cgal::to_surface_mesh(const TriangleMesh& mesh) {
@@ -73,6 +106,9 @@ internal::SelfIntersections internal::self_intersections(const TriangleMesh& mes
   } else {
     faces = intersecting_faces(cgal::to_surface_mesh(mesh));
   }
+  const std::optional<std::pair<size_t, size_t>> first = faces.pairs.empty() ? std::nullopt : std::optional(faces.pairs.front());
+  std::erase_if(faces.pairs, [&](const std::pair<size_t, size_t>& fg) { return meet_only_at_a_shared_corner(mesh, fg.first, fg.second); });
+  if (!faces.pairs.empty() && faces.pairs.front() != *first) faces.where_vertex = mesh.triangles[faces.pairs.front().first][0];
   SelfIntersections result;
   result.pairs = faces.pairs.size();
   auto corner = [&](size_t face, int k) -> const Vec3& { return mesh.vertices[mesh.triangles[face][k]]; };

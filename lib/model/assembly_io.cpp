@@ -381,11 +381,11 @@ class Reader {
   void shared_keys(const YAML::Node& root, Assembly& a) const {
     if (root["clearance"]) a.clearance = number(root["clearance"]);
     if (root["repair"]) {
-      if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, caps, fins, holes, all)");
+      if (!root["repair"].IsSequence()) fail(root["repair"], "repair is a list of repair names (collapsed, caps, fins, pinches, holes, all)");
       for (const auto& r : root["repair"]) {
         std::string name = text(r);
-        if (name != "collapsed" && name != "caps" && name != "fins" && name != "holes" && name != "all")
-          fail(r, "unknown repair '" + name + "' (expected collapsed, caps, fins, holes or all)");
+        if (name != "collapsed" && name != "caps" && name != "fins" && name != "pinches" && name != "holes" && name != "all")
+          fail(r, "unknown repair '" + name + "' (expected collapsed, caps, fins, pinches, holes or all)");
         a.repairs.push_back(name);
       }
     }

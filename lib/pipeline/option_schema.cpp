@@ -48,7 +48,7 @@ std::vector<OptionSpec> make_schema() {
          if (which != "inferred" && which != "none") fail(where, "joints is 'inferred' or 'none', not '" + which + "'");
          o.input.infer_joints = which == "inferred";
        }},
-      {"repair", "--repair", "NAME,...", "repairs to apply: collapsed, caps, fins, holes, all (comma separated)", G::input, A::list,
+      {"repair", "--repair", "NAME,...", "repairs to apply: collapsed, caps, fins, pinches, holes, all (comma separated)", G::input, A::list,
        [](PipelineOptions& o, V v, W where) {
          try {
            parse_repairs(v);

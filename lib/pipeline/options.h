@@ -24,7 +24,7 @@ struct InputOptions {
   GeneratorConfig generator;          // a generated dataset instead of a file (family empty: none)
   std::optional<Rational> clearance;  // overrides the file's clearance
   std::vector<std::string> exclude;   // parts left out, with their annotations
-  std::vector<std::string> repair;    // repairs added to the file's: collapsed, caps, fins, holes, all
+  std::vector<std::string> repair;    // repairs added to the file's: collapsed, caps, fins, pinches, holes, all
   bool infer_joints = false;          // add the joints inferred from names, B-rep fits and overlaps (geometry/joints.h)
   std::vector<std::string> keep_together;  // STEP subassemblies imported as one rigid part each (step/step_import.h)
   // Where a clearance is applied, record which parts touched before it (connected states need

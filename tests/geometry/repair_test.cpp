@@ -1,10 +1,13 @@
 #include "geometry/repair.h"
 
+#include "geometry/internal/solid_checks.h"
 #include "model/check_topology.h"
 
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace apart {
 namespace {
@@ -106,9 +109,58 @@ TEST(Repair, LeavesLargeHolesOpen) {
   EXPECT_EQ(check_mesh_topology(open).front().defect, Defect::open_boundary);
 }
 
+// Two unit cubes of one solid, the second from `second_low`, as one mesh with one vertex per
+// point: from (1, 1, 1) they touch at that corner, a pinched vertex.
+TriangleMesh pinched_cubes(const Vec3& second_low) {
+  TriangleMesh a = box_mesh({0, 0, 0}, {1, 1, 1}), b = box_mesh(second_low, second_low + Vec3{1, 1, 1});
+  std::map<std::array<Rational, 3>, uint32_t> index;  // one vertex per point: the corner is shared
+  TriangleMesh out;
+  auto id = [&](const Vec3& p) {
+    const auto [it, inserted] = index.emplace(std::array<Rational, 3>{p.x, p.y, p.z}, static_cast<uint32_t>(out.vertices.size()));
+    if (inserted) out.vertices.push_back(p);
+    return it->second;
+  };
+  for (const TriangleMesh* m : {&a, &b})
+    for (const auto& t : m->triangles) out.triangles.push_back({id(m->vertices[t[0]]), id(m->vertices[t[1]]), id(m->vertices[t[2]])});
+  return out;
+}
+
+// Split, each fan gets its own copy of the corner: the topology is sound, the volume the same,
+// and the two lobes touching at that one point are no self-intersection; lobes that cross each
+// other at the shared point still are.
+TEST(Repair, SplitsAPinchedVertexIntoOnePerFanAndTheTouchIsNoCut) {
+  TriangleMesh m = pinched_cubes({1, 1, 1});
+  ASSERT_EQ(m.vertices.size(), 15u);
+  const Rational volume = six_signed_volume(m);
+  EXPECT_EQ(volume, 12);  // two unit cubes
+  EXPECT_EQ(check_mesh_topology(m).front().defect, Defect::nonmanifold_vertex);
+  EXPECT_EQ(split_pinched_vertices(m), 1u);
+  EXPECT_EQ(m.vertices.size(), 16u);
+  EXPECT_TRUE(check_mesh_topology(m).empty());
+  EXPECT_EQ(six_signed_volume(m), volume);
+  EXPECT_EQ(internal::self_intersections(m).pairs, 0u);
+  EXPECT_EQ(split_pinched_vertices(m), 0u);  // nothing left to split
+
+  // A tetrahedron on the cube's corner (1, 1, 1), one corner inside the cube and two outside:
+  // its faces cross the cube's near the shared point, which the sectors there show.
+  TriangleMesh poke = box_mesh({0, 0, 0}, {1, 1, 1});
+  uint32_t corner = 0;
+  while (poke.vertices[corner] != Vec3{1, 1, 1}) ++corner;
+  const uint32_t base = static_cast<uint32_t>(poke.vertices.size());
+  const Rational half(1, 2);
+  for (const Vec3& p : {Vec3{half, half, half}, Vec3{half, half, 3}, Vec3{3, half, half}}) poke.vertices.push_back(p);
+  TriangleMesh tetra{poke.vertices, {{corner, base + 1, base}, {corner, base + 2, base + 1}, {corner, base, base + 2}, {base, base + 1, base + 2}}};
+  if (six_signed_volume(tetra) < 0)  // its faces outward
+    for (auto& t : tetra.triangles) std::swap(t[1], t[2]);
+  poke.triangles.insert(poke.triangles.end(), tetra.triangles.begin(), tetra.triangles.end());
+  EXPECT_EQ(split_pinched_vertices(poke), 1u);
+  EXPECT_GT(internal::self_intersections(poke).pairs, 0u);
+}
+
 TEST(Repair, ParsesRepairNames) {
   RepairOptions all = parse_repairs({"all"});
-  EXPECT_TRUE(all.collapsed && all.caps && all.fins && all.holes);
+  EXPECT_TRUE(all.collapsed && all.caps && all.fins && all.pinches && all.holes);
+  EXPECT_TRUE(parse_repairs({"pinches"}).pinches);
   RepairOptions one = parse_repairs({"holes"});
   EXPECT_TRUE(one.holes && !one.collapsed && !one.caps);
   EXPECT_TRUE(parse_repairs({"caps"}).caps);

@@ -450,3 +450,7 @@ add_test(NAME docs.site_builds COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.s
 # a sound solid after --repair caps, which says what it did.
 add_test(NAME cli.inspect.cap_is_a_defect COMMAND bash ${EXPECT} 1 "degenerate faces" ${APART_BIN} inspect ${BAD}/capped-box.yaml)
 add_test(NAME cli.inspect.repair_caps COMMAND bash ${EXPECT} 0 "solid 0: 1 caps removed .neighbour split at the middle corner." ${APART_BIN} inspect ${BAD}/capped-box.yaml --repair caps)
+# A pinched vertex (two lobes of one solid touching at a corner): a defect as read; after
+# --repair pinches one vertex per fan, and the touch at that point is no self-intersection.
+add_test(NAME cli.inspect.pinch_is_a_defect COMMAND bash ${EXPECT} 1 "non-manifold vertex .1 vertices where separate fans of faces meet. at vertex .1, 1, 1." ${APART_BIN} inspect ${BAD}/pinched-blocks.yaml)
+add_test(NAME cli.inspect.repair_pinches COMMAND bash ${EXPECT} 0 "solid 0: 1 pinched vertices split .one per fan of triangles." ${APART_BIN} inspect ${BAD}/pinched-blocks.yaml --repair pinches)
