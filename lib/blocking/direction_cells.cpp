@@ -1,6 +1,7 @@
 #include "blocking/direction_cells.h"
 
 #include "core/integer_vector.h"
+#include "core/vector_order.h"
 #include "geometry/blocking_cone.h"
 
 #include <algorithm>
@@ -12,16 +13,8 @@
 namespace apart {
 namespace {
 
-struct VecLess {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
-  }
-};
-
 std::vector<Vec3> distinct_planes(const std::vector<Vec3>& normals) {
-  std::set<Vec3, VecLess> planes;
+  std::set<Vec3, Vec3Less> planes;
   for (const Vec3& n : normals)
     if (!is_zero(n)) planes.insert(canonical_plane(n).first);
   return {planes.begin(), planes.end()};

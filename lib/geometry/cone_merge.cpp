@@ -1,5 +1,7 @@
 #include "geometry/cone_merge.h"
 
+#include "core/vector_order.h"
+
 #include <map>
 #include <utility>
 
@@ -7,14 +9,6 @@ namespace apart {
 namespace {
 
 Rational det(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
-
-struct RayLess {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
-  }
-};
 
 // The cone counter-clockwise, or empty where it has no interior.
 std::vector<Vec3> counter_clockwise(const std::vector<Vec3>& rays) {
@@ -132,7 +126,7 @@ class Merger {
 
   size_t max_rays_;
   std::vector<Vec3> rays_;
-  std::map<Vec3, size_t, RayLess> ids_;
+  std::map<Vec3, size_t, Vec3Less> ids_;
   std::vector<std::vector<size_t>> polygons_;
   std::vector<bool> alive_;
   std::map<std::pair<size_t, size_t>, size_t> edges_;
