@@ -271,6 +271,10 @@ void print_text(std::ostream& cout, const Assembly& a, const std::vector<PartSum
     for (const OverlapClass& c : classes)
       cout << "  " << c.kind << ": " << c.first << " - " << c.second << ", volume " << fixed_text(to_double(c.volume)) << " "
                 << a.units << (a.dimension == 3 ? "^3" : "^2") << ": " << c.detail << "\n";
+    if (unexplained > 0 && !a.overlap_units.empty())
+      // What the plan does next is the plan's to say, but the reader of this list should know it.
+      cout << "  (where the units leave no plan, the plan of a bare STEP file is made again with these pairs read as "
+              "passing through one another, and says so; `overlaps` decides it otherwise)\n";
   }
   if (!check.solids_overlaps.empty()) {
     cout << "\nsolids of one part that overlap (" << check.solids_overlaps.size()

@@ -51,6 +51,9 @@ if(APART_WITH_STEP)
   add_test(NAME cli.plan.realcad_mg17_engineers_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realcad_mg17.sh ${APART_BIN}
            ${DATA} ${CMAKE_CURRENT_BINARY_DIR}/realcad-mg17)
   set_tests_properties(cli.plan.realcad_mg17_engineers_order PROPERTIES TIMEOUT 300)
+  # inspect lists the units of unexplained overlaps and says what a plan does where they leave none.
+  add_test(NAME cli.inspect.realcad_mg17_units COMMAND bash -c "set -e; out=$('${APART_BIN}' inspect '${DATA}/realcad/MG17-G10.step' 2>/dev/null); grep -q \"unexplained: MG17 output-1 - 42GN Input flange-1, volume .* planned as one unit\" <<<\"$out\"; grep -q 'where the units leave no plan, the plan of a bare STEP file is made again with these pairs read as passing through one another' <<<\"$out\"")
+  set_tests_properties(cli.inspect.realcad_mg17_units PROPERTIES TIMEOUT 300)
   add_test(NAME cli.plan.keep_together COMMAND bash ${EXPECT} 4 "rod-assembly-1: blocked in all 6 directions by l-bracket-1 in 6, l-bracket-2 in 6"
            ${APART_BIN} plan ${CMAKE_CURRENT_SOURCE_DIR}/as1-rod-kept.yaml --axes)
   set_tests_properties(cli.plan.keep_together PROPERTIES TIMEOUT 300)
