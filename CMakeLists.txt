@@ -34,6 +34,19 @@ find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 if(APART_WITH_STEP)
   find_package(OpenCASCADE REQUIRED CONFIG)
 endif()
+# mimalloc (Debian libmimalloc-dev) is the allocator of the apart program and the benchmarks:
+# exact arithmetic allocates on nearly every GMP operation, and with glibc's malloc the continuous
+# cells on real CAD took a quarter longer (docs/dependencies.md). Executables only (a library, the Python module or a
+# host program keeps its own allocator), and not under the sanitizers, which bring theirs.
+option(APART_MIMALLOC "link the apart program and the benchmarks with mimalloc" ON)
+if(APART_MIMALLOC AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  find_package(mimalloc 2.0 CONFIG QUIET)
+endif()
+function(apart_fast_allocator target)
+  if(mimalloc_FOUND)
+    target_link_libraries(${target} PRIVATE mimalloc)  # the shared library: it takes over malloc for the process
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Build type Sanitize (scripts/sanitize.sh, with clang): AddressSanitizer and UndefinedBehavior-
