@@ -512,18 +512,13 @@ PYBIND11_MODULE(apart, m) {
                                        " s: then the best plan so far, with its lower bound (`seconds` 0: none)");
       }
       std::map<std::string, std::string> given_params = params;
-      std::vector<std::string> default_params;
-      if (bare)
-        for (const std::string& name : bare_step_solver_params(solver))
-          if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
+      const std::vector<std::string> default_params = add_default_solver_params(bare, solver, given_params);
       const Params checked(info.params, given_params, solver);
       check_solve_options(info, options);
       check_connected(info, in.options.problem.connected);
       check_subassemblies(info, in.options.problem.subassemblies);
-      FallbackPermissions allowed;
-      allowed.subassemblies = bare && !kwargs.contains("subassemblies") && info.capabilities.subassemblies;
-      allowed.passing = bare && !kwargs.contains("overlaps");
-      allowed.cells = bare;
+      const FallbackPermissions allowed =
+          fallbacks_allowed(bare, info.capabilities.subassemblies, [&](const std::string& key) { return kwargs.contains(key); });
       FallbacksTaken taken;
       LoadedProblem loaded;
       SolveResult result;

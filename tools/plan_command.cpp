@@ -71,10 +71,7 @@ int run(const Options& o) {
                                    " s: then the best plan so far, with its lower bound (--time-limit 0: none)");
   }
   std::map<std::string, std::string> given_params = parse_params(o.params);
-  std::vector<std::string> default_params;
-  if (!defaults.empty())
-    for (const std::string& name : bare_step_solver_params(o.solver))
-      if (!given_params.count(name)) given_params[name] = "1", default_params.push_back(name + "=1");
+  const std::vector<std::string> default_params = add_default_solver_params(!defaults.empty(), o.solver, given_params);
   if (!default_params.empty()) {
     std::string flags;
     for (const std::string& p : default_params) flags += " --param " + p;
@@ -115,11 +112,9 @@ int run(const Options& o) {
   // with subassembly steps, with the passing reading of unexplained overlaps, on continuous cells;
   // an option given for one takes charge of it.
   const auto given = o.flags.given_values();
-  auto is_given = [&](const char* key) { return std::any_of(given.begin(), given.end(), [&](const auto& g) { return g.first == key; }); };
-  FallbackPermissions allowed;
-  allowed.subassemblies = !defaults.empty() && !is_given("subassemblies") && info->capabilities.subassemblies;
-  allowed.passing = !defaults.empty() && !is_given("overlaps");
-  allowed.cells = !defaults.empty();  // a direction option given turns the defaults off
+  const FallbackPermissions allowed = fallbacks_allowed(!defaults.empty(), info->capabilities.subassemblies, [&](const std::string& key) {
+    return std::any_of(given.begin(), given.end(), [&](const auto& g) { return g.first == key; });
+  });
   FallbacksTaken taken;
   const SolveResult result = solve_with_fallbacks(
       loaded, pipeline, [&](const Problem& p) { return solve_and_validate(*info, params, p, options); }, allowed, taken, report);

@@ -2,6 +2,18 @@
 
 namespace apart {
 
+FallbackPermissions fallbacks_allowed(bool bare, bool solver_plans_subassemblies, const std::function<bool(const std::string&)>& given) {
+  return {bare && !given("subassemblies") && solver_plans_subassemblies, bare && !given("overlaps"), bare};
+}
+
+std::vector<std::string> add_default_solver_params(bool bare, const std::string& solver, std::map<std::string, std::string>& params) {
+  std::vector<std::string> added;
+  if (bare)
+    for (const std::string& name : bare_step_solver_params(solver))
+      if (!params.count(name)) params[name] = "1", added.push_back(name + "=1");
+  return added;
+}
+
 SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& options, const std::function<SolveResult(const Problem&)>& solve,
                                  const FallbackPermissions& allowed, FallbacksTaken& taken, const Reporter& report, double cell_seconds) {
   SolveResult result = solve(*loaded.problem);

@@ -15,6 +15,9 @@
 #include "planning/problem.h"
 
 #include <functional>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace apart {
 
@@ -23,6 +26,15 @@ namespace apart {
 struct FallbackPermissions {
   bool subassemblies = true, passing = true, cells = true;
 };
+
+// The permissions of a bare input (one that took defaults: `bare`): each fallback unless an option
+// given for it takes charge (`given`: by config key), subassembly steps only for a solver that
+// plans them; none where the input took no defaults (a direction option given turns them off).
+FallbackPermissions fallbacks_allowed(bool bare, bool solver_plans_subassemblies, const std::function<bool(const std::string&)>& given);
+
+// A bare input's default solver parameters (bare_step_solver_params), each added to `params` as
+// 1 where not given; returns them as "name=1", for the plan's record.
+std::vector<std::string> add_default_solver_params(bool bare, const std::string& solver, std::map<std::string, std::string>& params);
 
 // The fallbacks taken, for the plan's record (input.defaults).
 struct FallbacksTaken {
