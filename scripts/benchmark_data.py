@@ -27,6 +27,12 @@ def count_text(x):
     return f"{x:,}" if abs(x) < 10**6 else f"{x / 1e6:.3g}M"
 
 
+def cell(text):
+    """Text from a run (a name, an error, a host) as one Markdown table cell: no '|' or line break
+    ends it and no '<' opens HTML (or a comment, which would hide the page and its table marks)."""
+    return str(text).replace("\\", "\\\\").replace("|", "\\|").replace("\r", " ").replace("\n", " ").replace("<", "&lt;")
+
+
 def key(name):
     """A benchmark's name without the run settings Google Benchmark appends."""
     return "/".join(part for part in name.split("/") if not re.fullmatch(r"iterations:\d+|real_time|manual_time", part))

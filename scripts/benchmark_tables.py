@@ -8,7 +8,7 @@ import json
 import pathlib
 import sys
 
-from benchmark_data import STANDARD, cpu, key, number_text, runs, time_text, wall
+from benchmark_data import STANDARD, cell, cpu, key, number_text, runs, time_text, wall
 
 
 def family_table(family, rows):
@@ -21,9 +21,9 @@ def family_table(family, rows):
     out = ["| benchmark | wall | CPU | " + " | ".join(counters) + " |", "|---|---|---|" + "---|" * len(counters)]
     for b in rows:
         if b.get("error_occurred"):
-            out.append(f"| {key(b['name'])} | error: {b.get('error_message', '')} | | " + " | " * len(counters))
+            out.append(f"| {cell(key(b['name']))} | error: {cell(b.get('error_message', ''))} | | " + " | " * len(counters))
             continue
-        cells = [key(b["name"]), time_text(wall(b)), time_text(cpu(b))]
+        cells = [cell(key(b["name"])), time_text(wall(b)), time_text(cpu(b))]
         cells += [number_text(b[k]) if k in b else "" for k in counters]
         out.append("| " + " | ".join(cells) + " |")
     return out
@@ -40,7 +40,7 @@ def tables(path):
     document = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
     context = document.get("context", {})
     out = [f"## {pathlib.Path(path).name.removesuffix('.json')}", "",
-           f"{context.get('date', '?')} on {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs"
+           f"{cell(context.get('date', '?'))} on {cell(context.get('host_name', '?'))}, {context.get('num_cpus', '?')} CPUs"
            + (f", revision {context['revision']}." if "revision" in context else "."), ""]
     for family, rows in families(document).items():
         out += [f"### {family}", ""] + family_table(family, rows) + [""]

@@ -21,7 +21,7 @@ import pathlib
 import re
 import sys
 
-from benchmark_data import count_text, cpu, load_dir, time_text, wall
+from benchmark_data import cell, count_text, cpu, load_dir, time_text, wall
 from benchmark_tables import family_table
 
 BEGIN = re.compile(r"<!-- benchmark table: (.+?) -->")
@@ -61,7 +61,7 @@ def optional_run(data, program, name):
 
 
 def table(header, rows):
-    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + ["| " + " | ".join(r) + " |" for r in rows]
+    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + ["| " + " | ".join(cell(c) for c in r) + " |" for r in rows]
 
 
 def caption(runs):
@@ -71,7 +71,7 @@ def caption(runs):
     for b in runs:
         c = b.get("__context", {})
         revision = f", revision {c['revision']}" if "revision" in c else ""
-        text = f"`{b['__program']}`, {c.get('date', '?')[:10]} on {c.get('host_name', '?')} ({c.get('num_cpus', '?')} CPUs{revision})"
+        text = f"`{b['__program']}`, {cell(str(c.get('date', '?'))[:10])} on {cell(c.get('host_name', '?'))} ({cell(c.get('num_cpus', '?'))} CPUs{cell(revision)})"
         if text not in seen:
             seen.append(text)
     return ["Generated from " + "; ".join(seen) + " (`bash scripts/benchmarks.sh --docs`).", ""]

@@ -39,6 +39,21 @@ printf '<!-- benchmark table: family realcad_benchmark no_such_family -->\n<!-- 
 if python3 "$src/scripts/doc_tables.py" check "$data" "$2/missing.md" 2> "$2/err"; then echo "a missing run passed" >&2; exit 1; fi
 grep -q "no runs of no_such_family" "$2/err"
 
+# A run's text is data: a name with '|', a line break and '<!--' stays in its one cell, opens no
+# comment that would hide the marks, and the page checks clean again.
+python3 - "$src/tests/tools/benchmarks/sample.json" "$data/realcad_benchmark.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["benchmarks"][0]["name"] = "bare_step/As1|x<!-- y\nz"
+d["context"]["host_name"] = "h|o<st"
+json.dump(d, open(sys.argv[2], "w"))
+PY
+python3 "$src/scripts/doc_tables.py" fill "$data" "$page"
+grep -qF '| bare_step/As1\|x&lt;!-- y z | 1.52 s |' "$page"
+[ "$(grep -c -- '<!--' "$page")" = 2 ]  # the two marks only
+grep -qx 'After.' "$page"
+python3 "$src/scripts/doc_tables.py" check "$data" "$page"
+
 # The docs themselves: every page's tables are what docs/reference/data gives, none typed.
 cd "$src"
 python3 scripts/doc_tables.py check docs/reference/data README.md docs/*.md
