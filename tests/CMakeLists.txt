@@ -36,6 +36,7 @@ set(APART_TEST_SOURCES
   blocking/table_merge_test.cpp
   blocking/direction_cells_test.cpp
   blocking/direction_index_test.cpp
+  blocking/direction_cap_test.cpp
   blocking/boundary_cells_test.cpp
   blocking/closed_union_test.cpp
   blocking/cone_table_test.cpp

@@ -114,28 +114,33 @@ std::vector<bool> masked_cones_as(const std::vector<BlockingCone>& cones, std::v
   for (size_t k = 0; k < by_width.size(); ++k) by_width[k] = k;
   std::stable_sort(by_width.begin(), by_width.end(), [&](size_t a, size_t b) { return all[a].cap.radius > all[b].cap.radius; });
   // Only the cones whose cap may hold a's centre can mask a (a's centre is inside a's cone), so
-  // those are looked up, still widest first: the same cones go as when every one was asked.
-  // (A few hundred cones are fewer tests than the grid's cells: asked in turn.)
+  // those are looked up, about widest first. The order changes only how soon a masker is met: a
+  // cone goes when any other masks it (or, the two the same, the one before it).
+  // (A few hundred cones are fewer tests than the index's lookups: asked in turn.)
   const bool indexed = all.size() > 512;
   std::optional<CapGrid> grid;  // built only where it is asked
   if (indexed) {
     grid.emplace();
     for (size_t b : by_width) grid->add(all[b].cap);
   }
-  std::vector<uint32_t> every(by_width.size());
-  for (size_t k = 0; k < every.size(); ++k) every[k] = static_cast<uint32_t>(k);
   for (size_t a = 0; a < all.size(); ++a) {
     if (all[a].rays.empty() || dropped[a]) continue;
-    for (uint32_t rank : indexed ? grid->candidates(all[a].cap.centre) : every) {
+    auto masked_by = [&](uint32_t rank) {
       const size_t b = by_width[rank];
       if (b == a || all[b].normals.empty() || !masks(all[b], all[a]) || !all[b].cap.may_hold(all[a].cap.centre) ||
           !in_closure(all[a], all[b]))
-        continue;
+        return false;
       const bool same = !all[b].rays.empty() && masks(all[a], all[b]) && in_closure(all[b], all[a]);
-      if (!same || b < a) {
+      return !same || b < a;
+    };
+    if (indexed) {
+      grid->visit_candidates(all[a].cap.centre, [&](uint32_t rank) {
+        if (!masked_by(rank)) return false;
         dropped[a] = true;
-        break;
-      }
+        return true;
+      });
+    } else {
+      for (uint32_t rank = 0; rank < by_width.size() && !dropped[a]; ++rank) dropped[a] = masked_by(rank);
     }
   }
   return dropped;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <unordered_map>
 #include <vector>
 
 namespace apart {
@@ -51,15 +52,15 @@ inline Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
   return cap;
 }
 
-// Which of many caps may hold a direction, without asking each: the sphere cut into the cells of
-// a cube map (6 x kSide x kSide), each cap listed in every cell it may meet (its centre within
-// its radius plus the widest cell's, with slack), a whole cap in all. Every cap whose may_hold(u) is true
-// is among candidates(u), in the order the caps were added.
+// Which of many caps may hold a direction, without asking each. Caps go by their reach (radius
+// plus may_hold's slack) into levels of uniform grids over R^3 whose cells are at least twice the
+// level's reach: a cap is listed in the (at most 8) cells its box about the centre meets, so a
+// direction the cap may hold lies in one of them (within the reach in angle, so in chord). A query
+// reads one cell a level. A cube map of fixed cells (session 25) listed every cap of a cluster of
+// narrow cones in the same cell: 10^9 tests on one part pair of the DIN mount. Every cap whose
+// may_hold(u) is true is among candidates(u), ascending in the order the caps were added.
 class CapGrid {
  public:
-  static constexpr int kSide = 16;
-  static constexpr int kCells = 6 * kSide * kSide;
-  CapGrid() : cells_(kCells) {}
   // Caps are numbered in the order added (0, 1, ...).
   void add(const Cap& cap) {
     const auto id = static_cast<uint32_t>(count_++);
@@ -67,66 +68,52 @@ class CapGrid {
       whole_.push_back(id);
       return;
     }
-    const Cells& grid = cells();
-    const double reach = cap.radius + 1e-6 + grid.widest + 1e-9;  // the widest cell's: one cosine a cap
-    const double least = reach >= 3.14159 ? -2 : std::cos(reach);
-    for (int c = 0; c < kCells; ++c)
-      if (dot(cap.centre, grid.centre[static_cast<size_t>(c)]) >= least) cells_[static_cast<size_t>(c)].push_back(id);
+    const double reach = cap.radius + 1e-6 + 1e-9;  // may_hold's slack, and the rounding of a dot product
+    int level = 0;
+    while (level < kLevels - 1 && std::ldexp(1.0, -(level + 1)) >= reach) ++level;  // 2^-level >= reach
+    Level& grid = levels_[static_cast<size_t>(level)];
+    const double side = std::ldexp(1.0, 1 - level);  // at least 2 reach: two cells an axis at most
+    std::array<int64_t, 3> low{}, high{};
+    for (int c = 0; c < 3; ++c) {
+      low[static_cast<size_t>(c)] = static_cast<int64_t>(std::floor((cap.centre[static_cast<size_t>(c)] - reach) / side));
+      high[static_cast<size_t>(c)] = static_cast<int64_t>(std::floor((cap.centre[static_cast<size_t>(c)] + reach) / side));
+    }
+    for (int64_t x = low[0]; x <= high[0]; ++x)
+      for (int64_t y = low[1]; y <= high[1]; ++y)
+        for (int64_t z = low[2]; z <= high[2]; ++z) grid.cells[key(x, y, z)].push_back(id);
+    grid.used = true;
   }
-  // The caps that may hold `u`, in the order added.
-  std::vector<uint32_t> candidates(const std::array<double, 3>& u) const {
-    const std::vector<uint32_t>& here = cells_[static_cast<size_t>(cell_of(u))];
-    std::vector<uint32_t> out;
-    out.reserve(here.size() + whole_.size());
-    std::merge(here.begin(), here.end(), whole_.begin(), whole_.end(), std::back_inserter(out));
-    return out;
+  // Calls visit(id) for every cap that may hold `u` (and a few more), the whole caps first, then
+  // by level from the widest reach, each level's ascending; stops where visit returns true.
+  template <class Visit>
+  void visit_candidates(const std::array<double, 3>& u, Visit visit) const {
+    for (uint32_t id : whole_)
+      if (visit(id)) return;
+    for (int level = 0; level < kLevels; ++level) {
+      const Level& grid = levels_[static_cast<size_t>(level)];
+      if (!grid.used) continue;
+      const double side = std::ldexp(1.0, 1 - level);
+      auto cell = [&](int c) { return static_cast<int64_t>(std::floor(u[static_cast<size_t>(c)] / side)); };
+      const auto it = grid.cells.find(key(cell(0), cell(1), cell(2)));
+      if (it == grid.cells.end()) continue;
+      for (uint32_t id : it->second)
+        if (visit(id)) return;
+    }
   }
 
  private:
-  static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  // Face f: axis f / 2, sign + for even f; (s, t) in [-1, 1]^2 on that face, as a unit vector.
-  static std::array<double, 3> point(int face, double s, double t) {
-    const int axis = face / 2;
-    std::array<double, 3> p{};
-    p[axis] = face % 2 == 0 ? 1 : -1;
-    p[(axis + 1) % 3] = s, p[(axis + 2) % 3] = t;
-    const double length = std::sqrt(dot(p, p));
-    for (double& x : p) x /= length;
-    return p;
+  // Reach 10^-6 at the least (the slack): 2^-19 is the finest level needed.
+  static constexpr int kLevels = 21;
+  // Cell coordinates below 2^20 in magnitude (|u| <= 1 on cells of 2^-19): 21 bits each.
+  static uint64_t key(int64_t x, int64_t y, int64_t z) {
+    auto bits = [](int64_t v) { return static_cast<uint64_t>(v + (int64_t(1) << 20)) & ((uint64_t(1) << 21) - 1); };
+    return bits(x) << 42 | bits(y) << 21 | bits(z);
   }
-  static int cell_of(const std::array<double, 3>& u) {
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::abs(u[k]) > std::abs(u[axis])) axis = k;
-    const double m = std::abs(u[axis]);
-    const int face = axis * 2 + (u[axis] >= 0 ? 0 : 1);
-    auto index = [&](double v) { return std::clamp(static_cast<int>((v / m + 1) / 2 * kSide), 0, kSide - 1); };
-    return (face * kSide + index(u[(axis + 1) % 3])) * kSide + index(u[(axis + 2) % 3]);
-  }
-  // The cells' centres and the widest cell's angular radius: the same for every grid, made once
-  // (made per grid they cost 6,144 arc cosines, once per part pair of the cone engine).
-  struct Cells {
-    std::array<std::array<double, 3>, kCells> centre{};
-    double widest = 0;
+  struct Level {
+    std::unordered_map<uint64_t, std::vector<uint32_t>> cells;
+    bool used = false;
   };
-  static const Cells& cells() {
-    static const Cells made = [] {
-      Cells out;
-      for (int c = 0; c < kCells; ++c) {
-        const int face = c / (kSide * kSide), i = (c / kSide) % kSide, j = c % kSide;
-        std::array<double, 3>& centre = out.centre[static_cast<size_t>(c)];
-        centre = point(face, (i + 0.5) / kSide * 2 - 1, (j + 0.5) / kSide * 2 - 1);
-        for (double a : {-1.0, 1.0})
-          for (double b : {-1.0, 1.0}) {
-            const auto corner = point(face, (i + 0.5 + a / 2) / kSide * 2 - 1, (j + 0.5 + b / 2) / kSide * 2 - 1);
-            out.widest = std::max(out.widest, std::acos(std::clamp(dot(corner, centre), -1.0, 1.0)));
-          }
-      }
-      return out;
-    }();
-    return made;
-  }
-  std::vector<std::vector<uint32_t>> cells_;
+  std::array<Level, kLevels> levels_{};
   std::vector<uint32_t> whole_;
   size_t count_ = 0;
 };

@@ -38,6 +38,33 @@ TEST(IntegerVector, FastDotSignEqualsGmp) {
   EXPECT_EQ(sign_of_dot(a, b), 0);
 }
 
+// Past 62 bits the sign comes from doubles unless their rounding could change it. Products of
+// 200-bit coordinates that cancel to 0, to +-1 or to a few hundred bits (far below the rounding
+// of the products) must still get GMP's sign; so must coordinates past the doubles' 480 bits.
+TEST(IntegerVector, FilteredDotSignEqualsGmpWhereTheProductsCancel) {
+  gmp_randclass random(gmp_randinit_default);
+  random.seed(11);
+  int near_zero = 0;
+  for (int bits : {70, 200, 470, 500}) {
+    for (int trial = 0; trial < 1500; ++trial) {
+      auto coordinate = [&] {
+        mpz_class c = random.get_z_bits(bits);
+        return trial % 2 ? c : mpz_class(-c);
+      };
+      const IntegerVector a(coordinate(), coordinate(), coordinate()), c(coordinate(), coordinate(), coordinate());
+      // b = a x c + e: a . b = a . e, tiny against the products a_i (a x c)_i.
+      const mpz_class e0 = trial % 3 == 0 ? mpz_class(0) : mpz_class(static_cast<long>(trial % 5) - 2);
+      const mpz_class e1 = trial % 4 == 0 ? random.get_z_bits(bits / 2) : mpz_class(0);
+      const IntegerVector b(a[1] * c[2] - a[2] * c[1] + e0, a[2] * c[0] - a[0] * c[2] + e1, a[0] * c[1] - a[1] * c[0]);
+      near_zero += gmp_sign(a, b) == 0 || abs(mpz_class(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])) < (mpz_class(1) << (bits * 2));
+      EXPECT_EQ(sign_of_dot(a, b), gmp_sign(a, b)) << bits << " bits";
+      EXPECT_EQ(sign_of_dot(b, a), gmp_sign(a, b)) << bits << " bits";
+      EXPECT_EQ(sign_of_dot(a, c), gmp_sign(a, c)) << bits << " bits";
+    }
+  }
+  EXPECT_GT(near_zero, 5000);  // the cases the filter must hand over were made
+}
+
 TEST(IntegerVector, NeedsIntegerCoordinates) {
   EXPECT_THROW(IntegerVector(Vec3{Rational(1, 2), 0, 0}), std::invalid_argument);
   EXPECT_EQ(IntegerVector(Vec3{3, -4, 5}).to_vec(), (Vec3{3, -4, 5}));
