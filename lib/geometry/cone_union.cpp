@@ -9,7 +9,9 @@
 
 #include "core/parallel.h"
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <iterator>
 #include <optional>
 #include <utility>
@@ -98,6 +100,20 @@ std::optional<std::pair<Vec2, Vec2>> in_unit_square(const Vec2& p, const Vec2& q
   return std::pair<Vec2, Vec2>{{p.x + from * d.x, p.y + from * d.y}, {p.x + to * d.x, p.y + to * d.y}};
 }
 
+// The index of (x, y) on a Hilbert curve through the 2^16 x 2^16 grid: near cells, near keys.
+uint64_t hilbert_key(uint32_t x, uint32_t y) {
+  uint64_t key = 0;
+  for (uint32_t s = 1u << 15; s > 0; s >>= 1) {
+    const uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    key += static_cast<uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {  // rotate the quadrant
+      if (rx == 1) x = 65535 - x, y = 65535 - y;
+      std::swap(x, y);
+    }
+  }
+  return key;
+}
+
 Vec3 direction_of(const Vec2& at, const CubeFace& f) {
   Vec3 v;
   v[f.axis] = Rational(f.sign), v[f.b] = at.x, v[f.c] = at.y;
@@ -121,6 +137,21 @@ ConeUnion cone_union(const std::vector<std::vector<Vec3>>& given, bool with_tria
     for (size_t k = 0; k < cones.size(); ++k)
       if (std::optional<Polygon> p = on_face(cones[k], units[k], face)) polygons.push_back(std::move(*p));
     if (polygons.empty()) return;
+    // Near polygons next to each other: CGAL joins consecutive groups first (divide and conquer
+    // over the range), so neighbours meet early and the partial unions stay small.
+    {
+      std::vector<std::pair<uint64_t, size_t>> keys(polygons.size());
+      for (size_t k = 0; k < polygons.size(); ++k) {
+        const CGAL::Bbox_2 box = polygons[k].bbox();
+        auto cell = [](double v) { return static_cast<uint32_t>(std::clamp((v + 2.0) / 4.0, 0.0, 1.0) * 65535.0); };
+        keys[k] = {hilbert_key(cell((box.xmin() + box.xmax()) / 2), cell((box.ymin() + box.ymax()) / 2)), k};
+      }
+      std::sort(keys.begin(), keys.end());
+      std::vector<Polygon> sorted;
+      sorted.reserve(polygons.size());
+      for (const auto& [key, k] : keys) sorted.push_back(std::move(polygons[k]));
+      polygons = std::move(sorted);
+    }
     CGAL::Polygon_set_2<K> joined;
     joined.join(polygons.begin(), polygons.end());
     std::vector<PolygonWithHoles> parts;
