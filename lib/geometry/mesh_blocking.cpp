@@ -1,5 +1,8 @@
 #include "geometry/mesh_blocking.h"
 
+#include "core/parallel.h"
+#include "geometry/proximity.h"
+
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
 #include <CGAL/box_intersection_d.h>
@@ -260,9 +263,12 @@ struct ExactBoundary::Impl {
     std::vector<std::array<size_t, 3>> faces;
   };
   std::vector<PartBoundary> parts;
-  // Whether two parts' closed bounding boxes meet (part * parts + part). A local witness is a
-  // point the two boundaries share, so parts whose boxes are apart are settled by a global one.
-  std::vector<char> boxes_meet;
+  // Whether two parts' boundaries may share a point (part * parts + part): a local witness is
+  // such a point, so any other pair is settled by a global one. In 3D their exact distance is 0
+  // (geometry/proximity.h; boxes that meet first): after a clearance, parts whose boxes meet
+  // seldom touch, and the search for a local witness between them was 90 % of the face pairs
+  // tested (the bowden module's 15.5 million). In 2D: their closed bounding boxes meet.
+  std::vector<char> may_touch;
 };
 
 ExactBoundary::ExactBoundary(const Assembly& assembly) {
@@ -302,13 +308,20 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
         if (empty[i] || v[k] > hi[i][k]) hi[i][k] = v[k];
       empty[i] = 0;
     }
-  impl->boxes_meet.assign(n * n, 0);
+  impl->may_touch.assign(n * n, 0);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) {
       bool meet = !empty[i] && !empty[j];
       for (int k = 0; k < 3 && meet; ++k) meet = lo[i][k] <= hi[j][k] && lo[j][k] <= hi[i][k];
-      impl->boxes_meet[i * n + j] = meet;
+      impl->may_touch[i * n + j] = meet;
     }
+  if (assembly.dimension == 3) {
+    const std::vector<std::pair<size_t, size_t>> touching = parts_within(assembly, Rational(0));  // sorted
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if (impl->may_touch[i * n + j] && !std::binary_search(touching.begin(), touching.end(), std::pair{i, j}))
+          impl->may_touch[i * n + j] = impl->may_touch[j * n + i] = 0;
+  }
   impl_ = std::move(impl);
 }
 
@@ -455,8 +468,8 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         Relation& r = relation_of(a.part, bf.part);
         if (r == Relation::local) return;
         // Already global: only a shared point (local) is left to find, and two faces share none
-        // where their parts' boxes, or their own heights, are apart (bounds rounded outwards).
-        if (r == Relation::global && (!b.boxes_meet[a.part * parts_ + bf.part] || a.bottom > bf.top)) return;
+        // where their parts do not touch, or their own heights are apart (bounds rounded outwards).
+        if (r == Relation::global && (!b.may_touch[a.part * parts_ + bf.part] || a.bottom > bf.top)) return;
         Witness w = witness(a, bf);
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;

@@ -3,9 +3,11 @@
 #include "geometry/proximity.h"
 
 #include "core/parallel.h"
+#include "geometry/box_pairs.h"
 #include "geometry/internal/cgal_types.h"
 
 #include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <cmath>
@@ -42,12 +44,16 @@ PartTriangles collect(const Part& part, double widen) {
 }
 
 bool within(const PartTriangles& a, const PartTriangles& b, const K::FT& gap_squared) {
+  // Within no gap: whether two triangles meet (an exact filtered predicate), no distance built.
+  const bool touch = CGAL::is_zero(gap_squared);
   if (!CGAL::do_overlap(a.all, b.all)) return false;
   std::vector<Box> ba = a.boxes, bb = b.boxes;  // the sweep sorts them; the parts' are shared between threads
   struct Met {};  // stops the sweep at the first pair within the gap
   try {
     CGAL::box_intersection_d(ba.begin(), ba.end(), bb.begin(), bb.end(), [&](const Box& x, const Box& y) {
-      if (CGAL::squared_distance(a.triangles[x.info()], b.triangles[y.info()]) <= gap_squared) throw Met{};
+      const K::Triangle_3 &s = a.triangles[x.info()], &t = b.triangles[y.info()];
+      const bool exact_meet = touch && !s.is_degenerate() && !t.is_degenerate();  // do_intersect needs proper triangles
+      if (exact_meet ? CGAL::do_intersect(s, t) : CGAL::squared_distance(s, t) <= gap_squared) throw Met{};
     });
   } catch (const Met&) {
     return true;
@@ -72,9 +78,23 @@ std::vector<std::pair<size_t, size_t>> parts_within(const Assembly& assembly, co
   const double widen = widening(gap);
   std::vector<PartTriangles> parts(assembly.parts.size());
   parallel_for(parts.size(), [&](size_t i) { parts[i] = collect(assembly.parts[i], widen); });
-  std::vector<std::pair<size_t, size_t>> pairs;
-  for (size_t i = 0; i < parts.size(); ++i)
-    for (size_t j = i + 1; j < parts.size(); ++j) pairs.emplace_back(i, j);
+  // The candidates from the broad phase (geometry/box_pairs.h) on the exact boxes widened by half
+  // the gap each: parts within the gap have boxes within it. Not every pair: a grid of 10^4
+  // parts has 5 * 10^7.
+  std::vector<std::optional<Box3>> boxes(assembly.parts.size());
+  const Rational half = gap / 2;
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (const TriangleMesh& mesh : assembly.parts[i].placed_solids) {
+      if (mesh.vertices.empty()) continue;
+      Box3 b = bounding_box(mesh);
+      for (int c = 0; c < 3; ++c) b.min[c] -= half, b.max[c] += half;
+      if (!boxes[i]) {
+        boxes[i] = b;
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) boxes[i]->min[c] = std::min(boxes[i]->min[c], b.min[c]), boxes[i]->max[c] = std::max(boxes[i]->max[c], b.max[c]);
+    }
+  const std::vector<std::pair<size_t, size_t>> pairs = meeting_box_pairs(boxes);
   const K::FT gap_squared = cgal::to_ft(gap) * cgal::to_ft(gap);
   std::vector<char> near(pairs.size(), 0);
   parallel_for(pairs.size(), [&](size_t k) { near[k] = within(parts[pairs[k].first], parts[pairs[k].second], gap_squared); });

@@ -60,7 +60,9 @@ TEST(Proximity, AgreesWithBoxDistancesOnRandomAssemblies) {
   for (int round = 0; round < 30; ++round) {
     std::vector<std::pair<Vec3, Vec3>> boxes;
     const Assembly a = test::random_boxes(rng, 8, 6, boxes);
-    const Rational gap(static_cast<long>(rng() % 7), 2);  // 0 to 3 in halves: on and off the integer distances
+    // 0 to 3 in halves, on and off the integer distances; every third round 0 (touching only:
+    // the triangles' exact intersection test, not their distance).
+    const Rational gap = round % 3 == 0 ? Rational(0) : Rational(static_cast<long>(rng() % 7), 2);
     Pairs expected;
     for (size_t i = 0; i < boxes.size(); ++i)
       for (size_t j = i + 1; j < boxes.size(); ++j)
