@@ -190,9 +190,79 @@ size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges) {
   return filled;
 }
 
-size_t split_pinched_vertices(TriangleMesh& mesh) {
+namespace {
+
+// The triangles on a non-manifold edge a-b paired into the wedges of solid between them, where
+// that is decided: sorted by the angle of their third corners about e = b - a, exactly, the
+// senses alternate, and each triangle holding the edge as b -> a is paired with the next one
+// counter-clockwise about e, across the interior (the outward normal of a triangle with a -> b
+// is e x (w - a): it turns counter-clockwise about e, so its interior lies clockwise, and the
+// reverse for b -> a). Empty where two third corners lie at one angle (a fin, or two faces
+// folded onto each other) or the senses do not alternate: then nothing is split there.
+std::vector<std::pair<size_t, size_t>> wedge_pairs(const TriangleMesh& mesh, uint32_t a, uint32_t b, const std::vector<std::pair<size_t, bool>>& on_edge) {
+  const Vec3& pa = mesh.vertices[a];
+  const Vec3 e = mesh.vertices[b] - pa;
+  auto third = [&](size_t t) {
+    for (uint32_t v : mesh.triangles[t])
+      if (v != a && v != b) return mesh.vertices[v] - pa;
+    return Vec3{};
+  };
+  // A basis (r1, r2) of the plane across e, scaled alike: r1 the first triangle's third corner
+  // without its part along e, r2 = e x r1. Angles compare by the coordinates' signs and crosses.
+  const Vec3 q0 = third(on_edge[0].first);
+  const Vec3 r1 = dot(e, e) * q0 - dot(q0, e) * e, r2 = cross(e, r1);
+  if (is_zero(r1)) return {};
+  struct Around {
+    Rational x, y;
+    size_t triangle;
+    bool a_to_b;
+  };
+  std::vector<Around> around;
+  for (const auto& [t, a_to_b] : on_edge) {
+    const Vec3 q = third(t);
+    around.push_back({dot(q, r1), dot(q, r2), t, a_to_b});
+    if (around.back().x == 0 && around.back().y == 0) return {};  // a corner on the edge's line
+  }
+  auto upper = [](const Around& p) { return p.y > 0 || (p.y == 0 && p.x > 0); };  // angle in [0, pi)
+  auto before = [&](const Around& p, const Around& q) {
+    if (upper(p) != upper(q)) return upper(p);
+    return p.x * q.y - p.y * q.x > 0;
+  };
+  std::sort(around.begin(), around.end(), before);
+  std::vector<std::pair<size_t, size_t>> pairs;
+  const size_t n = around.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Around &p = around[k], &q = around[(k + 1) % n];
+    if (!before(p, q) && !before(q, p)) return {};  // one angle
+    if (p.a_to_b == q.a_to_b) return {};            // the senses do not alternate
+    if (!p.a_to_b) pairs.emplace_back(p.triangle, q.triangle);
+  }
+  return pairs;
+}
+
+}  // namespace
+
+size_t split_pinched_vertices(TriangleMesh& mesh, size_t* edges_split) {
+  // Non-manifold edges first: which two triangles on each bound one wedge of the solid.
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<std::pair<size_t, bool>>> on_edges;  // (low, high) -> (triangle, low -> high)
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t u = mesh.triangles[t][k], w = mesh.triangles[t][(k + 1) % 3];
+      on_edges[{std::min(u, w), std::max(u, w)}].push_back({t, u < w});
+    }
+  std::map<std::pair<size_t, std::pair<uint32_t, uint32_t>>, size_t> partner;  // (triangle, edge) -> the triangle across its wedge
+  size_t split = 0;
+  for (const auto& [edge, list] : on_edges) {
+    if (list.size() <= 2) continue;
+    const auto pairs = wedge_pairs(mesh, edge.first, edge.second, list);
+    if (pairs.empty()) continue;
+    ++split;
+    for (const auto& [s, t] : pairs) partner[{s, edge}] = t, partner[{t, edge}] = s;
+  }
+  if (edges_split) *edges_split = split;
   // Per vertex, its corners (triangle, corner) joined into fans across the edges they share:
-  // two corners at v are in one fan when their triangles both hold an edge from v to some w.
+  // two corners at v are in one fan when their triangles both hold an edge from v to some w
+  // (on a split edge: when they bound one wedge).
   std::vector<std::vector<std::pair<size_t, int>>> corners(mesh.vertices.size());
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) corners[mesh.triangles[t][k]].push_back({t, k});
@@ -207,10 +277,18 @@ size_t split_pinched_vertices(TriangleMesh& mesh) {
       while (fan[i] != i) i = fan[i] = fan[fan[i]];
       return i;
     };
+    std::map<size_t, size_t> corner_of_triangle;
+    for (size_t i = 0; i < at.size(); ++i) corner_of_triangle[at[i].first] = i;
     std::map<uint32_t, size_t> first_with_neighbour;  // w -> a corner at v whose triangle holds the edge v-w
     for (size_t i = 0; i < at.size(); ++i) {
       const auto& tri = mesh.triangles[at[i].first];
       for (uint32_t w : {tri[(at[i].second + 1) % 3], tri[(at[i].second + 2) % 3]}) {
+        const std::pair<uint32_t, uint32_t> edge{std::min<uint32_t>(static_cast<uint32_t>(v), w), std::max<uint32_t>(static_cast<uint32_t>(v), w)};
+        const auto across = partner.find({at[i].first, edge});
+        if (across != partner.end()) {
+          fan[find(i)] = find(corner_of_triangle.at(across->second));
+          continue;
+        }
         const auto [it, inserted] = first_with_neighbour.emplace(w, i);
         if (!inserted) fan[find(i)] = find(it->second);
       }
@@ -247,9 +325,12 @@ RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
         if (size_t n = split_caps(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " caps removed (neighbour split at the middle corner)";
       if (options.fins)
         if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
-      if (options.pinches)
-        if (size_t n = split_pinched_vertices(mesh))
-          what += (what.empty() ? "" : ", ") + std::to_string(n) + " pinched vertices split (one per fan of triangles)";
+      if (options.pinches) {
+        size_t edges = 0;
+        if (size_t n = split_pinched_vertices(mesh, &edges))
+          what += (what.empty() ? "" : ", ") + std::to_string(n) + " pinched vertices split (one per fan of triangles)" +
+                  (edges ? ", " + std::to_string(edges) + " non-manifold edges split (one per wedge of solid)" : std::string());
+      }
       if (options.holes)
         if (size_t n = fill_small_holes(mesh, options.max_hole_edges))
           what += (what.empty() ? "" : ", ") + std::to_string(n) + " holes filled";

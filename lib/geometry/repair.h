@@ -12,8 +12,12 @@
 //              hangs on is non-manifold). The two bound no volume: the solid is unchanged.
 //   pinches    a vertex where separate fans of triangles meet (two lobes of one solid touching at
 //              a point, as printed parts and merged bodies have) becomes one vertex per fan, at
-//              the same point: each fan's corners are those joined across shared edges. Only
-//              the vertex indices change, not a coordinate: the surface and the volume are the same.
+//              the same point: each fan's corners are those joined across shared edges. An edge
+//              that 4, 6, ... triangles hold (lobes touching along a line) joins only the two
+//              bounding one wedge of solid (ordered about the edge exactly), so its ends split too
+//              and it becomes one edge per wedge; where the order is not decided (two triangles at
+//              one angle) it stays. Only the vertex indices change, not a coordinate: the surface
+//              and the volume are the same.
 //   holes      close each boundary loop of at most `max_hole_edges` edges with a fan of triangles
 //              (Pinon's 80 nm sliver hole has 4 edges): the best-shaped fan that adds no
 //              self-intersection, decided exactly. The added triangles are the only change.
@@ -45,7 +49,8 @@ struct RepairLog {
 size_t drop_collapsed_triangles(TriangleMesh& mesh);           // returns triangles dropped
 size_t split_caps(TriangleMesh& mesh);                         // returns caps removed
 size_t drop_fins(TriangleMesh& mesh);                          // returns fins (triangle pairs) dropped
-size_t split_pinched_vertices(TriangleMesh& mesh);             // returns vertices added
+// Returns vertices added; `edges_split`, if given, gets the non-manifold edges split.
+size_t split_pinched_vertices(TriangleMesh& mesh, size_t* edges_split = nullptr);
 size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
 
 // Repairs every solid of every part, then places the geometry again.

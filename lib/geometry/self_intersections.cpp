@@ -79,6 +79,27 @@ bool meet_only_at_a_shared_corner(const TriangleMesh& mesh, size_t f, size_t g) 
   return false;
 }
 
+// Two faces with two corners at the same points, by position only (not both by index): lobes of
+// a solid touching along a line, split apart by the `pinches` repair. Two triangles on one segment
+// meet only on it unless they lie in one plane on the same side of it: on two planes each meets
+// the planes' common line, the segment's, in the segment alone.
+bool meet_only_along_a_shared_edge(const TriangleMesh& mesh, size_t f, size_t g) {
+  const auto &tf = mesh.triangles[f], &tg = mesh.triangles[g];
+  std::vector<std::pair<int, int>> shared;
+  bool by_index = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (mesh.vertices[tf[i]] == mesh.vertices[tg[j]]) shared.emplace_back(i, j), by_index = by_index && tf[i] == tg[j];
+  if (shared.size() != 2 || by_index) return false;
+  const Vec3 &a = mesh.vertices[tf[shared[0].first]], &b = mesh.vertices[tf[shared[1].first]];
+  const Vec3& rf = mesh.vertices[tf[3 - shared[0].first - shared[1].first]];
+  const Vec3& rg = mesh.vertices[tg[3 - shared[0].second - shared[1].second]];
+  const Vec3 nf = cross(b - a, rf - a), ng = cross(b - a, rg - a);
+  if (is_zero(nf) || is_zero(ng)) return false;
+  if (dot(nf, rg - a) != 0) return true;  // two planes
+  return dot(nf, ng) < 0;                // one plane: opposite sides of the segment
+}
+
 }  // namespace
 
 cgal::Mesh cgal::to_surface_mesh(const TriangleMesh& mesh) {
@@ -107,7 +128,9 @@ internal::SelfIntersections internal::self_intersections(const TriangleMesh& mes
     faces = intersecting_faces(cgal::to_surface_mesh(mesh));
   }
   const std::optional<std::pair<size_t, size_t>> first = faces.pairs.empty() ? std::nullopt : std::optional(faces.pairs.front());
-  std::erase_if(faces.pairs, [&](const std::pair<size_t, size_t>& fg) { return meet_only_at_a_shared_corner(mesh, fg.first, fg.second); });
+  std::erase_if(faces.pairs, [&](const std::pair<size_t, size_t>& fg) {
+    return meet_only_at_a_shared_corner(mesh, fg.first, fg.second) || meet_only_along_a_shared_edge(mesh, fg.first, fg.second);
+  });
   if (!faces.pairs.empty() && faces.pairs.front() != *first) faces.where_vertex = mesh.triangles[faces.pairs.front().first][0];
   SelfIntersections result;
   result.pairs = faces.pairs.size();

@@ -28,7 +28,7 @@ std::vector<InputDefault> bare_step_defaults(const std::string& path, const std:
     if (given(key)) return {};
   std::vector<InputDefault> out = {
       {"joints", {"inferred"}, "joints inferred (threads, fits, rings from names, B-rep fits and overlaps)"},
-      {"repair", {"all"}, "every repair (collapsed triangles, caps, fins, pinched vertices, holes)"},
+      {"repair", {"all"}, "every repair (collapsed triangles, caps, fins, pinched vertices and edges, holes)"},
       {"clearance", {}, "a clearance of half the tessellation's largest chord error"},
       {"directions", {"cad+cube"}, "the CAD directions and the 26 of a cube"},
       {"overlaps", {"units"}, "parts that still interpenetrate with no joint to explain it planned as one unit"},

@@ -111,18 +111,31 @@ TEST(Repair, LeavesLargeHolesOpen) {
 
 // Two unit cubes of one solid, the second from `second_low`, as one mesh with one vertex per
 // point: from (1, 1, 1) they touch at that corner, a pinched vertex.
-TriangleMesh pinched_cubes(const Vec3& second_low) {
-  TriangleMesh a = box_mesh({0, 0, 0}, {1, 1, 1}), b = box_mesh(second_low, second_low + Vec3{1, 1, 1});
-  std::map<std::array<Rational, 3>, uint32_t> index;  // one vertex per point: the corner is shared
+// Closed meshes as one, a vertex per point: where they touch they share vertices.
+TriangleMesh merged(const std::vector<TriangleMesh>& meshes) {
+  std::map<std::array<Rational, 3>, uint32_t> index;
   TriangleMesh out;
   auto id = [&](const Vec3& p) {
     const auto [it, inserted] = index.emplace(std::array<Rational, 3>{p.x, p.y, p.z}, static_cast<uint32_t>(out.vertices.size()));
     if (inserted) out.vertices.push_back(p);
     return it->second;
   };
-  for (const TriangleMesh* m : {&a, &b})
-    for (const auto& t : m->triangles) out.triangles.push_back({id(m->vertices[t[0]]), id(m->vertices[t[1]]), id(m->vertices[t[2]])});
+  for (const TriangleMesh& m : meshes)
+    for (const auto& t : m.triangles) out.triangles.push_back({id(m.vertices[t[0]]), id(m.vertices[t[1]]), id(m.vertices[t[2]])});
   return out;
+}
+
+TriangleMesh pinched_cubes(const Vec3& second_low) {
+  return merged({box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh(second_low, second_low + Vec3{1, 1, 1})});
+}
+
+// A triangular prism over z in [0, 1] on the corners (0, 0), p, q (counter-clockwise).
+TriangleMesh prism(const Vec2& p, const Vec2& q) {
+  TriangleMesh m;
+  for (const Rational& z : {Rational(0), Rational(1)})
+    for (const Vec2& c : {Vec2{0, 0}, p, q}) m.vertices.push_back({c.x, c.y, z});
+  m.triangles = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+  return m;
 }
 
 // Split, each fan gets its own copy of the corner: the topology is sound, the volume the same,
@@ -155,6 +168,78 @@ TEST(Repair, SplitsAPinchedVertexIntoOnePerFanAndTheTouchIsNoCut) {
   poke.triangles.insert(poke.triangles.end(), tetra.triangles.begin(), tetra.triangles.end());
   EXPECT_EQ(split_pinched_vertices(poke), 1u);
   EXPECT_GT(internal::self_intersections(poke).pairs, 0u);
+}
+
+// Lobes touching along an edge (two cubes on opposite quadrants of it; three prisms around the z
+// axis): the edge held by 4 or 6 triangles becomes one edge per wedge, its ends split with it; the
+// topology is sound, the volume the same, and the touch along the line is no self-intersection.
+// A tetrahedron through the shared edge still is one; two faces folded onto one angle are left.
+TEST(Repair, SplitsANonManifoldEdgeIntoOnePerWedgeAndTheTouchIsNoCut) {
+  for (int lobes : {2, 3}) {
+    TriangleMesh m = lobes == 2 ? pinched_cubes({1, 1, 0})
+                                : merged({prism({2, 0}, {2, 1}), prism({-1, 2}, {-2, 1}), prism({-1, -2}, {1, -2})});
+    const Rational volume = six_signed_volume(m);
+    EXPECT_EQ(volume, lobes == 2 ? 12 : 3 * (2 + 3 + 4));  // 6 x (1, 1, 3/2 and 2 in cross-section area)
+    const auto defects = check_mesh_topology(m);
+    ASSERT_FALSE(defects.empty());
+    EXPECT_EQ(defects.front().defect, Defect::nonmanifold_edge) << lobes << " lobes";
+    const size_t vertices = m.vertices.size();
+    size_t edges = 0;
+    EXPECT_EQ(split_pinched_vertices(m, &edges), static_cast<size_t>(2 * (lobes - 1)));  // both ends, per extra lobe
+    EXPECT_EQ(edges, 1u);
+    EXPECT_EQ(m.vertices.size(), vertices + 2 * (lobes - 1));
+    EXPECT_TRUE(check_mesh_topology(m).empty()) << lobes << " lobes";
+    EXPECT_EQ(six_signed_volume(m), volume);
+    EXPECT_EQ(internal::self_intersections(m).pairs, 0u) << lobes << " lobes";
+    EXPECT_EQ(split_pinched_vertices(m), 0u);
+  }
+  // A tetrahedron on the cube's edge x = y = 1 with a corner inside the cube: it crosses the cube.
+  TriangleMesh cube = box_mesh({0, 0, 0}, {1, 1, 1});
+  TriangleMesh poke = merged({cube, [] {
+                                TriangleMesh t;
+                                const Rational half(1, 2);
+                                t.vertices = {{1, 1, 0}, {1, 1, 1}, {half, half, half}, {3, 2, half}};
+                                t.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+                                if (six_signed_volume(t) < 0)
+                                  for (auto& tri : t.triangles) std::swap(tri[1], tri[2]);
+                                return t;
+                              }()});
+  // Its faces about the edge do not alternate in sense (one lies inside the cube's wedge): the
+  // edge is not split and stays a defect (the solid is refused, never read as two touching lobes).
+  size_t poke_edges = 0;
+  split_pinched_vertices(poke, &poke_edges);
+  EXPECT_EQ(poke_edges, 0u);
+  ASSERT_FALSE(check_mesh_topology(poke).empty());
+  EXPECT_EQ(check_mesh_topology(poke).front().defect, Defect::nonmanifold_edge);
+  // Split by hand all the same (each face its own copy of the edge's ends), the crossing shows.
+  TriangleMesh apart = merged({cube});
+  const uint32_t base = static_cast<uint32_t>(apart.vertices.size());
+  for (const auto& t : poke.triangles) {
+    bool of_cube = true;
+    for (uint32_t v : t) of_cube = of_cube && std::find(apart.vertices.begin(), apart.vertices.end(), poke.vertices[v]) != apart.vertices.end();
+    if (of_cube) continue;
+    std::array<uint32_t, 3> copy{};
+    for (int k = 0; k < 3; ++k) copy[k] = base + t[k], void();
+    apart.triangles.push_back(copy);
+  }
+  apart.vertices.resize(base + poke.vertices.size());
+  for (size_t v = 0; v < poke.vertices.size(); ++v) apart.vertices[base + v] = poke.vertices[v];
+  EXPECT_GT(internal::self_intersections(apart).pairs, 0u);
+  // Two cubes sharing an edge where one more triangle pair lies folded at a cube face's angle:
+  // the order about the edge is not decided, nothing is split there.
+  TriangleMesh folded = pinched_cubes({1, 1, 0});
+  uint32_t a = 0, b = 0;
+  for (uint32_t v = 0; v < folded.vertices.size(); ++v) {
+    if (folded.vertices[v] == Vec3{1, 1, 0}) a = v;
+    if (folded.vertices[v] == Vec3{1, 1, 1}) b = v;
+  }
+  folded.vertices.push_back({0, 1, 0});
+  const uint32_t c = static_cast<uint32_t>(folded.vertices.size() - 1);
+  folded.triangles.push_back({a, b, c});
+  folded.triangles.push_back({b, a, c});
+  size_t folded_edges = 0;
+  split_pinched_vertices(folded, &folded_edges);
+  EXPECT_EQ(folded_edges, 0u);
 }
 
 TEST(Repair, ParsesRepairNames) {

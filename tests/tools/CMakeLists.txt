@@ -457,3 +457,8 @@ add_test(NAME cli.inspect.repair_caps COMMAND bash ${EXPECT} 0 "solid 0: 1 caps 
 # --repair pinches one vertex per fan, and the touch at that point is no self-intersection.
 add_test(NAME cli.inspect.pinch_is_a_defect COMMAND bash ${EXPECT} 1 "non-manifold vertex .1 vertices where separate fans of faces meet. at vertex .1, 1, 1." ${APART_BIN} inspect ${BAD}/pinched-blocks.yaml)
 add_test(NAME cli.inspect.repair_pinches COMMAND bash ${EXPECT} 0 "solid 0: 1 pinched vertices split .one per fan of triangles." ${APART_BIN} inspect ${BAD}/pinched-blocks.yaml --repair pinches)
+# An edge held by four faces (two cubes of one solid touching along it): a defect as read; after
+# --repair pinches one edge per wedge of solid (its two ends split), and the touch along the
+# line is no self-intersection.
+add_test(NAME cli.inspect.edge_pinch_is_a_defect COMMAND bash ${EXPECT} 1 "non-manifold edge .1 non-manifold edges. at edge .1, 1, 0.-.1, 1, 1." ${APART_BIN} inspect ${BAD}/edge-pinched-blocks.yaml)
+add_test(NAME cli.inspect.repair_edge_pinches COMMAND bash ${EXPECT} 0 "2 pinched vertices split .one per fan of triangles., 1 non-manifold edges split .one per wedge of solid." ${APART_BIN} inspect ${BAD}/edge-pinched-blocks.yaml --repair pinches)
