@@ -42,9 +42,16 @@ option(APART_MIMALLOC "link the apart program and the benchmarks with mimalloc" 
 if(APART_MIMALLOC AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   find_package(mimalloc 2.0 CONFIG QUIET)
 endif()
-function(apart_fast_allocator target)
+# With it, runtime/quiet_once.cpp: a pthread_once without glibc's system call on every first
+# call, which CGAL's lazy kernel makes once per exact number (docs/dependencies.md); also
+# executables only and not sanitized (APART_QUIET_ONCE=OFF leaves it out).
+option(APART_QUIET_ONCE "give the apart program and the benchmarks runtime/quiet_once.cpp" ON)
+function(apart_fast_runtime target)
   if(mimalloc_FOUND)
     target_link_libraries(${target} PRIVATE mimalloc)  # the shared library: it takes over malloc for the process
+  endif()
+  if(APART_QUIET_ONCE AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/quiet_once.cpp)
   endif()
 endfunction()
 

@@ -71,6 +71,12 @@ add_executable(apart_tests ${APART_TEST_SOURCES})
 target_link_libraries(apart_tests PRIVATE apart_test_support GTest::gtest_main ${CSV_LIBRARY})
 target_include_directories(apart_tests PRIVATE ${CSV_INCLUDE_DIR})  # the CSV test reads back with libcsv
 gtest_discover_tests(apart_tests DISCOVERY_TIMEOUT 60)
+# The executables' pthread_once (runtime/quiet_once.cpp), in a test program of its own.
+if(APART_QUIET_ONCE AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  add_executable(quiet_once_tests runtime/quiet_once_test.cpp ${PROJECT_SOURCE_DIR}/runtime/quiet_once.cpp)
+  target_link_libraries(quiet_once_tests PRIVATE GTest::gtest_main)
+  gtest_discover_tests(quiet_once_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 if(APART_WITH_STEP)
   add_executable(apart_step_tests step/step_import_test.cpp step/opencascade_child_test.cpp step/brep_healing_test.cpp step/slanted_key_test.cpp step/continuous_real_test.cpp
