@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh >&2
 revision=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
 # The code measured, not the docs: uncommitted changes to what is built mark the revision.
-git diff --quiet HEAD -- lib tools experiments python CMakeLists.txt cmake 2>/dev/null || revision="$revision+changes"
+git diff --quiet HEAD -- lib tools runtime experiments python CMakeLists.txt cmake 2>/dev/null || revision="$revision+changes"
 dir="out/benchmarks/$revision"
 mkdir -p "$dir"
 docs=0
