@@ -56,9 +56,9 @@ inline Cap cap_around(const std::vector<std::array<double, 3>>& corners) {
 // plus may_hold's slack) into levels of uniform grids over R^3 whose cells are at least twice the
 // level's reach: a cap is listed in the (at most 8) cells its box about the centre meets, so a
 // direction the cap may hold lies in one of them (within the reach in angle, so in chord). A query
-// reads one cell a level. A cube map of fixed cells (session 25) listed every cap of a cluster of
-// narrow cones in the same cell: 10^9 tests on one part pair of the DIN mount. Every cap whose
-// may_hold(u) is true is among candidates(u), ascending in the order the caps were added.
+// reads one cell a level, and every cap whose may_hold(u) is true is visited once. A cube map of
+// fixed cells (session 25) listed every cap of a cluster of narrow cones in the same cell: 10^9
+// tests on one part pair of the DIN mount.
 class CapGrid {
  public:
   // Caps are numbered in the order added (0, 1, ...).

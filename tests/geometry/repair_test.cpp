@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 namespace apart {
 namespace {
@@ -129,6 +130,20 @@ TriangleMesh pinched_cubes(const Vec3& second_low) {
   return merged({box_mesh({0, 0, 0}, {1, 1, 1}), box_mesh(second_low, second_low + Vec3{1, 1, 1})});
 }
 
+// Triangles joined through shared vertices: how many surfaces the mesh has.
+size_t components(const TriangleMesh& m) {
+  std::vector<size_t> root(m.vertices.size());
+  for (size_t v = 0; v < root.size(); ++v) root[v] = v;
+  auto find = [&](size_t v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  for (const auto& t : m.triangles) root[find(t[1])] = find(t[0]), root[find(t[2])] = find(t[0]);
+  std::set<size_t> roots;
+  for (const auto& t : m.triangles) roots.insert(find(t[0]));
+  return roots.size();
+}
+
 // A triangular prism over z in [0, 1] on the corners (0, 0), p, q (counter-clockwise).
 TriangleMesh prism(const Vec2& p, const Vec2& q) {
   TriangleMesh m;
@@ -189,6 +204,7 @@ TEST(Repair, SplitsANonManifoldEdgeIntoOnePerWedgeAndTheTouchIsNoCut) {
     EXPECT_EQ(edges, 1u);
     EXPECT_EQ(m.vertices.size(), vertices + 2 * (lobes - 1));
     EXPECT_TRUE(check_mesh_topology(m).empty()) << lobes << " lobes";
+    EXPECT_EQ(components(m), static_cast<size_t>(lobes)) << "one surface a lobe, not joined through the edge";
     EXPECT_EQ(six_signed_volume(m), volume);
     EXPECT_EQ(internal::self_intersections(m).pairs, 0u) << lobes << " lobes";
     EXPECT_EQ(split_pinched_vertices(m), 0u);
