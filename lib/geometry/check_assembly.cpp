@@ -256,12 +256,6 @@ class Checker {
     return all;
   }
 
-  static Box3 union_box(const Box3& a, const Box3& b) {
-    Box3 u = a;
-    for (int k = 0; k < 3; ++k) u.min[k] = std::min(u.min[k], b.min[k]), u.max[k] = std::max(u.max[k], b.max[k]);
-    return u;
-  }
-
   void report_overlap(size_t i, size_t j, const Rational& measure, const std::string& where, const char* what) {
     const bool intended = std::any_of(a_.annotations.begin(), a_.annotations.end(), [&](const Annotation& an) {
       return explains_overlap(an) && ((an.first == a_.parts[i].name && an.second == a_.parts[j].name) ||

@@ -264,10 +264,10 @@ struct ExactBoundary::Impl {
   };
   std::vector<PartBoundary> parts;
   // Whether two parts' boundaries may share a point (part * parts + part): a local witness is
-  // such a point, so any other pair is settled by a global one. In 3D their exact distance is 0
-  // (geometry/proximity.h; boxes that meet first): after a clearance, parts whose boxes meet
-  // seldom touch, and the search for a local witness between them was 90 % of the face pairs
-  // tested (the bowden module's 15.5 million). In 2D: their closed bounding boxes meet.
+  // such a point, so any other pair is settled by a global one. In 3D: their exact distance is 0
+  // (geometry/proximity.h). Before, every pair whose boxes met was searched; after a clearance
+  // few of those touch, and that search was 90 % of the face pairs tested (the bowden module's
+  // 15.5 million). In 2D: their closed bounding boxes meet.
   std::vector<char> may_touch;
 };
 
@@ -298,29 +298,26 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
     impl->parts.push_back(std::move(boundary));
   }
   const size_t n = impl->parts.size();
-  std::vector<std::array<Z, 3>> lo(n), hi(n);
-  std::vector<char> empty(n, 1);
-  for (size_t i = 0; i < n; ++i)
-    for (const auto& v : impl->parts[i].vertices) {
-      for (int k = 0; k < 3; ++k)
-        if (empty[i] || v[k] < lo[i][k]) lo[i][k] = v[k];
-      for (int k = 0; k < 3; ++k)
-        if (empty[i] || v[k] > hi[i][k]) hi[i][k] = v[k];
-      empty[i] = 0;
-    }
   impl->may_touch.assign(n * n, 0);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      bool meet = !empty[i] && !empty[j];
-      for (int k = 0; k < 3 && meet; ++k) meet = lo[i][k] <= hi[j][k] && lo[j][k] <= hi[i][k];
-      impl->may_touch[i * n + j] = meet;
-    }
   if (assembly.dimension == 3) {
-    const std::vector<std::pair<size_t, size_t>> touching = parts_within(assembly, Rational(0));  // sorted
+    for (const auto& [i, j] : parts_within(assembly, Rational(0))) impl->may_touch[i * n + j] = impl->may_touch[j * n + i] = 1;
+  } else {
+    std::vector<std::array<Z, 3>> lo(n), hi(n);
+    std::vector<char> empty(n, 1);
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = i + 1; j < n; ++j)
-        if (impl->may_touch[i * n + j] && !std::binary_search(touching.begin(), touching.end(), std::pair{i, j}))
-          impl->may_touch[i * n + j] = impl->may_touch[j * n + i] = 0;
+      for (const auto& v : impl->parts[i].vertices) {
+        for (int k = 0; k < 3; ++k)
+          if (empty[i] || v[k] < lo[i][k]) lo[i][k] = v[k];
+        for (int k = 0; k < 3; ++k)
+          if (empty[i] || v[k] > hi[i][k]) hi[i][k] = v[k];
+        empty[i] = 0;
+      }
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        bool meet = !empty[i] && !empty[j];
+        for (int k = 0; k < 3 && meet; ++k) meet = lo[i][k] <= hi[j][k] && lo[j][k] <= hi[i][k];
+        impl->may_touch[i * n + j] = meet;
+      }
   }
   impl_ = std::move(impl);
 }

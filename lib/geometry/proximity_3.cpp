@@ -84,16 +84,8 @@ std::vector<std::pair<size_t, size_t>> parts_within(const Assembly& assembly, co
   std::vector<std::optional<Box3>> boxes(assembly.parts.size());
   const Rational half = gap / 2;
   for (size_t i = 0; i < boxes.size(); ++i)
-    for (const TriangleMesh& mesh : assembly.parts[i].placed_solids) {
-      if (mesh.vertices.empty()) continue;
-      Box3 b = bounding_box(mesh);
-      for (int c = 0; c < 3; ++c) b.min[c] -= half, b.max[c] += half;
-      if (!boxes[i]) {
-        boxes[i] = b;
-        continue;
-      }
-      for (int c = 0; c < 3; ++c) boxes[i]->min[c] = std::min(boxes[i]->min[c], b.min[c]), boxes[i]->max[c] = std::max(boxes[i]->max[c], b.max[c]);
-    }
+    if ((boxes[i] = placed_box(assembly.parts[i])))
+      for (int c = 0; c < 3; ++c) boxes[i]->min[c] -= half, boxes[i]->max[c] += half;
   const std::vector<std::pair<size_t, size_t>> pairs = meeting_box_pairs(boxes);
   const K::FT gap_squared = cgal::to_ft(gap) * cgal::to_ft(gap);
   std::vector<char> near(pairs.size(), 0);

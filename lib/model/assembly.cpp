@@ -65,4 +65,11 @@ std::optional<Rational> metres_per_unit(const std::string& unit) {
   return std::nullopt;
 }
 
+std::optional<Box3> placed_box(const Part& part) {
+  std::optional<Box3> box;
+  for (const TriangleMesh& mesh : part.placed_solids)
+    if (!mesh.vertices.empty()) box = box ? union_box(*box, bounding_box(mesh)) : bounding_box(mesh);
+  return box;
+}
+
 }  // namespace apart

@@ -172,6 +172,9 @@ void exclude_parts(Assembly& assembly, const std::vector<std::string>& names);
 // Applies every part's placement exactly to its geometry.
 void place_geometry(Assembly& assembly);
 
+// The box of a part's placed solids; none for a part without a vertex.
+std::optional<Box3> placed_box(const Part& part);
+
 // Metres per unit for a unit name (mm, cm, m, in, ft, um); nullopt for an unknown unit.
 std::optional<Rational> metres_per_unit(const std::string& unit);
 

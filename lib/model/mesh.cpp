@@ -188,6 +188,12 @@ Box3 bounding_box(const TriangleMesh& mesh) {
   return box;
 }
 
+Box3 union_box(const Box3& a, const Box3& b) {
+  Box3 u = a;
+  for (int k = 0; k < 3; ++k) u.min[k] = std::min(u.min[k], b.min[k]), u.max[k] = std::max(u.max[k], b.max[k]);
+  return u;
+}
+
 TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
   TriangleMesh mesh;
   for (int i = 0; i < 8; ++i)

@@ -54,22 +54,11 @@ bool clips_onto(Assembly& assembly, const Overlap& o, const Reporter& report) {
   return false;
 }
 
-// The box of a part's placed solids (none for a part without).
-std::optional<Box3> box_of(const Part& part) {
-  if (part.placed_solids.empty()) return std::nullopt;
-  Box3 box = bounding_box(part.placed_solids.front());
-  for (const TriangleMesh& m : part.placed_solids) {
-    const Box3 b = bounding_box(m);
-    for (int k = 0; k < 3; ++k) box.min[k] = std::min(box.min[k], b.min[k]), box.max[k] = std::max(box.max[k], b.max[k]);
-  }
-  return box;
-}
-
 // A printed circuit board by its name (geometry/joints.h) and shape: a plate whose thinnest side
 // along an axis is at most a fifth of the other two. Its normal, that axis; none for a board
 // turned off the axes (the overlap then stays unexplained).
 std::optional<size_t> board_axis(const Part& part) {
-  const std::optional<Box3> box = box_of(part);
+  const std::optional<Box3> box = placed_box(part);
   if (!board_name(part.name) || !box) return std::nullopt;
   for (size_t k = 0; k < 3; ++k) {
     const Rational thin = box->max[k] - box->min[k];
@@ -88,7 +77,7 @@ bool pins_in_board(Assembly& assembly, const Overlap& o, const Reporter& report)
   for (const auto& [pins, board] : {std::pair(o.first, o.second), std::pair(o.second, o.first)}) {
     const Part &part = assembly.parts[pins], &plate = assembly.parts[board];
     const std::optional<size_t> axis = board_axis(plate);
-    const std::optional<Box3> own = box_of(part), under = box_of(plate);
+    const std::optional<Box3> own = placed_box(part), under = placed_box(plate);
     if (!axis || board_axis(part) || !own) continue;
     const Rational side = (own->min[*axis] + own->max[*axis]) - (under->min[*axis] + under->max[*axis]);  // twice the centres' difference
     if (side == 0) continue;
