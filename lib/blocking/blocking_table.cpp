@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <stdexcept>
 #include <sstream>
 #include <unordered_map>
 
@@ -45,23 +46,36 @@ BlockingTable::BlockingTable(std::vector<std::string> part_names, std::vector<Di
   graph_rows_ = 2 * names_.size();
   cell_graph_.assign(cells_.size(), 0);
   row_slots_.assign(64, UINT32_MAX);
-  const std::vector<uint64_t> empty(words_, 0);
-  store_row(empty.data());  // row 0
+  store_row(nullptr, 0);  // row 0: no blocker
   graphs_.assign(graph_rows_, 0);
   users_ = {static_cast<uint32_t>(cells_.size())};
   by_hash_.emplace(hash_indices(graphs_.data(), graph_rows_), 0);
 }
 
-uint32_t BlockingTable::store_row(const uint64_t* words) {
-  const uint64_t h = hash_words(words, words_);
+bool BlockingTable::row_equals(uint32_t r, bool listed, const void* data, size_t size) const {
+  const StoredRow& stored = rows_[r];
+  if (stored.listed != listed || stored.size != size) return false;
+  if (listed) return std::equal(lists_.data() + stored.at, lists_.data() + stored.at + size, static_cast<const uint32_t*>(data));
+  return std::equal(dense_.data() + stored.at, dense_.data() + stored.at + size, static_cast<const uint64_t*>(data));
+}
+
+uint32_t BlockingTable::store_found(uint64_t h, bool listed, const void* data, size_t size) {
   const size_t mask = row_slots_.size() - 1;
   for (size_t at = h & mask;; at = (at + 1) & mask) {
     const uint32_t r = row_slots_[at];
     if (r == UINT32_MAX) break;
-    if (row_hashes_[r] == h && std::equal(words, words + words_, rows_.data() + r * words_)) return r;
+    if (row_hashes_[r] == h && row_equals(r, listed, data, size)) return r;
   }
-  const auto r = static_cast<uint32_t>(row_hashes_.size());
-  rows_.insert(rows_.end(), words, words + words_);
+  const auto r = static_cast<uint32_t>(rows_.size());
+  if (listed) {
+    const auto* b = static_cast<const uint32_t*>(data);
+    rows_.push_back({lists_.size(), static_cast<uint32_t>(size), true});
+    lists_.insert(lists_.end(), b, b + size);
+  } else {
+    const auto* w = static_cast<const uint64_t*>(data);
+    rows_.push_back({dense_.size(), static_cast<uint32_t>(size), false});
+    dense_.insert(dense_.end(), w, w + size);
+  }
   row_hashes_.push_back(h);
   if (2 * row_hashes_.size() > row_slots_.size()) {  // grow: at most half full
     row_slots_.assign(2 * row_slots_.size(), UINT32_MAX);
@@ -80,6 +94,32 @@ uint32_t BlockingTable::store_row(const uint64_t* words) {
         break;
       }
   return r;
+}
+
+uint32_t BlockingTable::store_row(const uint32_t* blockers, size_t count) {
+  if (count < 2 * words_) return store_found(hash_indices(blockers, count) ^ count, true, blockers, count);
+  std::vector<uint64_t> words(words_, 0);
+  for (size_t k = 0; k < count; ++k) words[blockers[k] / 64] |= uint64_t(1) << (blockers[k] % 64);
+  return store_found(hash_words(words.data(), words_), false, words.data(), words_);
+}
+
+uint32_t BlockingTable::store_row(const uint64_t* words) {
+  size_t count = 0;
+  for (size_t w = 0; w < words_; ++w) count += static_cast<size_t>(__builtin_popcountll(words[w]));
+  if (count >= 2 * words_) return store_found(hash_words(words, words_), false, words, words_);
+  std::vector<uint32_t> blockers;
+  blockers.reserve(count);
+  for (size_t w = 0; w < words_; ++w)
+    for (uint64_t bits = words[w]; bits; bits &= bits - 1) blockers.push_back(static_cast<uint32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))));
+  return store_found(hash_indices(blockers.data(), count) ^ count, true, blockers.data(), count);
+}
+
+std::vector<uint32_t> BlockingTable::row_blockers(const StoredRow& r) const {
+  std::vector<uint32_t> out;
+  if (r.listed) return {lists_.begin() + static_cast<std::ptrdiff_t>(r.at), lists_.begin() + static_cast<std::ptrdiff_t>(r.at + r.size)};
+  for (size_t w = 0; w < words_; ++w)
+    for (uint64_t bits = dense_[r.at + w]; bits; bits &= bits - 1) out.push_back(static_cast<uint32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(bits))));
+  return out;
 }
 
 uint32_t BlockingTable::new_graph() {
@@ -105,6 +145,23 @@ uint32_t* BlockingTable::writable(size_t cell) {
 void BlockingTable::set_cell(size_t cell, const uint64_t* rows) {
   std::vector<uint32_t> indices(graph_rows_);
   for (size_t r = 0; r < graph_rows_; ++r) indices[r] = store_row(rows + r * words_);
+  set_cell_rows(cell, indices);
+}
+
+void BlockingTable::set_cell(size_t cell, const std::vector<std::vector<uint32_t>>& rows) {
+  if (rows.size() != graph_rows_) throw std::invalid_argument("BlockingTable::set_cell: a list for each part and scope");
+  std::vector<uint32_t> indices(graph_rows_);
+  for (size_t r = 0; r < graph_rows_; ++r) {
+    const std::vector<uint32_t>& list = rows[r];
+    for (size_t k = 0; k < list.size(); ++k)
+      if (list[k] >= names_.size() || (k > 0 && list[k] <= list[k - 1]))
+        throw std::invalid_argument("BlockingTable::set_cell: blockers out of order or range");
+    indices[r] = store_row(list.data(), list.size());
+  }
+  set_cell_rows(cell, indices);
+}
+
+void BlockingTable::set_cell_rows(size_t cell, const std::vector<uint32_t>& indices) {
   const uint64_t h = hash_indices(indices.data(), graph_rows_);
   uint32_t target = UINT32_MAX;
   for (auto [it, end] = by_hash_.equal_range(h); it != end && target == UINT32_MAX; ++it)
@@ -124,28 +181,40 @@ bool operator==(const BlockingTable& a, const BlockingTable& b) {
   if (a.names_ != b.names_ || a.cells_ != b.cells_ || a.continuous_ != b.continuous_ || a.incidences_ != b.incidences_) return false;
   for (size_t c = 0; c < a.cells_.size(); ++c)
     for (size_t p = 0; p < a.names_.size(); ++p)
-      for (Scope s : {Scope::global, Scope::local})
-        if (!std::equal(a.row(p, c, s), a.row(p, c, s) + a.words_, b.row(p, c, s))) return false;
+      for (Scope s : {Scope::global, Scope::local}) {
+        const BlockingTable::StoredRow& r = a.row(p, c, s);
+        const void* data = r.listed ? static_cast<const void*>(a.lists_.data() + r.at) : static_cast<const void*>(a.dense_.data() + r.at);
+        if (!b.row_equals(b.graph(c)[static_cast<size_t>(s) * b.names_.size() + p], r.listed, data, r.size)) return false;
+      }
   return true;
 }
 
 PartSet BlockingTable::blockers(size_t part, size_t cell, Scope scope) const {
-  const uint64_t* r = row(part, cell, scope);
   PartSet out(names_.size());
-  for (size_t w = 0; w < words_; ++w)
-    for (uint64_t bits = r[w]; bits; bits &= bits - 1) out.set(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)));
+  for_each_blocker(part, cell, scope, [&](size_t b) { out.set(b); });
   return out;
 }
 
+size_t BlockingTable::blocker_count(size_t part, size_t cell, Scope scope) const {
+  const StoredRow& r = row(part, cell, scope);
+  if (r.listed) return r.size;
+  size_t count = 0;
+  for (size_t w = 0; w < words_; ++w) count += static_cast<size_t>(__builtin_popcountll(dense_[r.at + w]));
+  return count;
+}
+
 bool BlockingTable::blocks(size_t blocker, size_t part, size_t cell, Scope scope) const {
-  return row(part, cell, scope)[blocker / 64] >> (blocker % 64) & 1;
+  const StoredRow& r = row(part, cell, scope);
+  if (r.listed) return std::binary_search(lists_.data() + r.at, lists_.data() + r.at + r.size, static_cast<uint32_t>(blocker));
+  return dense_[r.at + blocker / 64] >> (blocker % 64) & 1;
 }
 
 void BlockingTable::change_row(size_t part, size_t cell, Scope scope, size_t blocker, bool set) {
-  std::vector<uint64_t> words(row(part, cell, scope), row(part, cell, scope) + words_);
-  if (set) words[blocker / 64] |= uint64_t(1) << (blocker % 64);
-  else words[blocker / 64] &= ~(uint64_t(1) << (blocker % 64));
-  const uint32_t r = store_row(words.data());
+  std::vector<uint32_t> blockers = row_blockers(row(part, cell, scope));
+  const auto at = std::lower_bound(blockers.begin(), blockers.end(), static_cast<uint32_t>(blocker));
+  if (set) blockers.insert(at, static_cast<uint32_t>(blocker));
+  else blockers.erase(at);
+  const uint32_t r = store_row(blockers.data(), blockers.size());
   writable(cell)[static_cast<size_t>(scope) * names_.size() + part] = r;
 }
 
@@ -167,18 +236,20 @@ void BlockingTable::add_blocker_everywhere(size_t part, Scope scope, size_t bloc
     uint32_t& r = graphs_[g * graph_rows_ + at];
     auto [it, added] = changed.emplace(r, 0);
     if (added) {
-      std::vector<uint64_t> words(rows_.begin() + static_cast<std::ptrdiff_t>(r * words_), rows_.begin() + static_cast<std::ptrdiff_t>((r + 1) * words_));
-      words[blocker / 64] |= uint64_t(1) << (blocker % 64);
-      it->second = store_row(words.data());
+      std::vector<uint32_t> blockers = row_blockers(rows_[r]);
+      const auto where = std::lower_bound(blockers.begin(), blockers.end(), static_cast<uint32_t>(blocker));
+      if (where == blockers.end() || *where != blocker) blockers.insert(where, static_cast<uint32_t>(blocker));
+      it->second = store_row(blockers.data(), blockers.size());
     }
     r = it->second;
   }
 }
 
 bool BlockingTable::blocked_by_any(size_t part, size_t cell, Scope scope, const PartSet& set) const {
-  const uint64_t* r = row(part, cell, scope);
+  const StoredRow& r = row(part, cell, scope);
+  if (r.listed) return std::any_of(lists_.data() + r.at, lists_.data() + r.at + r.size, [&](uint32_t b) { return set.test(b); });
   for (size_t w = 0; w < words_; ++w)
-    for (uint64_t bits = r[w]; bits; bits &= bits - 1)
+    for (uint64_t bits = dense_[r.at + w]; bits; bits &= bits - 1)
       if (set.test(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)))) return true;
   return false;
 }
@@ -202,6 +273,12 @@ std::vector<size_t> BlockingTable::separable(const PartSet& subset, const PartSe
   return free;
 }
 
+double BlockingTable::bytes() const {
+  auto held = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
+  return held(cells_) + held(cell_graph_) + held(users_) + held(graphs_) + held(rows_) + held(dense_) + held(lists_) +
+         held(row_hashes_) + held(row_slots_) + static_cast<double>(by_hash_.size()) * 32.0;
+}
+
 double BlockingTable::bytes_for(size_t parts, size_t cells, size_t graphs, size_t rows) {
   const double words = static_cast<double>(std::max<size_t>(1, (parts + 63) / 64));
   const double row_count = rows > 0 ? static_cast<double>(rows) : 2.0 * static_cast<double>(parts) * static_cast<double>(graphs);
@@ -222,6 +299,17 @@ void require_table_fits(size_t parts, size_t cells, size_t graphs, double limit_
                    std::to_string(graphs) + " distinct blocking graphs of " + std::to_string(parts) + " parts" +
                    (rows > 0 ? ", " + std::to_string(rows) + " distinct rows" : "") + "), over the memory limit of " + mib(limit_bytes) +
                    ": raise `memory_limit` (MiB) or use a finite direction set (`directions: axes`, `directions: cube`, `directions: FILE`)");
+}
+
+void require_table_fits(const BlockingTable& table, double limit_bytes, const std::string& where) {
+  const double held = table.bytes();
+  if (limit_bytes <= 0 || held <= limit_bytes) return;
+  std::ostringstream out;
+  out << where << ": the blocking table holds " << std::fixed << std::setprecision(0) << held / (1024.0 * 1024) << " MiB ("
+      << table.cell_count() << " cells, " << table.graph_count() << " distinct blocking graphs of " << table.part_count() << " parts, "
+      << table.row_count() << " distinct rows) before it is complete, over the memory limit of " << limit_bytes / (1024.0 * 1024)
+      << " MiB: raise `memory_limit` (MiB) or use fewer directions";
+  throw LimitError(out.str());
 }
 
 double default_memory_limit_bytes() {

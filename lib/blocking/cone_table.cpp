@@ -845,7 +845,7 @@ BlockingTable build_cone_table(const Assembly& assembly, const std::vector<Vec3>
     }
     for (size_t c = first; c < last; ++c)
       (c < own_cells ? table : probe_table).set_cell(c < own_cells ? c : c - own_cells, chunk.data() + (c - first) * graph_words);
-    require_table_fits(parts, own_cells, table.graph_count(), options.memory_limit_bytes, assembly.source, table.row_count());
+    require_table_fits(table, options.memory_limit_bytes, assembly.source);
     report.progress("cone engine: blocking graphs", std::min(last, own_cells), own_cells);
   }
   apply_annotations(table, assembly);

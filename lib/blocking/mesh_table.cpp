@@ -23,19 +23,37 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
   for (const Vec3& d : directions) cells.push_back({0, primitive(d)});
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
-  require_table_fits(names.size(), cells.size(), cells.size(), options.memory_limit_bytes, assembly.source);
+  // Before the work: the cells and their graphs' row indices, one row each (the rows' own bytes
+  // are known as they are stored, and checked then).
+  require_table_fits(names.size(), cells.size(), cells.size(), options.memory_limit_bytes, assembly.source, 1);
   BlockingTable table(names, cells, false);
   const auto start = std::chrono::steady_clock::now();
   const ExactBoundary boundary(assembly);
 
-  std::vector<std::optional<DirectionProjection>> projections(cells.size());
+  // Each direction's blocking pairs become the rows of its graph as lists of blockers, and the
+  // projection is dropped at once: at 10^5 parts a graph as bits would be 2.5 GB, and the
+  // projections' pair maps are the largest thing held.
+  using Rows = std::vector<std::vector<uint32_t>>;
+  std::vector<Rows> rows(cells.size());
+  std::vector<MeshTableStats> counted(cells.size());
   std::atomic<size_t> done = 0;
   std::mutex progress;
   const size_t threads = options.threads ? options.threads : default_threads();
+  const size_t parts = names.size();
   parallel_for(
       cells.size(),
       [&](size_t c) {
-        projections[c].emplace(boundary, cells[c].representative, options.small_integers);
+        const DirectionProjection projection(boundary, cells[c].representative, options.small_integers);
+        counted[c].face_pairs = projection.witness_tests(), counted[c].small_integers = projection.small_integer_tests(),
+        counted[c].exact = projection.exact_tests();
+        Rows& graph = rows[c];
+        graph.resize(2 * parts);
+        // The pairs come in order of their obstacles: each row's list is in increasing order.
+        for (const auto& [obstacle, moving, relation] : projection.blocking_pairs()) {
+          if (obstacle == moving) continue;
+          graph[moving].push_back(obstacle);
+          if (relation == DirectionProjection::Relation::local) graph[parts + moving].push_back(obstacle);
+        }
         size_t finished = ++done;
         if (options.report.wants_progress()) {
           std::lock_guard lock(progress);
@@ -45,8 +63,7 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
       threads);
   MeshTableStats local;
   MeshTableStats& st = stats ? *stats : local;
-  for (const auto& p : projections)
-    st.face_pairs += p->witness_tests(), st.small_integers += p->small_integer_tests(), st.exact += p->exact_tests();
+  for (const MeshTableStats& c : counted) st.face_pairs += c.face_pairs, st.small_integers += c.small_integers, st.exact += c.exact;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   {
     std::ostringstream summary;
@@ -55,18 +72,10 @@ BlockingTable build_mesh_table(const Assembly& assembly, const std::vector<Vec3>
             << std::setprecision(2) << st.seconds << " s on " << threads << " threads";
     options.report.message("mesh engine", summary.str());
   }
-  const size_t words = table.row_words();
-  std::vector<uint64_t> graph(2 * names.size() * words);  // one cell's rows: global, then local
   for (size_t c = 0; c < cells.size(); ++c) {
-    std::fill(graph.begin(), graph.end(), 0);
-    for (const auto& [obstacle, moving, relation] : projections[c]->blocking_pairs()) {
-      if (obstacle == moving) continue;
-      const uint64_t bit = uint64_t(1) << (obstacle % 64);
-      graph[moving * words + obstacle / 64] |= bit;
-      if (relation == DirectionProjection::Relation::local) graph[(names.size() + moving) * words + obstacle / 64] |= bit;
-    }
-    table.set_cell(c, graph.data());
-    projections[c].reset();  // its pairs are in the table now
+    table.set_cell(c, rows[c]);
+    Rows().swap(rows[c]);  // in the table now
+    require_table_fits(table, options.memory_limit_bytes, assembly.source);
   }
   if (options.annotations) apply_annotations(table, assembly);
   return table;

@@ -1,6 +1,7 @@
 #include "geometry/mesh_blocking.h"
 
 #include "core/parallel.h"
+#include "geometry/box_pairs.h"
 #include "geometry/proximity.h"
 
 #include <CGAL/Interval_nt.h>
@@ -267,8 +268,10 @@ struct ExactBoundary::Impl {
   // such a point, so any other pair is settled by a global one. In 3D: their exact distance is 0
   // (geometry/proximity.h). Before, every pair whose boxes met was searched; after a clearance
   // few of those touch, and that search was 90 % of the face pairs tested (the bowden module's
-  // 15.5 million). In 2D: their closed bounding boxes meet.
-  std::vector<char> may_touch;
+  // 15.5 million). In 2D: their closed bounding boxes meet. Sorted keys (part * parts + part,
+  // both ways), not a byte per pair: 10^5 parts would need 10 GB.
+  std::vector<uint64_t> may_touch;
+  bool touch(size_t i, size_t j) const { return std::binary_search(may_touch.begin(), may_touch.end(), uint64_t(i) * parts.size() + j); }
 };
 
 ExactBoundary::ExactBoundary(const Assembly& assembly) {
@@ -298,27 +301,22 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
     impl->parts.push_back(std::move(boundary));
   }
   const size_t n = impl->parts.size();
-  impl->may_touch.assign(n * n, 0);
+  std::vector<std::pair<size_t, size_t>> touching;
   if (assembly.dimension == 3) {
-    for (const auto& [i, j] : parts_within(assembly, Rational(0))) impl->may_touch[i * n + j] = impl->may_touch[j * n + i] = 1;
+    touching = parts_within(assembly, Rational(0));
   } else {
-    std::vector<std::array<Z, 3>> lo(n), hi(n);
-    std::vector<char> empty(n, 1);
+    std::vector<std::optional<Box3>> boxes(n);
     for (size_t i = 0; i < n; ++i)
-      for (const auto& v : impl->parts[i].vertices) {
-        for (int k = 0; k < 3; ++k)
-          if (empty[i] || v[k] < lo[i][k]) lo[i][k] = v[k];
-        for (int k = 0; k < 3; ++k)
-          if (empty[i] || v[k] > hi[i][k]) hi[i][k] = v[k];
-        empty[i] = 0;
-      }
-    for (size_t i = 0; i < n; ++i)
-      for (size_t j = 0; j < n; ++j) {
-        bool meet = !empty[i] && !empty[j];
-        for (int k = 0; k < 3 && meet; ++k) meet = lo[i][k] <= hi[j][k] && lo[j][k] <= hi[i][k];
-        impl->may_touch[i * n + j] = meet;
-      }
+      for (const Polygon2& polygon : assembly.parts[i].placed_polygons)
+        for (const Vec2& v : polygon.vertices) {
+          const Vec3 p{v.x, v.y, 0};
+          if (!boxes[i]) boxes[i] = Box3{p, p};
+          for (int k = 0; k < 2; ++k) boxes[i]->min[k] = std::min(boxes[i]->min[k], p[k]), boxes[i]->max[k] = std::max(boxes[i]->max[k], p[k]);
+        }
+    touching = meeting_box_pairs(boxes);  // a superset of the pairs whose closed boxes meet: safe
   }
+  for (const auto& [i, j] : touching) impl->may_touch.push_back(uint64_t(i) * n + j), impl->may_touch.push_back(uint64_t(j) * n + i);
+  std::sort(impl->may_touch.begin(), impl->may_touch.end());
   impl_ = std::move(impl);
 }
 
@@ -466,7 +464,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         if (r == Relation::local) return;
         // Already global: only a shared point (local) is left to find, and two faces share none
         // where their parts do not touch, or their own heights are apart (bounds rounded outwards).
-        if (r == Relation::global && (!b.may_touch[a.part * parts_ + bf.part] || a.bottom > bf.top)) return;
+        if (r == Relation::global && (!b.touch(a.part, bf.part) || a.bottom > bf.top)) return;
         Witness w = witness(a, bf);
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;

@@ -10,10 +10,8 @@ FreeParts::FreeParts(const Problem& problem) : problem_(problem), parts_(problem
   first_.assign(parts_, none);
   for (size_t position = 0; position < order.size(); ++position)
     for (size_t p = 0; p < parts_; ++p) {
-      const Mask& blockers = problem.blockers_of(p, order[position]);
-      count_[position * parts_ + p] = static_cast<uint32_t>(blockers.count());
-      for (size_t b = blockers.first(); b != Mask::npos; b = blockers.next(b))
-        blocked_[position * parts_ + b].push_back(static_cast<uint32_t>(p));
+      count_[position * parts_ + p] = static_cast<uint32_t>(problem.blocker_count(p, order[position]));
+      problem.for_each_blocker(p, order[position], [&](size_t b) { blocked_[position * parts_ + b].push_back(static_cast<uint32_t>(p)); });
     }
   for (size_t position = order.size(); position-- > 0;)
     for (size_t p = 0; p < parts_; ++p)

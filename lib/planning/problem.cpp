@@ -42,7 +42,7 @@ std::optional<ReferencePoint> parse_reference(const std::string& name) {
 Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask fixed, Mask targets, Objective objective,
                  std::vector<std::string> tools, std::vector<std::array<double, 3>> points)
     : table_(std::move(table)), names_(table_->part_names()), scope_(scope), objective_(std::move(objective)),
-      tools_(std::move(tools)), points_(std::move(points)) {
+      tools_(std::move(tools)), points_(std::move(points)), blockers_(*table_, scope) {
   const size_t n = names_.size();
   if (tools_.size() != n || points_.size() != n) throw std::invalid_argument("Problem: tools and points need one entry per part");
   all_ = Mask::first_n(n);
@@ -60,14 +60,6 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
     cell_order_[c] = c;
   }
   std::stable_sort(cell_order_.begin(), cell_order_.end(), [&](size_t a, size_t b) { return size[a] < size[b]; });
-  blockers_.assign(table_->cell_count() * n, Mask());
-  for (size_t c = 0; c < table_->cell_count(); ++c)
-    for (size_t p = 0; p < n; ++p) {
-      const PartSet set = table_->blockers(p, c, scope_);
-      Mask& m = blockers_[c * n + p];
-      for (size_t b = set.find_first(); b != PartSet::npos; b = set.find_next(b))
-        if (b != p) m.insert(b);
-    }
   keep_one_cell_per_graph();
 }
 
@@ -79,17 +71,11 @@ Problem::Problem(std::shared_ptr<const BlockingTable> table, Scope scope, Mask f
 // Where the direction is part of the cost, every cell stays a choice of its own.
 void Problem::keep_one_cell_per_graph() {
   if (direction_matters()) return;
-  const size_t n = names_.size();
   std::unordered_map<size_t, std::vector<size_t>> kept_by_hash;
   std::vector<size_t> kept;
   for (size_t c : cell_order_) {
-    size_t h = 0;
-    for (size_t p = 0; p < n; ++p) h ^= blockers_[c * n + p].hash() + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
-    std::vector<size_t>& same_hash = kept_by_hash[h];
-    const bool seen = std::any_of(same_hash.begin(), same_hash.end(), [&](size_t k) {
-      return std::equal(blockers_.begin() + static_cast<long>(c * n), blockers_.begin() + static_cast<long>((c + 1) * n),
-                        blockers_.begin() + static_cast<long>(k * n));
-    });
+    std::vector<size_t>& same_hash = kept_by_hash[blockers_.cell_hash(c)];
+    const bool seen = std::any_of(same_hash.begin(), same_hash.end(), [&](size_t k) { return blockers_.same_cells(c, k); });
     if (seen) continue;
     same_hash.push_back(c);
     kept.push_back(c);
@@ -106,7 +92,7 @@ std::optional<size_t> Problem::first_free_cell(size_t part, const Mask& remainin
 bool Problem::set_free_in(const Mask& moving, size_t cell, const Mask& remaining) const {
   const Mask rest = remaining - moving;
   for (size_t p = moving.first(); p != Mask::npos; p = moving.next(p))
-    if (blockers_[cell * names_.size() + p].intersects(rest)) return false;
+    if (blockers_.meets(p, cell, rest)) return false;
   return true;
 }
 
@@ -121,7 +107,7 @@ struct SetOps<Mask> {
 };
 
 Mask Problem::reach_set(size_t part, size_t cell, const Mask& remaining) const {
-  return apart::reach_set(Mask::single(part), [&](size_t q) { return blockers_[cell * names_.size() + q] & remaining; });
+  return apart::reach_set(Mask::single(part), [&](size_t q) { return blockers_.within(q, cell, remaining); });
 }
 
 std::vector<StepChoice> Problem::subassembly_choices(const Mask& remaining) const {
@@ -287,11 +273,10 @@ std::vector<Mask> touching_parts(const BlockingTable& table) {
   const size_t n = table.part_count();
   std::vector<Mask> near(n);
   for (size_t c = 0; c < table.cell_count(); ++c)
-    for (size_t p = 0; p < n; ++p) {
-      const PartSet set = table.blockers(p, c, Scope::local);
-      for (size_t q = set.find_first(); q != PartSet::npos; q = set.find_next(q))
+    for (size_t p = 0; p < n; ++p)
+      table.for_each_blocker(p, c, Scope::local, [&](size_t q) {
         if (q != p) near[p].insert(q), near[q].insert(p);
-    }
+      });
   return near;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "blocking/blocking_table.h"
+#include "planning/blocker_rows.h"
 #include "planning/mask.h"
 
 #include <array>
@@ -77,9 +78,7 @@ class Problem {
   // Whether the choices are one per part, its first free cell (no direction objective, no
   // subassemblies, no connected states): then planning/free_parts.h keeps them up to date.
   bool one_choice_per_part() const { return !direction_matters() && !subassemblies_ && !connected_required(); }
-  bool free_in(size_t part, size_t cell, const Mask& remaining) const {
-    return !blockers_[cell * names_.size() + part].intersects(remaining);
-  }
+  bool free_in(size_t part, size_t cell, const Mask& remaining) const { return !blockers_.meets(part, cell, remaining); }
   // Removal options from `remaining`: every non-fixed part with a free cell, in part order; one
   // option per part (its first free cell) unless the objective depends on the direction. With
   // subassemblies allowed, also every minimal set of two or more parts (no fixed one) that can
@@ -134,8 +133,12 @@ class Problem {
   Mask never_removable() const;
   // What is left after that removal: the stuck targets and the parts (fixed ones too) they meet.
   Mask stuck_residue() const;
-  // The parts that block `part` along `cell` (its own bit clear), for explanations.
-  const Mask& blockers_of(size_t part, size_t cell) const { return blockers_[cell * names_.size() + part]; }
+  // The parts that block `part` along `cell` (its own bit clear), for explanations; one by one,
+  // without a set (planning/free_parts.h at 10^5 parts).
+  Mask blockers_of(size_t part, size_t cell) const { return blockers_.of(part, cell); }
+  template <class Visit>
+  void for_each_blocker(size_t part, size_t cell, Visit&& visit) const { blockers_.for_each(part, cell, visit); }
+  size_t blocker_count(size_t part, size_t cell) const { return blockers_.count(part, cell); }
   bool direction_matters() const { return objective_.kind == ObjectiveKind::direction_changes; }
 
   // Cost of taking `next` after `previous` (none: the first step, from the start point and tool).
@@ -153,7 +156,7 @@ class Problem {
   Objective objective_;
   std::vector<std::string> tools_;
   std::vector<std::array<double, 3>> points_;
-  std::vector<Mask> blockers_;  // [cell * parts + part], for the scope; never the part itself
+  BlockerRows blockers_;  // for the scope; never the part itself
   std::vector<size_t> cell_order_;
   void keep_one_cell_per_graph();
   bool subassemblies_ = false;

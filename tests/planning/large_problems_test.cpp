@@ -17,7 +17,7 @@ namespace {
 // A stack of n parts along z, part i resting on part i - 1: part i is blocked upwards by i + 1
 // and sideways (x) by its neighbours, so the only plan takes the top first. Tools
 // alternate, so the costa objective has tool changes to count.
-Problem stack_problem(size_t n, ObjectiveKind kind, const std::vector<std::string>& targets = {}) {
+Problem stack_problem(size_t n, ObjectiveKind kind, const std::vector<std::string>& targets = {}, Mask fixed = Mask()) {
   std::vector<std::string> names;
   for (size_t i = 0; i < n; ++i) names.push_back("s" + std::to_string(i));
   auto table = std::make_shared<BlockingTable>(names, std::vector<DirectionCell>{{0, {0, 0, 1}}, {0, {1, 0, 0}}}, false);
@@ -31,7 +31,7 @@ Problem stack_problem(size_t n, ObjectiveKind kind, const std::vector<std::strin
   for (size_t i = 0; i < n; ++i) tools.push_back(i % 2 ? "s" : "g"), points.push_back({0, 0, 0.01 * static_cast<double>(i)});
   Mask target_mask;
   for (const std::string& t : targets) target_mask.insert(static_cast<size_t>(std::find(names.begin(), names.end(), t) - names.begin()));
-  return Problem(table, Scope::global, Mask(), target_mask, o, tools, points);
+  return Problem(table, Scope::global, fixed, target_mask, o, tools, points);
 }
 
 std::vector<std::string> top_down(size_t n, size_t down_to = 0) {
@@ -104,6 +104,26 @@ TEST(LargeProblems, AThousandRandomPartsArePlannedOrStoppedWithinBudget) {
     ASSERT_TRUE(r.stats.lower_bound) << solver;
     EXPECT_GE(*r.stats.lower_bound, 0) << solver;
   }
+}
+
+// Past 4,096 parts the problem keeps its blockers as lists (planning/blocker_rows.h): a
+// 5,000-part stack still has its only order, from greedy, beam and the validator, and its
+// residue after every free part has gone is empty; with the top part fixed, everything stays.
+TEST(LargeProblems, PastFourThousandPartsTheListedBlockersGiveTheOnlyOrder) {
+  const size_t n = 5000;
+  const Problem p = stack_problem(n, ObjectiveKind::removals);
+  ASSERT_GT(n, BlockerRows::mask_parts);
+  for (const char* solver : {"greedy", "beam"}) {
+    SolveResult r = solve_and_validate(solver, {}, p, {});
+    ASSERT_TRUE(r.plan) << solver;
+    EXPECT_EQ(removed(p, *r.plan), top_down(n)) << solver;
+  }
+  EXPECT_TRUE(p.stuck_residue().empty());
+  EXPECT_EQ(p.blockers_of(10, 0), Mask::single(11));
+  EXPECT_EQ(p.blockers_of(10, 1), Mask::single(9) | Mask::single(11));
+  const Problem held = stack_problem(n, ObjectiveKind::removals, {}, Mask::single(n - 1));
+  EXPECT_EQ(held.stuck_residue(), Mask::first_n(n));
+  EXPECT_FALSE(solve_and_validate("greedy", {}, held, {}).plan);
 }
 
 }  // namespace
