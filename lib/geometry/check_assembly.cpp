@@ -8,6 +8,7 @@
 #include "model/check_topology.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <set>
 
@@ -142,12 +143,19 @@ class Checker {
     for (size_t i = 0; i < a_.parts.size(); ++i)
       for (const Box3& b : boxes[i]) part_boxes[i] = part_boxes[i] ? union_box(*part_boxes[i], b) : b;
     const std::vector<std::pair<size_t, size_t>> pairs = candidate_pairs(part_boxes);
-    constexpr size_t kChunk = 16;
-    for (size_t from = 0; from < pairs.size(); from += kChunk) {
+    // The chunk grows while chunks take under 50 ms (a grid's pairs: 40 us each, and 16 a chunk
+    // kept the second core idle half the time) and shrinks past 0.5 s (CAD's corefinements), so
+    // progress comes often either way.
+    size_t chunk = 16;
+    for (size_t from = 0, to = 0; from < pairs.size(); from = to) {
       o_.report.progress("check: part pairs", from, pairs.size());
-      const size_t to = std::min(pairs.size(), from + kChunk);
+      to = std::min(pairs.size(), from + chunk);
       std::vector<PairOutcome> outcomes(to - from);
+      const auto started = std::chrono::steady_clock::now();
       parallel_for(to - from, [&](size_t k) { outcomes[k] = pair_3(pairs[from + k].first, pairs[from + k].second, boxes); });
+      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (took < 0.05 && chunk < 8192) chunk *= 2;
+      else if (took > 0.5 && chunk > 16) chunk /= 2;
       for (size_t k = 0; k < outcomes.size(); ++k) {
         const auto [i, j] = pairs[from + k];
         if (outcomes[k].volume != 0) report_overlap(i, j, outcomes[k].volume, outcomes[k].where, "volume");

@@ -402,6 +402,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         lo[1] = std::min(lo[1], c.at_i.y.inf()), hi[1] = std::max(hi[1], c.at_i.y.sup());
         lo[2] = std::min(lo[2], c.height_i.inf()), hi[2] = std::max(hi[2], c.height_i.sup());
       }
+      if (dimension == 2) lo[1] = 0, hi[1] = 1;  // the projection line: one box row, not a line of zero width
       face.bottom = lo[2], face.top = hi[2];
       (facing < 0 ? entries : exits).push_back(Box(lo, hi, faces.size()));
       faces.push_back(face);
@@ -468,7 +469,12 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
         Witness w = witness(a, bf);
         if (w == Witness::local) r = Relation::local;
         else if (w == Witness::global) r = Relation::global;
-      });
+      },
+      // Half-open boxes: only faces whose boxes' interiors overlap. A witness needs the
+      // projections' interiors to overlap (witness_3, exact_witness_3), and bounds rounded
+      // outwards keep every such pair; projections that only touch (the faces of neighbouring
+      // cubes, side by side: 8 in 9 of a grid's pairs) are no longer listed and tested.
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::HALF_OPEN);
   if (parts_ <= dense_parts) {
     for (size_t i = 0; i < parts_; ++i)
       for (size_t j = 0; j < parts_; ++j)

@@ -84,8 +84,7 @@ Certificate certify_plan(const Assembly& assembly, const Problem& problem, const
     PartSet moving(table.part_count());
     if (step.moving.empty()) moving.set(step.part);
     else
-      for (size_t p = 0; p < table.part_count(); ++p)
-        if (step.moving.has(p)) moving.set(p);
+      for (size_t p = step.moving.first(); p != Mask::npos; p = step.moving.next(p)) moving.set(p);
     const size_t d = static_cast<size_t>(std::find(directions.begin(), directions.end(), step.direction) - directions.begin());
     const PartSet rest = remaining - moving;
     for (size_t p = moving.find_first(); p != PartSet::npos; p = moving.find_next(p)) {

@@ -56,8 +56,7 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
                         {"motion", motion_text(problem, s)}, {"cost", s.cost}, {"travel_m", s.travel}, {"tool_change", s.tool_change}};
     nlohmann::json moving = nlohmann::json::array();  // the parts that move: the part, or a subassembly's parts
     if (s.moving.empty()) moving.push_back(problem.part_names()[s.part]);
-    for (size_t p = 0; p < problem.part_count(); ++p)
-      if (s.moving.has(p)) moving.push_back(problem.part_names()[p]);
+    for (size_t p = s.moving.first(); p != Mask::npos; p = s.moving.next(p)) moving.push_back(problem.part_names()[p]);  // not every part a step
     step["moving"] = moving;
     put_vector(step, "direction", s.direction);
     const DirectionCell& cell = problem.table().cells()[s.cell];
