@@ -1,7 +1,8 @@
 // Planning at scale (issue 37): a k x k x k grid of unit cubes from its generator to a checked
 // greedy plan, the whole pipeline as `apart plan GRID.yaml --axes --solver greedy` runs it (the
 // exact part-pair check with contacts, the mesh engine on the 6 axes, the plan re-checked). The
-// issue's targets: 1,000 cubes under 2 s, 10,648 under 30 s and 2 GB.
+// issue's targets: 1,000 cubes under 2 s, 10,648 under 30 s and 2 GB, 100,000 under 5 minutes (47^3 =
+// 103,823).
 //
 //   build/experiments/benchmarks/scale_benchmark [--benchmark_filter=/22]
 #include "pipeline/pipeline.h"
@@ -38,7 +39,7 @@ void BM_GridToGreedyPlan(benchmark::State& state) {
   state.counters["peak_MB"] = static_cast<double>(usage.ru_maxrss) / 1024;  // of the process so far: run one size per process
   std::filesystem::remove(file);
 }
-BENCHMARK(BM_GridToGreedyPlan)->Arg(10)->Arg(22)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GridToGreedyPlan)->Arg(10)->Arg(22)->Arg(47)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace apart
