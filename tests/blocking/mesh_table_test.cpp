@@ -1,6 +1,8 @@
 #include "blocking/mesh_table.h"
 #include "datasets/families.h"
 
+#include "core/error.h"
+
 #include <gtest/gtest.h>
 
 namespace apart {
@@ -115,6 +117,18 @@ void expect_rows(int k) {
 TEST(MeshTable, PastFourThousandPartsOnlyThePairsMetAreKept) {
   expect_rows(16);
   expect_rows(17);
+}
+
+// The memory limit holds the table as it is filled, on the bytes it holds (its rows as indices
+// or bits): half of what the whole table takes is refused, all of it gives the same table.
+TEST(MeshTable, TheMemoryLimitHoldsAsTheTableIsFilled) {
+  const Assembly a = datasets::cube_grid(5);
+  const BlockingTable t = build_mesh_table(a, axis_directions(3));
+  const double need = t.bytes();
+  MeshTableOptions half, whole;
+  half.memory_limit_bytes = need / 2, whole.memory_limit_bytes = need;
+  EXPECT_THROW(build_mesh_table(a, axis_directions(3), half), LimitError);
+  EXPECT_EQ(build_mesh_table(a, axis_directions(3), whole), t);
 }
 
 }  // namespace
