@@ -15,7 +15,6 @@
 namespace apart {
 
 struct OverlapMemo::Entry {
-  TriangleMesh a, b;
   Rational volume;
   std::string where;
 };
@@ -23,9 +22,10 @@ OverlapMemo::OverlapMemo() = default;
 OverlapMemo::~OverlapMemo() = default;
 
 namespace {
-// FNV-1a over the meshes' sizes, their triangles and the low limbs of every coordinate's
-// numerator and denominator: equal meshes hash equal; the exact comparison decides.
-uint64_t mesh_hash(const TriangleMesh& m, uint64_t h = 1469598103934665603ull) {
+// FNV-1a over the mesh's sizes, its triangles and the low limbs of every coordinate's numerator
+// and denominator: equal meshes hash equal; the exact comparison decides.
+uint64_t mesh_hash(const TriangleMesh& m) {
+  uint64_t h = 1469598103934665603ull;
   auto mix = [&](uint64_t x) { h = (h ^ x) * 1099511628211ull; };
   mix(m.vertices.size()), mix(m.triangles.size());
   for (const auto& t : m.triangles) mix(t[0]), mix((uint64_t(t[1]) << 32) | t[2]);
@@ -35,20 +35,34 @@ uint64_t mesh_hash(const TriangleMesh& m, uint64_t h = 1469598103934665603ull) {
 }
 }  // namespace
 
-std::optional<std::pair<Rational, std::string>> OverlapMemo::find(const TriangleMesh& a, const TriangleMesh& b) const {
-  const uint64_t key = mesh_hash(b, mesh_hash(a));
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto [from, to] = entries_.equal_range(key);
+std::optional<size_t> OverlapMemo::mesh_index(const TriangleMesh& m, uint64_t hash) const {
+  const auto [from, to] = meshes_by_hash_.equal_range(hash);
   for (auto it = from; it != to; ++it)
-    if (it->second->a == a && it->second->b == b) return std::make_pair(it->second->volume, it->second->where);
+    if (*meshes_[it->second] == m) return it->second;
   return std::nullopt;
 }
 
-void OverlapMemo::add(const TriangleMesh& a, const TriangleMesh& b, const Rational& volume, const std::string& where) {
-  const uint64_t key = mesh_hash(b, mesh_hash(a));
-  auto entry = std::make_unique<Entry>(Entry{a, b, volume, where});
+std::optional<std::pair<Rational, std::string>> OverlapMemo::find(const TriangleMesh& a, const TriangleMesh& b) const {
+  const uint64_t ha = mesh_hash(a), hb = mesh_hash(b);
   std::lock_guard<std::mutex> lock(mutex_);
-  entries_.emplace(key, std::move(entry));
+  const std::optional<size_t> ia = mesh_index(a, ha), ib = ia ? mesh_index(b, hb) : std::nullopt;
+  if (!ib) return std::nullopt;
+  const auto found = entries_.find({*ia, *ib});
+  if (found == entries_.end()) return std::nullopt;
+  return std::make_pair(found->second->volume, found->second->where);
+}
+
+void OverlapMemo::add(const TriangleMesh& a, const TriangleMesh& b, const Rational& volume, const std::string& where) {
+  const uint64_t ha = mesh_hash(a), hb = mesh_hash(b);
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto intern = [&](const TriangleMesh& m, uint64_t h) {
+    if (const std::optional<size_t> known = mesh_index(m, h)) return *known;
+    meshes_.push_back(std::make_unique<TriangleMesh>(m));
+    meshes_by_hash_.emplace(h, meshes_.size() - 1);
+    return meshes_.size() - 1;
+  };
+  const size_t ia = intern(a, ha), ib = intern(b, hb);
+  entries_.insert_or_assign(std::make_pair(ia, ib), std::make_unique<Entry>(Entry{volume, where}));
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <unordered_map>
 #include <optional>
@@ -76,9 +77,14 @@ class OverlapMemo {
 
  private:
   mutable std::mutex mutex_;
-  // By a hash of the two meshes' exact coordinates: a scan comparing meshes was quadratic in the
-  // pairs (a 1,000-box grid's 2,700 touching pairs spent 18 % of the check in mpq_equal).
-  std::unordered_multimap<uint64_t, std::unique_ptr<Entry>> entries_;
+  // Each distinct mesh once, found by a hash of its exact coordinates (a scan comparing meshes
+  // was quadratic in the pairs: a 1,000-box grid's 2,700 touching pairs spent 18 % of the check
+  // in mpq_equal), and the pairs by the indices of their two meshes. A copy of both meshes per
+  // pair was 2.7 kB a pair of cubes: 3.5 GB for the 1.3 million pairs of a 10^5-box grid.
+  std::vector<std::unique_ptr<TriangleMesh>> meshes_;
+  std::unordered_multimap<uint64_t, size_t> meshes_by_hash_;
+  std::map<std::pair<size_t, size_t>, std::unique_ptr<Entry>> entries_;
+  std::optional<size_t> mesh_index(const TriangleMesh& m, uint64_t hash) const;
 };
 
 struct CheckOptions {

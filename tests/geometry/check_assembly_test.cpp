@@ -186,3 +186,30 @@ parts:
 
 }  // namespace
 }  // namespace apart
+
+namespace apart {
+namespace {
+
+// The memo keeps each distinct mesh once and a pair by its two meshes, in order: an equal mesh
+// that is another object finds the pair, a mesh one coordinate apart or the pair reversed does
+// not, and a pair added again takes the newer answer.
+TEST(OverlapMemo, FindsAPairByItsMeshesExactlyAndInOrder) {
+  OverlapMemo memo;
+  const TriangleMesh a = box_mesh({0, 0, 0}, {1, 1, 1}), b = box_mesh({1, 0, 0}, {2, 1, 1}), c = box_mesh({0, 1, 0}, {1, 2, 1});
+  memo.add(a, b, Rational(0), "");
+  memo.add(a, c, Rational(1, 3), "near c");
+  const TriangleMesh a_again = box_mesh({0, 0, 0}, {1, 1, 1});
+  ASSERT_TRUE(memo.find(a_again, b));
+  EXPECT_EQ(memo.find(a_again, b)->first, Rational(0));
+  EXPECT_EQ(*memo.find(a, c), std::make_pair(Rational(1, 3), std::string("near c")));
+  EXPECT_FALSE(memo.find(b, a));
+  EXPECT_FALSE(memo.find(b, c));
+  TriangleMesh moved = b;
+  moved.vertices[0].x += Rational(1, 1000000000);
+  EXPECT_FALSE(memo.find(a, moved));
+  memo.add(a, c, Rational(2), "again");
+  EXPECT_EQ(memo.find(a, c)->first, Rational(2));
+}
+
+}  // namespace
+}  // namespace apart
