@@ -1,5 +1,7 @@
 #include "planning/free_parts.h"
 
+#include <utility>
+
 namespace apart {
 
 FreeParts::FreeParts(const Problem& problem) : problem_(problem), parts_(problem.part_names().size()) {
@@ -20,8 +22,10 @@ FreeParts::FreeParts(const Problem& problem) : problem_(problem), parts_(problem
 
 void FreeParts::freed(size_t part, uint32_t position) {
   if (position < first_[part]) first_[part] = position;
-  if (remaining_.has(part) && !problem_.fixed().has(part)) free_.insert(part);
+  if (remaining_.has(part) && !problem_.fixed().has(part) && !free_.has(part)) free_.insert(part), newly_free_.push_back(part);
 }
+
+std::vector<size_t> FreeParts::take_newly_free() { return std::exchange(newly_free_, {}); }
 
 void FreeParts::remove(size_t part) {
   if (!remaining_.has(part)) return;

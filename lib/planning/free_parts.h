@@ -24,6 +24,9 @@ class FreeParts {
   const Mask& free() const { return free_; }
   // As Problem::first_free_cell(part, remaining()).
   std::optional<size_t> first_free_cell(size_t part) const;
+  // The parts that became free since the last call (from the start, at first), in the order
+  // they did: what planning/cheapest_free.h is told.
+  std::vector<size_t> take_newly_free();
 
  private:
   const Problem& problem_;
@@ -32,6 +35,7 @@ class FreeParts {
   std::vector<uint32_t> count_;                      // [position in the cell order * parts + part]: blockers present
   std::vector<std::vector<uint32_t>> blocked_;       // [position * parts + blocker]: the parts it blocks there
   std::vector<uint32_t> first_;                      // per part: the first position with no blocker, or none
+  std::vector<size_t> newly_free_;
   static constexpr uint32_t none = UINT32_MAX;
   void freed(size_t part, uint32_t position);
 };

@@ -1,5 +1,6 @@
 // greedy: the cheapest feasible step each time (ties by part order) until the targets are gone;
 // the plan Costa 2018's best-first search reaches first, computed without a search.
+#include "planning/cheapest_free.h"
 #include "planning/free_parts.h"
 #include "planning/search_clock.h"
 #include "planning/solvers.h"
@@ -16,29 +17,30 @@ class GreedySolver : public Solver {
     std::vector<StepChoice> taken;
     // One choice per part: the free parts kept up to date (the same choices, in the same part
     // order, as problem.choices, without asking every part again after each step).
+    // The cheapest of them found without asking each one again either (planning/cheapest_free.h).
     std::optional<FreeParts> free;
-    if (problem.one_choice_per_part()) free.emplace(problem);
-    auto choices = [&] {
-      if (!free) return problem.choices(remaining);
-      std::vector<StepChoice> out;
-      for (size_t p = free->free().first(); p != Mask::npos; p = free->free().next(p)) out.push_back({p, *free->first_free_cell(p)});
-      return out;
-    };
+    std::optional<CheapestFree> cheapest;
+    if (problem.one_choice_per_part()) free.emplace(problem), cheapest.emplace(problem);
     while (!problem.done(remaining)) {
       ++result.stats.nodes_expanded;
       ++result.stats.feasibility_tests;
       std::optional<StepChoice> previous = taken.empty() ? std::nullopt : std::optional<StepChoice>(taken.back());
       std::optional<StepChoice> pick;
-      double pick_cost = 0;
-      for (const StepChoice& c : choices()) {
-        double cost = problem.step_cost(previous, c);
-        if (!pick || cost < pick_cost) pick = c, pick_cost = cost;
+      if (free) {
+        for (size_t p : free->take_newly_free()) cheapest->add(p);
+        if (const std::optional<size_t> p = cheapest->cheapest(previous)) pick = StepChoice{*p, *free->first_free_cell(*p)};
+      } else {
+        double pick_cost = 0;
+        for (const StepChoice& c : problem.choices(remaining)) {
+          double cost = problem.step_cost(previous, c);
+          if (!pick || cost < pick_cost) pick = c, pick_cost = cost;
+        }
       }
       if (!pick) break;  // stuck: no plan along this path
       taken.push_back(*pick);
       remaining -= moving_mask(*pick);
       if (free)
-        for (size_t p : parts_of(moving_mask(*pick))) free->remove(p);
+        for (size_t p : parts_of(moving_mask(*pick))) free->remove(p), cheapest->remove(p);
     }
     if (problem.done(remaining)) {
       result.plan = make_plan(problem, taken);

@@ -12,7 +12,10 @@
 namespace apart {
 namespace {
 
-Problem random_problem(std::mt19937& rng, size_t n, size_t cells, double density, ObjectiveKind kind) {
+// `tools` tools, points on a grid of `spread` steps a side (few steps: many equal distances),
+// `penalty` a tool change.
+Problem random_problem(std::mt19937& rng, size_t n, size_t cells, double density, ObjectiveKind kind, int tools_count = 2,
+                       unsigned spread = 100, double penalty = 0.5) {
   std::vector<std::string> names;
   for (size_t i = 0; i < n; ++i) names.push_back("p" + std::to_string(i));
   std::vector<DirectionCell> directions;
@@ -27,10 +30,12 @@ Problem random_problem(std::mt19937& rng, size_t n, size_t cells, double density
   Objective o;
   o.kind = kind;
   o.start_tool = "a";
+  o.tool_change_penalty = penalty;
   std::vector<std::string> tools;
   std::vector<std::array<double, 3>> points;
   for (size_t i = 0; i < n; ++i)
-    tools.push_back(rng() % 2 ? "a" : "b"), points.push_back({0.001 * (rng() % 100), 0.001 * (rng() % 100), 0.001 * (rng() % 100)});
+    tools.push_back(std::string(1, static_cast<char>('a' + rng() % static_cast<unsigned>(tools_count)))),
+        points.push_back({0.001 * (rng() % spread), 0.001 * (rng() % spread), 0.001 * (rng() % spread)});
   Mask fixed;
   if (rng() % 2) fixed.insert(rng() % n);
   return Problem(table, Scope::global, fixed, Mask(), o, tools, points);
@@ -104,6 +109,33 @@ TEST(FreeParts, GreedyGivesThePlanOfThePlainLoop) {
     }
   }
   EXPECT_GT(plans, 20u);
+}
+
+// Greedy's cheapest free part (planning/cheapest_free.h) against the plain loop where ties are
+// the rule: points on a grid of 2 to 6 steps a side (many parts at one distance, and at one
+// place), one to four tools, tool changes that cost nothing, a distance step or the default.
+TEST(FreeParts, GreedyBreaksTiesAsThePlainLoopDoes) {
+  std::mt19937 rng(39);
+  size_t plans = 0, steps = 0;
+  for (int round = 0; round < 60; ++round) {
+    const size_t n = 5 + rng() % 300;
+    const double penalty = round % 3 == 0 ? 0.0 : round % 3 == 1 ? 0.001 : 0.5;
+    const ObjectiveKind kind = round % 4 == 3 ? ObjectiveKind::tool_changes : ObjectiveKind::costa;
+    const Problem problem = random_problem(rng, n, 1 + rng() % 3, 1.0 / static_cast<double>(n) * (1 + rng() % 3), kind,
+                                           1 + static_cast<int>(rng() % 4), 2 + static_cast<unsigned>(rng() % 5), penalty);
+    const std::vector<StepChoice> expected = plain_greedy(problem);
+    const SolveResult r = make_solver("greedy", {})->solve(problem, {});
+    ASSERT_EQ(r.plan.has_value(), !expected.empty()) << "round " << round;
+    if (!r.plan) continue;
+    ++plans;
+    ASSERT_EQ(r.plan->steps.size(), expected.size());
+    for (size_t k = 0; k < expected.size(); ++k, ++steps) {
+      ASSERT_EQ(r.plan->steps[k].part, expected[k].part) << "round " << round << " step " << k;
+      ASSERT_EQ(r.plan->steps[k].cell, expected[k].cell) << "round " << round << " step " << k;
+    }
+  }
+  EXPECT_GT(plans, 20u);
+  EXPECT_GT(steps, 2000u);
 }
 
 }  // namespace
