@@ -473,8 +473,11 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
       // Half-open boxes: only faces whose boxes' interiors overlap. A witness needs the
       // projections' interiors to overlap (witness_3, exact_witness_3), and bounds rounded
       // outwards keep every such pair; projections that only touch (the faces of neighbouring
-      // cubes, side by side: 8 in 9 of a grid's pairs) are no longer listed and tested.
-      std::ptrdiff_t(10), CGAL::Box_intersection_d::HALF_OPEN);
+      // cubes, side by side: 8 in 9 of a grid's pairs) are no longer listed and tested. Below 300
+      // boxes a range is scanned pair by pair instead of split further (CGAL's default is 10):
+      // the starter motor's 52 directions 1.47 -> 0.96 s, the bowden module's 6.9 -> 5.8 s, a
+      // 27,000-cube grid the same (one run each, session 28).
+      std::ptrdiff_t(300), CGAL::Box_intersection_d::HALF_OPEN);
   if (parts_ <= dense_parts) {
     for (size_t i = 0; i < parts_; ++i)
       for (size_t j = 0; j < parts_; ++j)
