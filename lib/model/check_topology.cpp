@@ -1,6 +1,7 @@
 #include "model/check_topology.h"
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/union_find.h"
 #include "model/integer_coordinates.h"
 #include "model/polygon_triangulation.h"
@@ -145,8 +146,12 @@ Findings check_polygon(const Polygon2& polygon) {
 }
 
 Findings check_topology(const Assembly& assembly) {
-  Findings all;
-  for (const Part& part : assembly.parts) {
+  // Parts on every core, each into its own slot, gathered in part order: the same findings on
+  // any number of threads (10^5 cubes: 7 s on one).
+  std::vector<Findings> per_part(assembly.parts.size());
+  parallel_for(assembly.parts.size(), [&](size_t i) {
+    const Part& part = assembly.parts[i];
+    Findings& all = per_part[i];
     auto tag = [&](Findings found, size_t solid) {
       for (Finding& f : found) {
         f.part = part.name;
@@ -168,7 +173,9 @@ Findings check_topology(const Assembly& assembly) {
                            "vertex " + approx(part.placed_polygons[s].vertices[static_cast<size_t>(corner)]), "reflex corner"});
       tag(found, s);
     }
-  }
+  });
+  Findings all;
+  for (Findings& found : per_part) all.insert(all.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
   return all;
 }
 
