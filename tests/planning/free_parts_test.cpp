@@ -89,6 +89,22 @@ std::vector<StepChoice> plain_greedy(const Problem& problem) {
   return taken;
 }
 
+// Greedy's plan is the plain loop's, step by step (none where it has none); its length.
+size_t expect_plain_loop_plan(const Problem& problem, int round) {
+  const std::vector<StepChoice> expected = plain_greedy(problem);
+  const SolveResult r = make_solver("greedy", {})->solve(problem, {});
+  EXPECT_EQ(r.plan.has_value(), !expected.empty()) << "round " << round;
+  if (!r.plan || r.plan->steps.size() != expected.size()) {
+    EXPECT_TRUE(!r.plan || expected.empty()) << "round " << round << ": " << r.plan->steps.size() << " steps, not " << expected.size();
+    return 0;
+  }
+  for (size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(r.plan->steps[k].part, expected[k].part) << "round " << round << " step " << k;
+    EXPECT_EQ(r.plan->steps[k].cell, expected[k].cell) << "round " << round << " step " << k;
+  }
+  return expected.size();
+}
+
 TEST(FreeParts, GreedyGivesThePlanOfThePlainLoop) {
   std::mt19937 rng(38);
   size_t plans = 0;
@@ -97,16 +113,7 @@ TEST(FreeParts, GreedyGivesThePlanOfThePlainLoop) {
     const ObjectiveKind kind = round % 3 == 0 ? ObjectiveKind::tool_changes : round % 3 == 1 ? ObjectiveKind::removals : ObjectiveKind::costa;
     const Problem problem = random_problem(rng, n, 1 + rng() % 4, 1.0 / static_cast<double>(n) * (1 + rng() % 4), kind);
     ASSERT_TRUE(problem.one_choice_per_part());
-    const std::vector<StepChoice> expected = plain_greedy(problem);
-    const SolveResult r = make_solver("greedy", {})->solve(problem, {});
-    ASSERT_EQ(r.plan.has_value(), !expected.empty()) << "round " << round;
-    if (!r.plan) continue;
-    ++plans;
-    ASSERT_EQ(r.plan->steps.size(), expected.size());
-    for (size_t k = 0; k < expected.size(); ++k) {
-      EXPECT_EQ(r.plan->steps[k].part, expected[k].part) << "round " << round << " step " << k;
-      EXPECT_EQ(r.plan->steps[k].cell, expected[k].cell) << "round " << round << " step " << k;
-    }
+    plans += expect_plain_loop_plan(problem, round) > 0;
   }
   EXPECT_GT(plans, 20u);
 }
@@ -123,16 +130,8 @@ TEST(FreeParts, GreedyBreaksTiesAsThePlainLoopDoes) {
     const ObjectiveKind kind = round % 4 == 3 ? ObjectiveKind::tool_changes : ObjectiveKind::costa;
     const Problem problem = random_problem(rng, n, 1 + rng() % 3, 1.0 / static_cast<double>(n) * (1 + rng() % 3), kind,
                                            1 + static_cast<int>(rng() % 4), 2 + static_cast<unsigned>(rng() % 5), penalty);
-    const std::vector<StepChoice> expected = plain_greedy(problem);
-    const SolveResult r = make_solver("greedy", {})->solve(problem, {});
-    ASSERT_EQ(r.plan.has_value(), !expected.empty()) << "round " << round;
-    if (!r.plan) continue;
-    ++plans;
-    ASSERT_EQ(r.plan->steps.size(), expected.size());
-    for (size_t k = 0; k < expected.size(); ++k, ++steps) {
-      ASSERT_EQ(r.plan->steps[k].part, expected[k].part) << "round " << round << " step " << k;
-      ASSERT_EQ(r.plan->steps[k].cell, expected[k].cell) << "round " << round << " step " << k;
-    }
+    const size_t taken = expect_plain_loop_plan(problem, round);
+    plans += taken > 0, steps += taken;
   }
   EXPECT_GT(plans, 20u);
   EXPECT_GT(steps, 2000u);
