@@ -79,16 +79,6 @@ bool box_inside(const Box3& inner, const Box3& outer) {
   return true;
 }
 
-Box3 polygon_box(const std::vector<Polygon2>& polygons) {
-  Box3 box{{polygons.at(0).vertices.at(0).x, polygons[0].vertices[0].y, 0}, {polygons[0].vertices[0].x, polygons[0].vertices[0].y, 0}};
-  for (const Polygon2& p : polygons)
-    for (const Vec2& v : p.vertices) {
-      box.min.x = std::min(box.min.x, v.x), box.max.x = std::max(box.max.x, v.x);
-      box.min.y = std::min(box.min.y, v.y), box.max.y = std::max(box.max.y, v.y);
-    }
-  return box;
-}
-
 // A short decimal for people; the exact value stays in Overlap::measure.
 std::string approximate(const Rational& value) {
   char buffer[32];

@@ -307,12 +307,7 @@ ExactBoundary::ExactBoundary(const Assembly& assembly) {
   } else {
     std::vector<std::optional<Box3>> boxes(n);
     for (size_t i = 0; i < n; ++i)
-      for (const Polygon2& polygon : assembly.parts[i].placed_polygons)
-        for (const Vec2& v : polygon.vertices) {
-          const Vec3 p{v.x, v.y, 0};
-          if (!boxes[i]) boxes[i] = Box3{p, p};
-          for (int k = 0; k < 2; ++k) boxes[i]->min[k] = std::min(boxes[i]->min[k], p[k]), boxes[i]->max[k] = std::max(boxes[i]->max[k], p[k]);
-        }
+      if (const auto& polygons = assembly.parts[i].placed_polygons; !polygons.empty() && !polygons[0].vertices.empty()) boxes[i] = polygon_box(polygons);
     touching = meeting_box_pairs(boxes);  // a superset of the pairs whose closed boxes meet: safe
   }
   for (const auto& [i, j] : touching) impl->may_touch.push_back(uint64_t(i) * n + j), impl->may_touch.push_back(uint64_t(j) * n + i);

@@ -188,6 +188,17 @@ Box3 bounding_box(const TriangleMesh& mesh) {
   return box;
 }
 
+Box3 polygon_box(const std::vector<Polygon2>& polygons) {
+  const Vec2& first = polygons.at(0).vertices.at(0);
+  Box3 box{{first.x, first.y, 0}, {first.x, first.y, 0}};
+  for (const Polygon2& p : polygons)
+    for (const Vec2& v : p.vertices) {
+      box.min.x = std::min(box.min.x, v.x), box.max.x = std::max(box.max.x, v.x);
+      box.min.y = std::min(box.min.y, v.y), box.max.y = std::max(box.max.y, v.y);
+    }
+  return box;
+}
+
 Box3 union_box(const Box3& a, const Box3& b) {
   Box3 u = a;
   for (int k = 0; k < 3; ++k) u.min[k] = std::min(u.min[k], b.min[k]), u.max[k] = std::max(u.max[k], b.max[k]);

@@ -48,6 +48,7 @@ struct Box3 {
   Vec3 min, max;
 };
 Box3 bounding_box(const TriangleMesh& mesh);
+Box3 polygon_box(const std::vector<Polygon2>& polygons);  // at z = 0; polygons and their first vertex not empty
 Box3 union_box(const Box3& a, const Box3& b);  // the least box holding both
 
 // An axis-aligned box as a closed outward-oriented mesh of 12 triangles.
