@@ -55,6 +55,7 @@ set(APART_TEST_SOURCES
   planning/blocker_rows_test.cpp
   planning/cell_classes_test.cpp
   planning/solvers_test.cpp
+  planning/lower_bounds_test.cpp
   planning/why_not_test.cpp
   planning/wave_propagation_test.cpp
   planning/genetic_solver_test.cpp

@@ -130,8 +130,8 @@ void BM_BoltedPlates(benchmark::State& state, const std::string& solver) {
   state.counters["parts"] = static_cast<double>(problem.part_count());
 }
 
-void BM_Random(benchmark::State& state, const std::string& solver) {
-  Problem problem = random_problem(static_cast<size_t>(state.range(0)), 1);
+void solve_random(benchmark::State& state, const std::string& solver, unsigned seed) {
+  Problem problem = random_problem(static_cast<size_t>(state.range(0)), seed);
   const auto& [name, params] = kSolvers.at(solver);
   SolveOptions options;
   options.budget.seconds = 60;
@@ -144,6 +144,8 @@ void BM_Random(benchmark::State& state, const std::string& solver) {
   }
   state.counters["parts"] = static_cast<double>(problem.part_count());
 }
+void BM_Random(benchmark::State& state, const std::string& solver) { solve_random(state, solver, 1); }
+void BM_RandomSeed(benchmark::State& state, const std::string& solver) { solve_random(state, solver, static_cast<unsigned>(state.range(1))); }
 
 #define SOLVER_BENCHMARKS(solver)                                                                           \
   BENCHMARK_CAPTURE(BM_PlateStack, solver, #solver)->DenseRange(1, 5)->Unit(benchmark::kMillisecond)->Iterations(1); \
@@ -169,6 +171,8 @@ BOLTED_BENCHMARKS(bnb)
 BOLTED_BENCHMARKS(bnb_nosym)
 BENCHMARK_CAPTURE(BM_Random, exact_large, "exact")->DenseRange(36, 64, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, exact_plain_large, "exact_plain")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Issue 37's target, random 60-part costa problems proven in 60 s: eight seeds.
+BENCHMARK_CAPTURE(BM_RandomSeed, exact, "exact")->ArgsProduct({{60}, benchmark::CreateDenseRange(1, 8, 1)})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Random, bnb_bounds_large, "bnb_bounds")->DenseRange(36, 48, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -69,9 +69,10 @@ class BranchAndBound : public Solver {
     std::unordered_map<Mask, std::vector<std::pair<std::pair<Mask, size_t>, double>>> seen;  // dominance: removed -> (last step, H)
     SearchTree tree;
     InterchangeableParts kinds;
+    RemainingBound bounds;
 
     Search(const Problem& p, const SolveOptions& o, const Settings& s)
-        : problem(p), options(o), settings(s), clock(o, "bnb"), remaining(p.all()), tree(o.search_tree_limit) {}
+        : problem(p), options(o), settings(s), clock(o, "bnb"), remaining(p.all()), tree(o.search_tree_limit), bounds(p, s.bounds) {}
 
     SolveResult run() {
       if (settings.symmetry) kinds = InterchangeableParts(problem);
@@ -93,7 +94,7 @@ class BranchAndBound : public Solver {
 
     // The admissible bound on what is left to pay from `left` after `step` (0 with bounds off).
     double bound_below(Mask left, const std::optional<StepChoice>& step) const {
-      return settings.bounds.any() ? remaining_lower_bound(problem, left, step, settings.bounds) : 0.0;
+      return settings.bounds.any() ? bounds(left, step) : 0.0;
     }
 
     std::optional<StepChoice> last() const {

@@ -163,6 +163,7 @@ class ExactSolver : public Solver {
     Stats& st = result.stats;
     BoundOptions bound_options;
     bound_options.tools = bound_options.travel = bound_options.removals = true;
+    const RemainingBound bound(problem, bound_options);
     const bool by_direction = problem.direction_matters();
     using Node = std::pair<const Key, State>;  // a state in the map: nodes never move
     struct Queued {
@@ -176,7 +177,7 @@ class ExactSolver : public Solver {
     std::unordered_map<Key, State, KeyHash> states;
     const Key root{{}, {}, 0};
     Node* root_node = &*states.try_emplace(root, State{Entry{0, root, {0, 0}}}).first;
-    open.push({remaining_lower_bound(problem, problem.all(), std::nullopt, bound_options), 0, 0, root_node, true});
+    open.push({bound(problem.all(), std::nullopt), 0, 0, root_node, true});
     uint64_t order = 1;
     size_t taken = 0;
     std::optional<Key> goal;
@@ -203,7 +204,7 @@ class ExactSolver : public Solver {
       if (!q.bounded) {
         // Bounds are computed when a state is first taken, not for every child made (a spanning
         // tree costs the square of the parts): consistent bounds never fall below the parent's f.
-        const double f = q.g + remaining_lower_bound(problem, remaining, previous, bound_options);
+        const double f = q.g + bound(remaining, previous);
         if (f >= best) {
           ++st.branches_pruned;
           continue;

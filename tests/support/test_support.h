@@ -2,6 +2,7 @@
 #pragma once
 
 #include "model/assembly.h"
+#include "planning/problem.h"
 
 #include <random>
 #include <string>
@@ -23,6 +24,10 @@ TriangleMesh tetrahedron();
 // `count` non-overlapping axis-aligned boxes with integer corners in [0, span + 4]^3 (sides 1 to
 // 4), each a part "bK" of a 3D assembly; `boxes` gets their corners.
 Assembly random_boxes(std::mt19937& rng, size_t count, int span, std::vector<std::pair<Vec3, Vec3>>& boxes);
+
+// A random planning problem of 3-8 parts on 1-4 random cells: random blocking (some of it local),
+// three tools, random points and penalty, sometimes a fixed part, targets or the local scope.
+Problem random_planning_problem(std::mt19937& rng, ObjectiveKind kind);
 
 // The message of the InputError a callable throws, or "" if it throws none.
 template <typename F>
