@@ -3,7 +3,7 @@
 add_library(apart_geometry STATIC
   check_assembly.cpp box_pairs.cpp clearance.cpp repair.cpp planar_2.cpp
   convex_pieces.cpp merge_convex_pieces.cpp blocking_cone.cpp mesh_blocking.cpp
-  self_intersections.cpp overlap_3.cpp separating_plane.cpp overlap_nef_3.cpp contacts_3.cpp blocking_cone_3.cpp convex_decomposition_3.cpp
+  self_intersections.cpp hole_patch.cpp overlap_3.cpp separating_plane.cpp overlap_nef_3.cpp contacts_3.cpp blocking_cone_3.cpp convex_decomposition_3.cpp
   visibility_3.cpp half_spaces.cpp joints.cpp coaxial_fits.cpp sphere_arrangement.cpp proximity_3.cpp convolution.cpp cone_union.cpp cone_merge.cpp)
 target_link_libraries(apart_geometry PUBLIC apart_model PRIVATE CGAL::CGAL)
 # UBSan's vptr check flags CGAL's own arrangement iterators (I_Filtered_iterator downcasts an

@@ -1,6 +1,7 @@
 #include "geometry/repair.h"
 
 #include "geometry/internal/solid_checks.h"
+#include "model/polygon_triangulation.h"
 
 #include <algorithm>
 #include <array>
@@ -150,21 +151,89 @@ TriangleMesh mesh_closed_copy(const TriangleMesh& mesh, const std::vector<uint32
 
 }  // namespace
 
-size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges) {
+namespace {
+
+// The loop's area vector (twice its vector area, along its right-hand normal) where every corner
+// lies in the plane it spans, exactly; none for a loop that is not planar or has no area.
+std::optional<Vec3> planar_normal(const TriangleMesh& mesh, const std::vector<uint32_t>& loop) {
+  const Vec3& o = mesh.vertices[loop[0]];
+  Vec3 normal{};
+  for (size_t k = 1; k + 1 < loop.size(); ++k) normal = normal + cross(mesh.vertices[loop[k]] - o, mesh.vertices[loop[k + 1]] - o);
+  if (is_zero(normal)) return std::nullopt;
+  for (uint32_t v : loop)
+    if (dot(normal, mesh.vertices[v] - o) != 0) return std::nullopt;
+  return normal;
+}
+
+// A planar loop's polygon triangulated exactly in its plane (projected along the normal's
+// largest axis, which keeps it simple), the triangles turning as the loop runs. None where the
+// projection is not a simple polygon.
+std::optional<std::vector<std::array<uint32_t, 3>>> planar_fill(const TriangleMesh& mesh, const std::vector<uint32_t>& loop, const Vec3& normal) {
+  auto magnitude = [](const Rational& r) { return r < 0 ? Rational(-r) : r; };
+  const Rational nx = magnitude(normal.x), ny = magnitude(normal.y), nz = magnitude(normal.z);
+  const int drop = nz >= nx && nz >= ny ? 2 : nx >= ny ? 0 : 1;
+  // (y, z), (z, x), (x, y): counter-clockwise seen from the dropped axis' positive side.
+  std::vector<Vec2> ring;
+  for (uint32_t v : loop) {
+    const Vec3& p = mesh.vertices[v];
+    ring.push_back(drop == 0 ? Vec2{p.y, p.z} : drop == 1 ? Vec2{p.z, p.x} : Vec2{p.x, p.y});
+  }
+  std::vector<std::array<uint32_t, 3>> triangles;
+  if (!triangulate_simple_ring(ring, triangles)) return std::nullopt;
+  const bool reverse = normal[drop] < 0;  // the loop runs clockwise in the projection
+  for (auto& t : triangles) {
+    if (reverse) std::swap(t[1], t[2]);
+    for (auto& i : t) i = loop[i];
+  }
+  return triangles;
+}
+
+// A non-planar loop's patch (internal::hole_patch), turned to run as the loop does and in the
+// mesh's vertex indices. `third` gives, for each loop edge, the far corner of the triangle across it.
+std::vector<std::array<uint32_t, 3>> curved_patch(const TriangleMesh& mesh, const std::vector<uint32_t>& loop,
+                                                  const std::map<std::pair<uint32_t, uint32_t>, uint32_t>& third) {
+  std::vector<Vec3> points, thirds;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    points.push_back(mesh.vertices[loop[k]]);
+    thirds.push_back(mesh.vertices[third.at({loop[(k + 1) % loop.size()], loop[k]})]);
+  }
+  std::vector<std::array<uint32_t, 3>> patch = internal::hole_patch(points, thirds);
+  // Which way the patch turns: a triangle on the first loop edge holds it as 0 -> 1 or 1 -> 0.
+  bool reverse = false;
+  for (const auto& t : patch)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == 1 && t[(k + 1) % 3] == 0) reverse = true;
+  for (auto& t : patch) {
+    if (reverse) std::swap(t[1], t[2]);
+    for (auto& i : t) i = loop[i];
+  }
+  return patch;
+}
+
+size_t added_crossings(const TriangleMesh& mesh, const std::vector<std::array<uint32_t, 3>>& fill) {
+  TriangleMesh copy = mesh;
+  copy.triangles.insert(copy.triangles.end(), fill.begin(), fill.end());
+  return internal::self_intersections(copy).pairs;
+}
+
+}  // namespace
+
+HoleFills fill_holes(TriangleMesh& mesh, size_t max_fan_edges) {
   // Directed edges without their opposite are boundary edges; the hole runs the other way.
   std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> third;  // edge -> far corner of its triangle
   for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}]++;
+    for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}]++, third[{t[k], t[(k + 1) % 3]}] = t[(k + 2) % 3];
   std::map<uint32_t, std::vector<uint32_t>> next;  // hole loop: b -> a for each boundary edge a -> b
   for (const auto& [edge, count] : directed)
     if (!directed.count({edge.second, edge.first})) next[edge.second].push_back(edge.first);
-  size_t filled = 0;
+  HoleFills fills;
   std::map<uint32_t, bool> used;
   for (const auto& [start, outs] : next) {
     if (used[start] || outs.size() != 1) continue;
     std::vector<uint32_t> loop{start};
     bool closed = false;
-    while (loop.size() <= max_edges) {
+    while (loop.size() <= next.size()) {
       auto it = next.find(loop.back());
       if (it == next.end() || it->second.size() != 1) break;  // not a simple loop: leave it
       uint32_t v = it->second.front();
@@ -176,18 +245,37 @@ size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges) {
     }
     if (!closed || loop.size() < 3) continue;
     for (uint32_t v : loop) used[v] = true;
-    // A sliver hole has nearly collinear sides, and some fans fold into the neighbouring faces:
-    // take the best-shaped fan that adds the fewest self-intersections (decided exactly).
-    size_t chosen = 0, fewest = SIZE_MAX;
-    for (size_t apex : fan_apexes_by_shape(mesh, loop)) {
-      size_t crossings = internal::self_intersections(mesh_closed_copy(mesh, loop, apex)).pairs;
-      if (crossings < fewest) chosen = apex, fewest = crossings;
-      if (crossings == 0) break;
+    if (loop.size() <= max_fan_edges) {
+      // A sliver hole has nearly collinear sides, and some fans fold into the neighbouring faces:
+      // take the best-shaped fan that adds the fewest self-intersections (decided exactly).
+      size_t chosen = 0, fewest = SIZE_MAX;
+      for (size_t apex : fan_apexes_by_shape(mesh, loop)) {
+        size_t crossings = internal::self_intersections(mesh_closed_copy(mesh, loop, apex)).pairs;
+        if (crossings < fewest) chosen = apex, fewest = crossings;
+        if (crossings == 0) break;
+      }
+      add_fan(mesh, loop, chosen);
+      ++fills.filled, fills.largest = std::max(fills.largest, loop.size());
+      continue;
     }
-    add_fan(mesh, loop, chosen);
-    ++filled;
+    // Larger: a face the tessellation lost. In one plane it is that face, triangulated exactly;
+    // else a patch of least area and bending. Either is kept only where it cuts nothing.
+    std::vector<std::array<uint32_t, 3>> fill;
+    const std::optional<Vec3> normal = planar_normal(mesh, loop);
+    if (normal) {
+      if (auto planar = planar_fill(mesh, loop, *normal)) fill = std::move(*planar);
+    } else if (loop.size() <= max_patch_edges) {
+      fill = curved_patch(mesh, loop, third);
+    }
+    if (fill.empty() || added_crossings(mesh, fill) > 0) {
+      ++fills.left_open;
+      continue;
+    }
+    mesh.triangles.insert(mesh.triangles.end(), fill.begin(), fill.end());
+    ++fills.filled, fills.largest = std::max(fills.largest, loop.size());
+    fills.patched += !normal;
   }
-  return filled;
+  return fills;
 }
 
 namespace {
@@ -332,8 +420,11 @@ RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
                   (edges ? ", " + std::to_string(edges) + " non-manifold edges split (one per wedge of solid)" : std::string());
       }
       if (options.holes)
-        if (size_t n = fill_small_holes(mesh, options.max_hole_edges))
-          what += (what.empty() ? "" : ", ") + std::to_string(n) + " holes filled";
+        if (const HoleFills fills = fill_holes(mesh, options.max_fan_edges); fills.filled > 0)
+          what += (what.empty() ? "" : ", ") + std::to_string(fills.filled) + " holes filled" +
+                  (fills.largest > options.max_fan_edges ? " (the largest of " + std::to_string(fills.largest) + " edges" +
+                                                               (fills.patched ? ", " + std::to_string(fills.patched) + " not planar, patched" : "") + ")"
+                                                         : "");
       if (!what.empty()) log.lines.push_back("part '" + part.name + "' solid " + std::to_string(s) + ": " + what);
     }
   place_geometry(assembly);

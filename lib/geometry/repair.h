@@ -18,9 +18,14 @@
 //              and it becomes one edge per wedge; where the order is not decided (two triangles at
 //              one angle) it stays. Only the vertex indices change, not a coordinate: the surface
 //              and the volume are the same.
-//   holes      close each boundary loop of at most `max_hole_edges` edges with a fan of triangles
+//   holes      close each boundary loop of at most `max_fan_edges` edges with a fan of triangles
 //              (Pinon's 80 nm sliver hole has 4 edges): the best-shaped fan that adds no
-//              self-intersection, decided exactly. The added triangles are the only change.
+//              self-intersection, decided exactly. A longer loop is a face the tessellation lost
+//              (52 edges on a survey file's M2 screws): in one plane, exactly, that face's polygon
+//              is triangulated exactly; otherwise (a curved face) CGAL's hole filling gives a patch
+//              of least area and bending, up to `max_patch_edges`. Any fill is kept only where
+//              the closed solid has no new self-intersection, decided exactly; else the loop
+//              stays open and the solid is refused as before. The added triangles are the only change.
 #pragma once
 
 #include "model/assembly.h"
@@ -36,7 +41,14 @@ struct RepairOptions {
   bool fins = false;
   bool pinches = false;
   bool holes = false;
-  size_t max_hole_edges = 16;
+  size_t max_fan_edges = 16;
+};
+
+inline constexpr size_t max_patch_edges = 2000;  // CGAL's search is cubic in the loop where it falls back
+
+struct HoleFills {
+  size_t filled = 0, patched = 0, left_open = 0;  // patched: not planar, closed by a patch
+  size_t largest = 0;                            // edges of the largest loop closed
 };
 
 // Parses "collapsed,caps,fins,pinches,holes" (or "all"); throws std::invalid_argument for an unknown name.
@@ -51,7 +63,7 @@ size_t split_caps(TriangleMesh& mesh);                         // returns caps r
 size_t drop_fins(TriangleMesh& mesh);                          // returns fins (triangle pairs) dropped
 // Returns vertices added; `edges_split`, if given, gets the non-manifold edges split.
 size_t split_pinched_vertices(TriangleMesh& mesh, size_t* edges_split = nullptr);
-size_t fill_small_holes(TriangleMesh& mesh, size_t max_edges);  // returns holes filled
+HoleFills fill_holes(TriangleMesh& mesh, size_t max_fan_edges = 16);
 
 // Repairs every solid of every part, then places the geometry again.
 RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options);

@@ -2,11 +2,13 @@
 
 #include "geometry/internal/solid_checks.h"
 #include "model/check_topology.h"
+#include "model/polygon_triangulation.h"
 
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -29,7 +31,7 @@ TEST(Repair, FillsSmallHolesExactly) {
   TriangleMesh open = box;
   open.triangles.erase(open.triangles.begin(), open.triangles.begin() + 2);  // the bottom square
   EXPECT_EQ(check_mesh_topology(open).front().defect, Defect::open_boundary);
-  EXPECT_EQ(fill_small_holes(open, 16), 1u);
+  EXPECT_EQ(fill_holes(open, 16).filled, 1u);
   EXPECT_TRUE(check_mesh_topology(open).empty());
   EXPECT_EQ(six_signed_volume(open), volume);
 }
@@ -103,10 +105,91 @@ TEST(Repair, RemovesACapBySplittingTheTriangleAcrossItsLongEdge) {
   EXPECT_EQ(split_caps(collapsed), 0u);
 }
 
-TEST(Repair, LeavesLargeHolesOpen) {
-  TriangleMesh open = box_mesh({0, 0, 0}, {1, 1, 1});
-  open.triangles.erase(open.triangles.begin(), open.triangles.begin() + 2);
-  EXPECT_EQ(fill_small_holes(open, 3), 0u);
+// A prism over the counter-clockwise ring, its top corners at the given heights, outward; the
+// top is left out when `open_top` (a face the tessellation lost, as the survey's M2 screws had).
+TriangleMesh prism(const std::vector<Vec2>& ring, const std::vector<Rational>& heights, bool open_top) {
+  TriangleMesh m;
+  const uint32_t n = static_cast<uint32_t>(ring.size());
+  for (const Vec2& p : ring) m.vertices.push_back({p.x, p.y, 0});
+  for (uint32_t i = 0; i < n; ++i) m.vertices.push_back({ring[i].x, ring[i].y, heights[i]});
+  std::vector<std::array<uint32_t, 3>> cap;
+  EXPECT_TRUE(triangulate_simple_ring(ring, cap));
+  for (const auto& t : cap) {
+    m.triangles.push_back({t[0], t[2], t[1]});  // the bottom faces down
+    if (!open_top) m.triangles.push_back({n + t[0], n + t[1], n + t[2]});
+  }
+  for (uint32_t i = 0, j = 1; i < n; ++i, j = (i + 1) % n) {
+    m.triangles.push_back({i, j, n + j});
+    m.triangles.push_back({i, n + j, n + i});
+  }
+  return m;
+}
+
+// A comb of 24 corners (five notches down from its top side): no fan from most of them stays inside it.
+std::vector<Vec2> comb() {
+  std::vector<Vec2> ring{{0, 0}, {22, 0}, {22, 10}};
+  for (int notch = 5; notch >= 1; --notch) {
+    const Rational x = Rational(4 * notch);
+    for (const Vec2& p : std::vector<Vec2>{{x, 10}, {x, 3}, {x - 2, 3}, {x - 2, 10}}) ring.push_back(p);
+  }
+  ring.push_back({0, 10});
+  return ring;
+}
+
+TEST(Repair, ClosesALostPlanarFaceOfAnySizeExactly) {
+  const std::vector<Vec2> ring = comb();
+  ASSERT_GT(ring.size(), 16u);
+  const std::vector<Rational> flat(ring.size(), Rational(7));
+  const TriangleMesh whole = prism(ring, flat, false);
+  TriangleMesh open = prism(ring, flat, true);
+  ASSERT_EQ(check_mesh_topology(open).front().defect, Defect::open_boundary);
+  const size_t before = open.triangles.size();
+  const HoleFills fills = fill_holes(open, 16);
+  EXPECT_EQ(fills.filled, 1u);
+  EXPECT_EQ(fills.patched, 0u);
+  EXPECT_EQ(fills.largest, ring.size());
+  EXPECT_EQ(open.triangles.size() - before, ring.size() - 2);
+  EXPECT_TRUE(check_mesh_topology(open).empty());
+  EXPECT_EQ(internal::self_intersections(open).pairs, 0u);
+  EXPECT_EQ(six_signed_volume(open), six_signed_volume(whole));  // the lost face itself
+  // The same loop closed by a fan (allowed up to its size) cuts the comb's teeth.
+  TriangleMesh fanned = prism(ring, flat, true);
+  fill_holes(fanned, ring.size());
+  EXPECT_GT(internal::self_intersections(fanned).pairs, 0u);
+}
+
+TEST(Repair, PatchesALostCurvedFace) {
+  std::vector<Vec2> ring;
+  std::vector<Rational> crown;
+  for (int k = 0; k < 20; ++k) {  // a 20-gon of integer corners, its top rising and falling
+    const double a = 2 * M_PI * k / 20;
+    ring.push_back({Rational(static_cast<long>(std::lround(100 * std::cos(a)))), Rational(static_cast<long>(std::lround(100 * std::sin(a))))});
+    crown.push_back(Rational(50 + (k % 2) * 5));
+  }
+  TriangleMesh open = prism(ring, crown, true);
+  const HoleFills fills = fill_holes(open, 16);
+  EXPECT_EQ(fills.filled, 1u);
+  EXPECT_EQ(fills.patched, 1u);
+  EXPECT_TRUE(check_mesh_topology(open).empty());
+  EXPECT_EQ(internal::self_intersections(open).pairs, 0u);
+  // Between the prisms cut flat at the crown's low and high corners.
+  const TriangleMesh low = prism(ring, std::vector<Rational>(20, Rational(50)), false);
+  const TriangleMesh high = prism(ring, std::vector<Rational>(20, Rational(55)), false);
+  EXPECT_GT(six_signed_volume(open), six_signed_volume(low));
+  EXPECT_LT(six_signed_volume(open), six_signed_volume(high));
+}
+
+// A lost face whose polygon would cut another lobe of the solid (a tetrahedron through the
+// face's plane): no fill is kept, and the solid stays refused as open.
+TEST(Repair, LeavesAHoleOpenWhereTheFillWouldCutTheSolid) {
+  const std::vector<Vec2> ring = comb();
+  TriangleMesh open = prism(ring, std::vector<Rational>(ring.size(), Rational(7)), true);
+  const uint32_t base = static_cast<uint32_t>(open.vertices.size());
+  for (const Vec3& v : std::vector<Vec3>{{1, 1, 5}, {2, 1, 5}, {1, 2, 5}, {1, 1, 9}}) open.vertices.push_back(v);  // through z = 7
+  for (const auto& t : tetrahedron().triangles) open.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  const HoleFills fills = fill_holes(open, 16);
+  EXPECT_EQ(fills.filled, 0u);
+  EXPECT_EQ(fills.left_open, 1u);
   EXPECT_EQ(check_mesh_topology(open).front().defect, Defect::open_boundary);
 }
 

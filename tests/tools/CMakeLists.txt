@@ -462,3 +462,8 @@ add_test(NAME cli.inspect.repair_pinches COMMAND bash ${EXPECT} 0 "solid 0: 1 pi
 # line is no self-intersection.
 add_test(NAME cli.inspect.edge_pinch_is_a_defect COMMAND bash ${EXPECT} 1 "non-manifold edge .1 non-manifold edges. at edge .1, 1, 0.-.1, 1, 1." ${APART_BIN} inspect ${BAD}/edge-pinched-blocks.yaml)
 add_test(NAME cli.inspect.repair_edge_pinches COMMAND bash ${EXPECT} 0 "2 pinched vertices split .one per fan of triangles., 1 non-manifold edges split .one per wedge of solid." ${APART_BIN} inspect ${BAD}/edge-pinched-blocks.yaml --repair pinches)
+# A face the tessellation lost (24 edges, planar): open as read; `--repair holes` closes it with
+# that face, triangulated exactly (the volume is the comb's, 1050).
+add_test(NAME cli.inspect.lost_face_is_a_defect COMMAND bash ${EXPECT} 1 "open boundary .24 boundary edges. at edge" ${APART_BIN} inspect ${BAD}/lost-top-face.yaml)
+add_test(NAME cli.inspect.repair_lost_face COMMAND bash ${EXPECT} 0 "1 holes filled .the largest of 24 edges." ${APART_BIN} inspect ${BAD}/lost-top-face.yaml --repair holes)
+add_test(NAME cli.inspect.repair_lost_face_volume COMMAND bash ${EXPECT} 0 "comb +1 +92 +1050 " ${APART_BIN} inspect ${BAD}/lost-top-face.yaml --repair holes)

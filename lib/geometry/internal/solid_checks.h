@@ -16,6 +16,12 @@ struct SelfIntersections {
 };
 SelfIntersections self_intersections(const TriangleMesh& mesh);
 
+// A patch of triangles (indices into `loop`, ordered as its edges run) closing a hole whose
+// boundary loop is not planar: CGAL's minimal dihedral-and-area hole filling on the points in
+// doubles, steered by the third corner of each boundary edge's triangle so it does not fold
+// over. Only a choice of triangles: the caller checks the closed solid exactly. Empty if none.
+std::vector<std::array<uint32_t, 3>> hole_patch(const std::vector<Vec3>& loop, const std::vector<Vec3>& third_corners);
+
 // Exact volume of the intersection of two closed, sound solids (0 when they only touch).
 struct SolidOverlap {
   Rational volume;
