@@ -30,6 +30,7 @@ set(APART_TEST_SOURCES
   geometry/blocking_cone_test.cpp
   geometry/merge_convex_pieces_test.cpp
   geometry/mesh_blocking_test.cpp
+  geometry/face_box_tree_test.cpp
   geometry/visibility_test.cpp
   blocking/annotations_test.cpp
   blocking/blocking_table_test.cpp

@@ -1,7 +1,7 @@
 # The geometry stage. Each CGAL family sits in its own translation unit (compile time and memory);
 # the public headers are CGAL-free.
 add_library(apart_geometry STATIC
-  check_assembly.cpp box_pairs.cpp clearance.cpp repair.cpp planar_2.cpp
+  check_assembly.cpp box_pairs.cpp face_box_tree.cpp clearance.cpp repair.cpp planar_2.cpp
   convex_pieces.cpp merge_convex_pieces.cpp blocking_cone.cpp mesh_blocking.cpp
   self_intersections.cpp hole_patch.cpp overlap_3.cpp separating_plane.cpp overlap_nef_3.cpp contacts_3.cpp blocking_cone_3.cpp convex_decomposition_3.cpp
   visibility_3.cpp half_spaces.cpp joints.cpp coaxial_fits.cpp sphere_arrangement.cpp proximity_3.cpp convolution.cpp cone_union.cpp cone_merge.cpp)

@@ -2,6 +2,7 @@
 
 #include "core/parallel.h"
 #include "geometry/box_pairs.h"
+#include "geometry/face_box_tree.h"
 #include "geometry/proximity.h"
 
 #include <CGAL/Interval_nt.h>
@@ -319,8 +320,6 @@ ExactBoundary::~ExactBoundary() = default;
 
 namespace {
 
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
-
 Z dot_z(const std::array<Z, 3>& p, const std::array<Z, 3>& d) { return p[0] * d[0] + p[1] * d[1] + p[2] * d[2]; }
 std::array<Z, 3> cross_z3(const std::array<Z, 3>& a, const std::array<Z, 3>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -335,14 +334,6 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
   const ExactBoundary::Impl& b = boundary.impl();
   const int dimension = b.dimension;
   parts_ = b.parts.size();
-  // While the faces are tested: a byte per part pair where that is small, else only the pairs met.
-  constexpr size_t dense_parts = 4096;
-  std::vector<Relation> dense(parts_ <= dense_parts ? parts_ * parts_ : 0, Relation::free);
-  std::unordered_map<uint64_t, Relation> sparse;
-  auto relation_of = [&](size_t obstacle, size_t moving) -> Relation& {
-    return parts_ <= dense_parts ? dense[obstacle * parts_ + moving] : sparse[uint64_t(obstacle) * parts_ + moving];
-  };
-
   // Integer basis (u, v, d) with u x v along +d: a face's projection is counter-clockwise exactly
   // when its outward normal points along d (exit face), clockwise when against (entry face).
   Vec3 dp = primitive(direction);
@@ -372,7 +363,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
   if (small)
     for (ProjectedVertex& pv : vertices) pv.at_s = {pv.at.x.get_si(), pv.at.y.get_si()}, pv.height_s = pv.height.get_si();
   std::vector<ProjectedFace> faces;
-  std::vector<Box> entries, exits;
+  std::vector<std::vector<FaceBox>> entry_boxes(parts_), exit_boxes(parts_);
   for (size_t part = 0; part < parts_; ++part) {
     const auto& pb = b.parts[part];
     size_t base = first_vertex[part];
@@ -399,7 +390,7 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
       }
       if (dimension == 2) lo[1] = 0, hi[1] = 1;  // the projection line: one box row, not a line of zero width
       face.bottom = lo[2], face.top = hi[2];
-      (facing < 0 ? entries : exits).push_back(Box(lo, hi, faces.size()));
+      (facing < 0 ? entry_boxes : exit_boxes)[part].push_back({{lo[0], lo[1]}, {hi[0], hi[1]}, lo[2], hi[2], static_cast<uint32_t>(faces.size())});
       faces.push_back(face);
     }
   }
@@ -451,37 +442,61 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
     return dimension == 3 ? exact_witness_3(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf))
                           : exact_witness_2(corners_z(a), heights_z(a), corners_z(bf), heights_z(bf));
   };
+  // Each part's entry and exit faces in a tree; the part pairs that may meet from a box
+  // intersection over the parts (an obstacle's entry faces against a moving part's exit faces:
+  // their projections' boxes overlap and some entry face reaches up to some exit face, as the
+  // third axis: (-inf, highest entry top] against [lowest exit bottom, inf)).
+  std::vector<FaceBoxTree> entry_trees, exit_trees;
+  for (size_t part = 0; part < parts_; ++part) {
+    entry_trees.emplace_back(std::move(entry_boxes[part]));
+    exit_trees.emplace_back(std::move(exit_boxes[part]));
+  }
+  using PartBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  std::vector<PartBox> obstacles, movers;
+  for (size_t part = 0; part < parts_; ++part) {
+    if (!entry_trees[part].empty()) {
+      const FaceBoxTree::Node& n = entry_trees[part].root();
+      double lo[3] = {n.lo[0], n.lo[1], -infinity}, hi[3] = {n.hi[0], n.hi[1], std::nextafter(n.max_top, infinity)};
+      obstacles.emplace_back(lo, hi, part);
+    }
+    if (!exit_trees[part].empty()) {
+      const FaceBoxTree::Node& n = exit_trees[part].root();
+      double lo[3] = {n.lo[0], n.lo[1], n.min_bottom}, hi[3] = {n.hi[0], n.hi[1], infinity};
+      movers.emplace_back(lo, hi, part);
+    }
+  }
+  std::vector<std::pair<uint32_t, uint32_t>> candidates;  // (obstacle, moving)
   CGAL::box_intersection_d(
-      entries.begin(), entries.end(), exits.begin(), exits.end(),
-      [&](const Box& entry, const Box& exit) {
-        const ProjectedFace &a = faces[entry.info()], &bf = faces[exit.info()];
-        if (a.part == bf.part || a.top < bf.bottom) return;  // same part, or entry a entirely behind exit b
-        Relation& r = relation_of(a.part, bf.part);
-        if (r == Relation::local) return;
-        // Already global: only a shared point (local) is left to find, and two faces share none
-        // where their parts do not touch, or their own heights are apart (bounds rounded outwards).
-        if (r == Relation::global && (!b.touch(a.part, bf.part) || a.bottom > bf.top)) return;
-        Witness w = witness(a, bf);
-        if (w == Witness::local) r = Relation::local;
-        else if (w == Witness::global) r = Relation::global;
+      obstacles.begin(), obstacles.end(), movers.begin(), movers.end(),
+      [&](const PartBox& obstacle, const PartBox& moving) {
+        if (obstacle.info() != moving.info()) candidates.emplace_back(uint32_t(obstacle.info()), uint32_t(moving.info()));
       },
-      // Half-open boxes: only faces whose boxes' interiors overlap. A witness needs the
-      // projections' interiors to overlap (witness_3, exact_witness_3), and bounds rounded
-      // outwards keep every such pair; projections that only touch (the faces of neighbouring
-      // cubes, side by side: 8 in 9 of a grid's pairs) are no longer listed and tested. Below 300
-      // boxes a range is scanned pair by pair instead of split further (CGAL's default is 10):
-      // the starter motor's 52 directions 1.47 -> 0.96 s, the bowden module's 6.9 -> 5.8 s, a
-      // 27,000-cube grid the same (one run each, session 28).
-      std::ptrdiff_t(300), CGAL::Box_intersection_d::HALF_OPEN);
-  if (parts_ <= dense_parts) {
-    for (size_t i = 0; i < parts_; ++i)
-      for (size_t j = 0; j < parts_; ++j)
-        if (dense[i * parts_ + j] != Relation::free) blocking_.push_back({uint32_t(i), uint32_t(j), dense[i * parts_ + j]});
-  } else {
-    for (const auto& [key, r] : sparse)
-      if (r != Relation::free) blocking_.push_back({uint32_t(key / parts_), uint32_t(key % parts_), r});
-    std::sort(blocking_.begin(), blocking_.end(),
-              [](const Blocking& x, const Blocking& y) { return std::tie(x.obstacle, x.moving) < std::tie(y.obstacle, y.moving); });
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::HALF_OPEN);
+  std::sort(candidates.begin(), candidates.end());  // the table in order, whatever the intersection's
+  // Entry face a of the obstacle against exit face b of the moving part, subtree by subtree. The
+  // pair's relation is the strongest any face pair witnesses, so the walk stops once nothing
+  // can change it: local, or global where the parts do not touch (only a shared point, local,
+  // is left to find after global, and faces share none where their parts do not touch or their
+  // own heights are apart, bounds rounded outwards).
+  for (const auto& [obstacle, moving] : candidates) {
+    Relation r = Relation::free;
+    const bool touch = b.touch(obstacle, moving);
+    walk_overlapping_pairs(
+        entry_trees[obstacle], exit_trees[moving],
+        [&](const FaceBoxTree::Node& a, const FaceBoxTree::Node& bf) {
+          return a.max_top < bf.min_bottom || (r == Relation::global && a.min_bottom > bf.max_top);
+        },
+        [&](const FaceBox& entry, const FaceBox& exit) {
+          const ProjectedFace &a = faces[entry.face], &bf = faces[exit.face];
+          if (a.top < bf.bottom) return false;  // entry a entirely behind exit b
+          if (r == Relation::global && a.bottom > bf.top) return false;
+          const Witness w = witness(a, bf);
+          if (w == Witness::local) r = Relation::local;
+          else if (w == Witness::global) r = Relation::global;
+          return r == Relation::local || (r == Relation::global && !touch);
+        });
+    if (r != Relation::free) blocking_.push_back({obstacle, moving, r});
   }
 }
 
