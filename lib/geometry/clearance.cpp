@@ -1,5 +1,6 @@
 #include "geometry/clearance.h"
 
+#include "core/parallel.h"
 #include "geometry/internal/solid_checks.h"
 
 #include <algorithm>
@@ -153,36 +154,51 @@ ClearanceReport apply_clearance(Assembly& assembly, const Rational& clearance) {
     throw std::invalid_argument("clearance " + format_rational(clearance) + " is more than every solid can take: the thickest solid's"
                                 " smallest bounding-box side is " + format_rational(*thickest) + ", so every solid would vanish"
                                 " (clearance is meant for the chordal error of tessellated curved faces, a small fraction of a part)");
+  // Each solid shrinks on its own (in parallel: the starter motor's casing takes five tries
+  // while the other solids take one); the report is gathered in part and solid order after.
+  struct Outcome {
+    Rational clearance;
+    Shrunk applied;
+  };
+  std::vector<std::pair<size_t, size_t>> solids;  // (part, solid)
+  for (size_t p = 0; p < assembly.parts.size(); ++p)
+    for (size_t s = 0; s < assembly.parts[p].placed_solids.size(); ++s) solids.emplace_back(p, s);
+  std::vector<Outcome> outcomes(solids.size());
+  parallel_for(solids.size(), [&](size_t k) {
+    TriangleMesh& mesh = assembly.parts[solids[k].first].placed_solids[solids[k].second];
+    // A solid that already self-intersects (a defect reported elsewhere) may not get worse;
+    // its own count is only needed when the shrunk one is not clean.
+    std::optional<size_t> allowed;
+    Rational c = clearance;
+    Shrunk applied;
+    for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
+      Shrunk shrunk = shrink_counted(mesh, c);
+      size_t pairs = internal::self_intersections(shrunk.mesh).pairs;
+      if (pairs > 0 && !allowed) allowed = internal::self_intersections(mesh).pairs;
+      if (pairs == 0 || pairs <= *allowed) {
+        applied = std::move(shrunk);
+        mesh = std::move(applied.mesh);  // only its counts are kept
+        break;
+      }
+      if (attempt == 8) c = 0;
+    }
+    outcomes[k] = {c, std::move(applied)};
+  });
   bool held_back = false;
-  for (Part& part : assembly.parts) {
+  for (size_t k = 0, p = 0; p < assembly.parts.size(); ++p) {
+    Part& part = assembly.parts[p];
     // Vertices held back, summed over the part's solids: one line per part (the bowden module's
     // 20 parts printed 40 lines).
     size_t limited = 0, vertices = 0, solids_limited = 0;
     double least = 0;
-    for (size_t s = 0; s < part.placed_solids.size(); ++s) {
-      TriangleMesh& mesh = part.placed_solids[s];
+    for (size_t s = 0; s < part.placed_solids.size(); ++s, ++k) {
+      const Outcome& o = outcomes[k];
       const std::string solid = "part '" + part.name + "' solid " + std::to_string(s);
-      // A solid that already self-intersects (a defect reported elsewhere) may not get worse;
-      // its own count is only needed when the shrunk one is not clean.
-      std::optional<size_t> allowed;
-      Rational c = clearance;
-      Shrunk applied;
-      for (int attempt = 0; attempt <= 8; ++attempt, c /= 2) {
-        Shrunk shrunk = shrink_counted(mesh, c);
-        size_t pairs = internal::self_intersections(shrunk.mesh).pairs;
-        if (pairs > 0 && !allowed) allowed = internal::self_intersections(mesh).pairs;
-        if (pairs == 0 || pairs <= *allowed) {
-          applied = std::move(shrunk);
-          mesh = applied.mesh;
-          break;
-        }
-        if (attempt == 8) c = 0;
-      }
-      if (c != clearance)
-        report.reduced.push_back(solid + ": clearance " + format_rational(c) + " (a thinner wall would self-intersect)");
-      else if (applied.limited > 0) {
-        least = solids_limited++ == 0 ? applied.least : std::min(least, applied.least);
-        limited += applied.limited, vertices += mesh.vertices.size();
+      if (o.clearance != clearance)
+        report.reduced.push_back(solid + ": clearance " + format_rational(o.clearance) + " (a thinner wall would self-intersect)");
+      else if (o.applied.limited > 0) {
+        least = solids_limited++ == 0 ? o.applied.least : std::min(least, o.applied.least);
+        limited += o.applied.limited, vertices += part.placed_solids[s].vertices.size();
       }
     }
     if (limited > 0) {

@@ -1,5 +1,6 @@
 #include "geometry/repair.h"
 
+#include "core/parallel.h"
 #include "geometry/internal/solid_checks.h"
 #include "model/polygon_triangulation.h"
 
@@ -219,6 +220,16 @@ size_t added_crossings(const TriangleMesh& mesh, const std::vector<std::array<ui
 }  // namespace
 
 HoleFills fill_holes(TriangleMesh& mesh, size_t max_fan_edges) {
+  // Most solids are closed: every directed edge has its opposite (sorted keys, no maps).
+  {
+    std::vector<uint64_t> edges;
+    edges.reserve(3 * mesh.triangles.size());
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) edges.push_back(uint64_t(t[k]) << 32 | t[(k + 1) % 3]);
+    std::sort(edges.begin(), edges.end());
+    if (std::all_of(edges.begin(), edges.end(), [&](uint64_t e) { return std::binary_search(edges.begin(), edges.end(), e << 32 | e >> 32); }))
+      return {};
+  }
   // Directed edges without their opposite are boundary edges; the hole runs the other way.
   std::map<std::pair<uint32_t, uint32_t>, int> directed;
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> third;  // edge -> far corner of its triangle
@@ -401,32 +412,45 @@ size_t split_pinched_vertices(TriangleMesh& mesh, size_t* edges_split) {
   return added;
 }
 
+namespace {
+
+// What the repairs did to one solid, "" for nothing.
+std::string repair_solid(TriangleMesh& mesh, const RepairOptions& options) {
+  std::string what;
+  if (options.collapsed)
+    if (size_t n = drop_collapsed_triangles(mesh)) what += std::to_string(n) + " collapsed triangles dropped";
+  if (options.caps)
+    if (size_t n = split_caps(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " caps removed (neighbour split at the middle corner)";
+  if (options.fins)
+    if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
+  if (options.pinches) {
+    size_t edges = 0;
+    if (size_t n = split_pinched_vertices(mesh, &edges))
+      what += (what.empty() ? "" : ", ") + std::to_string(n) + " pinched vertices split (one per fan of triangles)" +
+              (edges ? ", " + std::to_string(edges) + " non-manifold edges split (one per wedge of solid)" : std::string());
+  }
+  if (options.holes)
+    if (const HoleFills fills = fill_holes(mesh, options.max_fan_edges); fills.filled > 0)
+      what += (what.empty() ? "" : ", ") + std::to_string(fills.filled) + " holes filled" +
+              (fills.largest > options.max_fan_edges ? " (the largest of " + std::to_string(fills.largest) + " edges" +
+                                                           (fills.patched ? ", " + std::to_string(fills.patched) + " not planar, patched" : "") + ")"
+                                                     : "");
+  return what;
+}
+
+}  // namespace
+
+// Solids are repaired on all cores, each on its own; the lines are gathered in part order.
 RepairLog repair_assembly(Assembly& assembly, const RepairOptions& options) {
+  std::vector<std::pair<size_t, size_t>> solids;  // (part, solid)
+  for (size_t p = 0; p < assembly.parts.size(); ++p)
+    for (size_t s = 0; s < assembly.parts[p].solids.size(); ++s) solids.emplace_back(p, s);
+  std::vector<std::string> done(solids.size());
+  parallel_for(solids.size(), [&](size_t k) { done[k] = repair_solid(assembly.parts[solids[k].first].solids[solids[k].second], options); });
   RepairLog log;
-  for (Part& part : assembly.parts)
-    for (size_t s = 0; s < part.solids.size(); ++s) {
-      TriangleMesh& mesh = part.solids[s];
-      std::string what;
-      if (options.collapsed)
-        if (size_t n = drop_collapsed_triangles(mesh)) what += std::to_string(n) + " collapsed triangles dropped";
-      if (options.caps)
-        if (size_t n = split_caps(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " caps removed (neighbour split at the middle corner)";
-      if (options.fins)
-        if (size_t n = drop_fins(mesh)) what += (what.empty() ? "" : ", ") + std::to_string(n) + " fins dropped";
-      if (options.pinches) {
-        size_t edges = 0;
-        if (size_t n = split_pinched_vertices(mesh, &edges))
-          what += (what.empty() ? "" : ", ") + std::to_string(n) + " pinched vertices split (one per fan of triangles)" +
-                  (edges ? ", " + std::to_string(edges) + " non-manifold edges split (one per wedge of solid)" : std::string());
-      }
-      if (options.holes)
-        if (const HoleFills fills = fill_holes(mesh, options.max_fan_edges); fills.filled > 0)
-          what += (what.empty() ? "" : ", ") + std::to_string(fills.filled) + " holes filled" +
-                  (fills.largest > options.max_fan_edges ? " (the largest of " + std::to_string(fills.largest) + " edges" +
-                                                               (fills.patched ? ", " + std::to_string(fills.patched) + " not planar, patched" : "") + ")"
-                                                         : "");
-      if (!what.empty()) log.lines.push_back("part '" + part.name + "' solid " + std::to_string(s) + ": " + what);
-    }
+  for (size_t k = 0; k < solids.size(); ++k)
+    if (!done[k].empty())
+      log.lines.push_back("part '" + assembly.parts[solids[k].first].name + "' solid " + std::to_string(solids[k].second) + ": " + done[k]);
   place_geometry(assembly);
   return log;
 }

@@ -6,6 +6,46 @@
 #include <set>
 
 namespace apart {
+namespace {
+
+// The centroid of solids (tetrahedra from the origin, weighted by signed volume: the centroid of
+// (0, a, b, c) is (a + b + c) / 4), on integers over one common denominator D: the same rational
+// as summing rationals, without a gcd at every addition (the starter motor's 33,000 triangles
+// took 0.1 s that way). None where the volume is 0 or there are no solids.
+std::optional<Vec3> solid_centroid(const std::vector<TriangleMesh>& solids) {
+  mpz_class d = 1;
+  for (const TriangleMesh& m : solids)
+    for (const Vec3& v : m.vertices)
+      for (int k = 0; k < 3; ++k)
+        if (!mpz_divisible_p(d.get_mpz_t(), v[k].get_den_mpz_t())) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), v[k].get_den_mpz_t());
+  mpz_class weight = 0;  // 6 volumes x D^3
+  std::array<mpz_class, 3> moment{0, 0, 0};  // x D^4
+  std::vector<std::array<mpz_class, 3>> p;
+  for (const TriangleMesh& m : solids) {
+    p.assign(m.vertices.size(), {});
+    for (size_t i = 0; i < m.vertices.size(); ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = m.vertices[i][k].get_num() * (d / m.vertices[i][k].get_den());
+    mpz_class cx, cy, cz, v;
+    for (const auto& t : m.triangles) {
+      const auto &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
+      cx = b[1] * c[2] - b[2] * c[1], cy = b[2] * c[0] - b[0] * c[2], cz = b[0] * c[1] - b[1] * c[0];
+      v = a[0] * cx + a[1] * cy + a[2] * cz;
+      weight += v;
+      for (int k = 0; k < 3; ++k) moment[k] += v * (a[k] + b[k] + c[k]);
+    }
+  }
+  if (weight == 0) return std::nullopt;
+  const mpz_class below = 4 * weight * d;
+  Vec3 centroid;
+  for (int k = 0; k < 3; ++k) {
+    mpq_class q(moment[k], below);
+    q.canonicalize();
+    centroid[k] = Rational(q);
+  }
+  return centroid;
+}
+
+}  // namespace
 
 std::array<double, 3> reference_point(const Assembly& assembly, const Part& part, ReferencePoint kind) {
   const Rational scale = metres_per_unit(assembly.units).value_or(Rational(1, 1000));
@@ -29,16 +69,9 @@ std::array<double, 3> reference_point(const Assembly& assembly, const Part& part
     if (!first) point = Rational(1, 2) * (lo + hi);
   } else {
     // Exact centroid: sum of tetrahedra (origin, a, b, c) weighted by signed volume; 2D triangles fan.
+    if (const std::optional<Vec3> centroid = solid_centroid(part.placed_solids)) point = *centroid;
     Rational weight = 0;
     Vec3 moment{0, 0, 0};
-    for (const TriangleMesh& m : part.placed_solids)
-      for (const auto& t : m.triangles) {
-        const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-        Rational v = dot(a, cross(b, c));
-        weight += v;
-        moment = moment + v * (a + b + c);  // centroid of the tetrahedron is (a + b + c) / 4
-      }
-    if (weight != 0) point = Rational(1, 4) / weight * moment;
     if (part.placed_solids.empty()) {
       for (const Polygon2& poly : part.placed_polygons)
         for (size_t i = 0; i < poly.vertices.size(); ++i) {

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -317,6 +318,47 @@ TEST(AssemblyTargets, TheFilesTargetsAreRemovedAndTheFlagWins) {
   EXPECT_NE(input_error_of([&] { steps({}, {"a"}); }).find("cannot exclude 'a': it is a target of the assembly file"), std::string::npos);
   const std::string bad = test::write_file("bad-target.yaml", "units: mm\nparts:\n  - {name: a, box: [[0, 0, 0], [1, 1, 1]]}\ntargets: [z]\n");
   EXPECT_NE(input_error_of([&] { load_assembly(bad); }).find("bad-target.yaml:4: unknown target part 'z'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apart
+
+namespace apart {
+namespace {
+
+// The centroid as a rational sum over the tetrahedra (origin, a, b, c), term by term: what
+// reference_point computed before it summed integers over a common denominator.
+std::array<double, 3> centroid_by_rationals(const Part& part, const Rational& scale) {
+  Rational weight = 0;
+  Vec3 moment{0, 0, 0};
+  for (const TriangleMesh& m : part.placed_solids)
+    for (const auto& t : m.triangles) {
+      const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const Rational v = dot(a, cross(b, c));
+      weight += v;
+      moment = moment + v * (a + b + c);
+    }
+  const Vec3 point = Rational(1, 4) / weight * moment;
+  return {to_double(point.x * scale), to_double(point.y * scale), to_double(point.z * scale)};
+}
+
+TEST(ReferencePoint, TheCentroidIsTheRationalSumsExactly) {
+  std::mt19937 rng(29);
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  Assembly assembly = test::random_boxes(rng, 12, 10, boxes);
+  // Denominators that differ by part and by vertex (3, 7, 2^k), and a rotation's worth of mixing.
+  const Rational scales[] = {Rational(1, 3), Rational(2, 7), Rational(5, 8), Rational(11, 21)};
+  for (size_t p = 0; p < assembly.parts.size(); ++p)
+    for (TriangleMesh& m : assembly.parts[p].solids)
+      for (size_t i = 0; i < m.vertices.size(); ++i) {
+        Vec3& v = m.vertices[i];
+        v = Vec3{v.x * scales[p % 4], v.y * scales[(p + i) % 4] + v.x / 9, v.z * scales[(p + 2) % 4]};
+      }
+  place_geometry(assembly);
+  for (const Part& part : assembly.parts) {
+    const std::array<double, 3> fast = reference_point(assembly, part, ReferencePoint::centroid);
+    EXPECT_EQ(fast, centroid_by_rationals(part, Rational(1, 1000))) << part.name;
+  }
 }
 
 }  // namespace
