@@ -445,7 +445,10 @@ DirectionProjection::DirectionProjection(const ExactBoundary& boundary, const Ve
   // Each part's entry and exit faces in a tree; the part pairs that may meet from a box
   // intersection over the parts (an obstacle's entry faces against a moving part's exit faces:
   // their projections' boxes overlap and some entry face reaches up to some exit face, as the
-  // third axis: (-inf, highest entry top] against [lowest exit bottom, inf)).
+  // third axis: (-inf, highest entry top] against [lowest exit bottom, inf)). Boxes are
+  // half-open throughout: a witness needs the projections' interiors to overlap (witness_3,
+  // exact_witness_3), and bounds rounded outwards keep every such pair; projections that only
+  // touch (side-by-side cubes: 8 in 9 of a grid's pairs) are never listed.
   std::vector<FaceBoxTree> entry_trees, exit_trees;
   for (size_t part = 0; part < parts_; ++part) {
     entry_trees.emplace_back(std::move(entry_boxes[part]));
