@@ -139,15 +139,11 @@ std::vector<size_t> fan_apexes_by_shape(const TriangleMesh& mesh, const std::vec
   return order;
 }
 
-void add_fan(TriangleMesh& mesh, const std::vector<uint32_t>& loop, size_t apex) {
+std::vector<std::array<uint32_t, 3>> fan(const std::vector<uint32_t>& loop, size_t apex) {
+  std::vector<std::array<uint32_t, 3>> triangles;
   for (size_t k = 1; k + 1 < loop.size(); ++k)
-    mesh.triangles.push_back({loop[apex], loop[(apex + k) % loop.size()], loop[(apex + k + 1) % loop.size()]});
-}
-
-TriangleMesh mesh_closed_copy(const TriangleMesh& mesh, const std::vector<uint32_t>& loop, size_t apex) {
-  TriangleMesh copy = mesh;
-  add_fan(copy, loop, apex);
-  return copy;
+    triangles.push_back({loop[apex], loop[(apex + k) % loop.size()], loop[(apex + k + 1) % loop.size()]});
+  return triangles;
 }
 
 }  // namespace
@@ -256,35 +252,36 @@ HoleFills fill_holes(TriangleMesh& mesh, size_t max_fan_edges) {
     }
     if (!closed || loop.size() < 3) continue;
     for (uint32_t v : loop) used[v] = true;
+    std::vector<std::array<uint32_t, 3>> fill;
+    bool patched = false;
     if (loop.size() <= max_fan_edges) {
       // A sliver hole has nearly collinear sides, and some fans fold into the neighbouring faces:
       // take the best-shaped fan that adds the fewest self-intersections (decided exactly).
       size_t chosen = 0, fewest = SIZE_MAX;
       for (size_t apex : fan_apexes_by_shape(mesh, loop)) {
-        size_t crossings = internal::self_intersections(mesh_closed_copy(mesh, loop, apex)).pairs;
+        size_t crossings = added_crossings(mesh, fan(loop, apex));
         if (crossings < fewest) chosen = apex, fewest = crossings;
         if (crossings == 0) break;
       }
-      add_fan(mesh, loop, chosen);
-      ++fills.filled, fills.largest = std::max(fills.largest, loop.size());
-      continue;
-    }
-    // Larger: a face the tessellation lost. In one plane it is that face, triangulated exactly;
-    // else a patch of least area and bending. Either is kept only where it cuts nothing.
-    std::vector<std::array<uint32_t, 3>> fill;
-    const std::optional<Vec3> normal = planar_normal(mesh, loop);
-    if (normal) {
-      if (auto planar = planar_fill(mesh, loop, *normal)) fill = std::move(*planar);
-    } else if (loop.size() <= max_patch_edges) {
-      fill = curved_patch(mesh, loop, third);
-    }
-    if (fill.empty() || added_crossings(mesh, fill) > 0) {
-      ++fills.left_open;
-      continue;
+      fill = fan(loop, chosen);
+    } else {
+      // Larger: a face the tessellation lost. In one plane it is that face, triangulated exactly;
+      // else a patch of least area and bending. Either is kept only where it cuts nothing.
+      const std::optional<Vec3> normal = planar_normal(mesh, loop);
+      if (normal) {
+        if (auto planar = planar_fill(mesh, loop, *normal)) fill = std::move(*planar);
+      } else if (loop.size() <= max_patch_edges) {
+        fill = curved_patch(mesh, loop, third);
+        patched = true;
+      }
+      if (fill.empty() || added_crossings(mesh, fill) > 0) {
+        ++fills.left_open;
+        continue;
+      }
     }
     mesh.triangles.insert(mesh.triangles.end(), fill.begin(), fill.end());
     ++fills.filled, fills.largest = std::max(fills.largest, loop.size());
-    fills.patched += !normal;
+    fills.patched += patched;
   }
   return fills;
 }
