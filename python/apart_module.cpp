@@ -100,10 +100,11 @@ struct FittedInput {
   PlanProvenance how;  // what a plan made on this input records (reports/plan_document.h)
   PipelineOptions options;
 };
-FittedInput fit_input(const std::string& path, const py::kwargs& kwargs, const Reporter& report) {
+FittedInput fit_input(const std::string& path, const py::kwargs& kwargs, const Reporter& report, bool keeps_connected = true) {
   FittedInput out;
   const bool strict = kwargs.contains("strict") && kwargs["strict"].cast<bool>();
-  if (!strict) out.defaults = bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true);
+  if (!strict)
+    out.defaults = bare_step_defaults(path, [&](const std::string& key) { return kwargs.contains(key); }, true, keeps_connected);
   PipelineOptions fitted;
   apply_input_defaults(fitted, out.defaults);
   out.how.path = path;
@@ -216,6 +217,7 @@ struct PyProblem {
 struct PyResult {
   PyProblem on;
   SolveResult result;
+  std::vector<BenchPlan> benches;  // plan(): its subassemblies planned apart (pipeline/bench_plans.h)
 };
 
 }  // namespace
@@ -461,7 +463,7 @@ PYBIND11_MODULE(apart, m) {
       .def_property_readonly("stats", [](const PyResult& r) { return to_python(stats_json(r.result.stats)); })
       .def("json", [](const PyResult& r) {
         const PlannedInput on{r.on.source, r.on.assembly.get(), r.on.problem.get(), r.on.table.get()};
-        return to_python(plan_document_json(on, r.result, r.on.how));
+        return to_python(plan_document_json(on, r.result, r.on.how, r.benches));
       }, "the plan as `apart plan --json` prints it, with how it was made (the input and its options, for apart explode)");
 
   m.def("solve", [](const PyProblem& p, const std::string& solver, const std::map<std::string, std::string>& params, double seconds,
@@ -497,7 +499,11 @@ PYBIND11_MODULE(apart, m) {
   m.def("plan", [](const std::string& path, const std::string& solver, const std::map<std::string, std::string>& params,
                    const std::optional<double>& seconds, size_t nodes, unsigned seed, const py::object& on_message, const py::kwargs& kwargs) {
     Reporter report = python_reporter(on_message);
-    FittedInput in = fit_input(path, kwargs, report);
+    const auto& registry = solver_registry();  // an unknown solver is refused below
+    const bool keeps_connected = std::none_of(registry.begin(), registry.end(), [&](const SolverInfo& s) {
+      return s.name == solver && !s.capabilities.connected;
+    });
+    FittedInput in = fit_input(path, kwargs, report, keeps_connected);
     const bool bare = !in.defaults.empty();
     try {
       const SolverInfo& info = find_solver(solver);
@@ -522,12 +528,14 @@ PYBIND11_MODULE(apart, m) {
       FallbacksTaken taken;
       LoadedProblem loaded;
       SolveResult result;
+      std::vector<BenchPlan> benches;
       {
         py::gil_scoped_release release;
         loaded = load_problem(in.options, "", report);
-        result = solve_with_fallbacks(loaded, in.options, [&](const Problem& p) { return solve_and_validate(info, checked, p, options); },
-                                      allowed, taken, report);
+        auto solve = [&](const Problem& p) { return solve_and_validate(info, checked, p, options); };
+        result = solve_with_fallbacks(loaded, in.options, solve, allowed, taken, report);
         certify_solution(loaded, result);
+        if (result.plan) benches = plan_benches(loaded, *result.plan, solve, report);
       }
       PlanProvenance& how = in.how;
       how.given.push_back({"solver", {solver}});
@@ -540,11 +548,12 @@ PYBIND11_MODULE(apart, m) {
       how.subassembly_fallback = taken.subassemblies;
       how.overlap_fallback = taken.passing;
       how.cells_fallback = taken.cells;
+      how.connected_fallback = taken.unconnected;
       how.solver = solver;
       const bool meshes = loaded.engine == Engine::meshes;
       auto assembly = loaded.assembly ? std::make_shared<const Assembly>(std::move(*loaded.assembly)) : nullptr;
       PyProblem on{loaded.table, std::make_shared<Problem>(std::move(*loaded.problem)), assembly, meshes, loaded.source, how};
-      return PyResult{on, std::move(result)};
+      return PyResult{on, std::move(result), std::move(benches)};
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }

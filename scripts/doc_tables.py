@@ -270,8 +270,12 @@ def bare_step(data, suffix="", files=BARE_STEP_FILES):
         b = run(data, p, f"bare_step/{case}{suffix}")
         steps = int(b["steps"])
         taken = [name for name, k in [("units planned as one part", "units"), ("subassembly steps", "subassemblies"),
-                                      ("parts passing through", "passing"), ("continuous cells", "fallback_cells")] if b.get(k)]
-        rows.append([label, count_text(b["parts"]), f"{steps} steps" if steps >= 0 else "no plan", yes_no(b["proven"]),
+                                      ("parts passing through", "passing"), ("continuous cells", "fallback_cells"),
+                                      ("connected states dropped", "unconnected")] if b.get(k)]
+        plan = f"{steps} steps" if steps >= 0 else "no plan"
+        if b.get("bench_steps"):  # older runs have no bench counters
+            plan += f" + {int(b['bench_steps'])} on the bench"
+        rows.append([label, count_text(b["parts"]), plan, yes_no(b["proven"]),
                      f"{b['cost']:.4g}" if steps >= 0 else "", count_text(b["cells"]), ", ".join(taken) or "none",
                      time_text(b["table_s"]), time_text(wall(b))])
     return table(["file", "parts planned", "plan", "proven optimal", "cost", "directions (cells)",

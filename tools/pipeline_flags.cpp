@@ -68,10 +68,11 @@ PipelineOptions PipelineFlags::options(PipelineOptions o) const {
 }
 
 PipelineOptions PipelineFlags::options_with_input_defaults(bool strict, bool planning, const Reporter& report,
-                                                          std::vector<InputDefault>* taken) const {
+                                                          std::vector<InputDefault>* taken, bool keeps_connected) const {
   PipelineOptions defaults;
   const std::vector<InputDefault> fitted =
-      strict ? std::vector<InputDefault>{} : bare_step_defaults(path_, [&](const std::string& key) { return given(key); }, planning);
+      strict ? std::vector<InputDefault>{}
+             : bare_step_defaults(path_, [&](const std::string& key) { return given(key); }, planning, keeps_connected);
   apply_input_defaults(defaults, fitted);
   if (!fitted.empty()) report.message("defaults", describe_input_defaults(fitted));
   if (taken) *taken = fitted;

@@ -30,9 +30,10 @@ class PipelineFlags {
   // the flag for a bad value.
   PipelineOptions options(PipelineOptions defaults = {}) const;
   // The same over the defaults that fit a bare STEP input (pipeline/input_defaults.h), said in one
-  // message, unless `strict`; `taken` gets them (for the plan JSON).
+  // message, unless `strict`; `taken` gets them (for the plan JSON). `keeps_connected`: the
+  // planning solver keeps states connected.
   PipelineOptions options_with_input_defaults(bool strict, bool planning, const Reporter& report,
-                                              std::vector<InputDefault>* taken = nullptr) const;
+                                              std::vector<InputDefault>* taken = nullptr, bool keeps_connected = true) const;
   // The options the user gave, by config key, in schema order, values as written (a shorthand
   // such as --axes as its key and value): what a plan records of how it was made.
   std::vector<std::pair<std::string, std::vector<std::string>>> given_values() const;

@@ -53,7 +53,11 @@ std::map<std::string, std::string> parse_params(const std::vector<std::string>& 
 int run(const Options& o) {
   const Reporter report = terminal_reporter();
   std::vector<InputDefault> defaults;
-  const PipelineOptions pipeline = o.flags.options_with_input_defaults(o.strict, true, report, &defaults);
+  // An unknown solver is refused below, once the input is named.
+  const bool keeps_connected = std::none_of(solver_registry().begin(), solver_registry().end(), [&](const SolverInfo& s) {
+    return s.name == o.solver && !s.capabilities.connected;
+  });
+  const PipelineOptions pipeline = o.flags.options_with_input_defaults(o.strict, true, report, &defaults, keeps_connected);
   const std::string& path = pipeline.input.path;
   // The solver, its parameters and what it can do are checked before any geometry is loaded.
   const SolverInfo* info = nullptr;
@@ -116,9 +120,11 @@ int run(const Options& o) {
     return std::any_of(given.begin(), given.end(), [&](const auto& g) { return g.first == key; });
   });
   FallbacksTaken taken;
-  const SolveResult result = solve_with_fallbacks(
-      loaded, pipeline, [&](const Problem& p) { return solve_and_validate(*info, params, p, options); }, allowed, taken, report);
+  auto solve = [&](const Problem& p) { return solve_and_validate(*info, params, p, options); };
+  const SolveResult result = solve_with_fallbacks(loaded, pipeline, solve, allowed, taken, report);
   certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
+  // A complete disassembly separates every part: each subassembly a step takes out is planned apart.
+  const std::vector<BenchPlan> benches = result.plan ? plan_benches(loaded, *result.plan, solve, report) : std::vector<BenchPlan>{};
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
     errno = 0;
     dot.close();
@@ -136,10 +142,11 @@ int run(const Options& o) {
   how.subassembly_fallback = taken.subassemblies;
   how.overlap_fallback = taken.passing;
   how.cells_fallback = taken.cells;
+  how.connected_fallback = taken.unconnected;
   how.solver = o.solver;
   how.note = selective_note;
-  if (o.json) print_json_document(plan_document_json(planned_input(loaded), result, how));
-  else print_plan_document(std::cout, planned_input(loaded), result, how);
+  if (o.json) print_json_document(plan_document_json(planned_input(loaded), result, how, benches));
+  else print_plan_document(std::cout, planned_input(loaded), result, how, benches);
   if (!dot_path.empty()) {
     // --svg asked for a picture: not drawn is an error (exit 2) with Graphviz's reason, the DOT kept.
     const std::string why = o.svg.empty() ? "" : render_svg(dot_path, o.svg);
@@ -159,7 +166,7 @@ void add_plan_command(CLI::App& app) {
   command->add_option("--solver", o->solver, "solver: " + solvers)->capture_default_str();
   command->add_option("--param", o->params, "solver parameter name=value (repeatable; see apart solvers)");
   o->time_limit_option = command->add_option("--time-limit", o->seconds,
-                                             "seconds; the best plan so far is returned, marked not proven (a bare STEP input: 60 "
+                                             "seconds; the best plan so far is returned, marked not proven (a bare STEP input: 15 "
                                              "unless given; 0: none)");
   command->add_option("--node-limit", o->nodes, "nodes expanded at most");
   // Which solvers an option applies to, from the registry; given to another solver, it is refused.

@@ -4,6 +4,7 @@
 //
 //   build/experiments/benchmarks/realcad_benchmark [--benchmark_filter=MG17]
 #include "geometry/check_assembly.h"
+#include "pipeline/bench_plans.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/plan_fallbacks.h"
 #include "pipeline/option_schema.h"
@@ -12,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -98,8 +100,22 @@ void bare_step(benchmark::State& state, const std::string& file, bool cells) {
     solve.budget.seconds = kBareStepSeconds;
     const size_t units = loaded.assembly->overlap_units.size();
     FallbacksTaken taken;  // as apart plan takes them
-    const SolveResult r = solve_with_fallbacks(loaded, o, [&](const Problem& p) { return solve_and_validate("bnb", params, p, solve); }, {}, taken);
+    auto solver = [&](const Problem& p) { return solve_and_validate("bnb", params, p, solve); };
+    const SolveResult r = solve_with_fallbacks(loaded, o, solver, {}, taken);
     certify_solution(loaded, r);
+    // The subassemblies a step takes out whole, planned apart as `apart plan` plans them.
+    size_t bench_steps = 0;
+    bool bench_proven = true;
+    const std::function<void(const std::vector<BenchPlan>&)> count = [&](const std::vector<BenchPlan>& benches) {
+      for (const BenchPlan& b : benches) {
+        bench_steps += b.result.plan ? b.result.plan->steps.size() : 0;
+        bench_proven = bench_proven && b.result.stats.proven_optimal;
+        count(b.benches);
+      }
+    };
+    if (r.plan) count(plan_benches(loaded, *r.plan, solver));
+    state.counters["bench_steps"] = static_cast<double>(bench_steps);
+    state.counters["unconnected"] = taken.unconnected ? 1 : 0;
     state.counters["passing"] = taken.passing ? 1 : 0;
     state.counters["subassemblies"] = taken.subassemblies ? 1 : 0;
     state.counters["fallback_cells"] = taken.cells ? 1 : 0;
@@ -107,7 +123,7 @@ void bare_step(benchmark::State& state, const std::string& file, bool cells) {
     state.counters["steps"] = r.plan ? static_cast<double>(r.plan->steps.size()) : -1;
     state.counters["cost"] = r.plan ? r.plan->cost : -1;
     state.counters["cells"] = static_cast<double>(loaded.table->cell_count());
-    state.counters["proven"] = r.stats.proven_optimal ? 1 : 0;
+    state.counters["proven"] = r.stats.proven_optimal && bench_proven ? 1 : 0;
     state.counters["units"] = static_cast<double>(units);
     state.counters["table_s"] = loaded.table_seconds;
   }

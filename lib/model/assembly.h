@@ -102,6 +102,7 @@ struct Assembly {
   // Parts that touched or overlapped before the clearance separated them, by name (recorded only
   // when asked: connected states count them as in contact).
   std::vector<std::pair<std::string, std::string>> touching_before_clearance;
+  std::optional<Rational> contact_gap;  // the contact gap applied (connected states), if any
   // STEP input: each subassembly instance of the product tree ("Product-N") and the parts it
   // holds, for people (apart inspect) and for keeping one together (step/step_import.h).
   struct Subassembly {

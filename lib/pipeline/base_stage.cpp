@@ -21,18 +21,30 @@ void name_units_in(const Assembly& assembly, ProblemOptions& options, const Repo
   }
 }
 
+Rational six_volume(const Part& p) {
+  Rational six = 0;
+  for (const TriangleMesh& solid : p.placed_solids) six += six_signed_volume(solid);
+  for (const Polygon2& polygon : p.placed_polygons) six += 3 * twice_signed_area(polygon);  // six times the area
+  return six;
+}
+
+const Part* largest_part(const Assembly& assembly, const std::function<bool(const Part&)>& among) {
+  const Part* largest = nullptr;
+  Rational most = -1;
+  for (const Part& p : assembly.parts) {
+    if (!among(p)) continue;
+    const Rational six = six_volume(p);
+    if (six > most || (six == most && largest && p.name < largest->name)) most = six, largest = &p;
+  }
+  return largest;
+}
+
 void choose_base(const Assembly& assembly, ProblemOptions& options, const Reporter& report) {
   if (!options.fixed.empty() || !options.targets.empty() || !assembly.targets.empty() || assembly.parts.size() < 2) return;
   for (const Part& p : assembly.parts)
     if (p.fixed) return;
-  const Part* largest = nullptr;
-  Rational most = -1;
-  for (const Part& p : assembly.parts) {
-    Rational six_volume = 0;
-    for (const TriangleMesh& solid : p.placed_solids) six_volume += six_signed_volume(solid);
-    for (const Polygon2& polygon : p.placed_polygons) six_volume += 3 * twice_signed_area(polygon);  // six times the area
-    if (six_volume > most || (six_volume == most && largest && p.name < largest->name)) most = six_volume, largest = &p;
-  }
+  const Part* largest = largest_part(assembly, [](const Part&) { return true; });
+  const Rational most = six_volume(*largest);
   char volume[48];
   std::snprintf(volume, sizeof volume, "%.6g", to_double(most / 6));
   const std::string why = "'" + largest->name + "', the largest part (" + volume + " " + assembly.units +

@@ -6,6 +6,8 @@
 #include "model/assembly.h"
 #include "planning/problem_options.h"
 
+#include <functional>
+
 namespace apart {
 
 // Fixed parts, targets and fasteners named by a part that went into a unit (pipeline/
@@ -16,5 +18,10 @@ void name_units_in(const Assembly& assembly, ProblemOptions& options, const Repo
 // in place with auto_base and named either way, so a plan never leaves the user guessing which
 // part stands at the end. Selective plans need none (their targets are what goes).
 void choose_base(const Assembly& assembly, ProblemOptions& options, const Reporter& report);
+
+// Six times a part's volume (area in 2D), exact.
+Rational six_volume(const Part& part);
+// The part of the largest volume among those `among` accepts (ties: the first by name); null if none.
+const Part* largest_part(const Assembly& assembly, const std::function<bool(const Part&)>& among);
 
 }  // namespace apart

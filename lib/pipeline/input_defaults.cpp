@@ -19,7 +19,7 @@ const std::vector<std::string>& bare_step_default_keys() {
 }
 
 std::vector<InputDefault> bare_step_defaults(const std::string& path, const std::function<bool(const std::string&)>& given,
-                                             bool planning) {
+                                             bool planning, bool keeps_connected) {
   const size_t dot = path.rfind('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -36,6 +36,11 @@ std::vector<InputDefault> bare_step_defaults(const std::string& path, const std:
   // Not one of the keys that take charge of the rest: `inserts` given is just itself.
   if (!given("inserts")) out.push_back({"inserts", {"stay"}, "inserts left in the part they are seated in"});
   if (planning) out.insert(out.begin() + 1, {"base", {"auto"}, "the largest part kept as the base"});
+  // Nor these: a mechanic's part does not stay in the air, and a gap stated is just itself.
+  if (planning && keeps_connected && !given("connected"))
+    out.push_back({"connected", {"1"}, "connected states (no step leaves parts floating; where none keeps them, planned again without)"});
+  if (planning && keeps_connected && !given("contact_gap"))
+    out.push_back({"contact_gap", {}, "parts within the tessellation's chord error of each other touching"});
   return out;
 }
 
@@ -43,6 +48,10 @@ void apply_input_defaults(PipelineOptions& options, const std::vector<InputDefau
   for (const InputDefault& d : defaults) {
     if (d.key == "clearance") {
       options.input.clearance_from_chord_error = true;
+      continue;
+    }
+    if (d.key == "contact_gap") {
+      options.input.contact_gap_from_chord_error = true;
       continue;
     }
     find_option_by_key(d.key)->apply(options, d.values, "the defaults for a STEP input");
@@ -74,9 +83,18 @@ Rational clearance_for_chord_error(double chord_error) {
 }
 
 bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result) {
-  if (result.plan || !result.stats.proven_optimal || problem.subassemblies() || problem.connected_required()) return false;
-  if (!why_not(problem).together) return false;
+  if (result.plan || !result.stats.proven_optimal || problem.subassemblies()) return false;
+  // Stuck parts that leave together, or (connected states) every part free once but some group
+  // always left floating: it may leave with what holds it (the ADXL mount hangs on its plate).
+  const bool floating = problem.connected_required() && !problem.never_removable();
+  if (!floating && !why_not(problem).together) return false;
   problem.allow_subassemblies(true);
+  return true;
+}
+
+bool drop_connected_after_proof(Problem& problem, const SolveResult& result) {
+  if (result.plan || !result.stats.proven_optimal || !problem.connected_required()) return false;
+  problem.drop_connected();
   return true;
 }
 

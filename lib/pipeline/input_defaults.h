@@ -4,7 +4,8 @@
 // the options below given, plan and ndbg take: joints inferred (geometry/joints.h), the largest
 // part kept as the base (plan), every repair, a clearance of half the tessellation's largest
 // chord error, and the CAD directions with the cube's (DirectionSet::cad_and_cube: continuous
-// cells do not finish on tessellated CAD yet). Giving any of them takes charge of them all (an
+// cells do not finish on tessellated CAD yet); for plan, with a solver that keeps them, connected
+// states with parts within the chord error touching. Giving any of the first five takes charge of them all (an
 // explicit command line means what it says, as scripts and the paper's figures rely on);
 // --strict turns them off. Configs never get them: their settings are their own.
 #pragma once
@@ -27,9 +28,11 @@ struct InputDefault {
 };
 
 // The defaults for `path`, none when it is no STEP file or `given` says an option of the set was
-// given. `planning`: the command plans (the base is a planning option).
+// given. `planning`: the command plans (the base and connected states are planning options);
+// `keeps_connected`: its solver keeps states connected (a solver that plans by its own rules,
+// the genetic algorithm or wave propagation, gets no connected states).
 std::vector<InputDefault> bare_step_defaults(const std::string& path, const std::function<bool(const std::string&)>& given,
-                                             bool planning);
+                                             bool planning, bool keeps_connected = true);
 
 // The config keys of the set: giving any of them turns the defaults off.
 const std::vector<std::string>& bare_step_default_keys();
@@ -55,8 +58,16 @@ std::vector<std::string> bare_step_solver_params(const std::string& solver);
 // After a bare STEP input's search proved that no plan of single parts exists: whether a group of
 // the parts left stuck leaves in one piece, and then subassembly steps are allowed on `problem`
 // (plan again: the Bambu hotend's heater block, nozzle and thermistor leave its heatsink only
-// together, as a mechanic takes the hot end out whole). False, and nothing changed, otherwise.
+// together, as a mechanic takes the hot end out whole). With connected states, also where each
+// part could leave but some step always leaves a group floating: the group may leave with what
+// holds it (the ADXL mount, which hangs on the strain-relief plate, leaves with its board). False,
+// and nothing changed, otherwise.
 bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result);
+
+// After a bare STEP input's search proved that no plan keeps every state connected (with every
+// other fallback tried): connected states are dropped from `problem`, to plan again (a step may
+// then leave parts floating: a mechanic holds them). False, and nothing changed, otherwise.
+bool drop_connected_after_proof(Problem& problem, const SolveResult& result);
 
 // After a bare STEP input's search proved that no plan exists with the units of unexplained
 // overlaps: `loaded` becomes its passing reading (pipeline.h, passing_problem: each such pair read

@@ -45,6 +45,11 @@ struct InputOptions {
   // STEP input without a clearance: half the tessellation's largest chord error (Assembly::
   // chord_error), rounded up to two significant digits. The default for a bare STEP input.
   bool clearance_from_chord_error = false;
+  // Connected states on a STEP input without a contact gap: parts within the tessellation's chord
+  // error of each other count as in contact (a modelled gap of 0.006 mm between a board and its
+  // standoff is none to a mechanic), taken after the clearance as twice the chord error (four
+  // times the clearance: each face moved by up to half of it). The default for a bare STEP input.
+  bool contact_gap_from_chord_error = false;
   // Parts that still interpenetrate after the joints and the clearance, with no joint to explain
   // it, are planned as one unit each (pipeline/overlap_units.h) instead of refused. The default
   // for a bare STEP input.

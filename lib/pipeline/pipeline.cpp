@@ -188,11 +188,17 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
     }
     for (const std::string& line : applied.reduced) report.message("clearance", line);
   }
-  if (options.contact_gap) {  // after the clearance: the gap is measured on the solids planned with
+  std::optional<Rational> contact_gap = options.contact_gap;
+  if (!contact_gap && options.contact_gap_from_chord_error && options.contacts_before_clearance && clearance && assembly.dimension == 3) {
+    contact_gap = 4 * *clearance;
+    report.message("defaults", "contact gap " + format_rational(*contact_gap) + " mm: parts within the tessellation's chord error of "
+                               "each other count as touching (twice it after the clearance)");
+  }
+  if (contact_gap) {  // after the clearance: the gap is measured on the solids planned with
     if (assembly.dimension != 3) throw_input_error(options.path, 0, "a contact gap is measured between 3D solids; this assembly is 2D");
     StageTimer timer(report, "contacts");
     size_t added = 0;
-    const auto within = parts_within(assembly, *options.contact_gap);
+    const auto within = parts_within(assembly, *contact_gap);
     for (const auto& [p, q] : within) {
       const std::pair<std::string, std::string> names{assembly.parts[p].name, assembly.parts[q].name};
       if (std::find(assembly.touching_before_clearance.begin(), assembly.touching_before_clearance.end(), names) !=
@@ -201,8 +207,9 @@ Assembly load_input(const InputOptions& options, const Reporter& report) {
       assembly.touching_before_clearance.push_back(names);
       ++added;
     }
+    assembly.contact_gap = contact_gap;
     report.message("contacts", std::to_string(within.size()) + " part pairs within the contact gap " +
-                                   format_rational(*options.contact_gap) + " count as in contact" +
+                                   format_rational(*contact_gap) + " count as in contact" +
                                    (clearance ? " (" + std::to_string(added) + " beyond those that touched before the clearance)" : ""));
   }
   if (options.inserts_stay) {  // after the clearance (the insert's own overlaps were classified), before the units

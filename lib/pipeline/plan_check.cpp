@@ -68,7 +68,7 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
   }
 }
 
-Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine) {
+Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine, const Mask* start) {
   Certificate out;
   const BlockingTable& table = problem.table();
   if (from_mesh_engine || plan.steps.empty() || !certifiable(assembly, table)) return out;
@@ -79,6 +79,10 @@ Certificate certify_plan(const Assembly& assembly, const Problem& problem, const
     if (std::find(directions.begin(), directions.end(), step.direction) == directions.end()) directions.push_back(step.direction);
   const BlockingTable mesh = build_mesh_table(assembly, directions);
   PartSet remaining = all_parts(table.part_count());
+  if (start) {
+    remaining = PartSet(table.part_count());
+    for (size_t p : parts_of(*start)) remaining.set(p);
+  }
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& step = plan.steps[k];
     PartSet moving(table.part_count());

@@ -26,7 +26,9 @@ void check_plan_file(const Assembly& assembly, const PlanFile& plan, const std::
 // continuous cells, or a direction set); the mesh engine's own tables are not checked against
 // themselves (`from_mesh_engine`), nor tables without geometry or with two-step moves (their
 // first move is no translation along the step's direction). Throws CertificationError naming
-// the step.
-Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine);
+// the step. `start`: the parts present before the first step (none: every part; a bench plan's
+// subassembly, pipeline/bench_plans.h).
+Certificate certify_plan(const Assembly& assembly, const Problem& problem, const Plan& plan, bool from_mesh_engine,
+                         const Mask* start = nullptr);
 
 }  // namespace apart

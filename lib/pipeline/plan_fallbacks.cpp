@@ -3,7 +3,7 @@
 namespace apart {
 
 FallbackPermissions fallbacks_allowed(bool bare, bool solver_plans_subassemblies, const std::function<bool(const std::string&)>& given) {
-  return {bare && !given("subassemblies") && solver_plans_subassemblies, bare && !given("overlaps"), bare};
+  return {bare && !given("subassemblies") && solver_plans_subassemblies, bare && !given("overlaps"), bare, bare && !given("connected")};
 }
 
 std::vector<std::string> add_default_solver_params(bool bare, const std::string& solver, std::map<std::string, std::string>& params) {
@@ -18,9 +18,12 @@ SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& o
                                  const FallbackPermissions& allowed, FallbacksTaken& taken, const Reporter& report, double cell_seconds) {
   SolveResult result = solve(*loaded.problem);
   auto with_subassemblies = [&] {
+    const bool connected = loaded.problem->connected_required();
     if (!allowed.subassemblies || !allow_subassemblies_after_proof(*loaded.problem, result)) return false;
-    report.message("defaults", "no plan removes one part at a time (proven): planned again with subassembly steps (a group that leaves "
-                               "in one piece is one step, as `subassemblies`; `subassemblies: false` keeps single parts)");
+    report.message("defaults", std::string(connected ? "no plan removes one part at a time and keeps every state connected (proven)"
+                                                     : "no plan removes one part at a time (proven)") +
+                                   ": planned again with subassembly steps (a group that leaves in one piece is one step, as "
+                                   "`subassemblies`; `subassemblies: false` keeps single parts)");
     result = solve(*loaded.problem);
     return true;
   };
@@ -41,6 +44,15 @@ SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& o
       result = solve(*loaded.problem);
       taken.subassemblies = with_subassemblies() || taken.subassemblies;
     }
+  }
+  // Last: a plan that leaves parts floating is still one a mechanic can follow, holding them.
+  if (allowed.unconnected && !result.plan && result.stats.proven_optimal && loaded.problem->connected_required()) {
+    certify_solution(loaded, result);
+    taken.unconnected = drop_connected_after_proof(*loaded.problem, result);
+    report.message("defaults", "no plan keeps every state connected (proven): planned again without connected states (a step may "
+                               "leave parts floating, to be held; as `connected: false`)");
+    result = solve(*loaded.problem);
+    taken.subassemblies = with_subassemblies() || taken.subassemblies;
   }
   return result;
 }

@@ -5,7 +5,8 @@
 // - the passing reading, where the units of unexplained overlaps leave no plan (the bowden
 //   module's cable cover, drawn into both plates);
 // - continuous direction cells, where the finite directions leave no plan along them (the
-//   slanted key leaves between them), within a budget.
+//   slanted key leaves between them), within a budget;
+// - without connected states, where none of the above keeps every state connected.
 // One sequence for `apart plan` and the benchmarks, so that both plan alike.
 #pragma once
 
@@ -24,7 +25,7 @@ namespace apart {
 // Which fallbacks the caller leaves to the defaults: an option given for one takes charge of it
 // (`subassemblies`, `overlaps`, a direction set), and a solver without subassembly steps has none.
 struct FallbackPermissions {
-  bool subassemblies = true, passing = true, cells = true;
+  bool subassemblies = true, passing = true, cells = true, unconnected = true;
 };
 
 // The permissions of a bare input (one that took defaults: `bare`): each fallback unless an option
@@ -38,7 +39,7 @@ std::vector<std::string> add_default_solver_params(bool bare, const std::string&
 
 // The fallbacks taken, for the plan's record (input.defaults).
 struct FallbacksTaken {
-  bool subassemblies = false, passing = false, cells = false;
+  bool subassemblies = false, passing = false, cells = false, unconnected = false;
 };
 
 // `solve` on `loaded`'s problem, then the fallbacks above in that order where allowed and where

@@ -1,5 +1,5 @@
 # The planning stage: problems on the blocking table, solvers behind one interface. No geometry.
-add_library(apart_planning STATIC why_not.cpp json_values.cpp plan_file.cpp problem.cpp blocker_rows.cpp free_parts.cpp cheapest_free.cpp problem_options.cpp precedence_problem.cpp plan_report.cpp plan.cpp lower_bounds.cpp tool_change_bound.cpp search_tree.cpp solver.cpp
+add_library(apart_planning STATIC why_not.cpp floating_why_not.cpp bench_problem.cpp json_values.cpp plan_file.cpp problem.cpp blocker_rows.cpp free_parts.cpp cheapest_free.cpp problem_options.cpp precedence_problem.cpp plan_report.cpp plan.cpp lower_bounds.cpp tool_change_bound.cpp search_tree.cpp solver.cpp
   exact_solver.cpp bnb_solver.cpp greedy_solver.cpp beam_solver.cpp
   wave_propagation.cpp fastener_insertion.cpp wave_solvers.cpp
   edge_cut_decoder.cpp genetic_solver.cpp interchangeable.cpp)

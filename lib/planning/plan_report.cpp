@@ -1,6 +1,7 @@
 #include "planning/plan_report.h"
 
 #include "planning/json_values.h"
+#include "planning/floating_why_not.h"
 #include "planning/why_not.h"
 
 #include <iomanip>
@@ -47,6 +48,8 @@ nlohmann::json plan_json(const Problem& problem, const SolveResult& result) {
       if (never.has(p)) stuck.push_back(problem.part_names()[p]);
     out["never_removable"] = stuck;
     if (never) out["why_not"] = why_not_json(problem, why_not(problem));
+    else if (problem.connected_required() && result.stats.proven_optimal)
+      if (auto end = floating_dead_end(problem)) out["why_not_connected"] = floating_dead_end_json(problem, *end);
     return out;
   }
   const Plan& plan = *result.plan;
@@ -80,6 +83,8 @@ void print_plan(std::ostream& out, const Problem& problem, const SolveResult& re
       for (const std::string& line : why_not_lines(problem, why_not(problem))) out << "  " << line << "\n";
     } else if (problem.connected_required() && st.proven_optimal) {
       out << "no plan keeps every state connected (each part could leave, but some step always leaves parts floating)\n";
+      if (auto end = floating_dead_end(problem))
+        for (const std::string& line : floating_dead_end_lines(problem, *end)) out << "  " << line << "\n";
     } else
       out << (st.proven_optimal ? "no plan found\n" : std::string("no plan found within the budget (") + stop_reason_name(st.stopped_by) + ")\n");
   } else {

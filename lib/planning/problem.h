@@ -113,6 +113,7 @@ class Problem {
   // plate goes, and without a base the product stays in one piece (groups already apart in the
   // assembly are not joined, only never split). choices() keeps to it; validate_plan checks it.
   void require_connected(std::vector<Mask> neighbours);
+  void drop_connected() { neighbours_.clear(); }
   bool connected_required() const { return !neighbours_.empty(); }
   const std::vector<Mask>& neighbours() const { return neighbours_; }
   size_t floating_groups(const Mask& remaining) const;

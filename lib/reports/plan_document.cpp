@@ -6,11 +6,44 @@
 #include "reports/report_json.h"
 
 #include <cstdio>
+#include <sstream>
 #include <filesystem>
 
 namespace apart {
+namespace {
 
-nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& result, const PlanProvenance& how) {
+nlohmann::json benches_json(const Problem& whole, const std::vector<BenchPlan>& benches) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const BenchPlan& b : benches) {
+    nlohmann::json entry = plan_json(*b.bench.problem, b.result);
+    entry.erase("schema");
+    nlohmann::json parts = nlohmann::json::array();
+    for (size_t q : parts_of(b.group)) parts.push_back(whole.part_names()[q]);
+    entry["after_step"] = b.after_step + 1;
+    entry["parts"] = parts;
+    entry["held"] = whole.part_names()[b.held];
+    if (!b.benches.empty()) entry["bench"] = benches_json(whole, b.benches);
+    out.push_back(entry);
+  }
+  return out;
+}
+
+void print_benches(std::ostream& out, const Problem& whole, const std::vector<BenchPlan>& benches, const std::string& indent) {
+  for (const BenchPlan& b : benches) {
+    out << "\n" << indent << "on the bench: the " << b.group.count() << " parts step " << b.after_step + 1 << " took out together, '"
+        << whole.part_names()[b.held] << "' held:\n";
+    std::ostringstream plan;
+    print_plan(plan, *b.bench.problem, b.result);
+    std::istringstream lines(plan.str());
+    for (std::string line; std::getline(lines, line);) out << indent << "  " << line << "\n";
+    print_benches(out, whole, b.benches, indent + "  ");
+  }
+}
+
+}  // namespace
+
+nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& result, const PlanProvenance& how,
+                                  const std::vector<BenchPlan>& benches) {
   const Problem& problem = *on.problem;
   nlohmann::json out = plan_json(problem, result);
   out["file"] = on.source;
@@ -25,16 +58,19 @@ nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& res
   input["options"] = given;
   if (!how.defaults.empty()) {
     nlohmann::json taken = nlohmann::json::object();
-    for (const InputDefault& d : how.defaults)  // the clearance as applied (it comes from the tessellation)
-      taken[d.key] = d.key != "clearance" ? d.values
-                                          : std::vector<std::string>{on.assembly && on.assembly->clearance
-                                                                         ? format_rational(*on.assembly->clearance)
-                                                                         : "0"};
+    for (const InputDefault& d : how.defaults) {  // the clearance and the gap as applied (they come from the tessellation)
+      const std::optional<Rational>* applied = d.key == "clearance" ? (on.assembly ? &on.assembly->clearance : nullptr)
+                                               : d.key == "contact_gap" ? (on.assembly ? &on.assembly->contact_gap : nullptr)
+                                                                        : nullptr;
+      const bool measured = d.key == "clearance" || d.key == "contact_gap";
+      taken[d.key] = !measured ? d.values : std::vector<std::string>{applied && *applied ? format_rational(**applied) : "0"};
+    }
     if (how.default_time_limit) taken["time_limit"] = {std::to_string(static_cast<int>(*how.default_time_limit))};
     if (!how.default_params.empty()) taken["params"] = how.default_params;
     if (how.subassembly_fallback) taken["subassemblies"] = {"1"};
     if (how.overlap_fallback) taken["overlaps"] = {"pass"};
     if (how.cells_fallback) taken["directions"] = {"continuous"};
+    if (how.connected_fallback) taken["connected"] = {"0"};
     input["defaults"] = taken;
   }
   out["input"] = input;
@@ -50,13 +86,15 @@ nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& res
     for (const Assembly::SeatedInsert& i : on.assembly->seated_inserts) seated.push_back({{"insert", i.insert}, {"host", i.host}});
     out["inserts_seated"] = seated;
   }
+  if (!benches.empty()) out["bench"] = benches_json(problem, benches);
   out["solver"] = how.solver;
   out["objective"] = objective_name(problem.objective().kind);
   if (!how.note.empty()) out["note"] = how.note;
   return out;
 }
 
-void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveResult& result, const PlanProvenance& how) {
+void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveResult& result, const PlanProvenance& how,
+                         const std::vector<BenchPlan>& benches) {
   const Problem& problem = *on.problem;
   out << "plan for " << on.source << ": solver " << how.solver << ", objective " << objective_name(problem.objective().kind) << ", "
       << problem.part_count() << " parts, " << on.table->cell_count()
@@ -81,6 +119,7 @@ void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveR
     for (const Assembly::SeatedInsert& i : on.assembly->seated_inserts)
       out << "  insert " << i.insert << " stays in " << i.host << " (not taken out)\n";
   if (!result.plan && !how.note.empty()) out << "  " << how.note << "\n";
+  print_benches(out, problem, benches, "");
 }
 
 }  // namespace apart

@@ -5,6 +5,7 @@
 // can be made again; and the units of parts planned as one (pipeline/overlap_units.h).
 #pragma once
 
+#include "pipeline/bench_plans.h"
 #include "pipeline/input_defaults.h"
 #include "pipeline/pipeline.h"
 #include "planning/solver.h"
@@ -30,6 +31,7 @@ struct PlanProvenance {
   bool subassembly_fallback = false;         // planned again with subassembly steps, after a proof
   bool overlap_fallback = false;             // planned again with unexplained overlaps passing, after a proof
   bool cells_fallback = false;               // planned again on continuous cells, after a proof on finite directions
+  bool connected_fallback = false;           // planned again without connected states, after a proof
   std::string solver;
   std::string note;  // a solver outside its method, for people (empty: none)
 };
@@ -45,7 +47,11 @@ inline PlannedInput planned_input(const LoadedProblem& loaded) {
   return {loaded.source, loaded.assembly ? &*loaded.assembly : nullptr, &*loaded.problem, loaded.table.get()};
 }
 
-nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& result, const PlanProvenance& how);
-void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveResult& result, const PlanProvenance& how);
+// `benches`: the bench plans of the plan's subassembly steps (pipeline/bench_plans.h), under
+// "bench" (each: the step after which, its parts, the part held, its plan and stats, its own).
+nlohmann::json plan_document_json(const PlannedInput& on, const SolveResult& result, const PlanProvenance& how,
+                                  const std::vector<BenchPlan>& benches = {});
+void print_plan_document(std::ostream& out, const PlannedInput& on, const SolveResult& result, const PlanProvenance& how,
+                         const std::vector<BenchPlan>& benches = {});
 
 }  // namespace apart

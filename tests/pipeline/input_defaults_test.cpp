@@ -16,13 +16,19 @@ std::vector<std::string> keys(const std::vector<InputDefault>& defaults) {
 TEST(InputDefaults, ABareStepFileGetsTheSetAndNothingElseDoes) {
   auto none = [](const std::string&) { return false; };
   EXPECT_EQ(keys(bare_step_defaults("x/Model.STEP", none, true)),
-            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps", "inserts"}));
+            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps", "inserts", "connected", "contact_gap"}));
   EXPECT_EQ(keys(bare_step_defaults("model.stp", none, false)),
             (std::vector<std::string>{"joints", "repair", "clearance", "directions", "overlaps", "inserts"}))
-      << "no base where nothing is planned";
-  EXPECT_EQ(keys(bare_step_defaults("model.stp", [](const std::string& k) { return k == "inserts"; }, true)),
-            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps"}))
-      << "`inserts` given takes charge of itself only";
+      << "no base and no connected states where nothing is planned";
+  EXPECT_EQ(keys(bare_step_defaults("model.stp", none, true, /*keeps_connected=*/false)),
+            (std::vector<std::string>{"joints", "base", "repair", "clearance", "directions", "overlaps", "inserts"}))
+      << "no connected states for a solver that cannot keep them";
+  for (const char* itself : {"inserts", "connected", "contact_gap"}) {
+    std::vector<std::string> rest = {"joints", "base", "repair", "clearance", "directions", "overlaps", "inserts", "connected", "contact_gap"};
+    std::erase(rest, std::string(itself));
+    EXPECT_EQ(keys(bare_step_defaults("model.stp", [&](const std::string& k) { return k == itself; }, true)), rest)
+        << "`" << itself << "` given takes charge of itself only";
+  }
   for (const char* other : {"assembly.yaml", "meshes/", "precedence.yaml", "model.step.yaml"})
     EXPECT_TRUE(bare_step_defaults(other, none, true).empty()) << other << " states its own settings";
   for (const std::string& key : bare_step_default_keys())
@@ -41,6 +47,9 @@ TEST(InputDefaults, AppliedThroughTheOptionSchema) {
   EXPECT_TRUE(o.problem.auto_base);
   EXPECT_TRUE(o.input.overlaps_as_units);
   EXPECT_TRUE(o.input.inserts_stay);
+  EXPECT_TRUE(o.problem.connected);
+  EXPECT_TRUE(o.input.contact_gap_from_chord_error);
+  EXPECT_FALSE(o.input.contact_gap) << "known once the clearance is";
   EXPECT_NE(describe_input_defaults(bare_step_defaults("m.step", [](const std::string&) { return false; }, true)).find("`strict`"),
             std::string::npos);
 }

@@ -8,6 +8,8 @@
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/assembly_problem.h"
+#include "pipeline/input_defaults.h"
+#include "planning/floating_why_not.h"
 #include "planning/solver.h"
 #include "support/test_support.h"
 
@@ -188,6 +190,75 @@ TEST(ConnectedStates, ExactAndBnbReachTheBruteForceOptimum) {
   }
   EXPECT_GT(feasible, 60u);
   EXPECT_GT(infeasible, 5u);  // the constraint does cut plans off
+}
+
+TEST(ConnectedStates, TheDeadEndNamesWhatEachStepWouldLeaveFloating) {
+  // Where the search proves no connected plan while every part could leave, the explanation is a
+  // state every order of which ends, and per step possible there what it would leave floating,
+  // both checked here by the union-find above; where a plan exists there is nothing to explain.
+  std::mt19937 rng(35);
+  size_t explained = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Problem p = random_connected_problem(rng, ObjectiveKind::removals);
+    const SolveResult r = solve_and_validate("exact", {}, p, {});
+    const std::optional<FloatingDeadEnd> end = floating_dead_end(p);
+    if (r.plan || p.never_removable()) {
+      if (r.plan) EXPECT_FALSE(end) << "problem " << i;
+      continue;
+    }
+    ASSERT_TRUE(end) << "problem " << i;
+    ++explained;
+    EXPECT_TRUE(end->complete);
+    EXPECT_TRUE(p.choices(end->remaining).empty()) << "a dead end allows no step";
+    ASSERT_FALSE(end->steps.empty()) << "some part could leave there";
+    std::vector<bool> here(p.part_count());
+    for (size_t q = 0; q < p.part_count(); ++q) here[q] = end->remaining.has(q);
+    for (const FloatingStep& s : end->steps) {
+      EXPECT_TRUE(p.free_in(s.step.part, s.step.cell, end->remaining));
+      std::vector<bool> after = here;
+      after[s.step.part] = false;
+      EXPECT_GT(floating_by_union_find(p, after), floating_by_union_find(p, here)) << "problem " << i;
+      EXPECT_TRUE(s.floating) << "names the parts";
+      EXPECT_FALSE(s.floating.has(s.step.part));
+    }
+  }
+  EXPECT_GT(explained, 5u);
+}
+
+TEST(ConnectedStates, ABareInputsFallbacksTakeTheHangingPartWithItsHolderThenDropTheRule) {
+  // The ADXL mount's shape: the mount hangs on the plate alone, and the plate covers it, so every
+  // order of single parts leaves the mount in the air. With subassembly steps the two leave
+  // together; without connected states the plate goes first.
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"carriage", "plate", "mount"},
+                                               std::vector<DirectionCell>{{0, Vec3{0, 0, 1}}}, false);
+  table->add_blocker(2, 0, Scope::global, 1);  // the plate is in the mount's way
+  Objective o;
+  o.kind = ObjectiveKind::removals;
+  Problem p(table, Scope::global, Mask::single(0), Mask(), o, {"", "", ""}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}});
+  p.require_connected({Mask::single(1), Mask::single(0) | Mask::single(2), Mask::single(1)});  // carriage - plate - mount
+  SolveResult r = solve_and_validate("bnb", {}, p, {});
+  ASSERT_FALSE(r.plan);
+  ASSERT_TRUE(r.stats.proven_optimal);
+  const std::optional<FloatingDeadEnd> end = floating_dead_end(p);
+  ASSERT_TRUE(end);
+  ASSERT_EQ(end->steps.size(), 1u);
+  EXPECT_EQ(p.step_name(end->steps[0].step), "plate");
+  EXPECT_EQ(end->steps[0].floating, Mask::single(2));
+  Problem together = p;
+  ASSERT_TRUE(allow_subassemblies_after_proof(together, r));
+  r = solve_and_validate("bnb", {}, together, {});
+  ASSERT_TRUE(r.plan);
+  ASSERT_EQ(r.plan->steps.size(), 1u);
+  EXPECT_EQ(together.step_name(r.plan->steps[0].choice()), "{plate, mount}");
+  EXPECT_FALSE(allow_subassemblies_after_proof(together, r)) << "only after a proof that none exists";
+  Problem loose = p;
+  r = solve_and_validate("bnb", {}, loose, {});
+  ASSERT_TRUE(drop_connected_after_proof(loose, r));
+  EXPECT_FALSE(loose.connected_required());
+  r = solve_and_validate("bnb", {}, loose, {});
+  ASSERT_TRUE(r.plan);
+  EXPECT_EQ(order_of(loose, *r.plan), (std::vector<std::string>{"plate", "mount"}));
+  EXPECT_FALSE(drop_connected_after_proof(loose, r));
 }
 
 }  // namespace

@@ -183,13 +183,16 @@ def test_a_bare_step_file_takes_the_defaults_for_one_unless_strict():
     step = str(DATA / "step-multi-file/assembly.step")
     messages = []
     loaded = apart.load_problem(step, on_message=lambda stage, text: messages.append((stage, text)))
-    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps", "inserts"]
+    assert loaded["defaults"] == ["joints", "base", "repair", "clearance", "directions", "overlaps", "inserts", "connected", "contact_gap"]
     # The library names options by their keys; Python spells them as its keyword arguments.
     assert any(stage == "defaults" and "strict=True" in text and "--" not in text for stage, text in messages)
     assert apart.solve(loaded["problem"], "exact").sequence == ["pin-1"]
     for strict in (apart.load_problem(step, strict=True), apart.load_problem(step, directions="cube")):
         assert strict["defaults"] == []
         assert len(apart.solve(strict["problem"], "exact").sequence) == 2
+    # A solver that plans by its own rules gets no connected states (it would refuse them).
+    assert "connected" in apart.plan(step, "bnb").json()["input"]["defaults"]
+    assert "connected" not in apart.plan(step, "ga", seconds=5).json()["input"]["defaults"]
 
 
 def test_parts_that_interpenetrate_with_no_joint_are_planned_as_one_unit(tmp_path):

@@ -33,7 +33,7 @@ plan = json.load(open(sys.argv[1]))
 if sys.argv[1].endswith("plan-bare.json"):
     taken = plan["input"]["defaults"]
     assert taken == {"joints": ["inferred"], "base": ["auto"], "repair": ["all"], "clearance": ["0.026"],
-                     "directions": ["cad+cube"], "overlaps": ["units"], "inserts": ["stay"], "time_limit": ["15"],
+                     "directions": ["cad+cube"], "overlaps": ["units"], "inserts": ["stay"], "connected": ["1"], "contact_gap": ["0.104"], "time_limit": ["15"],
                      "params": ["tool_bound=1", "travel_bound=1", "dominance=1"]}, taken
 order = [s["part"] for s in plan["plan"]["steps"]]
 at = {p: i for i, p in enumerate(order)}

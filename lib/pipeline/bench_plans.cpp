@@ -1,0 +1,62 @@
+#include "pipeline/bench_plans.h"
+
+#include "pipeline/base_stage.h"
+#include "pipeline/input_defaults.h"
+#include "pipeline/plan_check.h"
+
+#include <algorithm>
+
+namespace apart {
+namespace {
+
+// The part held on the bench: the group's largest by volume where the geometry is known, else its first.
+size_t held_part(const LoadedProblem& loaded, const Mask& group) {
+  const std::vector<std::string>& names = loaded.problem->part_names();
+  if (loaded.assembly) {
+    const Part* largest = largest_part(*loaded.assembly, [&](const Part& p) {
+      auto at = std::find(names.begin(), names.end(), p.name);
+      return at != names.end() && group.has(static_cast<size_t>(at - names.begin()));
+    });
+    if (largest) return static_cast<size_t>(std::find(names.begin(), names.end(), largest->name) - names.begin());
+  }
+  return group.first();
+}
+
+void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_whole, const Plan& plan,
+                    const std::function<SolveResult(const Problem&)>& solve, const Reporter& report, std::vector<BenchPlan>& out) {
+  const Problem& whole = *loaded.problem;
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    if (step.moving.count() < 2) continue;
+    BenchPlan b;
+    b.after_step = k;
+    for (size_t q : parts_of(step.moving)) b.group.insert(to_whole[q]);
+    b.held = held_part(loaded, b.group);
+    b.bench = bench_problem(whole, b.group, b.held);
+    report.message("bench", "step " + std::to_string(k + 1) + " takes out " + std::to_string(b.group.count()) + " parts together: planned apart on the bench, '" +
+                                whole.part_names()[b.held] + "' held (its largest part)");
+    b.result = solve(*b.bench.problem);
+    // Single parts first: subassembly steps cost one trip for many parts, so where they are allowed
+    // a search takes a screw out with its standoff on it; allowed only where single parts cannot do.
+    if (allow_subassemblies_after_proof(*b.bench.problem, b.result)) b.result = solve(*b.bench.problem);
+    if (b.result.plan) {
+      if (loaded.assembly)  // the mesh engine at the bench plan's directions, from the subassembly's parts
+        certify_plan(*loaded.assembly, whole, plan_in_whole(b.bench, *b.result.plan), loaded.engine == Engine::meshes, &b.group);
+      bench_plans_of(loaded, b.bench.parts, *b.result.plan, solve, report, b.benches);
+    }
+    out.push_back(std::move(b));
+  }
+}
+
+}  // namespace
+
+std::vector<BenchPlan> plan_benches(const LoadedProblem& loaded, const Plan& plan, const std::function<SolveResult(const Problem&)>& solve,
+                                    const Reporter& report) {
+  std::vector<BenchPlan> out;
+  std::vector<size_t> identity(loaded.problem->part_count());
+  for (size_t p = 0; p < identity.size(); ++p) identity[p] = p;
+  bench_plans_of(loaded, identity, plan, solve, report, out);
+  return out;
+}
+
+}  // namespace apart

@@ -1,0 +1,30 @@
+// A subassembly a step took out whole, as a problem of its own: the subassembly taken apart on
+// the bench (complete disassembly, one of its parts held), so that a plan with subassembly steps
+// still separates every part (the ADXL module that slides off its plate in one piece, the hot end
+// swapped whole). The literature's subassembly steps end there (Wilson's reach sets, Costa 2018's
+// two-handed steps); the bench plans are apart's, for users who recycle or repair the module.
+#pragma once
+
+#include "planning/plan.h"
+#include "planning/problem.h"
+
+#include <memory>
+#include <vector>
+
+namespace apart {
+
+struct BenchProblem {
+  std::vector<size_t> parts;  // the whole's index of each of its parts, in the whole's order
+  std::shared_ptr<Problem> problem;
+};
+
+// The parts of `group` (two or more) alone: the same cells, scope, objective, tools and reference
+// points; blocking among them only (the rest is gone); `held` (one of them) fixed; contacts among
+// them where the whole keeps states connected; single parts only (pipeline/bench_plans.h allows
+// subassembly steps after a proof that none exists, as the whole's plan did).
+BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held);
+
+// A plan of the bench problem, by the whole's part indices.
+Plan plan_in_whole(const BenchProblem& bench, const Plan& plan);
+
+}  // namespace apart
