@@ -103,7 +103,8 @@ def solve(problem: Problem, solver: str = "bnb", params: Mapping[str, str] = ...
 def plan(path: str, solver: str = "bnb", params: Mapping[str, str] = ..., seconds: Optional[float] = None, nodes: int = 0,
          seed: int = 1, on_message: OnMessage = None, **options: Option) -> Result:
     """What `apart plan PATH` does: load (a bare STEP file with its defaults), solve, and for a bare STEP file the
-    default budget (seconds=None: 15 s, 0: none), bounds and fallbacks after a proof that no plan exists; certified."""
+    default budget (seconds=None: 15 s, 0: none), bounds and fallbacks after a proof that no plan exists; certified;
+    each subassembly a step takes out planned apart on the bench (json()["bench"])."""
 def validate(problem: Problem, sequence: Sequence[str]) -> str:
     """'' when removing the parts in this order is a valid plan, else the first problem."""
 def run(config: str, fresh: bool = False, jobs: int = 1, shard: str = "", on_message: OnMessage = None) -> Dict[str, Any]:

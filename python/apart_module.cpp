@@ -414,7 +414,8 @@ PYBIND11_MODULE(apart, m) {
   }, py::arg("path"), py::arg("on_message") = py::none(),
      "the whole pipeline: {'assembly', 'table', 'problem', 'table_seconds', 'defaults', 'units', 'passing'}; keyword options "
      "as in an experiment config; a bare STEP file takes the defaults for one (joints, base, repair, clearance, directions, "
-     "overlaps, inserts) unless strict=True or one of those is given; 'units': parts that interpenetrate with no joint to "
+     "overlaps, inserts, connected states and their contact gap) unless strict=True or one of those is given (a solver that "
+     "cannot keep connected states refuses the problem: connected=False loads it without); 'units': parts that interpenetrate with no joint to "
      "explain it, planned as one (overlaps='units'), each {'name', 'parts', 'overlap_volume' (exact, a string)}; 'passing': "
      "with units on the mesh engine, the Problem with each such pair read as passing through the other instead (what "
      "`apart plan` plans where the units leave no plan), else None");
@@ -561,7 +562,8 @@ PYBIND11_MODULE(apart, m) {
      py::arg("seconds") = py::none(), py::arg("nodes") = 0, py::arg("seed") = 1, py::arg("on_message") = py::none(),
      "what `apart plan PATH` does: load (a bare STEP file with its defaults, as load_problem), solve, and for a bare STEP "
      "file the same default budget (seconds=None: 15 s; 0: none), bounds and fallbacks after a proof that no plan exists "
-     "(subassembly steps, the passing reading, continuous cells), the plan certified; keyword options as in a config");
+     "(subassembly steps, the passing reading, continuous cells, without connected states), the plan certified, and each "
+     "subassembly a step takes out planned apart on the bench (json()['bench']); keyword options as in a config");
 
   m.def("validate", [](const PyProblem& p, const std::vector<std::string>& sequence) {
     // A plan given as part names in removal order, each along its first free cell.
