@@ -49,10 +49,12 @@ SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& o
   if (allowed.unconnected && !result.plan && result.stats.proven_optimal && loaded.problem->connected_required()) {
     certify_solution(loaded, result);
     taken.unconnected = drop_connected_after_proof(*loaded.problem, result);
-    report.message("defaults", "no plan keeps every state connected (proven): planned again without connected states (a step may "
-                               "leave parts floating, to be held; as `connected: false`)");
-    result = solve(*loaded.problem);
-    taken.subassemblies = with_subassemblies() || taken.subassemblies;
+    if (taken.unconnected) {
+      report.message("defaults", "no plan keeps every state connected (proven): planned again without connected states (a step may "
+                                 "leave parts floating, to be held; as `connected: false`)");
+      result = solve(*loaded.problem);
+      taken.subassemblies = with_subassemblies() || taken.subassemblies;
+    }
   }
   return result;
 }

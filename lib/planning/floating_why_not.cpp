@@ -11,18 +11,9 @@ namespace {
 // The floating groups of `remaining` (none with a fixed part).
 std::vector<Mask> floating_groups_of(const Problem& problem, const Mask& remaining) {
   std::vector<Mask> out;
-  Mask unseen = remaining;
-  while (unseen) {
-    Mask group = Mask::single(unseen.first()), frontier = group;
-    while (frontier) {
-      Mask next;
-      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= problem.neighbours()[q] & unseen;
-      frontier = next - group;
-      group |= next;
-    }
-    unseen -= group;
-    if (!group.intersects(problem.fixed())) out.push_back(group);
-  }
+  problem.for_each_group(remaining, [&](const Mask& group, bool floats) {
+    if (floats) out.push_back(group);
+  });
   return out;
 }
 
@@ -33,18 +24,6 @@ Mask newly_floating(const Problem& problem, const Mask& before, const Mask& afte
   Mask out;
   for (const Mask& g : floating_groups_of(problem, after))
     if (std::find(old.begin(), old.end(), g) == old.end()) out |= g;
-  return out;
-}
-
-// Every step possible from `remaining` if states need not stay connected.
-std::vector<StepChoice> unconstrained_choices(const Problem& problem, const Mask& remaining) {
-  std::vector<StepChoice> out;
-  for (size_t p = 0; p < problem.part_count(); ++p) {
-    if (!remaining.has(p) || problem.fixed().has(p)) continue;
-    if (auto c = problem.first_free_cell(p, remaining)) out.push_back({p, *c});
-  }
-  if (problem.subassemblies())
-    for (const StepChoice& s : problem.subassembly_choices(remaining)) out.push_back(s);
   return out;
 }
 
@@ -61,7 +40,7 @@ std::optional<FloatingDeadEnd> floating_dead_end(const Problem& problem, size_t 
     stack.pop_back();
     if (problem.done(here)) return std::nullopt;  // a plan exists: nothing to explain
     const std::vector<StepChoice> next = problem.choices(here);
-    if (next.empty() && !unconstrained_choices(problem, here).empty() && (!deepest || here.count() < deepest->count())) deepest = here;
+    if (next.empty() && !problem.unconnected_choices(here).empty() && (!deepest || here.count() < deepest->count())) deepest = here;
     for (const StepChoice& c : next) {
       const Mask after = here - moving_mask(c);
       if (seen.insert(after).second) stack.push_back(after);
@@ -72,7 +51,7 @@ std::optional<FloatingDeadEnd> floating_dead_end(const Problem& problem, size_t 
   out.remaining = *deepest;
   out.states = seen.size();
   out.complete = stack.empty();
-  for (const StepChoice& c : unconstrained_choices(problem, out.remaining))
+  for (const StepChoice& c : problem.unconnected_choices(out.remaining))
     out.steps.push_back({c, newly_floating(problem, out.remaining, out.remaining - moving_mask(c))});
   return out;
 }

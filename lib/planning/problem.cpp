@@ -179,22 +179,17 @@ void Problem::require_connected(std::vector<Mask> neighbours) {
 
 size_t Problem::floating_groups(const Mask& remaining) const {
   size_t floating = 0;
-  Mask unseen = remaining;
-  while (unseen) {
-    Mask group = Mask::single(unseen.first()), frontier = group;
-    while (frontier) {
-      Mask next;
-      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= neighbours_[q] & unseen;
-      frontier = next - group;
-      group |= next;
-    }
-    unseen -= group;
-    floating += !group.intersects(fixed_);
-  }
+  for_each_group(remaining, [&](const Mask&, bool floats) { floating += floats; });
   return floating;
 }
 
 std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
+  std::vector<StepChoice> out = unconnected_choices(remaining);
+  drop_floating(out, remaining);
+  return out;
+}
+
+std::vector<StepChoice> Problem::unconnected_choices(const Mask& remaining) const {
   std::vector<StepChoice> out;
   for (size_t p = 0; p < names_.size(); ++p) {
     if (!remaining.has(p) || fixed_.has(p)) continue;
@@ -207,7 +202,6 @@ std::vector<StepChoice> Problem::choices(const Mask& remaining) const {
   }
   if (subassemblies_)
     for (const StepChoice& s : subassembly_choices(remaining)) out.push_back(s);
-  drop_floating(out, remaining);
   return out;
 }
 

@@ -86,6 +86,8 @@ class Problem {
   // in the cell's blocking graph), once each, along its simplest cell (along every cell it leaves
   // by when the objective depends on the direction). Minimal: no smaller such set lies within.
   std::vector<StepChoice> choices(const Mask& remaining) const;
+  // The same where states need not stay connected (what a "why not" of connected states weighs).
+  std::vector<StepChoice> unconnected_choices(const Mask& remaining) const;
   std::vector<StepChoice> subassembly_choices(const Mask& remaining) const;
   // Whether `moving` is one of subassembly_choices(remaining) as a set: a plan's subassembly step
   // must be one, since the solvers that prove optima search no others.
@@ -117,6 +119,9 @@ class Problem {
   bool connected_required() const { return !neighbours_.empty(); }
   const std::vector<Mask>& neighbours() const { return neighbours_; }
   size_t floating_groups(const Mask& remaining) const;
+  // Calls visit(group, floating) for each group of `remaining` connected through neighbours.
+  template <class Visit>
+  void for_each_group(const Mask& remaining, Visit&& visit) const;
   bool keeps_connected(const Mask& remaining, const Mask& moving) const {
     return !connected_required() || floating_groups(remaining - moving) <= floating_groups(remaining);
   }
@@ -164,6 +169,22 @@ class Problem {
   Mask fasteners_;
   std::vector<Mask> neighbours_;  // empty: states need not stay connected
 };
+
+template <class Visit>
+void Problem::for_each_group(const Mask& remaining, Visit&& visit) const {
+  Mask unseen = remaining;
+  while (unseen) {
+    Mask group = Mask::single(unseen.first()), frontier = group;
+    while (frontier) {
+      Mask next;
+      for (size_t q = frontier.first(); q != Mask::npos; q = frontier.next(q)) next |= neighbours_[q] & unseen;
+      frontier = next - group;
+      group |= next;
+    }
+    unseen -= group;
+    visit(group, !group.intersects(fixed_));
+  }
+}
 
 std::string mask_to_string(const Mask& mask, const std::vector<std::string>& names);  // "{a, b}"
 
