@@ -92,8 +92,8 @@ bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result
   return true;
 }
 
-bool drop_connected_after_proof(Problem& problem, const SolveResult& result) {
-  if (result.plan || !result.stats.proven_optimal || !problem.connected_required()) return false;
+bool drop_connected_without_plan(Problem& problem, const SolveResult& result) {
+  if (result.plan || !problem.connected_required()) return false;
   problem.drop_connected();
   return true;
 }

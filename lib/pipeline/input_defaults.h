@@ -64,10 +64,12 @@ std::vector<std::string> bare_step_solver_params(const std::string& solver);
 // and nothing changed, otherwise.
 bool allow_subassemblies_after_proof(Problem& problem, const SolveResult& result);
 
-// After a bare STEP input's search proved that no plan keeps every state connected (with every
-// other fallback tried): connected states are dropped from `problem`, to plan again (a step may
-// then leave parts floating: a mechanic holds them). False, and nothing changed, otherwise.
-bool drop_connected_after_proof(Problem& problem, const SolveResult& result);
+// After a bare STEP input's search found no plan that keeps every state connected (with every
+// other fallback tried), proven or within its budget: connected states are dropped from
+// `problem`, to plan again (a step may then leave parts floating: a mechanic holds them; a search
+// that keeps them can end in more dead ends than one that does not, and a plan must come out).
+// False, and nothing changed, where a plan was found or states need not stay connected.
+bool drop_connected_without_plan(Problem& problem, const SolveResult& result);
 
 // After a bare STEP input's search proved that no plan exists with the units of unexplained
 // overlaps: `loaded` becomes its passing reading (pipeline.h, passing_problem: each such pair read

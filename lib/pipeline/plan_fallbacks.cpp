@@ -46,12 +46,15 @@ SolveResult solve_with_fallbacks(LoadedProblem& loaded, const PipelineOptions& o
     }
   }
   // Last: a plan that leaves parts floating is still one a mechanic can follow, holding them.
-  if (allowed.unconnected && !result.plan && result.stats.proven_optimal && loaded.problem->connected_required()) {
+  if (allowed.unconnected && !result.plan && loaded.problem->connected_required()) {
     certify_solution(loaded, result);
-    taken.unconnected = drop_connected_after_proof(*loaded.problem, result);
+    const bool proven = result.stats.proven_optimal;
+    taken.unconnected = drop_connected_without_plan(*loaded.problem, result);
     if (taken.unconnected) {
-      report.message("defaults", "no plan keeps every state connected (proven): planned again without connected states (a step may "
-                                 "leave parts floating, to be held; as `connected: false`)");
+      report.message("defaults", std::string(proven ? "no plan keeps every state connected (proven)"
+                                                    : "no plan that keeps every state connected found within the budget") +
+                                     ": planned again without connected states (a step may leave parts floating, to be held; as "
+                                     "`connected: false`)");
       result = solve(*loaded.problem);
       taken.subassemblies = with_subassemblies() || taken.subassemblies;
     }

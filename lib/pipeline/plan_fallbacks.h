@@ -6,7 +6,8 @@
 //   module's cable cover, drawn into both plates);
 // - continuous direction cells, where the finite directions leave no plan along them (the
 //   slanted key leaves between them), within a budget;
-// - without connected states, where none of the above keeps every state connected.
+// - without connected states, where none of the above keeps every state connected (proven, or
+//   none found within the budget).
 // One sequence for `apart plan` and the benchmarks, so that both plan alike.
 #pragma once
 

@@ -253,12 +253,20 @@ TEST(ConnectedStates, ABareInputsFallbacksTakeTheHangingPartWithItsHolderThenDro
   EXPECT_FALSE(allow_subassemblies_after_proof(together, r)) << "only after a proof that none exists";
   Problem loose = p;
   r = solve_and_validate("bnb", {}, loose, {});
-  ASSERT_TRUE(drop_connected_after_proof(loose, r));
+  ASSERT_TRUE(drop_connected_without_plan(loose, r));
   EXPECT_FALSE(loose.connected_required());
   r = solve_and_validate("bnb", {}, loose, {});
   ASSERT_TRUE(r.plan);
   EXPECT_EQ(order_of(loose, *r.plan), (std::vector<std::string>{"plate", "mount"}));
-  EXPECT_FALSE(drop_connected_after_proof(loose, r));
+  EXPECT_FALSE(drop_connected_without_plan(loose, r));
+  // A search stopped by its budget with no plan drops them too: a plan must come out.
+  Problem stopped = p;
+  SolveOptions one_node;
+  one_node.budget.nodes = 1;
+  r = solve_and_validate("bnb", {}, stopped, one_node);
+  ASSERT_FALSE(r.plan);
+  ASSERT_FALSE(r.stats.proven_optimal);
+  EXPECT_TRUE(drop_connected_without_plan(stopped, r));
 }
 
 }  // namespace
