@@ -536,7 +536,7 @@ PYBIND11_MODULE(apart, m) {
         auto solve = [&](const Problem& p) { return solve_and_validate(info, checked, p, options); };
         result = solve_with_fallbacks(loaded, in.options, solve, allowed, taken, report);
         certify_solution(loaded, result);
-        if (result.plan) benches = plan_benches(loaded, *result.plan, solve, report);
+        if (result.plan) benches = plan_benches(loaded, *result.plan, solve, report, allowed.unconnected);
       }
       PlanProvenance& how = in.how;
       how.given.push_back({"solver", {solver}});

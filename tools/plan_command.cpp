@@ -124,7 +124,8 @@ int run(const Options& o) {
   const SolveResult result = solve_with_fallbacks(loaded, pipeline, solve, allowed, taken, report);
   certify_solution(loaded, result);  // the mesh engine at every step's direction: a mismatch is an internal error
   // A complete disassembly separates every part: each subassembly a step takes out is planned apart.
-  const std::vector<BenchPlan> benches = result.plan ? plan_benches(loaded, *result.plan, solve, report) : std::vector<BenchPlan>{};
+  const std::vector<BenchPlan> benches =
+      result.plan ? plan_benches(loaded, *result.plan, solve, report, allowed.unconnected) : std::vector<BenchPlan>{};
   if (!dot_path.empty()) {  // the tree streams to disk while the solver runs: a full disk shows here
     errno = 0;
     dot.close();

@@ -113,7 +113,7 @@ void bare_step(benchmark::State& state, const std::string& file, bool cells) {
         count(b.benches);
       }
     };
-    if (r.plan) count(plan_benches(loaded, *r.plan, solver));
+    if (r.plan) count(plan_benches(loaded, *r.plan, solver, {}, /*may_drop_connected=*/true));
     state.counters["bench_steps"] = static_cast<double>(bench_steps);
     state.counters["unconnected"] = taken.unconnected ? 1 : 0;
     state.counters["passing"] = taken.passing ? 1 : 0;

@@ -23,7 +23,8 @@ size_t held_part(const LoadedProblem& loaded, const Mask& group) {
 }
 
 void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_whole, const Plan& plan,
-                    const std::function<SolveResult(const Problem&)>& solve, const Reporter& report, std::vector<BenchPlan>& out) {
+                    const std::function<SolveResult(const Problem&)>& solve, const Reporter& report, bool may_drop_connected,
+                    std::vector<BenchPlan>& out) {
   const Problem& whole = *loaded.problem;
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& step = plan.steps[k];
@@ -39,10 +40,14 @@ void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_w
     // Single parts first: subassembly steps cost one trip for many parts, so where they are allowed
     // a search takes a screw out with its standoff on it; allowed only where single parts cannot do.
     if (allow_subassemblies_after_proof(*b.bench.problem, b.result)) b.result = solve(*b.bench.problem);
+    if (may_drop_connected && drop_connected_without_plan(*b.bench.problem, b.result)) {
+      report.message("bench", "no plan of the bench keeps every state connected: planned again without (as the product's plan would be)");
+      b.result = solve(*b.bench.problem);
+    }
     if (b.result.plan) {
       if (loaded.assembly)  // the mesh engine at the bench plan's directions, from the subassembly's parts
         certify_plan(*loaded.assembly, whole, plan_in_whole(b.bench, *b.result.plan), loaded.engine == Engine::meshes, &b.group);
-      bench_plans_of(loaded, b.bench.parts, *b.result.plan, solve, report, b.benches);
+      bench_plans_of(loaded, b.bench.parts, *b.result.plan, solve, report, may_drop_connected, b.benches);
     }
     out.push_back(std::move(b));
   }
@@ -51,11 +56,11 @@ void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_w
 }  // namespace
 
 std::vector<BenchPlan> plan_benches(const LoadedProblem& loaded, const Plan& plan, const std::function<SolveResult(const Problem&)>& solve,
-                                    const Reporter& report) {
+                                    const Reporter& report, bool may_drop_connected) {
   std::vector<BenchPlan> out;
   std::vector<size_t> identity(loaded.problem->part_count());
   for (size_t p = 0; p < identity.size(); ++p) identity[p] = p;
-  bench_plans_of(loaded, identity, plan, solve, report, out);
+  bench_plans_of(loaded, identity, plan, solve, report, may_drop_connected, out);
   return out;
 }
 

@@ -26,7 +26,9 @@ struct BenchPlan {
 };
 
 // The bench plans of `plan` (a plan of `loaded`'s problem): none where it has no subassembly steps.
+// `may_drop_connected`: connected states were a default (pipeline/plan_fallbacks.h), so a bench
+// that keeps them by no plan found is planned again without, said.
 std::vector<BenchPlan> plan_benches(const LoadedProblem& loaded, const Plan& plan, const std::function<SolveResult(const Problem&)>& solve,
-                                    const Reporter& report = {});
+                                    const Reporter& report = {}, bool may_drop_connected = false);
 
 }  // namespace apart

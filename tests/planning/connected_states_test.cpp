@@ -8,6 +8,7 @@
 #include "model/assembly_io.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/assembly_problem.h"
+#include "pipeline/bench_plans.h"
 #include "pipeline/input_defaults.h"
 #include "planning/floating_why_not.h"
 #include "planning/solver.h"
@@ -267,6 +268,39 @@ TEST(ConnectedStates, ABareInputsFallbacksTakeTheHangingPartWithItsHolderThenDro
   ASSERT_FALSE(r.plan);
   ASSERT_FALSE(r.stats.proven_optimal);
   EXPECT_TRUE(drop_connected_without_plan(stopped, r));
+}
+
+TEST(ConnectedStates, ABenchPlanDropsTheDefaultRuleOnlyWhereNoOrderKeepsIt) {
+  // A subassembly {held, a, x} taken out whole: x touches only a and is in its way along cell 0,
+  // where the held part blocks x; along cell 1 the held part blocks a. So a must go first and
+  // leaves x floating, and the two cannot leave together either. With connected states a
+  // default, the bench plans again without them: a, then x; asked for, they stay and no plan is.
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"base", "held", "a", "x"},
+                                               std::vector<DirectionCell>{{0, Vec3{0, 0, 1}}, {1, Vec3{1, 0, 0}}}, false);
+  table->add_blocker(3, 0, Scope::global, 2);
+  table->add_blocker(3, 0, Scope::global, 1);
+  table->add_blocker(2, 1, Scope::global, 1);
+  table->add_blocker(3, 1, Scope::global, 2);
+  Objective o;
+  o.kind = ObjectiveKind::removals;
+  LoadedProblem loaded;
+  loaded.table = table;
+  loaded.problem.emplace(table, Scope::global, Mask::single(0), Mask(), o, std::vector<std::string>(4), std::vector<std::array<double, 3>>(4));
+  const Mask b0 = Mask::single(0), b1 = Mask::single(1), b2 = Mask::single(2), b3 = Mask::single(3);
+  loaded.problem->require_connected({b1, b0 | b2, b1 | b3, b2});
+  Plan whole;  // one step that takes the three out together (the bench's input, not searched here)
+  whole.steps.push_back({1, b1 | b2 | b3, 0, Vec3{0, 0, 1}});
+  auto solve = [](const Problem& p) { return solve_and_validate("bnb", {}, p, {}); };
+  const std::vector<BenchPlan> loose = plan_benches(loaded, whole, solve, {}, /*may_drop_connected=*/true);
+  ASSERT_EQ(loose.size(), 1u);
+  EXPECT_EQ(loose[0].held, 1u);
+  ASSERT_TRUE(loose[0].result.plan);
+  EXPECT_FALSE(loose[0].bench.problem->connected_required());
+  EXPECT_EQ(order_of(*loose[0].bench.problem, *loose[0].result.plan), (std::vector<std::string>{"a", "x"}));
+  const std::vector<BenchPlan> kept = plan_benches(loaded, whole, solve, {}, /*may_drop_connected=*/false);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_FALSE(kept[0].result.plan);
+  EXPECT_TRUE(kept[0].result.stats.proven_optimal);
 }
 
 }  // namespace
