@@ -9,9 +9,11 @@
 namespace apart {
 namespace {
 
-// The part held on the bench: the group's largest by volume where the geometry is known, else its first.
-size_t held_part(const LoadedProblem& loaded, const Mask& group) {
+// The part held on the bench: the group's largest by volume where the geometry is known, else its
+// first; in a selective plan, the largest that is no target, where there is one.
+size_t held_part(const LoadedProblem& loaded, Mask group) {
   const std::vector<std::string>& names = loaded.problem->part_names();
+  if (loaded.problem->selective() && group - loaded.problem->targets()) group -= loaded.problem->targets();
   if (loaded.assembly) {
     const Part* largest = largest_part(*loaded.assembly, [&](const Part& p) {
       auto at = std::find(names.begin(), names.end(), p.name);
@@ -33,6 +35,7 @@ void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_w
     b.after_step = k;
     for (size_t q : parts_of(step.moving)) b.group.insert(to_whole[q]);
     b.held = held_part(loaded, b.group);
+    if (whole.selective() && !((b.group & whole.targets()) - Mask::single(b.held))) continue;  // no target to reach in it
     b.bench = bench_problem(whole, b.group, b.held);
     report.message("bench", "step " + std::to_string(k + 1) + " takes out " + std::to_string(b.group.count()) + " parts together: planned apart on the bench, '" +
                                 whole.part_names()[b.held] + "' held (its largest part)");

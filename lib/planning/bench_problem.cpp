@@ -42,7 +42,10 @@ BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held)
     bench->set_cell(c, rows);
   }
   bench->set_incidences(table.incidences());
-  out.problem = std::make_shared<Problem>(bench, whole.scope(), Mask::single(own[held]), Mask(), whole.objective(), tools, points);
+  Mask targets;  // selective: the whole's targets in the group; else every part but the held one
+  if (whole.selective())
+    for (size_t q : parts_of((whole.targets() & group) - Mask::single(held))) targets.insert(own[q]);
+  out.problem = std::make_shared<Problem>(bench, whole.scope(), Mask::single(own[held]), targets, whole.objective(), tools, points);
   if (whole.connected_required()) {
     std::vector<Mask> near(k);
     for (size_t i = 0; i < k; ++i)

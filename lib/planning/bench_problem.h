@@ -19,7 +19,8 @@ struct BenchProblem {
 };
 
 // The parts of `group` (two or more) alone: the same cells, scope, objective, tools and reference
-// points; blocking among them only (the rest is gone); `held` (one of them) fixed; contacts among
+// points; blocking among them only (the rest is gone); `held` (one of them, no target) fixed; the
+// whole's targets among them where it is selective (reached, not the rest taken off); contacts among
 // them where the whole keeps states connected; single parts only (pipeline/bench_plans.h allows
 // subassembly steps after a proof that none exists, as the whole's plan did).
 BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held);

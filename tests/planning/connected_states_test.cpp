@@ -303,5 +303,28 @@ TEST(ConnectedStates, ABenchPlanDropsTheDefaultRuleOnlyWhereNoOrderKeepsIt) {
   EXPECT_TRUE(kept[0].result.stats.proven_optimal);
 }
 
+TEST(ConnectedStates, ASelectivePlansBenchReachesItsTargetsOnly) {
+  // Selective disassembly: a subassembly {held, a, x, y} taken out to reach x, which a covers;
+  // on the bench a and then x leave, y stays with the held part. A group without a target to
+  // reach gets no bench plan.
+  auto table = std::make_shared<BlockingTable>(std::vector<std::string>{"base", "held", "a", "x", "y"},
+                                               std::vector<DirectionCell>{{0, Vec3{0, 0, 1}}}, false);
+  table->add_blocker(3, 0, Scope::global, 2);
+  Objective o;
+  o.kind = ObjectiveKind::removals;
+  LoadedProblem loaded;
+  loaded.table = table;
+  loaded.problem.emplace(table, Scope::global, Mask::single(0), Mask::single(3), o, std::vector<std::string>(5), std::vector<std::array<double, 3>>(5));
+  Plan whole;
+  whole.steps.push_back({1, Mask::single(1) | Mask::single(2) | Mask::single(3) | Mask::single(4), 0, Vec3{0, 0, 1}});
+  auto solve = [](const Problem& p) { return solve_and_validate("bnb", {}, p, {}); };
+  const std::vector<BenchPlan> benches = plan_benches(loaded, whole, solve);
+  ASSERT_EQ(benches.size(), 1u);
+  ASSERT_TRUE(benches[0].result.plan);
+  EXPECT_EQ(order_of(*benches[0].bench.problem, *benches[0].result.plan), (std::vector<std::string>{"a", "x"}));
+  whole.steps[0].moving = Mask::single(1) | Mask::single(2) | Mask::single(4);
+  EXPECT_TRUE(plan_benches(loaded, whole, solve).empty());
+}
+
 }  // namespace
 }  // namespace apart
