@@ -28,11 +28,12 @@ Rational six_volume(const Part& p) {
   return six;
 }
 
-const Part* largest_part(const Assembly& assembly, const std::function<bool(const Part&)>& among) {
+const Part* largest_part(const Assembly& assembly, const std::function<bool(size_t)>& among) {
   const Part* largest = nullptr;
   Rational most = -1;
-  for (const Part& p : assembly.parts) {
-    if (!among(p)) continue;
+  for (size_t i = 0; i < assembly.parts.size(); ++i) {
+    const Part& p = assembly.parts[i];
+    if (!among(i)) continue;
     const Rational six = six_volume(p);
     if (six > most || (six == most && largest && p.name < largest->name)) most = six, largest = &p;
   }
@@ -43,7 +44,7 @@ void choose_base(const Assembly& assembly, ProblemOptions& options, const Report
   if (!options.fixed.empty() || !options.targets.empty() || !assembly.targets.empty() || assembly.parts.size() < 2) return;
   for (const Part& p : assembly.parts)
     if (p.fixed) return;
-  const Part* largest = largest_part(assembly, [](const Part&) { return true; });
+  const Part* largest = largest_part(assembly, [](size_t) { return true; });
   const Rational most = six_volume(*largest);
   char volume[48];
   std::snprintf(volume, sizeof volume, "%.6g", to_double(most / 6));

@@ -21,7 +21,8 @@ void choose_base(const Assembly& assembly, ProblemOptions& options, const Report
 
 // Six times a part's volume (area in 2D), exact.
 Rational six_volume(const Part& part);
-// The part of the largest volume among those `among` accepts (ties: the first by name); null if none.
-const Part* largest_part(const Assembly& assembly, const std::function<bool(const Part&)>& among);
+// The part of the largest volume among those `among` accepts by index (ties: the first by name);
+// null if none.
+const Part* largest_part(const Assembly& assembly, const std::function<bool(size_t)>& among);
 
 }  // namespace apart

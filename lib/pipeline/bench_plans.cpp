@@ -4,7 +4,6 @@
 #include "pipeline/input_defaults.h"
 #include "pipeline/plan_check.h"
 
-#include <algorithm>
 
 namespace apart {
 namespace {
@@ -14,12 +13,10 @@ namespace {
 size_t held_part(const LoadedProblem& loaded, Mask group) {
   const std::vector<std::string>& names = loaded.problem->part_names();
   if (loaded.problem->selective() && group - loaded.problem->targets()) group -= loaded.problem->targets();
-  if (loaded.assembly) {
-    const Part* largest = largest_part(*loaded.assembly, [&](const Part& p) {
-      auto at = std::find(names.begin(), names.end(), p.name);
-      return at != names.end() && group.has(static_cast<size_t>(at - names.begin()));
-    });
-    if (largest) return static_cast<size_t>(std::find(names.begin(), names.end(), largest->name) - names.begin());
+  if (loaded.assembly) {  // the table's parts are the assembly's, in its order: checked by name
+    const std::vector<Part>& parts = loaded.assembly->parts;
+    const Part* largest = largest_part(*loaded.assembly, [&](size_t i) { return group.has(i) && i < names.size() && parts[i].name == names[i]; });
+    if (largest) return static_cast<size_t>(largest - parts.data());
   }
   return group.first();
 }
@@ -31,14 +28,15 @@ void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_w
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& step = plan.steps[k];
     if (step.moving.count() < 2) continue;
+    Mask group;
+    for (size_t q : parts_of(step.moving)) group.insert(to_whole[q]);
+    const size_t held = held_part(loaded, group);
+    if (whole.selective() && !((group & whole.targets()) - Mask::single(held))) continue;  // no target to reach in it
     BenchPlan b;
     b.after_step = k;
-    for (size_t q : parts_of(step.moving)) b.group.insert(to_whole[q]);
-    b.held = held_part(loaded, b.group);
-    if (whole.selective() && !((b.group & whole.targets()) - Mask::single(b.held))) continue;  // no target to reach in it
-    b.bench = bench_problem(whole, b.group, b.held);
-    report.message("bench", "step " + std::to_string(k + 1) + " takes out " + std::to_string(b.group.count()) + " parts together: planned apart on the bench, '" +
-                                whole.part_names()[b.held] + "' held (its largest part)");
+    b.bench = bench_problem(whole, group, held);
+    report.message("bench", "step " + std::to_string(k + 1) + " takes out " + std::to_string(group.count()) + " parts together: planned apart on the bench, '" +
+                                whole.part_names()[held] + "' held (its largest part)");
     b.result = solve(*b.bench.problem);
     // Single parts first: subassembly steps cost one trip for many parts, so where they are allowed
     // a search takes a screw out with its standoff on it; allowed only where single parts cannot do.
@@ -49,7 +47,7 @@ void bench_plans_of(const LoadedProblem& loaded, const std::vector<size_t>& to_w
     }
     if (b.result.plan) {
       if (loaded.assembly)  // the mesh engine at the bench plan's directions, from the subassembly's parts
-        certify_plan(*loaded.assembly, whole, plan_in_whole(b.bench, *b.result.plan), loaded.engine == Engine::meshes, &b.group);
+        certify_plan(*loaded.assembly, whole, plan_in_whole(b.bench, *b.result.plan), loaded.engine == Engine::meshes, &group);
       bench_plans_of(loaded, b.bench.parts, *b.result.plan, solve, report, may_drop_connected, b.benches);
     }
     out.push_back(std::move(b));

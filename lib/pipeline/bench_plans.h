@@ -18,9 +18,7 @@ namespace apart {
 
 struct BenchPlan {
   size_t after_step = 0;  // the step (from 0) of the plan above that took the subassembly out
-  Mask group;             // its parts, by the whole problem's indices
-  size_t held = 0;        // the part held on the bench, by the whole's index
-  BenchProblem bench;
+  BenchProblem bench;     // its parts and the one held, by the whole problem's indices
   SolveResult result;                // on bench.problem
   std::vector<BenchPlan> benches;    // its own subassembly steps, taken apart in turn
 };

@@ -17,6 +17,7 @@ BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held)
   if (group.count() < 2 || !group.has(held)) throw std::invalid_argument("bench_problem: a group of two or more parts, holding one of them");
   BenchProblem out;
   out.parts = parts_of(group);
+  out.held = held;
   std::vector<size_t> own(whole.part_count(), SIZE_MAX);  // the whole's index -> the bench's
   for (size_t i = 0; i < out.parts.size(); ++i) own[out.parts[i]] = i;
   const BlockingTable& table = whole.table();

@@ -15,6 +15,7 @@ namespace apart {
 
 struct BenchProblem {
   std::vector<size_t> parts;  // the whole's index of each of its parts, in the whole's order
+  size_t held = 0;            // the part held, by the whole's index
   std::shared_ptr<Problem> problem;
 };
 

@@ -18,10 +18,10 @@ nlohmann::json benches_json(const Problem& whole, const std::vector<BenchPlan>& 
     nlohmann::json entry = plan_json(*b.bench.problem, b.result);
     entry.erase("schema");
     nlohmann::json parts = nlohmann::json::array();
-    for (size_t q : parts_of(b.group)) parts.push_back(whole.part_names()[q]);
+    for (size_t q : b.bench.parts) parts.push_back(whole.part_names()[q]);
     entry["after_step"] = b.after_step + 1;
     entry["parts"] = parts;
-    entry["held"] = whole.part_names()[b.held];
+    entry["held"] = whole.part_names()[b.bench.held];
     if (!b.benches.empty()) entry["bench"] = benches_json(whole, b.benches);
     out.push_back(entry);
   }
@@ -30,8 +30,8 @@ nlohmann::json benches_json(const Problem& whole, const std::vector<BenchPlan>& 
 
 void print_benches(std::ostream& out, const Problem& whole, const std::vector<BenchPlan>& benches, const std::string& indent) {
   for (const BenchPlan& b : benches) {
-    out << "\n" << indent << "on the bench: the " << b.group.count() << " parts step " << b.after_step + 1 << " took out together, '"
-        << whole.part_names()[b.held] << "' held:\n";
+    out << "\n" << indent << "on the bench: the " << b.bench.parts.size() << " parts step " << b.after_step + 1 << " took out together, '"
+        << whole.part_names()[b.bench.held] << "' held:\n";
     std::ostringstream plan;
     print_plan(plan, *b.bench.problem, b.result);
     std::istringstream lines(plan.str());

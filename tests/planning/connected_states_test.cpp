@@ -293,7 +293,7 @@ TEST(ConnectedStates, ABenchPlanDropsTheDefaultRuleOnlyWhereNoOrderKeepsIt) {
   auto solve = [](const Problem& p) { return solve_and_validate("bnb", {}, p, {}); };
   const std::vector<BenchPlan> loose = plan_benches(loaded, whole, solve, {}, /*may_drop_connected=*/true);
   ASSERT_EQ(loose.size(), 1u);
-  EXPECT_EQ(loose[0].held, 1u);
+  EXPECT_EQ(loose[0].bench.held, 1u);
   ASSERT_TRUE(loose[0].result.plan);
   EXPECT_FALSE(loose[0].bench.problem->connected_required());
   EXPECT_EQ(order_of(*loose[0].bench.problem, *loose[0].result.plan), (std::vector<std::string>{"a", "x"}));
