@@ -28,6 +28,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tsl-robin-map REQUIRED)  # Debian robin-map-dev: the exact solver's state table
 # libcsv (Debian libcsv-dev) quotes the fields of apart's CSV tables; it ships no CMake config.
 find_library(CSV_LIBRARY csv REQUIRED)
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)

@@ -7,7 +7,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev
   libocct-foundation-dev libocct-ocaf-dev libocct-visualization-dev
-  libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcsv-dev libmimalloc-dev
+  libtbb-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcsv-dev libmimalloc-dev robin-map-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz gnuplot-nox
   pybind11-dev python3-dev python3-pytest python3-numpy python3-jsonschema

@@ -53,6 +53,7 @@ set(APART_TEST_SOURCES
   planning/connected_states_test.cpp
   planning/large_problems_test.cpp
   planning/free_parts_test.cpp
+  planning/independent_groups_test.cpp
   planning/blocker_rows_test.cpp
   planning/cell_classes_test.cpp
   planning/solvers_test.cpp

@@ -171,6 +171,11 @@ BENCHMARK_CAPTURE(step_to_plan, StarterMotorInferredJoints,
 BENCHMARK_CAPTURE(step_to_plan, Toolhead33, Case{"toolhead-33/toolhead.yaml", {{"directions", "cad"}}, {}, "beam"})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
+// Its certified optimum (issue 37's target: under 60 s): exact's best-first search with its
+// default guard, 4.33 million states expanded (docs/planning.md).
+BENCHMARK_CAPTURE(step_to_plan, Toolhead33ProvenOptimal, Case{"toolhead-33/toolhead.yaml", {{"directions", "cad"}}, {}, "exact"})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
 // The issue's 33-part, 50k-triangle case: the toolhead at 0.01 mm and 0.1 rad (50,060 triangles),
 // its joints inferred (the overlaps of its threads and screwed-in parts are then intended).
 BENCHMARK_CAPTURE(inspect_step, Toolhead33At50kTriangles,

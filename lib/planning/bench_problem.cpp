@@ -5,9 +5,9 @@
 namespace apart {
 namespace {
 
-Mask to_whole(const BenchProblem& bench, const Mask& own) {
+Mask to_whole(const PartOfProblem& part, const Mask& own) {
   Mask out;
-  for (size_t q : parts_of(own)) out.insert(bench.parts[q]);
+  for (size_t q : parts_of(own)) out.insert(part.parts[q]);
   return out;
 }
 
@@ -16,8 +16,15 @@ Mask to_whole(const BenchProblem& bench, const Mask& own) {
 BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held) {
   if (group.count() < 2 || !group.has(held)) throw std::invalid_argument("bench_problem: a group of two or more parts, holding one of them");
   BenchProblem out;
-  out.parts = parts_of(group);
+  static_cast<PartOfProblem&>(out) = part_of_problem(whole, group, Mask::single(held));
   out.held = held;
+  return out;
+}
+
+PartOfProblem part_of_problem(const Problem& whole, const Mask& group, const Mask& fixed) {
+  if (!fixed.subset_of(group) || !group.subset_of(whole.all())) throw std::invalid_argument("part_of_problem: the fixed parts and the group must be parts of the whole");
+  PartOfProblem out;
+  out.parts = parts_of(group);
   std::vector<size_t> own(whole.part_count(), SIZE_MAX);  // the whole's index -> the bench's
   for (size_t i = 0; i < out.parts.size(); ++i) own[out.parts[i]] = i;
   const BlockingTable& table = whole.table();
@@ -43,10 +50,11 @@ BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held)
     bench->set_cell(c, rows);
   }
   bench->set_incidences(table.incidences());
-  Mask targets;  // selective: the whole's targets in the group; else every part but the held one
+  Mask targets, own_fixed;  // selective: the whole's targets in the group; else every part not fixed
   if (whole.selective())
-    for (size_t q : parts_of((whole.targets() & group) - Mask::single(held))) targets.insert(own[q]);
-  out.problem = std::make_shared<Problem>(bench, whole.scope(), Mask::single(own[held]), targets, whole.objective(), tools, points);
+    for (size_t q : parts_of((whole.targets() & group) - fixed)) targets.insert(own[q]);
+  for (size_t q : parts_of(fixed)) own_fixed.insert(own[q]);
+  out.problem = std::make_shared<Problem>(bench, whole.scope(), own_fixed, targets, whole.objective(), tools, points);
   if (whole.connected_required()) {
     std::vector<Mask> near(k);
     for (size_t i = 0; i < k; ++i)
@@ -56,11 +64,11 @@ BenchProblem bench_problem(const Problem& whole, const Mask& group, size_t held)
   return out;
 }
 
-Plan plan_in_whole(const BenchProblem& bench, const Plan& plan) {
+Plan plan_in_whole(const PartOfProblem& part, const Plan& plan) {
   Plan out = plan;
   for (PlanStep& s : out.steps) {
-    s.part = bench.parts[s.part];
-    if (!s.moving.empty()) s.moving = to_whole(bench, s.moving);
+    s.part = part.parts[s.part];
+    if (!s.moving.empty()) s.moving = to_whole(part, s.moving);
   }
   return out;
 }

@@ -11,18 +11,25 @@
 // the search best-first on cost + an admissible bound on what is left (lower_bounds.h), see
 // best_first. Neither can drop a state that leads to a cheaper plan, so the result is still the
 // optimum; `bounds: 0, incumbent: 0` is the plain layers, the oracle the tests check them against.
+// With bounds, `guide_width` runs a beam ranked by cost plus the bound first; no state above its
+// plan's cost is stored (guided_limit), and the search stays the same search below that line.
 // `symmetry` takes, of interchangeable parts (interchangeable.h), only the lowest-numbered one
 // still there: one state per count of each kind instead of one per subset (issue 16).
+#include "planning/bench_problem.h"
+#include "planning/independent_groups.h"
 #include "planning/interchangeable.h"
 #include "planning/lower_bounds.h"
 #include "planning/search_clock.h"
 #include "planning/solver.h"
 #include "planning/solvers.h"
 
+#include <deque>
 #include <limits>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
+
+#include <tsl/robin_map.h>
 
 namespace apart {
 namespace {
@@ -48,10 +55,25 @@ struct Entry {
   StepChoice choice;
 };
 
-struct State {  // best-first: a state's cheapest arrival, and whether it has been expanded
-  Entry entry;
+// Best-first: a state, its cheapest arrival (the parent by its place in the table), and whether it has been expanded.
+struct Node {
+  Key key;
+  double cost;
+  uint32_t parent;
+  StepChoice choice;
   bool closed = false;
 };
+// The best-first table finds a state's node through an open-addressing hash table (robin-map): the
+// node-based std::unordered_map was a third of the toolhead's proof, a cache miss per pointer.
+// Its slots move as it grows, so it holds places in the node list, not nodes.
+struct MixedKeyHash {
+  size_t operator()(const Key& k) const {  // KeyHash's bits mixed (its low bits follow the sets' low bits only)
+    uint64_t h = KeyHash()(k);
+    h ^= h >> 33, h *= 0xFF51AFD7ED558CCDULL, h ^= h >> 33, h *= 0xC4CEB9FE1A85EC53ULL, h ^= h >> 33;
+    return h;
+  }
+};
+using NodeIndex = tsl::robin_map<Key, uint32_t, MixedKeyHash, std::equal_to<Key>, std::allocator<std::pair<Key, uint32_t>>, true>;
 
 class ExactSolver : public Solver {
  public:
@@ -59,6 +81,8 @@ class ExactSolver : public Solver {
       : max_states_(static_cast<size_t>(p.integer("max_states"))),
         bounds_(p.boolean("bounds")),
         incumbent_(p.boolean("incumbent")),
+        guide_width_(static_cast<size_t>(p.integer("guide_width"))),
+        decompose_(p.boolean("decompose")),
         symmetry_(p.boolean("symmetry")) {}
 
   SolveResult solve(const Problem& problem, const SolveOptions& options) override {
@@ -67,6 +91,9 @@ class ExactSolver : public Solver {
     incumbent_plan_.reset();
     Stats& st = result.stats;
     if (every_plan_costs_the_same(problem)) return any_plan(problem, result, clock);
+    if (decompose_ && problem.objective().kind == ObjectiveKind::removals && !problem.subassemblies() &&
+        !problem.connected_required())
+      if (std::vector<Mask> groups = independent_groups(problem); groups.size() > 1) return by_groups(problem, groups, options, result, clock);
     kinds_ = symmetry_ ? InterchangeableParts(problem) : InterchangeableParts();
     if (kinds_.any()) {
       st.counters["interchangeable_classes"] = static_cast<double>(kinds_.classes().size());
@@ -92,7 +119,7 @@ class ExactSolver : public Solver {
           st.seconds_to_first = st.seconds_to_best = clock.seconds();
         }
     }
-    if (bounds_) return best_first(problem, result, clock, best);
+    if (bounds_) return best_first(problem, result, clock, best, guided_limit(problem, options, clock, st));
 
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
     layers[0][Key{{}, {}, 0}] = Entry{0, Key{{}, {}, 0}, {0, 0}};
@@ -147,6 +174,32 @@ class ExactSolver : public Solver {
   }
 
  private:
+  // A beam ranked by cost plus the bound (beam_solver.cpp) usually ends at or near the optimum
+  // (the toolhead: 2.476 at width 2048, 2.478 at 256, where the 32-wide beam by cost alone gives
+  // 2.562). No state above its plan's cost is kept, which on the toolhead took the search from
+  // 23 million states and 7.9 GB to 1.9 GB. Only above, never at: the search still finds the plan
+  // it finds without the line (the states it takes, in their order, are those at or below it),
+  // so its plans and figures stay as they were. The beam's work grows with its width and the cube
+  // of the parts (a spanning tree per state kept, a depth per part): 10^8 / parts^3 wide at most,
+  // so narrower beyond 46 parts and none beyond 232.
+  double guided_limit(const Problem& problem, const SolveOptions& options, SearchClock& clock, Stats& st) {
+    guided_plan_.reset();
+    const double parts = static_cast<double>(problem.part_count());
+    const size_t width = std::min<size_t>(guide_width_, static_cast<size_t>(1e8 / (parts * parts * parts + 1)));
+    if (width < 8 || problem.subassemblies()) return std::numeric_limits<double>::infinity();  // no bound to guide it
+    SolveOptions quiet;
+    quiet.budget = options.budget;
+    if (options.budget.seconds > 0) quiet.budget.seconds = std::max(1e-3, options.budget.seconds - clock.seconds());
+    const SolverInfo& beam = find_solver("beam");
+    const SolveResult r = beam.make(Params(beam.params, {{"width", std::to_string(width)}, {"bound", "1"}}, "beam"))->solve(problem, quiet);
+    if (!r.plan) return std::numeric_limits<double>::infinity();
+    guided_plan_ = r.plan;
+    st.counters["guided_beam_cost"] = r.plan->cost;
+    // The beam and the search add the same step costs in other orders: the line sits the sums'
+    // rounding above the plan's cost, so a state the search takes is never cut for an ulp.
+    return r.plan->cost + 1e-9 * std::max(1.0, r.plan->cost);
+  }
+
   std::vector<StepChoice> choices(const Problem& problem, const Mask& remaining) const {
     std::vector<StepChoice> out = problem.choices(remaining);
     kinds_.keep_one_per_class(out, remaining);
@@ -159,65 +212,54 @@ class ExactSolver : public Solver {
   // counted), so the first finished state taken from the queue is optimal and no state needs
   // expanding twice; states are merged as in the layers. A stop's lower bound is the least
   // cost + bound still queued.
-  SolveResult& best_first(const Problem& problem, SolveResult& result, SearchClock& clock, double best) {
+  // A child's bound is computed when it is made, from its parent's spanning tree (the children of
+  // a state differ from it by one part): a child that cannot beat the best plan is never stored
+  // or queued, so memory holds the states below the best plan only, and each queued entry is a
+  // state's own f (on the toolhead a bound taken later, when the state came up, was computed for
+  // nearly every child anyway, and each state was queued twice).
+  SolveResult& best_first(const Problem& problem, SolveResult& result, SearchClock& clock, double best, double limit) {
     Stats& st = result.stats;
     BoundOptions bound_options;
     bound_options.tools = bound_options.travel = bound_options.removals = true;
     const RemainingBound bound(problem, bound_options);
     const bool by_direction = problem.direction_matters();
-    using Node = std::pair<const Key, State>;  // a state in the map: nodes never move
     struct Queued {
       double f, g;
       uint64_t order;  // ties: first queued first, so runs repeat exactly
-      Node* node;      // not a copy of the key: the queue holds several entries per state
-      bool bounded;    // f holds the state's own bound; else its parent's f, which is no more
+      uint32_t node;   // the queue may hold a state again, cheaper: the stale copies are skipped
       bool operator>(const Queued& o) const { return f != o.f ? f > o.f : order > o.order; }
     };
     std::priority_queue<Queued, std::vector<Queued>, std::greater<>> open;
-    std::unordered_map<Key, State, KeyHash> states;
-    const Key root{{}, {}, 0};
-    Node* root_node = &*states.try_emplace(root, State{Entry{0, root, {0, 0}}}).first;
-    open.push({bound(problem.all(), std::nullopt), 0, 0, root_node, true});
+    std::deque<Node> nodes;  // grows without moving what it holds
+    NodeIndex index;
+    const double root_bound = bound(problem.all(), std::nullopt);
+    nodes.push_back(Node{Key{{}, {}, 0}, 0, 0, {0, 0}});
+    index.emplace(nodes[0].key, 0);
+    open.push({root_bound, 0, 0, 0});
     uint64_t order = 1;
     size_t taken = 0;
-    std::optional<Key> goal;
+    std::optional<uint32_t> goal;
     auto stop = [&](StopReason why) {
       st.stopped_by = why;
       st.lower_bound = std::min(best, open.empty() ? best : open.top().f);
     };
     while (!open.empty()) {
       if (open.top().f >= best) break;  // nothing queued can beat the best plan: it is optimal
-      Queued q = open.top();
+      const Queued q = open.top();
       open.pop();
-      State& s = q.node->second;
-      const Key& key = q.node->first;
-      if (s.closed || q.g > s.entry.cost) continue;  // a cheaper copy was taken already
-      // The budget counts states taken from the queue, bounded or expanded: both are the work.
+      if (nodes[q.node].closed || q.g > nodes[q.node].cost) continue;  // a cheaper copy was taken already
       if (StopReason why = clock.over_budget(++taken); why != StopReason::finished) {
         open.push(q);  // still open: its bound counts
         stop(why);
-        return finish_best_first(problem, states, goal, result, clock);
+        return finish_best_first(problem, nodes, goal, result, clock);
       }
+      nodes[q.node].closed = true;
+      const Key key = nodes[q.node].key;  // a copy: the node list grows below
       const Mask remaining = problem.all() - key.removed;
       std::optional<StepChoice> previous;
-      if (key.last) previous = s.entry.choice;
-      if (!q.bounded) {
-        // Bounds are computed when a state is first taken, not for every child made (a spanning
-        // tree costs the square of the parts): consistent bounds never fall below the parent's f.
-        const double f = q.g + bound(remaining, previous);
-        if (f >= best) {
-          ++st.branches_pruned;
-          continue;
-        }
-        q.f = std::max(q.f, f), q.bounded = true;
-        if (!open.empty() && q.f > open.top().f) {
-          open.push(q);
-          continue;
-        }
-      }
-      s.closed = true;
+      if (key.last) previous = nodes[q.node].choice;
       if (problem.done(remaining)) {
-        best = q.g, goal = key;
+        best = q.g, goal = q.node;
         ++st.solutions_found;
         if (st.seconds_to_first < 0) st.seconds_to_first = clock.seconds();
         st.seconds_to_best = clock.seconds();
@@ -226,44 +268,109 @@ class ExactSolver : public Solver {
       ++st.nodes_expanded;
       clock.report(st.nodes_expanded, best);
       ++st.feasibility_tests;
+      bound.expand(remaining);
       for (const StepChoice& c : choices(problem, remaining)) {
         const double g = q.g + problem.step_cost(previous, c);
-        const double f = std::max(q.f, g);
-        if (f >= best) {
+        if (g >= best) {
+          ++st.branches_pruned;
+          continue;
+        }
+        // The bound first: it belongs to the state, and most children cannot beat the best plan,
+        // so they need no look-up in the table.
+        // The bound's floor rules out most of them without joining the tree's pieces again.
+        const Mask child_remaining = remaining - moving_mask(c);
+        auto ruled_out = [&](double f) { return f >= best || f > limit; };
+        if (ruled_out(std::max(q.f, g + bound.child_floor(child_remaining, c)))) {
+          ++st.branches_pruned;
+          continue;
+        }
+        const double f = std::max(q.f, g + bound.child(child_remaining, c));  // consistent bounds: never below the parent's f
+        if (ruled_out(f)) {
           ++st.branches_pruned;
           continue;
         }
         Key child{key.removed | moving_mask(c), moving_mask(c), by_direction ? static_cast<uint32_t>(c.cell) : 0u};
-        auto [it, inserted] = states.try_emplace(std::move(child), State{Entry{g, key, c}});
-        if (!inserted) {
-          if (it->second.closed || g >= it->second.entry.cost) continue;
-          it->second.entry = Entry{g, key, c};
-        } else if (states.size() > max_states_) {
-          st.counters["states"] = static_cast<double>(states.size());
-          stop(StopReason::state_guard);
-          return finish_best_first(problem, states, goal, result, clock);
+        const size_t hash = MixedKeyHash()(child);
+        auto it = index.find(child, hash);
+        Node* known = it != index.end() ? &nodes[it->second] : nullptr;
+        if (known && (known->closed || g >= known->cost)) continue;
+        uint32_t at;
+        if (known) {
+          known->cost = g, known->parent = q.node, known->choice = c;
+          at = it->second;
+        } else {
+          if (nodes.size() >= max_states_ || nodes.size() >= std::numeric_limits<uint32_t>::max()) {
+            stop(StopReason::state_guard);
+            return finish_best_first(problem, nodes, goal, result, clock);
+          }
+          at = static_cast<uint32_t>(nodes.size());
+          index.emplace_hint(it, child, at);
+          nodes.push_back(Node{std::move(child), g, q.node, c});
         }
-        open.push({f, g, order++, &*it, false});
+        open.push({f, g, order++, at});
       }
     }
     st.proven_optimal = true;
-    return finish_best_first(problem, states, goal, result, clock);
+    return finish_best_first(problem, nodes, goal, result, clock);
   }
 
-  SolveResult& finish_best_first(const Problem& problem, const std::unordered_map<Key, State, KeyHash>& states,
-                                 const std::optional<Key>& goal, SolveResult& result, SearchClock& clock) {
+  SolveResult& finish_best_first(const Problem& problem, const std::deque<Node>& nodes, const std::optional<uint32_t>& goal,
+                                 SolveResult& result, SearchClock& clock) {
+    result.stats.counters["states"] = static_cast<double>(nodes.size());
     if (goal) {
       std::vector<StepChoice> choices;
-      for (Key key = *goal; !key.removed.empty();) {
-        const Entry& e = states.at(key).entry;
-        choices.insert(choices.begin(), e.choice);
-        key = e.parent;
-      }
+      for (uint32_t at = *goal; at != 0; at = nodes[at].parent) choices.insert(choices.begin(), nodes[at].choice);
       result.plan = make_plan(problem, choices);
-    } else if (incumbent_plan_) {
-      result.plan = incumbent_plan_;  // nothing cheaper than the first best plan
+    } else if (incumbent_plan_ || guided_plan_) {
+      // Nothing cheaper than the first best plan, or stopped: the cheapest plan known.
+      result.plan = !guided_plan_ || (incumbent_plan_ && incumbent_plan_->cost <= guided_plan_->cost) ? incumbent_plan_ : guided_plan_;
     }
     result.stats.seconds = clock.seconds();
+    return result;
+  }
+
+  // The fewest removals, group by group (independent_groups.h): each group with a target is a
+  // problem of its own (its parts and the fixed ones), searched without the others; the plan is
+  // the groups' plans one after another, its cost their sum. Proven where every group's is; a
+  // stopped group's lower bound adds up with the others' optima.
+  SolveResult& by_groups(const Problem& problem, const std::vector<Mask>& groups, const SolveOptions& options, SolveResult& result,
+                         SearchClock& clock) {
+    Stats& st = result.stats;
+    ExactSolver alone = *this;
+    alone.decompose_ = false;
+    std::vector<StepChoice> steps;
+    bool planned = true, proven = true;
+    double lower = 0;
+    size_t searched = 0;
+    for (const Mask& group : groups) {
+      if (!group.intersects(problem.targets())) continue;  // nothing there needs to go
+      ++searched;
+      const PartOfProblem part = part_of_problem(problem, group | problem.fixed(), problem.fixed());
+      SolveOptions own = options;
+      if (options.budget.seconds > 0) own.budget.seconds = std::max(1e-3, options.budget.seconds - clock.seconds());
+      if (options.budget.nodes > 0) own.budget.nodes = options.budget.nodes > st.nodes_expanded ? options.budget.nodes - st.nodes_expanded : 1;
+      const SolveResult r = alone.solve(*part.problem, own);
+      st.nodes_expanded += r.stats.nodes_expanded, st.branches_pruned += r.stats.branches_pruned;
+      st.feasibility_tests += r.stats.feasibility_tests;
+      proven = proven && r.stats.proven_optimal;
+      if (r.stats.stopped_by != StopReason::finished) st.stopped_by = r.stats.stopped_by;
+      if (!r.plan) {
+        planned = false;
+        if (r.stats.proven_optimal) break;  // a target of this group can never leave: no plan at all, proven
+        continue;
+      }
+      lower += r.stats.proven_optimal ? r.plan->cost : r.stats.lower_bound.value_or(0);
+      for (const PlanStep& step : plan_in_whole(part, *r.plan).steps) steps.push_back(step.choice());
+    }
+    st.counters["independent_groups"] = static_cast<double>(searched);
+    st.proven_optimal = proven;
+    if (planned) {
+      result.plan = make_plan(problem, steps);
+      st.solutions_found = 1;
+      st.seconds_to_first = st.seconds_to_best = clock.seconds();
+      if (!proven) st.lower_bound = std::min(lower, result.plan->cost);
+    }
+    st.seconds = clock.seconds();
     return result;
   }
 
@@ -328,9 +435,12 @@ class ExactSolver : public Solver {
   }
 
   size_t max_states_;
-  bool bounds_, incumbent_, symmetry_;
+  bool bounds_, incumbent_;
+  size_t guide_width_;
+  bool decompose_;
+  bool symmetry_;
   InterchangeableParts kinds_;
-  std::optional<Plan> incumbent_plan_;
+  std::optional<Plan> incumbent_plan_, guided_plan_;
 };
 
 }  // namespace
@@ -340,6 +450,8 @@ SolverInfo exact_solver_info() {
           "certified optimum: dynamic programming over removed sets (breadth-first for removals)",
           {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9},
            {ParamSpec::Type::boolean, "bounds", "drop states whose cost plus an admissible bound reaches the best plan (tools, travel, removals)", 1, 0, 1},
+           {ParamSpec::Type::integer, "guide_width", "with bounds: a beam this wide (at most 10^8 / parts^3, none below 8), ranked by cost plus the bound, sets the line above which no state is kept (0: none)", 1024, 0, 1e6},
+           {ParamSpec::Type::boolean, "decompose", "fewest removals: search each group of parts that never block one another's on its own (independent_groups.h)", 1, 0, 1},
            {ParamSpec::Type::boolean, "incumbent", "start from the cheaper of greedy's and a 32-wide beam search's plan as the best so far", 1, 0, 1},
            {ParamSpec::Type::boolean, "symmetry", "of interchangeable parts (same tool, role and blocking) take only the lowest-numbered one left", 1, 0, 1}},
           [](const Params& p) { return std::make_unique<ExactSolver>(p); },

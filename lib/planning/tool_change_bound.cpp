@@ -107,12 +107,12 @@ size_t ToolChangeBound::tool_index(const std::string& tool) const {
   return static_cast<size_t>(std::find(tool_names_.begin(), tool_names_.end(), tool) - tool_names_.begin());
 }
 
-unsigned ToolChangeBound::changes(const Mask& remaining, const std::string& tool) const {
+unsigned ToolChangeBound::changes(const Mask& remaining, size_t tool) const {
   if (parts_.empty()) return 0;
   size_t removed = 0;
   for (size_t i = 0; i < parts_.size(); ++i)
     if (!remaining.has(parts_[i])) removed |= size_t(1) << i;
-  const uint8_t v = value_[removed * (tool_names_.size() + 1) + tool_index(tool)];
+  const uint8_t v = value_[removed * (tool_names_.size() + 1) + tool];
   return v == kNone ? 0 : v;
 }
 

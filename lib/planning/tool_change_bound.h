@@ -34,13 +34,15 @@ class ToolChangeBound {
   const std::vector<size_t>& parts() const { return parts_; }  // S, in the order of its bits
   // The fewest tool changes to remove the targets of S still in `remaining`, holding `tool` now.
   // Never more than any plan from there pays; "unreachable" (no plan) gives 0, left to the search.
-  unsigned changes(const Mask& remaining, const std::string& tool) const;
+  unsigned changes(const Mask& remaining, const std::string& tool) const { return changes(remaining, tool_index(tool)); }
+  // The same with the tool as its index here (tool_index: any tool outside S is one index).
+  unsigned changes(const Mask& remaining, size_t tool) const;
+  size_t tool_index(const std::string& tool) const;
 
  private:
   std::vector<size_t> parts_;
   std::vector<std::string> tool_names_;  // the tools of S; any other tool is one more index
   std::vector<uint8_t> value_;           // [removed subset of S][tool index]: least changes, 255 none
-  size_t tool_index(const std::string& tool) const;
 };
 
 }  // namespace apart

@@ -82,6 +82,53 @@ TEST(LowerBounds, NeverAboveTheCostToGoAndConsistentAlongEveryStep) {
   EXPECT_GT(stronger, 50u);  // the abstraction is more than one change per tool
 }
 
+// A child's bound from its parent's spanning tree (expand, then child_floor and child) is the
+// bound itself, up to the order of the sums; the floor is never above it, and where the part
+// held pieces of the tree together it is below (so both paths are exercised).
+TEST(LowerBounds, AChildsBoundFromItsParentsTreeIsTheBoundItself) {
+  std::mt19937 rng(3701);
+  size_t children = 0, rejoined = 0, refused = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Problem problem = test::random_planning_problem(rng, ObjectiveKind::costa);
+    const RemainingBound bound(problem, BoundOptions{true, true, true});
+    for_each_state(problem, [&](const Mask& remaining, const std::optional<StepChoice>&) {
+      if (problem.done(remaining)) return;
+      const std::vector<StepChoice> steps = problem.choices(remaining);
+      bound.expand(remaining);
+      for (size_t k = 0; k < steps.size(); ++k) {
+        const StepChoice& c = steps[k];
+        const Mask after = remaining - moving_mask(c);
+        const double direct = bound(after, c);
+        const std::string what = "problem " + std::to_string(i) + " at " + mask_to_string(remaining, problem.part_names()) +
+                                 " then " + problem.part_names()[c.part];
+        if (k % 2 == 0) {  // the floor first, then the rest of the same sum
+          const double floor = bound.child_floor(after, c), full = bound.child(after, c);
+          EXPECT_LE(floor, full) << what;
+          EXPECT_NEAR(full, direct, 1e-12 * std::max(1.0, direct)) << what;
+          rejoined += floor < full - 1e-12;
+        } else {
+          EXPECT_NEAR(bound.child(after, c), direct, 1e-12 * std::max(1.0, direct)) << what;
+        }
+        ++children;
+      }
+      // Not a child of the state expanded: refused, never a wrong bound.
+      // (Where the tree is built: single-part steps, targets left on both sides. The tree is of the
+      // targets, so another set of the same targets is the same child to it.)
+      if (remaining.count() > 2 && !steps.empty() && !problem.subassemblies() && remaining.intersects(problem.targets())) {
+        const Mask elsewhere = problem.all() - Mask::single(remaining.first()) - Mask::single(remaining.next(remaining.first()));
+        const Mask child_targets = (remaining - moving_mask(steps.front())) & problem.targets();
+        if (elsewhere.intersects(problem.targets()) && !((elsewhere & problem.targets()) == child_targets)) {
+          EXPECT_THROW(bound.child(elsewhere, steps.front()), std::logic_error) << mask_to_string(remaining, problem.part_names());
+          ++refused;
+        }
+      }
+    });
+  }
+  EXPECT_GT(children, 5000u);
+  EXPECT_GT(rejoined, 200u);
+  EXPECT_GT(refused, 200u);
+}
+
 // Where the abstraction keeps every part that can move, it is the problem itself: its value at
 // the start is the fewest tool changes of any plan.
 TEST(ToolChangeBound, HoldingEveryPartItIsTheFewestChanges) {

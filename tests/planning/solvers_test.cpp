@@ -431,7 +431,7 @@ TEST(ExactSolver, BoundsAndIncumbentKeepThePlainOptimum) {
     Problem p = random_problem(rng, kinds[i % 4]);
     SolveResult plain = solve("exact", p, {{"bounds", "0"}, {"incumbent", "0"}});
     for (const auto& params : std::vector<std::map<std::string, std::string>>{
-             {}, {{"incumbent", "0"}}, {{"bounds", "0"}}}) {
+             {}, {{"incumbent", "0"}}, {{"bounds", "0"}}, {{"guide_width", "0"}}, {{"incumbent", "0"}, {"guide_width", "8"}}}) {
       SolveResult r = solve("exact", p, params);
       ASSERT_EQ(r.plan.has_value(), plain.plan.has_value()) << i;
       EXPECT_TRUE(r.stats.proven_optimal) << i;
@@ -441,8 +441,42 @@ TEST(ExactSolver, BoundsAndIncumbentKeepThePlainOptimum) {
       fewer += r.stats.nodes_expanded < plain.stats.nodes_expanded;
     }
   }
-  EXPECT_GT(compared, 300u);
+  EXPECT_GT(compared, 500u);
   EXPECT_GT(fewer, compared / 2);  // the bounds do work
+}
+
+// The guiding beam's line only keeps states out of memory: the search takes the same states in
+// the same order and ends at the same plan, step for step, as without it (exact_solver.cpp,
+// guided_limit), and stores no more states. Without the first best plan (greedy's and the
+// unguided beam's, which on problems this small is often the optimum already), so that the line
+// is what keeps states out.
+TEST(ExactSolver, TheGuidingBeamsLineChangesNeitherThePlanNorTheStatesTaken) {
+  std::mt19937 rng(1031);
+  const ObjectiveKind kinds[] = {ObjectiveKind::costa, ObjectiveKind::removals, ObjectiveKind::tool_changes,
+                                 ObjectiveKind::direction_changes};
+  size_t compared = 0, fewer_states = 0;
+  for (int i = 0; i < 200; ++i) {
+    Problem p = random_problem(rng, kinds[i % 4]);
+    const SolveResult without = solve("exact", p, {{"guide_width", "0"}, {"incumbent", "0"}});
+    const SolveResult with = solve("exact", p, {{"guide_width", "64"}, {"incumbent", "0"}});
+    ASSERT_EQ(with.plan.has_value(), without.plan.has_value()) << i;
+    if (!without.plan) continue;
+    EXPECT_TRUE(with.stats.proven_optimal) << i;
+    ASSERT_EQ(with.plan->steps.size(), without.plan->steps.size()) << i;
+    for (size_t k = 0; k < with.plan->steps.size(); ++k) {
+      EXPECT_EQ(with.plan->steps[k].part, without.plan->steps[k].part) << i << " step " << k;
+      EXPECT_EQ(with.plan->steps[k].moving, without.plan->steps[k].moving) << i << " step " << k;
+      EXPECT_EQ(with.plan->steps[k].cell, without.plan->steps[k].cell) << i << " step " << k;
+    }
+    EXPECT_EQ(with.stats.nodes_expanded, without.stats.nodes_expanded) << i;
+    if (with.stats.counters.count("states") && without.stats.counters.count("states")) {
+      EXPECT_LE(with.stats.counters.at("states"), without.stats.counters.at("states")) << i;
+      fewer_states += with.stats.counters.at("states") < without.stats.counters.at("states");
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 120u);
+  EXPECT_GT(fewer_states, compared / 4);  // the line does keep states out
 }
 
 }  // namespace
@@ -491,8 +525,9 @@ TEST(ExactSolver, StateGuardStopProvesALowerBound) {
   o.targets = {a.parts[13].name};  // the centre cube: plans differ in length, the layers run
   Problem problem = make_problem(a, table, o);
   // Removals: a plan not met by the time layer d is being expanded has at least d steps.
-  // (Without the interchangeable-parts reduction, which fits this search into 80 states.)
-  SolveResult r = solve_and_validate("exact", {{"max_states", "80"}, {"symmetry", "0"}}, problem, {});
+  // (Without the interchangeable-parts reduction and the guiding beam's line, either of which fits
+  // this search into 80 states.)
+  SolveResult r = solve_and_validate("exact", {{"max_states", "80"}, {"symmetry", "0"}, {"guide_width", "0"}}, problem, {});
   ASSERT_EQ(r.stats.stopped_by, StopReason::state_guard);
   ASSERT_TRUE(r.stats.lower_bound);
   EXPECT_GE(*r.stats.lower_bound, 1.0);  // the first layers (1 + 8 corner cubes) fit in 80 states

@@ -120,7 +120,7 @@ def test_solver_registry_declares_parameters_and_capabilities():
     assert solvers["bnb"]["capabilities"]["search_tree"]
     assert solvers["mwp"]["capabilities"]["minimises"] == ["removals"]
     assert solvers["exact"]["capabilities"]["connected"] and not solvers["mwp"]["capabilities"]["connected"]
-    assert {p["name"] for p in solvers["beam"]["params"]} == {"width"}
+    assert {p["name"] for p in solvers["beam"]["params"]} == {"width", "bound"}
 
 
 def test_errors_carry_the_librarys_messages():
