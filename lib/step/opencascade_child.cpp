@@ -8,9 +8,11 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
@@ -66,8 +68,8 @@ bool get(std::FILE* in, T& value) {
 // Stream, per shape: 'P', its index, the note's length and text, then per face in TopExp_Explorer order 0 (no triangulation)
 // or 1, the deflection, the node and triangle counts, the nodes (x y z) and the triangles (three
 // 1-based node indices); 'E' after the last shape. Both ends run on one machine: native layout.
-void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one, std::FILE* out) {
-  for (size_t i = 0; i < shapes.size(); ++i) {
+void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const std::vector<size_t>& which, const Mesher& mesh_one, std::FILE* out) {
+  for (size_t i : which) {
     put(out, 'P');
     put(out, static_cast<uint64_t>(i));
     std::fflush(out);  // the parent knows which shape a crash came on
@@ -98,10 +100,11 @@ void mesh_and_write(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_
 }
 
 // The parent's end: reads the stream into the faces. Returns the index of the shape the stream
-// stopped in (0 when it holds none, shapes.size() when it ended with 'E').
-size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in, std::vector<std::pair<size_t, std::string>>& notes) {
+// stopped in (`first` when it holds none, shapes.size() when it ended with 'E').
+size_t read_and_attach(const std::vector<TopoDS_Shape>& shapes, std::FILE* in, std::vector<std::pair<size_t, std::string>>& notes,
+                       size_t first) {
   BRep_Builder builder;
-  size_t current = 0;
+  size_t current = first;
   char tag = 0;
   while (get(in, tag)) {
     if (tag == 'E') return shapes.size();
@@ -161,6 +164,34 @@ std::optional<std::pair<pid_t, std::FILE*>> child_writing(const std::function<vo
   return std::pair{child, in};
 }
 
+// Reads every child's stream to its end into its `stream`, whichever writes (a child blocks on
+// a full pipe: read one after the other, the second would wait for the first).
+template <class Child>
+void read_all(std::vector<Child>& children) {
+  std::vector<pollfd> fds;
+  for (Child& c : children) fds.push_back({c.in ? ::fileno(c.in) : -1, POLLIN, 0});
+  char buffer[1 << 16];
+  size_t open = 0;
+  for (const pollfd& f : fds) open += f.fd >= 0;
+  while (open > 0) {
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (size_t k = 0; k < fds.size(); ++k) {
+      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t got = ::read(fds[k].fd, buffer, sizeof buffer);
+      if (got > 0) {
+        children[k].stream.append(buffer, static_cast<size_t>(got));
+      } else if (got == 0 || errno != EINTR) {
+        fds[k].fd = -1, --open;
+      }
+    }
+  }
+  for (Child& c : children)
+    if (c.in) std::fclose(c.in), c.in = nullptr;
+}
+
 }  // namespace
 
 std::optional<std::string> crash_in_a_child(const std::function<void()>& work) {
@@ -203,26 +234,68 @@ ChildAnswer answer_of_a_child(const std::function<std::string(const std::functio
   return outcome;
 }
 
+// Two children mesh at once (the shapes dealt out by faces, the most first, to the child with
+// fewer), so that tessellation takes both cores; one where there is one shape. The parent reads
+// both streams as they come (poll), then attaches them in shape order.
 ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one) {
   ChildMeshing outcome;
-  const auto child = child_writing([&](std::FILE* out) { mesh_and_write(shapes, mesh_one, out); });
-  if (!child) return outcome;
+  const size_t children = shapes.size() > 1 ? 2 : 1;
+  std::vector<std::vector<size_t>> dealt(children);
+  {
+    std::vector<std::pair<size_t, size_t>> by_faces;  // (faces, shape)
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      size_t faces = 0;
+      for (TopExp_Explorer f(shapes[i], TopAbs_FACE); f.More(); f.Next()) ++faces;
+      by_faces.emplace_back(faces, i);
+    }
+    std::stable_sort(by_faces.begin(), by_faces.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<size_t> load(children, 0);
+    for (const auto& [faces, i] : by_faces) {
+      const size_t to = static_cast<size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+      dealt[to].push_back(i), load[to] += faces + 1;
+    }
+    for (auto& d : dealt) std::sort(d.begin(), d.end());
+  }
+  struct Child {
+    pid_t pid;
+    std::FILE* in;
+    std::string stream;
+  };
+  std::vector<Child> running;
+  for (size_t k = 0; k < children; ++k) {
+    const auto child = child_writing([&](std::FILE* out) { mesh_and_write(shapes, dealt[k], mesh_one, out); });
+    if (!child) {
+      for (Child& c : running) {
+        ::kill(c.pid, SIGKILL), wait_for(c.pid);
+        if (c.in) std::fclose(c.in);
+      }
+      return outcome;  // no child to spare: the caller meshes here
+    }
+    running.push_back({child->first, child->second, {}});
+  }
   outcome.isolated = true;
-  size_t stopped = 0;
-  if (std::FILE* in = child->second) {
-    stopped = read_and_attach(shapes, in, outcome.notes);
-    std::fclose(in);
+  read_all(running);
+  std::vector<std::optional<std::string>> signals;
+  for (Child& c : running) signals.push_back(wait_for(c.pid));
+  for (size_t k = 0; k < running.size(); ++k) {
+    if (dealt[k].empty()) continue;
+    size_t stopped = dealt[k].front();
+    if (std::FILE* in = ::fmemopen(running[k].stream.data(), running[k].stream.size(), "rb")) {
+      stopped = running[k].stream.empty() ? stopped : read_and_attach(shapes, in, outcome.notes, dealt[k].front());
+      std::fclose(in);
+    }
+    if (signals[k]) {
+      if (stopped < shapes.size() && (!outcome.crashed_on || stopped < *outcome.crashed_on)) outcome.crashed_on = stopped, outcome.signal = *signals[k];
+      if (outcome.signal.empty()) outcome.signal = *signals[k];
+    } else if (stopped < shapes.size()) {
+      // The child failed without a signal (an exception out of the mesher): mesh the rest of its
+      // shapes here, as without a child, so that the same exception reaches the caller.
+      for (size_t i : dealt[k])
+        if (i >= stopped)
+          if (std::string note = mesh_one(shapes[i]); !note.empty()) outcome.notes.emplace_back(i, std::move(note));
+    }
   }
-  const std::optional<std::string> signal = wait_for(child->first);
-  if (signal) {
-    if (stopped < shapes.size()) outcome.crashed_on = stopped;
-    outcome.signal = *signal;
-  } else if (stopped < shapes.size()) {
-    // The child failed without a signal (an exception out of the mesher): mesh the rest here,
-    // as without a child, so that the same exception reaches the caller.
-    for (size_t i = stopped; i < shapes.size(); ++i)
-      if (std::string note = mesh_one(shapes[i]); !note.empty()) outcome.notes.emplace_back(i, std::move(note));
-  }
+  std::stable_sort(outcome.notes.begin(), outcome.notes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   return outcome;
 }
 

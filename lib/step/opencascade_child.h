@@ -47,8 +47,9 @@ struct ChildMeshing {
 // Meshes each shape in order with `mesh_one` (BRepMesh_IncrementalMesh: it leaves a
 // triangulation on the shape's faces, and returns a note for people or "") in a forked child, and attaches the child's face triangulations (nodes, triangles,
 // deflection) to the same faces here: afterwards BRep_Tool::Triangulation reads as if the
-// mesher had run in this process. When the child crashes on shape i, shapes before i are
-// attached and none after.
+// mesher had run in this process. Two children share the shapes (both cores), each streaming
+// its own. When one crashes on shape i (the lowest such i where both do), what it meshed before i
+// and what the other meshed are attached, none of its own after i.
 using Mesher = std::function<std::string(const TopoDS_Shape&)>;
 ChildMeshing mesh_in_a_child(const std::vector<TopoDS_Shape>& shapes, const Mesher& mesh_one);
 
