@@ -83,7 +83,7 @@ if(APART_QUIET_ONCE AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
 endif()
 
 if(APART_WITH_STEP)
-  add_executable(apart_step_tests step/step_import_test.cpp step/opencascade_child_test.cpp step/brep_healing_test.cpp step/slanted_key_test.cpp step/continuous_real_test.cpp
+  add_executable(apart_step_tests step/step_import_test.cpp step/opencascade_child_test.cpp step/brep_healing_test.cpp step/slanted_key_test.cpp step/continuous_real_test.cpp step/contacts_before_clearance_test.cpp
                  step/written_step.cpp)
   target_link_libraries(apart_step_tests PRIVATE apart_test_support apart_step apart_blocking apart_pipeline GTest::gtest_main
                         TKXDESTEP TKXCAF TKSTEP TKXSBase TKLCAF TKCAF TKMesh TKShHealing TKBO TKPrim TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)

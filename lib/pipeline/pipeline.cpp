@@ -19,6 +19,7 @@
 #include "blocking/table_merge.h"
 #include "blocking/table_annotations.h"
 #include "pipeline/seated_inserts.h"
+#include "pipeline/contacts_before_clearance.h"
 #include "pipeline/base_stage.h"
 #include "pipeline/joint_stage.h"
 #include "pipeline/stage_timer.h"
@@ -100,38 +101,6 @@ Assembly load_step(const std::string& path, std::optional<double> deflection, st
   throw_input_error(path, 0, "this build of apart has no STEP support (APART_WITH_STEP=OFF)");
 #endif
 }
-}  // namespace
-
-namespace {
-
-// Parts in contact before the clearance: in 3D those whose solids touch or overlap (distance 0,
-// decided exactly: geometry/proximity.h) and the pairs a thread, fit or clip joins, not those
-// read as passing through each other; in 2D the local blockers of the mesh table in the cube's
-// directions. On every shipped STEP file the 3D rule gives the pairs the table's local blockers
-// gave (the table adds the joints as blockers), in an eighth of the time (the starter motor:
-// 0.035 s against 0.29 s).
-std::vector<std::pair<std::string, std::string>> touching_pairs(const Assembly& assembly) {
-  std::set<std::pair<size_t, size_t>> pairs;
-  if (assembly.dimension == 3) {
-    for (const auto& pair : parts_within(assembly, Rational(0))) pairs.insert(pair);
-    for (const Annotation& a : assembly.annotations) {
-      auto first = assembly.find(a.first), second = assembly.find(a.second);
-      if (!explains_overlap(a) || !first || !second || *first == *second) continue;
-      const std::pair<size_t, size_t> pair = std::minmax(*first, *second);
-      if (a.kind == "pass") pairs.erase(pair);
-      else pairs.insert(pair);
-    }
-  } else {
-    const std::vector<Mask> near = touching_parts(build_mesh_table(assembly, cube_directions(assembly.dimension)));
-    for (size_t p = 0; p < near.size(); ++p)
-      for (size_t q : parts_of(near[p]))
-        if (p < q) pairs.emplace(p, q);
-  }
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [p, q] : pairs) out.emplace_back(assembly.parts[p].name, assembly.parts[q].name);
-  return out;
-}
-
 }  // namespace
 
 Assembly load_input(const InputOptions& options, const Reporter& report) {
