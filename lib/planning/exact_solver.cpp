@@ -11,8 +11,9 @@
 // the search best-first on cost + an admissible bound on what is left (lower_bounds.h), see
 // best_first. Neither can drop a state that leads to a cheaper plan, so the result is still the
 // optimum; `bounds: 0, incumbent: 0` is the plain layers, the oracle the tests check them against.
-// With bounds, `guide_width` runs a beam ranked by cost plus the bound first; no state above its
-// plan's cost is stored (guided_limit), and the search stays the same search below that line.
+// With bounds, once the table holds `guide_after` states, a beam `guide_width` wide ranked by
+// cost plus the bound runs; no state above its plan's cost is stored from then on (guided_limit),
+// and the search stays the same search below that line.
 // `symmetry` takes, of interchangeable parts (interchangeable.h), only the lowest-numbered one
 // still there: one state per count of each kind instead of one per subset (issue 16).
 #include "planning/bench_problem.h"
@@ -82,6 +83,7 @@ class ExactSolver : public Solver {
         bounds_(p.boolean("bounds")),
         incumbent_(p.boolean("incumbent")),
         guide_width_(static_cast<size_t>(p.integer("guide_width"))),
+        guide_after_(static_cast<size_t>(p.integer("guide_after"))),
         decompose_(p.boolean("decompose")),
         symmetry_(p.boolean("symmetry")) {}
 
@@ -119,7 +121,7 @@ class ExactSolver : public Solver {
           st.seconds_to_first = st.seconds_to_best = clock.seconds();
         }
     }
-    if (bounds_) return best_first(problem, result, clock, best, guided_limit(problem, options, clock, st));
+    if (bounds_) return best_first(problem, options, result, clock, best);
 
     std::vector<std::unordered_map<Key, Entry, KeyHash>> layers(1);
     layers[0][Key{{}, {}, 0}] = Entry{0, Key{{}, {}, 0}, {0, 0}};
@@ -183,7 +185,6 @@ class ExactSolver : public Solver {
   // of the parts (a spanning tree per state kept, a depth per part): 10^8 / parts^3 wide at most,
   // so narrower beyond 46 parts and none beyond 232.
   double guided_limit(const Problem& problem, const SolveOptions& options, SearchClock& clock, Stats& st) {
-    guided_plan_.reset();
     const double parts = static_cast<double>(problem.part_count());
     const size_t width = std::min<size_t>(guide_width_, static_cast<size_t>(1e8 / (parts * parts * parts + 1)));
     if (width < 8 || problem.subassemblies()) return std::numeric_limits<double>::infinity();  // no bound to guide it
@@ -217,8 +218,11 @@ class ExactSolver : public Solver {
   // or queued, so memory holds the states below the best plan only, and each queued entry is a
   // state's own f (on the toolhead a bound taken later, when the state came up, was computed for
   // nearly every child anyway, and each state was queued twice).
-  SolveResult& best_first(const Problem& problem, SolveResult& result, SearchClock& clock, double best, double limit) {
+  SolveResult& best_first(const Problem& problem, const SolveOptions& options, SolveResult& result, SearchClock& clock, double best) {
     Stats& st = result.stats;
+    guided_plan_.reset();
+    double limit = std::numeric_limits<double>::infinity();  // guided_limit's line, once the table is large
+    bool guided = false;
     BoundOptions bound_options;
     bound_options.tools = bound_options.travel = bound_options.removals = true;
     const RemainingBound bound(problem, bound_options);
@@ -306,6 +310,9 @@ class ExactSolver : public Solver {
           at = static_cast<uint32_t>(nodes.size());
           index.emplace_hint(it, child, at);
           nodes.push_back(Node{std::move(child), g, q.node, c});
+          // Small searches end before the beam would pay for itself: it runs once the table
+          // holds guide_after states, and from then on no state above its plan is stored.
+          if (!guided && nodes.size() >= guide_after_) guided = true, limit = guided_limit(problem, options, clock, st);
         }
         open.push({f, g, order++, at});
       }
@@ -436,7 +443,7 @@ class ExactSolver : public Solver {
 
   size_t max_states_;
   bool bounds_, incumbent_;
-  size_t guide_width_;
+  size_t guide_width_, guide_after_;
   bool decompose_;
   bool symmetry_;
   InterchangeableParts kinds_;
@@ -451,6 +458,7 @@ SolverInfo exact_solver_info() {
           {{ParamSpec::Type::integer, "max_states", "memory guard: states stored at most", 2e7, 1, 1e9},
            {ParamSpec::Type::boolean, "bounds", "drop states whose cost plus an admissible bound reaches the best plan (tools, travel, removals)", 1, 0, 1},
            {ParamSpec::Type::integer, "guide_width", "with bounds: a beam this wide (at most 10^8 / parts^3, none below 8), ranked by cost plus the bound, sets the line above which no state is kept (0: none)", 1024, 0, 1e6},
+           {ParamSpec::Type::integer, "guide_after", "with bounds: states stored before the guiding beam runs", 1e5, 0, 1e9},
            {ParamSpec::Type::boolean, "decompose", "fewest removals: search each group of parts that never block one another's on its own (independent_groups.h)", 1, 0, 1},
            {ParamSpec::Type::boolean, "incumbent", "start from the cheaper of greedy's and a 32-wide beam search's plan as the best so far", 1, 0, 1},
            {ParamSpec::Type::boolean, "symmetry", "of interchangeable parts (same tool, role and blocking) take only the lowest-numbered one left", 1, 0, 1}},

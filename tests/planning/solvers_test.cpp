@@ -431,7 +431,7 @@ TEST(ExactSolver, BoundsAndIncumbentKeepThePlainOptimum) {
     Problem p = random_problem(rng, kinds[i % 4]);
     SolveResult plain = solve("exact", p, {{"bounds", "0"}, {"incumbent", "0"}});
     for (const auto& params : std::vector<std::map<std::string, std::string>>{
-             {}, {{"incumbent", "0"}}, {{"bounds", "0"}}, {{"guide_width", "0"}}, {{"incumbent", "0"}, {"guide_width", "8"}}}) {
+             {}, {{"incumbent", "0"}}, {{"bounds", "0"}}, {{"guide_width", "0"}}, {{"incumbent", "0"}, {"guide_width", "8"}, {"guide_after", "0"}}}) {
       SolveResult r = solve("exact", p, params);
       ASSERT_EQ(r.plan.has_value(), plain.plan.has_value()) << i;
       EXPECT_TRUE(r.stats.proven_optimal) << i;
@@ -458,7 +458,7 @@ TEST(ExactSolver, TheGuidingBeamsLineChangesNeitherThePlanNorTheStatesTaken) {
   for (int i = 0; i < 200; ++i) {
     Problem p = random_problem(rng, kinds[i % 4]);
     const SolveResult without = solve("exact", p, {{"guide_width", "0"}, {"incumbent", "0"}});
-    const SolveResult with = solve("exact", p, {{"guide_width", "64"}, {"incumbent", "0"}});
+    const SolveResult with = solve("exact", p, {{"guide_width", "64"}, {"guide_after", "0"}, {"incumbent", "0"}});
     ASSERT_EQ(with.plan.has_value(), without.plan.has_value()) << i;
     if (!without.plan) continue;
     EXPECT_TRUE(with.stats.proven_optimal) << i;
