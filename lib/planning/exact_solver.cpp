@@ -24,7 +24,9 @@
 #include "planning/solver.h"
 #include "planning/solvers.h"
 
+#include <atomic>
 #include <deque>
+#include <future>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -75,6 +77,42 @@ struct MixedKeyHash {
   }
 };
 using NodeIndex = tsl::robin_map<Key, uint32_t, MixedKeyHash, std::equal_to<Key>, std::allocator<std::pair<Key, uint32_t>>, true>;
+
+// The exact solver's guiding beam (a beam ranked by cost plus the bound, beam_solver.cpp) on a
+// thread of its own, so that it runs on the second core while the search goes on. The search
+// takes its plan at a fixed count of states, waiting there if need be, so that what the search
+// stores, and so its figures, are the same run to run; where the search ends first the beam is
+// cancelled and nothing of it is used.
+class GuidingBeam {
+ public:
+  GuidingBeam() = default;
+  GuidingBeam(const GuidingBeam&) = delete;
+  GuidingBeam& operator=(const GuidingBeam&) = delete;
+  ~GuidingBeam() { cancel_ = true; }  // then result_ waits for the thread: it stops within a depth
+
+  void start(const Problem& problem, const SolveOptions& options, double seconds_used, size_t width) {
+    options_.budget = options.budget;
+    if (options.budget.seconds > 0) options_.budget.seconds = std::max(1e-3, options.budget.seconds - seconds_used);
+    options_.cancel = &cancel_;
+    result_ = std::async(std::launch::async, [this, &problem, width] {
+      const SolverInfo& beam = find_solver("beam");
+      return beam.make(Params(beam.params, {{"width", std::to_string(width)}, {"bound", "1"}}, "beam"))->solve(problem, options_);
+    });
+    started_ = true;
+  }
+  bool started() const { return started_; }
+  bool taken() const { return taken_; }
+  std::optional<Plan> take() {
+    taken_ = true;
+    return result_.get().plan;
+  }
+
+ private:
+  std::atomic<bool> cancel_{false};
+  SolveOptions options_;  // the beam's: the search's budget less what it used, no messages
+  bool started_ = false, taken_ = false;
+  std::future<SolveResult> result_;
+};
 
 class ExactSolver : public Solver {
  public:
@@ -183,22 +221,22 @@ class ExactSolver : public Solver {
   // it finds without the line (the states it takes, in their order, are those at or below it),
   // so its plans and figures stay as they were. The beam's work grows with its width and the cube
   // of the parts (a spanning tree per state kept, a depth per part): 10^8 / parts^3 wide at most,
-  // so narrower beyond 46 parts and none beyond 232.
-  double guided_limit(const Problem& problem, const SolveOptions& options, SearchClock& clock, Stats& st) {
+  // so narrower beyond 46 parts and none beyond 232. It runs on the second core beside the search
+  // (GuidingBeam).
+  size_t guide_width(const Problem& problem) const {
     const double parts = static_cast<double>(problem.part_count());
     const size_t width = std::min<size_t>(guide_width_, static_cast<size_t>(1e8 / (parts * parts * parts + 1)));
-    if (width < 8 || problem.subassemblies()) return std::numeric_limits<double>::infinity();  // no bound to guide it
-    SolveOptions quiet;
-    quiet.budget = options.budget;
-    if (options.budget.seconds > 0) quiet.budget.seconds = std::max(1e-3, options.budget.seconds - clock.seconds());
-    const SolverInfo& beam = find_solver("beam");
-    const SolveResult r = beam.make(Params(beam.params, {{"width", std::to_string(width)}, {"bound", "1"}}, "beam"))->solve(problem, quiet);
-    if (!r.plan) return std::numeric_limits<double>::infinity();
-    guided_plan_ = r.plan;
-    st.counters["guided_beam_cost"] = r.plan->cost;
+    return width < 8 || problem.subassemblies() ? 0 : width;  // subassembly steps: no bound to guide it
+  }
+
+  // The guiding beam's plan, waited for: its cost is the line (+inf without one).
+  double take_guide(GuidingBeam& guide, Stats& st) {
+    guided_plan_ = guide.take();
+    if (!guided_plan_) return std::numeric_limits<double>::infinity();
+    st.counters["guided_beam_cost"] = guided_plan_->cost;
     // The beam and the search add the same step costs in other orders: the line sits the sums'
     // rounding above the plan's cost, so a state the search takes is never cut for an ulp.
-    return r.plan->cost + 1e-9 * std::max(1.0, r.plan->cost);
+    return guided_plan_->cost + 1e-9 * std::max(1.0, guided_plan_->cost);
   }
 
   std::vector<StepChoice> choices(const Problem& problem, const Mask& remaining) const {
@@ -221,8 +259,9 @@ class ExactSolver : public Solver {
   SolveResult& best_first(const Problem& problem, const SolveOptions& options, SolveResult& result, SearchClock& clock, double best) {
     Stats& st = result.stats;
     guided_plan_.reset();
-    double limit = std::numeric_limits<double>::infinity();  // guided_limit's line, once the table is large
-    bool guided = false;
+    double limit = std::numeric_limits<double>::infinity();  // the guiding beam's line, once the table is large
+    GuidingBeam guide;
+    const size_t width = guide_width(problem);
     BoundOptions bound_options;
     bound_options.tools = bound_options.travel = bound_options.removals = true;
     const RemainingBound bound(problem, bound_options);
@@ -246,6 +285,7 @@ class ExactSolver : public Solver {
     auto stop = [&](StopReason why) {
       st.stopped_by = why;
       st.lower_bound = std::min(best, open.empty() ? best : open.top().f);
+      if (guide.started() && !guide.taken()) take_guide(guide, st);  // its plan may be the best there is
     };
     while (!open.empty()) {
       if (open.top().f >= best) break;  // nothing queued can beat the best plan: it is optimal
@@ -310,9 +350,10 @@ class ExactSolver : public Solver {
           at = static_cast<uint32_t>(nodes.size());
           index.emplace_hint(it, child, at);
           nodes.push_back(Node{std::move(child), g, q.node, c});
-          // Small searches end before the beam would pay for itself: it runs once the table
-          // holds guide_after states, and from then on no state above its plan is stored.
-          if (!guided && nodes.size() >= guide_after_) guided = true, limit = guided_limit(problem, options, clock, st);
+          // Small searches end before the beam would pay for itself: it starts once the table
+          // holds guide_after states, and from twice as many no state above its plan is stored.
+          if (width && !guide.started() && nodes.size() >= guide_after_) guide.start(problem, options, clock.seconds(), width);
+          if (guide.started() && !guide.taken() && nodes.size() >= 2 * guide_after_) limit = take_guide(guide, st);
         }
         open.push({f, g, order++, at});
       }

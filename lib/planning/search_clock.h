@@ -21,6 +21,7 @@ class SearchClock {
   // reads halves while one took over 10 ms (bnb with spanning-tree bounds on 300 parts overshot a
   // 10 s budget by 6 s at a fixed 1024) and doubles back while they take under 1 ms.
   StopReason over_budget(size_t nodes, size_t stride = 1024) {
+    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return StopReason::time_limit;
     if (options_.budget.nodes && nodes >= options_.budget.nodes) return StopReason::node_limit;
     if (options_.budget.seconds > 0 && nodes >= next_time_check_) {
       const double now = seconds();

@@ -2,6 +2,8 @@
 // default, range), is created by name from the registry, and solves a Problem within a budget.
 #pragma once
 
+#include <atomic>
+
 #include "core/report.h"
 #include "planning/plan.h"
 
@@ -49,6 +51,9 @@ struct SolveOptions {
   std::ostream* search_tree = nullptr;  // DOT of the search tree, where the solver has one
   size_t search_tree_limit = 2000;      // nodes drawn at most
   std::ostream* trace = nullptr;        // the solver's working, for people, where it has one
+  // Set by another thread: the search stops at its next budget check (reported as the time
+  // limit; whoever cancels it throws the result away). The exact solver's guiding beam.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 class Solver {

@@ -458,7 +458,12 @@ TEST(ExactSolver, TheGuidingBeamsLineChangesNeitherThePlanNorTheStatesTaken) {
   for (int i = 0; i < 200; ++i) {
     Problem p = random_problem(rng, kinds[i % 4]);
     const SolveResult without = solve("exact", p, {{"guide_width", "0"}, {"incumbent", "0"}});
-    const SolveResult with = solve("exact", p, {{"guide_width", "64"}, {"guide_after", "0"}, {"incumbent", "0"}});
+    // The beam from the start, or on its own thread from 10 states and taken at 20 (the same
+    // figures on a second run: the search takes it at a fixed count of states).
+    const SolveResult with = solve("exact", p, {{"guide_width", "64"}, {"guide_after", i % 2 ? "0" : "10"}, {"incumbent", "0"}});
+    const SolveResult again = solve("exact", p, {{"guide_width", "64"}, {"guide_after", i % 2 ? "0" : "10"}, {"incumbent", "0"}});
+    EXPECT_EQ(with.stats.counters, again.stats.counters) << i;
+    EXPECT_EQ(with.stats.branches_pruned, again.stats.branches_pruned) << i;
     ASSERT_EQ(with.plan.has_value(), without.plan.has_value()) << i;
     if (!without.plan) continue;
     EXPECT_TRUE(with.stats.proven_optimal) << i;
