@@ -319,9 +319,9 @@ class ExactSolver : public Solver {
           ++st.branches_pruned;
           continue;
         }
-        // The bound first: it belongs to the state, and most children cannot beat the best plan,
-        // so they need no look-up in the table.
-        // The bound's floor rules out most of them without joining the tree's pieces again.
+        // The bound before the table: most children cannot beat the best plan and need no
+        // look-up, and the bound's floor rules out most of them without joining the tree's
+        // pieces again.
         const Mask child_remaining = remaining - moving_mask(c);
         auto ruled_out = [&](double f) { return f >= best || f > limit; };
         if (ruled_out(std::max(q.f, g + bound.child_floor(child_remaining, c)))) {
