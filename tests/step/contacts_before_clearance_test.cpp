@@ -1,4 +1,5 @@
-// Contacts before the clearance (pipeline/contacts_before_clearance.h) on shipped STEP files:
+// Contacts before the clearance (pipeline/contacts_before_clearance.h) on shipped STEP files (the
+// suite named Step* as the other STEP tests, which the sanitized run leaves out: OpenCASCADE leaks):
 // the exact distance-0 pairs and the joints' pairs are the pairs the mesh table's local blockers
 // in the cube's directions give (the rule they replaced), file by file.
 #include "blocking/mesh_table.h"
@@ -36,10 +37,10 @@ void same_contacts_as_the_table(const std::string& file, size_t at_least) {
   EXPECT_GE(exact.size(), at_least) << file;
 }
 
-TEST(ContactsBeforeClearance, As1) { same_contacts_as_the_table("realcad/as1-oc-214.stp", 30); }
-TEST(ContactsBeforeClearance, MiniSBAdxlMount) { same_contacts_as_the_table("realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step", 10); }
+TEST(StepContactsBeforeClearance, As1) { same_contacts_as_the_table("realcad/as1-oc-214.stp", 30); }
+TEST(StepContactsBeforeClearance, MiniSBAdxlMount) { same_contacts_as_the_table("realcad/MiniSB_adxl_mount_ldo_15mm_c_c.step", 10); }
 // Four of its screws' joints join parts the solids leave apart (a clearance fit under the head).
-TEST(ContactsBeforeClearance, StarterMotor) { same_contacts_as_the_table("costa2018-starter-motor/StarterMotor.step", 15); }
+TEST(StepContactsBeforeClearance, StarterMotor) { same_contacts_as_the_table("costa2018-starter-motor/StarterMotor.step", 15); }
 
 }  // namespace
 }  // namespace apart
